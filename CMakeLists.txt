@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(vfbeam VERSION 0.1.0 LANGUAGES CXX)
+
+option(VFBEAM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(VFBEAM_BUILD_BENCH "Build the Google Benchmark executables" ON)
+option(VFBEAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+include(VfbeamWarnings)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(CHOLMOD REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(solvers)
+add_subdirectory(continuation)
+add_subdirectory(apps)
+
+if(VFBEAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(VFBEAM_BUILD_BENCH)
+  find_package(benchmark CONFIG)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped")
+  endif()
+endif()

@@ -1,0 +1,14 @@
+add_library(vfbeam_cli
+  lib/src/parameter_file.cpp
+  lib/src/output_file.cpp
+  lib/src/number_parse.cpp
+  lib/src/beam_run.cpp
+)
+add_library(vfbeam::cli ALIAS vfbeam_cli)
+target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
+target_link_libraries(vfbeam_cli
+  PUBLIC vfbeam::core vfbeam::solvers nlohmann_json::nlohmann_json
+  PRIVATE vfbeam_project_options)
+
+add_executable(vfbeam vfbeam_main.cpp)
+target_link_libraries(vfbeam PRIVATE vfbeam::cli CLI11::CLI11 vfbeam_project_options)

@@ -1,0 +1,42 @@
+#pragma once
+/// \file beam_run.hpp
+/// One beam run as the command line sees it: inputs, the solve, and its JSON/CSV rendering.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "vfbeam/core/beam_parameters.hpp"
+#include "vfbeam/core/glottal_pattern.hpp"
+#include "vfbeam/core/section.hpp"
+#include "vfbeam/solvers/beam_solution.hpp"
+#include "vfbeam/solvers/beam_solver.hpp"
+
+namespace vfbeam::cli {
+
+struct BeamRunInput {
+  BeamParameters params;
+  BeamLoad load;
+  int elements = 100;
+  AnteriorCondition anterior = AnteriorCondition::full;
+  PatternOptions pattern;
+  BeamSolverOptions solver;
+};
+
+struct BeamRunOutput {
+  SectionProperties section;
+  BeamSolverResult result;
+  BeamSolution solution;
+};
+
+/// Validate, set up, solve, post-process. Throws InvalidInput for bad input.
+BeamRunOutput run_beam(const BeamRunInput& in);
+
+/// JSON summary (keys documented in the README).
+nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out);
+/// CSV, one row per node: x,w,dw,d2w,Mc,q,x1,x2 (SI units).
+std::string beam_profile_csv(const BeamRunOutput& out);
+
+/// Doubles as text with round-trip precision.
+std::string format_double(double v);
+
+}  // namespace vfbeam::cli

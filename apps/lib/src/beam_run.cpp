@@ -1,0 +1,78 @@
+#include "vfbeam/cli/beam_run.hpp"
+
+#include <cstdio>
+
+namespace vfbeam::cli {
+
+BeamRunOutput run_beam(const BeamRunInput& in) {
+  in.params.validate();
+  in.load.validate();
+  in.pattern.validate();
+  in.solver.validate();
+  BeamRunOutput out;
+  out.section = compute_section(in.params, in.load);
+  HermiteBeam beam(in.elements, in.anterior);
+  beam.set_problem(in.params, out.section, in.load);
+  BeamSolver solver(in.solver);
+  out.result = solver.solve(beam);
+  out.solution = postprocess(beam, out.section, out.result.u, in.pattern);
+  return out;
+}
+
+std::string format_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out) {
+  const SectionProperties& s = out.section;
+  const BeamSolution& sol = out.solution;
+  const BeamSolverResult& r = out.result;
+  nlohmann::json j;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["newton_iterations"] = r.newton_iterations;
+  j["residual_norm"] = r.residual_norm;
+  j["residual_reference"] = r.residual_reference;
+  j["elements"] = in.elements;
+  j["anterior"] = to_string(in.anterior);
+  j["strain"] = in.load.strain;
+  j["theta_g"] = in.load.theta_g_rad;
+  j["a_ta"] = in.load.a_ta;
+  j["length"] = s.length_m;
+  j["theta0"] = in.params.theta0_rad;
+  j["mu_c"] = s.mu_c_N_m2;
+  j["Mc0"] = s.Mc0_N_m;
+  j["M_ta"] = s.M_ta_N_m;
+  j["M_muc"] = s.M_muc_N_m;
+  j["M_r"] = s.M_r_N_m;
+  j["F0"] = {{"muc", s.force0_N[0]}, {"lig", s.force0_N[1]}, {"ta", s.force0_N[2]}};
+  j["gap_area"] = sol.gap_area_m2;
+  j["contact_length"] = sol.contact.contact_length_m;
+  j["contact_force"] = sol.contact.contact_force_N;
+  j["max_overlap"] = sol.contact.max_overlap_m;
+  j["max_gap"] = sol.max_gap_m;
+  j["posterior_gap"] = sol.posterior_gap_m;
+  j["anterior_slope"] = sol.anterior_slope;
+  j["closure_threshold"] = in.pattern.closure_threshold_m;
+  j["curvature"] = to_string(sol.curvature);
+  j["pattern"] = to_string(sol.pattern);
+  j["gap_profile"] = {{"s", sol.profile_s}, {"gap", sol.profile_gap_m}};
+  return j;
+}
+
+std::string beam_profile_csv(const BeamRunOutput& out) {
+  std::string csv = "x,w,dw,d2w,Mc,q,x1,x2\n";
+  for (const BeamPoint& p : out.solution.nodes) {
+    for (double v : {p.x_m, p.w_m, p.dw, p.d2w_per_m, p.Mc_N_m, p.q_N_per_m, p.x1_m}) {
+      csv += format_double(v);
+      csv += ',';
+    }
+    csv += format_double(p.x2_m);
+    csv += '\n';
+  }
+  return csv;
+}
+
+}  // namespace vfbeam::cli

@@ -1,0 +1,40 @@
+#include "vfbeam/cli/number_parse.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam::cli {
+
+double parse_number(const std::string& option, const std::string& text) {
+  double v = 0.0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (text.empty() || ec != std::errc() || ptr != e || !std::isfinite(v))
+    throw InvalidInput(option, "'" + text + "' is not a finite number");
+  return v;
+}
+
+double parse_number_in(const std::string& option, const std::string& text, double lo, double hi) {
+  const double v = parse_number(option, text);
+  require_in_closed(option, v, lo, hi);
+  return v;
+}
+
+int parse_int_in(const std::string& option, const std::string& text, int lo, int hi) {
+  long long v = 0;
+  const char* b = text.data();
+  const char* e = b + text.size();
+  if (b != e && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (text.empty() || ec != std::errc() || ptr != e)
+    throw InvalidInput(option, "'" + text + "' is not an integer");
+  if (v < lo || v > hi)
+    throw InvalidInput(option, text, "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+}  // namespace vfbeam::cli

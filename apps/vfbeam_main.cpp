@@ -1,0 +1,120 @@
+// vfbeam: the command-line front end. It only parses, calls and prints.
+//
+// Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/number_parse.hpp"
+#include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/cli/parameter_file.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace {
+
+using namespace vfbeam;
+using namespace vfbeam::cli;
+
+constexpr int kExitNotConverged = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitOutput = 3;
+
+/// Send text to -o FILE (atomically) or stdout.
+void emit(const std::string& out_path, const std::string& text) {
+  if (out_path.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+  } else {
+    write_file_atomically(out_path, text);
+  }
+}
+
+struct BeamArgs {
+  std::string strain, theta_g, a_ta, elements = "100", anterior = "full",
+      closure_threshold = "1e-4", params, format = "json", output;
+  bool allow_unconverged = false;
+};
+
+int run_beam_command(const BeamArgs& a) {
+  BeamRunInput in;
+  if (!a.params.empty()) in.params = load_parameter_file(a.params).beam;
+  in.load.strain = parse_number("--strain", a.strain);
+  if (!(1.0 + in.load.strain > 0.0))
+    throw InvalidInput("--strain", a.strain, "(-1, 10] (1 + strain must be > 0)");
+  in.load.strain = parse_number_in("--strain", a.strain, -1.0, 10.0);
+  in.load.theta_g_rad = parse_number_in("--theta-g", a.theta_g, -1.5, 1.5);
+  in.load.a_ta = parse_number_in("--a-ta", a.a_ta, 0.0, 1.0);
+  in.elements = parse_int_in("--elements", a.elements, 1, 1000000);
+  if (a.anterior == "full") in.anterior = AnteriorCondition::full;
+  else if (a.anterior == "simplified") in.anterior = AnteriorCondition::simplified;
+  else throw InvalidInput("--anterior", "'" + a.anterior + "'", "{full, simplified}");
+  in.pattern.closure_threshold_m = parse_number_in("--closure-threshold", a.closure_threshold, 0.0, 1.0);
+  if (a.format != "json" && a.format != "csv")
+    throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
+
+  const BeamRunOutput out = run_beam(in);
+  const bool ok = succeeded(out.result.status);
+  if (!ok) {
+    std::fprintf(stderr, "vfbeam beam: the solve did not converge: %s (%s)\n",
+                 to_string(out.result.status), out.result.message.c_str());
+    if (!a.allow_unconverged) {
+      std::fprintf(stderr, "vfbeam beam: no output written; pass --allow-unconverged to print the best iterate\n");
+      return kExitNotConverged;
+    }
+  }
+  const std::string text = a.format == "json" ? beam_summary_json(in, out).dump(2) + "\n"
+                                              : beam_profile_csv(out);
+  emit(a.output, text);
+  return ok ? 0 : kExitNotConverged;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "vfbeam 0.1.0");
+
+  BeamArgs beam;
+  CLI::App* beam_cmd = app.add_subcommand("beam", "Solve the contact beam for given strain, glottal angle and TA activation");
+  beam_cmd->add_option("--strain", beam.strain, "nominal strain eps_bar [-], 1 + eps_bar > 0")->required();
+  beam_cmd->add_option("--theta-g", beam.theta_g, "glottal half-angle theta_G [rad]")->required();
+  beam_cmd->add_option("--a-ta", beam.a_ta, "TA activation in [0, 1]")->required();
+  beam_cmd->add_option("--elements", beam.elements, "number of cubic Hermite elements (default 100)");
+  beam_cmd->add_option("--anterior", beam.anterior, "anterior moment condition: full | simplified (default full)");
+  beam_cmd->add_option("--closure-threshold", beam.closure_threshold, "closure threshold delta [m] (default 1e-4)");
+  beam_cmd->add_option("--params", beam.params, "JSON parameter file (see `vfbeam params`)");
+  beam_cmd->add_option("--format", beam.format, "json | csv (default json)");
+  beam_cmd->add_option("-o,--output", beam.output, "write the result to FILE (whole or not at all)");
+  beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
+
+  std::string params_out;
+  CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
+  params_cmd->add_option("-o,--output", params_out, "write to FILE instead of stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*beam_cmd) return run_beam_command(beam);
+    if (*params_cmd) {
+      emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");
+      return 0;
+    }
+  } catch (const InvalidInput& e) {
+    std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
+    return kExitOutput;
+  }
+  return kExitBadInput;
+}

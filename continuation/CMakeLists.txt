@@ -1,0 +1,1 @@
+# The generic pseudo-arclength continuation engine (issue 4) lives here.

@@ -1,0 +1,11 @@
+add_library(vfbeam_core
+  src/invalid_input.cpp
+  src/layer_law.cpp
+  src/beam_parameters.cpp
+  src/section.cpp
+  src/glottal_pattern.cpp
+)
+add_library(vfbeam::core ALIAS vfbeam_core)
+target_include_directories(vfbeam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vfbeam_core PRIVATE vfbeam_project_options)
+target_compile_features(vfbeam_core PUBLIC cxx_std_20)

@@ -1,0 +1,42 @@
+#pragma once
+/// \file beam_parameters.hpp
+/// Parameters of the composite three-layer vocal-fold beam. Defaults are the paper's
+/// Table (LayersProperties) and Table (SomeParametersBeam).
+#include <array>
+#include <string>
+
+#include "vfbeam/core/layer_law.hpp"
+
+namespace vfbeam {
+
+/// Layer index set I = {muc, lig, ta}; the mucosa is the medial (glottal) surface.
+enum class Layer : int { muc = 0, lig = 1, ta = 2 };
+inline constexpr std::array<Layer, 3> kLayers{Layer::muc, Layer::lig, Layer::ta};
+const char* layer_name(Layer layer);
+
+struct LayerParameters {
+  double area_m2 = 0.0;  ///< cross-sectional area A_i [m²]
+  LayerLaw law;          ///< constitutive law σ̄_i
+};
+
+struct BeamParameters {
+  double L0_m = 15e-3;              ///< rest length L0 [m]
+  double b_m = 5e-3;                ///< common layer thickness b (inferior–superior) [m]
+  double theta0_rad = 0.2540;       ///< rest glottal half-angle θ0 [rad]
+  double K_col_N_per_m2 = 2e8;      ///< contact penalty stiffness K_col [N/m²]
+  double K_r_N_m_per_rad = 0.05;    ///< anterior rotational stiffness K_r [N·m/rad]
+  std::array<LayerParameters, 3> layers{{
+      {5.0e-6, {1.5e3, 7.0, 0.0}},      // muc
+      {6.1e-6, {2.0e3, 10.0, 0.0}},     // lig
+      {40.9e-6, {1.0e3, 8.0, 105e3}},   // ta
+  }};
+
+  const LayerParameters& layer(Layer l) const { return layers[static_cast<int>(l)]; }
+  LayerParameters& layer(Layer l) { return layers[static_cast<int>(l)]; }
+
+  /// Throws InvalidInput naming the first parameter that is not finite or out of range.
+  /// Names are the parameter-file keys (e.g. "layers.ta.area_m2").
+  void validate() const;
+};
+
+}  // namespace vfbeam

@@ -1,0 +1,48 @@
+#pragma once
+/// \file section.hpp
+/// Section quantities of the composite beam linearised about the nominal strain ε̄
+/// (paper Section 2): layer geometry, moduli, nominal forces, the composite bending
+/// stiffness μ_c (eq. Muc), the nominal moment M_c,0 (eq. M0) and the induced moments
+/// M̃_ta, M̃_muc (eqs. TildeMta, TildeMmuc) and M̃_r (eq. TildeMr).
+#include <array>
+
+#include "vfbeam/core/beam_parameters.hpp"
+
+namespace vfbeam {
+
+/// The load case that drives one beam solve.
+struct BeamLoad {
+  double strain = 0.0;      ///< nominal strain ε̄ [-], must satisfy 1 + ε̄ > 0
+  double theta_g_rad = 0.0; ///< glottal half-angle θ_G [rad]
+  double a_ta = 0.0;        ///< TA activation in the beam's constitutive law [-], in [0, 1]
+
+  /// Throws InvalidInput ("strain", "theta_g", "a_ta") when out of range.
+  void validate() const;
+};
+
+struct SectionProperties {
+  double length_m = 0.0;                 ///< deformed length L = (1+ε̄) L0, eq. (VFElongation) [m]
+  std::array<double, 3> depth_m{};       ///< d_i = A_i / b [m]
+  std::array<double, 3> centre_m{};      ///< r_i, layer centres from the TA base [m]
+  std::array<double, 3> inertia_m4{};    ///< I_i = b d_i³ / 12 [m⁴]
+  std::array<double, 3> modulus_Pa{};    ///< E_i, tangent modulus at ε̄ [Pa]
+  std::array<double, 3> stress0_Pa{};    ///< σ_i,0 = σ̄_i(ε̄) [Pa]
+  std::array<double, 3> force0_N{};      ///< F_i,0 = A_i σ_i,0, eq. (NominalForces) [N]
+  std::array<double, 3> alpha_m{};       ///< α_i with ū'_i = α_i w'', eq. (UBarToW) [m]
+  double r_c_m = 0.0;                    ///< reference point r_c = r_lig [m]
+  double neutral_axis_m = 0.0;           ///< modulus-weighted neutral axis r_n [m]
+  double mu_c_N_m2 = 0.0;                ///< composite bending stiffness μ_c, eq. (Muc) [N·m²]
+  double Mc0_N_m = 0.0;                  ///< nominal moment M_c,0, eq. (M0) [N·m]
+  double M_ta_N_m = 0.0;                 ///< M̃_ta, eq. (TildeMta) [N·m]
+  double M_muc_N_m = 0.0;                ///< M̃_muc, eq. (TildeMmuc) [N·m]
+  double M_r_N_m = 0.0;                  ///< M̃_r = K_r (θ0 − θ_G), eq. (TildeMr) [N·m]
+};
+
+/// Section quantities for a validated parameter set and load.
+SectionProperties compute_section(const BeamParameters& params, const BeamLoad& load);
+
+/// Independent form of μ_c about the neutral axis: (1+ε̄) Σ E_i (I_i + A_i (r_i − r_n)²).
+double bending_stiffness_neutral_axis(const BeamParameters& params, const SectionProperties& s,
+                                      double strain);
+
+}  // namespace vfbeam

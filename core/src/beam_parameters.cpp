@@ -1,0 +1,36 @@
+#include "vfbeam/core/beam_parameters.hpp"
+
+#include <cmath>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+const char* layer_name(Layer layer) {
+  switch (layer) {
+    case Layer::muc: return "muc";
+    case Layer::lig: return "lig";
+    case Layer::ta: return "ta";
+  }
+  return "?";
+}
+
+void BeamParameters::validate() const {
+  require_greater("L0_m", L0_m, 0.0);
+  require_greater("b_m", b_m, 0.0);
+  require_in_closed("theta0_rad", theta0_rad, -1.5, 1.5);
+  require_greater("K_col_N_per_m2", K_col_N_per_m2, 0.0);
+  require_in_closed("K_r_N_m_per_rad", K_r_N_m_per_rad, 0.0, INFINITY);
+  if (!std::isfinite(K_r_N_m_per_rad))
+    throw InvalidInput("K_r_N_m_per_rad", format_value(K_r_N_m_per_rad), "[0, inf)");
+  for (Layer l : kLayers) {
+    const std::string prefix = std::string("layers.") + layer_name(l) + ".";
+    const LayerParameters& p = layer(l);
+    require_greater(prefix + "area_m2", p.area_m2, 0.0);
+    require_greater(prefix + "m_Pa", p.law.m_Pa, 0.0);
+    require_greater(prefix + "n", p.law.n, 0.0);
+    require_in_closed(prefix + "sigma_a_max_Pa", p.law.sigma_a_max_Pa, 0.0, 1e9);
+  }
+}
+
+}  // namespace vfbeam

@@ -1,0 +1,14 @@
+add_library(vfbeam_solvers
+  src/cubic.cpp
+  src/solver_status.cpp
+  src/sparse_ldlt.cpp
+  src/banded_ldlt.cpp
+  src/hermite_beam.cpp
+  src/beam_solver.cpp
+  src/beam_solution.cpp
+)
+add_library(vfbeam::solvers ALIAS vfbeam_solvers)
+target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vfbeam_solvers
+  PUBLIC vfbeam::core Eigen3::Eigen
+  PRIVATE CHOLMOD::CHOLMOD Boost::headers vfbeam_project_options)

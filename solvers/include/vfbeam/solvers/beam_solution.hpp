@@ -1,0 +1,55 @@
+#pragma once
+/// \file beam_solution.hpp
+/// Post-processing of a beam solution: nodal fields, contact measures, the glottal profile in
+/// the paper's (x1, x2) frame, the glottal gap area and the two shape labels.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vfbeam/core/glottal_pattern.hpp"
+#include "vfbeam/core/section.hpp"
+#include "vfbeam/solvers/hermite_beam.hpp"
+
+namespace vfbeam {
+
+/// Values at one point of the fold.
+struct BeamPoint {
+  double x_m = 0;      ///< position along the deformed fold from the anterior margin [m]
+  double w_m = 0;      ///< deflection, positive toward the medial plane [m]
+  double dw = 0;       ///< w' [-]
+  double d2w_per_m = 0;///< w'' [1/m] (at a node: mean of the two element limits)
+  double Mc_N_m = 0;   ///< M_c = μ_c w'' + M_c,0, eq. (McSimplified) [N·m]
+  double q_N_per_m = 0;///< contact load K_col (w − x tan θ_G)₊, eq. (ContactModel) [N/m]
+  double x1_m = 0;     ///< glottal frame, along the medial plane toward posterior [m]
+  double x2_m = 0;     ///< half-gap (perpendicular to the medial plane; < 0 is overlap) [m]
+};
+
+struct BeamSolution {
+  std::vector<BeamPoint> nodes;         ///< one per mesh node, anterior to posterior
+  ContactMeasures contact;
+  double gap_area_m2 = 0;               ///< glottal gap area between both folds [m²]
+  double max_gap_m = 0;                 ///< largest half-gap x2 [m]
+  double posterior_gap_m = 0;           ///< x2 at the posterior end [m]
+  double anterior_slope = 0;            ///< w'(0) [-]
+  std::vector<double> profile_s;        ///< s = x/L of the gap profile (0, 0.05, …, 1)
+  std::vector<double> profile_gap_m;    ///< x2 at profile_s [m]
+  Curvature curvature = Curvature::straight;
+  Pattern pattern = Pattern::open;
+};
+
+/// Point values at x ∈ [0, L] (Hermite interpolation of u).
+BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& section,
+                      const Eigen::VectorXd& u, double x_m);
+
+/// Everything a solution reports. The pattern is classified from the half-gap at the nodes
+/// and element midpoints; the curvature from w'' at three points per element (ends and
+/// midpoint) that are not in contact, with |w''| below 8·(0.1 µm)/L² counting as zero
+/// (a circular arc of that curvature deviates by 0.1 µm from its chord).
+BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& section,
+                         const Eigen::VectorXd& u, const PatternOptions& pattern_options,
+                         int profile_points = 21);
+
+/// The curvature tolerance used by postprocess [1/m].
+double curvature_tolerance_per_m(double length_m);
+
+}  // namespace vfbeam

@@ -1,0 +1,75 @@
+#pragma once
+/// \file beam_solver.hpp
+/// Semi-smooth Newton with an Armijo line search on the convex energy Π of the discretised
+/// contact beam (see hermite_beam.hpp). The sparse symmetric Newton matrix is factorised with
+/// CHOLMOD: the symbolic analysis is done once per mesh, every Newton step refactorises
+/// numerically.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vfbeam/solvers/hermite_beam.hpp"
+#include "vfbeam/solvers/solver_status.hpp"
+#include "vfbeam/solvers/sparse_ldlt.hpp"
+
+namespace vfbeam {
+
+struct BeamSolverOptions {
+  double relative_residual_tol = 1e-9;   ///< stop when ‖R‖ ≤ tol · ‖F‖ (scaled norm, see below)
+  int max_newton_iterations = 60;
+  int max_line_search_steps = 40;
+  double armijo_c = 1e-4;               ///< sufficient-decrease constant
+  /// Throws InvalidInput naming the field.
+  void validate() const;
+};
+
+/// One Newton iteration, recorded after the step was accepted.
+struct NewtonRecord {
+  int iteration = 0;
+  double residual_norm = 0.0;  ///< scaled ‖R‖ after the step [N·m]
+  double energy_J = 0.0;       ///< Π after the step [J]
+  double step_length = 0.0;    ///< accepted line-search factor α
+  int elements_in_contact = 0;
+};
+
+struct BeamSolverResult {
+  SolverStatus status = SolverStatus::max_iterations;
+  std::string message;
+  int newton_iterations = 0;
+  int factorizations = 0;
+  int energy_evaluations = 0;
+  double residual_norm = 0.0;       ///< final scaled ‖R‖ [N·m]
+  double residual_reference = 0.0;  ///< the scale the tolerance multiplies [N·m]
+  double residual_floor = 0.0;      ///< estimated round-off floor of ‖R‖ [N·m]
+  double initial_energy_J = 0.0;
+  std::vector<NewtonRecord> history;
+  double assembly_seconds = 0.0, factorization_seconds = 0.0, solve_seconds = 0.0,
+         total_seconds = 0.0;
+  Eigen::VectorXd u;  ///< best iterate (free unknowns of HermiteBeam)
+
+  std::string brief_report() const;
+};
+
+/// Set up once per mesh (pattern and symbolic factorisation), then solve for any problem
+/// data set on the beam.
+class BeamSolver {
+public:
+  explicit BeamSolver(BeamSolverOptions options = {});
+
+  /// Solve the beam whose data was set with HermiteBeam::set_problem, starting from u0
+  /// (zero when empty). The residual norm scales the force rows by the element size h so
+  /// every row is a moment [N·m].
+  BeamSolverResult solve(const HermiteBeam& beam, const Eigen::VectorXd& u0 = {});
+
+  /// Scaled residual norm used by the stopping test.
+  static double scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r);
+
+private:
+  BeamSolverOptions options_;
+  SparseLdlt ldlt_;
+  Eigen::SparseMatrix<double> J_;
+  int analysed_unknowns_ = -1;
+};
+
+}  // namespace vfbeam

@@ -1,0 +1,95 @@
+#pragma once
+/// \file hermite_beam.hpp
+/// The composite vocal-fold beam discretised with cubic Hermite elements on a uniform mesh
+/// of the deformed length L (weak form of eq. BeamEqn with eqs. ContactModel,
+/// ZeroDisplacementBCs, PosteriorMomentBC and AnteriorMomentBC or its simplified form).
+///
+/// Unknowns: nodal deflection w_k [m] and slope w'_k [-] at nodes k = 0..N; w_0 = w_N = 0 are
+/// eliminated, leaving 2N free unknowns ordered (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N).
+/// The discrete problem is the minimiser of the convex energy
+///   Π(u) = ½ uᵀ K u − Fᵀ u + ½ K_col ∫ (w_h − x tan θ_G)₊² dx,
+/// whose contact integral is evaluated exactly: each element is split at the zeros of
+/// w_h − x tan θ_G and a 4-point Gauss rule is used on each piece.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "vfbeam/core/beam_parameters.hpp"
+#include "vfbeam/core/section.hpp"
+
+namespace vfbeam {
+
+enum class AnteriorCondition {
+  full,        ///< eq. (AnteriorMomentBC): M_c(0) = −K_r (θ_G − w'(0) − θ0)
+  simplified,  ///< eq. (AnteriorMomentBCSimplified): M_c(0) = −K_r (θ_G − θ0)
+};
+const char* to_string(AnteriorCondition c);
+
+/// Contact state of one evaluation.
+struct ContactMeasures {
+  double contact_length_m = 0.0;  ///< measure of {x : w − x tan θ_G > 0} [m]
+  double contact_force_N = 0.0;   ///< ∫ q dx [N]
+  double max_overlap_m = 0.0;     ///< max (w − x tan θ_G)₊ [m]
+  int elements_in_contact = 0;
+};
+
+class HermiteBeam {
+public:
+  /// \param elements number of elements N ≥ 1
+  HermiteBeam(int elements, AnteriorCondition anterior);
+
+  /// Set the physical data (mesh size h = L/N, μ_c, loads, θ_G). The sparsity pattern is
+  /// unchanged, so a symbolic factorisation stays valid.
+  void set_problem(const BeamParameters& params, const SectionProperties& section,
+                   const BeamLoad& load);
+
+  int elements() const { return n_el_; }
+  int unknowns() const { return 2 * n_el_; }
+  double length_m() const { return L_; }
+  double element_size_m() const { return h_; }
+  double tan_theta_g() const { return tan_theta_; }
+  double contact_stiffness() const { return K_col_; }  ///< K_col [N/m²]
+  AnteriorCondition anterior() const { return anterior_; }
+
+  /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F.
+  const Eigen::SparseMatrix<double>& stiffness() const { return K_; }
+  const Eigen::VectorXd& load() const { return F_; }
+
+  /// Π(u) [J]. With `magnitude`, also the sum of the absolute values of the terms that
+  /// cancel in Π (½|u|ᵀ|K||u| + |F|ᵀ|u| + contact part): round-off in Π is about eps times it.
+  double energy(const Eigen::VectorXd& u, double* magnitude = nullptr) const;
+  /// Residual R(u) = ∂Π/∂u = K u − F + f_c(u) (force rows in N, slope rows in N·m).
+  void residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
+  /// Contact force vector f_c(u) alone.
+  void contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const;
+  /// Jacobian J(u) = K + K_c(u) written into J, which must have the pattern of stiffness().
+  void jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const;
+  /// Contact measures of u.
+  ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
+
+  /// Element dof values [w_a, w'_a, w_b, w'_b] of element e (eliminated values are 0).
+  std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;
+  /// Free index of global dof g = 2k + j (−1 when eliminated).
+  int free_index(int global) const;
+  /// Nodal values w_k and w'_k from u.
+  double nodal_w(const Eigen::VectorXd& u, int node) const;
+  double nodal_slope(const Eigen::VectorXd& u, int node) const;
+
+private:
+  int n_el_;
+  AnteriorCondition anterior_;
+  double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0;
+  Eigen::SparseMatrix<double> K_;
+  Eigen::VectorXd F_;
+  // value_index_[16 e + 4 a + b] = position in K_.valuePtr() of entry (dof a, dof b) of
+  // element e, or −1 when a row or column is eliminated.
+  std::vector<int> value_index_;
+  int slope0_value_index_ = -1;
+
+  void build_pattern();
+  template <class Visit>
+  void for_each_contact_piece(const std::array<double, 4>& ue, int e, Visit&& visit) const;
+};
+
+}  // namespace vfbeam

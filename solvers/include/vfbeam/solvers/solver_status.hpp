@@ -1,0 +1,24 @@
+#pragma once
+/// \file solver_status.hpp
+/// Outcome of an iterative solve. Not converging is a status, never an exception.
+
+namespace vfbeam {
+
+enum class SolverStatus {
+  converged,             ///< residual below the requested tolerance
+  precision_limited,     ///< the requested tolerance is below the round-off floor of this
+                         ///< problem; the residual reached that floor (a usable solution)
+  max_iterations,        ///< iteration cap reached
+  line_search_failed,    ///< no step decreased the merit function
+  linear_solver_failed,  ///< factorisation failed (singular or non-finite matrix)
+  time_limit,            ///< wall-clock or simulated-time limit reached
+  non_finite,            ///< a NaN or Inf appeared in the iterate
+};
+
+const char* to_string(SolverStatus s);
+/// True for converged and precision_limited.
+inline bool succeeded(SolverStatus s) {
+  return s == SolverStatus::converged || s == SolverStatus::precision_limited;
+}
+
+}  // namespace vfbeam

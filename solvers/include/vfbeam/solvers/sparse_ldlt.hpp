@@ -1,0 +1,34 @@
+#pragma once
+/// \file sparse_ldlt.hpp
+/// Sparse symmetric LDLᵀ factorisation through CHOLMOD (simplicial), behind a small
+/// interface: analyse the pattern once, refactorise numerically many times, solve.
+/// The CHOLMOD headers stay in the .cpp file.
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace vfbeam {
+
+class SparseLdlt {
+public:
+  SparseLdlt();
+  ~SparseLdlt();
+  SparseLdlt(SparseLdlt&&) noexcept;
+  SparseLdlt& operator=(SparseLdlt&&) noexcept;
+
+  /// Symbolic analysis (fill-reducing ordering, elimination tree) of the lower triangle of A.
+  void analyze(const Eigen::SparseMatrix<double>& A);
+  /// Numeric factorisation of A (same pattern as analysed). False when CHOLMOD fails or the
+  /// matrix is numerically singular.
+  bool factorize(const Eigen::SparseMatrix<double>& A);
+  /// x = A⁻¹ b with the last successful factorisation.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  bool analyzed() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vfbeam

@@ -1,0 +1,147 @@
+#include "vfbeam/solvers/beam_solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "vfbeam/solvers/detail/cubic.hpp"
+
+namespace vfbeam {
+namespace {
+
+struct Local {
+  double w, dw, d2w;
+};
+
+Local hermite_local(const std::array<double, 4>& ue, double xi, double h) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  const double N[4] = {1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)};
+  const double dN[4] = {(-6 * xi + 6 * x2) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h,
+                        3 * x2 - 2 * xi};
+  const double d2N[4] = {(-6 + 12 * xi) / (h * h), (-4 + 6 * xi) / h, (6 - 12 * xi) / (h * h),
+                         (-2 + 6 * xi) / h};
+  Local l{0, 0, 0};
+  for (int i = 0; i < 4; ++i) {
+    l.w += N[i] * ue[i];
+    l.dw += dN[i] * ue[i];
+    l.d2w += d2N[i] * ue[i];
+  }
+  return l;
+}
+
+BeamPoint make_point(const HermiteBeam& beam, const SectionProperties& s, double x, Local l) {
+  const double t = beam.tan_theta_g();
+  const double th = std::atan(t), c = std::cos(th), sn = std::sin(th);
+  BeamPoint p;
+  p.x_m = x;
+  p.w_m = l.w;
+  p.dw = l.dw;
+  p.d2w_per_m = l.d2w;
+  p.Mc_N_m = s.mu_c_N_m2 * l.d2w + s.Mc0_N_m;
+  const double g = l.w - x * t;
+  p.q_N_per_m = g > 0 ? beam.contact_stiffness() * g : 0.0;
+  p.x1_m = x * c + l.w * sn;
+  p.x2_m = x * sn - l.w * c;
+  return p;
+}
+
+}  // namespace
+
+double curvature_tolerance_per_m(double length_m) { return 8.0 * 1e-7 / (length_m * length_m); }
+
+BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& s, const Eigen::VectorXd& u,
+                      double x) {
+  const double h = beam.element_size_m();
+  int e = static_cast<int>(std::floor(x / h));
+  e = std::clamp(e, 0, beam.elements() - 1);
+  const double xi = std::clamp(x / h - e, 0.0, 1.0);
+  BeamPoint p = make_point(beam, s, x, hermite_local(beam.element_dofs(u, e), xi, h));
+  return p;
+}
+
+BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
+                         const Eigen::VectorXd& u, const PatternOptions& po, int profile_points) {
+  BeamSolution sol;
+  const int N = beam.elements();
+  const double h = beam.element_size_m(), L = beam.length_m(), t = beam.tan_theta_g();
+  sol.contact = beam.contact_measures(u);
+
+  // Nodes: w'' is the mean of the two element limits.
+  sol.nodes.resize(N + 1);
+  for (int k = 0; k <= N; ++k) {
+    const double x = (k == N) ? L : k * h;
+    double d2 = 0.0;
+    int cnt = 0;
+    Local l{};
+    if (k > 0) { l = hermite_local(beam.element_dofs(u, k - 1), 1.0, h); d2 += l.d2w; ++cnt; }
+    if (k < N) { l = hermite_local(beam.element_dofs(u, k), 0.0, h); d2 += l.d2w; ++cnt; }
+    l.w = beam.nodal_w(u, k);
+    l.dw = beam.nodal_slope(u, k);
+    l.d2w = d2 / cnt;
+    sol.nodes[k] = make_point(beam, s, x, l);
+  }
+  sol.anterior_slope = sol.nodes.front().dw;
+  sol.posterior_gap_m = sol.nodes.back().x2_m;
+
+  // Pattern samples: nodes and element midpoints; curvature samples: element ends + midpoint.
+  std::vector<double> ss, gg, d2;
+  std::vector<bool> contact_flags;
+  ss.reserve(2 * N + 1);
+  gg.reserve(2 * N + 1);
+  for (int e = 0; e < N; ++e) {
+    const auto ue = beam.element_dofs(u, e);
+    for (double xi : {0.0, 0.5, 1.0}) {
+      const Local l = hermite_local(ue, xi, h);
+      const double x = (e + xi) * h;
+      const BeamPoint p = make_point(beam, s, x, l);
+      if (xi < 1.0 || e == N - 1) {
+        ss.push_back(x / L);
+        gg.push_back(p.x2_m);
+      }
+      d2.push_back(l.d2w);
+      contact_flags.push_back(l.w - x * t > 0.0);
+    }
+  }
+  ss.back() = 1.0;
+  sol.max_gap_m = *std::max_element(gg.begin(), gg.end());
+  sol.pattern = classify_pattern(ss, gg, po);
+  sol.curvature = classify_curvature(d2, contact_flags, curvature_tolerance_per_m(L));
+
+  // Gap area between the two folds: 2 ∫ max(x2, 0) dx1, with dx1 = (cos θ + w' sin θ) dx and
+  // x2 = −cos θ (w − x tan θ): integrate exactly on the pieces where w − x tan θ < 0.
+  const double th = std::atan(t), c = std::cos(th), sn = std::sin(th);
+  double area = 0.0;
+  for (int e = 0; e < N; ++e) {
+    const auto ue = beam.element_dofs(u, e);
+    detail::Cubic g;
+    g.c0 = ue[0] - e * h * t;
+    g.c1 = h * ue[1] - h * t;
+    g.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
+    g.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+    const detail::SignPieces pc = detail::sign_pieces(g);
+    for (int k = 0; k + 1 < pc.count; ++k) {
+      const double a = pc.t[k], b = pc.t[k + 1];
+      if (b <= a || g(0.5 * (a + b)) >= 0.0) continue;
+      double sum = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        const double xi = a + (b - a) * detail::Gauss4::x[q];
+        const Local l = hermite_local(ue, xi, h);
+        sum += detail::Gauss4::w[q] * (-c * g(xi)) * (c + l.dw * sn);
+      }
+      area += sum * (b - a) * h;
+    }
+  }
+  sol.gap_area_m2 = 2.0 * area;
+
+  // Gap profile at s = 0, 1/(n−1), …, 1.
+  const int np = std::max(2, profile_points);
+  sol.profile_s.resize(np);
+  sol.profile_gap_m.resize(np);
+  for (int i = 0; i < np; ++i) {
+    const double sv = static_cast<double>(i) / (np - 1);
+    sol.profile_s[i] = sv;
+    sol.profile_gap_m[i] = evaluate_at(beam, s, u, sv * L).x2_m;
+  }
+  return sol;
+}
+
+}  // namespace vfbeam

@@ -1,0 +1,178 @@
+#include "vfbeam/solvers/beam_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+void BeamSolverOptions::validate() const {
+  require_in_closed("relative_residual_tol", relative_residual_tol, 0.0, 1.0);
+  if (max_newton_iterations < 1 || max_newton_iterations > 100000)
+    throw InvalidInput("max_newton_iterations", std::to_string(max_newton_iterations), "[1, 100000]");
+  if (max_line_search_steps < 0 || max_line_search_steps > 200)
+    throw InvalidInput("max_line_search_steps", std::to_string(max_line_search_steps), "[0, 200]");
+  require_in_closed("armijo_c", armijo_c, 0.0, 0.5);
+}
+
+std::string BeamSolverResult::brief_report() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s after %d Newton iterations, |R| = %.3e (ref %.3e), %.3f ms",
+                to_string(status), newton_iterations, residual_norm, residual_reference,
+                1e3 * total_seconds);
+  return buf;
+}
+
+BeamSolver::BeamSolver(BeamSolverOptions options) : options_(options) { options_.validate(); }
+
+double BeamSolver::scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r) {
+  // Free unknowns alternate slope, w, slope, …: slope rows are moments, w rows forces.
+  const double h = beam.element_size_m();
+  double s = 0.0;
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
+    const double v = (i % 2 == 1 && i != r.size() - 1) ? r[i] * h : r[i];
+    s += v * v;
+  }
+  return std::sqrt(s);
+}
+
+BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorXd& u0) {
+  const auto t_start = Clock::now();
+  BeamSolverResult res;
+  const int n = beam.unknowns();
+  Eigen::VectorXd u = (u0.size() == n) ? u0 : Eigen::VectorXd::Zero(n);
+  if (!u.allFinite()) u.setZero();
+
+  if (analysed_unknowns_ != n) {
+    J_ = beam.stiffness();
+    ldlt_.analyze(J_);
+    analysed_unknowns_ = n;
+  }
+
+  Eigen::VectorXd r(n), fc(n), du(n), trial(n), r_trial(n);
+  auto t = Clock::now();
+  beam.residual(u, r);
+  double pi = beam.energy(u);
+  res.assembly_seconds += seconds_since(t);
+  res.initial_energy_J = pi;
+  ++res.energy_evaluations;
+  const double ref = std::max(BeamSolver::scaled_norm(beam, beam.load()),
+                              std::numeric_limits<double>::min());
+  res.residual_reference = ref;
+  const double tol = options_.relative_residual_tol * ref;
+  const double eps = std::numeric_limits<double>::epsilon();
+
+  // Round-off floor of the residual: eps times the size of the terms that cancel in it,
+  // |K||u| + |F| + |f_c|, in the same scaled norm (times a safety factor).
+  auto floor_estimate = [&](const Eigen::VectorXd& x) {
+    const Eigen::SparseMatrix<double>& K = beam.stiffness();
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
+    for (int j = 0; j < K.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it)
+        s[it.row()] += std::abs(it.value() * x[it.col()]);
+    beam.contact_force(x, fc);
+    s += beam.load().cwiseAbs() + fc.cwiseAbs();
+    return 32.0 * eps * BeamSolver::scaled_norm(beam, s);
+  };
+
+  double rnorm = BeamSolver::scaled_norm(beam, r);
+  bool stagnated = false;
+  res.status = SolverStatus::max_iterations;
+  for (int it = 0;; ++it) {
+    if (!std::isfinite(rnorm) || !u.allFinite()) { res.status = SolverStatus::non_finite; break; }
+    if (rnorm <= tol) { res.status = SolverStatus::converged; break; }
+    // Below the round-off floor the residual cannot be trusted to fall further: stop there,
+    // but only once Newton has stagnated (the last step no longer halved the residual or
+    // hardly moved u), so an unconverged contact set is never reported as a solution.
+    if (rnorm <= 1e6 * tol) {  // only near the end: the floor costs one extra pass
+      const double floor = floor_estimate(u);
+      res.residual_floor = floor;
+      if (rnorm <= floor && stagnated) { res.status = SolverStatus::precision_limited; break; }
+    }
+    if (it >= options_.max_newton_iterations) { res.status = SolverStatus::max_iterations; break; }
+
+    t = Clock::now();
+    beam.jacobian(u, J_);
+    res.assembly_seconds += seconds_since(t);
+    t = Clock::now();
+    const bool ok = ldlt_.factorize(J_);
+    res.factorization_seconds += seconds_since(t);
+    ++res.factorizations;
+    if (!ok) { res.status = SolverStatus::linear_solver_failed; break; }
+    t = Clock::now();
+    du = ldlt_.solve(-r);
+    res.solve_seconds += seconds_since(t);
+    if (!du.allFinite()) { res.status = SolverStatus::linear_solver_failed; break; }
+
+    // Armijo backtracking on Π. The directional derivative is Rᵀ du < 0 (J is SPD).
+    const double slope = r.dot(du);
+    double alpha = 1.0;
+    bool accepted = false;
+    double pi_trial = pi, rnorm_trial = rnorm;
+    for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
+      trial = u + alpha * du;
+      t = Clock::now();
+      double magnitude = 0.0;
+      pi_trial = beam.energy(trial, &magnitude);
+      ++res.energy_evaluations;
+      res.assembly_seconds += seconds_since(t);
+      // Near the solution Π changes by less than its own round-off; then a step that lowers
+      // the residual is accepted (Π is flat to working precision there).
+      const double pi_noise = 64.0 * eps * magnitude;
+      if (pi_trial <= pi + options_.armijo_c * alpha * slope) { accepted = true; }
+      else if (std::abs(pi_trial - pi) <= pi_noise) {
+        beam.residual(trial, r_trial);
+        if (BeamSolver::scaled_norm(beam, r_trial) < rnorm) accepted = true;
+      }
+      if (accepted) break;
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      res.status = (rnorm <= res.residual_floor) ? SolverStatus::precision_limited
+                                                 : SolverStatus::line_search_failed;
+      break;
+    }
+    const double step_rel = alpha * du.norm() / std::max(u.norm(), 1e-300);
+    u.swap(trial);
+    pi = pi_trial;
+    t = Clock::now();
+    beam.residual(u, r);
+    res.assembly_seconds += seconds_since(t);
+    rnorm_trial = BeamSolver::scaled_norm(beam, r);
+    stagnated = rnorm_trial > 0.5 * rnorm || step_rel <= 1e-12;
+    rnorm = rnorm_trial;
+    ++res.newton_iterations;
+    res.history.push_back({res.newton_iterations, rnorm, pi, alpha,
+                           beam.contact_measures(u).elements_in_contact});
+  }
+  res.residual_norm = rnorm;
+  res.u = std::move(u);
+  res.total_seconds = seconds_since(t_start);
+  switch (res.status) {
+    case SolverStatus::converged: res.message = "residual below tolerance"; break;
+    case SolverStatus::precision_limited:
+      res.message = "residual reached the double-precision floor of this mesh (" +
+                    format_value(res.residual_floor) + " N*m) above the requested tolerance (" +
+                    format_value(tol) + " N*m)";
+      break;
+    case SolverStatus::max_iterations: res.message = "Newton iteration limit reached"; break;
+    case SolverStatus::line_search_failed: res.message = "line search found no decrease"; break;
+    case SolverStatus::linear_solver_failed: res.message = "CHOLMOD factorisation failed"; break;
+    case SolverStatus::non_finite: res.message = "non-finite iterate"; break;
+    case SolverStatus::time_limit: res.message = "time limit"; break;
+  }
+  return res;
+}
+
+}  // namespace vfbeam

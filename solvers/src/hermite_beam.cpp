@@ -1,0 +1,224 @@
+#include "vfbeam/solvers/hermite_beam.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/detail/cubic.hpp"
+
+namespace vfbeam {
+namespace {
+
+/// Hermite shape functions on ξ ∈ [0, 1] for element size h: values.
+inline std::array<double, 4> shape(double xi, double h) {
+  const double x2 = xi * xi, x3 = x2 * xi;
+  return {1.0 - 3.0 * x2 + 2.0 * x3, h * (xi - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3,
+          h * (x3 - x2)};
+}
+
+}  // namespace
+
+const char* to_string(AnteriorCondition c) {
+  return c == AnteriorCondition::full ? "full" : "simplified";
+}
+
+HermiteBeam::HermiteBeam(int elements, AnteriorCondition anterior)
+    : n_el_(elements), anterior_(anterior) {
+  if (elements < 1)
+    throw InvalidInput("elements", std::to_string(elements), "[1, 10000000]");
+  build_pattern();
+}
+
+int HermiteBeam::free_index(int g) const {
+  const int last_w = 2 * n_el_;
+  if (g == 0 || g == last_w) return -1;
+  return g < last_w ? g - 1 : g - 2;
+}
+
+void HermiteBeam::build_pattern() {
+  const int n = unknowns();
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<std::size_t>(n_el_) * 16);
+  for (int e = 0; e < n_el_; ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const int i = free_index(2 * e + a), j = free_index(2 * e + b);
+        if (i >= 0 && j >= 0) trip.emplace_back(i, j, 1.0);
+      }
+  K_.resize(n, n);
+  K_.setFromTriplets(trip.begin(), trip.end());
+  K_.makeCompressed();
+  auto position = [&](int i, int j) {
+    const int* outer = K_.outerIndexPtr();
+    const int* inner = K_.innerIndexPtr();
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      if (inner[p] == i) return p;
+    throw std::logic_error("HermiteBeam: entry not in pattern");
+  };
+  value_index_.assign(static_cast<std::size_t>(n_el_) * 16, -1);
+  for (int e = 0; e < n_el_; ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const int i = free_index(2 * e + a), j = free_index(2 * e + b);
+        if (i >= 0 && j >= 0) value_index_[16 * e + 4 * a + b] = position(i, j);
+      }
+  slope0_value_index_ = position(0, 0);
+  F_ = Eigen::VectorXd::Zero(n);
+}
+
+void HermiteBeam::set_problem(const BeamParameters& params, const SectionProperties& s,
+                              const BeamLoad& load) {
+  L_ = s.length_m;
+  h_ = L_ / n_el_;
+  mu_ = s.mu_c_N_m2;
+  if (!(mu_ > 0.0) || !std::isfinite(mu_))
+    throw InvalidInput("mu_c", format_value(mu_), "(0, inf) (bending stiffness)");
+  tan_theta_ = std::tan(load.theta_g_rad);
+  K_col_ = params.K_col_N_per_m2;
+  K_r_ = params.K_r_N_m_per_rad;
+
+  const double h = h_, c = mu_ / (h * h * h);
+  const double ke[4][4] = {{12 * c, 6 * h * c, -12 * c, 6 * h * c},
+                           {6 * h * c, 4 * h * h * c, -6 * h * c, 2 * h * h * c},
+                           {-12 * c, -6 * h * c, 12 * c, -6 * h * c},
+                           {6 * h * c, 2 * h * h * c, -6 * h * c, 4 * h * h * c}};
+  double* val = K_.valuePtr();
+  std::fill(val, val + K_.nonZeros(), 0.0);
+  for (int e = 0; e < n_el_; ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const int p = value_index_[16 * e + 4 * a + b];
+        if (p >= 0) val[p] += ke[a][b];
+      }
+  if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
+
+  // Right side [M_c,0 − K_r (θ0 − θ_G)] v'(0) − M_c,0 v'(L).
+  F_.setZero();
+  F_[0] = s.Mc0_N_m - s.M_r_N_m;
+  F_[unknowns() - 1] = -s.Mc0_N_m;
+}
+
+std::array<double, 4> HermiteBeam::element_dofs(const Eigen::VectorXd& u, int e) const {
+  std::array<double, 4> ue{};
+  for (int a = 0; a < 4; ++a) {
+    const int i = free_index(2 * e + a);
+    ue[a] = i >= 0 ? u[i] : 0.0;
+  }
+  return ue;
+}
+
+double HermiteBeam::nodal_w(const Eigen::VectorXd& u, int node) const {
+  const int i = free_index(2 * node);
+  return i >= 0 ? u[i] : 0.0;
+}
+
+double HermiteBeam::nodal_slope(const Eigen::VectorXd& u, int node) const {
+  return u[free_index(2 * node + 1)];
+}
+
+template <class Visit>
+void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
+                                         Visit&& visit) const {
+  // g(ξ) = w_h(ξ) − x(ξ) tan θ_G with x = (e + ξ) h, as a cubic in ξ.
+  const double h = h_, t = tan_theta_;
+  detail::Cubic g;
+  g.c0 = ue[0] - e * h * t;
+  g.c1 = h * ue[1] - h * t;
+  g.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
+  g.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+  if (detail::max_on_unit_interval(g) <= 0.0) return;
+  const detail::SignPieces p = detail::sign_pieces(g);
+  for (int k = 0; k + 1 < p.count; ++k) {
+    const double a = p.t[k], b = p.t[k + 1];
+    if (b <= a || g(0.5 * (a + b)) <= 0.0) continue;
+    visit(g, a, b);
+  }
+}
+
+double HermiteBeam::energy(const Eigen::VectorXd& u, double* magnitude) const {
+  double pi = 0.5 * u.dot(K_ * u) - F_.dot(u);
+  if (magnitude) {
+    double m = F_.cwiseAbs().dot(u.cwiseAbs());
+    for (int j = 0; j < K_.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+        m += 0.5 * std::abs(it.value() * u[it.row()] * u[it.col()]);
+    *magnitude = m;
+  }
+  double contact = 0.0;
+  for (int e = 0; e < n_el_; ++e)
+    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+      double s = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        const double gv = g(a + (b - a) * detail::Gauss4::x[q]);
+        s += detail::Gauss4::w[q] * gv * gv;
+      }
+      contact += s * (b - a) * h_;
+    });
+  if (magnitude) *magnitude += 0.5 * K_col_ * contact;
+  return pi + 0.5 * K_col_ * contact;
+}
+
+void HermiteBeam::contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const {
+  fc.setZero(unknowns());
+  for (int e = 0; e < n_el_; ++e)
+    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+      std::array<double, 4> fe{};
+      for (int q = 0; q < 4; ++q) {
+        const double xi = a + (b - a) * detail::Gauss4::x[q];
+        const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_ * g(xi);
+        const auto N = shape(xi, h_);
+        for (int i = 0; i < 4; ++i) fe[i] += wq * N[i];
+      }
+      for (int i = 0; i < 4; ++i) {
+        const int gi = free_index(2 * e + i);
+        if (gi >= 0) fc[gi] += fe[i];
+      }
+    });
+}
+
+void HermiteBeam::residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
+  contact_force(u, r);
+  r += K_ * u;
+  r -= F_;
+}
+
+void HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const {
+  if (J.nonZeros() != K_.nonZeros()) J = K_;
+  std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
+  double* val = J.valuePtr();
+  for (int e = 0; e < n_el_; ++e)
+    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic&, double a, double b) {
+      double ke[4][4] = {};
+      for (int q = 0; q < 4; ++q) {
+        const double xi = a + (b - a) * detail::Gauss4::x[q];
+        const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_;
+        const auto N = shape(xi, h_);
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) ke[i][j] += wq * N[i] * N[j];
+      }
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          const int p = value_index_[16 * e + 4 * i + j];
+          if (p >= 0) val[p] += ke[i][j];
+        }
+    });
+}
+
+ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {
+  ContactMeasures m;
+  for (int e = 0; e < n_el_; ++e) {
+    bool any = false;
+    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+      any = true;
+      m.contact_length_m += (b - a) * h_;
+      double s = 0.0;
+      for (int q = 0; q < 4; ++q) s += detail::Gauss4::w[q] * g(a + (b - a) * detail::Gauss4::x[q]);
+      m.contact_force_N += K_col_ * s * (b - a) * h_;
+      m.max_overlap_m = std::max(m.max_overlap_m, detail::max_on_unit_interval(g));
+    });
+    if (any) ++m.elements_in_contact;
+  }
+  return m;
+}
+
+}  // namespace vfbeam

@@ -35,7 +35,8 @@ void emit(const std::string& out_path, const std::string& text) {
 
 struct BeamArgs {
   std::string strain, theta_g, a_ta, elements = "100", anterior = "full",
-      closure_threshold = "1e-4", params, format = "json", output;
+      closure_threshold = "1e-4", params, format = "json", output, max_newton = "60",
+      tolerance = "1e-9";
   bool allow_unconverged = false;
 };
 
@@ -53,6 +54,8 @@ int run_beam_command(const BeamArgs& a) {
   else if (a.anterior == "simplified") in.anterior = AnteriorCondition::simplified;
   else throw InvalidInput("--anterior", "'" + a.anterior + "'", "{full, simplified}");
   in.pattern.closure_threshold_m = parse_number_in("--closure-threshold", a.closure_threshold, 0.0, 1.0);
+  in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
+  in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
   if (a.format != "json" && a.format != "csv")
     throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
 
@@ -90,6 +93,8 @@ int main(int argc, char** argv) {
   beam_cmd->add_option("--params", beam.params, "JSON parameter file (see `vfbeam params`)");
   beam_cmd->add_option("--format", beam.format, "json | csv (default json)");
   beam_cmd->add_option("-o,--output", beam.output, "write the result to FILE (whole or not at all)");
+  beam_cmd->add_option("--max-newton-iterations", beam.max_newton, "Newton iteration cap (default 60)");
+  beam_cmd->add_option("--tolerance", beam.tolerance, "relative residual tolerance (default 1e-9)");
   beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
 
   std::string params_out;

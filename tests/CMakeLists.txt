@@ -1,2 +1,33 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
+
+# The Catch main, compiled once.
+add_library(vfbeam_catch_main OBJECT catch_main.cpp)
+target_link_libraries(vfbeam_catch_main PUBLIC Catch2::Catch2)
+
+set(VFBEAM_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/spec/reference" CACHE PATH
+    "Folder with the reference CSV files (shared/spec/reference)")
+
+# vfbeam_add_test_suite(name SOURCES ... LIBS ...): one executable per source folder.
+function(vfbeam_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:vfbeam_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} vfbeam_project_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VFBEAM_REFERENCE_DIR="${VFBEAM_REFERENCE_DIR}"
+    VFBEAM_EXECUTABLE="$<TARGET_FILE:vfbeam>")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+endfunction()
+
+vfbeam_add_test_suite(core_tests
+  SOURCES core/layer_law_test.cpp core/section_test.cpp core/glottal_pattern_test.cpp
+  LIBS vfbeam::core)
+vfbeam_add_test_suite(solvers_tests
+  SOURCES solvers/cubic_test.cpp solvers/linear_solvers_test.cpp solvers/hermite_beam_test.cpp
+          solvers/beam_solver_test.cpp solvers/beam_reference_test.cpp
+  LIBS vfbeam::solvers)
+vfbeam_add_test_suite(apps_tests
+  SOURCES apps/cli_test.cpp apps/parameter_file_test.cpp
+  LIBS vfbeam::cli)
+add_dependencies(apps_tests vfbeam)

@@ -83,7 +83,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
         s[it.row()] += std::abs(it.value() * x[it.col()]);
     beam.contact_force(x, fc);
     s += beam.load().cwiseAbs() + fc.cwiseAbs();
-    return 32.0 * eps * BeamSolver::scaled_norm(beam, s);
+    return eps * BeamSolver::scaled_norm(beam, s);
   };
 
   double rnorm = BeamSolver::scaled_norm(beam, r);
@@ -95,7 +95,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // Below the round-off floor the residual cannot be trusted to fall further: stop there,
     // but only once Newton has stagnated (the last step no longer halved the residual or
     // hardly moved u), so an unconverged contact set is never reported as a solution.
-    if (rnorm <= 1e6 * tol) {  // only near the end: the floor costs one extra pass
+    if (stagnated || rnorm <= 1e6 * tol) {  // only near the end: the floor costs one pass
       const double floor = floor_estimate(u);
       res.residual_floor = floor;
       if (rnorm <= floor && stagnated) { res.status = SolverStatus::precision_limited; break; }
@@ -119,7 +119,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     const double slope = r.dot(du);
     double alpha = 1.0;
     bool accepted = false;
-    double pi_trial = pi, rnorm_trial = rnorm;
+    double pi_trial = pi, rnorm_trial = rnorm, pi_noise = 0.0;
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
@@ -129,7 +129,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       res.assembly_seconds += seconds_since(t);
       // Near the solution Π changes by less than its own round-off; then a step that lowers
       // the residual is accepted (Π is flat to working precision there).
-      const double pi_noise = 64.0 * eps * magnitude;
+      pi_noise = 64.0 * eps * magnitude;
       if (pi_trial <= pi + options_.armijo_c * alpha * slope) { accepted = true; }
       else if (std::abs(pi_trial - pi) <= pi_noise) {
         beam.residual(trial, r_trial);
@@ -153,7 +153,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     stagnated = rnorm_trial > 0.5 * rnorm || step_rel <= 1e-12;
     rnorm = rnorm_trial;
     ++res.newton_iterations;
-    res.history.push_back({res.newton_iterations, rnorm, pi, alpha,
+    res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha,
                            beam.contact_measures(u).elements_in_contact});
   }
   res.residual_norm = rnorm;

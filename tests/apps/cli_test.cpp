@@ -1,0 +1,131 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.hpp"
+
+using vfbeam::test::run_cli;
+using vfbeam::test::TempDir;
+namespace fs = std::filesystem;
+
+TEST_CASE("vfbeam beam prints the JSON summary with every documented key", "[apps]") {
+  TempDir dir;
+  const auto r = run_cli("beam --strain -0.36849 --theta-g 0.18333 --a-ta 1", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"status", "newton_iterations", "elements", "length", "theta_g", "theta0", "mu_c",
+                          "Mc0", "M_ta", "M_muc", "M_r", "gap_area", "contact_length", "contact_force",
+                          "max_overlap", "curvature", "pattern", "gap_profile"})
+    CHECK(j.contains(key));
+  CHECK(j["status"] == "converged");
+  CHECK(j["elements"] == 100);
+  CHECK(j["pattern"] == "posterior-opening");
+  CHECK(j["curvature"] == "concave");
+  CHECK(j["gap_profile"]["s"].size() == 21);
+  CHECK(j["gap_profile"]["gap"].size() == 21);
+  CHECK(j["gap_profile"]["s"][1].get<double>() == Approx(0.05));
+}
+
+TEST_CASE("vfbeam beam --format csv writes one row per node to -o FILE", "[apps]") {
+  TempDir dir;
+  const auto file = dir / "profile.csv";
+  const auto r = run_cli("beam --strain -0.07556 --theta-g 0.03964 --a-ta 0 --elements 40 --format csv -o '" +
+                             file.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.empty());
+  const std::string csv = vfbeam::test::slurp(file);
+  CHECK(csv.rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 42);  // header + 41 nodes
+}
+
+TEST_CASE("bad input is rejected with the parameter named, exit 2 and no output file", "[apps]") {
+  TempDir dir;
+  const auto file = dir / "out.json";
+  {
+    std::ofstream(dir / "malformed.json") << "{\"beam\": {\"L0_m\": 0.015,";
+    std::ofstream(dir / "unknown.json") << "{\"beam\": {\"L0\": 0.015}}";
+    std::ofstream(dir / "negative.json") << "{\"beam\": {\"layers\": {\"ta\": {\"area_m2\": -1}}}}";
+    std::ofstream(dir / "stiffness.json") << "{\"beam\": {\"K_col_N_per_m2\": 0}}";
+  }
+  const std::string base = "beam --theta-g 0.1 --a-ta 0.2 ";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {base + "--strain abc", "--strain"},
+      {base + "--strain nan", "--strain"},
+      {base + "--strain -1", "--strain"},
+      {base + "--strain -1.5", "--strain"},
+      {"beam --strain 0 --theta-g 0.1 --a-ta 1.5", "--a-ta"},
+      {"beam --strain 0 --theta-g 0.1 --a-ta -0.1", "--a-ta"},
+      {"beam --strain 0 --theta-g inf --a-ta 0.1", "--theta-g"},
+      {base + "--strain 0 --elements 0", "--elements"},
+      {base + "--strain 0 --elements 2.5", "--elements"},
+      {base + "--strain 0 --anterior sideways", "--anterior"},
+      {base + "--strain 0 --format xml", "--format"},
+      {base + "--strain 0 --closure-threshold -1", "--closure-threshold"},
+      {base + "--strain 0 --params '" + (dir / "missing.json").string() + "'", "--params"},
+      {base + "--strain 0 --params '" + (dir / "malformed.json").string() + "'", "--params"},
+      {base + "--strain 0 --params '" + (dir / "unknown.json").string() + "'", "beam.L0"},
+      {base + "--strain 0 --params '" + (dir / "negative.json").string() + "'", "beam.layers.ta.area_m2"},
+      {base + "--strain 0 --params '" + (dir / "stiffness.json").string() + "'", "beam.K_col_N_per_m2"},
+  };
+  for (const auto& [args, name] : cases) {
+    INFO(args);
+    const auto r = run_cli(args + " -o '" + file.string() + "'", dir);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(name) != std::string::npos);
+    CHECK(r.out.empty());
+    CHECK_FALSE(fs::exists(file));
+  }
+  const auto missing = run_cli("beam --theta-g 0.1 --a-ta 0.2", dir);
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("--strain") != std::string::npos);
+}
+
+TEST_CASE("a solve that does not converge says so and prints only when asked", "[apps]") {
+  TempDir dir;
+  const auto file = dir / "out.json";
+  const std::string args = "beam --strain -0.36849 --theta-g 0.18333 --a-ta 1 --max-newton-iterations 1 ";
+  const auto quiet = run_cli(args + "-o '" + file.string() + "'", dir);
+  CHECK(quiet.exit_code == 1);
+  CHECK(quiet.err.find("max_iterations") != std::string::npos);
+  CHECK_FALSE(fs::exists(file));
+  const auto loud = run_cli(args + "--allow-unconverged", dir);
+  CHECK(loud.exit_code == 1);
+  CHECK(nlohmann::json::parse(loud.out)["status"] == "max_iterations");
+}
+
+TEST_CASE("an unwritable output path is an error that leaves nothing behind", "[apps]") {
+  TempDir dir;
+  const auto r = run_cli("beam --strain 0 --theta-g 0.1 --a-ta 0.2 -o '" + (dir / "no/such/dir/x.json").string() + "'", dir);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("cannot write") != std::string::npos);
+}
+
+TEST_CASE("vfbeam params round-trips through --params", "[apps]") {
+  TempDir dir;
+  const auto pfile = dir / "params.json";
+  REQUIRE(run_cli("params -o '" + pfile.string() + "'", dir).exit_code == 0);
+  const auto a = run_cli("beam --strain -0.2 --theta-g 0.05 --a-ta 0.3", dir);
+  const auto b = run_cli("beam --strain -0.2 --theta-g 0.05 --a-ta 0.3 --params '" + pfile.string() + "'", dir);
+  REQUIRE(a.exit_code == 0);
+  CHECK(a.out == b.out);
+}
+
+TEST_CASE("an existing output file is replaced only by a complete one", "[apps]") {
+  TempDir dir;
+  const auto file = dir / "keep.json";
+  std::ofstream(file) << "previous";
+  const auto bad = run_cli("beam --strain x --theta-g 0.1 --a-ta 0.2 -o '" + file.string() + "'", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(vfbeam::test::slurp(file) == "previous");
+  const auto good = run_cli("beam --strain 0 --theta-g 0.1 --a-ta 0.2 -o '" + file.string() + "'", dir);
+  CHECK(good.exit_code == 0);
+  CHECK(nlohmann::json::parse(vfbeam::test::slurp(file))["status"] == "converged");
+  // No temporary files are left behind.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path)) { (void)e; ++entries; }
+  CHECK(entries == 1);
+}

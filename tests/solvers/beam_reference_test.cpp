@@ -1,0 +1,70 @@
+// Agreement with the independent finite-difference reference solutions in
+// shared/spec/reference/beam_cases.csv (2000 intervals, accuracy about 2e-8 m).
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "beam_fixtures.hpp"
+
+using namespace vfbeam;
+
+namespace {
+
+std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) header.push_back(c);
+  }
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::map<std::string, double> row;
+    std::size_t k = 0;
+    for (std::string c; std::getline(ss, c, ',') && k < header.size(); ++k) row[header[k]] = std::stod(c);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("beam reference cases: gap profile and deflection within 1 um", "[solvers][reference]") {
+  const auto rows = read_csv(std::string(VFBEAM_REFERENCE_DIR) + "/beam_cases.csv");
+  REQUIRE(rows.size() == 3);
+  constexpr double kTol = 1e-6;  // m, the acceptance tolerance
+  for (const auto& row : rows) {
+    const BeamLoad load{row.at("strain"), row.at("theta_g"), row.at("a_ta")};
+    for (int n : {100, 400}) {
+      const auto sb = test::solve_beam(load, n);
+      REQUIRE(succeeded(sb.result.status));
+      CHECK(sb.section.mu_c_N_m2 == Approx(row.at("mu_c")).epsilon(1e-9));
+      CHECK(sb.section.M_ta_N_m == Approx(row.at("M_ta")).epsilon(1e-9));
+      CHECK(sb.section.M_muc_N_m == Approx(row.at("M_muc")).epsilon(1e-9));
+      const auto sol = postprocess(*sb.beam, sb.section, sb.result.u, PatternOptions{});
+      double worst_gap = 0, worst_w = 0;
+      for (int k = 0; k <= 20; ++k) {
+        char key[16];
+        std::snprintf(key, sizeof key, "gap_s%02d", k);
+        worst_gap = std::max(worst_gap, std::abs(sol.profile_gap_m[k] - row.at(key)));
+        std::snprintf(key, sizeof key, "w_s%02d", k);
+        const double x = sb.section.length_m * k / 20.0;
+        worst_w = std::max(worst_w, std::abs(evaluate_at(*sb.beam, sb.section, sb.result.u, x).w_m - row.at(key)));
+      }
+      INFO("theta_g = " << load.theta_g_rad << ", elements = " << n << ": max |gap error| = "
+                        << worst_gap << " m, max |w error| = " << worst_w << " m");
+      CHECK(worst_gap < kTol);
+      CHECK(worst_w < kTol);
+      // In fact the two independent discretisations agree to the reference's own accuracy.
+      CHECK(worst_gap < 5e-8);
+    }
+  }
+}

@@ -62,8 +62,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
 
   Eigen::VectorXd r(n), fc(n), du(n), trial(n), r_trial(n);
   auto t = Clock::now();
-  beam.residual(u, r);
-  double pi = beam.energy(u);
+  double pi = beam.energy_and_residual(u, r);
   res.assembly_seconds += seconds_since(t);
   res.initial_energy_J = pi;
   ++res.energy_evaluations;
@@ -103,7 +102,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     if (it >= options_.max_newton_iterations) { res.status = SolverStatus::max_iterations; break; }
 
     t = Clock::now();
-    beam.jacobian(u, J_);
+    const int in_contact = beam.jacobian(u, J_);
     res.assembly_seconds += seconds_since(t);
     t = Clock::now();
     const bool ok = ldlt_.factorize(J_);
@@ -115,28 +114,48 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     res.solve_seconds += seconds_since(t);
     if (!du.allFinite()) { res.status = SolverStatus::linear_solver_failed; break; }
 
-    // Armijo backtracking on Π. The directional derivative is Rᵀ du < 0 (J is SPD).
-    const double slope = r.dot(du);
+    // Line search on Π along du. φ(α) = Π(u + α du) is convex and C¹ with φ'(α) = R·du, so
+    // when the full step fails the Armijo test and φ'(1) > 0, the minimiser is bracketed in
+    // (0, 1) and located by Illinois regula falsi on φ' (a contact set that the linear step
+    // overshoots is then found in a few residual evaluations); plain halving is the fallback.
+    const double slope = r.dot(du);  // φ'(0) < 0 since J is SPD
     double alpha = 1.0;
     bool accepted = false;
     double pi_trial = pi, rnorm_trial = rnorm, pi_noise = 0.0;
+    double lo = 0.0, flo = slope, hi = 1.0, fhi = 0.0;
+    int side = 0;
+    bool bracketed = false;
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
-      double magnitude = 0.0;
-      pi_trial = beam.energy(trial, &magnitude);
+      pi_trial = beam.energy_and_residual(trial, r_trial);
       ++res.energy_evaluations;
       res.assembly_seconds += seconds_since(t);
-      // Near the solution Π changes by less than its own round-off; then a step that lowers
-      // the residual is accepted (Π is flat to working precision there).
-      pi_noise = 64.0 * eps * magnitude;
-      if (pi_trial <= pi + options_.armijo_c * alpha * slope) { accepted = true; }
-      else if (std::abs(pi_trial - pi) <= pi_noise) {
-        beam.residual(trial, r_trial);
-        if (BeamSolver::scaled_norm(beam, r_trial) < rnorm) accepted = true;
+      const double dphi = r_trial.dot(du);
+      const bool armijo = pi_trial <= pi + options_.armijo_c * alpha * slope;
+      if (armijo && (ls == 0 || std::abs(dphi) <= 0.1 * std::abs(slope) || !bracketed)) {
+        accepted = true;
+      } else if (!armijo) {
+        // Near the solution Π changes by less than its own round-off; then a step that
+        // lowers the residual is accepted (Π is flat to working precision there).
+        double magnitude = 0.0;
+        beam.energy(trial, &magnitude);
+        pi_noise = 64.0 * eps * magnitude;
+        if (std::abs(pi_trial - pi) <= pi_noise && BeamSolver::scaled_norm(beam, r_trial) < rnorm)
+          accepted = true;
       }
       if (accepted) break;
-      alpha *= 0.5;
+      if (ls == 0 && dphi > 0.0) { bracketed = true; fhi = dphi; }
+      if (bracketed) {
+        if (ls > 0) {
+          if (dphi > 0.0) { hi = alpha; fhi = dphi; if (side == 1) flo *= 0.5; side = 1; }
+          else { lo = alpha; flo = dphi; if (side == -1) fhi *= 0.5; side = -1; }
+        }
+        alpha = lo - flo * (hi - lo) / (fhi - flo);
+        if (!(alpha > lo && alpha < hi)) alpha = 0.5 * (lo + hi);
+      } else {
+        alpha *= 0.5;
+      }
     }
     if (!accepted) {
       res.status = (rnorm <= res.residual_floor) ? SolverStatus::precision_limited
@@ -145,16 +164,13 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     }
     const double step_rel = alpha * du.norm() / std::max(u.norm(), 1e-300);
     u.swap(trial);
+    r.swap(r_trial);
     pi = pi_trial;
-    t = Clock::now();
-    beam.residual(u, r);
-    res.assembly_seconds += seconds_since(t);
     rnorm_trial = BeamSolver::scaled_norm(beam, r);
     stagnated = rnorm_trial > 0.5 * rnorm || step_rel <= 1e-12;
     rnorm = rnorm_trial;
     ++res.newton_iterations;
-    res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha,
-                           beam.contact_measures(u).elements_in_contact});
+    res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha, in_contact});
   }
   res.residual_norm = rnorm;
   res.u = std::move(u);

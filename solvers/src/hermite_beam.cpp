@@ -126,7 +126,10 @@ void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
   g.c1 = h * ue[1] - h * t;
   g.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
   g.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
-  if (detail::max_on_unit_interval(g) <= 0.0) return;
+  // Bernstein coefficients bound the cubic on [0, 1]: all ≤ 0 means no contact (cheap test).
+  const double b0 = g.c0, b1 = g.c0 + g.c1 / 3.0, b3 = g.c0 + g.c1 + g.c2 + g.c3;
+  const double b2 = b3 - (g.c1 + 2.0 * g.c2 + 3.0 * g.c3) / 3.0;
+  if (b0 <= 0.0 && b1 <= 0.0 && b2 <= 0.0 && b3 <= 0.0) return;
   const detail::SignPieces p = detail::sign_pieces(g);
   for (int k = 0; k + 1 < p.count; ++k) {
     const double a = p.t[k], b = p.t[k + 1];
@@ -136,58 +139,70 @@ void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
 }
 
 double HermiteBeam::energy(const Eigen::VectorXd& u, double* magnitude) const {
+  const double contact = 0.5 * K_col_ * contact_pass(u, nullptr);
   double pi = 0.5 * u.dot(K_ * u) - F_.dot(u);
   if (magnitude) {
-    double m = F_.cwiseAbs().dot(u.cwiseAbs());
+    double m = F_.cwiseAbs().dot(u.cwiseAbs()) + contact;
     for (int j = 0; j < K_.outerSize(); ++j)
       for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
         m += 0.5 * std::abs(it.value() * u[it.row()] * u[it.col()]);
     *magnitude = m;
   }
-  double contact = 0.0;
-  for (int e = 0; e < n_el_; ++e)
-    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
-      double s = 0.0;
-      for (int q = 0; q < 4; ++q) {
-        const double gv = g(a + (b - a) * detail::Gauss4::x[q]);
-        s += detail::Gauss4::w[q] * gv * gv;
-      }
-      contact += s * (b - a) * h_;
-    });
-  if (magnitude) *magnitude += 0.5 * K_col_ * contact;
-  return pi + 0.5 * K_col_ * contact;
+  return pi + contact;
 }
 
 void HermiteBeam::contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const {
   fc.setZero(unknowns());
+  contact_pass(u, &fc);
+}
+
+double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc) const {
+  double energy = 0.0;  // ∫ g₊² dx
   for (int e = 0; e < n_el_; ++e)
     for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
       std::array<double, 4> fe{};
+      double s2 = 0.0;
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * detail::Gauss4::x[q];
-        const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_ * g(xi);
-        const auto N = shape(xi, h_);
-        for (int i = 0; i < 4; ++i) fe[i] += wq * N[i];
+        const double gv = g(xi);
+        s2 += detail::Gauss4::w[q] * gv * gv;
+        if (fc) {
+          const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_ * gv;
+          const auto N = shape(xi, h_);
+          for (int i = 0; i < 4; ++i) fe[i] += wq * N[i];
+        }
       }
-      for (int i = 0; i < 4; ++i) {
-        const int gi = free_index(2 * e + i);
-        if (gi >= 0) fc[gi] += fe[i];
-      }
+      energy += s2 * (b - a) * h_;
+      if (fc)
+        for (int i = 0; i < 4; ++i) {
+          const int gi = free_index(2 * e + i);
+          if (gi >= 0) (*fc)[gi] += fe[i];
+        }
     });
+  return energy;
 }
 
 void HermiteBeam::residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  contact_force(u, r);
-  r += K_ * u;
+  r.noalias() = K_ * u;
   r -= F_;
+  contact_pass(u, &r);
 }
 
-void HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const {
+double HermiteBeam::energy_and_residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
+  r.noalias() = K_ * u;
+  const double pi = 0.5 * u.dot(r) - F_.dot(u);
+  r -= F_;
+  return pi + 0.5 * K_col_ * contact_pass(u, &r);
+}
+
+int HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const {
   if (J.nonZeros() != K_.nonZeros()) J = K_;
+  int in_contact = 0, last = -1;
   std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
   double* val = J.valuePtr();
   for (int e = 0; e < n_el_; ++e)
     for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic&, double a, double b) {
+      if (last != e) { ++in_contact; last = e; }
       double ke[4][4] = {};
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * detail::Gauss4::x[q];
@@ -202,6 +217,7 @@ void HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>
           if (p >= 0) val[p] += ke[i][j];
         }
     });
+  return in_contact;
 }
 
 ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {

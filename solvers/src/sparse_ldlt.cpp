@@ -7,6 +7,14 @@
 namespace vfbeam {
 
 struct SparseLdlt::Impl {
+  Impl() {
+    // The beam matrices are banded in their natural order: no fill-reducing permutation
+    // (which would also cost a permuted transpose at every refactorisation).
+    cholmod_common& c = solver.cholmod();
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_NATURAL;
+    c.postorder = 0;
+  }
   Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
   bool analyzed = false;
   bool factored = false;

@@ -29,9 +29,10 @@ struct NewtonRecord {
   int iteration = 0;
   double residual_norm = 0.0;  ///< scaled ‖R‖ after the step [N·m]
   double energy_J = 0.0;       ///< Π after the step [J]
-  double energy_noise_J = 0.0; ///< round-off bound of Π (64 eps × size of its terms) [J]
+  double energy_noise_J = 0.0; ///< round-off bound of Π (64 eps × size of its terms) [J];
+                               ///< computed only when the Armijo test failed, else 0
   double step_length = 0.0;    ///< accepted line-search factor α
-  int elements_in_contact = 0;
+  int elements_in_contact = 0; ///< at the linearisation point of this step
 };
 
 struct BeamSolverResult {

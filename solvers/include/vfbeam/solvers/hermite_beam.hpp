@@ -61,10 +61,13 @@ public:
   double energy(const Eigen::VectorXd& u, double* magnitude = nullptr) const;
   /// Residual R(u) = ∂Π/∂u = K u − F + f_c(u) (force rows in N, slope rows in N·m).
   void residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
+  /// Π(u) and R(u) in one pass over the elements (the Newton line search needs both).
+  double energy_and_residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
   /// Contact force vector f_c(u) alone.
   void contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const;
-  /// Jacobian J(u) = K + K_c(u) written into J, which must have the pattern of stiffness().
-  void jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const;
+  /// Jacobian J(u) = K + K_c(u) written into J (given the pattern of stiffness() when it has
+  /// another size). Returns the number of elements in contact at u.
+  int jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const;
   /// Contact measures of u.
   ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
 
@@ -88,6 +91,8 @@ private:
   int slope0_value_index_ = -1;
 
   void build_pattern();
+  /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx and adds f_c to *fc.
+  double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc) const;
   template <class Visit>
   void for_each_contact_piece(const std::array<double, 4>& ue, int e, Visit&& visit) const;
 };

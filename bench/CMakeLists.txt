@@ -1,0 +1,4 @@
+# Google Benchmark executables. Run them from the build folder, e.g.
+#   ./bench/beam_bench --benchmark_min_time=0.05
+add_executable(beam_bench beam_bench.cpp)
+target_link_libraries(beam_bench PRIVATE vfbeam::solvers benchmark::benchmark vfbeam_project_options)

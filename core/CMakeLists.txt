@@ -4,8 +4,10 @@ add_library(vfbeam_core
   src/beam_parameters.cpp
   src/section.cpp
   src/glottal_pattern.cpp
+  src/posture_parameters.cpp
+  src/posture_model.cpp
 )
 add_library(vfbeam::core ALIAS vfbeam_core)
 target_include_directories(vfbeam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vfbeam_core PRIVATE vfbeam_project_options)
+target_link_libraries(vfbeam_core PUBLIC Eigen3::Eigen PRIVATE vfbeam_project_options)
 target_compile_features(vfbeam_core PUBLIC cxx_std_20)

@@ -6,6 +6,7 @@ add_library(vfbeam_solvers
   src/hermite_beam.cpp
   src/beam_solver.cpp
   src/beam_solution.cpp
+  src/posture_static_solver.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,230 @@
+#pragma once
+/// \file posture_equations.hpp
+/// The equations of the posture model (spec posture-model.md §3–§9), templated on the scalar
+/// type so that the solvers can differentiate them exactly (forward-mode automatic
+/// differentiation). Everything here is physics; no solver code.
+///
+/// Joint unknowns q = (ξ_a [m], ψ_a [m], θ_a [rad], ε_t [-], ε_r [-]).
+#include <array>
+#include <cmath>
+
+#include "vfbeam/core/posture_parameters.hpp"
+
+namespace vfbeam {
+
+/// The five muscle activations, each in [0, 1].
+struct Activations {
+  double lca = 0, ia = 0, pca = 0, ct = 0, ta = 0;
+  /// Per tissue in model order; the ligament and the mucosa get 0.
+  std::array<double, kTissues> per_tissue() const { return {lca, ia, pca, ct, ta, 0.0, 0.0}; }
+  /// Throws InvalidInput("--lca", …) etc. for values outside [0, 1] or NaN.
+  void validate() const;
+};
+
+/// How the collision angle θ_col of the arytenoid reaction is found (spec §7.4).
+enum class CollisionSearch {
+  original,     ///< the original capped fixed-step gradient descent (101 updates, μ = 100)
+  closed_form,  ///< the converged angle: ξ02(θ_col) = 1 µm exactly
+};
+
+struct PostureModelOptions {
+  bool collision = true;  ///< LimitCollision switch (spec §7.1)
+  CollisionSearch search = CollisionSearch::original;
+};
+
+template <class S>
+struct JointState {
+  S xi_a, psi_a, theta_a, eps_t, eps_r;
+};
+
+namespace posture {
+
+using std::cos;
+using std::exp;
+using std::sin;
+using std::abs;
+
+/// Passive stress σ_p(ε), spec §3.1 [Pa].
+template <class S>
+S passive_stress(const TissueParameters& t, const S& eps) {
+  if (eps < t.eps1) return S(0.0);
+  S s = -(t.sigma0_Pa / t.eps1) * (eps - t.eps1);
+  if (eps > t.eps2) {
+    const S d = t.B * (eps - t.eps2);
+    s += t.sigma2_Pa * (exp(d) - 1.0 - d);
+  }
+  return s;
+}
+
+/// Active stress at zero strain rate, σ_a = a σ_m max(0, 1 − b (ε − ε_m)²) (spec §3.2, g ≡ 1) [Pa].
+template <class S>
+S active_stress(const TissueParameters& t, double a, const S& eps) {
+  const S f = 1.0 - t.b * (eps - t.eps_m) * (eps - t.eps_m);
+  if (!(f > 0.0) || a == 0.0 || t.sigma_m_Pa == 0.0) return S(0.0);
+  return a * t.sigma_m_Pa * f;
+}
+
+/// Adductory strain ε_a (spec §4, Titze 2006 eq. 3.74).
+template <class S>
+S adductory_strain(const PostureParameters& p, const JointState<S>& q) {
+  return -(1.0 / p.Lg0_m) *
+         (p.y_caj_m * (1.0 - cos(q.theta_a)) - (p.x_caj_m - p.x02_rest_m) * sin(q.theta_a) + q.psi_a);
+}
+
+/// Total VF strain ε_VF = ε_r + ε_t + ε_a.
+template <class S>
+S vf_strain(const PostureParameters& p, const JointState<S>& q) {
+  return q.eps_r + q.eps_t + adductory_strain(p, q);
+}
+
+/// Strain of each tissue (spec §4).
+template <class S>
+std::array<S, kTissues> tissue_strains(const PostureParameters& p, const JointState<S>& q) {
+  std::array<S, kTissues> e;
+  for (int m = 0; m < 3; ++m) e[m] = -p.coef * (p.tissue[m].gamma_m / p.tissue[m].L0_m) * q.theta_a;
+  const double L0_ct = p.tissue[static_cast<int>(Tissue::ct)].L0_m;
+  e[3] = -(p.Lg0_m / L0_ct) * (q.eps_t / p.cos_phi + (p.w_ct_m / p.h_ta_m) * q.eps_r);
+  const S evf = vf_strain(p, q);
+  e[4] = evf;
+  e[5] = evf;
+  e[6] = evf;
+  return e;
+}
+
+/// Vocal-process x coordinate ξ02 (half-width of the glottis at the vocal process) at angle θ [m].
+template <class S>
+S xi02_at(const PostureParameters& p, const S& xi_a, const S& theta) {
+  return p.x_caj_m - (p.x_caj_m - p.x02_rest_m) * cos(theta) + p.y_caj_m * sin(theta) + xi_a;
+}
+
+/// Vocal-process y coordinate ψ02 [m] (spec §9.2).
+template <class S>
+S psi02(const PostureParameters& p, const JointState<S>& q) {
+  return p.y_caj_m * (1.0 - cos(q.theta_a)) - (p.x_caj_m - p.x02_rest_m) * sin(q.theta_a) + q.psi_a -
+         p.Lg0_m * (q.eps_r + q.eps_t);
+}
+
+/// Joint stiffness laws (spec §5).
+template <class S>
+S k_x(const S& xi) {
+  S k = 1.0 + 2e5 * xi * xi;
+  if (abs(xi) > 3e-3) { const S d = abs(xi) - 3e-3; k += 2e13 * d * d * d * d; }
+  return 60.0 * k;
+}
+template <class S>
+S k_y(const S& psi) {
+  S k = 1.0 + 2e5 * psi * psi;
+  if (abs(psi) > 3e-3) { const S d = abs(psi) - 3e-3; k += 2e13 * d * d * d * d; }
+  return 200.0 * k;
+}
+template <class S>
+S kappa(const S& theta) {
+  S k = 1.0 + 10.0 * theta * theta;
+  if (abs(theta) > 0.3) { const S d = abs(theta) - 0.3; k += 1e4 * d * d * d * d; }
+  return 0.005 * k;
+}
+template <class S>
+S k_t(const PostureParameters& p, const S& eps_t, const S& eps_r) {
+  const S dt = p.Lg0_m * eps_t, dr = p.Lg0_m * eps_r;
+  S k2 = 1.0 + 1e6 * dt * dt;
+  if (abs(dt) > 1.5e-3) { const S d = abs(dt) - 1.5e-3; k2 += 2e14 * d * d * d * d; }
+  return 500.0 * (1.0 + (30.0 / (M_PI * p.h_ta_m)) * abs(dr)) * k2;
+}
+template <class S>
+S k_r(const PostureParameters& p, const S& eps_t, const S& eps_r) {
+  const S dt = p.Lg0_m * eps_t, th = p.Lg0_m * eps_r / p.h_ta_m;
+  S k2 = 1.0 + 40.0 * th * th;
+  if (abs(th) > 0.2) { const S d = abs(th) - 0.2; k2 += 2e5 * d * d * d * d; }
+  return 0.05 * (1.0 + 1500.0 * abs(dt)) * k2;
+}
+
+/// Collision angle θ_col (spec §7.4).
+template <class S>
+S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, CollisionSearch search) {
+  constexpr double target = 1e-6;
+  if (search == CollisionSearch::closed_form) {
+    const double R = p.R_caj_m();
+    const double phi0 = std::atan2(p.x_caj_m - p.x02_rest_m, -p.y_caj_m);
+    S arg = (p.x_caj_m + xi_a - target) / R;
+    if (arg > 1.0) arg = S(1.0);
+    if (arg < -1.0) arg = S(-1.0);
+    using std::asin;
+    return asin(arg) - phi0;
+  }
+  S theta = theta_a;
+  for (int n = 0;; ++n) {
+    const S X = xi02_at(p, xi_a, theta);
+    if ((X > 0.0 && X < target) || n > 100) return theta;
+    const S G = 2.0 * (X - target) * ((p.x_caj_m - p.x02_rest_m) * sin(theta) + p.y_caj_m * cos(theta));
+    theta = theta - 100.0 * G;
+  }
+}
+
+/// The arytenoid collision reaction (F_x [N·m as coded], F_y, τ [N·m]), spec §7.2. Zero unless
+/// the collision switch is on and ξ02 ≤ 0.
+template <class S>
+std::array<S, 3> collision_reaction(const PostureParameters& p, const JointState<S>& q,
+                                    const PostureModelOptions& o) {
+  std::array<S, 3> r{S(0.0), S(0.0), S(0.0)};
+  if (!o.collision) return r;
+  if (xi02_at(p, q.xi_a, q.theta_a) > 0.0) return r;
+  const S th_col = collision_angle(p, q.xi_a, q.theta_a, o.search);
+  const double R = p.R_caj_m();
+  const S k_col = 20.0 * kappa(q.theta_a) / R;
+  const S d = q.theta_a - th_col;
+  const S T0 = -k_col * (d + 500.0 * d * d * d);
+  const S rx = -(p.x_caj_m - p.x02_rest_m) * cos(q.theta_a) + p.y_caj_m * sin(q.theta_a);
+  const S ry = -p.y_caj_m * cos(q.theta_a) - (p.x_caj_m - p.x02_rest_m) * sin(q.theta_a);
+  r[0] = T0 * rx;  // units as in the original code (spec §7.2, reproduce as is)
+  r[1] = T0 * ry;
+  r[2] = T0 * R;
+  return r;
+}
+
+/// Static force and moment balance of the joints for tissue forces F [N] (spec §6 without the
+/// inertia and damping terms): (CAJ x [N], CAJ y [N], CAJ rotation [N·m], CTJ rotation [N·m],
+/// CTJ translation [N]).
+template <class S>
+std::array<S, 5> joint_balance(const PostureParameters& p, const JointState<S>& q,
+                               const std::array<S, kTissues>& F, const PostureModelOptions& o) {
+  S sa(0.0), sb(0.0), sg(0.0);
+  for (int m = 0; m < kTissues; ++m) {
+    sa += p.tissue[m].alpha * F[m];
+    sb += p.tissue[m].beta * F[m];
+    if (m != 3) sg += p.tissue[m].gamma_m * F[m];
+  }
+  const auto col = collision_reaction(p, q, o);
+  const S Fp = F[4] + F[5] + F[6];
+  const S Fct = F[3];
+  std::array<S, 5> r;
+  r[0] = sa - k_x(q.xi_a) * q.xi_a + col[0];
+  r[1] = sb - k_y(q.psi_a) * q.psi_a + col[1];
+  r[2] = sg - kappa(q.theta_a) * q.theta_a + col[2];
+  r[3] = p.w_ct_m * Fct - p.h_ta_m * Fp - k_r(p, q.eps_t, q.eps_r) * (p.Lg0_m / p.h_ta_m) * q.eps_r;
+  r[4] = Fct * p.cos_phi - Fp - k_t(p, q.eps_t, q.eps_r) * p.Lg0_m * q.eps_t;
+  return r;
+}
+
+/// Steady-state tissue forces F_m = A_m (σ_p(ε_m) + σ_a(a_m, ε_m)) (Kelvin stresses at rest).
+template <class S>
+std::array<S, kTissues> steady_forces(const PostureParameters& p, const JointState<S>& q,
+                                      const Activations& a) {
+  const auto e = tissue_strains(p, q);
+  const auto act = a.per_tissue();
+  std::array<S, kTissues> F;
+  for (int m = 0; m < kTissues; ++m) {
+    const TissueParameters& t = p.tissue[m];
+    F[m] = t.area_m2 * (passive_stress(t, e[m]) + active_stress(t, act[m], e[m]));
+  }
+  return F;
+}
+
+/// The static residual: joint_balance with the steady-state forces.
+template <class S>
+std::array<S, 5> static_residual(const PostureParameters& p, const JointState<S>& q,
+                                 const Activations& a, const PostureModelOptions& o) {
+  return joint_balance(p, q, steady_forces(p, q, a), o);
+}
+
+}  // namespace posture
+}  // namespace vfbeam

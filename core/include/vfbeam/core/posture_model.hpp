@@ -1,0 +1,57 @@
+#pragma once
+/// \file posture_model.hpp
+/// The posture model as one object: parameters and options, the static residual, the
+/// continuous-time dynamics and the outputs of spec §9.
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "vfbeam/core/posture_equations.hpp"
+#include "vfbeam/core/posture_parameters.hpp"
+
+namespace vfbeam {
+
+/// Outputs of one posture state (spec §9), SI units and radians.
+struct PostureOutputs {
+  double strain = 0, strain_t = 0, strain_r = 0, strain_a = 0;  ///< ε_VF and its parts [-]
+  double theta_g = 0;            ///< θ_G = atan(ξ02 / (Lg0 (1 + ε_VF))), the beam's half-angle [rad]
+  double xi02 = 0, psi02 = 0;    ///< vocal-process coordinates [m]
+  double theta_a = 0, xi_a = 0, psi_a = 0;  ///< arytenoid rotation [rad] and CAJ translation [m]
+  double glottic_angle_deg = 0;  ///< full glottic angle 2 atan(ξ02/Lg) [deg]
+  double pgo_area = 0;           ///< posterior glottal opening area [m²] (spec §9.4)
+  double length = 0;             ///< fold length Lg0 (1 + ε_VF) [m]
+  double strain_ct = 0;          ///< CT strain [-]
+};
+
+/// Continuous-time state of the dynamics (spec §1.2 without the stored accelerations):
+/// [ξ_a, ξ̇_a, ψ_a, ψ̇_a, θ_a, θ̇_a, ε_t, ε̇_t, ε_r, ε̇_r, σ_y,1..7, σ_i,1..7].
+inline constexpr int kPostureStateSize = 24;
+using PostureState = Eigen::Matrix<double, kPostureStateSize, 1>;
+
+class PostureModel {
+public:
+  PostureModel(PostureParameters params, PostureModelOptions options = {});
+
+  const PostureParameters& params() const { return params_; }
+  const PostureModelOptions& options() const { return options_; }
+
+  /// Static residual of the joint balance at q with steady Kelvin stresses (spec §6 at rest).
+  std::array<double, 5> static_residual(const JointState<double>& q, const Activations& a) const;
+  /// Right side of the ODE: dy/dt for state y and activations a. The Kelvin stresses relax with
+  /// zero strain rate (spec §3.2), the joints are driven by F_m = A_m σ_y,m with constant damping
+  /// and the rotational damping switch of §7.3.
+  void dynamics(const PostureState& y, const Activations& a, PostureState& dydt) const;
+  /// Outputs of spec §9 at joint state q.
+  PostureOutputs outputs(const JointState<double>& q) const;
+
+  static JointState<double> joints_of(const PostureState& y);
+  /// The state whose joints are q, at rest, with the steady Kelvin stresses for activations a.
+  PostureState steady_state_of(const JointState<double>& q, const Activations& a) const;
+
+private:
+  PostureParameters params_;
+  PostureModelOptions options_;
+};
+
+}  // namespace vfbeam

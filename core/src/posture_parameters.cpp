@@ -1,0 +1,93 @@
+#include "vfbeam/core/posture_parameters.hpp"
+
+#include <cmath>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+const char* tissue_name(Tissue t) {
+  static const char* names[kTissues] = {"LCA", "IA", "PCA", "CT", "TA", "LIG", "MUC"};
+  return names[static_cast<int>(t)];
+}
+
+double PostureParameters::R_caj_m() const {
+  return std::sqrt(y_caj_m * y_caj_m + (x_caj_m - x02_rest_m) * (x_caj_m - x02_rest_m));
+}
+
+const std::vector<std::string>& posture_set_names() {
+  static const std::vector<std::string> names{"Alzamendi2020", "Titze2006", "Palaparthi2019"};
+  return names;
+}
+
+namespace {
+
+struct Fixed {  // spec §3.4: L0 [mm], A [mm²], ε_m, b, ε̇max, τ_i, τ_p, τ_s, α, β, γ [mm]
+  double L0, A, eps_m, b, epsdot, ti, tp, ts, alpha, beta, gamma;
+};
+constexpr Fixed kFixed[kTissues] = {
+    {14.4, 21.2, 0.4, 2.37, 4.0, 0.010, 0.100, 0.060, -0.198, 0.886, 3.915},   // LCA
+    {9.3, 12.2, 0.4, 1.25, 4.0, 0.010, 0.100, 0.060, -0.697, -0.644, -3.30},   // IA
+    {15.0, 34.4, 0.4, 1.86, 4.0, 0.010, 0.100, 0.060, -0.1, -0.95, -5.49},     // PCA
+    {13.8, 73.8, 0.0, 2.4, 2.2, 0.010, 0.100, 0.080, 0, 0, 0},                 // CT
+    {17.3, 40.9, 0.2, 1.07, 6.0, 0.010, 0.100, 0.060, 0.015, 0.990, 0.8},      // TA
+    {17.3, 6.1, 1.0, 1.0, 1.0, 0.010, 0.100, 0.080, 0, 0, 0},                  // LIG
+    {17.3, 5.0, 1.0, 1.0, 1.0, 0.010, 0.100, 0.060, 0, 0, 0},                  // MUC
+};
+
+struct Passive {  // spec §3.5: σ0 [kPa], σ2 [kPa], ε1, ε2, B, σ_m [kPa]
+  double s0, s2, e1, e2, B, sm;
+};
+constexpr Passive kAlzamendi2020[kTissues] = {
+    {3.0, 59.0, -0.5, -0.06, 4.0, 100}, {2.0, 30.0, -0.5, -0.06, 3.5, 100},
+    {5.0, 55.0, -0.5, -0.05, 5.3, 100}, {2.2, 5.0, -0.5, 0.0, 7.0, 300},
+    {1.0, 1.5, -0.5, -0.05, 6.5, 150},  {0.5, 1.4, -0.5, -0.3, 13.0, 0},
+    {0.5, 20.0, -0.5, -0.3, 4.4, 0}};
+constexpr Passive kTitze2006[kTissues] = {
+    {3.0, 59.0, -0.5, 0.05, 4.0, 100}, {2.0, 30.0, -0.5, 0.0, 3.5, 100},
+    {5.0, 55.0, -0.5, 0.1, 5.3, 100},  {2.2, 5.0, -0.5, -0.06, 7.0, 90},
+    {1.0, 1.5, -0.5, -0.05, 6.5, 105}, {1.0, 1.4, -0.5, 0.0, 17.0, 0},
+    {1.0, 9.0, -0.5, -0.35, 4.4, 0}};
+constexpr Passive kPalaparthi2019[kTissues] = {
+    {3.0, 59.0, -0.9, 0.05, 4.0, 140}, {2.0, 30.0, -0.9, 0.0, 3.5, 140},
+    {5.0, 55.0, -0.9, 0.1, 5.3, 100},  {2.2, 5.0, -0.9, -0.06, 7.0, 400},
+    {2.0, 1.5, -0.9, -0.5, 6.5, 180},  {2.0, 0.15, -0.9, -0.5, 12.8, 0},
+    {0.2, 1.5, -0.9, -0.2, 6.5, 0}};
+
+}  // namespace
+
+PostureParameters posture_parameter_set(const std::string& name) {
+  const Passive* set = nullptr;
+  if (name == "Alzamendi2020") set = kAlzamendi2020;
+  else if (name == "Titze2006") set = kTitze2006;
+  else if (name == "Palaparthi2019") set = kPalaparthi2019;
+  else throw InvalidInput("--set", "'" + name + "'", "{Alzamendi2020, Titze2006, Palaparthi2019}");
+  PostureParameters p;
+  p.set_name = name;
+  for (int m = 0; m < kTissues; ++m) {
+    const Fixed& f = kFixed[m];
+    const Passive& s = set[m];
+    TissueParameters& t = p.tissue[m];
+    t.L0_m = f.L0 * 1e-3;
+    t.area_m2 = f.A * 1e-6;
+    t.eps_m = f.eps_m;
+    t.b = f.b;
+    t.eps_dot_max = f.epsdot;
+    t.tau_i_s = f.ti;
+    t.tau_p_s = f.tp;
+    t.tau_s_s = f.ts;
+    t.alpha = f.alpha;
+    t.beta = f.beta;
+    t.gamma_m = f.gamma * 1e-3;
+    t.sigma0_Pa = s.s0 * 1e3;
+    t.sigma2_Pa = s.s2 * 1e3;
+    t.eps1 = s.e1;
+    t.eps2 = s.e2;
+    t.B = s.B;
+    t.sigma_m_Pa = s.sm * 1e3;
+  }
+  p.Lg0_m = p.tissue[static_cast<int>(Tissue::ta)].L0_m;  // the constructor's overwrite (§2)
+  return p;
+}
+
+}  // namespace vfbeam

@@ -3,6 +3,7 @@ add_library(vfbeam_cli
   lib/src/output_file.cpp
   lib/src/number_parse.cpp
   lib/src/beam_run.cpp
+  lib/src/posture_run.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)

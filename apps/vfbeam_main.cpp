@@ -12,6 +12,7 @@
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/parameter_file.hpp"
+#include "vfbeam/cli/posture_run.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace {
@@ -37,8 +38,72 @@ struct BeamArgs {
   std::string strain, theta_g, a_ta, elements = "100", anterior = "full",
       closure_threshold = "1e-4", params, format = "json", output, max_newton = "60",
       tolerance = "1e-9";
+  std::string theta0, set = "Alzamendi2020";
   bool allow_unconverged = false;
 };
+
+/// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
+double parse_theta0(const std::string& text, const std::string& set) {
+  if (text == "posture") return posture_rest_theta_g(set);
+  return parse_number_in("--theta0", text, -1.5, 1.5);
+}
+
+struct PostureArgs {
+  std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0", set = "Alzamendi2020",
+              method = "static", collision = "on", search = "original", format = "json",
+              trajectory, trajectory_interval = "0.001", output;
+};
+
+PostureRunInput posture_input(const PostureArgs& a) {
+  PostureRunInput in;
+  in.activations.lca = parse_number_in("--lca", a.lca, 0.0, 1.0);
+  in.activations.ia = parse_number_in("--ia", a.ia, 0.0, 1.0);
+  in.activations.pca = parse_number_in("--pca", a.pca, 0.0, 1.0);
+  in.activations.ct = parse_number_in("--ct", a.ct, 0.0, 1.0);
+  in.activations.ta = parse_number_in("--ta", a.ta, 0.0, 1.0);
+  posture_parameter_set(a.set);  // validates the name
+  in.set = a.set;
+  if (a.method == "static") in.method = PostureMethod::static_solve;
+  else if (a.method == "dynamic") in.method = PostureMethod::dynamic;
+  else throw InvalidInput("--method", "'" + a.method + "'", "{static, dynamic}");
+  if (a.collision == "on") in.model.collision = true;
+  else if (a.collision == "off") in.model.collision = false;
+  else throw InvalidInput("--collision", "'" + a.collision + "'", "{on, off}");
+  if (a.search == "original") in.model.search = CollisionSearch::original;
+  else if (a.search == "closed-form") in.model.search = CollisionSearch::closed_form;
+  else throw InvalidInput("--collision-search", "'" + a.search + "'", "{original, closed-form}");
+  return in;
+}
+
+int run_posture_command(const PostureArgs& a) {
+  PostureRunInput in = posture_input(a);
+  if (a.format != "json" && a.format != "csv")
+    throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
+  if (!a.trajectory.empty()) {
+    if (in.method != PostureMethod::dynamic)
+      throw InvalidInput("--trajectory", "needs --method dynamic (the static solve has no time history)");
+    in.relaxation.trajectory_interval_s = parse_number_in("--trajectory-interval", a.trajectory_interval, 1e-5, 1.0);
+  }
+  const PostureRunOutput out = run_posture(in);
+  const bool ok = succeeded(out.status);
+  if (!ok)
+    std::fprintf(stderr, "vfbeam posture: %s (%s); the result below is the last state\n",
+                 to_string(out.status), out.message.c_str());
+  std::string text;
+  if (a.format == "json") {
+    text = posture_summary_json(in, out).dump(2) + "\n";
+  } else {
+    text = "status,set,method," + posture_outputs_csv_header() + "\n" + to_string(out.status) + "," +
+           in.set + "," + to_string(in.method) + "," + posture_outputs_csv_row(out.outputs) + "\n";
+  }
+  if (!a.trajectory.empty()) {
+    std::string csv = "t," + posture_outputs_csv_header() + "\n";
+    for (const auto& p : out.trajectory) csv += format_double(p.t_s) + "," + posture_outputs_csv_row(p.outputs) + "\n";
+    write_file_atomically(a.trajectory, csv);
+  }
+  emit(a.output, text);
+  return ok ? 0 : kExitNotConverged;
+}
 
 int run_beam_command(const BeamArgs& a) {
   BeamRunInput in;
@@ -54,6 +119,7 @@ int run_beam_command(const BeamArgs& a) {
   else if (a.anterior == "simplified") in.anterior = AnteriorCondition::simplified;
   else throw InvalidInput("--anterior", "'" + a.anterior + "'", "{full, simplified}");
   in.pattern.closure_threshold_m = parse_number_in("--closure-threshold", a.closure_threshold, 0.0, 1.0);
+  if (!a.theta0.empty()) in.params.theta0_rad = parse_theta0(a.theta0, a.set);
   in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
   in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
   if (a.format != "json" && a.format != "csv")
@@ -97,6 +163,25 @@ int main(int argc, char** argv) {
   beam_cmd->add_option("--tolerance", beam.tolerance, "relative residual tolerance (default 1e-9)");
   beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
 
+  beam_cmd->add_option("--theta0", beam.theta0, "rest half-angle theta0 [rad], or 'posture' for the rest angle of --set (default: the parameter file's, 0.2540)");
+  beam_cmd->add_option("--set", beam.set, "posture parameter set for --theta0 posture (default Alzamendi2020)");
+
+  PostureArgs posture;
+  CLI::App* posture_cmd = app.add_subcommand("posture", "Posture model: five muscle activations to strain and glottal angle");
+  posture_cmd->add_option("--lca", posture.lca, "LCA activation in [0, 1] (default 0)");
+  posture_cmd->add_option("--ia", posture.ia, "IA activation in [0, 1] (default 0)");
+  posture_cmd->add_option("--pca", posture.pca, "PCA activation in [0, 1] (default 0)");
+  posture_cmd->add_option("--ct", posture.ct, "CT activation in [0, 1] (default 0)");
+  posture_cmd->add_option("--ta", posture.ta, "TA activation in [0, 1] (default 0)");
+  posture_cmd->add_option("--set", posture.set, "parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+  posture_cmd->add_option("--method", posture.method, "static (Newton on the equilibrium) | dynamic (odeint relaxation)");
+  posture_cmd->add_option("--collision", posture.collision, "arytenoid collision: on | off (default on)");
+  posture_cmd->add_option("--collision-search", posture.search, "collision angle: original (capped gradient descent) | closed-form");
+  posture_cmd->add_option("--format", posture.format, "json | csv (default json)");
+  posture_cmd->add_option("--trajectory", posture.trajectory, "with --method dynamic: write the time history to FILE.csv");
+  posture_cmd->add_option("--trajectory-interval", posture.trajectory_interval, "sampling interval of --trajectory [s] (default 0.001)");
+  posture_cmd->add_option("-o,--output", posture.output, "write the result to FILE (whole or not at all)");
+
   std::string params_out;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
   params_cmd->add_option("-o,--output", params_out, "write to FILE instead of stdout");
@@ -110,6 +195,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*beam_cmd) return run_beam_command(beam);
+    if (*posture_cmd) return run_posture_command(posture);
     if (*params_cmd) {
       emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");
       return 0;

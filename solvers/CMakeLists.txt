@@ -7,6 +7,8 @@ add_library(vfbeam_solvers
   src/beam_solver.cpp
   src/beam_solution.cpp
   src/posture_static_solver.cpp
+  src/posture_relaxation.cpp
+  src/posture_fixed_step.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

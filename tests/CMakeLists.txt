@@ -22,10 +22,12 @@ endfunction()
 
 vfbeam_add_test_suite(core_tests
   SOURCES core/layer_law_test.cpp core/section_test.cpp core/glottal_pattern_test.cpp
+          core/posture_equations_test.cpp
   LIBS vfbeam::core)
 vfbeam_add_test_suite(solvers_tests
   SOURCES solvers/cubic_test.cpp solvers/linear_solvers_test.cpp solvers/hermite_beam_test.cpp
           solvers/beam_solver_test.cpp solvers/beam_reference_test.cpp
+          solvers/posture_test.cpp
   LIBS vfbeam::solvers)
 vfbeam_add_test_suite(apps_tests
   SOURCES apps/cli_test.cpp apps/parameter_file_test.cpp

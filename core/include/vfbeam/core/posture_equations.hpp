@@ -152,10 +152,12 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
     return asin(arg) - phi0;
   }
   S theta = theta_a;
+  const double c = p.x_caj_m - p.x02_rest_m;
   for (int n = 0;; ++n) {
-    const S X = xi02_at(p, xi_a, theta);
+    const S st = sin(theta), ct = cos(theta);  // one sin/cos pair per update (the compiler fuses them)
+    const S X = p.x_caj_m - c * ct + p.y_caj_m * st + xi_a;  // ξ02(θ), as xi02_at
     if ((X > 0.0 && X < target) || n > 100) return theta;
-    const S G = 2.0 * (X - target) * ((p.x_caj_m - p.x02_rest_m) * sin(theta) + p.y_caj_m * cos(theta));
+    const S G = 2.0 * (X - target) * (c * st + p.y_caj_m * ct);
     theta = theta - 100.0 * G;
   }
 }

@@ -1,0 +1,50 @@
+#pragma once
+/// \file posture_run.hpp
+/// One posture run as the command line sees it.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/solvers/posture_relaxation.hpp"
+#include "vfbeam/solvers/posture_static_solver.hpp"
+
+namespace vfbeam::cli {
+
+enum class PostureMethod { static_solve, dynamic };
+
+struct PostureRunInput {
+  Activations activations;
+  std::string set = "Alzamendi2020";
+  PostureMethod method = PostureMethod::static_solve;
+  PostureModelOptions model;
+  PostureStaticOptions static_options;
+  PostureRelaxationOptions relaxation;
+};
+
+struct PostureRunOutput {
+  SolverStatus status = SolverStatus::max_iterations;
+  std::string message;
+  int iterations = 0;           ///< Newton iterations (static) or accepted steps (dynamic)
+  double residual_norm_N = 0;   ///< scaled joint-balance residual at the result [N]
+  double t_final_s = 0;         ///< dynamic only
+  PostureOutputs outputs;
+  JointState<double> q{};
+  std::vector<PostureTrajectoryPoint> trajectory;
+};
+
+/// Static: Newton from rest, and when that fails the relaxation followed by Newton.
+/// Dynamic: odeint relaxation from the all-zero state.
+PostureRunOutput run_posture(const PostureRunInput& in);
+
+/// The rest half-angle θ_G of a parameter set (all activations 0), static solve [rad].
+double posture_rest_theta_g(const std::string& set);
+
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out);
+/// The JSON keys of the outputs, in order (CSV header of --format csv and the trajectory).
+std::string posture_outputs_csv_header();
+std::string posture_outputs_csv_row(const PostureOutputs& o);
+
+const char* to_string(PostureMethod m);
+
+}  // namespace vfbeam::cli

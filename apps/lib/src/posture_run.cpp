@@ -1,0 +1,94 @@
+#include "vfbeam/cli/posture_run.hpp"
+
+#include "vfbeam/cli/beam_run.hpp"
+
+namespace vfbeam::cli {
+
+const char* to_string(PostureMethod m) { return m == PostureMethod::dynamic ? "dynamic" : "static"; }
+
+PostureRunOutput run_posture(const PostureRunInput& in) {
+  in.activations.validate();
+  const PostureModel model(posture_parameter_set(in.set), in.model);
+  PostureRunOutput out;
+  if (in.method == PostureMethod::static_solve) {
+    PostureStaticResult r = solve_posture_static(model, in.activations, in.static_options);
+    if (!succeeded(r.status)) {
+      // Safeguard: relax the dynamics and polish the relaxed state with Newton.
+      const PostureRelaxationResult rel = relax_posture(model, in.activations, in.relaxation);
+      const PostureStaticResult polished = solve_posture_static(model, in.activations, in.static_options, &rel.q);
+      if (succeeded(polished.status)) r = polished;
+    }
+    out.status = r.status;
+    out.message = r.message;
+    out.iterations = r.iterations;
+    out.residual_norm_N = r.residual_norm_N;
+    out.q = r.q;
+    out.outputs = r.outputs;
+  } else {
+    PostureRelaxationResult r = relax_posture(model, in.activations, in.relaxation);
+    out.status = r.status;
+    out.message = r.message;
+    out.iterations = static_cast<int>(r.steps);
+    out.t_final_s = r.t_final_s;
+    out.q = r.q;
+    out.outputs = r.outputs;
+    out.trajectory = std::move(r.trajectory);
+    const auto res = model.static_residual(r.q, in.activations);
+    const auto D = posture_residual_scale(model.params());
+    double m = 0;
+    for (int i = 0; i < 5; ++i) m = std::max(m, std::abs(D[i] * res[i]));
+    out.residual_norm_N = m;
+  }
+  return out;
+}
+
+double posture_rest_theta_g(const std::string& set) {
+  PostureRunInput in;
+  in.set = set;
+  const PostureRunOutput out = run_posture(in);
+  if (!succeeded(out.status))
+    throw std::runtime_error("the rest posture of set " + set + " did not converge: " + out.message);
+  return out.outputs.theta_g;
+}
+
+namespace {
+const char* kOutputKeys[] = {"strain", "strain_t", "strain_r", "strain_a", "theta_g", "xi02", "psi02",
+                             "theta_a", "xi_a", "psi_a", "glottic_angle_deg", "pgo_area", "length"};
+std::array<double, 13> output_values(const PostureOutputs& o) {
+  return {o.strain, o.strain_t, o.strain_r, o.strain_a, o.theta_g, o.xi02, o.psi02,
+          o.theta_a, o.xi_a, o.psi_a, o.glottic_angle_deg, o.pgo_area, o.length};
+}
+}  // namespace
+
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out) {
+  nlohmann::json j;
+  j["status"] = to_string(out.status);
+  j["message"] = out.message;
+  j["set"] = in.set;
+  j["method"] = to_string(in.method);
+  j["collision"] = in.model.collision ? "on" : "off";
+  j["collision_search"] = in.model.search == CollisionSearch::original ? "original" : "closed-form";
+  j["activations"] = {{"lca", in.activations.lca}, {"ia", in.activations.ia}, {"pca", in.activations.pca},
+                      {"ct", in.activations.ct}, {"ta", in.activations.ta}};
+  const auto v = output_values(out.outputs);
+  for (std::size_t k = 0; k < v.size(); ++k) j[kOutputKeys[k]] = v[k];
+  j["strain_ct"] = out.outputs.strain_ct;
+  j["iterations"] = out.iterations;
+  j["residual_norm"] = out.residual_norm_N;
+  if (in.method == PostureMethod::dynamic) j["t_final"] = out.t_final_s;
+  return j;
+}
+
+std::string posture_outputs_csv_header() {
+  std::string h;
+  for (const char* k : kOutputKeys) h += std::string(h.empty() ? "" : ",") + k;
+  return h;
+}
+
+std::string posture_outputs_csv_row(const PostureOutputs& o) {
+  std::string row;
+  for (double v : output_values(o)) row += (row.empty() ? "" : ",") + format_double(v);
+  return row;
+}
+
+}  // namespace vfbeam::cli

@@ -1,0 +1,70 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "vfbeam/core/posture_model.hpp"
+
+using namespace vfbeam;
+
+TEST_CASE("passive law: zero below eps1, linear, then exponential with a C1 join", "[core]") {
+  const PostureParameters p = posture_parameter_set("Alzamendi2020");
+  const TissueParameters& ta = p[Tissue::ta];
+  CHECK(posture::passive_stress(ta, ta.eps1 - 0.01) == 0.0);
+  CHECK(posture::passive_stress(ta, 0.0) == Approx(-(ta.sigma0_Pa / ta.eps1) * (0.0 - ta.eps1) +
+                                                    ta.sigma2_Pa * (std::exp(ta.B * 0.05) - 1 - ta.B * 0.05)));
+  const double h = 1e-7;
+  const double left = (posture::passive_stress(ta, ta.eps2) - posture::passive_stress(ta, ta.eps2 - h)) / h;
+  const double right = (posture::passive_stress(ta, ta.eps2 + h) - posture::passive_stress(ta, ta.eps2)) / h;
+  CHECK(left == Approx(right).epsilon(1e-4));
+}
+
+TEST_CASE("active law vanishes outside its parabola and for passive tissues", "[core]") {
+  const PostureParameters p = posture_parameter_set("Alzamendi2020");
+  const TissueParameters& lca = p[Tissue::lca];
+  CHECK(posture::active_stress(lca, 1.0, lca.eps_m) == Approx(lca.sigma_m_Pa));
+  CHECK(posture::active_stress(lca, 1.0, lca.eps_m + 1.0) == 0.0);
+  CHECK(posture::active_stress(p[Tissue::lig], 1.0, 0.0) == 0.0);
+}
+
+TEST_CASE("geometry: rest vocal process, R_CAJ and the fold length identity", "[core]") {
+  const PostureModel m(posture_parameter_set("Alzamendi2020"));
+  const JointState<double> zero{0, 0, 0, 0, 0};
+  const PostureOutputs o = m.outputs(zero);
+  CHECK(o.xi02 == Approx(4.0e-3));
+  CHECK(m.params().R_caj_m() == Approx(0.011799153).epsilon(1e-7));
+  const JointState<double> q{-1e-3, 2e-4, 0.08, 0.02, 0.05};
+  const PostureOutputs oq = m.outputs(q);
+  // Lg0 − ψ02 = Lg0 (1 + ε_VF) (spec §9.2).
+  CHECK(m.params().Lg0_m - oq.psi02 == Approx(oq.length).epsilon(1e-12));
+  // The LCA/IA/PCA strains are −0.7 γ/L0 θ_a (spec §4 numbers).
+  const auto e = posture::tissue_strains(m.params(), q);
+  CHECK(e[0] == Approx(-0.190313 * 0.08).epsilon(1e-5));
+  CHECK(e[1] == Approx(0.248387 * 0.08).epsilon(1e-5));
+  CHECK(e[2] == Approx(0.2562 * 0.08).epsilon(1e-5));
+}
+
+TEST_CASE("PGO area: trapezoid and the documented negative-product quirk", "[core]") {
+  const PostureModel m(posture_parameter_set("Alzamendi2020"));
+  // Open posture: width and length positive.
+  const PostureOutputs open = m.outputs({0, 0, -0.1, 0, 0});
+  CHECK(open.pgo_area > 0);
+  CHECK(open.pgo_area == Approx((open.xi02 + 3e-3) * (open.psi02 + 2e-3)).epsilon(1e-3));
+  // Width negative and ψ02 behind the posterior wall: the original's max(0, ·) of a positive
+  // product of two negative factors (spec §9.4 edge case, reproduced).
+  const PostureOutputs quirk = m.outputs({-8e-3, -5e-3, 0.0, 0.0, 0.0});
+  CHECK(quirk.xi02 + 3e-3 + quirk.xi_a < 0);
+  CHECK(quirk.psi02 < -2e-3);
+  CHECK(quirk.pgo_area > 0);
+}
+
+TEST_CASE("collision search: the original loop stops on its cap; the closed form is converged", "[core]") {
+  const PostureParameters p = posture_parameter_set("Alzamendi2020");
+  const double xi_a = -3.33e-3, theta_a = 0.08;
+  const double th_orig = posture::collision_angle(p, xi_a, theta_a, CollisionSearch::original);
+  const double th_exact = posture::collision_angle(p, xi_a, theta_a, CollisionSearch::closed_form);
+  CHECK(posture::xi02_at(p, xi_a, th_exact) == Approx(1e-6).epsilon(1e-9));
+  CHECK(th_exact == Approx(0.068).margin(2e-3));  // spec §7.4
+  // The capped descent moves toward the root but does not reach it.
+  CHECK(std::abs(th_orig - th_exact) < std::abs(theta_a - th_exact));
+  CHECK(std::abs(th_orig - th_exact) > 1e-6);
+  CHECK(posture::collision_angle(p, 0.0, 0.2, CollisionSearch::closed_form) == Approx(0.484143).epsilon(1e-5));
+}

@@ -2,3 +2,5 @@
 #   ./bench/beam_bench --benchmark_min_time=0.05
 add_executable(beam_bench beam_bench.cpp)
 target_link_libraries(beam_bench PRIVATE vfbeam::solvers benchmark::benchmark vfbeam_project_options)
+add_executable(posture_bench posture_bench.cpp)
+target_link_libraries(posture_bench PRIVATE vfbeam::solvers benchmark::benchmark vfbeam_project_options)

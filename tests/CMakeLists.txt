@@ -30,6 +30,6 @@ vfbeam_add_test_suite(solvers_tests
           solvers/posture_test.cpp
   LIBS vfbeam::solvers)
 vfbeam_add_test_suite(apps_tests
-  SOURCES apps/cli_test.cpp apps/parameter_file_test.cpp
+  SOURCES apps/cli_test.cpp apps/parameter_file_test.cpp apps/posture_cli_test.cpp
   LIBS vfbeam::cli)
 add_dependencies(apps_tests vfbeam)

@@ -33,3 +33,6 @@ vfbeam_add_test_suite(apps_tests
   SOURCES apps/cli_test.cpp apps/parameter_file_test.cpp apps/posture_cli_test.cpp
   LIBS vfbeam::cli)
 add_dependencies(apps_tests vfbeam)
+vfbeam_add_test_suite(continuation_tests
+  SOURCES continuation/engine_test.cpp
+  LIBS vfbeam::continuation)

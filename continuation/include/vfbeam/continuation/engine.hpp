@@ -1,0 +1,116 @@
+#pragma once
+/// \file engine.hpp
+/// Pseudo-arclength continuation of F(x, λ) = 0 (Keller): tangent or secant predictor, Newton
+/// corrector on the bordered system solved by block elimination with the problem's own
+/// factorisation (one step of iterative refinement; a sparse LU of the bordered matrix as the
+/// fallback), step-size control on the Newton count and the tangent angle, fold detection
+/// (sign change of the λ component of the tangent) and location, user events located by
+/// bisection or the Illinois method, output exactly at requested λ values, stop rules and a
+/// record of every point.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vfbeam/continuation/problem.hpp"
+
+namespace vfbeam::continuation {
+
+struct Options {
+  double lambda_min = 0.0, lambda_max = 1.0;  ///< the run stops when λ leaves this interval
+  double initial_step = 0.05;    ///< arclength step h0
+  double min_step = 1e-7;        ///< smallest step before giving up
+  double max_step = 0.1;         ///< largest step
+  int max_points = 10000;        ///< stop after this many branch points
+  double max_arclength = 1e9;    ///< stop after this arclength
+  int max_corrector_iterations = 12;
+  int target_corrector_iterations = 4;  ///< grow the step below half of this, shrink above
+  double corrector_tol = 1e-9;   ///< Problem::residual_norm at convergence
+  double max_tangent_angle_rad = 0.5;   ///< reject steps that turn the tangent more than this
+  double event_tol = 1e-6;       ///< events and folds are located to this in λ
+  bool secant_predictor = false; ///< secant instead of tangent predictor (after two points)
+  std::vector<double> output_at; ///< λ values at which a point is computed exactly
+  int direction = +1;            ///< initial direction of λ: +1 increasing, −1 decreasing
+  void validate() const;         ///< throws std::invalid_argument naming the field
+};
+
+enum class PointKind { regular, start, requested, fold, event, end };
+const char* to_string(PointKind k);
+
+struct Point {
+  double s = 0;           ///< arclength from the start
+  double lambda = 0;
+  Eigen::VectorXd x;
+  double tangent_lambda = 0;  ///< λ component of the unit tangent
+  int corrector_iterations = 0;
+  double residual_norm = 0;
+  PointKind kind = PointKind::regular;
+  std::string label;      ///< for events: the event's name
+};
+
+/// A continuous event: located where g changes sign.
+struct ContinuousEvent {
+  std::string name;
+  std::function<double(const Eigen::VectorXd& x, double lambda)> g;
+};
+/// A discrete event: located where the label changes (bisection).
+struct LabelEvent {
+  std::string name;
+  std::function<int(const Eigen::VectorXd& x, double lambda)> label;
+};
+
+enum class Status {
+  finished,          ///< λ reached the end of its interval
+  max_points,        ///< point limit
+  max_arclength,     ///< arclength limit
+  step_too_small,    ///< the corrector failed at the smallest step
+  stopped_by_callback,
+  start_failed,      ///< the start point did not converge
+};
+const char* to_string(Status s);
+
+struct Result {
+  Status status = Status::finished;
+  std::string message;
+  std::vector<Point> points;      ///< every accepted point, in order (including special ones)
+  int corrector_failures = 0;     ///< rejected steps
+  int fallback_solves = 0;        ///< bordered solves that used the sparse-LU fallback
+  int linear_solves = 0;
+  double seconds = 0;
+};
+
+/// Called after every accepted point; return false to stop.
+using Callback = std::function<bool(const Point&)>;
+
+class Engine {
+public:
+  explicit Engine(Options options);
+  void add_event(ContinuousEvent e) { continuous_.push_back(std::move(e)); }
+  void add_event(LabelEvent e) { labels_.push_back(std::move(e)); }
+
+  /// Continue from an approximate solution (x0, λ0): x0 is first corrected at fixed λ0.
+  Result run(Problem& problem, const Eigen::VectorXd& x0, double lambda0, const Callback& cb = {});
+
+  /// Unit tangent at a converged point (x, λ), oriented to have a positive product with
+  /// `reference` (a previous tangent, or (0, ±1) for the first point). Exposed for tests.
+  bool tangent(Problem& problem, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
+               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda);
+
+private:
+  Options o_;
+  std::vector<ContinuousEvent> continuous_;
+  std::vector<LabelEvent> labels_;
+  Eigen::VectorXd w_;
+  int fallback_solves_ = 0, linear_solves_ = 0;
+
+  double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
+  /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination
+  /// when F_x was factorised, else the sparse-LU fallback).
+  bool bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c, double d,
+                      const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl);
+  /// Newton on F = 0 with the constraint cᵀ(x − x_p) + d(λ − λ_p) = 0 (c = W²t_x, d = t_λ),
+  /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
+  int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
+              const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm);
+};
+
+}  // namespace vfbeam::continuation

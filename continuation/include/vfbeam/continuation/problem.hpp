@@ -1,0 +1,34 @@
+#pragma once
+/// \file problem.hpp
+/// What the continuation engine needs from a problem F(x, λ) = 0, x ∈ ℝⁿ, λ ∈ ℝ. The engine
+/// knows nothing else about it.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace vfbeam::continuation {
+
+class Problem {
+public:
+  virtual ~Problem() = default;
+
+  /// Number of unknowns n.
+  virtual int size() const = 0;
+  /// F(x, λ).
+  virtual void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) = 0;
+  /// Dimensionless size of a residual for the convergence test (e.g. a scaled, relative norm).
+  virtual double residual_norm(const Eigen::VectorXd& F) const { return F.norm(); }
+  /// Assemble and factorise F_x at (x, λ); false when F_x is singular or cannot be factorised
+  /// (jacobian() and parameter_derivative() must still work after a false return).
+  virtual bool linearize(const Eigen::VectorXd& x, double lambda) = 0;
+  /// F_λ at the linearisation point.
+  virtual void parameter_derivative(Eigen::VectorXd& F_lambda) = 0;
+  /// y = F_x⁻¹ b with the last successful linearisation.
+  virtual void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) = 0;
+  /// The sparse Jacobian F_x at the linearisation point (used by the fallback solve of the
+  /// bordered system). Return false when not available.
+  virtual bool jacobian(Eigen::SparseMatrix<double>& F_x) { (void)F_x; return false; }
+  /// Positive weights w of the arclength norm ‖(x, λ)‖² = Σ (w_i x_i)² + λ²; ones by default.
+  virtual Eigen::VectorXd weights() const { return Eigen::VectorXd::Ones(size()); }
+};
+
+}  // namespace vfbeam::continuation

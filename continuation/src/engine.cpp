@@ -1,0 +1,400 @@
+#include "vfbeam/continuation/engine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/SparseLU>
+
+namespace vfbeam::continuation {
+
+const char* to_string(PointKind k) {
+  switch (k) {
+    case PointKind::regular: return "regular";
+    case PointKind::start: return "start";
+    case PointKind::requested: return "requested";
+    case PointKind::fold: return "fold";
+    case PointKind::event: return "event";
+    case PointKind::end: return "end";
+  }
+  return "?";
+}
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::finished: return "finished";
+    case Status::max_points: return "max_points";
+    case Status::max_arclength: return "max_arclength";
+    case Status::step_too_small: return "step_too_small";
+    case Status::stopped_by_callback: return "stopped_by_callback";
+    case Status::start_failed: return "start_failed";
+  }
+  return "?";
+}
+
+void Options::validate() const {
+  auto req = [](bool ok, const char* field) {
+    if (!ok) throw std::invalid_argument(std::string("continuation option ") + field + " is out of range");
+  };
+  req(std::isfinite(lambda_min) && std::isfinite(lambda_max) && lambda_min < lambda_max, "lambda_min/lambda_max");
+  req(min_step > 0 && max_step >= min_step && initial_step >= min_step && initial_step <= max_step,
+      "initial_step/min_step/max_step");
+  req(max_points >= 1, "max_points");
+  req(max_arclength > 0, "max_arclength");
+  req(max_corrector_iterations >= 1, "max_corrector_iterations");
+  req(target_corrector_iterations >= 1, "target_corrector_iterations");
+  req(corrector_tol > 0, "corrector_tol");
+  req(max_tangent_angle_rad > 0 && max_tangent_angle_rad <= M_PI, "max_tangent_angle_rad");
+  req(event_tol > 0, "event_tol");
+  req(direction == 1 || direction == -1, "direction");
+  for (double l : output_at) req(std::isfinite(l), "output_at");
+}
+
+Engine::Engine(Options options) : o_(std::move(options)) {
+  o_.validate();
+  std::sort(o_.output_at.begin(), o_.output_at.end());
+}
+
+double Engine::wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const {
+  return (w_.array().square() * ax.array() * bx.array()).sum() + al * bl;
+}
+
+bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
+                            double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl) {
+  Eigen::VectorXd a, b;
+  double denom = 0.0, scale = 0.0;
+  if (factored) {
+    p.solve(Fl, a);
+    p.solve(r, b);
+    linear_solves_ += 2;
+    denom = d - c.dot(a);
+    scale = std::abs(d) + c.cwiseAbs().dot(a.cwiseAbs());
+  }
+  const bool ok = factored && a.allFinite() && b.allFinite() && std::abs(denom) > 1e-12 * scale;
+  if (ok) {
+    dl = (rho - c.dot(b)) / denom;
+    dx = b - a * dl;
+    if (std::abs(denom) > 1e-6 * scale) return dx.allFinite();
+    // Moderately ill-conditioned: one step of iterative refinement with the true matrix.
+    Eigen::SparseMatrix<double> J;
+    if (!p.jacobian(J)) return dx.allFinite();
+    const Eigen::VectorXd r1 = r - (J * dx + Fl * dl);
+    const double rho1 = rho - (c.dot(dx) + d * dl);
+    Eigen::VectorXd b1;
+    p.solve(r1, b1);
+    ++linear_solves_;
+    const double dl1 = (rho1 - c.dot(b1)) / denom;
+    dx += b1 - a * dl1;
+    dl += dl1;
+    return dx.allFinite();
+  }
+  // Fallback: sparse LU of the whole bordered matrix.
+  Eigen::SparseMatrix<double> J;
+  if (!p.jacobian(J)) return false;
+  const int n = static_cast<int>(J.rows());
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(J.nonZeros() + 2 * n + 1);
+  for (int k = 0; k < J.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+  for (int i = 0; i < n; ++i) {
+    if (Fl[i] != 0.0) t.emplace_back(i, n, Fl[i]);
+    if (c[i] != 0.0) t.emplace_back(n, i, c[i]);
+  }
+  t.emplace_back(n, n, d);
+  Eigen::SparseMatrix<double> B(n + 1, n + 1);
+  B.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(B);
+  ++fallback_solves_;
+  if (lu.info() != Eigen::Success) return false;
+  Eigen::VectorXd rhs(n + 1);
+  rhs << r, rho;
+  const Eigen::VectorXd z = lu.solve(rhs);
+  if (!z.allFinite()) return false;
+  dx = z.head(n);
+  dl = z[n];
+  return true;
+}
+
+int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
+                    const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm) {
+  const Eigen::VectorXd c = (w_.array().square() * tx.array()).matrix();
+  Eigen::VectorXd F, Fl, dx;
+  for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
+    p.residual(x, lambda, F);
+    rnorm = p.residual_norm(F);
+    if (!std::isfinite(rnorm)) return -1;
+    if (rnorm <= o_.corrector_tol) return k;
+    if (k == o_.max_corrector_iterations) break;
+    const bool factored = p.linearize(x, lambda);
+    if (!factored && fix_lambda) return -1;
+    if (fix_lambda) {
+      p.solve(-F, dx);
+      ++linear_solves_;
+      if (!dx.allFinite()) return -1;
+      x += dx;
+    } else {
+      p.parameter_derivative(Fl);
+      const double N = c.dot(x - xp) + tl * (lambda - lp);
+      double dl = 0.0;
+      if (!bordered_solve(p, factored, Fl, c, tl, -F, -N, dx, dl)) return -1;
+      x += dx;
+      lambda += dl;
+    }
+    if (!x.allFinite() || !std::isfinite(lambda)) return -1;
+  }
+  return -1;
+}
+
+bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
+                     double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda) {
+  if (w_.size() != p.size()) w_ = p.weights();
+  const bool factored = p.linearize(x, lambda);
+  Eigen::VectorXd Fl;
+  p.parameter_derivative(Fl);
+  const Eigen::VectorXd c = (w_.array().square() * ref_x.array()).matrix();
+  if (!bordered_solve(p, factored, Fl, c, ref_lambda, Eigen::VectorXd::Zero(p.size()), 1.0, t_x, t_lambda)) return false;
+  const double nrm = std::sqrt(wdot(t_x, t_lambda, t_x, t_lambda));
+  if (!(nrm > 0) || !std::isfinite(nrm)) return false;
+  t_x /= nrm;
+  t_lambda /= nrm;
+  return true;
+}
+
+namespace {
+
+/// A located special point with its position τ ∈ (0, 1] on the accepted segment.
+struct Special {
+  double tau;
+  Point point;
+};
+
+}  // namespace
+
+Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const Callback& cb) {
+  const auto t_start = std::chrono::steady_clock::now();
+  w_ = p.weights();
+  fallback_solves_ = linear_solves_ = 0;
+  Result res;
+  const int n = p.size();
+  Eigen::VectorXd x = x0;
+  double lambda = lambda0, rn = 0.0;
+  auto finish = [&](Status s, std::string msg) {
+    res.status = s;
+    res.message = std::move(msg);
+    res.fallback_solves = fallback_solves_;
+    res.linear_solves = linear_solves_;
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return res;
+  };
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  int it0 = correct(p, x, lambda, zero, 1.0, x, lambda, true, rn);
+  if (it0 < 0) return finish(Status::start_failed, "the start point did not converge");
+  Eigen::VectorXd tx;
+  double tl = 0.0;
+  if (!tangent(p, x, lambda, zero, static_cast<double>(o_.direction), tx, tl))
+    return finish(Status::start_failed, "no tangent at the start point");
+
+  auto make_point = [&](const Eigen::VectorXd& xx, double ll, double s, double t_l, int its, double r, PointKind k,
+                        std::string label = {}) {
+    Point pt;
+    pt.s = s;
+    pt.lambda = ll;
+    pt.x = xx;
+    pt.tangent_lambda = t_l;
+    pt.corrector_iterations = its;
+    pt.residual_norm = r;
+    pt.kind = k;
+    pt.label = std::move(label);
+    return pt;
+  };
+  const bool start_requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
+                                            [&](double l) { return std::abs(l - lambda) <= 1e-14; });
+  res.points.push_back(make_point(x, lambda, 0.0, tl, it0, rn, PointKind::start, start_requested ? "requested" : ""));
+  if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
+
+  std::vector<int> labels_prev(labels_.size());
+  for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(x, lambda);
+  std::vector<double> g_prev(continuous_.size());
+  for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(x, lambda);
+
+  double h = o_.initial_step, s = 0.0;
+  Eigen::VectorXd x_prev_pt = x;
+  double l_prev_pt = lambda;
+  bool have_prev = false;
+
+  // A point on the accepted segment at fraction τ: linear interpolation, corrected on the
+  // hyperplane through it orthogonal to the chord (works through folds).
+  auto point_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                              double tau, Eigen::VectorXd& xo, double& lo, double& ro) {
+    const Eigen::VectorXd cx = xb - xa;
+    const double cl = lb - la;
+    const double cn = std::sqrt(wdot(cx, cl, cx, cl));
+    xo = xa + tau * cx;
+    lo = la + tau * cl;
+    const Eigen::VectorXd xp = xo;
+    const double lp = lo;
+    return correct(p, xo, lo, cx / cn, cl / cn, xp, lp, false, ro) >= 0;
+  };
+  auto point_at_lambda = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                             double target, Eigen::VectorXd& xo, double& ro) {
+    const double tau = (target - la) / (lb - la);
+    xo = xa + tau * (xb - xa);
+    double lo = target;
+    return correct(p, xo, lo, zero, 1.0, xo, target, true, ro) >= 0;
+  };
+
+  while (true) {
+    if (static_cast<int>(res.points.size()) >= o_.max_points) return finish(Status::max_points, "point limit reached");
+    if (s >= o_.max_arclength) return finish(Status::max_arclength, "arclength limit reached");
+    // Predictor.
+    Eigen::VectorXd dirx = tx;
+    double dirl = tl;
+    if (o_.secant_predictor && have_prev) {
+      dirx = x - x_prev_pt;
+      dirl = lambda - l_prev_pt;
+      const double nn = std::sqrt(wdot(dirx, dirl, dirx, dirl));
+      dirx /= nn;
+      dirl /= nn;
+    }
+    const Eigen::VectorXd xp = x + h * dirx;
+    const double lp = lambda + h * dirl;
+    Eigen::VectorXd xn = xp;
+    double ln = lp;
+    const int its = correct(p, xn, ln, dirx, dirl, xp, lp, false, rn);
+    Eigen::VectorXd txn;
+    double tln = 0.0;
+    bool ok = its >= 0 && tangent(p, xn, ln, tx, tl, txn, tln);
+    if (ok) {
+      const double cosang = std::clamp(wdot(txn, tln, tx, tl), -1.0, 1.0);
+      ok = std::acos(cosang) <= o_.max_tangent_angle_rad;
+    }
+    if (!ok) {
+      ++res.corrector_failures;
+      h *= 0.5;
+      if (h < o_.min_step) return finish(Status::step_too_small, "the corrector failed at the smallest step");
+      continue;
+    }
+    const Eigen::VectorXd dxs = xn - x;
+    const double ds = std::sqrt(wdot(dxs, ln - lambda, dxs, ln - lambda));
+
+    // Does this step leave the λ interval? Then the segment ends at the bound.
+    const bool beyond = ln > o_.lambda_max || ln < o_.lambda_min;
+    double seg_end_tau = 1.0;
+    if (beyond) {
+      const double bound = ln > o_.lambda_max ? o_.lambda_max : o_.lambda_min;
+      seg_end_tau = (bound - lambda) / (ln - lambda);
+    }
+    std::vector<Special> specials;
+    // Requested outputs inside (λ, λ_end].
+    const double l_end = lambda + seg_end_tau * (ln - lambda);
+    for (double target : o_.output_at) {
+      const bool inside = (ln > lambda) ? (target > lambda && target <= l_end) : (target < lambda && target >= l_end);
+      if (!inside) continue;
+      Eigen::VectorXd xo;
+      double ro = 0.0;
+      if (!point_at_lambda(x, lambda, xn, ln, target, xo, ro)) continue;
+      const double tau = (target - lambda) / (ln - lambda);
+      specials.push_back({tau, make_point(xo, target, s + tau * ds, tl + tau * (tln - tl), 0, ro, PointKind::requested, "requested")});
+    }
+    // Continuous events.
+    for (std::size_t k = 0; k < continuous_.size(); ++k) {
+      const double g1 = continuous_[k].g(xn, ln);
+      const double g0 = g_prev[k];
+      if ((g0 < 0) == (g1 < 0) || g0 == 0.0) continue;
+      double ta = 0, tb = 1, ga = g0, gb = g1;
+      Eigen::VectorXd xo = xn;
+      double lo = ln, ro = 0.0, la = lambda, lb = ln;
+      int side = 0;
+      for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
+        double tau = ta - ga * (tb - ta) / (gb - ga);
+        if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
+        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
+        const double gm = continuous_[k].g(xo, lo);
+        if ((gm < 0) == (ga < 0)) { ta = tau; ga = gm; la = lo; if (side == -1) gb *= 0.5; side = -1; }
+        else { tb = tau; gb = gm; lb = lo; if (side == 1) ga *= 0.5; side = 1; }
+      }
+      // Report the point on the far side of the sign change.
+      if (!point_on_segment(x, lambda, xn, ln, tb, xo, lo, ro)) { xo = xn; lo = ln; ro = rn; }
+      if (tb <= seg_end_tau)
+        specials.push_back({tb, make_point(xo, lo, s + tb * ds, tl + tb * (tln - tl), 0, ro, PointKind::event, continuous_[k].name)});
+    }
+    // Label events (bisection).
+    for (std::size_t k = 0; k < labels_.size(); ++k) {
+      const int l1 = labels_[k].label(xn, ln);
+      if (l1 == labels_prev[k]) continue;
+      double ta = 0, tb = 1, la = lambda, lb = ln;
+      int lab_b = l1;
+      Eigen::VectorXd xb = xn, xo;
+      double lo = ln, ro = 0.0, rb = rn;
+      for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
+        const double tau = 0.5 * (ta + tb);
+        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
+        const int lm = labels_[k].label(xo, lo);
+        if (lm == labels_prev[k]) { ta = tau; la = lo; }
+        else { tb = tau; lb = lo; xb = xo; lab_b = lm; rb = ro; }
+      }
+      if (tb <= seg_end_tau)
+        specials.push_back({tb, make_point(xb, lb, s + tb * ds, tl + tb * (tln - tl), 0, rb, PointKind::event,
+                                           labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
+                                               std::to_string(lab_b))});
+    }
+    // Folds: the λ component of the tangent changes sign. Illinois on t_λ(τ) along the
+    // segment; λ varies quadratically there, so the test is on t_λ and on τ.
+    if ((tl > 0) != (tln > 0) && tl != 0.0) {
+      double ta = 0, tb = 1, fa = tl, fb = tln;
+      Eigen::VectorXd xo, txo, xbest = xn;
+      double lo = ln, ro = 0.0, tlo = tln, lbest = ln, rbest = rn, tbest = tln, taubest = 1.0;
+      int side = 0;
+      for (int iter = 0; iter < 100; ++iter) {
+        double tau = ta - fa * (tb - ta) / (fb - fa);
+        if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
+        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
+        if (!tangent(p, xo, lo, tx, tl, txo, tlo)) break;
+        xbest = xo; lbest = lo; rbest = ro; tbest = tlo; taubest = tau;
+        if (std::abs(tlo) <= 1e-10 || tb - ta <= 1e-12) break;
+        if ((tlo > 0) == (fa > 0)) { ta = tau; fa = tlo; if (side == -1) fb *= 0.5; side = -1; }
+        else { tb = tau; fb = tlo; if (side == 1) fa *= 0.5; side = 1; }
+      }
+      specials.push_back({taubest, make_point(xbest, lbest, s + taubest * ds, tbest, 0, rbest, PointKind::fold, "fold")});
+    }
+    std::stable_sort(specials.begin(), specials.end(), [](const Special& a, const Special& b) { return a.tau < b.tau; });
+    for (Special& sp : specials) {
+      res.points.push_back(std::move(sp.point));
+      if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
+    }
+    if (beyond) {
+      const double bound = ln > o_.lambda_max ? o_.lambda_max : o_.lambda_min;
+      Eigen::VectorXd xo;
+      double ro = 0.0;
+      const bool already = !res.points.empty() && std::abs(res.points.back().lambda - bound) <= 1e-14;
+      if (!already) {
+        if (!point_at_lambda(x, lambda, xn, ln, bound, xo, ro))
+          return finish(Status::step_too_small, "the end point did not converge");
+        res.points.push_back(make_point(xo, bound, s + seg_end_tau * ds, tl, 0, ro, PointKind::end));
+      } else {
+        res.points.back().kind = PointKind::end;
+      }
+      if (cb) cb(res.points.back());
+      return finish(Status::finished, "reached the end of the parameter interval");
+    }
+    // Accept the regular point.
+    s += ds;
+    res.points.push_back(make_point(xn, ln, s, tln, its, rn, PointKind::regular));
+    if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
+    for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xn, ln);
+    for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xn, ln);
+    x_prev_pt = x;
+    l_prev_pt = lambda;
+    have_prev = true;
+    x = xn;
+    lambda = ln;
+    tx = txn;
+    tl = tln;
+    if (its <= o_.target_corrector_iterations / 2) h = std::min(h * 1.5, o_.max_step);
+    else if (its > o_.target_corrector_iterations) h = std::max(h * 0.6, o_.min_step);
+  }
+}
+
+}  // namespace vfbeam::continuation

@@ -1,0 +1,197 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+
+#include <Eigen/Dense>
+
+#include "vfbeam/continuation/engine.hpp"
+
+using namespace vfbeam::continuation;
+
+namespace {
+
+/// A small dense problem defined by F(x, λ), F_x and F_λ.
+class DenseProblem : public Problem {
+public:
+  using Fn = std::function<Eigen::VectorXd(const Eigen::VectorXd&, double)>;
+  using Jn = std::function<Eigen::MatrixXd(const Eigen::VectorXd&, double)>;
+  DenseProblem(int n, Fn f, Jn fx, Fn fl) : n_(n), f_(std::move(f)), fx_(std::move(fx)), fl_(std::move(fl)) {}
+  int size() const override { return n_; }
+  void residual(const Eigen::VectorXd& x, double l, Eigen::VectorXd& F) override { F = f_(x, l); }
+  bool linearize(const Eigen::VectorXd& x, double l) override {
+    J_ = fx_(x, l);
+    Fl_ = fl_(x, l);
+    lu_.compute(J_);
+    ++linearizations;
+    return lu_.isInvertible();  // a singular F_x sends the engine to its fallback
+  }
+  void parameter_derivative(Eigen::VectorXd& Fl) override { Fl = Fl_; }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override { y = lu_.solve(b); }
+  bool jacobian(Eigen::SparseMatrix<double>& J) override {
+    J = J_.sparseView();
+    return true;
+  }
+  int linearizations = 0;
+
+private:
+  int n_;
+  Fn f_;
+  Jn fx_;
+  Fn fl_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd Fl_;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu_;
+};
+
+Eigen::VectorXd v1(double a) { return Eigen::VectorXd::Constant(1, a); }
+Eigen::MatrixXd m1(double a) { return Eigen::MatrixXd::Constant(1, 1, a); }
+
+DenseProblem cubic() {  // x³ − 3x − λ = 0: folds at (x, λ) = (−1, 2) and (1, −2)
+  return DenseProblem(
+      1, [](const Eigen::VectorXd& x, double l) { return v1(x[0] * x[0] * x[0] - 3 * x[0] - l); },
+      [](const Eigen::VectorXd& x, double) { return m1(3 * x[0] * x[0] - 3); },
+      [](const Eigen::VectorXd&, double) { return v1(-1.0); });
+}
+
+}  // namespace
+
+TEST_CASE("circle x^2 + lambda^2 = 1: the fold at lambda = 1 is found and located", "[continuation]") {
+  DenseProblem p(
+      1, [](const Eigen::VectorXd& x, double l) { return v1(x[0] * x[0] + l * l - 1); },
+      [](const Eigen::VectorXd& x, double) { return m1(2 * x[0]); },
+      [](const Eigen::VectorXd&, double l) { return v1(2 * l); });
+  Options o;
+  o.lambda_min = -0.5;
+  o.lambda_max = 2.0;
+  o.max_step = 0.1;
+  Engine e(o);
+  const Result r = e.run(p, v1(1.02), 0.0);  // an approximate start: corrected first
+  REQUIRE(r.status == Status::finished);    // leaves through λ = −0.5 on the lower half
+  int folds = 0;
+  for (const Point& pt : r.points) {
+    CHECK(std::abs(pt.x[0] * pt.x[0] + pt.lambda * pt.lambda - 1) < 1e-8);
+    if (pt.kind == PointKind::fold) {
+      ++folds;
+      CHECK(pt.lambda == Approx(1.0).margin(1e-6));
+      CHECK(std::abs(pt.x[0]) < 2e-3);
+      CHECK(std::abs(pt.tangent_lambda) < 2e-3);
+    }
+  }
+  CHECK(folds == 1);
+  CHECK(r.points.back().lambda == Approx(-0.5));
+  CHECK(r.points.back().x[0] < 0);  // came back along the other half
+}
+
+TEST_CASE("cubic with two folds: both are located and the branch is followed through", "[continuation]") {
+  DenseProblem p = cubic();
+  Options o;
+  o.lambda_min = -10;
+  o.lambda_max = 10;
+  o.max_step = 0.2;
+  o.event_tol = 1e-8;
+  Engine e(o);
+  const Result r = e.run(p, v1(-2.5), -8.125);
+  REQUIRE(r.status == Status::finished);
+  std::vector<double> fold_lambdas;
+  for (const Point& pt : r.points) {
+    CHECK(std::abs(pt.x[0] * pt.x[0] * pt.x[0] - 3 * pt.x[0] - pt.lambda) < 1e-8);
+    if (pt.kind == PointKind::fold) fold_lambdas.push_back(pt.lambda);
+  }
+  REQUIRE(fold_lambdas.size() == 2);
+  CHECK(fold_lambdas[0] == Approx(2.0).margin(1e-7));
+  CHECK(fold_lambdas[1] == Approx(-2.0).margin(1e-7));
+  CHECK(r.points.back().lambda == Approx(10.0));
+  CHECK(r.points.back().x[0] > 1.0);
+}
+
+TEST_CASE("tangent matches finite differences of the branch", "[continuation]") {
+  DenseProblem p = cubic();
+  Engine e(Options{});
+  for (double x : {-2.0, -1.3, 0.2, 0.9, 1.7}) {
+    const double l = x * x * x - 3 * x;
+    Eigen::VectorXd tx;
+    double tl = 0;
+    REQUIRE(e.tangent(p, v1(x), l, v1(0.0), 1.0, tx, tl));
+    // Parameterise the branch by x: (x, λ(x)); the tangent is ∝ (1, λ'(x)), oriented with +λ.
+    const double h = 1e-6;
+    const double dl = ((x + h) * (x + h) * (x + h) - 3 * (x + h) - ((x - h) * (x - h) * (x - h) - 3 * (x - h))) / (2 * h);
+    double fx = 1.0, fl = dl;
+    const double nrm = std::hypot(fx, fl);
+    fx /= nrm;
+    fl /= nrm;
+    if (fl < 0) { fx = -fx; fl = -fl; }
+    CHECK(tx[0] == Approx(fx).margin(1e-8));
+    CHECK(tl == Approx(fl).margin(1e-8));
+  }
+}
+
+TEST_CASE("linear problem: exact points, requested outputs and events located to tolerance", "[continuation]") {
+  Eigen::MatrixXd A(3, 3);
+  A << 4, 1, 0, 1, 3, 1, 0, 1, 2;
+  const Eigen::Vector3d b(1, 2, 3);
+  const Eigen::VectorXd sol = A.ldlt().solve(b);  // x(λ) = λ A⁻¹ b
+  DenseProblem p(
+      3, [&](const Eigen::VectorXd& x, double l) { return Eigen::VectorXd(A * x - l * b); },
+      [&](const Eigen::VectorXd&, double) { return A; },
+      [&](const Eigen::VectorXd&, double) { return Eigen::VectorXd(-b); });
+  Options o;
+  o.output_at = {0.0, 0.25, 0.5, 0.8, 1.0};
+  o.event_tol = 1e-10;
+  o.max_step = 0.3;
+  Engine e(o);
+  const double threshold = 0.37 * sol[2];  // x_2 crosses it at λ = 0.37
+  e.add_event(ContinuousEvent{"x2", [&](const Eigen::VectorXd& x, double) { return x[2] - threshold; }});
+  e.add_event(LabelEvent{"half", [](const Eigen::VectorXd&, double l) { return l > 0.6 ? 1 : 0; }});
+  const Result r = e.run(p, Eigen::VectorXd::Zero(3), 0.0);
+  REQUIRE(r.status == Status::finished);
+  std::vector<double> requested;
+  int events = 0;
+  double last_s = -1;
+  for (const Point& pt : r.points) {
+    CHECK((pt.x - pt.lambda * sol).norm() < 1e-12);
+    CHECK(pt.s >= last_s);  // points are in branch order
+    last_s = pt.s;
+    if (pt.kind == PointKind::requested || pt.label == "requested" ||
+        (pt.kind == PointKind::end && std::abs(pt.lambda - 1.0) < 1e-14))
+      requested.push_back(pt.lambda);
+    if (pt.kind == PointKind::event) {
+      ++events;
+      if (pt.label == "x2") CHECK(pt.lambda == Approx(0.37).margin(1e-9));
+      if (pt.label.rfind("half", 0) == 0) {
+        CHECK(pt.lambda == Approx(0.6).margin(1e-9));
+        CHECK(pt.lambda > 0.6);  // reported on the side of the new label
+        CHECK(pt.label == "half:0->1");
+      }
+    }
+  }
+  CHECK(events == 2);
+  REQUIRE(requested.size() == 5);
+  for (std::size_t i = 0; i < requested.size(); ++i) CHECK(requested[i] == o.output_at[i]);
+}
+
+TEST_CASE("the fallback solves the bordered system exactly at a fold", "[continuation]") {
+  DenseProblem p(
+      1, [](const Eigen::VectorXd& x, double l) { return v1(x[0] * x[0] + l * l - 1); },
+      [](const Eigen::VectorXd& x, double) { return m1(2 * x[0]); },
+      [](const Eigen::VectorXd&, double l) { return v1(2 * l); });
+  Engine e(Options{});
+  Eigen::VectorXd tx;
+  double tl = 0;
+  // At the fold F_x = 0: block elimination is impossible, the bordered matrix is regular.
+  REQUIRE(e.tangent(p, v1(0.0), 1.0, v1(-1.0), 0.0, tx, tl));
+  CHECK(std::abs(tl) < 1e-14);
+  CHECK(tx[0] == Approx(-1.0));
+}
+
+TEST_CASE("invalid options are rejected; a failing start is a status", "[continuation]") {
+  Options bad;
+  bad.lambda_min = 1;
+  bad.lambda_max = 0;
+  CHECK_THROWS_AS(Engine(bad), std::invalid_argument);
+  DenseProblem p(
+      1, [](const Eigen::VectorXd& x, double) { return v1(x[0] * x[0] + 1); },  // no real root
+      [](const Eigen::VectorXd& x, double) { return m1(2 * x[0]); },
+      [](const Eigen::VectorXd&, double) { return v1(0.0); });
+  Engine e(Options{});
+  CHECK(e.run(p, v1(0.5), 0.0).status == Status::start_failed);
+}

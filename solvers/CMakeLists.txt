@@ -9,9 +9,11 @@ add_library(vfbeam_solvers
   src/posture_static_solver.cpp
   src/posture_relaxation.cpp
   src/posture_fixed_step.cpp
+  src/coupled_model.cpp
+  src/coupled_branch.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfbeam_solvers
-  PUBLIC vfbeam::core Eigen3::Eigen
+  PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen
   PRIVATE CHOLMOD::CHOLMOD Boost::headers vfbeam_project_options)

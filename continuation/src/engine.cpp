@@ -48,6 +48,7 @@ void Options::validate() const {
   req(max_tangent_angle_rad > 0 && max_tangent_angle_rad <= M_PI, "max_tangent_angle_rad");
   req(event_tol > 0, "event_tol");
   req(direction == 1 || direction == -1, "direction");
+  req(max_jump >= 0 && std::isfinite(max_jump), "max_jump");
   for (double l : output_at) req(std::isfinite(l), "output_at");
 }
 
@@ -273,7 +274,57 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     if (!ok) {
       ++res.corrector_failures;
       h *= 0.5;
-      if (h < o_.min_step) return finish(Status::step_too_small, "the corrector failed at the smallest step");
+      if (h >= o_.min_step) continue;
+      // Jump over a discontinuity of F: corrections at fixed λ beyond the current point.
+      bool jumped = false;
+      const double sgn = tl >= 0 ? 1.0 : -1.0;
+      if (o_.max_jump > 0 && std::abs(tl) > 1e-8) {
+        for (double dl = 10 * o_.event_tol; dl <= o_.max_jump * (1 + 1e-12); dl *= 2.0) {
+          double lt = lambda + sgn * dl;
+          if (lt > o_.lambda_max || lt < o_.lambda_min) lt = sgn > 0 ? o_.lambda_max : o_.lambda_min;
+          Eigen::VectorXd xj = x + ((lt - lambda) / tl) * tx;
+          double lj = lt, rj = 0.0;
+          const int kj = correct(p, xj, lj, zero, 1.0, xj, lt, true, rj);
+          Eigen::VectorXd txj;
+          double tlj = 0.0;
+          if (kj < 0 || !tangent(p, xj, lj, tx, tl, txj, tlj)) {
+            if (lt == o_.lambda_max || lt == o_.lambda_min) break;
+            continue;
+          }
+          const Eigen::VectorXd dxj = xj - x;
+          s += std::sqrt(wdot(dxj, lj - lambda, dxj, lj - lambda));
+          res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event, "jump"));
+          if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
+          // Events passed over by the jump are reported at the far side of it.
+          for (std::size_t k = 0; k < continuous_.size(); ++k) {
+            const double gj = continuous_[k].g(xj, lj);
+            if ((gj < 0) != (g_prev[k] < 0) && g_prev[k] != 0.0)
+              res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event, continuous_[k].name));
+          }
+          for (std::size_t k = 0; k < labels_.size(); ++k) {
+            const int lj2 = labels_[k].label(xj, lj);
+            if (lj2 != labels_prev[k])
+              res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event,
+                                              labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
+                                                  std::to_string(lj2)));
+          }
+          for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xj, lj);
+          for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xj, lj);
+          have_prev = false;
+          x = xj;
+          lambda = lj;
+          tx = txj;
+          tl = tlj;
+          h = o_.initial_step;
+          jumped = true;
+          break;
+        }
+      }
+      if (!jumped) return finish(Status::step_too_small, "the corrector failed at the smallest step");
+      if (lambda >= o_.lambda_max || lambda <= o_.lambda_min) {
+        res.points.back().kind = PointKind::end;
+        return finish(Status::finished, "reached the end of the parameter interval");
+      }
       continue;
     }
     const Eigen::VectorXd dxs = xn - x;

@@ -98,7 +98,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
         gg.push_back(p.x2_m);
       }
       d2.push_back(l.d2w);
-      contact_flags.push_back(l.w - x * t > 0.0);
+      contact_flags.push_back(p.x2_m <= po.closure_threshold_m);  // closed counts as contact
     }
   }
   ss.back() = 1.0;

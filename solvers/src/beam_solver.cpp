@@ -186,7 +186,8 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     case SolverStatus::line_search_failed: res.message = "line search found no decrease"; break;
     case SolverStatus::linear_solver_failed: res.message = "CHOLMOD factorisation failed"; break;
     case SolverStatus::non_finite: res.message = "non-finite iterate"; break;
-    case SolverStatus::time_limit: res.message = "time limit"; break;
+    case SolverStatus::time_limit:
+    case SolverStatus::sliding_equilibrium: res.message = to_string(res.status); break;
   }
   return res;
 }

@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/posture_relaxation.hpp"
 
 namespace vfbeam {
 namespace {
@@ -131,6 +132,38 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
     default: res.message = to_string(res.status); break;
   }
   return res;
+}
+
+PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const Activations& a,
+                                              const PostureStaticOptions& options,
+                                              const JointState<double>* q0) {
+  PostureStaticResult r = solve_posture_static(model, a, options, q0);
+  if (succeeded(r.status)) return r;
+  const PostureRelaxationResult rel = relax_posture(model, a);
+  PostureStaticResult polished = solve_posture_static(model, a, options, &rel.q);
+  if (succeeded(polished.status)) {
+    polished.message += " (Newton from rest failed: " + r.message + "; started from the relaxed state)";
+    polished.seconds += r.seconds + rel.seconds;
+    return polished;
+  }
+  // The dynamics settled, but no root of the balance exists nearby: a steady state on the
+  // collision switch, where the reaction (and the original collision-angle search) jumps.
+  const double xi02 = rel.outputs.xi02;
+  if (rel.status == SolverStatus::converged && model.options().collision && std::abs(xi02) < 1e-5) {
+    PostureStaticResult s;
+    s.status = SolverStatus::sliding_equilibrium;
+    s.message = "steady state of the dynamics on the collision switch (xi02 = " + format_value(xi02) +
+                " m): the joint balance jumps there and has no root; residual reported";
+    s.q = rel.q;
+    s.outputs = rel.outputs;
+    s.iterations = r.iterations;
+    const auto res = model.static_residual(rel.q, a);
+    const Vec5 D = posture_residual_scale(model.params());
+    for (int i = 0; i < 5; ++i) s.residual_norm_N = std::max(s.residual_norm_N, std::abs(D[i] * res[i]));
+    s.seconds = r.seconds + rel.seconds + polished.seconds;
+    return s;
+  }
+  return r;
 }
 
 }  // namespace vfbeam

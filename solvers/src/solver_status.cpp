@@ -11,6 +11,7 @@ const char* to_string(SolverStatus s) {
     case SolverStatus::linear_solver_failed: return "linear_solver_failed";
     case SolverStatus::time_limit: return "time_limit";
     case SolverStatus::non_finite: return "non_finite";
+    case SolverStatus::sliding_equilibrium: return "sliding_equilibrium";
   }
   return "?";
 }

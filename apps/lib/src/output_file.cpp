@@ -12,16 +12,28 @@
 #include <unistd.h>
 
 namespace vfbeam::cli {
+namespace {
+std::string write_error(const std::string& path, int err) {
+  std::string m = "cannot write '";
+  m += path;
+  m += "': ";
+  m += std::strerror(err);
+  return m;
+}
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp-XXXXXX";
+  std::string tmpl = (dir / name).string();
   int fd = ::mkstemp(tmpl.data());
   if (fd < 0)
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+    throw std::runtime_error(write_error(path, errno));
   const char* p = content.data();
   std::size_t left = content.size();
   bool ok = true;
@@ -45,7 +57,7 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (!ok) {
     const int err = errno ? errno : saved;
     ::unlink(tmpl.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
+    throw std::runtime_error(write_error(path, err));
   }
 }
 

@@ -11,13 +11,7 @@ PostureRunOutput run_posture(const PostureRunInput& in) {
   const PostureModel model(posture_parameter_set(in.set), in.model);
   PostureRunOutput out;
   if (in.method == PostureMethod::static_solve) {
-    PostureStaticResult r = solve_posture_static(model, in.activations, in.static_options);
-    if (!succeeded(r.status)) {
-      // Safeguard: relax the dynamics and polish the relaxed state with Newton.
-      const PostureRelaxationResult rel = relax_posture(model, in.activations, in.relaxation);
-      const PostureStaticResult polished = solve_posture_static(model, in.activations, in.static_options, &rel.q);
-      if (succeeded(polished.status)) r = polished;
-    }
+    const PostureStaticResult r = solve_posture_equilibrium(model, in.activations, in.static_options);
     out.status = r.status;
     out.message = r.message;
     out.iterations = r.iterations;
@@ -47,7 +41,7 @@ double posture_rest_theta_g(const std::string& set) {
   in.set = set;
   const PostureRunOutput out = run_posture(in);
   if (!succeeded(out.status))
-    throw std::runtime_error("the rest posture of set " + set + " did not converge: " + out.message);
+    throw std::runtime_error(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
   return out.outputs.theta_g;
 }
 
@@ -81,13 +75,19 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
 
 std::string posture_outputs_csv_header() {
   std::string h;
-  for (const char* k : kOutputKeys) h += std::string(h.empty() ? "" : ",") + k;
+  for (const char* k : kOutputKeys) {
+    if (!h.empty()) h += ',';
+    h += k;
+  }
   return h;
 }
 
 std::string posture_outputs_csv_row(const PostureOutputs& o) {
   std::string row;
-  for (double v : output_values(o)) row += (row.empty() ? "" : ",") + format_double(v);
+  for (double v : output_values(o)) {
+    if (!row.empty()) row += ',';
+    row += format_double(v);
+  }
   return row;
 }
 

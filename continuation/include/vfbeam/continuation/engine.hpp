@@ -30,6 +30,10 @@ struct Options {
   bool secant_predictor = false; ///< secant instead of tangent predictor (after two points)
   std::vector<double> output_at; ///< λ values at which a point is computed exactly
   int direction = +1;            ///< initial direction of λ: +1 increasing, −1 decreasing
+  /// Piecewise-smooth problems: when the corrector fails at the smallest step, try to jump
+  /// over a discontinuity of F by corrections at fixed λ + δ, δ = 10·event_tol … max_jump
+  /// (geometric), and record the jump as an event "jump". 0 disables jumps.
+  double max_jump = 0.0;
   void validate() const;         ///< throws std::invalid_argument naming the field
 };
 

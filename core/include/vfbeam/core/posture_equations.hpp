@@ -27,9 +27,14 @@ enum class CollisionSearch {
   closed_form,  ///< the converged angle: ξ02(θ_col) = 1 µm exactly
 };
 
+/// Which side of the collision switch (ξ02 ≤ 0) the reaction is evaluated on. `switched` is
+/// the model; the other two are the smooth pieces a solver uses to handle the switch.
+enum class CollisionBranch { switched, active, inactive };
+
 struct PostureModelOptions {
   bool collision = true;  ///< LimitCollision switch (spec §7.1)
   CollisionSearch search = CollisionSearch::original;
+  CollisionBranch branch = CollisionBranch::switched;
 };
 
 template <class S>
@@ -168,8 +173,8 @@ template <class S>
 std::array<S, 3> collision_reaction(const PostureParameters& p, const JointState<S>& q,
                                     const PostureModelOptions& o) {
   std::array<S, 3> r{S(0.0), S(0.0), S(0.0)};
-  if (!o.collision) return r;
-  if (xi02_at(p, q.xi_a, q.theta_a) > 0.0) return r;
+  if (!o.collision || o.branch == CollisionBranch::inactive) return r;
+  if (o.branch == CollisionBranch::switched && xi02_at(p, q.xi_a, q.theta_a) > 0.0) return r;
   const S th_col = collision_angle(p, q.xi_a, q.theta_a, o.search);
   const double R = p.R_caj_m();
   const S k_col = 20.0 * kappa(q.theta_a) / R;

@@ -43,7 +43,8 @@ BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& section,
 
 /// Everything a solution reports. The pattern is classified from the half-gap at the nodes
 /// and element midpoints; the curvature from w'' at three points per element (ends and
-/// midpoint) that are not in contact, with |w''| below 8·(0.1 µm)/L² counting as zero
+/// midpoint) that are not in contact — closed (half-gap ≤ the closure threshold δ) counts as
+/// contact, as it does for the pattern — with |w''| below 8·(0.1 µm)/L² counting as zero
 /// (a circular arc of that curvature deviates by 0.1 µm from its chord).
 BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& section,
                          const Eigen::VectorXd& u, const PatternOptions& pattern_options,

@@ -49,4 +49,11 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
                                          const PostureStaticOptions& options = {},
                                          const JointState<double>* q0 = nullptr);
 
+/// The static solve with its safeguard: Newton from rest, and when that fails, the odeint
+/// relaxation (defaults) polished by Newton from the relaxed state. The fallback is reported
+/// in the message.
+PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const Activations& a,
+                                              const PostureStaticOptions& options = {},
+                                              const JointState<double>* q0 = nullptr);
+
 }  // namespace vfbeam

@@ -13,12 +13,16 @@ enum class SolverStatus {
   linear_solver_failed,  ///< factorisation failed (singular or non-finite matrix)
   time_limit,            ///< wall-clock or simulated-time limit reached
   non_finite,            ///< a NaN or Inf appeared in the iterate
+  sliding_equilibrium,   ///< posture only: the dynamics settle on the collision switch
+                         ///< (ξ02 ≈ 0), where the joint balance jumps, so its residual is
+                         ///< small but not zero (a usable steady state, reported as such)
 };
 
 const char* to_string(SolverStatus s);
-/// True for converged and precision_limited.
+/// True for converged, precision_limited and sliding_equilibrium.
 inline bool succeeded(SolverStatus s) {
-  return s == SolverStatus::converged || s == SolverStatus::precision_limited;
+  return s == SolverStatus::converged || s == SolverStatus::precision_limited ||
+         s == SolverStatus::sliding_equilibrium;
 }
 
 }  // namespace vfbeam

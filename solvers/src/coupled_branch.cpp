@@ -1,0 +1,279 @@
+#include "vfbeam/solvers/coupled_branch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+Activations ActivationPath::at(double l) const {
+  auto mix = [l](double a, double b) { return a + l * (b - a); };
+  return {mix(start.lca, end.lca), mix(start.ia, end.ia), mix(start.pca, end.pca), mix(start.ct, end.ct),
+          mix(start.ta, end.ta)};
+}
+
+CoupledProblem::CoupledProblem(const CoupledSettings& settings, ActivationPath path)
+    : settings_(settings),
+      path_(path),
+      posture_(posture_parameter_set(settings.set), settings.posture),
+      beam_(settings.elements, settings.anterior),
+      D_(posture_residual_scale(posture_.params())) {
+  Jbq_.resize(beam_.unknowns(), 5);
+}
+
+BeamLoad CoupledProblem::load_of(const PostureOutputs& o, double lambda) const {
+  return beam_load_from_posture(o, path_.at(lambda).ta);
+}
+
+void CoupledProblem::set_beam(const BeamLoad& load) {
+  beam_.set_problem(settings_.beam, compute_section(settings_.beam, load), load);
+}
+
+void CoupledProblem::beam_residual(const Eigen::VectorXd& u, const BeamLoad& load, Eigen::VectorXd& r) {
+  set_beam(load);
+  beam_.residual(u, r);
+}
+
+Eigen::VectorXd CoupledProblem::pack(const JointState<double>& q, const Eigen::VectorXd& u) const {
+  Eigen::VectorXd x(5 + u.size());
+  x << q.xi_a, q.psi_a, q.theta_a, q.eps_t, q.eps_r, u;
+  return x;
+}
+
+void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) {
+  const JointState<double> q = joints(x);
+  F.resize(size());
+  const auto rp = posture_.static_residual(q, path_.at(lambda));
+  for (int i = 0; i < 5; ++i) F[i] = rp[i];
+  Eigen::VectorXd rb;
+  beam_residual(x.tail(beam_.unknowns()), load_of(posture_.outputs(q), lambda), rb);
+  beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
+  F.tail(beam_.unknowns()) = rb;
+}
+
+double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
+  const double rp = (D_.array() * F.head(5).array()).abs().maxCoeff() / 0.01;
+  const double rb = BeamSolver::scaled_norm(beam_, F.tail(beam_.unknowns())) / beam_ref_;
+  return std::max(rp, rb);
+}
+
+bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
+  const JointState<double> q = joints(x);
+  const Activations a = path_.at(lambda);
+  Eigen::Matrix<double, 5, 1> rp;
+  posture_residual_jacobian(posture_, q, a, rp, Jpp_);
+  lu_.compute(Jpp_);
+  const bool posture_ok = lu_.rcond() > 1e-14;
+
+  // dε̄/dq and dθ_G/dq (spec §4, §9.2–9.3).
+  const PostureParameters& p = posture_.params();
+  const PostureOutputs o = posture_.outputs(q);
+  const double c = p.x_caj_m - p.x02_rest_m;
+  Eigen::Matrix<double, 1, 5> de, dxi;
+  de << 0.0, -1.0 / p.Lg0_m, -(1.0 / p.Lg0_m) * (p.y_caj_m * std::sin(q.theta_a) - c * std::cos(q.theta_a)), 1.0, 1.0;
+  dxi << 1.0, 0.0, c * std::sin(q.theta_a) + p.y_caj_m * std::cos(q.theta_a), 0.0, 0.0;
+  const double Lg = o.length;
+  const Eigen::Matrix<double, 1, 5> dth = (Lg * dxi - o.xi02 * p.Lg0_m * de) / (Lg * Lg + o.xi02 * o.xi02);
+
+  // Beam: ∂R_b/∂ε̄, ∂R_b/∂θ_G by central differences, ∂R_b/∂a_ta exactly (R_b is affine in it).
+  const BeamLoad load = load_of(o, lambda);
+  const Eigen::VectorXd u = x.tail(beam_.unknowns());
+  Eigen::VectorXd rpl, rmi;
+  const double he = 1e-6, ht = 1e-6;
+  BeamLoad lp = load, lm = load;
+  lp.strain += he;
+  lm.strain -= he;
+  beam_residual(u, lp, rpl);
+  beam_residual(u, lm, rmi);
+  const Eigen::VectorXd dRde = (rpl - rmi) / (2 * he);
+  lp = load;
+  lm = load;
+  lp.theta_g_rad += ht;
+  lm.theta_g_rad -= ht;
+  beam_residual(u, lp, rpl);
+  beam_residual(u, lm, rmi);
+  const Eigen::VectorXd dRdt = (rpl - rmi) / (2 * ht);
+  Jbq_ = dRde * de + dRdt * dth;
+  lp = load;
+  lp.a_ta += 1.0;
+  beam_residual(u, lp, rpl);
+  beam_residual(u, load, rmi);  // leaves the beam set to the linearisation point
+  const double dta = path_.end.ta - path_.start.ta;
+
+  Fl_.resize(size());
+  const Activations delta{path_.end.lca - path_.start.lca, path_.end.ia - path_.start.ia,
+                          path_.end.pca - path_.start.pca, path_.end.ct - path_.start.ct, dta};
+  const auto r1 = posture_.static_residual(q, delta);
+  const auto r0 = posture_.static_residual(q, Activations{});
+  for (int i = 0; i < 5; ++i) Fl_[i] = r1[i] - r0[i];  // the posture residual is affine in a
+  Fl_.tail(beam_.unknowns()) = (rpl - rmi) * dta;
+
+  if (Jbb_.nonZeros() != beam_.stiffness().nonZeros()) {
+    Jbb_ = beam_.stiffness();
+    ldlt_.analyze(Jbb_);
+  }
+  beam_.jacobian(u, Jbb_);
+  const bool beam_ok = ldlt_.factorize(Jbb_);
+  return posture_ok && beam_ok;
+}
+
+void CoupledProblem::parameter_derivative(Eigen::VectorXd& F_lambda) { F_lambda = Fl_; }
+
+void CoupledProblem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) {
+  y.resize(size());
+  const Eigen::Matrix<double, 5, 1> yp = lu_.solve(Eigen::Matrix<double, 5, 1>(b.head(5)));
+  y.head(5) = yp;
+  y.tail(beam_.unknowns()) = ldlt_.solve(b.tail(beam_.unknowns()) - Jbq_ * yp);
+}
+
+bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
+  const int n = size(), nb = beam_.unknowns();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(25 + 5 * nb + Jbb_.nonZeros());
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) t.emplace_back(i, j, Jpp_(i, j));
+  for (int i = 0; i < nb; ++i)
+    for (int j = 0; j < 5; ++j)
+      if (Jbq_(i, j) != 0.0) t.emplace_back(5 + i, j, Jbq_(i, j));
+  for (int k = 0; k < Jbb_.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Jbb_, k); it; ++it)
+      t.emplace_back(5 + it.row(), 5 + it.col(), it.value());
+  J.resize(n, n);
+  J.setFromTriplets(t.begin(), t.end());
+  return true;
+}
+
+Eigen::VectorXd CoupledProblem::weights() const {
+  Eigen::VectorXd w(size());
+  w.head(5) << 1e3, 1e3, 10.0, 10.0, 10.0;  // 1 mm, 1 mm, 0.1 rad, 0.1, 0.1 count as 1
+  const double sn = std::sqrt(static_cast<double>(beam_.elements()));
+  for (int i = 0; i < beam_.unknowns(); ++i) {
+    const bool is_w = (i % 2 == 1) && i != beam_.unknowns() - 1;
+    w[5 + i] = is_w ? 1.0 / (1e-3 * sn) : 1.0 / (0.1 * sn);  // the whole fold counts as one unit
+  }
+  return w;
+}
+
+BeamSolution CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
+  const SectionProperties sec = compute_section(settings_.beam, load);
+  beam_.set_problem(settings_.beam, sec, load);
+  if (section) *section = sec;
+  return postprocess(beam_, sec, x.tail(beam_.unknowns()), settings_.pattern);
+}
+
+void SweepOptions::validate() const {
+  path.start.validate();
+  path.end.validate();
+  for (double l : at) require_in_closed("--at", l, 0.0, 1.0);
+  require_in_closed("--max-step", max_step, 1e-6, 1.0);
+  require_in_closed("event_tol", event_tol, 1e-12, 1e-2);
+}
+
+SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
+                      const std::function<void(double)>& progress) {
+  options.validate();
+  settings.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult res;
+  CoupledModel model(settings);
+  const CoupledSolution start = model.solve(options.path.at(0.0));
+  if (!succeeded(start.status)) {
+    res.status = continuation::Status::start_failed;
+    res.message = "the start point did not converge: " + start.message;
+    return res;
+  }
+  CoupledProblem problem(settings, options.path);
+  const Eigen::VectorXd x0 = problem.pack(start.posture.q, start.beam.u);
+
+  continuation::Options co;
+  co.lambda_min = 0.0;
+  co.lambda_max = 1.0;
+  co.max_step = options.max_step;
+  co.initial_step = std::min(0.02, options.max_step);
+  co.min_step = 1e-6;
+  co.max_jump = 0.1;  // the posture residual jumps at the collision switch (ξ02 = 0)
+  co.output_at = options.at;
+  co.event_tol = options.event_tol;
+  co.corrector_tol = 1e-9;
+  co.max_corrector_iterations = 15;
+  co.target_corrector_iterations = 5;
+  continuation::Engine engine(co);
+  engine.add_event(continuation::LabelEvent{
+      "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});
+  engine.add_event(continuation::LabelEvent{"contact", [&](const Eigen::VectorXd& x, double l) {
+                                              return problem.shape(x, l).contact.contact_length_m > 0.0 ? 1 : 0;
+                                            }});
+  engine.add_event(continuation::ContinuousEvent{
+      "vocal_process", [&](const Eigen::VectorXd& x, double) { return problem.posture_outputs(x).xi02; }});
+
+  const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
+    if (progress) progress(p.lambda);
+    return true;
+  });
+  res.status = cr.status;
+  res.message = cr.message;
+  res.corrector_failures = cr.corrector_failures;
+  auto names = [](int pattern) { return std::string(to_string(static_cast<Pattern>(pattern))); };
+  for (const continuation::Point& p : cr.points) {
+    BranchPoint bp;
+    bp.lambda = p.lambda;
+    bp.activations = options.path.at(p.lambda);
+    bp.kind = p.kind;
+    bp.label = p.label;
+    bp.posture = problem.posture_outputs(p.x);
+    bp.shape = problem.shape(p.x, p.lambda, &bp.section);
+    bp.u = problem.beam_state(p.x);
+    if (p.kind == continuation::PointKind::event || p.kind == continuation::PointKind::fold) {
+      BranchEvent ev;
+      ev.lambda = p.lambda;
+      ev.activations = bp.activations;
+      if (p.kind == continuation::PointKind::fold) {
+        ev.kind = "fold";
+      } else if (p.label.rfind("pattern:", 0) == 0) {
+        const auto arrow = p.label.find("->");
+        ev.kind = "pattern_change";
+        ev.detail = names(std::stoi(p.label.substr(8, arrow - 8))) + "->" + names(std::stoi(p.label.substr(arrow + 2)));
+      } else if (p.label.rfind("contact:", 0) == 0) {
+        ev.kind = p.label.back() == '1' ? "contact_onset" : "contact_loss";
+      } else if (p.label == "jump") {
+        ev.kind = "discontinuity";
+        ev.detail = "the posture equilibrium jumps (collision switch at xi02 = 0)";
+      } else if (p.label == "vocal_process") {
+        ev.kind = bp.posture.xi02 <= 0 ? "vocal_process_closure" : "vocal_process_opening";
+      } else {
+        ev.kind = p.label;
+      }
+      res.events.push_back(ev);
+    }
+    res.points.push_back(std::move(bp));
+  }
+  // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
+  // posture falls back to the relaxed steady state on the collision switch.
+  for (double l : options.at) {
+    const bool present = std::any_of(res.points.begin(), res.points.end(), [&](const BranchPoint& p) {
+      return std::abs(p.lambda - l) <= 1e-12 && (p.kind == continuation::PointKind::requested || p.label == "requested" ||
+                                                 p.kind == continuation::PointKind::start || p.kind == continuation::PointKind::end);
+    });
+    if (present || res.status != continuation::Status::finished) continue;
+    const CoupledSolution ps = model.solve(options.path.at(l));
+    if (!succeeded(ps.status)) continue;
+    BranchPoint bp;
+    bp.lambda = l;
+    bp.activations = options.path.at(l);
+    bp.kind = continuation::PointKind::requested;
+    bp.label = std::string("point solve: ") + to_string(ps.posture.status);
+    bp.posture = ps.posture.outputs;
+    bp.section = ps.section;
+    bp.shape = ps.shape;
+    bp.u = ps.beam.u;
+    const auto it = std::find_if(res.points.begin(), res.points.end(), [&](const BranchPoint& p) { return p.lambda > l; });
+    res.points.insert(it, std::move(bp));
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace vfbeam

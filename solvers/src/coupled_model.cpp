@@ -1,0 +1,52 @@
+#include "vfbeam/solvers/coupled_model.hpp"
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+void CoupledSettings::validate() const {
+  posture_parameter_set(set);
+  beam.validate();
+  if (elements < 1 || elements > 1000000)
+    throw InvalidInput("elements", std::to_string(elements), "[1, 1000000]");
+  pattern.validate();
+  beam_solver.validate();
+  posture_solver.validate();
+}
+
+CoupledModel::CoupledModel(CoupledSettings settings)
+    : settings_((settings.validate(), std::move(settings))),
+      posture_(posture_parameter_set(settings_.set), settings_.posture),
+      beam_(settings_.elements, settings_.anterior),
+      beam_solver_(settings_.beam_solver) {}
+
+CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd* beam_guess) {
+  a.validate();
+  CoupledSolution s;
+  s.posture = solve_posture_equilibrium(posture_, a, settings_.posture_solver);
+  if (!succeeded(s.posture.status)) {
+    s.status = s.posture.status;
+    s.message = "posture: " + s.posture.message;
+    return s;
+  }
+  s.load = beam_load_from_posture(s.posture.outputs, a.ta);
+  s.load.validate();
+  s.section = compute_section(settings_.beam, s.load);
+  beam_.set_problem(settings_.beam, s.section, s.load);
+  s.beam = beam_solver_.solve(beam_, beam_guess ? *beam_guess : Eigen::VectorXd());
+  s.shape = postprocess(beam_, s.section, s.beam.u, settings_.pattern);
+  s.status = s.beam.status;
+  s.message = "beam: " + s.beam.message;
+  return s;
+}
+
+BeamSolution CoupledModel::shape_of(const PostureOutputs& o, double a_ta, const Eigen::VectorXd& u,
+                                    SectionProperties* section) {
+  const BeamLoad load = beam_load_from_posture(o, a_ta);
+  const SectionProperties sec = compute_section(settings_.beam, load);
+  beam_.set_problem(settings_.beam, sec, load);
+  if (section) *section = sec;
+  return postprocess(beam_, sec, u, settings_.pattern);
+}
+
+}  // namespace vfbeam

@@ -4,6 +4,10 @@ add_library(vfbeam_cli
   lib/src/number_parse.cpp
   lib/src/beam_run.cpp
   lib/src/posture_run.cpp
+  lib/src/activation_path.cpp
+  lib/src/svg_plot.cpp
+  lib/src/sweep_output.cpp
+  lib/src/paper.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)

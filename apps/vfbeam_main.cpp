@@ -13,6 +13,9 @@
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/parameter_file.hpp"
 #include "vfbeam/cli/posture_run.hpp"
+#include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/paper.hpp"
+#include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace {
@@ -141,6 +144,111 @@ int run_beam_command(const BeamArgs& a) {
   return ok ? 0 : kExitNotConverged;
 }
 
+/// Options shared by shape, sweep and paper: the posture set and collision, the beam mesh,
+/// conditions, parameters and θ0.
+struct CoupledArgs {
+  std::string set = "Alzamendi2020", collision = "on", search = "original", elements = "100", anterior = "full",
+              closure_threshold = "1e-4", params, theta0;
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--set", set, "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+    cmd->add_option("--collision", collision, "arytenoid collision: on | off (default on)");
+    cmd->add_option("--collision-search", search, "collision angle: original | closed-form (default original)");
+    cmd->add_option("--elements", elements, "beam elements (default 100)");
+    cmd->add_option("--anterior", anterior, "anterior moment condition: full | simplified (default full)");
+    cmd->add_option("--closure-threshold", closure_threshold, "closure threshold delta [m] (default 1e-4)");
+    cmd->add_option("--params", params, "JSON parameter file (see `vfbeam params`)");
+    cmd->add_option("--theta0", theta0, "beam rest half-angle [rad] or 'posture' (default 0.2540, the paper's)");
+  }
+  CoupledSettings settings() const {
+    CoupledSettings c;
+    posture_parameter_set(set);
+    c.set = set;
+    if (collision == "on") c.posture.collision = true;
+    else if (collision == "off") c.posture.collision = false;
+    else throw InvalidInput("--collision", "'" + collision + "'", "{on, off}");
+    if (search == "original") c.posture.search = CollisionSearch::original;
+    else if (search == "closed-form") c.posture.search = CollisionSearch::closed_form;
+    else throw InvalidInput("--collision-search", "'" + search + "'", "{original, closed-form}");
+    c.elements = parse_int_in("--elements", elements, 1, 1000000);
+    if (anterior == "full") c.anterior = AnteriorCondition::full;
+    else if (anterior == "simplified") c.anterior = AnteriorCondition::simplified;
+    else throw InvalidInput("--anterior", "'" + anterior + "'", "{full, simplified}");
+    c.pattern.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
+    if (!params.empty()) c.beam = load_parameter_file(params).beam;
+    if (!theta0.empty()) c.beam.theta0_rad = parse_theta0(theta0, set);
+    return c;
+  }
+};
+
+Activations activations_from(const PostureArgs& a) {
+  return {parse_number_in("--lca", a.lca, 0.0, 1.0), parse_number_in("--ia", a.ia, 0.0, 1.0),
+          parse_number_in("--pca", a.pca, 0.0, 1.0), parse_number_in("--ct", a.ct, 0.0, 1.0),
+          parse_number_in("--ta", a.ta, 0.0, 1.0)};
+}
+
+int run_shape_command(const PostureArgs& pa, const CoupledArgs& ca, const std::string& format, const std::string& output,
+                      bool allow_unconverged) {
+  const Activations a = activations_from(pa);
+  const CoupledSettings settings = ca.settings();
+  if (format != "json" && format != "csv") throw InvalidInput("--format", "'" + format + "'", "{json, csv}");
+  CoupledModel model(settings);
+  const CoupledSolution s = model.solve(a);
+  const bool ok = succeeded(s.status);
+  if (!ok) {
+    std::fprintf(stderr, "vfbeam shape: the solve did not converge: %s (%s)\n", to_string(s.status), s.message.c_str());
+    if (!allow_unconverged) {
+      std::fprintf(stderr, "vfbeam shape: no output written; pass --allow-unconverged to print the best iterate\n");
+      return kExitNotConverged;
+    }
+  }
+  if (s.posture.status == SolverStatus::sliding_equilibrium)
+    std::fprintf(stderr, "vfbeam shape: note: %s\n", s.posture.message.c_str());
+  const std::string text = format == "json" ? shape_json(settings, a, s).dump(2) + "\n" : beam_profile_csv(s.shape);
+  emit(output, text);
+  return ok ? 0 : kExitNotConverged;
+}
+
+struct SweepArgs {
+  std::string start, end, at, max_step = "0.05", output = "sweep-output";
+};
+
+int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
+  SweepOptions o;
+  o.path.start = parse_activation_list("--start", sa.start);
+  o.path.end = parse_activation_list("--end", sa.end);
+  o.at = parse_lambda_list("--at", sa.at);
+  o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
+  const CoupledSettings settings = ca.settings();
+  int last_pct = -1;
+  const SweepResult r = run_sweep(settings, o, [&](double l) {
+    const int pct = static_cast<int>(100 * l);
+    if (pct / 10 != last_pct / 10) {
+      std::fprintf(stderr, "vfbeam sweep: lambda = %.3f\n", l);
+      last_pct = pct;
+    }
+  });
+  if (r.status != continuation::Status::finished) {
+    std::fprintf(stderr, "vfbeam sweep: the branch was not traced to lambda = 1: %s (%s); nothing written\n",
+                 continuation::to_string(r.status), r.message.c_str());
+    return kExitNotConverged;
+  }
+  const auto files = sweep_files(o, r);
+  write_files(sa.output, files);
+  emit("", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
+  return 0;
+}
+
+int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
+  const CoupledSettings settings = ca.settings();
+  const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
+  write_files(dir, r.files);
+  // The summary table on stdout.
+  const std::string& md = r.files.at("summary.md");
+  std::fwrite(md.data(), 1, md.size(), stdout);
+  std::fprintf(stderr, "vfbeam paper: %zu files written to %s\n", r.files.size(), dir.c_str());
+  return r.all_converged ? 0 : kExitNotConverged;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,6 +290,37 @@ int main(int argc, char** argv) {
   posture_cmd->add_option("--trajectory-interval", posture.trajectory_interval, "sampling interval of --trajectory [s] (default 0.001)");
   posture_cmd->add_option("-o,--output", posture.output, "write the result to FILE (whole or not at all)");
 
+  PostureArgs shape_posture;
+  CoupledArgs shape_coupled;
+  std::string shape_format = "json", shape_output;
+  bool shape_allow = false;
+  CLI::App* shape_cmd = app.add_subcommand("shape", "Coupled model: muscle activations to the glottal shape");
+  shape_cmd->add_option("--lca", shape_posture.lca, "LCA activation in [0, 1] (default 0)");
+  shape_cmd->add_option("--ia", shape_posture.ia, "IA activation in [0, 1] (default 0)");
+  shape_cmd->add_option("--pca", shape_posture.pca, "PCA activation in [0, 1] (default 0)");
+  shape_cmd->add_option("--ct", shape_posture.ct, "CT activation in [0, 1] (default 0)");
+  shape_cmd->add_option("--ta", shape_posture.ta, "TA activation in [0, 1] (default 0), shared by the beam");
+  shape_coupled.add_to(shape_cmd);
+  shape_cmd->add_option("--format", shape_format, "json | csv (the beam profile) (default json)");
+  shape_cmd->add_option("-o,--output", shape_output, "write the result to FILE (whole or not at all)");
+  shape_cmd->add_flag("--allow-unconverged", shape_allow, "print the best iterate when a solve does not converge");
+
+  SweepArgs sweep;
+  CoupledArgs sweep_coupled;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Trace glottal shapes by continuation along a straight activation path");
+  sweep_cmd->add_option("--start", sweep.start, "start activations, e.g. lca=0,ia=0 (omitted muscles are 0)")->required();
+  sweep_cmd->add_option("--end", sweep.end, "end activations, e.g. lca=1,ia=1 (omitted muscles are 0)")->required();
+  sweep_cmd->add_option("--at", sweep.at, "lambda values in [0, 1] with an exact point and a profile file, e.g. 0,0.5,1");
+  sweep_cmd->add_option("--max-step", sweep.max_step, "largest arclength step (default 0.05)");
+  sweep_cmd->add_option("-o,--output", sweep.output, "output folder (default sweep-output)");
+  sweep_coupled.add_to(sweep_cmd);
+
+  std::string paper_dir = "paper-output";
+  CoupledArgs paper_coupled;
+  CLI::App* paper_cmd = app.add_subcommand("paper", "Reproduce the paper's Section 4: figures, data and summary.md");
+  paper_cmd->add_option("-o,--output", paper_dir, "output folder (default paper-output)");
+  paper_coupled.add_to(paper_cmd);
+
   std::string params_out;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
   params_cmd->add_option("-o,--output", params_out, "write to FILE instead of stdout");
@@ -196,6 +335,9 @@ int main(int argc, char** argv) {
   try {
     if (*beam_cmd) return run_beam_command(beam);
     if (*posture_cmd) return run_posture_command(posture);
+    if (*shape_cmd) return run_shape_command(shape_posture, shape_coupled, shape_format, shape_output, shape_allow);
+    if (*sweep_cmd) return run_sweep_command(sweep, sweep_coupled);
+    if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*params_cmd) {
       emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");
       return 0;

@@ -62,9 +62,11 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   return j;
 }
 
-std::string beam_profile_csv(const BeamRunOutput& out) {
+std::string beam_profile_csv(const BeamRunOutput& out) { return beam_profile_csv(out.solution); }
+
+std::string beam_profile_csv(const BeamSolution& solution) {
   std::string csv = "x,w,dw,d2w,Mc,q,x1,x2\n";
-  for (const BeamPoint& p : out.solution.nodes) {
+  for (const BeamPoint& p : solution.nodes) {
     for (double v : {p.x_m, p.w_m, p.dw, p.d2w_per_m, p.Mc_N_m, p.q_N_per_m, p.x1_m}) {
       csv += format_double(v);
       csv += ',';

@@ -35,6 +35,7 @@ BeamRunOutput run_beam(const BeamRunInput& in);
 nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out);
 /// CSV, one row per node: x,w,dw,d2w,Mc,q,x1,x2 (SI units).
 std::string beam_profile_csv(const BeamRunOutput& out);
+std::string beam_profile_csv(const BeamSolution& solution);
 
 /// Doubles as text with round-trip precision.
 std::string format_double(double v);

@@ -1,0 +1,44 @@
+#pragma once
+/// \file paper.hpp
+/// The main job: the five maneuvers of the paper's Section 4 (beam-model.md §6), each traced
+/// by continuation, with figures of glottal shapes and induced moments, CSV data, and a
+/// summary.md table of patterns per level with the paper's claims checked.
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vfbeam/solvers/coupled_branch.hpp"
+
+namespace vfbeam::cli {
+
+struct Maneuver {
+  std::string id;          ///< file prefix, e.g. "1_lca_ia"
+  std::string title;       ///< the paper's figure, in words
+  std::string varying;     ///< name of the varying activation (axis label)
+  ActivationPath path;
+  std::vector<double> levels;  ///< values of the varying activation with a shape curve
+  double level_of(double lambda) const;  ///< varying activation at λ
+  double lambda_of(double level) const;
+};
+
+/// The five maneuvers with their activation levels.
+std::vector<Maneuver> paper_maneuvers();
+
+struct ClaimCheck {
+  std::string claim;
+  bool holds = false;
+  std::string observed;
+};
+
+struct PaperResult {
+  std::map<std::string, std::string> files;  ///< relative path → content
+  std::vector<ClaimCheck> claims;
+  std::vector<SweepResult> sweeps;            ///< one per maneuver, in order
+  bool all_converged = true;
+};
+
+/// Run everything in memory (nothing is written). `progress` receives one line per stage.
+PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace vfbeam::cli

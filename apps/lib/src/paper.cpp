@@ -1,0 +1,201 @@
+#include "vfbeam/cli/paper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/svg_plot.hpp"
+#include "vfbeam/cli/sweep_output.hpp"
+
+namespace vfbeam::cli {
+
+double Maneuver::level_of(double lambda) const {
+  const Activations a = path.at(lambda);
+  if (varying == "a_lca = a_ia") return a.lca;
+  if (varying == "a_ta") return a.ta;
+  if (varying == "a_pca") return a.pca;
+  return lambda;  // the scale factor s of the adductor maneuver
+}
+
+double Maneuver::lambda_of(double level) const {
+  // Every maneuver's varying activation is affine in λ with level(0) at λ = 0.
+  const double l0 = level_of(0.0), l1 = level_of(1.0);
+  return (level - l0) / (l1 - l0);
+}
+
+std::vector<Maneuver> paper_maneuvers() {
+  std::vector<Maneuver> m;
+  m.push_back({"1_lca_ia", "LCA and IA rising together, other muscles inactive (Fig. Vary_LCA_IA)", "a_lca = a_ia",
+               {{0, 0, 0, 0, 0}, {1, 1, 0, 0, 0}}, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
+  m.push_back({"2_ta", "TA rising, other muscles inactive (Fig. Vary_TA)", "a_ta",
+               {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
+  m.push_back({"3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (Fig. Vary_TA_Hour_Glass)", "a_ta",
+               {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}}, {0.0, 0.05, 0.1, 0.15, 0.2}});
+  m.push_back({"4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_Add)",
+               "s (adductors = s * (0.45, 0.45, 0.7))", {{0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7}},
+               {0.0, 0.25, 0.5, 0.75, 1.0}});
+  m.push_back({"5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_PCA)", "a_pca",
+               {{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}}, {0.0, 0.1, 0.2, 0.3, 0.4, 0.6}});
+  return m;
+}
+
+namespace {
+
+const BranchPoint* point_at(const SweepResult& r, double lambda) {
+  for (const BranchPoint& p : r.points)
+    if (std::abs(p.lambda - lambda) <= 1e-9) return &p;
+  return nullptr;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
+  Plot plot;
+  plot.title = m.title;
+  plot.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
+  plot.ylabel = "x2 [mm] (both folds)";
+  plot.equal_aspect = true;
+  plot.height_px = 460;
+  plot.width_px = 760;
+  int k = 0;
+  for (double level : m.levels) {
+    const BranchPoint* p = point_at(r, m.lambda_of(level));
+    if (!p) continue;
+    PlotSeries left, right;
+    left.name = m.varying + " = " + fmt("%g", level) + " (" + to_string(p->shape.pattern) + ")";
+    left.color = right.color = palette(k++);
+    for (const BeamPoint& n : p->shape.nodes) {
+      left.x.push_back(1e3 * n.x1_m);
+      left.y.push_back(1e3 * n.x2_m);
+      right.x.push_back(1e3 * n.x1_m);
+      right.y.push_back(-1e3 * n.x2_m);
+    }
+    plot.series.push_back(std::move(left));
+    plot.series.push_back(std::move(right));
+  }
+  return render_svg(plot);
+}
+
+std::string moments_svg(const Maneuver& m, const SweepResult& r) {
+  Plot plot;
+  plot.title = "Induced moments: " + m.title;
+  plot.xlabel = m.varying;
+  plot.ylabel = "moment [N mm]";
+  plot.width_px = 760;
+  PlotSeries ta{"M_ta", {}, {}, palette(0)}, muc{"M_muc", {}, {}, palette(1)}, mr{"M_r", {}, {}, palette(2)},
+      sum{"M_ta + M_muc + M_r", {}, {}, "#444444", true};
+  for (const BranchPoint& p : r.points) {
+    const double x = m.level_of(p.lambda);
+    ta.x.push_back(x); ta.y.push_back(1e3 * p.section.M_ta_N_m);
+    muc.x.push_back(x); muc.y.push_back(1e3 * p.section.M_muc_N_m);
+    mr.x.push_back(x); mr.y.push_back(1e3 * p.section.M_r_N_m);
+    sum.x.push_back(x); sum.y.push_back(1e3 * (p.section.M_ta_N_m + p.section.M_muc_N_m + p.section.M_r_N_m));
+  }
+  plot.series = {ta, muc, mr, sum};
+  return render_svg(plot);
+}
+
+}  // namespace
+
+PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress) {
+  PaperResult out;
+  const double delta = settings.pattern.closure_threshold_m;
+  std::string md = "# vfbeam: the paper's Section 4 reproduced\n\n";
+  md += "Posture set " + settings.set + ", collision " + (settings.posture.collision ? "on" : "off") + ", beam theta0 = " +
+        fmt("%.5f", settings.beam.theta0_rad) + " rad, " + std::to_string(settings.elements) +
+        " elements, closure threshold " + fmt("%.3g", 1e3 * delta) + " mm.\n\n";
+  const auto maneuvers = paper_maneuvers();
+  for (const Maneuver& m : maneuvers) {
+    if (progress) progress("maneuver " + m.id + ": " + m.title);
+    SweepOptions o;
+    o.path = m.path;
+    for (double level : m.levels) o.at.push_back(m.lambda_of(level));
+    o.max_step = 0.05;
+    const SweepResult r = run_sweep(settings, o);
+    if (r.status != continuation::Status::finished) out.all_converged = false;
+    for (const auto& [name, content] : sweep_files(o, r)) out.files[m.id + "/" + name] = content;
+    out.files[m.id + "_shapes.svg"] = shapes_svg(m, r);
+    out.files[m.id + "_moments.svg"] = moments_svg(m, r);
+    md += "## " + m.id + ": " + m.title + "\n\n";
+    md += "Continuation: " + std::string(continuation::to_string(r.status)) + ", " + std::to_string(r.points.size()) +
+          " points. Figures: `" + m.id + "_shapes.svg`, `" + m.id + "_moments.svg`; data in `" + m.id + "/`.\n\n";
+    md += "| " + m.varying + " | strain | theta_G [rad] | pattern | curvature | gap area [mm^2] | max gap [mm] | posterior gap [mm] | M_ta [N mm] | M_muc [N mm] | M_r [N mm] |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (double level : m.levels) {
+      const BranchPoint* p = point_at(r, m.lambda_of(level));
+      if (!p) { md += "| " + fmt("%g", level) + " | (no point) |||||||||\n"; continue; }
+      md += "| " + fmt("%g", level) + " | " + fmt("%.5f", p->posture.strain) + " | " + fmt("%.5f", p->posture.theta_g) + " | " +
+            to_string(p->shape.pattern) + " | " + to_string(p->shape.curvature) + " | " + fmt("%.4f", 1e6 * p->shape.gap_area_m2) +
+            " | " + fmt("%.4f", 1e3 * p->shape.max_gap_m) + " | " + fmt("%.4f", 1e3 * p->shape.posterior_gap_m) + " | " +
+            fmt("%.3f", 1e3 * p->section.M_ta_N_m) + " | " + fmt("%.3f", 1e3 * p->section.M_muc_N_m) + " | " +
+            fmt("%.3f", 1e3 * p->section.M_r_N_m) + " |\n";
+    }
+    md += "\nEvents along the branch:\n\n";
+    if (r.events.empty()) md += "- none\n";
+    for (const BranchEvent& e : r.events)
+      md += "- " + e.kind + " at " + m.varying + " = " + fmt("%.5f", m.level_of(e.lambda)) +
+            (e.detail.empty() ? "" : " (" + e.detail + ")") + "\n";
+    md += "\n";
+    out.sweeps.push_back(r);
+  }
+
+  // The paper's claims (issue 4), checked on the traced branches.
+  auto check = [&](const std::string& claim, bool holds, const std::string& observed) {
+    out.claims.push_back({claim, holds, observed});
+  };
+  auto describe = [&](const BranchPoint* p) {
+    if (!p) return std::string("no point");
+    return std::string(to_string(p->shape.pattern)) + ", " + to_string(p->shape.curvature) + ", posterior gap " +
+           fmt("%.4f", 1e3 * p->shape.posterior_gap_m) + " mm";
+  };
+  {
+    const BranchPoint* p = point_at(out.sweeps[0], maneuvers[0].lambda_of(1.0));
+    check("LCA = IA = 1: bowed with the posterior end closed",
+          p && p->shape.pattern == Pattern::bowed && p->shape.posterior_gap_m <= delta, describe(p));
+  }
+  {
+    const BranchPoint* p = point_at(out.sweeps[1], maneuvers[1].lambda_of(1.0));
+    check("TA = 1: posterior-opening, concave",
+          p && p->shape.pattern == Pattern::posterior_opening && p->shape.curvature == Curvature::concave, describe(p));
+  }
+  {
+    const BranchPoint* p = point_at(out.sweeps[2], maneuvers[2].lambda_of(0.1));
+    check("LCA = IA = 0.6, TA = 0.1: hourglass", p && p->shape.pattern == Pattern::hourglass, describe(p));
+  }
+  {
+    const BranchPoint* p = point_at(out.sweeps[3], maneuvers[3].lambda_of(1.0));
+    check("(0.45, 0.45, 0, 0, 0.7): complete closure", p && p->shape.pattern == Pattern::complete, describe(p));
+  }
+  {
+    const BranchPoint* p1 = point_at(out.sweeps[4], maneuvers[4].lambda_of(0.1));
+    const BranchPoint* p2 = point_at(out.sweeps[4], maneuvers[4].lambda_of(0.2));
+    auto po_concave = [](const BranchPoint* p) {
+      return p && p->shape.pattern == Pattern::posterior_opening && p->shape.curvature == Curvature::concave;
+    };
+    check("PCA = 0.1 and 0.2 on (0.45, 0.45, 0.7): posterior-opening, concave", po_concave(p1) && po_concave(p2),
+          "PCA 0.1: " + describe(p1) + "; PCA 0.2: " + describe(p2));
+    bool monotone = true;
+    double prev = -1e9, lo = 0, hi = 0;
+    for (const BranchPoint& p : out.sweeps[4].points) {
+      if (p.activations.pca < 0.1 - 1e-12) continue;
+      if (p.shape.posterior_gap_m < prev - 1e-12) monotone = false;
+      if (prev == -1e9) lo = p.shape.posterior_gap_m;
+      prev = p.shape.posterior_gap_m;
+      hi = prev;
+    }
+    check("PCA rising further from 0.1: the posterior gap grows monotonically", monotone,
+          "posterior gap " + fmt("%.4f", 1e3 * lo) + " mm at PCA 0.1 to " + fmt("%.4f", 1e3 * hi) + " mm at PCA 0.6");
+  }
+  md += "## The paper's claims\n\n| claim | holds | observed |\n|---|---|---|\n";
+  for (const ClaimCheck& c : out.claims) md += "| " + c.claim + " | " + (c.holds ? "yes" : "**no**") + " | " + c.observed + " |\n";
+  md += "\nPattern rules and thresholds: see the README (\"Shape labels\").\n";
+  out.files["summary.md"] = md;
+  return out;
+}
+
+}  // namespace vfbeam::cli

@@ -1,0 +1,125 @@
+#include "vfbeam/cli/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace vfbeam::cli {
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+std::string label_num(double v, double step) {
+  char b[32];
+  const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  std::snprintf(b, sizeof b, "%.*f", std::min(digits, 6), std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return b;
+}
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+/// "Nice" tick step for a range.
+double nice_step(double range, int target) {
+  const double raw = range / std::max(target, 1);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10 * mag;
+}
+
+}  // namespace
+
+const char* palette(int i) {
+  static const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return colors[((i % 10) + 10) % 10];
+}
+
+std::string render_svg(const Plot& p) {
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const auto& s : p.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, s.x[i]); x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]); y1 = std::max(y1, s.y[i]);
+    }
+  if (!std::isfinite(x0)) { x0 = 0; x1 = 1; y0 = 0; y1 = 1; }
+  if (x1 - x0 <= 0) { x0 -= 0.5; x1 += 0.5; }
+  if (y1 - y0 <= 0) { y0 -= 0.5; y1 += 0.5; }
+  const double padx = 0.04 * (x1 - x0), pady = 0.06 * (y1 - y0);
+  x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
+  const double L = 80, R = 170, T = 40, B = 60;
+  const double W = p.width_px - L - R, H = p.height_px - T - B;
+  if (p.equal_aspect) {  // widen the range that is too narrow for a common scale
+    const double sx = W / (x1 - x0), sy = H / (y1 - y0);
+    if (sx < sy) { const double c = 0.5 * (y0 + y1), half = 0.5 * H / sx; y0 = c - half; y1 = c + half; }
+    else { const double c = 0.5 * (x0 + x1), half = 0.5 * W / sy; x0 = c - half; x1 = c + half; }
+  }
+  auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * W; };
+  auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
+
+  std::string svg;
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(p.width_px) + "\" height=\"" + num(p.height_px) +
+         "\" viewBox=\"0 0 " + num(p.width_px) + " " + num(p.height_px) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escape(p.title) + "</text>\n";
+  // Grid and ticks.
+  const double sx = nice_step(x1 - x0, 6), sy = nice_step(y1 - y0, 6);
+  for (double v = std::ceil(x0 / sx) * sx; v <= x1 + 1e-12 * sx; v += sx) {
+    svg += "<line x1=\"" + num(X(v)) + "\" y1=\"" + num(T) + "\" x2=\"" + num(X(v)) + "\" y2=\"" + num(T + H) +
+           "\" stroke=\"#e6e6e6\"/>\n";
+    svg += "<text x=\"" + num(X(v)) + "\" y=\"" + num(T + H + 16) + "\" text-anchor=\"middle\">" + label_num(v, sx) + "</text>\n";
+  }
+  for (double v = std::ceil(y0 / sy) * sy; v <= y1 + 1e-12 * sy; v += sy) {
+    svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(v)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(v)) +
+           "\" stroke=\"#e6e6e6\"/>\n";
+    svg += "<text x=\"" + num(L - 6) + "\" y=\"" + num(Y(v) + 4) + "\" text-anchor=\"end\">" + label_num(v, sy) + "</text>\n";
+  }
+  if (y0 < 0 && y1 > 0)
+    svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(0)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(0)) +
+           "\" stroke=\"#999\" stroke-width=\"0.8\"/>\n";
+  svg += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W) + "\" height=\"" + num(H) +
+         "\" fill=\"none\" stroke=\"black\"/>\n";
+  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"" + num(p.height_px - 18) + "\" text-anchor=\"middle\">" + escape(p.xlabel) + "</text>\n";
+  svg += "<text x=\"18\" y=\"" + num(T + H / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " + num(T + H / 2) +
+         ")\">" + escape(p.ylabel) + "</text>\n";
+  // Series.
+  int legend_row = 0;
+  for (const auto& s : p.series) {
+    std::string pts;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      pts += num(X(s.x[i])) + "," + num(Y(s.y[i])) + " ";
+    }
+    svg += "<polyline fill=\"none\" stroke=\"" + s.color + "\" stroke-width=\"1.6\"" +
+           (s.dashed ? std::string(" stroke-dasharray=\"5,3\"") : std::string()) + " points=\"" + pts + "\"/>\n";
+    if (s.markers)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        svg += "<circle cx=\"" + num(X(s.x[i])) + "\" cy=\"" + num(Y(s.y[i])) + "\" r=\"3\" fill=\"" + s.color + "\"/>\n";
+    if (!s.name.empty()) {
+      const double ly = T + 12 + 18 * legend_row++;
+      svg += "<line x1=\"" + num(L + W + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(L + W + 36) + "\" y2=\"" + num(ly) +
+             "\" stroke=\"" + s.color + "\" stroke-width=\"2\"" +
+             (s.dashed ? std::string(" stroke-dasharray=\"5,3\"") : std::string()) + "/>\n";
+      svg += "<text x=\"" + num(L + W + 42) + "\" y=\"" + num(ly + 4) + "\">" + escape(s.name) + "</text>\n";
+    }
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace vfbeam::cli

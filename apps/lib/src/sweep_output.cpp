@@ -1,0 +1,149 @@
+#include "vfbeam/cli/sweep_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/cli/posture_run.hpp"
+
+namespace vfbeam::cli {
+
+nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s) {
+  PostureRunInput pin;
+  pin.activations = a;
+  pin.set = settings.set;
+  pin.model = settings.posture;
+  PostureRunOutput pout;
+  pout.status = s.posture.status;
+  pout.message = s.posture.message;
+  pout.iterations = s.posture.iterations;
+  pout.residual_norm_N = s.posture.residual_norm_N;
+  pout.q = s.posture.q;
+  pout.outputs = s.posture.outputs;
+  BeamRunInput bin;
+  bin.params = settings.beam;
+  bin.load = s.load;
+  bin.elements = settings.elements;
+  bin.anterior = settings.anterior;
+  bin.pattern = settings.pattern;
+  bin.solver = settings.beam_solver;
+  BeamRunOutput bout;
+  bout.section = s.section;
+  bout.result = s.beam;
+  bout.solution = s.shape;
+  nlohmann::json j;
+  j["posture"] = posture_summary_json(pin, pout);
+  j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
+  j["status"] = to_string(s.status);
+  return j;
+}
+
+std::string branch_csv(const SweepResult& r) {
+  std::string csv =
+      "lambda,a_lca,a_ia,a_pca,a_ct,a_ta,strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,"
+      "curvature,xi02,mu_c,M_ta,M_muc,M_r,kind\n";
+  for (const BranchPoint& p : r.points) {
+    const Activations& a = p.activations;
+    for (double v : {p.lambda, a.lca, a.ia, a.pca, a.ct, a.ta, p.posture.strain, p.posture.theta_g, p.shape.gap_area_m2,
+                     p.shape.contact.contact_length_m, p.shape.max_gap_m, p.shape.posterior_gap_m}) {
+      csv += format_double(v);
+      csv += ',';
+    }
+    csv += to_string(p.shape.pattern);
+    csv += ',';
+    csv += to_string(p.shape.curvature);
+    for (double v : {p.posture.xi02, p.section.mu_c_N_m2, p.section.M_ta_N_m, p.section.M_muc_N_m, p.section.M_r_N_m}) {
+      csv += ',';
+      csv += format_double(v);
+    }
+    csv += ',';
+    csv += continuation::to_string(p.kind);
+    csv += '\n';
+  }
+  return csv;
+}
+
+std::string events_csv(const SweepResult& r) {
+  std::string csv = "kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail\n";
+  for (const BranchEvent& e : r.events) {
+    csv += e.kind;
+    for (double v : {e.lambda, e.activations.lca, e.activations.ia, e.activations.pca, e.activations.ct, e.activations.ta}) {
+      csv += ',';
+      csv += format_double(v);
+    }
+    csv += ',';
+    csv += e.detail;
+    csv += '\n';
+  }
+  return csv;
+}
+
+std::string profile_file_name(double lambda) {
+  char b[64];
+  std::snprintf(b, sizeof b, "profile_lambda_%.6f.csv", lambda);
+  return b;
+}
+
+std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r) {
+  std::map<std::string, std::string> files;
+  files["branch.csv"] = branch_csv(r);
+  files["events.csv"] = events_csv(r);
+  for (double l : o.at)
+    for (const BranchPoint& p : r.points)
+      if (std::abs(p.lambda - l) <= 1e-12) {
+        files[profile_file_name(l)] = beam_profile_csv(p.shape);
+        break;
+      }
+  return files;
+}
+
+nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
+                                  const std::map<std::string, std::string>& files, const std::string& dir) {
+  auto act = [](const Activations& a) {
+    return nlohmann::json{{"lca", a.lca}, {"ia", a.ia}, {"pca", a.pca}, {"ct", a.ct}, {"ta", a.ta}};
+  };
+  nlohmann::json j;
+  j["status"] = continuation::to_string(r.status);
+  j["message"] = r.message;
+  j["start"] = act(o.path.start);
+  j["end"] = act(o.path.end);
+  j["points"] = r.points.size();
+  j["corrector_failures"] = r.corrector_failures;
+  nlohmann::json events = nlohmann::json::array();
+  for (const BranchEvent& e : r.events)
+    events.push_back({{"kind", e.kind}, {"lambda", e.lambda}, {"activations", act(e.activations)}, {"detail", e.detail}});
+  j["events"] = events;
+  nlohmann::json at = nlohmann::json::array();
+  for (double l : o.at)
+    for (const BranchPoint& p : r.points)
+      if (std::abs(p.lambda - l) <= 1e-12) {
+        at.push_back({{"lambda", l}, {"activations", act(p.activations)}, {"pattern", to_string(p.shape.pattern)},
+                      {"curvature", to_string(p.shape.curvature)}, {"strain", p.posture.strain},
+                      {"theta_g", p.posture.theta_g}, {"gap_area", p.shape.gap_area_m2},
+                      {"posterior_gap", p.shape.posterior_gap_m}, {"file", profile_file_name(l)}});
+        break;
+      }
+  j["requested"] = at;
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& [name, content] : files) names.push_back(name);
+  j["directory"] = dir;
+  j["files"] = names;
+  return j;
+}
+
+void write_files(const std::string& dir, const std::map<std::string, std::string>& files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw std::runtime_error(std::string("cannot write '").append(dir).append("': not a writable folder"));
+  for (const auto& [name, content] : files) {
+    const fs::path path = fs::path(dir) / name;
+    fs::create_directories(path.parent_path(), ec);
+    write_file_atomically(path.string(), content);
+  }
+}
+
+}  // namespace vfbeam::cli

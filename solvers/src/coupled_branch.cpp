@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "vfbeam/core/invalid_input.hpp"
 
@@ -240,7 +241,10 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
         ev.kind = p.label.back() == '1' ? "contact_onset" : "contact_loss";
       } else if (p.label == "jump") {
         ev.kind = "discontinuity";
-        ev.detail = "the posture equilibrium jumps (collision switch at xi02 = 0)";
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "jump from lambda = %.9g (the posture balance jumps at the collision switch xi02 = 0)",
+                      res.points.empty() ? 0.0 : res.points.back().lambda);
+        ev.detail = buf;
       } else if (p.label == "vocal_process") {
         ev.kind = bp.posture.xi02 <= 0 ? "vocal_process_closure" : "vocal_process_opening";
       } else {

@@ -21,6 +21,9 @@ void PostureRelaxationOptions::validate() const {
   require_greater("angular_tol_rad_s", angular_tol_rad_s, 0.0);
   require_greater("stress_rate_tol_Pa_s", stress_rate_tol_Pa_s, 0.0);
   require_in_closed("trajectory_interval_s", trajectory_interval_s, 0.0, t_max_s);
+  require_in_closed("min_step_s", min_step_s, 1e-12, 1e-2);
+  if (max_rhs_evaluations < 100)
+    throw InvalidInput("max_rhs_evaluations", std::to_string(max_rhs_evaluations), "[100, inf)");
 }
 
 namespace {
@@ -65,7 +68,11 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
   };
   using Stepper = odeint::runge_kutta_dopri5<Array>;
   auto stepper = odeint::make_controlled(o.abs_tol, o.rel_tol, Stepper());
+  Stepper plain;
   double t = 0.0, dt = 1e-5;
+  const PostureParameters& p = model.params();
+  double window_start = 0.0;
+  PostureOutputs window_out = model.outputs(PostureModel::joints_of(y));
   double next_record = 0.0;
   PostureState dy;
   res.status = SolverStatus::time_limit;
@@ -78,20 +85,57 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
     model.dynamics(y, a, dy);
     ++rhs;
     if (t >= o.t_min_s && is_steady(model, y, dy, o)) { res.status = SolverStatus::converged; break; }
+    // On the collision switch the right side jumps and the state chatters: steady there means
+    // the joints no longer move over a window of 0.1 s (spec §8.4's displacement test).
+    if (t >= window_start + 0.1 - 1e-12) {
+      const JointState<double> q = PostureModel::joints_of(y);
+      const PostureOutputs now = model.outputs(q);
+      const bool still = std::abs(now.strain - window_out.strain) < 1e-9 && std::abs(now.xi02 - window_out.xi02) < 1e-10 &&
+                         std::abs(now.theta_a - window_out.theta_a) < 1e-8 && std::abs(now.psi_a - window_out.psi_a) < 1e-10;
+      if (t >= o.t_min_s && still && res.forced_steps > 0 && std::abs(now.xi02) < 1e-5) {
+        // Only when the balance has no root here; a true equilibrium is left to the rate test.
+        const auto r = model.static_residual(q, a);
+        double rn = 0.0;
+        for (int i = 0; i < 5; ++i) rn = std::max(rn, std::abs(r[i]) * (i == 2 ? 1.0 / p.R_caj_m() : i == 3 ? 1.0 / p.h_ta_m : 1.0));
+        if (rn > 1e-7) {
+          res.status = SolverStatus::sliding_equilibrium;
+          break;
+        }
+      }
+      window_start = t;
+      window_out = now;
+    }
     if (t >= o.t_max_s) break;
     double t_end = std::min(t + o.check_interval_s, o.t_max_s);
     if (o.trajectory_interval_s > 0.0) t_end = std::min(t_end, next_record);
-    // Adaptive steps up to t_end, landing on it exactly.
+    // Adaptive steps up to t_end, landing on it exactly; below min_step_s a plain step.
     while (t < t_end) {
       dt = std::min(dt, t_end - t);
-      int fails = 0;
-      while (stepper.try_step(system, ya, t, dt) == odeint::fail) {
-        if (++fails > 500 || dt < 1e-14) { res.status = SolverStatus::non_finite; break; }
+      bool stepped = false;
+      while (!stepped) {
+        const double h = dt;
+        if (stepper.try_step(system, ya, t, dt) == odeint::success) {
+          stepped = true;
+        } else if (dt < o.min_step_s && h >= std::min(o.min_step_s, t_end - t) * (1 - 1e-12)) {
+          // The controller wants a step below the floor: take the floor step unchecked.
+          const double hf = std::min(o.min_step_s, t_end - t);
+          plain.do_step(system, ya, t, hf);
+          t += hf;
+          stepper.reset();
+          dt = hf;
+          ++res.forced_steps;
+          stepped = true;
+        } else if (dt < o.min_step_s) {
+          dt = std::min(o.min_step_s, t_end - t);
+        }
       }
-      if (fails > 500 || dt < 1e-14) break;
       ++res.steps;
+      if (rhs > o.max_rhs_evaluations) break;
     }
-    if (res.status == SolverStatus::non_finite) break;
+    if (rhs > o.max_rhs_evaluations) {
+      res.status = SolverStatus::time_limit;
+      break;
+    }
   }
   res.rhs_evaluations = rhs;
   res.t_final_s = t;
@@ -101,7 +145,13 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   switch (res.status) {
     case SolverStatus::converged: res.message = "steady state reached"; break;
-    case SolverStatus::time_limit: res.message = "time limit reached before steady state"; break;
+    case SolverStatus::sliding_equilibrium:
+      res.message = "steady state on the collision switch (the state chatters about xi02 = 0; the joints no longer move)";
+      break;
+    case SolverStatus::time_limit:
+      res.message = rhs > o.max_rhs_evaluations ? "evaluation budget exhausted before steady state"
+                                                : "time limit reached before steady state";
+      break;
     case SolverStatus::non_finite: res.message = "integration failed (non-finite state or step underflow)"; break;
     default: res.message = to_string(res.status); break;
   }

@@ -149,7 +149,7 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
   // The dynamics settled, but no root of the balance exists nearby: a steady state on the
   // collision switch, where the reaction (and the original collision-angle search) jumps.
   const double xi02 = rel.outputs.xi02;
-  if (rel.status == SolverStatus::converged && model.options().collision && std::abs(xi02) < 1e-5) {
+  if (succeeded(rel.status) && model.options().collision && std::abs(xi02) < 1e-5) {
     PostureStaticResult s;
     s.status = SolverStatus::sliding_equilibrium;
     s.message = "steady state of the dynamics on the collision switch (xi02 = " + format_value(xi02) +

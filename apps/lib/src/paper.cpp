@@ -61,7 +61,7 @@ std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
   plot.ylabel = "x2 [mm] (both folds)";
   plot.equal_aspect = true;
   plot.height_px = 460;
-  plot.width_px = 760;
+  plot.width_px = 900;
   int k = 0;
   for (double level : m.levels) {
     const BranchPoint* p = point_at(r, m.lambda_of(level));
@@ -86,7 +86,7 @@ std::string moments_svg(const Maneuver& m, const SweepResult& r) {
   plot.title = "Induced moments: " + m.title;
   plot.xlabel = m.varying;
   plot.ylabel = "moment [N mm]";
-  plot.width_px = 760;
+  plot.width_px = 820;
   PlotSeries ta{"M_ta", {}, {}, palette(0)}, muc{"M_muc", {}, {}, palette(1)}, mr{"M_r", {}, {}, palette(2)},
       sum{"M_ta + M_muc + M_r", {}, {}, "#444444", true};
   for (const BranchPoint& p : r.points) {

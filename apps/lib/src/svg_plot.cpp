@@ -62,7 +62,9 @@ std::string render_svg(const Plot& p) {
   if (y1 - y0 <= 0) { y0 -= 0.5; y1 += 0.5; }
   const double padx = 0.04 * (x1 - x0), pady = 0.06 * (y1 - y0);
   x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
-  const double L = 80, R = 170, T = 40, B = 60;
+  std::size_t longest = 0;
+  for (const auto& s : p.series) longest = std::max(longest, s.name.size());
+  const double L = 80, R = 60 + 7.0 * static_cast<double>(longest), T = 40, B = 60;
   const double W = p.width_px - L - R, H = p.height_px - T - B;
   if (p.equal_aspect) {  // widen the range that is too narrow for a common scale
     const double sx = W / (x1 - x0), sy = H / (y1 - y0);

@@ -26,6 +26,11 @@ struct PostureRelaxationOptions {
   double angular_tol_rad_s = 1e-8;  ///< and |dθ_a/dt| ≤ this [rad/s]
   double stress_rate_tol_Pa_s = 1e-2;  ///< and every |dσ/dt| ≤ this [Pa/s]
   double trajectory_interval_s = 0.0;  ///< > 0: record the state at this interval
+  /// Smallest step [s]. Where the error control asks for less — at the collision switch the
+  /// right side jumps — a plain Dormand–Prince step of this size is taken (the original code's
+  /// own step is 1/8820 s), so the cost stays bounded; such steps are counted.
+  double min_step_s = 1.0 / 8820.0;
+  long max_rhs_evaluations = 5000000;  ///< budget; exceeding it ends with time_limit
   void validate() const;
 };
 
@@ -40,6 +45,7 @@ struct PostureRelaxationResult {
   double t_final_s = 0.0;
   long rhs_evaluations = 0;
   long steps = 0;
+  long forced_steps = 0;  ///< steps taken at min_step_s without error control
   PostureState state = PostureState::Zero();
   JointState<double> q{};
   PostureOutputs outputs;

@@ -1,0 +1,108 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.hpp"
+#include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+
+using vfbeam::test::run_cli;
+using vfbeam::test::TempDir;
+namespace fs = std::filesystem;
+
+TEST_CASE("vfbeam shape prints the posture and beam keys", "[apps]") {
+  TempDir dir;
+  const auto r = run_cli("shape --lca 0.6 --ia 0.6 --ta 0.1", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"status", "strain", "theta_g", "xi02", "glottic_angle_deg", "pgo_area"}) CHECK(j["posture"].contains(k));
+  for (const char* k : {"status", "mu_c", "M_ta", "M_r", "gap_area", "pattern", "curvature", "gap_profile"}) CHECK(j["beam"].contains(k));
+  CHECK(j["beam"]["pattern"] == "hourglass");
+  CHECK(j["beam"]["strain"] == j["posture"]["strain"]);
+  CHECK(j["beam"]["theta_g"] == j["posture"]["theta_g"]);
+  CHECK(j["beam"]["a_ta"].get<double>() == 0.1);
+  const auto csv = run_cli("shape --ta 1 --format csv --elements 20", dir);
+  REQUIRE(csv.exit_code == 0);
+  CHECK(csv.out.rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
+}
+
+TEST_CASE("vfbeam sweep writes branch.csv, events.csv and the requested profiles", "[apps]") {
+  TempDir dir;
+  const auto out = dir / "run";
+  const auto r = run_cli("sweep --start lca=0.6,ia=0.6 --end lca=0.6,ia=0.6,ta=0.3 --at 0,0.5,1 -o '" + out.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "finished");
+  CHECK(j["requested"].size() == 3);
+  const std::string branch = vfbeam::test::slurp(out / "branch.csv");
+  CHECK(branch.rfind("lambda,a_lca,a_ia,a_pca,a_ct,a_ta,strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature", 0) == 0);
+  CHECK(std::count(branch.begin(), branch.end(), '\n') > 20);
+  const std::string events = vfbeam::test::slurp(out / "events.csv");
+  CHECK(events.rfind("kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta", 0) == 0);
+  CHECK(events.find("pattern_change") != std::string::npos);
+  for (const char* f : {"profile_lambda_0.000000.csv", "profile_lambda_0.500000.csv", "profile_lambda_1.000000.csv"}) {
+    INFO(f);
+    CHECK(vfbeam::test::slurp(out / f).rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
+  }
+}
+
+TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", "[apps]") {
+  TempDir dir;
+  const auto out = dir / "never";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sweep --start lca0.5 --end lca=1", "--start"},
+      {"sweep --start lca=0.5 --end tongue=1", "--end"},
+      {"sweep --start lca=0.5,lca=0.2 --end lca=1", "--start"},
+      {"sweep --start lca=1.5 --end lca=1", "--start"},
+      {"sweep --start lca=0.5 --end lca=nan", "--end"},
+      {"sweep --start lca=0 --end lca=1 --at 0,1.5", "--at"},
+      {"sweep --start lca=0 --end lca=1 --at -0.1", "--at"},
+      {"sweep --start lca=0 --end lca=1 --max-step 0", "--max-step"},
+      {"sweep --start '' --end lca=1", "--start"},
+  };
+  for (const auto& [args, name] : cases) {
+    INFO(args);
+    const auto r = run_cli(args + " -o '" + out.string() + "'", dir);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(name) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+  // An unwritable output folder (a regular file stands in its way).
+  std::ofstream(dir / "file") << "x";
+  const auto r = run_cli("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", dir);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("cannot write") != std::string::npos);
+}
+
+TEST_CASE("activation-list parser", "[apps]") {
+  using vfbeam::cli::parse_activation_list;
+  const auto a = parse_activation_list("--start", "ta=0.25,lca=1");
+  CHECK(a.ta == 0.25);
+  CHECK(a.lca == 1.0);
+  CHECK(a.ia == 0.0);
+  CHECK_THROWS_AS(parse_activation_list("--start", "ta=0.25,"), vfbeam::InvalidInput);
+  CHECK_THROWS_AS(parse_activation_list("--start", "=0.2"), vfbeam::InvalidInput);
+  CHECK_THROWS_AS(parse_activation_list("--start", "ta=0.2=3"), vfbeam::InvalidInput);
+  CHECK(vfbeam::cli::parse_lambda_list("--at", "1,0,0.5,0.5") == std::vector<double>{0, 0.5, 1});
+}
+
+TEST_CASE("vfbeam paper writes every figure and the summary; all claims hold", "[apps][slow]") {
+  TempDir dir;
+  const auto out = dir / "paper";
+  const auto r = run_cli("paper -o '" + out.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("## The paper's claims") != std::string::npos);
+  CHECK(r.out.find("| **no** |") == std::string::npos);
+  for (const char* id : {"1_lca_ia", "2_ta", "3_ta_hourglass", "4_adductors", "5_pca"}) {
+    INFO(id);
+    CHECK(vfbeam::test::slurp(out / (std::string(id) + "_shapes.svg")).rfind("<svg", 0) == 0);
+    CHECK(vfbeam::test::slurp(out / (std::string(id) + "_moments.svg")).rfind("<svg", 0) == 0);
+    CHECK(fs::exists(out / id / "branch.csv"));
+    CHECK(fs::exists(out / id / "events.csv"));
+  }
+  CHECK(vfbeam::test::slurp(out / "summary.md") == r.out);
+}

@@ -1,0 +1,195 @@
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled_model.hpp"
+
+using namespace vfbeam;
+
+namespace {
+
+double max_profile_difference(const BeamSolution& a, const BeamSolution& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.profile_gap_m.size(); ++k) d = std::max(d, std::abs(a.profile_gap_m[k] - b.profile_gap_m[k]));
+  return d;
+}
+
+SweepResult sweep(const Activations& start, const Activations& end, std::vector<double> at) {
+  SweepOptions o;
+  o.path = {start, end};
+  o.at = std::move(at);
+  return run_sweep(CoupledSettings{}, o);
+}
+
+}  // namespace
+
+TEST_CASE("continuation points agree with independent point solves", "[solvers][coupled]") {
+  CoupledModel model{CoupledSettings{}};
+  for (const auto& [start, end] : std::vector<std::pair<Activations, Activations>>{
+           {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}},              // TA: contact appears
+           {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}},    // hourglass maneuver
+           {{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}}}) {  // PCA: collision released
+    const SweepResult r = sweep(start, end, {0.1, 0.35, 0.5, 0.8});
+    REQUIRE(r.status == continuation::Status::finished);
+    int compared = 0;
+    for (std::size_t i = 0; i < r.points.size(); i += 5) {
+      const BranchPoint& p = r.points[i];
+      if (p.label == "jump") continue;
+      const CoupledSolution s = model.solve(p.activations);
+      REQUIRE(succeeded(s.status));
+      if (s.posture.status != SolverStatus::converged) continue;  // sliding: no root to compare
+      INFO("lambda = " << p.lambda);
+      CHECK(std::abs(p.posture.strain - s.posture.outputs.strain) < 1e-7);
+      CHECK(std::abs(p.posture.theta_g - s.posture.outputs.theta_g) < 1e-7);
+      CHECK(max_profile_difference(p.shape, s.shape) < 1e-6);
+      CHECK(p.shape.pattern == s.shape.pattern);
+      ++compared;
+    }
+    CHECK(compared >= 5);
+  }
+}
+
+TEST_CASE("events are located to 1e-4 in lambda and the labels differ across them", "[solvers][coupled]") {
+  CoupledModel model{CoupledSettings{}};
+  int pattern_events = 0, contact_events = 0;
+  for (const auto& [start, end] : std::vector<std::pair<Activations, Activations>>{
+           {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}},
+           {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}},
+           {{0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7}}}) {
+    const SweepResult r = sweep(start, end, {});
+    REQUIRE(r.status == continuation::Status::finished);
+    const ActivationPath path{start, end};
+    for (const BranchEvent& e : r.events) {
+      INFO(e.kind << " at lambda = " << e.lambda << " " << e.detail);
+      // Events passed over by a jump of the branch (the collision switch) are located only to
+      // the jump's width, which the discontinuity event reports; they are checked on the branch.
+      const bool at_jump = std::any_of(r.events.begin(), r.events.end(), [&](const BranchEvent& d) {
+        return d.kind == "discontinuity" && d.lambda == e.lambda;
+      });
+      if (e.kind == "discontinuity" || at_jump) {
+        CHECK(e.lambda - (e.kind == "discontinuity" ? std::stod(e.detail.substr(e.detail.find('=') + 1)) : e.lambda) < 0.1);
+        continue;
+      }
+      const double h = 1e-4;  // the tolerance
+      const CoupledSolution before = model.solve(path.at(std::max(0.0, e.lambda - h)));
+      const CoupledSolution after = model.solve(path.at(std::min(1.0, e.lambda + h)));
+      REQUIRE(succeeded(before.status));
+      REQUIRE(succeeded(after.status));
+      if (e.kind == "pattern_change") {
+        ++pattern_events;
+        const std::string from = e.detail.substr(0, e.detail.find("->"));
+        const std::string to = e.detail.substr(e.detail.find("->") + 2);
+        CHECK(from != to);
+        CHECK(std::string(to_string(before.shape.pattern)) == from);
+        CHECK(std::string(to_string(after.shape.pattern)) == to);
+      } else if (e.kind == "contact_onset" || e.kind == "contact_loss") {
+        ++contact_events;
+        const bool onset = e.kind == "contact_onset";
+        CHECK((before.shape.contact.contact_length_m > 0) == !onset);
+        CHECK((after.shape.contact.contact_length_m > 0) == onset);
+      } else if (e.kind == "vocal_process_closure") {
+        // Near the collision switch the balance has two solutions (hysteresis), so the check is
+        // on the branch itself: open just before the event, closed at it.
+        const auto it = std::find_if(r.points.begin(), r.points.end(), [&](const BranchPoint& p) { return p.lambda == e.lambda; });
+        REQUIRE(it != r.points.begin());
+        CHECK(it->posture.xi02 <= 0);
+        CHECK(std::prev(it)->posture.xi02 > 0);
+        CHECK(e.lambda - std::prev(it)->lambda < 0.06);
+      }
+    }
+  }
+  CHECK(pattern_events >= 4);
+  CHECK(contact_events >= 2);
+}
+
+TEST_CASE("the paper's claims hold on the coupled model (default parameters)", "[solvers][coupled]") {
+  CoupledModel model{CoupledSettings{}};
+  const double delta = CoupledSettings{}.pattern.closure_threshold_m;
+  {
+    const CoupledSolution s = model.solve({1, 1, 0, 0, 0});
+    REQUIRE(succeeded(s.status));
+    CHECK(s.shape.pattern == Pattern::bowed);
+    CHECK(s.shape.posterior_gap_m <= delta);  // posterior end closed
+    CHECK(s.section.M_r_N_m > 0);              // adduction: M̃_r positive and dominant
+    CHECK(s.section.M_r_N_m > 10 * std::abs(s.section.M_ta_N_m + s.section.M_muc_N_m));
+  }
+  {
+    const CoupledSolution s = model.solve({0, 0, 0, 0, 1});
+    REQUIRE(succeeded(s.status));
+    CHECK(s.shape.pattern == Pattern::posterior_opening);
+    CHECK(s.shape.curvature == Curvature::concave);
+    CHECK(s.section.M_ta_N_m < 0);  // M̃_ta negative and dominant
+    CHECK(std::abs(s.section.M_ta_N_m) > std::abs(s.section.M_r_N_m));
+    CHECK(s.section.length_m < 0.7 * BeamParameters{}.L0_m);  // the folds shorten
+  }
+  {
+    const CoupledSolution s = model.solve({0.6, 0.6, 0, 0, 0.1});
+    REQUIRE(succeeded(s.status));
+    CHECK(s.shape.pattern == Pattern::hourglass);
+    // eq. (HourGlassShapeCondition): M̃_r > −(M̃_ta + M̃_muc) > 0.
+    const double layers = s.section.M_ta_N_m + s.section.M_muc_N_m;
+    CHECK(-layers > 0);
+    CHECK(s.section.M_r_N_m > -layers);
+  }
+  {
+    const CoupledSolution s = model.solve({0.45, 0.45, 0, 0, 0.7});
+    REQUIRE(succeeded(s.status));
+    CHECK(s.shape.pattern == Pattern::complete);
+  }
+  double previous_gap = -1;
+  for (double pca : {0.1, 0.15, 0.2}) {
+    const CoupledSolution s = model.solve({0.45, 0.45, pca, 0, 0.7});
+    REQUIRE(succeeded(s.status));
+    INFO("pca = " << pca);
+    CHECK(s.shape.pattern == Pattern::posterior_opening);
+    CHECK(s.shape.curvature == Curvature::concave);
+    CHECK(s.shape.posterior_gap_m > previous_gap);
+    previous_gap = s.shape.posterior_gap_m;
+  }
+  // Monotone growth of the posterior gap as PCA rises further, along the traced branch.
+  const SweepResult r = sweep({0.45, 0.45, 0.1, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}, {});
+  REQUIRE(r.status == continuation::Status::finished);
+  for (std::size_t i = 1; i < r.points.size(); ++i)
+    CHECK(r.points[i].shape.posterior_gap_m >= r.points[i - 1].shape.posterior_gap_m - 1e-12);
+}
+
+TEST_CASE("the coupled continuation problem's Jacobian matches finite differences", "[solvers][coupled]") {
+  CoupledSettings settings;
+  settings.elements = 12;
+  const ActivationPath path{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}};
+  CoupledProblem problem(settings, path);
+  CoupledModel model(settings);
+  const CoupledSolution s = model.solve(path.at(0.6));
+  REQUIRE(succeeded(s.status));
+  REQUIRE(s.shape.contact.contact_length_m > 0);
+  Eigen::VectorXd x = problem.pack(s.posture.q, s.beam.u);
+  const double lambda = 0.6;
+  REQUIRE(problem.linearize(x, lambda));
+  Eigen::SparseMatrix<double> J;
+  REQUIRE(problem.jacobian(J));
+  const Eigen::MatrixXd Jd(J);
+  Eigen::VectorXd Fl;
+  problem.parameter_derivative(Fl);
+  const int n = problem.size();
+  const Eigen::VectorXd w = problem.weights();
+  Eigen::VectorXd Fp, Fm;
+  for (int j = 0; j < n; ++j) {
+    const double h = 1e-6 / w[j];
+    Eigen::VectorXd xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    problem.residual(xp, lambda, Fp);
+    problem.residual(xm, lambda, Fm);
+    const Eigen::VectorXd col = (Fp - Fm) / (2 * h);
+    for (int i = 0; i < n; ++i) {
+      INFO("i " << i << " j " << j);
+      CHECK(col[i] == Approx(Jd(i, j)).epsilon(1e-4).margin(1e-6 * Jd.row(i).cwiseAbs().maxCoeff()));
+    }
+  }
+  problem.residual(x, lambda + 1e-6, Fp);
+  problem.residual(x, lambda - 1e-6, Fm);
+  const Eigen::VectorXd dl = (Fp - Fm) / 2e-6;
+  for (int i = 0; i < n; ++i) CHECK(dl[i] == Approx(Fl[i]).epsilon(1e-5).margin(1e-8 * Fl.cwiseAbs().maxCoeff()));
+}

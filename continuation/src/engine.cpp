@@ -129,6 +129,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     if (rnorm <= o_.corrector_tol) return k;
     if (k == o_.max_corrector_iterations) break;
     const bool factored = p.linearize(x, lambda);
+    last_factored_ = factored;
     if (!factored && fix_lambda) return -1;
     if (fix_lambda) {
       p.solve(-F, dx);
@@ -149,9 +150,9 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
 }
 
 bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
-                     double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda) {
+                     double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) {
   if (w_.size() != p.size()) w_ = p.weights();
-  const bool factored = p.linearize(x, lambda);
+  const bool factored = relinearize ? p.linearize(x, lambda) : last_factored_;
   Eigen::VectorXd Fl;
   p.parameter_derivative(Fl);
   const Eigen::VectorXd c = (w_.array().square() * ref_x.array()).matrix();
@@ -266,7 +267,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     const int its = correct(p, xn, ln, dirx, dirl, xp, lp, false, rn);
     Eigen::VectorXd txn;
     double tln = 0.0;
-    bool ok = its >= 0 && tangent(p, xn, ln, tx, tl, txn, tln);
+    bool ok = its >= 0 && tangent(p, xn, ln, tx, tl, txn, tln, !(o_.reuse_linearization && its >= 1));
     if (ok) {
       const double cosang = std::clamp(wdot(txn, tln, tx, tl), -1.0, 1.0);
       ok = std::acos(cosang) <= o_.max_tangent_angle_rad;

@@ -55,7 +55,7 @@ Pattern classify_pattern(std::span<const double> s, std::span<const double> gap,
   if (imax < last && gap[imax] - gap[last] > delta) return Pattern::bowed;
 
   bool anterior_closed = true;
-  for (std::size_t k = 0; k < n && s[k] <= o.anterior_closed_fraction; ++k)
+  for (std::size_t k = 0; k < n && s[k] <= o.anterior_closed_fraction + 1e-12; ++k)
     anterior_closed = anterior_closed && gap[k] <= delta;
   if (anterior_closed && posterior_open) return Pattern::posterior_opening;
   return Pattern::open;

@@ -94,7 +94,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
       const double x = (e + xi) * h;
       const BeamPoint p = make_point(beam, s, x, l);
       if (xi < 1.0 || e == N - 1) {
-        ss.push_back(x / L);
+        ss.push_back((e + xi) / N);
         gg.push_back(p.x2_m);
       }
       d2.push_back(l.d2w);

@@ -52,6 +52,9 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   beam_residual(x.tail(beam_.unknowns()), load_of(posture_.outputs(q), lambda), rb);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
   F.tail(beam_.unknowns()) = rb;
+  cache_x_ = x;
+  cache_lambda_ = lambda;
+  cache_F_ = F;
 }
 
 double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
@@ -78,37 +81,40 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const double Lg = o.length;
   const Eigen::Matrix<double, 1, 5> dth = (Lg * dxi - o.xi02 * p.Lg0_m * de) / (Lg * Lg + o.xi02 * o.xi02);
 
-  // Beam: ∂R_b/∂ε̄, ∂R_b/∂θ_G by central differences, ∂R_b/∂a_ta exactly (R_b is affine in it).
+  // Beam: ∂R_b/∂ε̄, ∂R_b/∂θ_G by one-sided differences from the residual at this point
+  // (cached from the corrector when it was just evaluated), ∂R_b/∂a_ta exactly (R_b is affine
+  // in it).
   const BeamLoad load = load_of(o, lambda);
   const Eigen::VectorXd u = x.tail(beam_.unknowns());
-  Eigen::VectorXd rpl, rmi;
-  const double he = 1e-6, ht = 1e-6;
-  BeamLoad lp = load, lm = load;
+  Eigen::VectorXd r0, rpl;
+  if (lambda == cache_lambda_ && cache_x_.size() == x.size() && cache_x_ == x) {
+    r0 = cache_F_.tail(beam_.unknowns());
+  } else {
+    beam_residual(u, load, r0);
+  }
+  const double he = 1e-7, ht = 1e-7;
+  BeamLoad lp = load;
   lp.strain += he;
-  lm.strain -= he;
   beam_residual(u, lp, rpl);
-  beam_residual(u, lm, rmi);
-  const Eigen::VectorXd dRde = (rpl - rmi) / (2 * he);
+  const Eigen::VectorXd dRde = (rpl - r0) / he;
   lp = load;
-  lm = load;
   lp.theta_g_rad += ht;
-  lm.theta_g_rad -= ht;
   beam_residual(u, lp, rpl);
-  beam_residual(u, lm, rmi);
-  const Eigen::VectorXd dRdt = (rpl - rmi) / (2 * ht);
+  const Eigen::VectorXd dRdt = (rpl - r0) / ht;
   Jbq_ = dRde * de + dRdt * dth;
   lp = load;
   lp.a_ta += 1.0;
   beam_residual(u, lp, rpl);
-  beam_residual(u, load, rmi);  // leaves the beam set to the linearisation point
+  set_beam(load);  // leave the beam at the linearisation point
+  const Eigen::VectorXd& rmi = r0;
   const double dta = path_.end.ta - path_.start.ta;
 
   Fl_.resize(size());
   const Activations delta{path_.end.lca - path_.start.lca, path_.end.ia - path_.start.ia,
                           path_.end.pca - path_.start.pca, path_.end.ct - path_.start.ct, dta};
-  const auto r1 = posture_.static_residual(q, delta);
-  const auto r0 = posture_.static_residual(q, Activations{});
-  for (int i = 0; i < 5; ++i) Fl_[i] = r1[i] - r0[i];  // the posture residual is affine in a
+  const auto p1 = posture_.static_residual(q, delta);
+  const auto p0 = posture_.static_residual(q, Activations{});
+  for (int i = 0; i < 5; ++i) Fl_[i] = p1[i] - p0[i];  // the posture residual is affine in a
   Fl_.tail(beam_.unknowns()) = (rpl - rmi) * dta;
 
   if (Jbb_.nonZeros() != beam_.stiffness().nonZeros()) {
@@ -158,11 +164,16 @@ Eigen::VectorXd CoupledProblem::weights() const {
 }
 
 BeamSolution CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
-  const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
-  const SectionProperties sec = compute_section(settings_.beam, load);
-  beam_.set_problem(settings_.beam, sec, load);
-  if (section) *section = sec;
-  return postprocess(beam_, sec, x.tail(beam_.unknowns()), settings_.pattern);
+  if (!(lambda == shape_lambda_ && shape_x_.size() == x.size() && shape_x_ == x)) {
+    const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
+    shape_section_ = compute_section(settings_.beam, load);
+    beam_.set_problem(settings_.beam, shape_section_, load);
+    shape_cache_ = postprocess(beam_, shape_section_, x.tail(beam_.unknowns()), settings_.pattern);
+    shape_x_ = x;
+    shape_lambda_ = lambda;
+  }
+  if (section) *section = shape_section_;
+  return shape_cache_;
 }
 
 void SweepOptions::validate() const {

@@ -25,6 +25,9 @@ struct Options {
   int max_corrector_iterations = 12;
   int target_corrector_iterations = 4;  ///< grow the step below half of this, shrink above
   double corrector_tol = 1e-9;   ///< Problem::residual_norm at convergence
+  /// Reuse the corrector's last linearisation (one Newton step away, within the corrector
+  /// tolerance) for the tangent at a new point instead of linearising again.
+  bool reuse_linearization = true;
   double max_tangent_angle_rad = 0.5;   ///< reject steps that turn the tangent more than this
   double event_tol = 1e-6;       ///< events and folds are located to this in λ
   bool secant_predictor = false; ///< secant instead of tangent predictor (after two points)
@@ -97,7 +100,7 @@ public:
   /// Unit tangent at a converged point (x, λ), oriented to have a positive product with
   /// `reference` (a previous tangent, or (0, ±1) for the first point). Exposed for tests.
   bool tangent(Problem& problem, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
-               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda);
+               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize = true);
 
 private:
   Options o_;
@@ -105,6 +108,7 @@ private:
   std::vector<LabelEvent> labels_;
   Eigen::VectorXd w_;
   int fallback_solves_ = 0, linear_solves_ = 0;
+  bool last_factored_ = false;
 
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination

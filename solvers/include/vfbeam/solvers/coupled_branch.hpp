@@ -5,6 +5,7 @@
 /// path a(λ) = a_start + λ (a_end − a_start) between two activation vectors. And the sweep
 /// driver that traces a branch with its events (pattern changes, onset and loss of contact,
 /// vocal-process closure).
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -58,6 +59,12 @@ private:
   SparseLdlt ldlt_;
   Eigen::Matrix<double, Eigen::Dynamic, 5> Jbq_;
   Eigen::VectorXd Fl_;
+
+  // Caches: the last residual evaluation and the last post-processed shape.
+  Eigen::VectorXd cache_x_, cache_F_, shape_x_;
+  double cache_lambda_ = NAN, shape_lambda_ = NAN;
+  BeamSolution shape_cache_;
+  SectionProperties shape_section_;
 
   BeamLoad load_of(const PostureOutputs& o, double lambda) const;
   void set_beam(const BeamLoad& load);

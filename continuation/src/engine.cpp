@@ -62,13 +62,19 @@ double Engine::wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd&
 }
 
 bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
-                            double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl) {
+                            double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
+                            const Eigen::VectorXd* a_known) {
   Eigen::VectorXd a, b;
   double denom = 0.0, scale = 0.0;
   if (factored) {
-    p.solve(Fl, a);
+    if (a_known) {
+      a = *a_known;
+    } else {
+      p.solve(Fl, a);
+      ++linear_solves_;
+    }
     p.solve(r, b);
-    linear_solves_ += 2;
+    ++linear_solves_;
     denom = d - c.dot(a);
     scale = std::abs(d) + c.cwiseAbs().dot(a.cwiseAbs());
   }
@@ -121,26 +127,39 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
 int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
                     const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm) {
   const Eigen::VectorXd c = (w_.array().square() * tx.array()).matrix();
-  Eigen::VectorXd F, Fl, dx;
+  Eigen::VectorXd F, Fl, dx, a_fl;
+  bool factored = false, have_linearization = false;
+  double previous = INFINITY;
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
     p.residual(x, lambda, F);
     rnorm = p.residual_norm(F);
     if (!std::isfinite(rnorm)) return -1;
     if (rnorm <= o_.corrector_tol) return k;
     if (k == o_.max_corrector_iterations) break;
-    const bool factored = p.linearize(x, lambda);
-    last_factored_ = factored;
-    if (!factored && fix_lambda) return -1;
+    // Chord Newton: keep the linearisation while it contracts the residual well.
+    if (!o_.chord_newton || !have_linearization || rnorm > 0.25 * previous) {
+      factored = p.linearize(x, lambda);
+      last_factored_ = factored;
+      have_linearization = true;
+      if (!factored && fix_lambda) return -1;
+      if (!fix_lambda) {
+        p.parameter_derivative(Fl);
+        if (factored) {
+          p.solve(Fl, a_fl);  // F_x⁻¹ F_λ, reused by every iteration on this linearisation
+          ++linear_solves_;
+        }
+      }
+    }
+    previous = rnorm;
     if (fix_lambda) {
       p.solve(-F, dx);
       ++linear_solves_;
       if (!dx.allFinite()) return -1;
       x += dx;
     } else {
-      p.parameter_derivative(Fl);
       const double N = c.dot(x - xp) + tl * (lambda - lp);
       double dl = 0.0;
-      if (!bordered_solve(p, factored, Fl, c, tl, -F, -N, dx, dl)) return -1;
+      if (!bordered_solve(p, factored, Fl, c, tl, -F, -N, dx, dl, factored ? &a_fl : nullptr)) return -1;
       x += dx;
       lambda += dl;
     }

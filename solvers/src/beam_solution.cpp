@@ -28,9 +28,18 @@ Local hermite_local(const std::array<double, 4>& ue, double xi, double h) {
   return l;
 }
 
-BeamPoint make_point(const HermiteBeam& beam, const SectionProperties& s, double x, Local l) {
-  const double t = beam.tan_theta_g();
-  const double th = std::atan(t), c = std::cos(th), sn = std::sin(th);
+/// cos θ_G and sin θ_G of a beam, computed once per post-processing.
+struct Frame {
+  double t, c, sn;
+  explicit Frame(const HermiteBeam& beam) : t(beam.tan_theta_g()) {
+    const double th = std::atan(t);
+    c = std::cos(th);
+    sn = std::sin(th);
+  }
+};
+
+BeamPoint make_point(const HermiteBeam& beam, const Frame& f, const SectionProperties& s, double x, Local l) {
+  const double t = f.t, c = f.c, sn = f.sn;
   BeamPoint p;
   p.x_m = x;
   p.w_m = l.w;
@@ -48,14 +57,20 @@ BeamPoint make_point(const HermiteBeam& beam, const SectionProperties& s, double
 
 double curvature_tolerance_per_m(double length_m) { return 8.0 * 1e-7 / (length_m * length_m); }
 
-BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& s, const Eigen::VectorXd& u,
-                      double x) {
+namespace {
+BeamPoint evaluate_in_frame(const HermiteBeam& beam, const Frame& f, const SectionProperties& s,
+                            const Eigen::VectorXd& u, double x) {
   const double h = beam.element_size_m();
   int e = static_cast<int>(std::floor(x / h));
   e = std::clamp(e, 0, beam.elements() - 1);
   const double xi = std::clamp(x / h - e, 0.0, 1.0);
-  BeamPoint p = make_point(beam, s, x, hermite_local(beam.element_dofs(u, e), xi, h));
-  return p;
+  return make_point(beam, f, s, x, hermite_local(beam.element_dofs(u, e), xi, h));
+}
+}  // namespace
+
+BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& s, const Eigen::VectorXd& u,
+                      double x) {
+  return evaluate_in_frame(beam, Frame(beam), s, u, x);
 }
 
 BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
@@ -64,6 +79,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   const int N = beam.elements();
   const double h = beam.element_size_m(), L = beam.length_m(), t = beam.tan_theta_g();
   sol.contact = beam.contact_measures(u);
+  const Frame frame(beam);
 
   // Nodes: w'' is the mean of the two element limits.
   sol.nodes.resize(N + 1);
@@ -77,7 +93,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
     l.w = beam.nodal_w(u, k);
     l.dw = beam.nodal_slope(u, k);
     l.d2w = d2 / cnt;
-    sol.nodes[k] = make_point(beam, s, x, l);
+    sol.nodes[k] = make_point(beam, frame, s, x, l);
   }
   sol.anterior_slope = sol.nodes.front().dw;
   sol.posterior_gap_m = sol.nodes.back().x2_m;
@@ -92,7 +108,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
     for (double xi : {0.0, 0.5, 1.0}) {
       const Local l = hermite_local(ue, xi, h);
       const double x = (e + xi) * h;
-      const BeamPoint p = make_point(beam, s, x, l);
+      const BeamPoint p = make_point(beam, frame, s, x, l);
       if (xi < 1.0 || e == N - 1) {
         ss.push_back((e + xi) / N);
         gg.push_back(p.x2_m);
@@ -108,7 +124,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
 
   // Gap area between the two folds: 2 ∫ max(x2, 0) dx1, with dx1 = (cos θ + w' sin θ) dx and
   // x2 = −cos θ (w − x tan θ): integrate exactly on the pieces where w − x tan θ < 0.
-  const double th = std::atan(t), c = std::cos(th), sn = std::sin(th);
+  const double c = frame.c, sn = frame.sn;
   double area = 0.0;
   for (int e = 0; e < N; ++e) {
     const auto ue = beam.element_dofs(u, e);
@@ -139,7 +155,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   for (int i = 0; i < np; ++i) {
     const double sv = static_cast<double>(i) / (np - 1);
     sol.profile_s[i] = sv;
-    sol.profile_gap_m[i] = evaluate_at(beam, s, u, sv * L).x2_m;
+    sol.profile_gap_m[i] = evaluate_in_frame(beam, frame, s, u, sv * L).x2_m;
   }
   return sol;
 }

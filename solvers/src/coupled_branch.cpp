@@ -212,6 +212,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   co.corrector_tol = 1e-9;
   co.max_corrector_iterations = 15;
   co.target_corrector_iterations = 5;
+  co.chord_newton = true;
   continuation::Engine engine(co);
   engine.add_event(continuation::LabelEvent{
       "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});
@@ -221,15 +222,11 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   engine.add_event(continuation::ContinuousEvent{
       "vocal_process", [&](const Eigen::VectorXd& x, double) { return problem.posture_outputs(x).xi02; }});
 
+  auto names = [](int pattern) { return std::string(to_string(static_cast<Pattern>(pattern))); };
+  // Each accepted point is post-processed once, in the callback (the label events have just
+  // evaluated the same state, so the shape comes from the problem's cache).
   const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
     if (progress) progress(p.lambda);
-    return true;
-  });
-  res.status = cr.status;
-  res.message = cr.message;
-  res.corrector_failures = cr.corrector_failures;
-  auto names = [](int pattern) { return std::string(to_string(static_cast<Pattern>(pattern))); };
-  for (const continuation::Point& p : cr.points) {
     BranchPoint bp;
     bp.lambda = p.lambda;
     bp.activations = options.path.at(p.lambda);
@@ -264,7 +261,11 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
       res.events.push_back(ev);
     }
     res.points.push_back(std::move(bp));
-  }
+    return true;
+  });
+  res.status = cr.status;
+  res.message = cr.message;
+  res.corrector_failures = cr.corrector_failures;
   // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
   // posture falls back to the relaxed steady state on the collision switch.
   for (double l : options.at) {

@@ -64,6 +64,22 @@ void HermiteBeam::build_pattern() {
       }
   slope0_value_index_ = position(0, 0);
   F_ = Eigen::VectorXd::Zero(n);
+  // Coefficients of 12μ/h³, 6μ/h² and μ/h in the element stiffness, summed into the pattern.
+  static constexpr double kA[4][4] = {{1, 0, -1, 0}, {0, 0, 0, 0}, {-1, 0, 1, 0}, {0, 0, 0, 0}};
+  static constexpr double kB[4][4] = {{0, 1, 0, 1}, {1, 0, -1, 0}, {0, -1, 0, -1}, {1, 0, -1, 0}};
+  static constexpr double kC[4][4] = {{0, 0, 0, 0}, {0, 4, 0, 2}, {0, 0, 0, 0}, {0, 2, 0, 4}};
+  unit_a_.assign(K_.nonZeros(), 0.0);
+  unit_b_.assign(K_.nonZeros(), 0.0);
+  unit_c_.assign(K_.nonZeros(), 0.0);
+  for (int e = 0; e < n_el_; ++e)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const int p = value_index_[16 * e + 4 * i + j];
+        if (p < 0) continue;
+        unit_a_[p] += kA[i][j];
+        unit_b_[p] += kB[i][j];
+        unit_c_[p] += kC[i][j];
+      }
 }
 
 void HermiteBeam::set_problem(const BeamParameters& params, const SectionProperties& s,
@@ -77,19 +93,12 @@ void HermiteBeam::set_problem(const BeamParameters& params, const SectionPropert
   K_col_ = params.K_col_N_per_m2;
   K_r_ = params.K_r_N_m_per_rad;
 
-  const double h = h_, c = mu_ / (h * h * h);
-  const double ke[4][4] = {{12 * c, 6 * h * c, -12 * c, 6 * h * c},
-                           {6 * h * c, 4 * h * h * c, -6 * h * c, 2 * h * h * c},
-                           {-12 * c, -6 * h * c, 12 * c, -6 * h * c},
-                           {6 * h * c, 2 * h * h * c, -6 * h * c, 4 * h * h * c}};
+  // Every element has the same stiffness μ/h³ [[12, 6h, −12, 6h], [6h, 4h², −6h, 2h²], …]:
+  // K = μ (12/h³ A + 6/h² B + 1/h C) with fixed integer patterns A, B, C (build_pattern).
+  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
   double* val = K_.valuePtr();
-  std::fill(val, val + K_.nonZeros(), 0.0);
-  for (int e = 0; e < n_el_; ++e)
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) {
-        const int p = value_index_[16 * e + 4 * a + b];
-        if (p >= 0) val[p] += ke[a][b];
-      }
+  const int nnz = static_cast<int>(K_.nonZeros());
+  for (int p = 0; p < nnz; ++p) val[p] = a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p];
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
 
   // Right side [M_c,0 − K_r (θ0 − θ_G)] v'(0) − M_c,0 v'(L).

@@ -28,6 +28,9 @@ struct Options {
   /// Reuse the corrector's last linearisation (one Newton step away, within the corrector
   /// tolerance) for the tangent at a new point instead of linearising again.
   bool reuse_linearization = true;
+  /// Chord Newton in the corrector: keep a linearisation while each iteration cuts the
+  /// residual by 4 or more, linearise again otherwise.
+  bool chord_newton = false;
   double max_tangent_angle_rad = 0.5;   ///< reject steps that turn the tangent more than this
   double event_tol = 1e-6;       ///< events and folds are located to this in λ
   bool secant_predictor = false; ///< secant instead of tangent predictor (after two points)
@@ -114,7 +117,8 @@ private:
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination
   /// when F_x was factorised, else the sparse-LU fallback).
   bool bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c, double d,
-                      const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl);
+                      const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
+                      const Eigen::VectorXd* a_known = nullptr);
   /// Newton on F = 0 with the constraint cᵀ(x − x_p) + d(λ − λ_p) = 0 (c = W²t_x, d = t_λ),
   /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
   int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,

@@ -89,6 +89,7 @@ private:
   // element e, or −1 when a row or column is eliminated.
   std::vector<int> value_index_;
   int slope0_value_index_ = -1;
+  std::vector<double> unit_a_, unit_b_, unit_c_;  // K = 12μ/h³ A + 6μ/h² B + μ/h C (+ K_r)
 
   void build_pattern();
   /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx and adds f_c to *fc.

@@ -1,6 +1,7 @@
 // vfbeam: the command-line front end. It only parses, calls and prints.
 //
 // Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -252,6 +253,8 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit must fail the write (and leave the old file), not kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vfbeam 0.1.0");

@@ -36,3 +36,6 @@ add_dependencies(apps_tests vfbeam)
 vfbeam_add_test_suite(continuation_tests
   SOURCES continuation/engine_test.cpp
   LIBS vfbeam::continuation)
+vfbeam_add_test_suite(robustness_tests
+  SOURCES robustness/robustness_test.cpp
+  LIBS vfbeam::solvers)

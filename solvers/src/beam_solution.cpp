@@ -96,6 +96,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
     sol.nodes[k] = make_point(beam, frame, s, x, l);
   }
   sol.anterior_slope = sol.nodes.front().dw;
+  for (const BeamPoint& n : sol.nodes) sol.max_abs_slope = std::max(sol.max_abs_slope, std::abs(n.dw));
   sol.posterior_gap_m = sol.nodes.back().x2_m;
 
   // Pattern samples: nodes and element midpoints; curvature samples: element ends + midpoint.
@@ -122,8 +123,9 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   sol.pattern = classify_pattern(ss, gg, po);
   sol.curvature = classify_curvature(d2, contact_flags, curvature_tolerance_per_m(L));
 
-  // Gap area between the two folds: 2 ∫ max(x2, 0) dx1, with dx1 = (cos θ + w' sin θ) dx and
-  // x2 = −cos θ (w − x tan θ): integrate exactly on the pieces where w − x tan θ < 0.
+  // Gap area between the two folds, projected on the medial plane: 2 ∫ max(x2, 0) max(dx1, 0)
+  // with dx1 = (cos θ + w' sin θ) dx and x2 = −cos θ (w − x tan θ): exact (Gauss on the pieces
+  // where w − x tan θ < 0) whenever the fold is a graph over x1 (dx1 > 0, small deflections).
   const double c = frame.c, sn = frame.sn;
   double area = 0.0;
   for (int e = 0; e < N; ++e) {
@@ -141,7 +143,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * detail::Gauss4::x[q];
         const Local l = hermite_local(ue, xi, h);
-        sum += detail::Gauss4::w[q] * (-c * g(xi)) * (c + l.dw * sn);
+        sum += detail::Gauss4::w[q] * (-c * g(xi)) * std::max(0.0, c + l.dw * sn);
       }
       area += sum * (b - a) * h;
     }

@@ -55,6 +55,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["max_gap"] = sol.max_gap_m;
   j["posterior_gap"] = sol.posterior_gap_m;
   j["anterior_slope"] = sol.anterior_slope;
+  j["max_abs_slope"] = sol.max_abs_slope;
   j["closure_threshold"] = in.pattern.closure_threshold_m;
   j["curvature"] = to_string(sol.curvature);
   j["pattern"] = to_string(sol.pattern);

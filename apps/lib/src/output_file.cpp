@@ -5,7 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
-#include <system_error>
+#include <string>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -13,6 +13,7 @@
 
 namespace vfbeam::cli {
 namespace {
+
 std::string write_error(const std::string& path, int err) {
   std::string m = "cannot write '";
   m += path;
@@ -20,6 +21,22 @@ std::string write_error(const std::string& path, int err) {
   m += std::strerror(err);
   return m;
 }
+
+bool write_all(int fd, const std::string& content) {
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) == 0;
+}
+
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -30,34 +47,60 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   std::string name = ".";
   name += target.filename().string();
   name += ".tmp-XXXXXX";
-  std::string tmpl = (dir / name).string();
-  int fd = ::mkstemp(tmpl.data());
-  if (fd < 0)
-    throw std::runtime_error(write_error(path, errno));
-  const char* p = content.data();
-  std::size_t left = content.size();
-  bool ok = true;
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-      break;
+  std::string tmp = (dir / name).string();
+
+  // Preferred: an unnamed file (O_TMPFILE) that vanishes if the process dies before it is
+  // complete; it gets a name only once fully written, and is then renamed over the target.
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd >= 0) {
+    if (!write_all(fd, content)) {
+      const int err = errno;
+      ::close(fd);
+      throw std::runtime_error(write_error(path, err));
     }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+    const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+    bool linked = false;
+    for (int attempt = 0; attempt < 100 && !linked; ++attempt) {
+      std::string candidate = tmp;
+      const std::string suffix = std::to_string(::getpid()) + "-" + std::to_string(attempt);
+      candidate.replace(candidate.size() - 6, 6, suffix);
+      if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, candidate.c_str(), AT_SYMLINK_FOLLOW) == 0) {
+        tmp = candidate;
+        linked = true;
+      } else if (errno != EEXIST) {
+        break;
+      }
+    }
+    const int link_err = errno;
+    ::close(fd);
+    if (linked) {
+      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(write_error(path, err));
+      }
+      return;
+    }
+    if (link_err != ENOENT && link_err != EXDEV && link_err != EPERM && link_err != EOPNOTSUPP)
+      throw std::runtime_error(write_error(path, link_err));
+    // Fall through: /proc unavailable; use a named temporary file.
+  } else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
+    throw std::runtime_error(write_error(path, errno));
   }
-  const int saved = errno;
-  ok = ok && ::fsync(fd) == 0;
+
+  fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw std::runtime_error(write_error(path, errno));
+  bool ok = write_all(fd, content);
+  int err = errno;
   ok = (::close(fd) == 0) && ok;
   if (ok) {
-    ::chmod(tmpl.c_str(), 0644);
-    ok = std::rename(tmpl.c_str(), path.c_str()) == 0;
+    ::chmod(tmp.c_str(), 0644);
+    ok = std::rename(tmp.c_str(), path.c_str()) == 0;
+    if (!ok) err = errno;
   }
   if (!ok) {
-    const int err = errno ? errno : saved;
-    ::unlink(tmpl.c_str());
-    throw std::runtime_error(write_error(path, err));
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(write_error(path, err ? err : EIO));
   }
 }
 

@@ -27,10 +27,14 @@ struct BeamPoint {
 struct BeamSolution {
   std::vector<BeamPoint> nodes;         ///< one per mesh node, anterior to posterior
   ContactMeasures contact;
-  double gap_area_m2 = 0;               ///< glottal gap area between both folds [m²]
+  double gap_area_m2 = 0;               ///< glottal gap area between both folds, projected on the
+                                        ///< medial plane [m²] (≥ 0)
   double max_gap_m = 0;                 ///< largest half-gap x2 [m]
   double posterior_gap_m = 0;           ///< x2 at the posterior end [m]
   double anterior_slope = 0;            ///< w'(0) [-]
+  double max_abs_slope = 0;             ///< max |w'| at the nodes [-]; the model assumes small
+                                        ///< deflections (paper assumption 6): values near 1 or
+                                        ///< above are outside its validity
   std::vector<double> profile_s;        ///< s = x/L of the gap profile (0, 0.05, …, 1)
   std::vector<double> profile_gap_m;    ///< x2 at profile_s [m]
   Curvature curvature = Curvature::straight;

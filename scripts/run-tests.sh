@@ -1,9 +1,26 @@
 #!/usr/bin/env bash
-# The test command: installs what is missing, builds, runs the whole test suite with CTest.
+# The test command: installs what is missing, then
+#   1. builds (Release) and runs the whole test suite with CTest;
+#   2. builds it again with AddressSanitizer + UndefinedBehaviorSanitizer (VFBEAM_SANITIZE=ON,
+#      in build-asan/) and runs the whole suite again;
+#   3. builds the libFuzzer targets with clang and runs each for FUZZ_SECONDS (default 20 s).
+# VFBEAM_QUICK=1 runs step 1 only (for a quick local check).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/install-deps.sh"
+jobs="$(nproc)"
+
 export BUILD_DIR="${BUILD_DIR:-$root/build}"
 bash "$root/scripts/build.sh"
-cd "$BUILD_DIR"
-ctest --output-on-failure -j"$(nproc)"
+(cd "$BUILD_DIR" && ctest --output-on-failure -j"$jobs")
+
+if [ "${VFBEAM_QUICK:-0}" != "1" ]; then
+  echo "== the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
+  asan="${ASAN_BUILD_DIR:-$root/build-asan}"
+  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_SANITIZE=ON -DVFBEAM_BUILD_BENCH=OFF >&2
+  cmake --build "$asan" -j"$jobs" >&2
+  (cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+     ctest --output-on-failure -j"$jobs")
+  echo "== fuzzing the parameter-file and activation-path parsers" >&2
+  bash "$root/scripts/run-fuzz.sh" "${FUZZ_SECONDS:-20}" 1000000
+fi

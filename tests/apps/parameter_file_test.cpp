@@ -28,3 +28,11 @@ TEST_CASE("parameter file: defaults round-trip, partial files override, errors n
   CHECK_THROWS_WITH(parse_parameter_file("{"), Catch::Contains("malformed"));
   CHECK_THROWS_AS(parse_parameter_file(""), InvalidInput);
 }
+
+TEST_CASE("parameter file: inputs found by the fuzzer are clean rejections", "[apps]") {
+  // Number overflow (json::out_of_range, not a parse_error) once escaped as an exception.
+  CHECK_THROWS_AS(parse_parameter_file("55555555E5555E\xd0{\"b2222EEE22"), InvalidInput);
+  CHECK_THROWS_AS(parse_parameter_file("1e99999"), InvalidInput);
+  // Invalid UTF-8 inside a value that is reported in the message.
+  CHECK_THROWS_AS(parse_parameter_file("{\"beam\": {\"b_m\": \"\xff\xfe\"}}"), InvalidInput);
+}

@@ -29,7 +29,8 @@ const json& require_object(const json& j, const std::string& path) {
 void read_number(const json& obj, const std::string& path, const char* key, double& out) {
   auto it = obj.find(key);
   if (it == obj.end()) return;
-  if (!it->is_number()) throw InvalidInput(path + key, "must be a number, got " + it->dump());
+  if (!it->is_number())
+    throw InvalidInput(path + key, "must be a number, got " + it->dump(-1, ' ', false, json::error_handler_t::replace));
   out = it->get<double>();
 }
 
@@ -58,7 +59,7 @@ ParameterFile parse_parameter_file(const std::string& text) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, number overflow, …
     throw InvalidInput("--params", std::string("malformed JSON: ") + e.what());
   }
   ParameterFile f;

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each one until
+# it has executed RUNS inputs (default 1,000,000) or SECONDS have passed (default 60).
+# Any crash, hang (-timeout=5 s per input), leak or sanitizer report fails the script.
+# Usage: scripts/run-fuzz.sh [SECONDS] [RUNS]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+seconds="${1:-60}"
+runs="${2:-1000000}"
+bash "$root/scripts/install-deps.sh" clang libclang-rt-14-dev
+build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
+CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_FUZZ=ON \
+  -DVFBEAM_BUILD_TESTS=OFF -DVFBEAM_BUILD_BENCH=OFF >&2
+cmake --build "$build" -j"$(nproc)" --target fuzz_parameter_file fuzz_activation_path >&2
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+for target in parameter_file activation_path; do
+  mkdir -p "$work/$target"
+  cp "$root/tests/fuzz/corpus/$target/"* "$work/$target/"
+  echo "fuzz_$target: up to $runs inputs or $seconds s" >&2
+  "$build/tests/fuzz/fuzz_$target" -runs="$runs" -max_total_time="$seconds" -timeout=5 -max_len=4096 \
+    -print_final_stats=1 "$work/$target" 2> "$work/$target.log" || { tail -40 "$work/$target.log" >&2; exit 1; }
+  grep -E "stat::number_of_executed_units|Done" "$work/$target.log" >&2 || true
+done
+echo "fuzzing: no crash, hang or sanitizer report" >&2

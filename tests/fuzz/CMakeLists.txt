@@ -1,0 +1,16 @@
+# libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON, or run
+# scripts/run-fuzz.sh, which does that in build-fuzz/.
+add_library(vfbeam_fuzz_parsers STATIC
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/parameter_file.cpp
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp)
+target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include)
+target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
+set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+target_compile_options(vfbeam_fuzz_parsers PRIVATE ${fuzz_flags})
+foreach(name fuzz_parameter_file fuzz_activation_path)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE vfbeam_fuzz_parsers)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

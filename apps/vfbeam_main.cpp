@@ -55,7 +55,7 @@ double parse_theta0(const std::string& text, const std::string& set) {
 struct PostureArgs {
   std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0", set = "Alzamendi2020",
               method = "static", collision = "on", search = "original", format = "json",
-              trajectory, trajectory_interval = "0.001", output;
+              trajectory, trajectory_interval = "0.001", output, fs = "8820", duration = "2";
 };
 
 PostureRunInput posture_input(const PostureArgs& a) {
@@ -69,7 +69,10 @@ PostureRunInput posture_input(const PostureArgs& a) {
   in.set = a.set;
   if (a.method == "static") in.method = PostureMethod::static_solve;
   else if (a.method == "dynamic") in.method = PostureMethod::dynamic;
-  else throw InvalidInput("--method", "'" + a.method + "'", "{static, dynamic}");
+  else if (a.method == "fixed-step") in.method = PostureMethod::fixed_step;
+  else throw InvalidInput("--method", "'" + a.method + "'", "{static, dynamic, fixed-step}");
+  in.fs_hz = parse_number_in("--fs", a.fs, 2000.0, 1e6);
+  in.duration_s = parse_number_in("--duration", a.duration, 0.0, 100.0);
   if (a.collision == "on") in.model.collision = true;
   else if (a.collision == "off") in.model.collision = false;
   else throw InvalidInput("--collision", "'" + a.collision + "'", "{on, off}");
@@ -84,8 +87,8 @@ int run_posture_command(const PostureArgs& a) {
   if (a.format != "json" && a.format != "csv")
     throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
   if (!a.trajectory.empty()) {
-    if (in.method != PostureMethod::dynamic)
-      throw InvalidInput("--trajectory", "needs --method dynamic (the static solve has no time history)");
+    if (in.method == PostureMethod::static_solve)
+      throw InvalidInput("--trajectory", "needs --method dynamic or fixed-step (the static solve has no time history)");
     in.relaxation.trajectory_interval_s = parse_number_in("--trajectory-interval", a.trajectory_interval, 1e-5, 1.0);
   }
   const PostureRunOutput out = run_posture(in);
@@ -285,7 +288,9 @@ int main(int argc, char** argv) {
   posture_cmd->add_option("--ct", posture.ct, "CT activation in [0, 1] (default 0)");
   posture_cmd->add_option("--ta", posture.ta, "TA activation in [0, 1] (default 0)");
   posture_cmd->add_option("--set", posture.set, "parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
-  posture_cmd->add_option("--method", posture.method, "static (Newton on the equilibrium) | dynamic (odeint relaxation)");
+  posture_cmd->add_option("--method", posture.method, "static (Newton on the equilibrium) | dynamic (odeint relaxation) | fixed-step (the original explicit scheme)");
+  posture_cmd->add_option("--fs", posture.fs, "fixed-step: sampling rate [Hz], >= 2000 (default 8820, the original drivers')");
+  posture_cmd->add_option("--duration", posture.duration, "fixed-step: simulated time [s] (default 2)");
   posture_cmd->add_option("--collision", posture.collision, "arytenoid collision: on | off (default on)");
   posture_cmd->add_option("--collision-search", posture.search, "collision angle: original (capped gradient descent) | closed-form");
   posture_cmd->add_option("--format", posture.format, "json | csv (default json)");

@@ -69,3 +69,18 @@ TEST_CASE("beam --theta0 posture uses the rest half-angle of the posture set", "
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--theta0") != std::string::npos);
 }
+
+TEST_CASE("vfbeam posture --method fixed-step reproduces the original transient at 1 s", "[apps]") {
+  TempDir dir;
+  // Spec §12.1 case 2 at step 8820 (1 s at 8820 Hz), the original code under Octave.
+  const auto r = run_cli("posture --lca 0.7 --ia 0.7 --ct 0.5 --ta 0.5 --method fixed-step --duration 1", dir);
+  CHECK(r.exit_code == 1);  // the run ends before the steady-state test is met, and says so
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["method"] == "fixed-step");
+  CHECK(j["status"] == "time_limit");
+  CHECK(j["strain"].get<double>() == Approx(4.4445288186e-02).epsilon(1e-9));
+  CHECK(j["xi02"].get<double>() == Approx(-1.4394478585e-04).epsilon(1e-9));
+  const auto bad = run_cli("posture --method fixed-step --fs 1500", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--fs") != std::string::npos);
+}

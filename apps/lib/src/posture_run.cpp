@@ -1,10 +1,18 @@
 #include "vfbeam/cli/posture_run.hpp"
 
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/solvers/posture_fixed_step.hpp"
 
 namespace vfbeam::cli {
 
-const char* to_string(PostureMethod m) { return m == PostureMethod::dynamic ? "dynamic" : "static"; }
+const char* to_string(PostureMethod m) {
+  switch (m) {
+    case PostureMethod::static_solve: return "static";
+    case PostureMethod::dynamic: return "dynamic";
+    case PostureMethod::fixed_step: return "fixed-step";
+  }
+  return "?";
+}
 
 PostureRunOutput run_posture(const PostureRunInput& in) {
   in.activations.validate();
@@ -19,7 +27,10 @@ PostureRunOutput run_posture(const PostureRunInput& in) {
     out.q = r.q;
     out.outputs = r.outputs;
   } else {
-    PostureRelaxationResult r = relax_posture(model, in.activations, in.relaxation);
+    PostureRelaxationResult r = in.method == PostureMethod::dynamic
+                                    ? relax_posture(model, in.activations, in.relaxation)
+                                    : simulate_fixed_step(model, in.activations, in.fs_hz, in.duration_s,
+                                                          in.relaxation.trajectory_interval_s);
     out.status = r.status;
     out.message = r.message;
     out.iterations = static_cast<int>(r.steps);
@@ -69,7 +80,7 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
   j["strain_ct"] = out.outputs.strain_ct;
   j["iterations"] = out.iterations;
   j["residual_norm"] = out.residual_norm_N;
-  if (in.method == PostureMethod::dynamic) j["t_final"] = out.t_final_s;
+  if (in.method != PostureMethod::static_solve) j["t_final"] = out.t_final_s;
   return j;
 }
 

@@ -158,12 +158,27 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
   }
   S theta = theta_a;
   const double c = p.x_caj_m - p.x02_rest_m;
+  // sin θ and cos θ are carried along the iteration by exact rotations: the updates are
+  // small (|Δθ| ≲ 1e-2), so sin Δθ and cos Δθ come from their Taylor series to 1e-17, and
+  // the 101 updates cost no trigonometric calls (larger updates use sin/cos directly).
+  S st = sin(theta), ct = cos(theta);
   for (int n = 0;; ++n) {
-    const S st = sin(theta), ct = cos(theta);  // one sin/cos pair per update (the compiler fuses them)
     const S X = p.x_caj_m - c * ct + p.y_caj_m * st + xi_a;  // ξ02(θ), as xi02_at
     if ((X > 0.0 && X < target) || n > 100) return theta;
     const S G = 2.0 * (X - target) * (c * st + p.y_caj_m * ct);
-    theta = theta - 100.0 * G;
+    const S d = -100.0 * G;
+    theta = theta + d;
+    if (abs(d) < 0.02) {
+      const S d2 = d * d;
+      const S sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+      const S cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+      const S s_new = st * cd + ct * sd;
+      ct = ct * cd - st * sd;
+      st = s_new;
+    } else {
+      st = sin(theta);
+      ct = cos(theta);
+    }
   }
 }
 

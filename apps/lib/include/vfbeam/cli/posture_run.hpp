@@ -11,7 +11,7 @@
 
 namespace vfbeam::cli {
 
-enum class PostureMethod { static_solve, dynamic };
+enum class PostureMethod { static_solve, dynamic, fixed_step };
 
 struct PostureRunInput {
   Activations activations;
@@ -20,6 +20,8 @@ struct PostureRunInput {
   PostureModelOptions model;
   PostureStaticOptions static_options;
   PostureRelaxationOptions relaxation;
+  double fs_hz = 8820.0;         ///< fixed-step: sampling rate [Hz]
+  double duration_s = 2.0;       ///< fixed-step: simulated time [s]
 };
 
 struct PostureRunOutput {

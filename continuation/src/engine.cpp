@@ -266,6 +266,16 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     return correct(p, xo, lo, zero, 1.0, xo, target, true, ro) >= 0;
   };
 
+  // Make (xm, lm) the current point with tangent (txm, tlm) and re-arm the event detectors.
+  auto move_to = [&](const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm) {
+    for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xm, lm);
+    for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xm, lm);
+    x = xm;
+    lambda = lm;
+    tx = txm;
+    tl = tlm;
+  };
+
   while (true) {
     if (static_cast<int>(res.points.size()) >= o_.max_points) return finish(Status::max_points, "point limit reached");
     if (s >= o_.max_arclength) return finish(Status::max_arclength, "arclength limit reached");
@@ -328,13 +338,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
                                               labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
                                                   std::to_string(lj2)));
           }
-          for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xj, lj);
-          for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xj, lj);
+          move_to(xj, lj, txj, tlj);
           have_prev = false;
-          x = xj;
-          lambda = lj;
-          tx = txj;
-          tl = tlj;
           h = o_.initial_step;
           jumped = true;
           break;
@@ -454,15 +459,10 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     s += ds;
     res.points.push_back(make_point(xn, ln, s, tln, its, rn, PointKind::regular));
     if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
-    for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xn, ln);
-    for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xn, ln);
     x_prev_pt = x;
     l_prev_pt = lambda;
     have_prev = true;
-    x = xn;
-    lambda = ln;
-    tx = txn;
-    tl = tln;
+    move_to(xn, ln, txn, tln);
     if (its <= o_.target_corrector_iterations / 2) h = std::min(h * 1.5, o_.max_step);
     else if (its > o_.target_corrector_iterations) h = std::max(h * 0.6, o_.min_step);
   }

@@ -35,30 +35,27 @@ void check_against_row(const PostureOutputs& o, const test::CsvRow& r) {
 
 }  // namespace
 
-TEST_CASE("every reference steady state is reproduced by the static solve", "[solvers][reference]") {
+/// Run `solve` on every row of the reference file and compare (the two methods share this).
+template <class Solve>
+void check_all_reference_rows(Solve&& solve) {
   const auto rows = test::read_reference_csv("posture_steady_states.csv");
   REQUIRE(rows.size() == 44);
   for (const auto& r : rows) {
     INFO(r.str("set") << " a = " << r.str("a_lca") << "," << r.str("a_ia") << "," << r.str("a_pca") << ","
                       << r.str("a_ct") << "," << r.str("a_ta"));
     const PostureModel model(posture_parameter_set(r.str("set")));
-    const auto res = solve_posture_static(model, activations_of(r));
+    const auto res = solve(model, activations_of(r));
     REQUIRE(res.status == SolverStatus::converged);
     check_against_row(res.outputs, r);
   }
 }
 
+TEST_CASE("every reference steady state is reproduced by the static solve", "[solvers][reference]") {
+  check_all_reference_rows([](const PostureModel& m, const Activations& a) { return solve_posture_static(m, a); });
+}
+
 TEST_CASE("every reference steady state is reproduced by the odeint relaxation", "[solvers][reference][slow]") {
-  const auto rows = test::read_reference_csv("posture_steady_states.csv");
-  REQUIRE(rows.size() == 44);
-  for (const auto& r : rows) {
-    INFO(r.str("set") << " a = " << r.str("a_lca") << "," << r.str("a_ia") << "," << r.str("a_pca") << ","
-                      << r.str("a_ct") << "," << r.str("a_ta"));
-    const PostureModel model(posture_parameter_set(r.str("set")));
-    const auto res = relax_posture(model, activations_of(r));
-    REQUIRE(res.status == SolverStatus::converged);
-    check_against_row(res.outputs, r);
-  }
+  check_all_reference_rows([](const PostureModel& m, const Activations& a) { return relax_posture(m, a); });
 }
 
 TEST_CASE("rest state of Alzamendi2020: theta_G = 0.247890 rad", "[solvers]") {

@@ -14,18 +14,23 @@ const char* to_string(PostureMethod m) {
   return "?";
 }
 
+PostureRunOutput posture_run_output(const PostureStaticResult& r) {
+  PostureRunOutput out;
+  out.status = r.status;
+  out.message = r.message;
+  out.iterations = r.iterations;
+  out.residual_norm_N = r.residual_norm_N;
+  out.q = r.q;
+  out.outputs = r.outputs;
+  return out;
+}
+
 PostureRunOutput run_posture(const PostureRunInput& in) {
   in.activations.validate();
   const PostureModel model(posture_parameter_set(in.set), in.model);
   PostureRunOutput out;
   if (in.method == PostureMethod::static_solve) {
-    const PostureStaticResult r = solve_posture_equilibrium(model, in.activations, in.static_options);
-    out.status = r.status;
-    out.message = r.message;
-    out.iterations = r.iterations;
-    out.residual_norm_N = r.residual_norm_N;
-    out.q = r.q;
-    out.outputs = r.outputs;
+    out = posture_run_output(solve_posture_equilibrium(model, in.activations, in.static_options));
   } else {
     PostureRelaxationResult r = in.method == PostureMethod::dynamic
                                     ? relax_posture(model, in.activations, in.relaxation)

@@ -16,13 +16,7 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
   pin.activations = a;
   pin.set = settings.set;
   pin.model = settings.posture;
-  PostureRunOutput pout;
-  pout.status = s.posture.status;
-  pout.message = s.posture.message;
-  pout.iterations = s.posture.iterations;
-  pout.residual_norm_N = s.posture.residual_norm_N;
-  pout.q = s.posture.q;
-  pout.outputs = s.posture.outputs;
+  const PostureRunOutput pout = posture_run_output(s.posture);
   BeamRunInput bin;
   bin.params = settings.beam;
   bin.load = s.load;

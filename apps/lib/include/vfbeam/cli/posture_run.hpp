@@ -35,6 +35,9 @@ struct PostureRunOutput {
   std::vector<PostureTrajectoryPoint> trajectory;
 };
 
+/// The run output of a static result.
+PostureRunOutput posture_run_output(const PostureStaticResult& r);
+
 /// Static: Newton from rest, and when that fails the relaxation followed by Newton.
 /// Dynamic: odeint relaxation from the all-zero state.
 PostureRunOutput run_posture(const PostureRunInput& in);

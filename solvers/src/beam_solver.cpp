@@ -87,6 +87,8 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
 
   double rnorm = BeamSolver::scaled_norm(beam, r);
   bool stagnated = false;
+  bool have_jacobian = false;  // J_ already holds J(u)
+  int in_contact = 0;
   res.status = SolverStatus::max_iterations;
   for (int it = 0;; ++it) {
     if (!std::isfinite(rnorm) || !u.allFinite()) { res.status = SolverStatus::non_finite; break; }
@@ -94,7 +96,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // Below the round-off floor the residual cannot be trusted to fall further: stop there,
     // but only once Newton has stagnated (the last step no longer halved the residual or
     // hardly moved u), so an unconverged contact set is never reported as a solution.
-    if (stagnated || rnorm <= 1e6 * tol) {  // only near the end: the floor costs one pass
+    if (stagnated) {  // only when Newton stopped making progress: the floor costs a pass
       const double floor = floor_estimate(u);
       res.residual_floor = floor;
       if (rnorm <= floor && stagnated) { res.status = SolverStatus::precision_limited; break; }
@@ -102,7 +104,8 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     if (it >= options_.max_newton_iterations) { res.status = SolverStatus::max_iterations; break; }
 
     t = Clock::now();
-    const int in_contact = beam.jacobian(u, J_);
+    if (!have_jacobian) in_contact = beam.jacobian(u, J_);  // else assembled with the last residual
+    have_jacobian = false;
     res.assembly_seconds += seconds_since(t);
     t = Clock::now();
     const bool ok = ldlt_.factorize(J_);
@@ -123,12 +126,15 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     bool accepted = false;
     double pi_trial = pi, rnorm_trial = rnorm, pi_noise = 0.0;
     double lo = 0.0, flo = slope, hi = 1.0, fhi = 0.0;
+    int contact_trial = 0;
     int side = 0;
     bool bracketed = false;
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
-      pi_trial = beam.energy_and_residual(trial, r_trial);
+      // The full step is usually accepted: assemble its Jacobian in the same pass.
+      if (ls == 0) pi_trial = beam.energy_residual_jacobian(trial, r_trial, J_trial_, contact_trial);
+      else pi_trial = beam.energy_and_residual(trial, r_trial);
       ++res.energy_evaluations;
       res.assembly_seconds += seconds_since(t);
       const double dphi = r_trial.dot(du);
@@ -158,6 +164,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       }
     }
     if (!accepted) {
+      res.residual_floor = floor_estimate(u);
       res.status = (rnorm <= res.residual_floor) ? SolverStatus::precision_limited
                                                  : SolverStatus::line_search_failed;
       break;
@@ -165,12 +172,18 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     const double step_rel = alpha * du.norm() / std::max(u.norm(), 1e-300);
     u.swap(trial);
     r.swap(r_trial);
+    const int contact_at_linearisation = in_contact;
+    if (alpha == 1.0) {
+      J_.swap(J_trial_);
+      in_contact = contact_trial;
+      have_jacobian = true;
+    }
     pi = pi_trial;
     rnorm_trial = BeamSolver::scaled_norm(beam, r);
     stagnated = rnorm_trial > 0.5 * rnorm || step_rel <= 1e-12;
     rnorm = rnorm_trial;
     ++res.newton_iterations;
-    res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha, in_contact});
+    res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha, contact_at_linearisation});
   }
   res.residual_norm = rnorm;
   res.u = std::move(u);

@@ -165,20 +165,28 @@ void HermiteBeam::contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) c
   contact_pass(u, &fc);
 }
 
-double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc) const {
+double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, double* jval,
+                                 int* in_contact) const {
   double energy = 0.0;  // ∫ g₊² dx
+  int last = -1;
   for (int e = 0; e < n_el_; ++e)
     for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+      if (in_contact && last != e) { ++*in_contact; last = e; }
       std::array<double, 4> fe{};
+      double ke[4][4] = {};
       double s2 = 0.0;
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * detail::Gauss4::x[q];
         const double gv = g(xi);
         s2 += detail::Gauss4::w[q] * gv * gv;
-        if (fc) {
-          const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_ * gv;
+        if (fc || jval) {
+          const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_;
           const auto N = shape(xi, h_);
-          for (int i = 0; i < 4; ++i) fe[i] += wq * N[i];
+          if (fc)
+            for (int i = 0; i < 4; ++i) fe[i] += wq * gv * N[i];
+          if (jval)
+            for (int i = 0; i < 4; ++i)
+              for (int j = 0; j < 4; ++j) ke[i][j] += wq * N[i] * N[j];
         }
       }
       energy += s2 * (b - a) * h_;
@@ -187,6 +195,12 @@ double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc) 
           const int gi = free_index(2 * e + i);
           if (gi >= 0) (*fc)[gi] += fe[i];
         }
+      if (jval)
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) {
+            const int p = value_index_[16 * e + 4 * i + j];
+            if (p >= 0) jval[p] += ke[i][j];
+          }
     });
   return energy;
 }
@@ -206,27 +220,21 @@ double HermiteBeam::energy_and_residual(const Eigen::VectorXd& u, Eigen::VectorX
 
 int HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const {
   if (J.nonZeros() != K_.nonZeros()) J = K_;
-  int in_contact = 0, last = -1;
   std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
-  double* val = J.valuePtr();
-  for (int e = 0; e < n_el_; ++e)
-    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic&, double a, double b) {
-      if (last != e) { ++in_contact; last = e; }
-      double ke[4][4] = {};
-      for (int q = 0; q < 4; ++q) {
-        const double xi = a + (b - a) * detail::Gauss4::x[q];
-        const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_;
-        const auto N = shape(xi, h_);
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j) ke[i][j] += wq * N[i] * N[j];
-      }
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-          const int p = value_index_[16 * e + 4 * i + j];
-          if (p >= 0) val[p] += ke[i][j];
-        }
-    });
+  int in_contact = 0;
+  contact_pass(u, nullptr, J.valuePtr(), &in_contact);
   return in_contact;
+}
+
+double HermiteBeam::energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::VectorXd& r,
+                                             Eigen::SparseMatrix<double>& J, int& in_contact) const {
+  if (J.nonZeros() != K_.nonZeros()) J = K_;
+  std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
+  r.noalias() = K_ * u;
+  const double pi = 0.5 * u.dot(r) - F_.dot(u);
+  r -= F_;
+  in_contact = 0;
+  return pi + 0.5 * K_col_ * contact_pass(u, &r, J.valuePtr(), &in_contact);
 }
 
 ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {

@@ -15,7 +15,7 @@ struct SparseLdlt::Impl {
     c.method[0].ordering = CHOLMOD_NATURAL;
     c.postorder = 0;
   }
-  Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> solver;
   bool analyzed = false;
   bool factored = false;
 };

@@ -70,7 +70,7 @@ public:
 private:
   BeamSolverOptions options_;
   SparseLdlt ldlt_;
-  Eigen::SparseMatrix<double> J_;
+  Eigen::SparseMatrix<double> J_, J_trial_;
   int analysed_unknowns_ = -1;
 };
 

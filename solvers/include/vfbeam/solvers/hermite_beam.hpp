@@ -63,6 +63,9 @@ public:
   void residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
   /// Π(u) and R(u) in one pass over the elements (the Newton line search needs both).
   double energy_and_residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
+  /// Π(u), R(u) and J(u) in one pass (J as in jacobian()); in_contact counts elements in contact.
+  double energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::VectorXd& r, Eigen::SparseMatrix<double>& J,
+                                  int& in_contact) const;
   /// Contact force vector f_c(u) alone.
   void contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const;
   /// Jacobian J(u) = K + K_c(u) written into J (given the pattern of stiffness() when it has
@@ -92,8 +95,10 @@ private:
   std::vector<double> unit_a_, unit_b_, unit_c_;  // K = 12μ/h³ A + 6μ/h² B + μ/h C (+ K_r)
 
   void build_pattern();
-  /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx and adds f_c to *fc.
-  double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc) const;
+  /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx, adds f_c to *fc and the
+  /// contact stiffness to the matrix values *jval, counts elements in contact (each optional).
+  double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, double* jval = nullptr,
+                      int* in_contact = nullptr) const;
   template <class Visit>
   void for_each_contact_piece(const std::array<double, 4>& ue, int e, Visit&& visit) const;
 };

@@ -5,17 +5,49 @@
 #include <Eigen/CholmodSupport>
 
 namespace vfbeam {
+namespace {
+
+/// Eigen's CHOLMOD wrapper, with a solve into preallocated workspaces (cholmod_solve2) instead
+/// of a fresh allocation per solve.
+class Cholmod : public Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> {
+public:
+  using Base = Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper>;
+  ~Cholmod() {
+    cholmod_free_dense(&X_, &this->cholmod());
+    cholmod_free_dense(&Y_, &this->cholmod());
+    cholmod_free_dense(&E_, &this->cholmod());
+  }
+  bool solve_into(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    cholmod_dense B;
+    B.nrow = B.d = static_cast<std::size_t>(b.size());
+    B.ncol = 1;
+    B.nzmax = B.nrow;
+    B.x = const_cast<double*>(b.data());
+    B.z = nullptr;
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, &X_, nullptr, &Y_, &E_, &this->cholmod()))
+      return false;
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X_->x), b.size());
+    return true;
+  }
+
+private:
+  cholmod_dense *X_ = nullptr, *Y_ = nullptr, *E_ = nullptr;
+};
+
+}  // namespace
 
 struct SparseLdlt::Impl {
   Impl() {
-    // The beam matrices are banded in their natural order: no fill-reducing permutation
-    // (which would also cost a permuted transpose at every refactorisation).
+    // The beam matrices are banded in their natural order: no fill-reducing permutation; the
+    // upper triangle is what the simplicial factorisation reads, so no transpose per refactor.
     cholmod_common& c = solver.cholmod();
     c.nmethods = 1;
     c.method[0].ordering = CHOLMOD_NATURAL;
     c.postorder = 0;
   }
-  Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> solver;
+  Cholmod solver;
   bool analyzed = false;
   bool factored = false;
 };
@@ -41,7 +73,9 @@ bool SparseLdlt::factorize(const Eigen::SparseMatrix<double>& A) {
 
 Eigen::VectorXd SparseLdlt::solve(const Eigen::VectorXd& b) const {
   if (!impl_->factored) throw std::logic_error("SparseLdlt::solve before a successful factorize");
-  return impl_->solver.solve(b);
+  Eigen::VectorXd x;
+  if (!impl_->solver.solve_into(b, x)) x = Eigen::VectorXd::Constant(b.size(), NAN);
+  return x;
 }
 
 bool SparseLdlt::analyzed() const { return impl_->analyzed; }

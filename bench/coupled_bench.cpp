@@ -5,6 +5,8 @@
 //                              counters: points, and time per point
 //   BM_ColdPointSolves/<...>   cold coupled point solves (posture from rest, beam from zero) at
 //                              the activations of the branch's points
+// Paths: ta (TA 0 → 1, contact only near the end), hourglass (TA rising at LCA = IA = 0.6,
+// with a jump over the collision switch), contact (TA 0.7 → 1, in contact throughout), pca.
 #include <benchmark/benchmark.h>
 
 #include "vfbeam/solvers/coupled_branch.hpp"
@@ -22,6 +24,8 @@ SweepOptions options(const Activations& a, const Activations& b) {
 
 const SweepOptions kTa = options({0, 0, 0, 0, 0}, {0, 0, 0, 0, 1});
 const SweepOptions kHourglass = options({0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3});
+const SweepOptions kContact = options({0, 0, 0, 0, 0.7}, {0, 0, 0, 0, 1});        // in contact throughout
+const SweepOptions kPca = options({0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7});
 
 void BM_Branch(benchmark::State& state, SweepOptions o) {
   std::size_t points = 0;
@@ -51,4 +55,8 @@ BENCHMARK_CAPTURE(BM_Branch, ta, kTa)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, ta, kTa)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Branch, hourglass, kHourglass)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, hourglass, kHourglass)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, contact, kContact)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPointSolves, contact, kContact)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, pca, kPca)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPointSolves, pca, kPca)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -3,6 +3,7 @@
 // Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -38,13 +39,10 @@ void emit(const std::string& out_path, const std::string& text) {
   }
 }
 
-struct BeamArgs {
-  std::string strain, theta_g, a_ta, elements = "100", anterior = "full",
-      closure_threshold = "1e-4", params, format = "json", output, max_newton = "60",
-      tolerance = "1e-9";
-  std::string theta0, set = "Alzamendi2020";
-  bool allow_unconverged = false;
-};
+/// --format json|csv.
+bool is_json(const std::string& format) {
+  return parse_choice<bool>("--format", format, {{"json", true}, {"csv", false}});
+}
 
 /// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
 double parse_theta0(const std::string& text, const std::string& set) {
@@ -52,40 +50,83 @@ double parse_theta0(const std::string& text, const std::string& set) {
   return parse_number_in("--theta0", text, -1.5, 1.5);
 }
 
-struct PostureArgs {
-  std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0", set = "Alzamendi2020",
-              method = "static", collision = "on", search = "original", format = "json",
-              trajectory, trajectory_interval = "0.001", output, fs = "8820", duration = "2";
+/// The five activation options, shared by posture and shape (omitted activations are 0).
+struct ActivationArgs {
+  std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0";
+  void add_to(CLI::App* cmd, const std::string& ta_note = "") {
+    cmd->add_option("--lca", lca, "LCA activation in [0, 1] (default 0)");
+    cmd->add_option("--ia", ia, "IA activation in [0, 1] (default 0)");
+    cmd->add_option("--pca", pca, "PCA activation in [0, 1] (default 0)");
+    cmd->add_option("--ct", ct, "CT activation in [0, 1] (default 0)");
+    cmd->add_option("--ta", ta, "TA activation in [0, 1] (default 0)" + ta_note);
+  }
+  Activations parse() const {
+    return {parse_number_in("--lca", lca, 0.0, 1.0), parse_number_in("--ia", ia, 0.0, 1.0),
+            parse_number_in("--pca", pca, 0.0, 1.0), parse_number_in("--ct", ct, 0.0, 1.0),
+            parse_number_in("--ta", ta, 0.0, 1.0)};
+  }
 };
 
-PostureRunInput posture_input(const PostureArgs& a) {
-  PostureRunInput in;
-  in.activations.lca = parse_number_in("--lca", a.lca, 0.0, 1.0);
-  in.activations.ia = parse_number_in("--ia", a.ia, 0.0, 1.0);
-  in.activations.pca = parse_number_in("--pca", a.pca, 0.0, 1.0);
-  in.activations.ct = parse_number_in("--ct", a.ct, 0.0, 1.0);
-  in.activations.ta = parse_number_in("--ta", a.ta, 0.0, 1.0);
-  posture_parameter_set(a.set);  // validates the name
-  in.set = a.set;
-  if (a.method == "static") in.method = PostureMethod::static_solve;
-  else if (a.method == "dynamic") in.method = PostureMethod::dynamic;
-  else if (a.method == "fixed-step") in.method = PostureMethod::fixed_step;
-  else throw InvalidInput("--method", "'" + a.method + "'", "{static, dynamic, fixed-step}");
-  in.fs_hz = parse_number_in("--fs", a.fs, 2000.0, 1e6);
-  in.duration_s = parse_number_in("--duration", a.duration, 0.0, 100.0);
-  if (a.collision == "on") in.model.collision = true;
-  else if (a.collision == "off") in.model.collision = false;
-  else throw InvalidInput("--collision", "'" + a.collision + "'", "{on, off}");
-  if (a.search == "original") in.model.search = CollisionSearch::original;
-  else if (a.search == "closed-form") in.model.search = CollisionSearch::closed_form;
-  else throw InvalidInput("--collision-search", "'" + a.search + "'", "{original, closed-form}");
-  return in;
-}
+/// The posture model options shared by posture, shape, sweep and paper.
+struct PostureModelArgs {
+  std::string set = "Alzamendi2020", collision = "on", search = "original";
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--set", set, "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+    cmd->add_option("--collision", collision, "arytenoid collision: on | off (default on)");
+    cmd->add_option("--collision-search", search, "collision angle: original (capped gradient descent) | closed-form");
+  }
+  PostureModelOptions parse() const {
+    posture_parameter_set(set);  // validates the name
+    PostureModelOptions o;
+    o.collision = parse_choice<bool>("--collision", collision, {{"on", true}, {"off", false}});
+    o.search = parse_choice<CollisionSearch>("--collision-search", search,
+                                             {{"original", CollisionSearch::original},
+                                              {"closed-form", CollisionSearch::closed_form}});
+    return o;
+  }
+};
+
+/// The beam options shared by beam, shape, sweep and paper.
+struct BeamSetupArgs {
+  std::string elements = "100", anterior = "full", closure_threshold = "1e-4", params, theta0;
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--elements", elements, "number of cubic Hermite elements (default 100)");
+    cmd->add_option("--anterior", anterior, "anterior moment condition: full | simplified (default full)");
+    cmd->add_option("--closure-threshold", closure_threshold, "closure threshold delta [m] (default 1e-4)");
+    cmd->add_option("--params", params, "JSON parameter file (see `vfbeam params`)");
+    cmd->add_option("--theta0", theta0, "rest half-angle theta0 [rad], or 'posture' for the rest angle of --set (default: the parameter file's, 0.2540)");
+  }
+  /// Fills the beam parameters, mesh size, anterior condition and closure threshold.
+  void apply(const std::string& set, BeamParameters& params_out, int& elements_out, AnteriorCondition& anterior_out,
+             PatternOptions& pattern_out) const {
+    if (!params.empty()) params_out = load_parameter_file(params).beam;
+    elements_out = parse_int_in("--elements", elements, 1, 1000000);
+    anterior_out = parse_choice<AnteriorCondition>(
+        "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
+    pattern_out.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
+    if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set);
+  }
+};
+
+struct PostureArgs {
+  ActivationArgs activations;
+  PostureModelArgs model;
+  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output, fs = "8820",
+              duration = "2";
+};
 
 int run_posture_command(const PostureArgs& a) {
-  PostureRunInput in = posture_input(a);
-  if (a.format != "json" && a.format != "csv")
-    throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
+  PostureRunInput in;
+  in.activations = a.activations.parse();
+  in.model = a.model.parse();
+  in.set = a.model.set;
+  in.method = parse_choice<PostureMethod>("--method", a.method,
+                                          {{"static", PostureMethod::static_solve},
+                                           {"dynamic", PostureMethod::dynamic},
+                                           {"fixed-step", PostureMethod::fixed_step}});
+  in.fs_hz = parse_number_in("--fs", a.fs, 2000.0, 1e6);
+  in.duration_s = parse_number_in("--duration", a.duration, 0.0, 100.0);
+  const bool json = is_json(a.format);
   if (!a.trajectory.empty()) {
     if (in.method == PostureMethod::static_solve)
       throw InvalidInput("--trajectory", "needs --method dynamic or fixed-step (the static solve has no time history)");
@@ -97,7 +138,7 @@ int run_posture_command(const PostureArgs& a) {
     std::fprintf(stderr, "vfbeam posture: %s (%s); the result below is the last state\n",
                  to_string(out.status), out.message.c_str());
   std::string text;
-  if (a.format == "json") {
+  if (json) {
     text = posture_summary_json(in, out).dump(2) + "\n";
   } else {
     text = "status,set,method," + posture_outputs_csv_header() + "\n" + to_string(out.status) + "," +
@@ -112,104 +153,74 @@ int run_posture_command(const PostureArgs& a) {
   return ok ? 0 : kExitNotConverged;
 }
 
-int run_beam_command(const BeamArgs& a) {
-  BeamRunInput in;
-  if (!a.params.empty()) in.params = load_parameter_file(a.params).beam;
-  in.load.strain = parse_number("--strain", a.strain);
-  if (!(1.0 + in.load.strain > 0.0))
-    throw InvalidInput("--strain", a.strain, "(-1, 10] (1 + strain must be > 0)");
-  in.load.strain = parse_number_in("--strain", a.strain, -1.0, 10.0);
-  in.load.theta_g_rad = parse_number_in("--theta-g", a.theta_g, -1.5, 1.5);
-  in.load.a_ta = parse_number_in("--a-ta", a.a_ta, 0.0, 1.0);
-  in.elements = parse_int_in("--elements", a.elements, 1, 1000000);
-  if (a.anterior == "full") in.anterior = AnteriorCondition::full;
-  else if (a.anterior == "simplified") in.anterior = AnteriorCondition::simplified;
-  else throw InvalidInput("--anterior", "'" + a.anterior + "'", "{full, simplified}");
-  in.pattern.closure_threshold_m = parse_number_in("--closure-threshold", a.closure_threshold, 0.0, 1.0);
-  if (!a.theta0.empty()) in.params.theta0_rad = parse_theta0(a.theta0, a.set);
-  in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
-  in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
-  if (a.format != "json" && a.format != "csv")
-    throw InvalidInput("--format", "'" + a.format + "'", "{json, csv}");
-
-  const BeamRunOutput out = run_beam(in);
-  const bool ok = succeeded(out.result.status);
+/// Print the result, or only a diagnosis when the solve did not converge (unless asked).
+int report(const char* command, SolverStatus status, const std::string& message, bool allow_unconverged,
+           const std::string& output, const std::function<std::string()>& text) {
+  const bool ok = succeeded(status);
   if (!ok) {
-    std::fprintf(stderr, "vfbeam beam: the solve did not converge: %s (%s)\n",
-                 to_string(out.result.status), out.result.message.c_str());
-    if (!a.allow_unconverged) {
-      std::fprintf(stderr, "vfbeam beam: no output written; pass --allow-unconverged to print the best iterate\n");
+    std::fprintf(stderr, "vfbeam %s: the solve did not converge: %s (%s)\n", command, to_string(status), message.c_str());
+    if (!allow_unconverged) {
+      std::fprintf(stderr, "vfbeam %s: no output written; pass --allow-unconverged to print the best iterate\n", command);
       return kExitNotConverged;
     }
   }
-  const std::string text = a.format == "json" ? beam_summary_json(in, out).dump(2) + "\n"
-                                              : beam_profile_csv(out);
-  emit(a.output, text);
+  emit(output, text());
   return ok ? 0 : kExitNotConverged;
 }
 
-/// Options shared by shape, sweep and paper: the posture set and collision, the beam mesh,
-/// conditions, parameters and θ0.
+struct BeamArgs {
+  std::string strain, theta_g, a_ta, format = "json", output, max_newton = "60", tolerance = "1e-9",
+                                      set = "Alzamendi2020";
+  BeamSetupArgs setup;
+  bool allow_unconverged = false;
+};
+
+int run_beam_command(const BeamArgs& a) {
+  BeamRunInput in;
+  a.setup.apply(a.set, in.params, in.elements, in.anterior, in.pattern);
+  in.load.strain = parse_number("--strain", a.strain);
+  if (!(1.0 + in.load.strain > 0.0) || in.load.strain > 10.0)
+    throw InvalidInput("--strain", a.strain, "(-1, 10] (1 + strain must be > 0)");
+  in.load.theta_g_rad = parse_number_in("--theta-g", a.theta_g, -1.5, 1.5);
+  in.load.a_ta = parse_number_in("--a-ta", a.a_ta, 0.0, 1.0);
+  in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
+  in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
+  const bool json = is_json(a.format);
+  const BeamRunOutput out = run_beam(in);
+  return report("beam", out.result.status, out.result.message, a.allow_unconverged, a.output, [&] {
+    return json ? beam_summary_json(in, out).dump(2) + "\n" : beam_profile_csv(out);
+  });
+}
+
+/// Options shared by shape, sweep and paper.
 struct CoupledArgs {
-  std::string set = "Alzamendi2020", collision = "on", search = "original", elements = "100", anterior = "full",
-              closure_threshold = "1e-4", params, theta0;
+  PostureModelArgs posture;
+  BeamSetupArgs beam;
   void add_to(CLI::App* cmd) {
-    cmd->add_option("--set", set, "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
-    cmd->add_option("--collision", collision, "arytenoid collision: on | off (default on)");
-    cmd->add_option("--collision-search", search, "collision angle: original | closed-form (default original)");
-    cmd->add_option("--elements", elements, "beam elements (default 100)");
-    cmd->add_option("--anterior", anterior, "anterior moment condition: full | simplified (default full)");
-    cmd->add_option("--closure-threshold", closure_threshold, "closure threshold delta [m] (default 1e-4)");
-    cmd->add_option("--params", params, "JSON parameter file (see `vfbeam params`)");
-    cmd->add_option("--theta0", theta0, "beam rest half-angle [rad] or 'posture' (default 0.2540, the paper's)");
+    posture.add_to(cmd);
+    beam.add_to(cmd);
   }
   CoupledSettings settings() const {
     CoupledSettings c;
-    posture_parameter_set(set);
-    c.set = set;
-    if (collision == "on") c.posture.collision = true;
-    else if (collision == "off") c.posture.collision = false;
-    else throw InvalidInput("--collision", "'" + collision + "'", "{on, off}");
-    if (search == "original") c.posture.search = CollisionSearch::original;
-    else if (search == "closed-form") c.posture.search = CollisionSearch::closed_form;
-    else throw InvalidInput("--collision-search", "'" + search + "'", "{original, closed-form}");
-    c.elements = parse_int_in("--elements", elements, 1, 1000000);
-    if (anterior == "full") c.anterior = AnteriorCondition::full;
-    else if (anterior == "simplified") c.anterior = AnteriorCondition::simplified;
-    else throw InvalidInput("--anterior", "'" + anterior + "'", "{full, simplified}");
-    c.pattern.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
-    if (!params.empty()) c.beam = load_parameter_file(params).beam;
-    if (!theta0.empty()) c.beam.theta0_rad = parse_theta0(theta0, set);
+    c.posture = posture.parse();
+    c.set = posture.set;
+    beam.apply(posture.set, c.beam, c.elements, c.anterior, c.pattern);
     return c;
   }
 };
 
-Activations activations_from(const PostureArgs& a) {
-  return {parse_number_in("--lca", a.lca, 0.0, 1.0), parse_number_in("--ia", a.ia, 0.0, 1.0),
-          parse_number_in("--pca", a.pca, 0.0, 1.0), parse_number_in("--ct", a.ct, 0.0, 1.0),
-          parse_number_in("--ta", a.ta, 0.0, 1.0)};
-}
-
-int run_shape_command(const PostureArgs& pa, const CoupledArgs& ca, const std::string& format, const std::string& output,
-                      bool allow_unconverged) {
-  const Activations a = activations_from(pa);
+int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std::string& format,
+                      const std::string& output, bool allow_unconverged) {
+  const Activations a = aa.parse();
   const CoupledSettings settings = ca.settings();
-  if (format != "json" && format != "csv") throw InvalidInput("--format", "'" + format + "'", "{json, csv}");
+  const bool json = is_json(format);
   CoupledModel model(settings);
   const CoupledSolution s = model.solve(a);
-  const bool ok = succeeded(s.status);
-  if (!ok) {
-    std::fprintf(stderr, "vfbeam shape: the solve did not converge: %s (%s)\n", to_string(s.status), s.message.c_str());
-    if (!allow_unconverged) {
-      std::fprintf(stderr, "vfbeam shape: no output written; pass --allow-unconverged to print the best iterate\n");
-      return kExitNotConverged;
-    }
-  }
   if (s.posture.status == SolverStatus::sliding_equilibrium)
     std::fprintf(stderr, "vfbeam shape: note: %s\n", s.posture.message.c_str());
-  const std::string text = format == "json" ? shape_json(settings, a, s).dump(2) + "\n" : beam_profile_csv(s.shape);
-  emit(output, text);
-  return ok ? 0 : kExitNotConverged;
+  return report("shape", s.status, s.message, allow_unconverged, output, [&] {
+    return json ? shape_json(settings, a, s).dump(2) + "\n" : beam_profile_csv(s.shape);
+  });
 }
 
 struct SweepArgs {
@@ -267,47 +278,32 @@ int main(int argc, char** argv) {
   beam_cmd->add_option("--strain", beam.strain, "nominal strain eps_bar [-], 1 + eps_bar > 0")->required();
   beam_cmd->add_option("--theta-g", beam.theta_g, "glottal half-angle theta_G [rad]")->required();
   beam_cmd->add_option("--a-ta", beam.a_ta, "TA activation in [0, 1]")->required();
-  beam_cmd->add_option("--elements", beam.elements, "number of cubic Hermite elements (default 100)");
-  beam_cmd->add_option("--anterior", beam.anterior, "anterior moment condition: full | simplified (default full)");
-  beam_cmd->add_option("--closure-threshold", beam.closure_threshold, "closure threshold delta [m] (default 1e-4)");
-  beam_cmd->add_option("--params", beam.params, "JSON parameter file (see `vfbeam params`)");
+  beam.setup.add_to(beam_cmd);
   beam_cmd->add_option("--format", beam.format, "json | csv (default json)");
   beam_cmd->add_option("-o,--output", beam.output, "write the result to FILE (whole or not at all)");
   beam_cmd->add_option("--max-newton-iterations", beam.max_newton, "Newton iteration cap (default 60)");
   beam_cmd->add_option("--tolerance", beam.tolerance, "relative residual tolerance (default 1e-9)");
   beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
-
-  beam_cmd->add_option("--theta0", beam.theta0, "rest half-angle theta0 [rad], or 'posture' for the rest angle of --set (default: the parameter file's, 0.2540)");
   beam_cmd->add_option("--set", beam.set, "posture parameter set for --theta0 posture (default Alzamendi2020)");
 
   PostureArgs posture;
   CLI::App* posture_cmd = app.add_subcommand("posture", "Posture model: five muscle activations to strain and glottal angle");
-  posture_cmd->add_option("--lca", posture.lca, "LCA activation in [0, 1] (default 0)");
-  posture_cmd->add_option("--ia", posture.ia, "IA activation in [0, 1] (default 0)");
-  posture_cmd->add_option("--pca", posture.pca, "PCA activation in [0, 1] (default 0)");
-  posture_cmd->add_option("--ct", posture.ct, "CT activation in [0, 1] (default 0)");
-  posture_cmd->add_option("--ta", posture.ta, "TA activation in [0, 1] (default 0)");
-  posture_cmd->add_option("--set", posture.set, "parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+  posture.activations.add_to(posture_cmd);
+  posture.model.add_to(posture_cmd);
   posture_cmd->add_option("--method", posture.method, "static (Newton on the equilibrium) | dynamic (odeint relaxation) | fixed-step (the original explicit scheme)");
   posture_cmd->add_option("--fs", posture.fs, "fixed-step: sampling rate [Hz], >= 2000 (default 8820, the original drivers')");
   posture_cmd->add_option("--duration", posture.duration, "fixed-step: simulated time [s] (default 2)");
-  posture_cmd->add_option("--collision", posture.collision, "arytenoid collision: on | off (default on)");
-  posture_cmd->add_option("--collision-search", posture.search, "collision angle: original (capped gradient descent) | closed-form");
   posture_cmd->add_option("--format", posture.format, "json | csv (default json)");
-  posture_cmd->add_option("--trajectory", posture.trajectory, "with --method dynamic: write the time history to FILE.csv");
+  posture_cmd->add_option("--trajectory", posture.trajectory, "with --method dynamic or fixed-step: write the time history to FILE.csv");
   posture_cmd->add_option("--trajectory-interval", posture.trajectory_interval, "sampling interval of --trajectory [s] (default 0.001)");
   posture_cmd->add_option("-o,--output", posture.output, "write the result to FILE (whole or not at all)");
 
-  PostureArgs shape_posture;
+  ActivationArgs shape_activations;
   CoupledArgs shape_coupled;
   std::string shape_format = "json", shape_output;
   bool shape_allow = false;
   CLI::App* shape_cmd = app.add_subcommand("shape", "Coupled model: muscle activations to the glottal shape");
-  shape_cmd->add_option("--lca", shape_posture.lca, "LCA activation in [0, 1] (default 0)");
-  shape_cmd->add_option("--ia", shape_posture.ia, "IA activation in [0, 1] (default 0)");
-  shape_cmd->add_option("--pca", shape_posture.pca, "PCA activation in [0, 1] (default 0)");
-  shape_cmd->add_option("--ct", shape_posture.ct, "CT activation in [0, 1] (default 0)");
-  shape_cmd->add_option("--ta", shape_posture.ta, "TA activation in [0, 1] (default 0), shared by the beam");
+  shape_activations.add_to(shape_cmd, ", shared by the beam");
   shape_coupled.add_to(shape_cmd);
   shape_cmd->add_option("--format", shape_format, "json | csv (the beam profile) (default json)");
   shape_cmd->add_option("-o,--output", shape_output, "write the result to FILE (whole or not at all)");
@@ -343,7 +339,7 @@ int main(int argc, char** argv) {
   try {
     if (*beam_cmd) return run_beam_command(beam);
     if (*posture_cmd) return run_posture_command(posture);
-    if (*shape_cmd) return run_shape_command(shape_posture, shape_coupled, shape_format, shape_output, shape_allow);
+    if (*shape_cmd) return run_shape_command(shape_activations, shape_coupled, shape_format, shape_output, shape_allow);
     if (*sweep_cmd) return run_sweep_command(sweep, sweep_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*params_cmd) {

@@ -1,7 +1,11 @@
 #pragma once
 /// \file number_parse.hpp
 /// Strict parsing of command-line numbers: the whole text must be a finite decimal number.
+#include <initializer_list>
 #include <string>
+#include <utility>
+
+#include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam::cli {
 
@@ -11,5 +15,17 @@ double parse_number(const std::string& option, const std::string& text);
 double parse_number_in(const std::string& option, const std::string& text, double lo, double hi);
 /// Parse an integer in [lo, hi].
 int parse_int_in(const std::string& option, const std::string& text, int lo, int hi);
+
+/// One of a fixed set of keywords: throws InvalidInput(option, 'text', "{a, b, …}") otherwise.
+template <class T>
+T parse_choice(const std::string& option, const std::string& text,
+               std::initializer_list<std::pair<const char*, T>> choices) {
+  std::string allowed = "{";
+  for (const auto& [name, value] : choices) {
+    if (text == name) return value;
+    allowed += (allowed.size() > 1 ? ", " : "") + std::string(name);
+  }
+  throw InvalidInput(option, "'" + text + "'", allowed + "}");
+}
 
 }  // namespace vfbeam::cli

@@ -124,7 +124,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     const double slope = r.dot(du);  // φ'(0) < 0 since J is SPD
     double alpha = 1.0;
     bool accepted = false;
-    double pi_trial = pi, rnorm_trial = rnorm, pi_noise = 0.0;
+    double pi_trial = pi, pi_noise = 0.0;
     double lo = 0.0, flo = slope, hi = 1.0, fhi = 0.0;
     int contact_trial = 0;
     int side = 0;
@@ -179,9 +179,9 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       have_jacobian = true;
     }
     pi = pi_trial;
-    rnorm_trial = BeamSolver::scaled_norm(beam, r);
-    stagnated = rnorm_trial > 0.5 * rnorm || step_rel <= 1e-12;
-    rnorm = rnorm_trial;
+    const double rnorm_new = BeamSolver::scaled_norm(beam, r);
+    stagnated = rnorm_new > 0.5 * rnorm || step_rel <= 1e-12;
+    rnorm = rnorm_new;
     ++res.newton_iterations;
     res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha, contact_at_linearisation});
   }

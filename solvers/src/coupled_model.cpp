@@ -40,13 +40,4 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
   return s;
 }
 
-BeamSolution CoupledModel::shape_of(const PostureOutputs& o, double a_ta, const Eigen::VectorXd& u,
-                                    SectionProperties* section) {
-  const BeamLoad load = beam_load_from_posture(o, a_ta);
-  const SectionProperties sec = compute_section(settings_.beam, load);
-  beam_.set_problem(settings_.beam, sec, load);
-  if (section) *section = sec;
-  return postprocess(beam_, sec, u, settings_.pattern);
-}
-
 }  // namespace vfbeam

@@ -38,8 +38,7 @@ PostureRelaxationResult simulate_fixed_step(const PostureModel& model, const Act
   const long window = std::lround(0.1 * fs_hz);
   const long record_every = trajectory_interval_s > 0 ? std::max(1L, std::lround(trajectory_interval_s * fs_hz)) : 0;
   PostureState y = PostureState::Zero();
-  PostureOutputs at_window = model.outputs(PostureModel::joints_of(y));
-  PostureOutputs before_last_window = at_window;
+  PostureOutputs before_last_window = model.outputs(PostureModel::joints_of(y));
   for (long n = 0; n <= steps; ++n) {
     if (record_every > 0 && n % record_every == 0)
       res.trajectory.push_back({n * Ts, model.outputs(PostureModel::joints_of(y))});
@@ -65,7 +64,6 @@ PostureRelaxationResult simulate_fixed_step(const PostureModel& model, const Act
     res.status = SolverStatus::time_limit;
     res.message = "not steady at the end of the run (the last 0.1 s still moved)";
   }
-  (void)at_window;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

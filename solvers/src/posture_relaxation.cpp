@@ -7,6 +7,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/posture_static_solver.hpp"
 
 namespace vfbeam {
 
@@ -70,7 +71,6 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
   auto stepper = odeint::make_controlled(o.abs_tol, o.rel_tol, Stepper());
   Stepper plain;
   double t = 0.0, dt = 1e-5;
-  const PostureParameters& p = model.params();
   double window_start = 0.0;
   PostureOutputs window_out = model.outputs(PostureModel::joints_of(y));
   double next_record = 0.0;
@@ -94,10 +94,7 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
                          std::abs(now.theta_a - window_out.theta_a) < 1e-8 && std::abs(now.psi_a - window_out.psi_a) < 1e-10;
       if (t >= o.t_min_s && still && res.forced_steps > 0 && std::abs(now.xi02) < 1e-5) {
         // Only when the balance has no root here; a true equilibrium is left to the rate test.
-        const auto r = model.static_residual(q, a);
-        double rn = 0.0;
-        for (int i = 0; i < 5; ++i) rn = std::max(rn, std::abs(r[i]) * (i == 2 ? 1.0 / p.R_caj_m() : i == 3 ? 1.0 / p.h_ta_m : 1.0));
-        if (rn > 1e-7) {
+        if (posture_residual_norm(model, q, a) > 1e-7) {
           res.status = SolverStatus::sliding_equilibrium;
           break;
         }

@@ -47,6 +47,11 @@ Eigen::Matrix<double, 5, 1> posture_residual_scale(const PostureParameters& p) {
   return d;
 }
 
+double posture_residual_norm(const PostureModel& model, const JointState<double>& q, const Activations& a) {
+  const Vec5 D = posture_residual_scale(model.params());
+  return D.cwiseProduct(residual(model, to_vec(q), a)).cwiseAbs().maxCoeff();
+}
+
 void posture_residual_jacobian(const PostureModel& model, const JointState<double>& q,
                                const Activations& a, Vec5& r, Mat5& J) {
   JointState<AD> qa{AD(q.xi_a, 5, 0), AD(q.psi_a, 5, 1), AD(q.theta_a, 5, 2), AD(q.eps_t, 5, 3),
@@ -157,9 +162,7 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
     s.q = rel.q;
     s.outputs = rel.outputs;
     s.iterations = r.iterations;
-    const auto res = model.static_residual(rel.q, a);
-    const Vec5 D = posture_residual_scale(model.params());
-    for (int i = 0; i < 5; ++i) s.residual_norm_N = std::max(s.residual_norm_N, std::abs(D[i] * res[i]));
+    s.residual_norm_N = posture_residual_norm(model, rel.q, a);
     s.seconds = r.seconds + rel.seconds + polished.seconds;
     return s;
   }

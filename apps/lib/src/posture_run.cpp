@@ -43,11 +43,7 @@ PostureRunOutput run_posture(const PostureRunInput& in) {
     out.q = r.q;
     out.outputs = r.outputs;
     out.trajectory = std::move(r.trajectory);
-    const auto res = model.static_residual(r.q, in.activations);
-    const auto D = posture_residual_scale(model.params());
-    double m = 0;
-    for (int i = 0; i < 5; ++i) m = std::max(m, std::abs(D[i] * res[i]));
-    out.residual_norm_N = m;
+    out.residual_norm_N = posture_residual_norm(model, r.q, in.activations);
   }
   return out;
 }

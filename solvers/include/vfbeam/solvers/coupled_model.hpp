@@ -51,10 +51,6 @@ public:
   /// Point solve. `beam_guess` (free beam unknowns) warm-starts the beam Newton.
   CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr);
 
-  /// Post-process a beam state u for the load of posture outputs o and TA activation a_ta.
-  BeamSolution shape_of(const PostureOutputs& o, double a_ta, const Eigen::VectorXd& u,
-                        SectionProperties* section = nullptr);
-
 private:
   CoupledSettings settings_;
   PostureModel posture_;

@@ -38,6 +38,10 @@ struct PostureStaticResult {
 /// Scaling of the residual rows to forces: (1, 1, 1/R_CAJ, 1/h, 1).
 Eigen::Matrix<double, 5, 1> posture_residual_scale(const PostureParameters& p);
 
+/// The scaled residual ‖D r(q)‖∞ of the joint balance at q [N], the norm every posture method
+/// reports.
+double posture_residual_norm(const PostureModel& model, const JointState<double>& q, const Activations& a);
+
 /// Residual and its exact Jacobian at q (the Jacobian is d r / d q with q ordered as in
 /// JointState).
 void posture_residual_jacobian(const PostureModel& model, const JointState<double>& q,

@@ -10,33 +10,19 @@
 
 namespace vfbeam::cli {
 
-double Maneuver::level_of(double lambda) const {
-  const Activations a = path.at(lambda);
-  if (varying == "a_lca = a_ia") return a.lca;
-  if (varying == "a_ta") return a.ta;
-  if (varying == "a_pca") return a.pca;
-  return lambda;  // the scale factor s of the adductor maneuver
-}
-
-double Maneuver::lambda_of(double level) const {
-  // Every maneuver's varying activation is affine in λ with level(0) at λ = 0.
-  const double l0 = level_of(0.0), l1 = level_of(1.0);
-  return (level - l0) / (l1 - l0);
-}
-
 std::vector<Maneuver> paper_maneuvers() {
   std::vector<Maneuver> m;
   m.push_back({"1_lca_ia", "LCA and IA rising together, other muscles inactive (Fig. Vary_LCA_IA)", "a_lca = a_ia",
-               {{0, 0, 0, 0, 0}, {1, 1, 0, 0, 0}}, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
+               {{0, 0, 0, 0, 0}, {1, 1, 0, 0, 0}}, 0.0, 1.0, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
   m.push_back({"2_ta", "TA rising, other muscles inactive (Fig. Vary_TA)", "a_ta",
-               {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
+               {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}, 0.0, 1.0, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
   m.push_back({"3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (Fig. Vary_TA_Hour_Glass)", "a_ta",
-               {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}}, {0.0, 0.05, 0.1, 0.15, 0.2}});
+               {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}}, 0.0, 0.3, {0.0, 0.05, 0.1, 0.15, 0.2}});
   m.push_back({"4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_Add)",
-               "s (adductors = s * (0.45, 0.45, 0.7))", {{0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7}},
+               "s (adductors = s * (0.45, 0.45, 0.7))", {{0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7}}, 0.0, 1.0,
                {0.0, 0.25, 0.5, 0.75, 1.0}});
   m.push_back({"5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_PCA)", "a_pca",
-               {{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}}, {0.0, 0.1, 0.2, 0.3, 0.4, 0.6}});
+               {{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}}, 0.0, 0.6, {0.0, 0.1, 0.2, 0.3, 0.4, 0.6}});
   return m;
 }
 

@@ -17,9 +17,11 @@ struct Maneuver {
   std::string title;       ///< the paper's figure, in words
   std::string varying;     ///< name of the varying activation (axis label)
   ActivationPath path;
+  double level_start = 0, level_end = 1;  ///< the varying activation at λ = 0 and λ = 1
   std::vector<double> levels;  ///< values of the varying activation with a shape curve
-  double level_of(double lambda) const;  ///< varying activation at λ
-  double lambda_of(double level) const;
+  /// Varying activation at λ (affine along the straight path) and its inverse.
+  double level_of(double lambda) const { return level_start + lambda * (level_end - level_start); }
+  double lambda_of(double level) const { return (level - level_start) / (level_end - level_start); }
 };
 
 /// The five maneuvers with their activation levels.

@@ -132,6 +132,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
   double previous = INFINITY;
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
     p.residual(x, lambda, F);
+    ++residuals_;
     rnorm = p.residual_norm(F);
     if (!std::isfinite(rnorm)) return -1;
     if (rnorm <= o_.corrector_tol) return k;
@@ -139,6 +140,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     // Chord Newton: keep the linearisation while it contracts the residual well.
     if (!o_.chord_newton || !have_linearization || rnorm > 0.25 * previous) {
       factored = p.linearize(x, lambda);
+      ++linearizations_;
       last_factored_ = factored;
       have_linearization = true;
       if (!factored && fix_lambda) return -1;
@@ -171,6 +173,8 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
 bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
                      double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) {
   if (w_.size() != p.size()) w_ = p.weights();
+  ++tangents_;
+  if (relinearize) ++linearizations_;
   const bool factored = relinearize ? p.linearize(x, lambda) : last_factored_;
   Eigen::VectorXd Fl;
   p.parameter_derivative(Fl);
@@ -196,7 +200,7 @@ struct Special {
 Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const Callback& cb) {
   const auto t_start = std::chrono::steady_clock::now();
   w_ = p.weights();
-  fallback_solves_ = linear_solves_ = 0;
+  fallback_solves_ = linear_solves_ = residuals_ = linearizations_ = tangents_ = event_corrections_ = 0;
   Result res;
   const int n = p.size();
   Eigen::VectorXd x = x0;
@@ -206,6 +210,10 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     res.message = std::move(msg);
     res.fallback_solves = fallback_solves_;
     res.linear_solves = linear_solves_;
+    res.residual_evaluations = residuals_;
+    res.linearizations = linearizations_;
+    res.tangents = tangents_;
+    res.event_corrections = event_corrections_;
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     return res;
   };
@@ -252,6 +260,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     const Eigen::VectorXd cx = xb - xa;
     const double cl = lb - la;
     const double cn = std::sqrt(wdot(cx, cl, cx, cl));
+    ++event_corrections_;
     xo = xa + tau * cx;
     lo = la + tau * cl;
     const Eigen::VectorXd xp = xo;
@@ -260,6 +269,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   };
   auto point_at_lambda = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
                              double target, Eigen::VectorXd& xo, double& ro) {
+    ++event_corrections_;
     const double tau = (target - la) / (lb - la);
     xo = xa + tau * (xb - xa);
     double lo = target;

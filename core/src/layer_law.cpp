@@ -13,4 +13,9 @@ double LayerLaw::tangent_modulus_Pa(double strain) const {
   return m_Pa * n * std::exp(std::abs(n * strain));
 }
 
+double LayerLaw::tangent_modulus_slope_Pa(double strain) const {
+  if (strain == 0.0) return 0.0;
+  return std::copysign(m_Pa * n * n * std::exp(std::abs(n * strain)), strain);
+}
+
 }  // namespace vfbeam

@@ -64,6 +64,41 @@ SectionProperties compute_section(const BeamParameters& p, const BeamLoad& load)
   return s;
 }
 
+SectionLoadDerivatives section_load_derivatives(const BeamParameters& p, const BeamLoad& load,
+                                                const SectionProperties& s) {
+  constexpr int muc = 0, lig = 1, ta = 2;
+  const double eps = load.strain;
+  SectionLoadDerivatives d;
+  d.dL_dstrain_m = p.L0_m;
+  d.dMr_dtheta_N_m_per_rad = -p.K_r_N_m_per_rad;
+  // The geometry (d_i, r_i, I_i, r_c, l_lig, l_ta) does not depend on the load; the moduli
+  // E_i(ε̄) do, and with them l_muc and the α_i.
+  std::array<double, 3> EA{}, dEA{};
+  double sumEA = 0.0, dsumEA = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    EA[i] = s.modulus_Pa[i] * p.layers[i].area_m2;
+    dEA[i] = p.layers[i].law.tangent_modulus_slope_Pa(eps) * p.layers[i].area_m2;
+    sumEA += EA[i];
+    dsumEA += dEA[i];
+  }
+  const auto& dp = s.depth_m;
+  const double l_lig = (dp[lig] + dp[muc]) / 2.0;
+  const double l_ta = (dp[ta] + 2.0 * dp[lig] + dp[muc]) / 2.0;
+  const double l_muc = (l_lig * EA[lig] + l_ta * EA[ta]) / sumEA;
+  const double dl_muc = (l_lig * dEA[lig] + l_ta * dEA[ta]) / sumEA - l_muc * dsumEA / sumEA;
+  double m = 0.0, dm = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double arm = s.r_c_m - s.centre_m[i];
+    const double dE = p.layers[i].law.tangent_modulus_slope_Pa(eps);
+    m += s.modulus_Pa[i] * s.inertia_m4[i] + arm * EA[i] * s.alpha_m[i];
+    dm += dE * s.inertia_m4[i] + arm * (dEA[i] * s.alpha_m[i] - EA[i] * dl_muc);  // dα_i = −dl_muc
+    d.dMc0_dstrain_N_m += arm * EA[i];  // dσ̄_i/dε = E_i
+  }
+  d.dmu_dstrain_N_m2 = m + (1.0 + eps) * dm;
+  d.dMc0_da_ta_N_m = (s.r_c_m - s.centre_m[ta]) * p.layers[ta].area_m2 * p.layers[ta].law.sigma_a_max_Pa;
+  return d;
+}
+
 double bending_stiffness_neutral_axis(const BeamParameters& p, const SectionProperties& s,
                                       double strain) {
   double sum = 0.0;

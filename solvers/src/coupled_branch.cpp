@@ -52,9 +52,6 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   beam_residual(x.tail(beam_.unknowns()), load_of(posture_.outputs(q), lambda), rb);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
   F.tail(beam_.unknowns()) = rb;
-  cache_x_ = x;
-  cache_lambda_ = lambda;
-  cache_F_ = F;
 }
 
 double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
@@ -81,32 +78,19 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const double Lg = o.length;
   const Eigen::Matrix<double, 1, 5> dth = (Lg * dxi - o.xi02 * p.Lg0_m * de) / (Lg * Lg + o.xi02 * o.xi02);
 
-  // Beam: ∂R_b/∂ε̄, ∂R_b/∂θ_G by one-sided differences from the residual at this point
-  // (cached from the corrector when it was just evaluated), ∂R_b/∂a_ta exactly (R_b is affine
-  // in it).
+  // Beam: R_b depends on the load through L, μ_c, M_c,0 (ε̄, a_ta), M̃_r and tan θ_G (θ_G);
+  // chain rule with the exact section and residual sensitivities.
   const BeamLoad load = load_of(o, lambda);
   const Eigen::VectorXd u = x.tail(beam_.unknowns());
-  Eigen::VectorXd r0, rpl;
-  if (lambda == cache_lambda_ && cache_x_.size() == x.size() && cache_x_ == x) {
-    r0 = cache_F_.tail(beam_.unknowns());
-  } else {
-    beam_residual(u, load, r0);
-  }
-  const double he = 1e-7, ht = 1e-7;
-  BeamLoad lp = load;
-  lp.strain += he;
-  beam_residual(u, lp, rpl);
-  const Eigen::VectorXd dRde = (rpl - r0) / he;
-  lp = load;
-  lp.theta_g_rad += ht;
-  beam_residual(u, lp, rpl);
-  const Eigen::VectorXd dRdt = (rpl - r0) / ht;
+  const SectionProperties sec = compute_section(settings_.beam, load);
+  beam_.set_problem(settings_.beam, sec, load);
+  const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
+  beam_.residual_sensitivity(u, sens_);
+  const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
+  const Eigen::VectorXd dRde =
+      sens_.d_length * sd.dL_dstrain_m + sens_.d_mu * sd.dmu_dstrain_N_m2 + sens_.d_Mc0 * sd.dMc0_dstrain_N_m;
+  const Eigen::VectorXd dRdt = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
   Jbq_ = dRde * de + dRdt * dth;
-  lp = load;
-  lp.a_ta += 1.0;
-  beam_residual(u, lp, rpl);
-  set_beam(load);  // leave the beam at the linearisation point
-  const Eigen::VectorXd& rmi = r0;
   const double dta = path_.end.ta - path_.start.ta;
 
   Fl_.resize(size());
@@ -115,7 +99,7 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const auto p1 = posture_.static_residual(q, delta);
   const auto p0 = posture_.static_residual(q, Activations{});
   for (int i = 0; i < 5; ++i) Fl_[i] = p1[i] - p0[i];  // the posture residual is affine in a
-  Fl_.tail(beam_.unknowns()) = (rpl - rmi) * dta;
+  Fl_.tail(beam_.unknowns()) = sens_.d_Mc0 * (sd.dMc0_da_ta_N_m * dta);  // R_b is affine in a_ta
 
   if (Jbb_.nonZeros() != beam_.stiffness().nonZeros()) {
     Jbb_ = beam_.stiffness();
@@ -266,6 +250,11 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   res.status = cr.status;
   res.message = cr.message;
   res.corrector_failures = cr.corrector_failures;
+  res.residual_evaluations = cr.residual_evaluations;
+  res.linearizations = cr.linearizations;
+  res.linear_solves = cr.linear_solves;
+  res.tangents = cr.tangents;
+  res.event_corrections = cr.event_corrections;
   // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
   // posture falls back to the relaxed steady state on the collision switch.
   for (double l : options.at) {

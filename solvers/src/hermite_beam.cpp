@@ -237,6 +237,62 @@ double HermiteBeam::energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::Ve
   return pi + 0.5 * K_col_ * contact_pass(u, &r, J.valuePtr(), &in_contact);
 }
 
+void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const {
+  const int n = unknowns();
+  // Elastic part μ (a A + b B + c C) u with a = 12/h³, b = 6/h², c = 1/h (set_problem):
+  // ∂/∂μ = (a A + b B + c C) u, ∂/∂h = μ (−3a/h A − 2b/h B − c/h C) u, and h = L/N.
+  const double h = h_, a = 12.0 / (h * h * h), b = 6.0 / (h * h), c = 1.0 / h;
+  s.d_mu.setZero(n);
+  s.d_length.setZero(n);
+  const int* outer = K_.outerIndexPtr();
+  const int* inner = K_.innerIndexPtr();
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const double uj = u[j];
+      s.d_mu[inner[p]] += (a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p]) * uj;
+      s.d_length[inner[p]] += -mu_ / h * (3.0 * a * unit_a_[p] + 2.0 * b * unit_b_[p] + c * unit_c_[p]) * uj;
+    }
+  // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
+  s.d_Mc0.setZero(n);
+  s.d_Mc0[0] = -1.0;
+  s.d_Mc0[n - 1] = 1.0;
+  s.d_Mr.setZero(n);
+  s.d_Mr[0] = 1.0;
+  // Contact f_c,i = K_col h Σ ∫ g₊ N_i dξ with N = (N0, h M1, N2, h M3) and
+  // g = Σ N_i u_i − (e + ξ) h t. Then
+  //   ∂f_c,i/∂h = K_col ∫ [g₊ N_i + h H(g) (u_1 M1 + u_3 M3 − (e + ξ) t) N_i + h g₊ ∂N_i/∂h] dξ,
+  //   ∂f_c,i/∂t = −K_col h² ∫ H(g) (e + ξ) N_i dξ,
+  // with ∂N_i/∂h = M_i for the slope functions. 4-point Gauss is exact (degree ≤ 6) on a piece.
+  s.d_tan_theta.setZero(n);
+  const double t = tan_theta_;
+  for (int e = 0; e < n_el_; ++e) {
+    const std::array<double, 4> ue = element_dofs(u, e);
+    for_each_contact_piece(ue, e, [&](const detail::Cubic& g, double pa, double pb) {
+      std::array<double, 4> fh{}, ft{};
+      for (int q = 0; q < 4; ++q) {
+        const double xi = pa + (pb - pa) * detail::Gauss4::x[q];
+        const double wq = detail::Gauss4::w[q] * (pb - pa) * K_col_;
+        const double gv = g(xi);
+        const auto N = shape(xi, h);
+        const double M1 = N[1] / h, M3 = N[3] / h;
+        const double dg_dh = ue[1] * M1 + ue[3] * M3 - (e + xi) * t;
+        for (int i = 0; i < 4; ++i) {
+          const double dN_dh = (i == 1) ? M1 : (i == 3) ? M3 : 0.0;
+          fh[i] += wq * (gv * N[i] + h * dg_dh * N[i] + h * gv * dN_dh);
+          ft[i] -= wq * h * h * (e + xi) * N[i];
+        }
+      }
+      for (int i = 0; i < 4; ++i) {
+        const int gi = free_index(2 * e + i);
+        if (gi < 0) continue;
+        s.d_length[gi] += fh[i];
+        s.d_tan_theta[gi] += ft[i];
+      }
+    });
+  }
+  s.d_length /= n_el_;  // ∂/∂L = (1/N) ∂/∂h
+}
+
 ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {
   ContactMeasures m;
   for (int e = 0; e < n_el_; ++e) {

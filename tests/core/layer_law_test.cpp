@@ -12,7 +12,10 @@ TEST_CASE("layer law is odd in strain and its tangent matches finite differences
     const double h = 1e-6;
     const double fd = (law.stress_Pa(e + h, 0.0) - law.stress_Pa(e - h, 0.0)) / (2 * h);
     CHECK(law.tangent_modulus_Pa(e) == Approx(fd).epsilon(1e-7));
+    const double fd2 = (law.tangent_modulus_Pa(e + h) - law.tangent_modulus_Pa(e - h)) / (2 * h);
+    CHECK(law.tangent_modulus_slope_Pa(e) == Approx(fd2).epsilon(1e-7));
   }
+  CHECK(law.tangent_modulus_slope_Pa(0.0) == 0.0);
   CHECK(law.stress_Pa(0.0, 0.0) == 0.0);
   CHECK(law.tangent_modulus_Pa(0.0) == Approx(1.5e3 * 7.0));
 }

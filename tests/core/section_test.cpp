@@ -58,3 +58,33 @@ TEST_CASE("load and parameter validation name the parameter", "[core]") {
   REQUIRE_THROWS_WITH(q.validate(), Catch::Contains("layers.ta.m_Pa"));
   REQUIRE_NOTHROW(BeamParameters{}.validate());
 }
+
+TEST_CASE("section load derivatives match central differences of compute_section", "[core]") {
+  const BeamParameters p;
+  // Away from ε̄ = 0, where E_i(ε̄) has a kink.
+  for (double eps : {-0.4, -0.12, -0.02, 0.03, 0.25}) {
+    for (double a : {0.0, 0.7}) {
+      const BeamLoad load{eps, 0.08, a};
+      const SectionProperties s = compute_section(p, load);
+      const SectionLoadDerivatives d = section_load_derivatives(p, load, s);
+      const double h = 1e-6;
+      BeamLoad lp = load, lm = load;
+      lp.strain += h;
+      lm.strain -= h;
+      const SectionProperties sp = compute_section(p, lp), sm = compute_section(p, lm);
+      INFO("strain " << eps << " a_ta " << a);
+      CHECK(d.dL_dstrain_m == Approx((sp.length_m - sm.length_m) / (2 * h)).epsilon(1e-8));
+      CHECK(d.dmu_dstrain_N_m2 == Approx((sp.mu_c_N_m2 - sm.mu_c_N_m2) / (2 * h)).epsilon(1e-7));
+      CHECK(d.dMc0_dstrain_N_m == Approx((sp.Mc0_N_m - sm.Mc0_N_m) / (2 * h)).epsilon(1e-7));
+      lp = load;
+      lm = load;
+      lp.a_ta += 1e-3;
+      lm.a_ta -= 1e-3;  // M_c,0 is affine in a_ta
+      CHECK(d.dMc0_da_ta_N_m ==
+            Approx((compute_section(p, lp).Mc0_N_m - compute_section(p, lm).Mc0_N_m) / 2e-3).epsilon(1e-9));
+      lp = load;
+      lp.theta_g_rad += 0.01;
+      CHECK(d.dMr_dtheta_N_m_per_rad == Approx((compute_section(p, lp).M_r_N_m - s.M_r_N_m) / 0.01).epsilon(1e-9));
+    }
+  }
+}

@@ -156,40 +156,46 @@ TEST_CASE("the paper's claims hold on the coupled model (default parameters)", "
 }
 
 TEST_CASE("the coupled continuation problem's Jacobian matches finite differences", "[solvers][coupled]") {
-  CoupledSettings settings;
-  settings.elements = 12;
-  const ActivationPath path{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}};
-  CoupledProblem problem(settings, path);
-  CoupledModel model(settings);
-  const CoupledSolution s = model.solve(path.at(0.6));
-  REQUIRE(succeeded(s.status));
-  REQUIRE(s.shape.contact.contact_length_m > 0);
-  Eigen::VectorXd x = problem.pack(s.posture.q, s.beam.u);
-  const double lambda = 0.6;
-  REQUIRE(problem.linearize(x, lambda));
-  Eigen::SparseMatrix<double> J;
-  REQUIRE(problem.jacobian(J));
-  const Eigen::MatrixXd Jd(J);
-  Eigen::VectorXd Fl;
-  problem.parameter_derivative(Fl);
-  const int n = problem.size();
-  const Eigen::VectorXd w = problem.weights();
-  Eigen::VectorXd Fp, Fm;
-  for (int j = 0; j < n; ++j) {
-    const double h = 1e-6 / w[j];
-    Eigen::VectorXd xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    problem.residual(xp, lambda, Fp);
-    problem.residual(xm, lambda, Fm);
-    const Eigen::VectorXd col = (Fp - Fm) / (2 * h);
-    for (int i = 0; i < n; ++i) {
-      INFO("i " << i << " j " << j);
-      CHECK(col[i] == Approx(Jd(i, j)).epsilon(1e-4).margin(1e-6 * Jd.row(i).cwiseAbs().maxCoeff()));
+  // With contact (TA high) and without (bowed, LCA = IA moderate); the beam-posture coupling
+  // block and F_λ are exact (chain rule through the section), so central differences agree
+  // to their own truncation error.
+  struct Case { ActivationPath path; double lambda; bool contact; };
+  for (const Case& cs : {Case{{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}}, 0.6, true},
+                         Case{{{0.5, 0.5, 0.1, 0.2, 0.0}, {0.7, 0.7, 0.0, 0.0, 0.05}}, 0.4, false}}) {
+    CoupledSettings settings;
+    settings.elements = 12;
+    CoupledProblem problem(settings, cs.path);
+    CoupledModel model(settings);
+    const double lambda = cs.lambda;
+    const CoupledSolution s = model.solve(cs.path.at(lambda));
+    REQUIRE(succeeded(s.status));
+    REQUIRE((s.shape.contact.contact_length_m > 0) == cs.contact);
+    Eigen::VectorXd x = problem.pack(s.posture.q, s.beam.u);
+    REQUIRE(problem.linearize(x, lambda));
+    Eigen::SparseMatrix<double> J;
+    REQUIRE(problem.jacobian(J));
+    const Eigen::MatrixXd Jd(J);
+    Eigen::VectorXd Fl;
+    problem.parameter_derivative(Fl);
+    const int n = problem.size();
+    const Eigen::VectorXd w = problem.weights();
+    Eigen::VectorXd Fp, Fm;
+    for (int j = 0; j < n; ++j) {
+      const double h = 1e-6 / w[j];
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += h;
+      xm[j] -= h;
+      problem.residual(xp, lambda, Fp);
+      problem.residual(xm, lambda, Fm);
+      const Eigen::VectorXd col = (Fp - Fm) / (2 * h);
+      for (int i = 0; i < n; ++i) {
+        INFO("contact " << cs.contact << " i " << i << " j " << j);
+        CHECK(col[i] == Approx(Jd(i, j)).epsilon(1e-6).margin(1e-8 * Jd.row(i).cwiseAbs().maxCoeff()));
+      }
     }
+    problem.residual(x, lambda + 1e-6, Fp);
+    problem.residual(x, lambda - 1e-6, Fm);
+    const Eigen::VectorXd dl = (Fp - Fm) / 2e-6;
+    for (int i = 0; i < n; ++i) CHECK(dl[i] == Approx(Fl[i]).epsilon(1e-7).margin(1e-10 * Fl.cwiseAbs().maxCoeff()));
   }
-  problem.residual(x, lambda + 1e-6, Fp);
-  problem.residual(x, lambda - 1e-6, Fm);
-  const Eigen::VectorXd dl = (Fp - Fm) / 2e-6;
-  for (int i = 0; i < n; ++i) CHECK(dl[i] == Approx(Fl[i]).epsilon(1e-5).margin(1e-8 * Fl.cwiseAbs().maxCoeff()));
 }

@@ -148,6 +148,57 @@ TEST_CASE("residual is the gradient of the energy and the Jacobian matches finit
   CHECK((Jd - Jd.transpose()).cwiseAbs().maxCoeff() <= 1e-14 * Jd.cwiseAbs().maxCoeff());
 }
 
+TEST_CASE("residual sensitivity to L, mu_c, tan theta_G, M_c0 and M_r matches central differences",
+          "[solvers]") {
+  for (const BeamLoad& load : {test::kTaLoad, test::kBowedLoad}) {
+    for (AnteriorCondition c : {AnteriorCondition::full, AnteriorCondition::simplified}) {
+      auto sb = solve_beam(load, 16, c);
+      REQUIRE(succeeded(sb.result.status));
+      HermiteBeam& beam = *sb.beam;
+      Eigen::VectorXd u = sb.result.u;
+      const int n = beam.unknowns();
+      for (int i = 0; i < n; ++i) u[i] *= 1.0 + 0.01 * std::sin(5.0 * i);  // not an equilibrium
+      ResidualSensitivity sens;
+      beam.residual_sensitivity(u, sens);
+      auto central = [&](auto perturb, double h) {
+        Eigen::VectorXd rp, rm;
+        SectionProperties s = sb.section;
+        BeamLoad l = load;
+        perturb(s, l, h);
+        beam.set_problem(sb.params, s, l);
+        beam.residual(u, rp);
+        s = sb.section;
+        l = load;
+        perturb(s, l, -h);
+        beam.set_problem(sb.params, s, l);
+        beam.residual(u, rm);
+        beam.set_problem(sb.params, sb.section, load);
+        return Eigen::VectorXd((rp - rm) / (2 * h));
+      };
+      const double t0 = std::tan(load.theta_g_rad);
+      const Eigen::VectorXd fdL = central([](SectionProperties& s, BeamLoad&, double h) { s.length_m += h; }, 1e-7 * sb.section.length_m);
+      const Eigen::VectorXd fdmu = central([](SectionProperties& s, BeamLoad&, double h) { s.mu_c_N_m2 += h; }, 1e-6 * sb.section.mu_c_N_m2);
+      const Eigen::VectorXd fdt = central([&](SectionProperties&, BeamLoad& l, double h) { l.theta_g_rad = std::atan(t0 + h); }, 1e-7);
+      const Eigen::VectorXd fdM = central([](SectionProperties& s, BeamLoad&, double h) { s.Mc0_N_m += h; }, 1e-9);
+      const Eigen::VectorXd fdR = central([](SectionProperties& s, BeamLoad&, double h) { s.M_r_N_m += h; }, 1e-9);
+      INFO("theta_G " << load.theta_g_rad << " anterior " << to_string(c));
+      auto rel = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+        return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
+      };
+      CHECK(rel(sens.d_length, fdL) < 1e-6);
+      CHECK(rel(sens.d_mu, fdmu) < 1e-7);
+      CHECK(rel(sens.d_Mc0, fdM) < 1e-7);
+      CHECK(rel(sens.d_Mr, fdR) < 1e-7);
+      if (beam.contact_measures(u).elements_in_contact > 0) {
+        CHECK(rel(sens.d_tan_theta, fdt) < 1e-6);
+      } else {
+        CHECK(sens.d_tan_theta.cwiseAbs().maxCoeff() == 0.0);
+        CHECK(fdt.cwiseAbs().maxCoeff() == 0.0);
+      }
+    }
+  }
+}
+
 TEST_CASE("element stiffness is symmetric positive definite after the Dirichlet elimination",
           "[solvers]") {
   HermiteBeam beam(5, AnteriorCondition::simplified);

@@ -84,7 +84,11 @@ struct Result {
   std::vector<Point> points;      ///< every accepted point, in order (including special ones)
   int corrector_failures = 0;     ///< rejected steps
   int fallback_solves = 0;        ///< bordered solves that used the sparse-LU fallback
-  int linear_solves = 0;
+  int linear_solves = 0;           ///< solves with the problem's factorisation
+  int residual_evaluations = 0;    ///< calls of Problem::residual
+  int linearizations = 0;          ///< calls of Problem::linearize
+  int tangents = 0;                ///< tangent computations
+  int event_corrections = 0;       ///< corrections spent locating events, folds and requested λ
   double seconds = 0;
 };
 
@@ -110,7 +114,8 @@ private:
   std::vector<ContinuousEvent> continuous_;
   std::vector<LabelEvent> labels_;
   Eigen::VectorXd w_;
-  int fallback_solves_ = 0, linear_solves_ = 0;
+  int fallback_solves_ = 0, linear_solves_ = 0, residuals_ = 0, linearizations_ = 0, tangents_ = 0,
+      event_corrections_ = 0;
   bool last_factored_ = false;
 
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;

@@ -15,6 +15,8 @@ struct LayerLaw {
   double stress_Pa(double strain, double activation) const;
   /// Tangent modulus E_i = dσ̄_i/dε = m n exp(|n ε|)  [Pa] (the active term is strain-free).
   double tangent_modulus_Pa(double strain) const;
+  /// dE_i/dε = sign(ε) m n² exp(|n ε|)  [Pa] (0 at ε = 0, the mean of the one-sided limits).
+  double tangent_modulus_slope_Pa(double strain) const;
 };
 
 }  // namespace vfbeam

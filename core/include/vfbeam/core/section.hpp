@@ -41,6 +41,21 @@ struct SectionProperties {
 /// Section quantities for a validated parameter set and load.
 SectionProperties compute_section(const BeamParameters& params, const BeamLoad& load);
 
+/// Derivatives, with respect to the load, of the section quantities the beam problem uses
+/// (L, μ_c, M_c,0, M̃_r); everything else about the beam is load-free. The coupled model
+/// needs them for its Jacobian (∂R_beam/∂ε̄, ∂R_beam/∂θ_G, ∂R_beam/∂a_ta).
+struct SectionLoadDerivatives {
+  double dL_dstrain_m = 0.0;            ///< dL/dε̄ = L0, eq. (VFElongation) [m]
+  double dmu_dstrain_N_m2 = 0.0;        ///< dμ_c/dε̄, eq. (Muc) with E_i(ε̄) [N·m²]
+  double dMc0_dstrain_N_m = 0.0;        ///< dM_c,0/dε̄ = Σ (r_c − r_i) A_i E_i, eq. (M0) [N·m]
+  double dMc0_da_ta_N_m = 0.0;          ///< dM_c,0/da_ta = (r_c − r_ta) A_ta σ_a,max [N·m]
+  double dMr_dtheta_N_m_per_rad = 0.0;  ///< dM̃_r/dθ_G = −K_r, eq. (TildeMr) [N·m/rad]
+};
+
+/// The derivatives at `load`, given s = compute_section(params, load).
+SectionLoadDerivatives section_load_derivatives(const BeamParameters& params, const BeamLoad& load,
+                                                const SectionProperties& s);
+
 /// Independent form of μ_c about the neutral axis: (1+ε̄) Σ E_i (I_i + A_i (r_i − r_n)²).
 double bending_stiffness_neutral_axis(const BeamParameters& params, const SectionProperties& s,
                                       double strain);

@@ -59,10 +59,11 @@ private:
   SparseLdlt ldlt_;
   Eigen::Matrix<double, Eigen::Dynamic, 5> Jbq_;
   Eigen::VectorXd Fl_;
+  ResidualSensitivity sens_;
 
-  // Caches: the last residual evaluation and the last post-processed shape.
-  Eigen::VectorXd cache_x_, cache_F_, shape_x_;
-  double cache_lambda_ = NAN, shape_lambda_ = NAN;
+  // Cache: the last post-processed shape.
+  Eigen::VectorXd shape_x_;
+  double shape_lambda_ = NAN;
   BeamSolution shape_cache_;
   SectionProperties shape_section_;
 
@@ -105,6 +106,8 @@ struct SweepResult {
   std::vector<BranchPoint> points;
   std::vector<BranchEvent> events;
   int corrector_failures = 0;
+  // Work counters of the continuation engine (see continuation::Result).
+  int residual_evaluations = 0, linearizations = 0, linear_solves = 0, tangents = 0, event_corrections = 0;
   double seconds = 0;
 };
 

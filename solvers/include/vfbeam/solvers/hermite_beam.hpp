@@ -34,6 +34,17 @@ struct ContactMeasures {
   int elements_in_contact = 0;
 };
 
+/// Derivatives of the residual R(u) at fixed u with respect to the scalars set_problem takes
+/// from the section and the load (each a vector of the size of u, force rows in N and slope
+/// rows in N·m per unit of the scalar).
+struct ResidualSensitivity {
+  Eigen::VectorXd d_length;     ///< ∂R/∂L [per m]: the mesh h = L/N, stiffness and contact
+  Eigen::VectorXd d_mu;         ///< ∂R/∂μ_c [per N·m²]
+  Eigen::VectorXd d_tan_theta;  ///< ∂R/∂(tan θ_G): the contact gap only
+  Eigen::VectorXd d_Mc0;        ///< ∂R/∂M_c,0 [per N·m]
+  Eigen::VectorXd d_Mr;         ///< ∂R/∂M̃_r [per N·m]
+};
+
 class HermiteBeam {
 public:
   /// \param elements number of elements N ≥ 1
@@ -71,6 +82,9 @@ public:
   /// Jacobian J(u) = K + K_c(u) written into J (given the pattern of stiffness() when it has
   /// another size). Returns the number of elements in contact at u.
   int jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const;
+  /// ∂R/∂(L, μ_c, tan θ_G, M_c,0, M̃_r) at u, exact (the contact pieces are integrated as in
+  /// residual(); their moving ends add nothing because g₊ vanishes there).
+  void residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const;
   /// Contact measures of u.
   ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
 

@@ -180,7 +180,11 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     }
     pi = pi_trial;
     const double rnorm_new = BeamSolver::scaled_norm(beam, r);
-    stagnated = rnorm_new > 0.5 * rnorm || step_rel <= 1e-12;
+    // A contact set still on the move is progress the residual may no longer show (near the
+    // floor of a fine mesh): only a settled set (full step, the same number of elements in
+    // contact before and after, up to one) can stagnate.
+    const bool settled = alpha == 1.0 && std::abs(contact_trial - contact_at_linearisation) <= 1;
+    stagnated = (settled && rnorm_new > 0.5 * rnorm) || step_rel <= 1e-12;
     rnorm = rnorm_new;
     ++res.newton_iterations;
     res.history.push_back({res.newton_iterations, rnorm, pi, pi_noise, alpha, contact_at_linearisation});

@@ -125,12 +125,17 @@ TEST_CASE("not converging is a status, never a silent answer", "[solvers]") {
 
 TEST_CASE("very fine meshes report the double-precision floor instead of iterating to the cap",
           "[solvers][slow]") {
-  const auto sb = solve_beam(test::kTaLoad, 10000);
-  CHECK(sb.result.status == SolverStatus::precision_limited);
-  CHECK(sb.result.newton_iterations < 20);
-  // The answer is still the converged one to nanometres.
   const auto ref = solve_beam(test::kTaLoad, 400);
   const double x = 0.5 * ref.section.length_m;
-  CHECK(std::abs(evaluate_at(*sb.beam, sb.section, sb.result.u, x).w_m -
-                 evaluate_at(*ref.beam, ref.section, ref.result.u, x).w_m) < 1e-8);
+  for (int elements : {10000, 20000}) {
+    INFO("elements " << elements);
+    const auto sb = solve_beam(test::kTaLoad, elements);
+    CHECK(sb.result.status == SolverStatus::precision_limited);
+    CHECK(sb.result.newton_iterations < 30);
+    // The answer is still the converged one to a tenth of a micrometre (the floor of these
+    // meshes: the contact set chatters by a few elements there). A floor test on the residual
+    // alone stopped at 20000 elements while the contact set was still moving, 33 µm off.
+    CHECK(std::abs(evaluate_at(*sb.beam, sb.section, sb.result.u, x).w_m -
+                   evaluate_at(*ref.beam, ref.section, ref.result.u, x).w_m) < 1e-7);
+  }
 }

@@ -35,3 +35,42 @@ TEST_CASE("CHOLMOD LDLt, the banded LDLt and a dense solve agree on the beam mat
     CHECK((sparse.solve(b) - 0.5 * xd).norm() <= 1e-8 * xd.norm());
   }
 }
+
+TEST_CASE("SparseLdlt: the substitution with the factor's arrays equals cholmod_solve2", "[solvers]") {
+  // The beam matrix, and a sparse SPD matrix with fill-in (an arrow plus random couplings).
+  std::vector<Eigen::SparseMatrix<double>> mats;
+  {
+    HermiteBeam beam(40, AnteriorCondition::full);
+    const BeamParameters p;
+    beam.set_problem(p, compute_section(p, test::kTaLoad), test::kTaLoad);
+    mats.push_back(beam.stiffness());
+  }
+  {
+    const int n = 60;
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n; ++i) {
+      t.emplace_back(i, i, 4.0 + i % 7);
+      const int j = (i * 17 + 5) % n;
+      if (j != i) { t.emplace_back(i, j, -0.5); t.emplace_back(j, i, -0.5); }
+      if (i > 0) { t.emplace_back(i, 0, 0.3); t.emplace_back(0, i, 0.3); }
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    A.coeffRef(0, 0) += 20.0;  // diagonally dominant: SPD
+    A.makeCompressed();
+    mats.push_back(A);
+  }
+  for (const auto& A : mats) {
+    SparseLdlt s;
+    s.analyze(A);
+    REQUIRE(s.factorize(A));
+    Eigen::VectorXd b(A.rows());
+    for (int i = 0; i < b.size(); ++i) b[i] = std::sin(1.0 + 3.0 * i);
+    const Eigen::VectorXd x = s.solve(b), xc = s.solve_with_cholmod(b);
+    CHECK((x - xc).norm() <= 1e-13 * xc.norm());
+    CHECK((A * x - b).norm() <= 1e-12 * b.norm() * A.cwiseAbs().sum());
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(3);  // wrong size on entry: resized
+    s.solve(b, y);
+    CHECK(y == x);
+  }
+}

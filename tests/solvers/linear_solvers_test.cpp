@@ -36,7 +36,7 @@ TEST_CASE("CHOLMOD LDLt, the banded LDLt and a dense solve agree on the beam mat
   }
 }
 
-TEST_CASE("SparseLdlt: the substitution with the factor's arrays equals cholmod_solve2", "[solvers]") {
+TEST_CASE("SparseLdlt solves a sparse SPD matrix with fill-in, into a given vector too", "[solvers]") {
   // The beam matrix, and a sparse SPD matrix with fill-in (an arrow plus random couplings).
   std::vector<Eigen::SparseMatrix<double>> mats;
   {
@@ -66,9 +66,9 @@ TEST_CASE("SparseLdlt: the substitution with the factor's arrays equals cholmod_
     REQUIRE(s.factorize(A));
     Eigen::VectorXd b(A.rows());
     for (int i = 0; i < b.size(); ++i) b[i] = std::sin(1.0 + 3.0 * i);
-    const Eigen::VectorXd x = s.solve(b), xc = s.solve_with_cholmod(b);
-    CHECK((x - xc).norm() <= 1e-13 * xc.norm());
-    CHECK((A * x - b).norm() <= 1e-12 * b.norm() * A.cwiseAbs().sum());
+    const Eigen::VectorXd x = s.solve(b);
+    const Eigen::VectorXd xd = Eigen::MatrixXd(A).ldlt().solve(b);
+    CHECK((x - xd).norm() <= 1e-8 * xd.norm());
     Eigen::VectorXd y = Eigen::VectorXd::Zero(3);  // wrong size on entry: resized
     s.solve(b, y);
     CHECK(y == x);

@@ -22,13 +22,11 @@ public:
   /// Numeric factorisation of A (same pattern as analysed). False when CHOLMOD fails or the
   /// matrix is numerically singular.
   bool factorize(const Eigen::SparseMatrix<double>& A);
-  /// x = A⁻¹ b with the last successful factorisation: forward and back substitution with
-  /// CHOLMOD's factor arrays (cholmod_solve2 when the factor is not a simplicial LDLᵀ).
+  /// x = A⁻¹ b with the last successful factorisation (cholmod_solve2 into workspaces kept
+  /// between calls).
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// The same into x (no allocation once x has the size of b).
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
-  /// The same through cholmod_solve2 (the reference the substitution is tested against).
-  Eigen::VectorXd solve_with_cholmod(const Eigen::VectorXd& b) const;
   bool analyzed() const;
 
 private:

@@ -63,7 +63,7 @@ double Engine::wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd&
 
 bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
                             double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
-                            const Eigen::VectorXd* a_known) {
+                            const Eigen::VectorXd* a_known, bool r_is_zero) {
   Eigen::VectorXd a, b;
   double denom = 0.0, scale = 0.0;
   if (factored) {
@@ -73,8 +73,12 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
       p.solve(Fl, a);
       ++linear_solves_;
     }
-    p.solve(r, b);
-    ++linear_solves_;
+    if (r_is_zero) {
+      b.setZero(r.size());
+    } else {
+      p.solve(r, b);
+      ++linear_solves_;
+    }
     denom = d - c.dot(a);
     scale = std::abs(d) + c.cwiseAbs().dot(a.cwiseAbs());
   }
@@ -124,10 +128,27 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
   return true;
 }
 
+bool Engine::linearize(Problem& p, const Eigen::VectorXd& x, double lambda) {
+  last_factored_ = p.linearize(x, lambda);
+  ++linearizations_;
+  lin_prepared_ = false;
+  return last_factored_;
+}
+
+void Engine::prepare_parameter_solve(Problem& p) {
+  if (lin_prepared_) return;
+  p.parameter_derivative(lin_Fl_);
+  if (last_factored_) {
+    p.solve(lin_Fl_, lin_a_);  // F_x⁻¹ F_λ: every bordered solve on this linearisation reuses it
+    ++linear_solves_;
+  }
+  lin_prepared_ = true;
+}
+
 int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
                     const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm) {
   const Eigen::VectorXd c = (w_.array().square() * tx.array()).matrix();
-  Eigen::VectorXd F, Fl, dx, a_fl;
+  Eigen::VectorXd F, dx;
   bool factored = false, have_linearization = false;
   double previous = INFINITY;
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
@@ -139,18 +160,10 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     if (k == o_.max_corrector_iterations) break;
     // Chord Newton: keep the linearisation while it contracts the residual well.
     if (!o_.chord_newton || !have_linearization || rnorm > 0.25 * previous) {
-      factored = p.linearize(x, lambda);
-      ++linearizations_;
-      last_factored_ = factored;
+      factored = linearize(p, x, lambda);
       have_linearization = true;
       if (!factored && fix_lambda) return -1;
-      if (!fix_lambda) {
-        p.parameter_derivative(Fl);
-        if (factored) {
-          p.solve(Fl, a_fl);  // F_x⁻¹ F_λ, reused by every iteration on this linearisation
-          ++linear_solves_;
-        }
-      }
+      if (!fix_lambda) prepare_parameter_solve(p);
     }
     previous = rnorm;
     if (fix_lambda) {
@@ -161,7 +174,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     } else {
       const double N = c.dot(x - xp) + tl * (lambda - lp);
       double dl = 0.0;
-      if (!bordered_solve(p, factored, Fl, c, tl, -F, -N, dx, dl, factored ? &a_fl : nullptr)) return -1;
+      if (!bordered_solve(p, factored, lin_Fl_, c, tl, -F, -N, dx, dl, factored ? &lin_a_ : nullptr)) return -1;
       x += dx;
       lambda += dl;
     }
@@ -174,12 +187,12 @@ bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const 
                      double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) {
   if (w_.size() != p.size()) w_ = p.weights();
   ++tangents_;
-  if (relinearize) ++linearizations_;
-  const bool factored = relinearize ? p.linearize(x, lambda) : last_factored_;
-  Eigen::VectorXd Fl;
-  p.parameter_derivative(Fl);
+  const bool factored = relinearize ? linearize(p, x, lambda) : last_factored_;
+  prepare_parameter_solve(p);  // nothing to do when the corrector already did it
   const Eigen::VectorXd c = (w_.array().square() * ref_x.array()).matrix();
-  if (!bordered_solve(p, factored, Fl, c, ref_lambda, Eigen::VectorXd::Zero(p.size()), 1.0, t_x, t_lambda)) return false;
+  if (!bordered_solve(p, factored, lin_Fl_, c, ref_lambda, Eigen::VectorXd::Zero(p.size()), 1.0, t_x, t_lambda,
+                      factored ? &lin_a_ : nullptr, true))
+    return false;
   const double nrm = std::sqrt(wdot(t_x, t_lambda, t_x, t_lambda));
   if (!(nrm > 0) || !std::isfinite(nrm)) return false;
   t_x /= nrm;
@@ -201,6 +214,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   const auto t_start = std::chrono::steady_clock::now();
   w_ = p.weights();
   fallback_solves_ = linear_solves_ = residuals_ = linearizations_ = tangents_ = event_corrections_ = 0;
+  last_factored_ = lin_prepared_ = false;
   Result res;
   const int n = p.size();
   Eigen::VectorXd x = x0;
@@ -249,8 +263,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(x, lambda);
 
   double h = o_.initial_step, s = 0.0;
-  Eigen::VectorXd x_prev_pt = x;
-  double l_prev_pt = lambda;
+  Eigen::VectorXd x_prev_pt = x, tx_prev;
+  double l_prev_pt = lambda, tl_prev = 0.0, ds_prev = 0.0;  // the previous point, its tangent, the last step
   bool have_prev = false;
 
   // A point on the accepted segment at fraction τ: linear interpolation, corrected on the
@@ -292,15 +306,23 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     // Predictor.
     Eigen::VectorXd dirx = tx;
     double dirl = tl;
-    if (o_.secant_predictor && have_prev) {
+    if (o_.predictor == Predictor::secant && have_prev) {
       dirx = x - x_prev_pt;
       dirl = lambda - l_prev_pt;
       const double nn = std::sqrt(wdot(dirx, dirl, dirx, dirl));
       dirx /= nn;
       dirl /= nn;
     }
-    const Eigen::VectorXd xp = x + h * dirx;
-    const double lp = lambda + h * dirl;
+    Eigen::VectorXd xp = x + h * dirx;
+    double lp = lambda + h * dirl;
+    if (o_.predictor == Predictor::cubic && have_prev && ds_prev > 0.0) {
+      // Cubic Hermite through the last two points with their tangents, in arclength,
+      // extrapolated by h; the corrector's hyperplane stays normal to the current tangent.
+      const double sg = 1.0 + h / ds_prev, s2 = sg * sg, s3 = s2 * sg;
+      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + sg, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+      xp = h00 * x_prev_pt + (h10 * ds_prev) * tx_prev + h01 * x + (h11 * ds_prev) * tx;
+      lp = h00 * l_prev_pt + h10 * ds_prev * tl_prev + h01 * lambda + h11 * ds_prev * tl;
+    }
     Eigen::VectorXd xn = xp;
     double ln = lp;
     const int its = correct(p, xn, ln, dirx, dirl, xp, lp, false, rn);
@@ -471,6 +493,9 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
     x_prev_pt = x;
     l_prev_pt = lambda;
+    tx_prev = tx;
+    tl_prev = tl;
+    ds_prev = ds;
     have_prev = true;
     move_to(xn, ln, txn, tln);
     if (its <= o_.target_corrector_iterations / 2) h = std::min(h * 1.5, o_.max_step);

@@ -12,21 +12,23 @@ struct Local {
   double w, dw, d2w;
 };
 
-Local hermite_local(const std::array<double, 4>& ue, double xi, double h) {
-  const double x2 = xi * xi, x3 = x2 * xi;
-  const double N[4] = {1 - 3 * x2 + 2 * x3, h * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, h * (x3 - x2)};
-  const double dN[4] = {(-6 * xi + 6 * x2) / h, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / h,
-                        3 * x2 - 2 * xi};
-  const double d2N[4] = {(-6 + 12 * xi) / (h * h), (-4 + 6 * xi) / h, (6 - 12 * xi) / (h * h),
-                         (-2 + 6 * xi) / h};
-  Local l{0, 0, 0};
-  for (int i = 0; i < 4; ++i) {
-    l.w += N[i] * ue[i];
-    l.dw += dN[i] * ue[i];
-    l.d2w += d2N[i] * ue[i];
+/// The Hermite interpolant on one element as a cubic in ξ ∈ [0, 1]:
+/// w(ξ) = c0 + c1 ξ + c2 ξ² + c3 ξ³, with w' = dw/dξ / h and w'' = d²w/dξ² / h².
+struct ElementCubic {
+  double c0, c1, c2, c3, inv_h;
+  ElementCubic(const std::array<double, 4>& ue, double h)
+      : c0(ue[0]),
+        c1(h * ue[1]),
+        c2(-3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3]),
+        c3(2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3]),
+        inv_h(1.0 / h) {}
+  Local at(double xi) const {
+    return {c0 + xi * (c1 + xi * (c2 + xi * c3)), (c1 + xi * (2.0 * c2 + 3.0 * xi * c3)) * inv_h,
+            (2.0 * c2 + 6.0 * xi * c3) * inv_h * inv_h};
   }
-  return l;
-}
+};
+
+Local hermite_local(const std::array<double, 4>& ue, double xi, double h) { return ElementCubic(ue, h).at(xi); }
 
 /// cos θ_G and sin θ_G of a beam, computed once per post-processing.
 struct Frame {
@@ -81,18 +83,19 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   sol.contact = beam.contact_measures(u);
   const Frame frame(beam);
 
+  std::vector<ElementCubic> cubic;
+  cubic.reserve(N);
+  for (int e = 0; e < N; ++e) cubic.emplace_back(beam.element_dofs(u, e), h);
+
   // Nodes: w'' is the mean of the two element limits.
   sol.nodes.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
     const double x = (k == N) ? L : k * h;
     double d2 = 0.0;
     int cnt = 0;
-    Local l{};
-    if (k > 0) { l = hermite_local(beam.element_dofs(u, k - 1), 1.0, h); d2 += l.d2w; ++cnt; }
-    if (k < N) { l = hermite_local(beam.element_dofs(u, k), 0.0, h); d2 += l.d2w; ++cnt; }
-    l.w = beam.nodal_w(u, k);
-    l.dw = beam.nodal_slope(u, k);
-    l.d2w = d2 / cnt;
+    if (k > 0) { d2 += cubic[k - 1].at(1.0).d2w; ++cnt; }
+    if (k < N) { d2 += cubic[k].at(0.0).d2w; ++cnt; }
+    const Local l{beam.nodal_w(u, k), beam.nodal_slope(u, k), d2 / cnt};
     sol.nodes[k] = make_point(beam, frame, s, x, l);
   }
   sol.anterior_slope = sol.nodes.front().dw;
@@ -104,18 +107,19 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   std::vector<bool> contact_flags;
   ss.reserve(2 * N + 1);
   gg.reserve(2 * N + 1);
+  d2.reserve(3 * N);
+  contact_flags.reserve(3 * N);
   for (int e = 0; e < N; ++e) {
-    const auto ue = beam.element_dofs(u, e);
     for (double xi : {0.0, 0.5, 1.0}) {
-      const Local l = hermite_local(ue, xi, h);
+      const Local l = cubic[e].at(xi);
       const double x = (e + xi) * h;
-      const BeamPoint p = make_point(beam, frame, s, x, l);
+      const double x2 = x * frame.sn - l.w * frame.c;  // as make_point
       if (xi < 1.0 || e == N - 1) {
         ss.push_back((e + xi) / N);
-        gg.push_back(p.x2_m);
+        gg.push_back(x2);
       }
       d2.push_back(l.d2w);
-      contact_flags.push_back(p.x2_m <= po.closure_threshold_m);  // closed counts as contact
+      contact_flags.push_back(x2 <= po.closure_threshold_m);  // closed counts as contact
     }
   }
   ss.back() = 1.0;
@@ -129,12 +133,12 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   const double c = frame.c, sn = frame.sn;
   double area = 0.0;
   for (int e = 0; e < N; ++e) {
-    const auto ue = beam.element_dofs(u, e);
-    detail::Cubic g;
-    g.c0 = ue[0] - e * h * t;
-    g.c1 = h * ue[1] - h * t;
-    g.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
-    g.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+    const ElementCubic& we = cubic[e];
+    detail::Cubic g;  // w − x tan θ_G on the element
+    g.c0 = we.c0 - e * h * t;
+    g.c1 = we.c1 - h * t;
+    g.c2 = we.c2;
+    g.c3 = we.c3;
     const detail::SignPieces pc = detail::sign_pieces(g);
     for (int k = 0; k + 1 < pc.count; ++k) {
       const double a = pc.t[k], b = pc.t[k + 1];
@@ -142,8 +146,8 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
       double sum = 0.0;
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * detail::Gauss4::x[q];
-        const Local l = hermite_local(ue, xi, h);
-        sum += detail::Gauss4::w[q] * (-c * g(xi)) * std::max(0.0, c + l.dw * sn);
+        const double dw = we.at(xi).dw;
+        sum += detail::Gauss4::w[q] * (-c * g(xi)) * std::max(0.0, c + dw * sn);
       }
       area += sum * (b - a) * h;
     }

@@ -197,6 +197,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   co.max_corrector_iterations = 15;
   co.target_corrector_iterations = 5;
   co.chord_newton = true;
+  co.predictor = continuation::Predictor::cubic;
   continuation::Engine engine(co);
   engine.add_event(continuation::LabelEvent{
       "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});

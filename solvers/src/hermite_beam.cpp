@@ -246,12 +246,14 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   s.d_length.setZero(n);
   const int* outer = K_.outerIndexPtr();
   const int* inner = K_.innerIndexPtr();
-  for (int j = 0; j < n; ++j)
+  const double m = -mu_ / h, ha = 3.0 * a * m, hb = 2.0 * b * m, hc = c * m;
+  for (int j = 0; j < n; ++j) {
+    const double uj = u[j];
     for (int p = outer[j]; p < outer[j + 1]; ++p) {
-      const double uj = u[j];
       s.d_mu[inner[p]] += (a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p]) * uj;
-      s.d_length[inner[p]] += -mu_ / h * (3.0 * a * unit_a_[p] + 2.0 * b * unit_b_[p] + c * unit_c_[p]) * uj;
+      s.d_length[inner[p]] += (ha * unit_a_[p] + hb * unit_b_[p] + hc * unit_c_[p]) * uj;
     }
+  }
   // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
   s.d_Mc0.setZero(n);
   s.d_Mc0[0] = -1.0;

@@ -15,6 +15,14 @@
 
 namespace vfbeam::continuation {
 
+/// How the next point is predicted from the current one (x_n, t_n) and the previous one.
+enum class Predictor {
+  tangent,  ///< x_n + h t_n (error O(h²))
+  secant,   ///< x_n + h (x_n − x_{n−1}) / ‖x_n − x_{n−1}‖ (error O(h²))
+  cubic,    ///< cubic Hermite through x_{n−1}, t_{n−1}, x_n, t_n, extrapolated (error O(h⁴));
+            ///< the corrector's hyperplane stays normal to t_n
+};
+
 struct Options {
   double lambda_min = 0.0, lambda_max = 1.0;  ///< the run stops when λ leaves this interval
   double initial_step = 0.05;    ///< arclength step h0
@@ -33,7 +41,7 @@ struct Options {
   bool chord_newton = false;
   double max_tangent_angle_rad = 0.5;   ///< reject steps that turn the tangent more than this
   double event_tol = 1e-6;       ///< events and folds are located to this in λ
-  bool secant_predictor = false; ///< secant instead of tangent predictor (after two points)
+  Predictor predictor = Predictor::tangent;  ///< secant and cubic need two points (tangent before)
   std::vector<double> output_at; ///< λ values at which a point is computed exactly
   int direction = +1;            ///< initial direction of λ: +1 increasing, −1 decreasing
   /// Piecewise-smooth problems: when the corrector fails at the smallest step, try to jump
@@ -116,14 +124,22 @@ private:
   Eigen::VectorXd w_;
   int fallback_solves_ = 0, linear_solves_ = 0, residuals_ = 0, linearizations_ = 0, tangents_ = 0,
       event_corrections_ = 0;
-  bool last_factored_ = false;
+  // The current linearisation of the problem: factorised?, F_λ and F_x⁻¹ F_λ there (valid
+  // when lin_prepared_).
+  bool last_factored_ = false, lin_prepared_ = false;
+  Eigen::VectorXd lin_Fl_, lin_a_;
+
+  /// p.linearize with the bookkeeping above.
+  bool linearize(Problem& p, const Eigen::VectorXd& x, double lambda);
+  /// F_λ and F_x⁻¹ F_λ at the current linearisation (once per linearisation).
+  void prepare_parameter_solve(Problem& p);
 
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination
   /// when F_x was factorised, else the sparse-LU fallback).
   bool bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c, double d,
                       const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
-                      const Eigen::VectorXd* a_known = nullptr);
+                      const Eigen::VectorXd* a_known = nullptr, bool r_is_zero = false);
   /// Newton on F = 0 with the constraint cᵀ(x − x_p) + d(λ − λ_p) = 0 (c = W²t_x, d = t_λ),
   /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
   int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,

@@ -43,6 +43,7 @@ void Options::validate() const {
   req(max_points >= 1, "max_points");
   req(max_arclength > 0, "max_arclength");
   req(max_corrector_iterations >= 1, "max_corrector_iterations");
+  req(max_stalled_iterations >= 1, "max_stalled_iterations");
   req(target_corrector_iterations >= 1, "target_corrector_iterations");
   req(corrector_tol > 0, "corrector_tol");
   req(max_tangent_angle_rad > 0 && max_tangent_angle_rad <= M_PI, "max_tangent_angle_rad");
@@ -64,14 +65,14 @@ double Engine::wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd&
 bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
                             double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
                             const Eigen::VectorXd* a_known, bool r_is_zero) {
-  Eigen::VectorXd a, b;
+  Eigen::VectorXd& b = work_b_;
+  const Eigen::VectorXd* ap = a_known;
   double denom = 0.0, scale = 0.0;
   if (factored) {
-    if (a_known) {
-      a = *a_known;
-    } else {
-      p.solve(Fl, a);
+    if (!ap) {
+      p.solve(Fl, work_a_);
       ++linear_solves_;
+      ap = &work_a_;
     }
     if (r_is_zero) {
       b.setZero(r.size());
@@ -79,13 +80,17 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
       p.solve(r, b);
       ++linear_solves_;
     }
+  }
+  const Eigen::VectorXd& a = factored ? *ap : work_a_;
+  if (factored) {
     denom = d - c.dot(a);
     scale = std::abs(d) + c.cwiseAbs().dot(a.cwiseAbs());
   }
   const bool ok = factored && a.allFinite() && b.allFinite() && std::abs(denom) > 1e-12 * scale;
   if (ok) {
     dl = (rho - c.dot(b)) / denom;
-    dx = b - a * dl;
+    dx = b;
+    dx.noalias() -= a * dl;
     if (std::abs(denom) > 1e-6 * scale) return dx.allFinite();
     // Moderately ill-conditioned: one step of iterative refinement with the true matrix.
     Eigen::SparseMatrix<double> J;
@@ -150,7 +155,8 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
   const Eigen::VectorXd c = (w_.array().square() * tx.array()).matrix();
   Eigen::VectorXd F, dx;
   bool factored = false, have_linearization = false;
-  double previous = INFINITY;
+  double previous = INFINITY, best = INFINITY;
+  int stalled = 0;  // iterations since the residual last reached a new minimum
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
     p.residual(x, lambda, F);
     ++residuals_;
@@ -158,6 +164,9 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     if (!std::isfinite(rnorm)) return -1;
     if (rnorm <= o_.corrector_tol) return k;
     if (k == o_.max_corrector_iterations) break;
+    // Newton cycling (typically across a discontinuity of F): give up early.
+    if (rnorm < best) { best = rnorm; stalled = 0; }
+    else if (++stalled >= o_.max_stalled_iterations) break;
     // Chord Newton: keep the linearisation while it contracts the residual well.
     if (!o_.chord_newton || !have_linearization || rnorm > 0.25 * previous) {
       factored = linearize(p, x, lambda);

@@ -48,10 +48,10 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   F.resize(size());
   const auto rp = posture_.static_residual(q, path_.at(lambda));
   for (int i = 0; i < 5; ++i) F[i] = rp[i];
-  Eigen::VectorXd rb;
-  beam_residual(x.tail(beam_.unknowns()), load_of(posture_.outputs(q), lambda), rb);
+  u_ = x.tail(beam_.unknowns());
+  beam_residual(u_, load_of(posture_.outputs(q), lambda), rb_);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
-  F.tail(beam_.unknowns()) = rb;
+  F.tail(beam_.unknowns()) = rb_;
 }
 
 double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
@@ -81,16 +81,17 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   // Beam: R_b depends on the load through L, μ_c, M_c,0 (ε̄, a_ta), M̃_r and tan θ_G (θ_G);
   // chain rule with the exact section and residual sensitivities.
   const BeamLoad load = load_of(o, lambda);
-  const Eigen::VectorXd u = x.tail(beam_.unknowns());
+  u_ = x.tail(beam_.unknowns());
+  const Eigen::VectorXd& u = u_;
   const SectionProperties sec = compute_section(settings_.beam, load);
   beam_.set_problem(settings_.beam, sec, load);
   const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
   beam_.residual_sensitivity(u, sens_);
   const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
-  const Eigen::VectorXd dRde =
-      sens_.d_length * sd.dL_dstrain_m + sens_.d_mu * sd.dmu_dstrain_N_m2 + sens_.d_Mc0 * sd.dMc0_dstrain_N_m;
-  const Eigen::VectorXd dRdt = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
-  Jbq_ = dRde * de + dRdt * dth;
+  dRde_ = sens_.d_length * sd.dL_dstrain_m + sens_.d_mu * sd.dmu_dstrain_N_m2 + sens_.d_Mc0 * sd.dMc0_dstrain_N_m;
+  dRdt_ = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
+  Jbq_.noalias() = dRde_ * de;
+  Jbq_.noalias() += dRdt_ * dth;
   const double dta = path_.end.ta - path_.start.ta;
 
   Fl_.resize(size());
@@ -116,7 +117,10 @@ void CoupledProblem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) {
   y.resize(size());
   const Eigen::Matrix<double, 5, 1> yp = lu_.solve(Eigen::Matrix<double, 5, 1>(b.head(5)));
   y.head(5) = yp;
-  y.tail(beam_.unknowns()) = ldlt_.solve(b.tail(beam_.unknowns()) - Jbq_ * yp);
+  rhs_ = b.tail(beam_.unknowns());
+  rhs_.noalias() -= Jbq_ * yp;
+  ldlt_.solve(rhs_, yb_);
+  y.tail(beam_.unknowns()) = yb_;
 }
 
 bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
@@ -147,7 +151,7 @@ Eigen::VectorXd CoupledProblem::weights() const {
   return w;
 }
 
-BeamSolution CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+const BeamSolution& CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
   if (!(lambda == shape_lambda_ && shape_x_.size() == x.size() && shape_x_ == x)) {
     const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
     shape_section_ = compute_section(settings_.beam, load);
@@ -198,6 +202,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   co.target_corrector_iterations = 5;
   co.chord_newton = true;
   co.predictor = continuation::Predictor::cubic;
+
   continuation::Engine engine(co);
   engine.add_event(continuation::LabelEvent{
       "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});

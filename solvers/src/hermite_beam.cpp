@@ -240,18 +240,24 @@ double HermiteBeam::energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::Ve
 void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const {
   const int n = unknowns();
   // Elastic part μ (a A + b B + c C) u with a = 12/h³, b = 6/h², c = 1/h (set_problem):
-  // ∂/∂μ = (a A + b B + c C) u, ∂/∂h = μ (−3a/h A − 2b/h B − c/h C) u, and h = L/N.
+  // ∂/∂μ = (a A + b B + c C) u, ∂/∂h = −(μ/h) (3a A + 2b B + c C) u, and h = L/N. Element by
+  // element with the integer patterns of build_pattern applied to the element dofs.
   const double h = h_, a = 12.0 / (h * h * h), b = 6.0 / (h * h), c = 1.0 / h;
+  const double m = -mu_ / h;
   s.d_mu.setZero(n);
   s.d_length.setZero(n);
-  const int* outer = K_.outerIndexPtr();
-  const int* inner = K_.innerIndexPtr();
-  const double m = -mu_ / h, ha = 3.0 * a * m, hb = 2.0 * b * m, hc = c * m;
-  for (int j = 0; j < n; ++j) {
-    const double uj = u[j];
-    for (int p = outer[j]; p < outer[j + 1]; ++p) {
-      s.d_mu[inner[p]] += (a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p]) * uj;
-      s.d_length[inner[p]] += (ha * unit_a_[p] + hb * unit_b_[p] + hc * unit_c_[p]) * uj;
+  s.d_tan_theta.setZero(n);
+  for (int e = 0; e < n_el_; ++e) {
+    const std::array<double, 4> ue = element_dofs(u, e);
+    const double dw = ue[0] - ue[2], sl = ue[1] + ue[3];
+    const double Au[4] = {dw, 0.0, -dw, 0.0};
+    const double Bu[4] = {sl, dw, -sl, dw};
+    const double Cu[4] = {0.0, 4.0 * ue[1] + 2.0 * ue[3], 0.0, 2.0 * ue[1] + 4.0 * ue[3]};
+    for (int i = 0; i < 4; ++i) {
+      const int gi = free_index(2 * e + i);
+      if (gi < 0) continue;
+      s.d_mu[gi] += a * Au[i] + b * Bu[i] + c * Cu[i];
+      s.d_length[gi] += m * (3.0 * a * Au[i] + 2.0 * b * Bu[i] + c * Cu[i]);
     }
   }
   // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
@@ -265,7 +271,6 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   //   ∂f_c,i/∂h = K_col ∫ [g₊ N_i + h H(g) (u_1 M1 + u_3 M3 − (e + ξ) t) N_i + h g₊ ∂N_i/∂h] dξ,
   //   ∂f_c,i/∂t = −K_col h² ∫ H(g) (e + ξ) N_i dξ,
   // with ∂N_i/∂h = M_i for the slope functions. 4-point Gauss is exact (degree ≤ 6) on a piece.
-  s.d_tan_theta.setZero(n);
   const double t = tan_theta_;
   for (int e = 0; e < n_el_; ++e) {
     const std::array<double, 4> ue = element_dofs(u, e);

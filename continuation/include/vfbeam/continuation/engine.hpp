@@ -31,6 +31,9 @@ struct Options {
   int max_points = 10000;        ///< stop after this many branch points
   double max_arclength = 1e9;    ///< stop after this arclength
   int max_corrector_iterations = 12;
+  /// The corrector fails once this many iterations in a row have not lowered the residual
+  /// below its best so far (Newton cycling, e.g. at a discontinuity of F).
+  int max_stalled_iterations = 3;
   int target_corrector_iterations = 4;  ///< grow the step below half of this, shrink above
   double corrector_tol = 1e-9;   ///< Problem::residual_norm at convergence
   /// Reuse the corrector's last linearisation (one Newton step away, within the corrector
@@ -128,6 +131,7 @@ private:
   // when lin_prepared_).
   bool last_factored_ = false, lin_prepared_ = false;
   Eigen::VectorXd lin_Fl_, lin_a_;
+  Eigen::VectorXd work_a_, work_b_;  // bordered-solve workspaces
 
   /// p.linearize with the bookkeeping above.
   bool linearize(Problem& p, const Eigen::VectorXd& x, double lambda);

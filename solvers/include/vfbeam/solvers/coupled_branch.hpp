@@ -42,7 +42,8 @@ public:
   Eigen::VectorXd pack(const JointState<double>& q, const Eigen::VectorXd& u) const;
   PostureOutputs posture_outputs(const Eigen::VectorXd& x) const { return posture_.outputs(joints(x)); }
   /// The shape (post-processing) of state x at λ; also returns the section if asked.
-  BeamSolution shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
+  /// (A reference to the problem's cache: valid until the next call.)
+  const BeamSolution& shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
   const ActivationPath& path() const { return path_; }
 
 private:
@@ -60,6 +61,7 @@ private:
   Eigen::Matrix<double, Eigen::Dynamic, 5> Jbq_;
   Eigen::VectorXd Fl_;
   ResidualSensitivity sens_;
+  Eigen::VectorXd rb_, u_, dRde_, dRdt_, rhs_, yb_;  // workspaces
 
   // Cache: the last post-processed shape.
   Eigen::VectorXd shape_x_;

@@ -59,12 +59,12 @@ Engine::Engine(Options options) : o_(std::move(options)) {
 }
 
 double Engine::wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const {
-  return (w_.array().square() * ax.array() * bx.array()).sum() + al * bl;
+  return (w2_.array() * ax.array() * bx.array()).sum() + al * bl;
 }
 
 bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
                             double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
-                            const Eigen::VectorXd* a_known, bool r_is_zero) {
+                            const Eigen::VectorXd* a_known, bool r_is_zero, bool b_in_workspace) {
   Eigen::VectorXd& b = work_b_;
   const Eigen::VectorXd* ap = a_known;
   double denom = 0.0, scale = 0.0;
@@ -76,7 +76,7 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
     }
     if (r_is_zero) {
       b.setZero(r.size());
-    } else {
+    } else if (!b_in_workspace) {
       p.solve(r, b);
       ++linear_solves_;
     }
@@ -133,6 +133,11 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
   return true;
 }
 
+void Engine::set_weights(Problem& p) {
+  w_ = p.weights();
+  w2_ = w_.array().square().matrix();
+}
+
 bool Engine::linearize(Problem& p, const Eigen::VectorXd& x, double lambda) {
   last_factored_ = p.linearize(x, lambda);
   ++linearizations_;
@@ -152,9 +157,11 @@ void Engine::prepare_parameter_solve(Problem& p) {
 
 int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
                     const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm) {
-  const Eigen::VectorXd c = (w_.array().square() * tx.array()).matrix();
-  Eigen::VectorXd F, dx;
-  bool factored = false, have_linearization = false;
+  Eigen::VectorXd& c = work_c_;
+  Eigen::VectorXd& F = work_F_;
+  Eigen::VectorXd& dx = work_dx_;
+  c = (w2_.array() * tx.array()).matrix();
+  bool factored = false, have_linearization = false, b_known = false;
   double previous = INFINITY, best = INFINITY;
   int stalled = 0;  // iterations since the residual last reached a new minimum
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
@@ -172,7 +179,20 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
       factored = linearize(p, x, lambda);
       have_linearization = true;
       if (!factored && fix_lambda) return -1;
-      if (!fix_lambda) prepare_parameter_solve(p);
+      if (!fix_lambda && factored && !lin_prepared_) {
+        // F_λ and the Newton right side share one solve with the new factorisation.
+        p.parameter_derivative(lin_Fl_);
+        work_B_.resize(F.size(), 2);
+        work_B_.col(0) = lin_Fl_;
+        work_B_.col(1) = -F;
+        p.solve(work_B_, work_Y_);
+        linear_solves_ += 2;
+        lin_a_ = work_Y_.col(0);
+        work_b_ = work_Y_.col(1);
+        lin_prepared_ = b_known = true;
+      } else if (!fix_lambda) {
+        prepare_parameter_solve(p);
+      }
     }
     previous = rnorm;
     if (fix_lambda) {
@@ -181,9 +201,12 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
       if (!dx.allFinite()) return -1;
       x += dx;
     } else {
-      const double N = c.dot(x - xp) + tl * (lambda - lp);
+      work_d_ = x - xp;
+      const double N = c.dot(work_d_) + tl * (lambda - lp);
       double dl = 0.0;
-      if (!bordered_solve(p, factored, lin_Fl_, c, tl, -F, -N, dx, dl, factored ? &lin_a_ : nullptr)) return -1;
+      if (!bordered_solve(p, factored, lin_Fl_, c, tl, -F, -N, dx, dl, factored ? &lin_a_ : nullptr, false, b_known))
+        return -1;
+      b_known = false;
       x += dx;
       lambda += dl;
     }
@@ -194,11 +217,12 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
 
 bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
                      double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) {
-  if (w_.size() != p.size()) w_ = p.weights();
+  if (w_.size() != p.size()) set_weights(p);
   ++tangents_;
   const bool factored = relinearize ? linearize(p, x, lambda) : last_factored_;
   prepare_parameter_solve(p);  // nothing to do when the corrector already did it
-  const Eigen::VectorXd c = (w_.array().square() * ref_x.array()).matrix();
+  Eigen::VectorXd& c = work_tc_;
+  c = (w2_.array() * ref_x.array()).matrix();
   if (!bordered_solve(p, factored, lin_Fl_, c, ref_lambda, Eigen::VectorXd::Zero(p.size()), 1.0, t_x, t_lambda,
                       factored ? &lin_a_ : nullptr, true))
     return false;
@@ -221,7 +245,7 @@ struct Special {
 
 Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const Callback& cb) {
   const auto t_start = std::chrono::steady_clock::now();
-  w_ = p.weights();
+  set_weights(p);
   fallback_solves_ = linear_solves_ = residuals_ = linearizations_ = tangents_ = event_corrections_ = 0;
   last_factored_ = lin_prepared_ = false;
   Result res;
@@ -300,20 +324,29 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   };
 
   // Make (xm, lm) the current point with tangent (txm, tlm) and re-arm the event detectors.
-  auto move_to = [&](const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm) {
-    for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xm, lm);
-    for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xm, lm);
+  // (known: the event values at xm were just evaluated and are in labels_new, g_new.)
+  std::vector<int> labels_new(labels_.size());
+  std::vector<double> g_new(continuous_.size());
+  auto move_to = [&](const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm, bool known) {
+    if (known) {
+      labels_prev = labels_new;
+      g_prev = g_new;
+    } else {
+      for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xm, lm);
+      for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xm, lm);
+    }
     x = xm;
     lambda = lm;
     tx = txm;
     tl = tlm;
   };
 
+  Eigen::VectorXd dirx, xp, xn, txn, dxs;  // per step, allocated once
   while (true) {
     if (static_cast<int>(res.points.size()) >= o_.max_points) return finish(Status::max_points, "point limit reached");
     if (s >= o_.max_arclength) return finish(Status::max_arclength, "arclength limit reached");
     // Predictor.
-    Eigen::VectorXd dirx = tx;
+    dirx = tx;
     double dirl = tl;
     if (o_.predictor == Predictor::secant && have_prev) {
       dirx = x - x_prev_pt;
@@ -322,7 +355,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
       dirx /= nn;
       dirl /= nn;
     }
-    Eigen::VectorXd xp = x + h * dirx;
+    xp = x + h * dirx;
     double lp = lambda + h * dirl;
     if (o_.predictor == Predictor::cubic && have_prev && ds_prev > 0.0) {
       // Cubic Hermite through the last two points with their tangents, in arclength,
@@ -332,10 +365,9 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
       xp = h00 * x_prev_pt + (h10 * ds_prev) * tx_prev + h01 * x + (h11 * ds_prev) * tx;
       lp = h00 * l_prev_pt + h10 * ds_prev * tl_prev + h01 * lambda + h11 * ds_prev * tl;
     }
-    Eigen::VectorXd xn = xp;
+    xn = xp;
     double ln = lp;
     const int its = correct(p, xn, ln, dirx, dirl, xp, lp, false, rn);
-    Eigen::VectorXd txn;
     double tln = 0.0;
     bool ok = its >= 0 && tangent(p, xn, ln, tx, tl, txn, tln, !(o_.reuse_linearization && its >= 1));
     if (ok) {
@@ -379,7 +411,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
                                               labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
                                                   std::to_string(lj2)));
           }
-          move_to(xj, lj, txj, tlj);
+          move_to(xj, lj, txj, tlj, false);
           have_prev = false;
           h = o_.initial_step;
           jumped = true;
@@ -393,7 +425,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
       }
       continue;
     }
-    const Eigen::VectorXd dxs = xn - x;
+    dxs = xn - x;
     const double ds = std::sqrt(wdot(dxs, ln - lambda, dxs, ln - lambda));
 
     // Does this step leave the λ interval? Then the segment ends at the bound.
@@ -418,6 +450,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     // Continuous events.
     for (std::size_t k = 0; k < continuous_.size(); ++k) {
       const double g1 = continuous_[k].g(xn, ln);
+      g_new[k] = g1;
       const double g0 = g_prev[k];
       if ((g0 < 0) == (g1 < 0) || g0 == 0.0) continue;
       double ta = 0, tb = 1, ga = g0, gb = g1;
@@ -440,6 +473,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     // Label events (bisection).
     for (std::size_t k = 0; k < labels_.size(); ++k) {
       const int l1 = labels_[k].label(xn, ln);
+      labels_new[k] = l1;
       if (l1 == labels_prev[k]) continue;
       double ta = 0, tb = 1, la = lambda, lb = ln;
       int lab_b = l1;
@@ -506,7 +540,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     tl_prev = tl;
     ds_prev = ds;
     have_prev = true;
-    move_to(xn, ln, txn, tln);
+    move_to(xn, ln, txn, tln, true);
     if (its <= o_.target_corrector_iterations / 2) h = std::min(h * 1.5, o_.max_step);
     else if (its > o_.target_corrector_iterations) h = std::max(h * 0.6, o_.min_step);
   }

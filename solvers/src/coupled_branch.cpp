@@ -28,8 +28,14 @@ BeamLoad CoupledProblem::load_of(const PostureOutputs& o, double lambda) const {
   return beam_load_from_posture(o, path_.at(lambda).ta);
 }
 
-void CoupledProblem::set_beam(const BeamLoad& load) {
-  beam_.set_problem(settings_.beam, compute_section(settings_.beam, load), load);
+void CoupledProblem::set_beam(const BeamLoad& load, const SectionProperties* section) {
+  // The beam's data depend on the load alone: skip the set-up when it is unchanged.
+  if (beam_set_ && load.strain == beam_load_.strain && load.theta_g_rad == beam_load_.theta_g_rad &&
+      load.a_ta == beam_load_.a_ta)
+    return;
+  beam_.set_problem(settings_.beam, section ? *section : compute_section(settings_.beam, load), load);
+  beam_load_ = load;
+  beam_set_ = true;
 }
 
 void CoupledProblem::beam_residual(const Eigen::VectorXd& u, const BeamLoad& load, Eigen::VectorXd& r) {
@@ -84,7 +90,7 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   u_ = x.tail(beam_.unknowns());
   const Eigen::VectorXd& u = u_;
   const SectionProperties sec = compute_section(settings_.beam, load);
-  beam_.set_problem(settings_.beam, sec, load);
+  set_beam(load, &sec);
   const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
   beam_.residual_sensitivity(u, sens_);
   const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
@@ -123,6 +129,18 @@ void CoupledProblem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) {
   y.tail(beam_.unknowns()) = yb_;
 }
 
+void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
+  const int nb = beam_.unknowns();
+  Y.resize(size(), B.cols());
+  const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(B.topRows(5));
+  Y.topRows(5) = yp;
+  rhs2_ = B.bottomRows(nb);
+  for (Eigen::Index j = 0; j < B.cols(); ++j)  // (a GEMM call costs more than it saves here)
+    for (int k = 0; k < 5; ++k) rhs2_.col(j) -= yp(k, j) * Jbq_.col(k);
+  ldlt_.solve(rhs2_, yb2_);
+  Y.bottomRows(nb) = yb2_;
+}
+
 bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
   const int n = size(), nb = beam_.unknowns();
   std::vector<Eigen::Triplet<double>> t;
@@ -155,7 +173,7 @@ const BeamSolution& CoupledProblem::shape(const Eigen::VectorXd& x, double lambd
   if (!(lambda == shape_lambda_ && shape_x_.size() == x.size() && shape_x_ == x)) {
     const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
     shape_section_ = compute_section(settings_.beam, load);
-    beam_.set_problem(settings_.beam, shape_section_, load);
+    set_beam(load, &shape_section_);
     shape_cache_ = postprocess(beam_, shape_section_, x.tail(beam_.unknowns()), settings_.pattern);
     shape_x_ = x;
     shape_lambda_ = lambda;

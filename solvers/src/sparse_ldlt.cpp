@@ -1,5 +1,6 @@
 #include "vfbeam/solvers/sparse_ldlt.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <Eigen/CholmodSupport>
@@ -17,18 +18,19 @@ public:
     cholmod_free_dense(&Y_, &this->cholmod());
     cholmod_free_dense(&E_, &this->cholmod());
   }
-  bool solve_into(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  /// X = A⁻¹ B for the columns of the column-major rows × cols array b.
+  bool solve_into(const double* b, Eigen::Index rows, Eigen::Index cols, double* x) {
     cholmod_dense B;
-    B.nrow = B.d = static_cast<std::size_t>(b.size());
-    B.ncol = 1;
-    B.nzmax = B.nrow;
-    B.x = const_cast<double*>(b.data());
+    B.nrow = B.d = static_cast<std::size_t>(rows);
+    B.ncol = static_cast<std::size_t>(cols);
+    B.nzmax = B.nrow * B.ncol;
+    B.x = const_cast<double*>(b);
     B.z = nullptr;
     B.xtype = CHOLMOD_REAL;
     B.dtype = CHOLMOD_DOUBLE;
     if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, &X_, nullptr, &Y_, &E_, &this->cholmod()))
       return false;
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X_->x), b.size());
+    std::copy_n(static_cast<const double*>(X_->x), rows * cols, x);
     return true;
   }
 
@@ -79,7 +81,14 @@ Eigen::VectorXd SparseLdlt::solve(const Eigen::VectorXd& b) const {
 
 void SparseLdlt::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   if (!impl_->factored) throw std::logic_error("SparseLdlt::solve before a successful factorize");
-  if (!impl_->solver.solve_into(b, x)) x = Eigen::VectorXd::Constant(b.size(), NAN);
+  x.resize(b.size());
+  if (!impl_->solver.solve_into(b.data(), b.size(), 1, x.data())) x.setConstant(NAN);
+}
+
+void SparseLdlt::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const {
+  if (!impl_->factored) throw std::logic_error("SparseLdlt::solve before a successful factorize");
+  X.resize(B.rows(), B.cols());
+  if (!impl_->solver.solve_into(B.data(), B.rows(), B.cols(), X.data())) X.setConstant(NAN);
 }
 
 bool SparseLdlt::analyzed() const { return impl_->analyzed; }

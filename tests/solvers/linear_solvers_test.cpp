@@ -72,5 +72,11 @@ TEST_CASE("SparseLdlt solves a sparse SPD matrix with fill-in, into a given vect
     Eigen::VectorXd y = Eigen::VectorXd::Zero(3);  // wrong size on entry: resized
     s.solve(b, y);
     CHECK(y == x);
+    // Several right sides at once: the same as one by one.
+    Eigen::MatrixXd B(b.size(), 3), X;
+    B << b, 2.0 * b, Eigen::VectorXd::LinSpaced(b.size(), -1.0, 1.0);
+    s.solve(B, X);
+    REQUIRE(X.cols() == 3);
+    for (int j = 0; j < 3; ++j) CHECK((X.col(j) - s.solve(Eigen::VectorXd(B.col(j)))).norm() <= 1e-14 * X.col(j).norm());
   }
 }

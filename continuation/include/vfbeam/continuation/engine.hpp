@@ -124,14 +124,17 @@ private:
   Options o_;
   std::vector<ContinuousEvent> continuous_;
   std::vector<LabelEvent> labels_;
-  Eigen::VectorXd w_;
+  Eigen::VectorXd w_, w2_;  // arclength weights and their squares
+  void set_weights(Problem& p);
   int fallback_solves_ = 0, linear_solves_ = 0, residuals_ = 0, linearizations_ = 0, tangents_ = 0,
       event_corrections_ = 0;
   // The current linearisation of the problem: factorised?, F_λ and F_x⁻¹ F_λ there (valid
   // when lin_prepared_).
   bool last_factored_ = false, lin_prepared_ = false;
   Eigen::VectorXd lin_Fl_, lin_a_;
-  Eigen::VectorXd work_a_, work_b_;  // bordered-solve workspaces
+  Eigen::VectorXd work_a_, work_b_;  // bordered-solve workspaces (work_b_ = F_x⁻¹ r)
+  Eigen::MatrixXd work_B_, work_Y_;
+  Eigen::VectorXd work_c_, work_F_, work_dx_, work_d_, work_tc_;  // corrector and tangent workspaces
 
   /// p.linearize with the bookkeeping above.
   bool linearize(Problem& p, const Eigen::VectorXd& x, double lambda);
@@ -140,10 +143,12 @@ private:
 
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination
-  /// when F_x was factorised, else the sparse-LU fallback).
+  /// when F_x was factorised, else the sparse-LU fallback). a_known = F_x⁻¹ F_λ when known;
+  /// b_in_workspace: F_x⁻¹ r is already in work_b_.
   bool bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c, double d,
                       const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
-                      const Eigen::VectorXd* a_known = nullptr, bool r_is_zero = false);
+                      const Eigen::VectorXd* a_known = nullptr, bool r_is_zero = false,
+                      bool b_in_workspace = false);
   /// Newton on F = 0 with the constraint cᵀ(x − x_p) + d(λ − λ_p) = 0 (c = W²t_x, d = t_λ),
   /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
   int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,

@@ -24,6 +24,16 @@ public:
   virtual void parameter_derivative(Eigen::VectorXd& F_lambda) = 0;
   /// y = F_x⁻¹ b with the last successful linearisation.
   virtual void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) = 0;
+  /// Y = F_x⁻¹ B for several right sides at once (a factorisation usually solves two for
+  /// little more than the price of one); column by column by default.
+  virtual void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
+    Y.resize(B.rows(), B.cols());
+    Eigen::VectorXd y;
+    for (Eigen::Index j = 0; j < B.cols(); ++j) {
+      solve(Eigen::VectorXd(B.col(j)), y);
+      Y.col(j) = y;
+    }
+  }
   /// The sparse Jacobian F_x at the linearisation point (used by the fallback solve of the
   /// bordered system). Return false when not available.
   virtual bool jacobian(Eigen::SparseMatrix<double>& F_x) { (void)F_x; return false; }

@@ -34,6 +34,7 @@ public:
   bool linearize(const Eigen::VectorXd& x, double lambda) override;
   void parameter_derivative(Eigen::VectorXd& F_lambda) override;
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override;
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) override;
   bool jacobian(Eigen::SparseMatrix<double>& J) override;
   Eigen::VectorXd weights() const override;
 
@@ -62,6 +63,7 @@ private:
   Eigen::VectorXd Fl_;
   ResidualSensitivity sens_;
   Eigen::VectorXd rb_, u_, dRde_, dRdt_, rhs_, yb_;  // workspaces
+  Eigen::MatrixXd rhs2_, yb2_;
 
   // Cache: the last post-processed shape.
   Eigen::VectorXd shape_x_;
@@ -70,7 +72,9 @@ private:
   SectionProperties shape_section_;
 
   BeamLoad load_of(const PostureOutputs& o, double lambda) const;
-  void set_beam(const BeamLoad& load);
+  void set_beam(const BeamLoad& load, const SectionProperties* section = nullptr);
+  BeamLoad beam_load_;     // the load beam_ is set up for
+  bool beam_set_ = false;
   void beam_residual(const Eigen::VectorXd& u, const BeamLoad& load, Eigen::VectorXd& r);
 };
 

@@ -27,6 +27,8 @@ public:
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// The same into x (no allocation once x has the size of b).
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  /// X = A⁻¹ B for several right sides in one pass over the factor.
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
   bool analyzed() const;
 
 private:

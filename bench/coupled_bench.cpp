@@ -5,8 +5,12 @@
 //                              counters: points, and time per point
 //   BM_ColdPointSolves/<...>   cold coupled point solves (posture from rest, beam from zero) at
 //                              the activations of the branch's points
-// Paths: ta (TA 0 → 1, contact only near the end), hourglass (TA rising at LCA = IA = 0.6,
-// with a jump over the collision switch), contact (TA 0.7 → 1, in contact throughout), pca.
+// Paths: the paper's five maneuvers — lca_ia (LCA = IA 0 → 1), ta (TA 0 → 1, contact only
+// near the end), hourglass (TA rising at LCA = IA = 0.6, with a jump over the collision
+// switch), adductors (0 → (0.45, 0.45, 0.7)), pca (PCA 0 → 0.6 at (0.45, 0.45, 0.7)) — and two
+// extremes: contact (TA 0.7 → 1, in contact throughout) and ta_open (TA 0 → 0.5, never in
+// contact: the beam problem is linear there, and a cold point solve is one linear solve).
+// Branch counters per point: residual evaluations, linearisations (factorisations), solves.
 #include <benchmark/benchmark.h>
 
 #include "vfbeam/solvers/coupled_branch.hpp"
@@ -18,7 +22,7 @@ using namespace vfbeam;
 SweepOptions options(const Activations& a, const Activations& b) {
   SweepOptions o;
   o.path = {a, b};
-  o.max_step = 0.02;  // about 100 points on these paths
+  o.max_step = 0.02;  // 63 to 429 points on these paths
   return o;
 }
 
@@ -26,15 +30,21 @@ const SweepOptions kTa = options({0, 0, 0, 0, 0}, {0, 0, 0, 0, 1});
 const SweepOptions kHourglass = options({0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3});
 const SweepOptions kContact = options({0, 0, 0, 0, 0.7}, {0, 0, 0, 0, 1});        // in contact throughout
 const SweepOptions kPca = options({0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7});
+const SweepOptions kLcaIa = options({0, 0, 0, 0, 0}, {1, 1, 0, 0, 0});
+const SweepOptions kAdductors = options({0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7});
+const SweepOptions kTaOpen = options({0, 0, 0, 0, 0}, {0, 0, 0, 0, 0.5});  // no contact
 
 void BM_Branch(benchmark::State& state, SweepOptions o) {
-  std::size_t points = 0;
+  SweepResult r;
   for (auto _ : state) {
-    const SweepResult r = run_sweep(CoupledSettings{}, o);
-    points = r.points.size();
+    r = run_sweep(CoupledSettings{}, o);
     benchmark::DoNotOptimize(r.points.data());
   }
-  state.counters["points"] = static_cast<double>(points);
+  const double points = static_cast<double>(r.points.size());
+  state.counters["points"] = points;
+  state.counters["res_per_pt"] = r.residual_evaluations / points;
+  state.counters["lin_per_pt"] = r.linearizations / points;
+  state.counters["solves_per_pt"] = r.linear_solves / points;
   state.counters["per_point"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
@@ -51,12 +61,18 @@ void BM_ColdPointSolves(benchmark::State& state, SweepOptions o) {
 
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_Branch, lca_ia, kLcaIa)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPointSolves, lca_ia, kLcaIa)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Branch, ta, kTa)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, ta, kTa)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Branch, hourglass, kHourglass)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, hourglass, kHourglass)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, adductors, kAdductors)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPointSolves, adductors, kAdductors)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Branch, contact, kContact)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, contact, kContact)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Branch, pca, kPca)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdPointSolves, pca, kPca)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, ta_open, kTaOpen)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdPointSolves, ta_open, kTaOpen)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -302,14 +302,29 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
 
   // A point on the accepted segment at fraction τ: linear interpolation, corrected on the
   // hyperplane through it orthogonal to the chord (works through folds).
+  // The first guess at fraction τ of the accepted step from (x, λ) to (xn, λn): the cubic
+  // Hermite through both ends with their tangents (error O(h⁴)), set up by the main loop.
+  const Eigen::VectorXd *seg_ta = nullptr, *seg_tb = nullptr;
+  double seg_tla = 0.0, seg_tlb = 0.0, seg_len = 0.0;
+  auto guess_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb, double tau,
+                              Eigen::VectorXd& xo, double& lo) {
+    if (seg_ta && seg_tb && seg_len > 0.0) {
+      const double t2 = tau * tau, t3 = t2 * tau;
+      const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + tau, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+      xo = h00 * xa + (h10 * seg_len) * *seg_ta + h01 * xb + (h11 * seg_len) * *seg_tb;
+      lo = h00 * la + h10 * seg_len * seg_tla + h01 * lb + h11 * seg_len * seg_tlb;
+    } else {
+      xo = xa + tau * (xb - xa);
+      lo = la + tau * (lb - la);
+    }
+  };
   auto point_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
                               double tau, Eigen::VectorXd& xo, double& lo, double& ro) {
     const Eigen::VectorXd cx = xb - xa;
     const double cl = lb - la;
     const double cn = std::sqrt(wdot(cx, cl, cx, cl));
     ++event_corrections_;
-    xo = xa + tau * cx;
-    lo = la + tau * cl;
+    guess_on_segment(xa, la, xb, lb, tau, xo, lo);
     const Eigen::VectorXd xp = xo;
     const double lp = lo;
     return correct(p, xo, lo, cx / cn, cl / cn, xp, lp, false, ro) >= 0;
@@ -318,8 +333,9 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
                              double target, Eigen::VectorXd& xo, double& ro) {
     ++event_corrections_;
     const double tau = (target - la) / (lb - la);
-    xo = xa + tau * (xb - xa);
     double lo = target;
+    guess_on_segment(xa, la, xb, lb, tau, xo, lo);
+    lo = target;
     return correct(p, xo, lo, zero, 1.0, xo, target, true, ro) >= 0;
   };
 
@@ -346,6 +362,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     if (static_cast<int>(res.points.size()) >= o_.max_points) return finish(Status::max_points, "point limit reached");
     if (s >= o_.max_arclength) return finish(Status::max_arclength, "arclength limit reached");
     // Predictor.
+    seg_ta = seg_tb = nullptr;  // no accepted segment yet
     dirx = tx;
     double dirl = tl;
     if (o_.predictor == Predictor::secant && have_prev) {
@@ -427,6 +444,11 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     }
     dxs = xn - x;
     const double ds = std::sqrt(wdot(dxs, ln - lambda, dxs, ln - lambda));
+    seg_ta = &tx;
+    seg_tla = tl;
+    seg_tb = &txn;
+    seg_tlb = tln;
+    seg_len = ds;
 
     // Does this step leave the λ interval? Then the segment ends at the bound.
     const bool beyond = ln > o_.lambda_max || ln < o_.lambda_min;

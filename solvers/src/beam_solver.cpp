@@ -38,13 +38,16 @@ BeamSolver::BeamSolver(BeamSolverOptions options) : options_(options) { options_
 
 double BeamSolver::scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r) {
   // Free unknowns alternate slope, w, slope, …: slope rows are moments, w rows forces.
+  // r = (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N): the odd rows but the last are forces.
   const double h = beam.element_size_m();
-  double s = 0.0;
-  for (Eigen::Index i = 0; i < r.size(); ++i) {
-    const double v = (i % 2 == 1 && i != r.size() - 1) ? r[i] * h : r[i];
-    s += v * v;
-  }
-  return std::sqrt(s);
+  const Eigen::Index n = r.size();
+  if (n < 2) return r.norm();
+  const Eigen::Index n_odd = (n - 1) / 2;  // odd indices 1, 3, …, below n − 1
+  const Eigen::Index n_even = (n + 1) / 2;
+  const double forces = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>>(r.data() + 1, n_odd).squaredNorm();
+  const double moments = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>>(r.data(), n_even).squaredNorm();
+  const double last = (n % 2 == 0) ? r[n - 1] * r[n - 1] : 0.0;  // n is even: n − 1 is odd
+  return std::sqrt(h * h * forces + moments + last);
 }
 
 BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorXd& u0) {

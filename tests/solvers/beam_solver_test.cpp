@@ -139,3 +139,22 @@ TEST_CASE("very fine meshes report the double-precision floor instead of iterati
                    evaluate_at(*ref.beam, ref.section, ref.result.u, x).w_m) < 1e-7);
   }
 }
+
+TEST_CASE("scaled residual norm: force rows times h, moment rows as they are", "[solvers]") {
+  for (int n_el : {1, 2, 5, 64}) {
+    HermiteBeam beam(n_el, AnteriorCondition::full);
+    const BeamParameters p;
+    beam.set_problem(p, compute_section(p, test::kBowedLoad), test::kBowedLoad);
+    const int n = beam.unknowns();
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i) r[i] = std::cos(0.7 * i + 0.3);
+    // Unknowns (w'_0, w_1, w'_1, …, w'_N): w rows are the odd ones except the last.
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const bool force = (i % 2 == 1) && i != n - 1;
+      const double v = force ? r[i] * beam.element_size_m() : r[i];
+      s += v * v;
+    }
+    CHECK(BeamSolver::scaled_norm(beam, r) == Approx(std::sqrt(s)).epsilon(1e-14));
+  }
+}

@@ -93,6 +93,15 @@ void HermiteBeam::set_problem(const BeamParameters& params, const SectionPropert
   K_col_ = params.K_col_N_per_m2;
   K_r_ = params.K_r_N_m_per_rad;
 
+  k_stale_ = true;  // K's values are written when first needed (update_stiffness)
+
+  // Right side [M_c,0 − K_r (θ0 − θ_G)] v'(0) − M_c,0 v'(L).
+  F_.setZero();
+  F_[0] = s.Mc0_N_m - s.M_r_N_m;
+  F_[unknowns() - 1] = -s.Mc0_N_m;
+}
+
+void HermiteBeam::update_stiffness() const {
   // Every element has the same stiffness μ/h³ [[12, 6h, −12, 6h], [6h, 4h², −6h, 2h²], …]:
   // K = μ (12/h³ A + 6/h² B + 1/h C) with fixed integer patterns A, B, C (build_pattern).
   const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
@@ -100,11 +109,31 @@ void HermiteBeam::set_problem(const BeamParameters& params, const SectionPropert
   const int nnz = static_cast<int>(K_.nonZeros());
   for (int p = 0; p < nnz; ++p) val[p] = a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p];
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
+  k_stale_ = false;
+}
 
-  // Right side [M_c,0 − K_r (θ0 − θ_G)] v'(0) − M_c,0 v'(L).
-  F_.setZero();
-  F_[0] = s.Mc0_N_m - s.M_r_N_m;
-  F_[unknowns() - 1] = -s.Mc0_N_m;
+const Eigen::SparseMatrix<double>& HermiteBeam::stiffness() const {
+  if (k_stale_) update_stiffness();
+  return K_;
+}
+
+void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
+  // K u element by element, without K's values: K_e u_e = a (u0 − u2)(1, 0, −1, 0)
+  // + b ((u1 + u3), (u0 − u2), −(u1 + u3), (u0 − u2)) + c (0, 4u1 + 2u3, 0, 2u1 + 4u3).
+  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
+  r.setZero(unknowns());
+  for (int e = 0; e < n_el_; ++e) {
+    const std::array<double, 4> ue = element_dofs(u, e);
+    const double dw = ue[0] - ue[2], sl = ue[1] + ue[3];
+    const double f0 = a * dw + b * sl, f1 = b * dw + c * (4.0 * ue[1] + 2.0 * ue[3]);
+    const double f3 = b * dw + c * (2.0 * ue[1] + 4.0 * ue[3]);
+    const double fe[4] = {f0, f1, -f0, f3};
+    for (int i = 0; i < 4; ++i) {
+      const int gi = free_index(2 * e + i);
+      if (gi >= 0) r[gi] += fe[i];
+    }
+  }
+  if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
 }
 
 std::array<double, 4> HermiteBeam::element_dofs(const Eigen::VectorXd& u, int e) const {
@@ -149,11 +178,14 @@ void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
 
 double HermiteBeam::energy(const Eigen::VectorXd& u, double* magnitude) const {
   const double contact = 0.5 * K_col_ * contact_pass(u, nullptr);
-  double pi = 0.5 * u.dot(K_ * u) - F_.dot(u);
+  Eigen::VectorXd ku;
+  elastic_force(u, ku);
+  double pi = 0.5 * u.dot(ku) - F_.dot(u);
   if (magnitude) {
+    const Eigen::SparseMatrix<double>& K = stiffness();
     double m = F_.cwiseAbs().dot(u.cwiseAbs()) + contact;
-    for (int j = 0; j < K_.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(K_, j); it; ++it)
+    for (int j = 0; j < K.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it)
         m += 0.5 * std::abs(it.value() * u[it.row()] * u[it.col()]);
     *magnitude = m;
   }
@@ -206,19 +238,20 @@ double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, 
 }
 
 void HermiteBeam::residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  r.noalias() = K_ * u;
+  elastic_force(u, r);
   r -= F_;
   contact_pass(u, &r);
 }
 
 double HermiteBeam::energy_and_residual(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  r.noalias() = K_ * u;
+  elastic_force(u, r);
   const double pi = 0.5 * u.dot(r) - F_.dot(u);
   r -= F_;
   return pi + 0.5 * K_col_ * contact_pass(u, &r);
 }
 
 int HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const {
+  stiffness();  // fresh values
   if (J.nonZeros() != K_.nonZeros()) J = K_;
   std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
   int in_contact = 0;
@@ -228,9 +261,10 @@ int HermiteBeam::jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>&
 
 double HermiteBeam::energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::VectorXd& r,
                                              Eigen::SparseMatrix<double>& J, int& in_contact) const {
+  stiffness();  // fresh values
   if (J.nonZeros() != K_.nonZeros()) J = K_;
   std::copy(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), J.valuePtr());
-  r.noalias() = K_ * u;
+  elastic_force(u, r);
   const double pi = 0.5 * u.dot(r) - F_.dot(u);
   r -= F_;
   in_contact = 0;

@@ -38,6 +38,12 @@ TEST_CASE("vfbeam sweep writes branch.csv, events.csv and the requested profiles
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "finished");
   CHECK(j["requested"].size() == 3);
+  // The engine's work counters: at least one residual and one linearisation per point.
+  const double points = j["points"].get<double>();
+  CHECK(j["work"]["residual_evaluations"].get<double>() >= points);
+  CHECK(j["work"]["linearizations"].get<double>() >= points - 1);
+  CHECK(j["work"]["linear_solves"].get<double>() >= j["work"]["linearizations"].get<double>());
+  CHECK(j["work"]["seconds"].get<double>() > 0);
   const std::string branch = vfbeam::test::slurp(out / "branch.csv");
   CHECK(branch.rfind("lambda,a_lca,a_ia,a_pca,a_ct,a_ta,strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature", 0) == 0);
   CHECK(std::count(branch.begin(), branch.end(), '\n') > 20);

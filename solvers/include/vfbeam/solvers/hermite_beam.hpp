@@ -63,8 +63,10 @@ public:
   double contact_stiffness() const { return K_col_; }  ///< K_col [N/m²]
   AnteriorCondition anterior() const { return anterior_; }
 
-  /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F.
-  const Eigen::SparseMatrix<double>& stiffness() const { return K_; }
+  /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F. K's values
+  /// are written on the first call after set_problem (the residual does not need them), so a
+  /// HermiteBeam is not safe to share between threads.
+  const Eigen::SparseMatrix<double>& stiffness() const;
   const Eigen::VectorXd& load() const { return F_; }
 
   /// Π(u) [J]. With `magnitude`, also the sum of the absolute values of the terms that
@@ -100,7 +102,8 @@ private:
   int n_el_;
   AnteriorCondition anterior_;
   double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0;
-  Eigen::SparseMatrix<double> K_;
+  mutable Eigen::SparseMatrix<double> K_;
+  mutable bool k_stale_ = true;
   Eigen::VectorXd F_;
   // value_index_[16 e + 4 a + b] = position in K_.valuePtr() of entry (dof a, dof b) of
   // element e, or −1 when a row or column is eliminated.
@@ -109,6 +112,9 @@ private:
   std::vector<double> unit_a_, unit_b_, unit_c_;  // K = 12μ/h³ A + 6μ/h² B + μ/h C (+ K_r)
 
   void build_pattern();
+  void update_stiffness() const;
+  /// r = K u, element by element from μ and h (no use of K's values).
+  void elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
   /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx, adds f_c to *fc and the
   /// contact stiffness to the matrix values *jval, counts elements in contact (each optional).
   double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, double* jval = nullptr,

@@ -182,6 +182,12 @@ const BeamSolution& CoupledProblem::shape(const Eigen::VectorXd& x, double lambd
   return shape_cache_;
 }
 
+BeamSolution CoupledProblem::take_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  shape(x, lambda, section);
+  shape_lambda_ = NAN;  // the cache is moved out
+  return std::move(shape_cache_);
+}
+
 void SweepOptions::validate() const {
   path.start.validate();
   path.end.validate();
@@ -241,7 +247,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     bp.kind = p.kind;
     bp.label = p.label;
     bp.posture = problem.posture_outputs(p.x);
-    bp.shape = problem.shape(p.x, p.lambda, &bp.section);
+    bp.shape = problem.take_shape(p.x, p.lambda, &bp.section);  // the labels were evaluated already
     bp.u = problem.beam_state(p.x);
     if (p.kind == continuation::PointKind::event || p.kind == continuation::PointKind::fold) {
       BranchEvent ev;

@@ -45,6 +45,8 @@ public:
   /// The shape (post-processing) of state x at λ; also returns the section if asked.
   /// (A reference to the problem's cache: valid until the next call.)
   const BeamSolution& shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
+  /// The same, moved out of the cache (the next shape() call computes it again).
+  BeamSolution take_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
   const ActivationPath& path() const { return path_; }
 
 private:

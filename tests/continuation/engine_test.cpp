@@ -64,6 +64,9 @@ TEST_CASE("circle x^2 + lambda^2 = 1: the fold at lambda = 1 is found and locate
   o.lambda_min = -0.5;
   o.lambda_max = 2.0;
   o.max_step = 0.1;
+  o.predictor = GENERATE(Predictor::tangent, Predictor::secant, Predictor::cubic);
+  o.chord_newton = GENERATE(false, true);
+  INFO("predictor " << static_cast<int>(o.predictor) << " chord " << o.chord_newton);
   Engine e(o);
   const Result r = e.run(p, v1(1.02), 0.0);  // an approximate start: corrected first
   REQUIRE(r.status == Status::finished);    // leaves through λ = −0.5 on the lower half
@@ -89,6 +92,9 @@ TEST_CASE("cubic with two folds: both are located and the branch is followed thr
   o.lambda_max = 10;
   o.max_step = 0.2;
   o.event_tol = 1e-8;
+  o.predictor = GENERATE(Predictor::tangent, Predictor::secant, Predictor::cubic);
+  o.chord_newton = GENERATE(false, true);
+  INFO("predictor " << static_cast<int>(o.predictor) << " chord " << o.chord_newton);
   Engine e(o);
   const Result r = e.run(p, v1(-2.5), -8.125);
   REQUIRE(r.status == Status::finished);
@@ -194,4 +200,45 @@ TEST_CASE("invalid options are rejected; a failing start is a status", "[continu
       [](const Eigen::VectorXd&, double) { return v1(0.0); });
   Engine e(Options{});
   CHECK(e.run(p, v1(0.5), 0.0).status == Status::start_failed);
+}
+
+TEST_CASE("the cubic predictor needs fewer corrector iterations than the tangent predictor", "[continuation]") {
+  // x³ − 3x − λ = 0 on its upper sheet, away from the folds: a curved, smooth branch.
+  DenseProblem p = cubic();
+  auto work = [&](Predictor pred) {
+    Options o;
+    o.lambda_min = -10;
+    o.lambda_max = 50;
+    o.max_step = 0.5;
+    o.initial_step = 0.5;
+    o.predictor = pred;
+    Engine e(o);
+    const Result r = e.run(p, v1(2.2), 2.2 * 2.2 * 2.2 - 3 * 2.2);
+    REQUIRE(r.status == Status::finished);
+    for (const Point& pt : r.points) CHECK(std::abs(pt.x[0] * pt.x[0] * pt.x[0] - 3 * pt.x[0] - pt.lambda) < 1e-8);
+    return static_cast<double>(r.residual_evaluations) / static_cast<double>(r.points.size());
+  };
+  const double tangent = work(Predictor::tangent), cubic_work = work(Predictor::cubic);
+  INFO("residuals per point: tangent " << tangent << ", cubic " << cubic_work);
+  CHECK(cubic_work < tangent);
+}
+
+TEST_CASE("a cycling corrector gives up after max_stalled_iterations", "[continuation]") {
+  // f(x) = sign(x) sqrt|x|: Newton maps x to −x, the residual never falls.
+  DenseProblem p(
+      1, [](const Eigen::VectorXd& x, double) { return v1(std::copysign(std::sqrt(std::abs(x[0])), x[0])); },
+      [](const Eigen::VectorXd& x, double) { return m1(0.5 / std::sqrt(std::abs(x[0]))); },
+      [](const Eigen::VectorXd&, double) { return v1(0.0); });
+  for (int stalled : {1, 3, 6}) {
+    Options o;
+    o.max_corrector_iterations = 40;
+    o.max_stalled_iterations = stalled;
+    Engine e(o);
+    const Result r = e.run(p, v1(0.25), 0.0);
+    CHECK(r.status == Status::start_failed);
+    CHECK(r.residual_evaluations == stalled + 1);  // the first residual, then `stalled` without progress
+  }
+  Options bad;
+  bad.max_stalled_iterations = 0;
+  CHECK_THROWS_WITH(Engine(bad), Catch::Contains("max_stalled_iterations"));
 }

@@ -42,9 +42,9 @@ void BM_Branch(benchmark::State& state, SweepOptions o) {
   }
   const double points = static_cast<double>(r.points.size());
   state.counters["points"] = points;
-  state.counters["res_per_pt"] = r.residual_evaluations / points;
-  state.counters["lin_per_pt"] = r.linearizations / points;
-  state.counters["solves_per_pt"] = r.linear_solves / points;
+  state.counters["res_per_pt"] = r.work.residual_evaluations / points;
+  state.counters["lin_per_pt"] = r.work.linearizations / points;
+  state.counters["solves_per_pt"] = r.work.linear_solves / points;
   state.counters["per_point"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 

@@ -71,14 +71,14 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
   if (factored) {
     if (!ap) {
       p.solve(Fl, work_a_);
-      ++linear_solves_;
+      ++work_.linear_solves;
       ap = &work_a_;
     }
     if (r_is_zero) {
       b.setZero(r.size());
     } else if (!b_in_workspace) {
       p.solve(r, b);
-      ++linear_solves_;
+      ++work_.linear_solves;
     }
   }
   const Eigen::VectorXd& a = factored ? *ap : work_a_;
@@ -99,7 +99,7 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
     const double rho1 = rho - (c.dot(dx) + d * dl);
     Eigen::VectorXd b1;
     p.solve(r1, b1);
-    ++linear_solves_;
+    ++work_.linear_solves;
     const double dl1 = (rho1 - c.dot(b1)) / denom;
     dx += b1 - a * dl1;
     dl += dl1;
@@ -122,7 +122,7 @@ bool Engine::bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl
   B.setFromTriplets(t.begin(), t.end());
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   lu.compute(B);
-  ++fallback_solves_;
+  ++work_.fallback_solves;
   if (lu.info() != Eigen::Success) return false;
   Eigen::VectorXd rhs(n + 1);
   rhs << r, rho;
@@ -140,7 +140,7 @@ void Engine::set_weights(Problem& p) {
 
 bool Engine::linearize(Problem& p, const Eigen::VectorXd& x, double lambda) {
   last_factored_ = p.linearize(x, lambda);
-  ++linearizations_;
+  ++work_.linearizations;
   lin_prepared_ = false;
   return last_factored_;
 }
@@ -150,7 +150,7 @@ void Engine::prepare_parameter_solve(Problem& p) {
   p.parameter_derivative(lin_Fl_);
   if (last_factored_) {
     p.solve(lin_Fl_, lin_a_);  // F_x⁻¹ F_λ: every bordered solve on this linearisation reuses it
-    ++linear_solves_;
+    ++work_.linear_solves;
   }
   lin_prepared_ = true;
 }
@@ -166,7 +166,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
   int stalled = 0;  // iterations since the residual last reached a new minimum
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
     p.residual(x, lambda, F);
-    ++residuals_;
+    ++work_.residual_evaluations;
     rnorm = p.residual_norm(F);
     if (!std::isfinite(rnorm)) return -1;
     if (rnorm <= o_.corrector_tol) return k;
@@ -186,7 +186,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
         work_B_.col(0) = lin_Fl_;
         work_B_.col(1) = -F;
         p.solve(work_B_, work_Y_);
-        linear_solves_ += 2;
+        work_.linear_solves += 2;
         lin_a_ = work_Y_.col(0);
         work_b_ = work_Y_.col(1);
         lin_prepared_ = b_known = true;
@@ -197,7 +197,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     previous = rnorm;
     if (fix_lambda) {
       p.solve(-F, dx);
-      ++linear_solves_;
+      ++work_.linear_solves;
       if (!dx.allFinite()) return -1;
       x += dx;
     } else {
@@ -218,7 +218,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
 bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
                      double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) {
   if (w_.size() != p.size()) set_weights(p);
-  ++tangents_;
+  ++work_.tangents;
   const bool factored = relinearize ? linearize(p, x, lambda) : last_factored_;
   prepare_parameter_solve(p);  // nothing to do when the corrector already did it
   Eigen::VectorXd& c = work_tc_;
@@ -246,7 +246,7 @@ struct Special {
 Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const Callback& cb) {
   const auto t_start = std::chrono::steady_clock::now();
   set_weights(p);
-  fallback_solves_ = linear_solves_ = residuals_ = linearizations_ = tangents_ = event_corrections_ = 0;
+  work_ = WorkCounters{};
   last_factored_ = lin_prepared_ = false;
   Result res;
   const int n = p.size();
@@ -255,12 +255,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   auto finish = [&](Status s, std::string msg) {
     res.status = s;
     res.message = std::move(msg);
-    res.fallback_solves = fallback_solves_;
-    res.linear_solves = linear_solves_;
-    res.residual_evaluations = residuals_;
-    res.linearizations = linearizations_;
-    res.tangents = tangents_;
-    res.event_corrections = event_corrections_;
+    res.work = work_;
     res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     return res;
   };
@@ -323,7 +318,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     const Eigen::VectorXd cx = xb - xa;
     const double cl = lb - la;
     const double cn = std::sqrt(wdot(cx, cl, cx, cl));
-    ++event_corrections_;
+    ++work_.event_corrections;
     guess_on_segment(xa, la, xb, lb, tau, xo, lo);
     const Eigen::VectorXd xp = xo;
     const double lp = lo;
@@ -331,7 +326,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   };
   auto point_at_lambda = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
                              double target, Eigen::VectorXd& xo, double& ro) {
-    ++event_corrections_;
+    ++work_.event_corrections;
     const double tau = (target - la) / (lb - la);
     double lo = target;
     guess_on_segment(xa, la, xb, lb, tau, xo, lo);

@@ -280,11 +280,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   res.status = cr.status;
   res.message = cr.message;
   res.corrector_failures = cr.corrector_failures;
-  res.residual_evaluations = cr.residual_evaluations;
-  res.linearizations = cr.linearizations;
-  res.linear_solves = cr.linear_solves;
-  res.tangents = cr.tangents;
-  res.event_corrections = cr.event_corrections;
+  res.work = cr.work;
   // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
   // posture falls back to the relaxed steady state on the collision switch.
   for (double l : options.at) {

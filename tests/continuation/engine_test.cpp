@@ -216,7 +216,7 @@ TEST_CASE("the cubic predictor needs fewer corrector iterations than the tangent
     const Result r = e.run(p, v1(2.2), 2.2 * 2.2 * 2.2 - 3 * 2.2);
     REQUIRE(r.status == Status::finished);
     for (const Point& pt : r.points) CHECK(std::abs(pt.x[0] * pt.x[0] * pt.x[0] - 3 * pt.x[0] - pt.lambda) < 1e-8);
-    return static_cast<double>(r.residual_evaluations) / static_cast<double>(r.points.size());
+    return static_cast<double>(r.work.residual_evaluations) / static_cast<double>(r.points.size());
   };
   const double tangent = work(Predictor::tangent), cubic_work = work(Predictor::cubic);
   INFO("residuals per point: tangent " << tangent << ", cubic " << cubic_work);
@@ -236,7 +236,7 @@ TEST_CASE("a cycling corrector gives up after max_stalled_iterations", "[continu
     Engine e(o);
     const Result r = e.run(p, v1(0.25), 0.0);
     CHECK(r.status == Status::start_failed);
-    CHECK(r.residual_evaluations == stalled + 1);  // the first residual, then `stalled` without progress
+    CHECK(r.work.residual_evaluations == stalled + 1);  // the first residual, then `stalled` without progress
   }
   Options bad;
   bad.max_stalled_iterations = 0;

@@ -106,11 +106,11 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   j["end"] = act(o.path.end);
   j["points"] = r.points.size();
   j["corrector_failures"] = r.corrector_failures;
-  j["work"] = {{"residual_evaluations", r.residual_evaluations},
-               {"linearizations", r.linearizations},
-               {"linear_solves", r.linear_solves},
-               {"tangents", r.tangents},
-               {"event_corrections", r.event_corrections},
+  j["work"] = {{"residual_evaluations", r.work.residual_evaluations},
+               {"linearizations", r.work.linearizations},
+               {"linear_solves", r.work.linear_solves},
+               {"tangents", r.work.tangents},
+               {"event_corrections", r.work.event_corrections},
                {"seconds", r.seconds}};
   nlohmann::json events = nlohmann::json::array();
   for (const BranchEvent& e : r.events)

@@ -89,17 +89,22 @@ enum class Status {
 };
 const char* to_string(Status s);
 
+/// What a run cost, in calls of the problem.
+struct WorkCounters {
+  int residual_evaluations = 0;    ///< calls of Problem::residual
+  int linearizations = 0;          ///< calls of Problem::linearize
+  int linear_solves = 0;           ///< right sides solved with the problem's factorisation
+  int fallback_solves = 0;         ///< bordered solves that used the sparse-LU fallback
+  int tangents = 0;                ///< tangent computations
+  int event_corrections = 0;       ///< corrections spent locating events, folds and requested λ
+};
+
 struct Result {
   Status status = Status::finished;
   std::string message;
   std::vector<Point> points;      ///< every accepted point, in order (including special ones)
   int corrector_failures = 0;     ///< rejected steps
-  int fallback_solves = 0;        ///< bordered solves that used the sparse-LU fallback
-  int linear_solves = 0;           ///< solves with the problem's factorisation
-  int residual_evaluations = 0;    ///< calls of Problem::residual
-  int linearizations = 0;          ///< calls of Problem::linearize
-  int tangents = 0;                ///< tangent computations
-  int event_corrections = 0;       ///< corrections spent locating events, folds and requested λ
+  WorkCounters work;
   double seconds = 0;
 };
 
@@ -126,8 +131,7 @@ private:
   std::vector<LabelEvent> labels_;
   Eigen::VectorXd w_, w2_;  // arclength weights and their squares
   void set_weights(Problem& p);
-  int fallback_solves_ = 0, linear_solves_ = 0, residuals_ = 0, linearizations_ = 0, tangents_ = 0,
-      event_corrections_ = 0;
+  WorkCounters work_;  // of the current run
   // The current linearisation of the problem: factorised?, F_λ and F_x⁻¹ F_λ there (valid
   // when lin_prepared_).
   bool last_factored_ = false, lin_prepared_ = false;

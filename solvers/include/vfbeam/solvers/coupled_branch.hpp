@@ -114,8 +114,7 @@ struct SweepResult {
   std::vector<BranchPoint> points;
   std::vector<BranchEvent> events;
   int corrector_failures = 0;
-  // Work counters of the continuation engine (see continuation::Result).
-  int residual_evaluations = 0, linearizations = 0, linear_solves = 0, tangents = 0, event_corrections = 0;
+  continuation::WorkCounters work;  ///< the continuation engine's
   double seconds = 0;
 };
 

@@ -88,7 +88,7 @@ PostureOutputs PostureModel::outputs(const JointState<double>& q) const {
   o.xi_a = q.xi_a;
   o.psi_a = q.psi_a;
   o.length = p.Lg0_m * (1.0 + o.strain);
-  o.theta_g = std::atan(o.xi02 / o.length);
+  o.theta_g = posture::glottal_half_angle(p, q);
   o.glottic_angle_deg = 2.0 * o.theta_g * 180.0 / M_PI;
   // PGO trapezoid (spec §9.4), including its documented quirk: the product of two negative
   // factors gives a spurious positive area.

@@ -74,15 +74,10 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   lu_.compute(Jpp_);
   const bool posture_ok = lu_.rcond() > 1e-14;
 
-  // dε̄/dq and dθ_G/dq (spec §4, §9.2–9.3).
-  const PostureParameters& p = posture_.params();
+  // dε̄/dq and dθ_G/dq.
   const PostureOutputs o = posture_.outputs(q);
-  const double c = p.x_caj_m - p.x02_rest_m;
-  Eigen::Matrix<double, 1, 5> de, dxi;
-  de << 0.0, -1.0 / p.Lg0_m, -(1.0 / p.Lg0_m) * (p.y_caj_m * std::sin(q.theta_a) - c * std::cos(q.theta_a)), 1.0, 1.0;
-  dxi << 1.0, 0.0, c * std::sin(q.theta_a) + p.y_caj_m * std::cos(q.theta_a), 0.0, 0.0;
-  const double Lg = o.length;
-  const Eigen::Matrix<double, 1, 5> dth = (Lg * dxi - o.xi02 * p.Lg0_m * de) / (Lg * Lg + o.xi02 * o.xi02);
+  Eigen::Matrix<double, 1, 5> de, dth;
+  posture_drive_gradients(posture_, q, de, dth);
 
   // Beam: R_b depends on the load through L, μ_c, M_c,0 (ε̄, a_ta), M̃_r and tan θ_G (θ_G);
   // chain rule with the exact section and residual sensitivities.

@@ -29,6 +29,11 @@ Vec5 residual(const PostureModel& m, const Vec5& q, const Activations& a) {
   return Vec5(r.data());
 }
 
+/// q with each component seeded as an independent variable.
+JointState<AD> seeded(const JointState<double>& q) {
+  return {AD(q.xi_a, 5, 0), AD(q.psi_a, 5, 1), AD(q.theta_a, 5, 2), AD(q.eps_t, 5, 3), AD(q.eps_r, 5, 4)};
+}
+
 }  // namespace
 
 void PostureStaticOptions::validate() const {
@@ -54,13 +59,19 @@ double posture_residual_norm(const PostureModel& model, const JointState<double>
 
 void posture_residual_jacobian(const PostureModel& model, const JointState<double>& q,
                                const Activations& a, Vec5& r, Mat5& J) {
-  JointState<AD> qa{AD(q.xi_a, 5, 0), AD(q.psi_a, 5, 1), AD(q.theta_a, 5, 2), AD(q.eps_t, 5, 3),
-                    AD(q.eps_r, 5, 4)};
+  const JointState<AD> qa = seeded(q);
   const auto ra = posture::static_residual(model.params(), qa, a, model.options());
   for (int i = 0; i < 5; ++i) {
     r[i] = ra[i].value();
     J.row(i) = ra[i].derivatives().transpose();
   }
+}
+
+void posture_drive_gradients(const PostureModel& model, const JointState<double>& q,
+                             Eigen::Matrix<double, 1, 5>& d_strain, Eigen::Matrix<double, 1, 5>& d_theta_g) {
+  const JointState<AD> qa = seeded(q);
+  d_strain = posture::vf_strain(model.params(), qa).derivatives().transpose();
+  d_theta_g = posture::glottal_half_angle(model.params(), qa).derivatives().transpose();
 }
 
 PostureStaticResult solve_posture_static(const PostureModel& model, const Activations& a,

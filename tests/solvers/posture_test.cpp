@@ -181,6 +181,29 @@ TEST_CASE("the static Jacobian (automatic differentiation) matches finite differ
   }
 }
 
+TEST_CASE("the beam-drive gradients (strain, theta_G) match finite differences of the outputs", "[solvers]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const PostureModel model(posture_parameter_set("Alzamendi2020"));
+  for (int k = 0; k < 8; ++k) {
+    const JointState<double> q{-2e-3 + 2e-3 * U(rng), 1e-3 * U(rng), 0.1 + 0.1 * U(rng), 0.1 * U(rng), 0.1 * U(rng)};
+    Eigen::Matrix<double, 1, 5> de, dth;
+    posture_drive_gradients(model, q, de, dth);
+    const double h[5] = {1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
+    for (int j = 0; j < 5; ++j) {
+      auto qp = q, qm = q;
+      double* vp[5] = {&qp.xi_a, &qp.psi_a, &qp.theta_a, &qp.eps_t, &qp.eps_r};
+      double* vm[5] = {&qm.xi_a, &qm.psi_a, &qm.theta_a, &qm.eps_t, &qm.eps_r};
+      *vp[j] += h[j];
+      *vm[j] -= h[j];
+      const PostureOutputs op = model.outputs(qp), om = model.outputs(qm);
+      INFO("k " << k << " j " << j);
+      CHECK((op.strain - om.strain) / (2 * h[j]) == Approx(de[j]).epsilon(1e-6).margin(1e-9 * de.cwiseAbs().maxCoeff()));
+      CHECK((op.theta_g - om.theta_g) / (2 * h[j]) == Approx(dth[j]).epsilon(1e-6).margin(1e-9 * dth.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
 TEST_CASE("bad posture input is rejected", "[solvers]") {
   const PostureModel model(posture_parameter_set("Alzamendi2020"));
   CHECK_THROWS_WITH(solve_posture_static(model, Activations{1.2, 0, 0, 0, 0}), Catch::Contains("--lca"));

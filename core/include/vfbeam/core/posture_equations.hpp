@@ -102,6 +102,14 @@ S xi02_at(const PostureParameters& p, const S& xi_a, const S& theta) {
   return p.x_caj_m - (p.x_caj_m - p.x02_rest_m) * cos(theta) + p.y_caj_m * sin(theta) + xi_a;
 }
 
+/// Glottal half-angle θ_G = atan(ξ02 / L_g) with the glottal length L_g = Lg0 (1 + ε_VF) [rad]
+/// (spec §9.3; L_g > 0 for every admissible strain, so atan2 is the same angle).
+template <class S>
+S glottal_half_angle(const PostureParameters& p, const JointState<S>& q) {
+  using std::atan2;
+  return atan2(xi02_at(p, q.xi_a, q.theta_a), p.Lg0_m * (1.0 + vf_strain(p, q)));
+}
+
 /// Vocal-process y coordinate ψ02 [m] (spec §9.2).
 template <class S>
 S psi02(const PostureParameters& p, const JointState<S>& q) {

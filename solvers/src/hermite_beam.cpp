@@ -16,6 +16,26 @@ inline std::array<double, 4> shape(double xi, double h) {
           h * (x3 - x2)};
 }
 
+// Every element has the stiffness μ/h³ [[12, 6h, −12, 6h], [6h, 4h², −6h, 2h²], …]:
+// K_e = μ (12/h³ A + 6/h² B + 1/h C) with these integer patterns (dofs w_a, w'_a, w_b, w'_b).
+constexpr double kA[4][4] = {{1, 0, -1, 0}, {0, 0, 0, 0}, {-1, 0, 1, 0}, {0, 0, 0, 0}};
+constexpr double kB[4][4] = {{0, 1, 0, 1}, {1, 0, -1, 0}, {0, -1, 0, -1}, {1, 0, -1, 0}};
+constexpr double kC[4][4] = {{0, 0, 0, 0}, {0, 4, 0, 2}, {0, 0, 0, 0}, {0, 2, 0, 4}};
+
+/// Row i of (A u_e, B u_e, C u_e).
+struct PatternProducts {
+  double a, b, c;
+};
+inline PatternProducts pattern_products(const std::array<double, 4>& ue, int i) {
+  PatternProducts r{0.0, 0.0, 0.0};
+  for (int j = 0; j < 4; ++j) {
+    r.a += kA[i][j] * ue[j];
+    r.b += kB[i][j] * ue[j];
+    r.c += kC[i][j] * ue[j];
+  }
+  return r;
+}
+
 }  // namespace
 
 const char* to_string(AnteriorCondition c) {
@@ -65,9 +85,6 @@ void HermiteBeam::build_pattern() {
   slope0_value_index_ = position(0, 0);
   F_ = Eigen::VectorXd::Zero(n);
   // Coefficients of 12μ/h³, 6μ/h² and μ/h in the element stiffness, summed into the pattern.
-  static constexpr double kA[4][4] = {{1, 0, -1, 0}, {0, 0, 0, 0}, {-1, 0, 1, 0}, {0, 0, 0, 0}};
-  static constexpr double kB[4][4] = {{0, 1, 0, 1}, {1, 0, -1, 0}, {0, -1, 0, -1}, {1, 0, -1, 0}};
-  static constexpr double kC[4][4] = {{0, 0, 0, 0}, {0, 4, 0, 2}, {0, 0, 0, 0}, {0, 2, 0, 4}};
   unit_a_.assign(K_.nonZeros(), 0.0);
   unit_b_.assign(K_.nonZeros(), 0.0);
   unit_c_.assign(K_.nonZeros(), 0.0);
@@ -102,8 +119,7 @@ void HermiteBeam::set_problem(const BeamParameters& params, const SectionPropert
 }
 
 void HermiteBeam::update_stiffness() const {
-  // Every element has the same stiffness μ/h³ [[12, 6h, −12, 6h], [6h, 4h², −6h, 2h²], …]:
-  // K = μ (12/h³ A + 6/h² B + 1/h C) with fixed integer patterns A, B, C (build_pattern).
+  // K = μ (12/h³ A + 6/h² B + 1/h C) (+ K_r), the patterns summed over elements (build_pattern).
   const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
   double* val = K_.valuePtr();
   const int nnz = static_cast<int>(K_.nonZeros());
@@ -117,22 +133,22 @@ const Eigen::SparseMatrix<double>& HermiteBeam::stiffness() const {
   return K_;
 }
 
-void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  // K u element by element, without K's values: K_e u_e = a (u0 − u2)(1, 0, −1, 0)
-  // + b ((u1 + u3), (u0 − u2), −(u1 + u3), (u0 − u2)) + c (0, 4u1 + 2u3, 0, 2u1 + 4u3).
-  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
-  r.setZero(unknowns());
+template <class Visit>
+void HermiteBeam::for_each_pattern_product(const Eigen::VectorXd& u, Visit&& visit) const {
   for (int e = 0; e < n_el_; ++e) {
     const std::array<double, 4> ue = element_dofs(u, e);
-    const double dw = ue[0] - ue[2], sl = ue[1] + ue[3];
-    const double f0 = a * dw + b * sl, f1 = b * dw + c * (4.0 * ue[1] + 2.0 * ue[3]);
-    const double f3 = b * dw + c * (2.0 * ue[1] + 4.0 * ue[3]);
-    const double fe[4] = {f0, f1, -f0, f3};
     for (int i = 0; i < 4; ++i) {
       const int gi = free_index(2 * e + i);
-      if (gi >= 0) r[gi] += fe[i];
+      if (gi >= 0) visit(gi, pattern_products(ue, i));
     }
   }
+}
+
+void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
+  // K u element by element, without K's values: K_e u_e = a A u_e + b B u_e + c C u_e.
+  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
+  r.setZero(unknowns());
+  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) { r[gi] += a * pp.a + b * pp.b + c * pp.c; });
   if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
 }
 
@@ -281,19 +297,10 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   s.d_mu.setZero(n);
   s.d_length.setZero(n);
   s.d_tan_theta.setZero(n);
-  for (int e = 0; e < n_el_; ++e) {
-    const std::array<double, 4> ue = element_dofs(u, e);
-    const double dw = ue[0] - ue[2], sl = ue[1] + ue[3];
-    const double Au[4] = {dw, 0.0, -dw, 0.0};
-    const double Bu[4] = {sl, dw, -sl, dw};
-    const double Cu[4] = {0.0, 4.0 * ue[1] + 2.0 * ue[3], 0.0, 2.0 * ue[1] + 4.0 * ue[3]};
-    for (int i = 0; i < 4; ++i) {
-      const int gi = free_index(2 * e + i);
-      if (gi < 0) continue;
-      s.d_mu[gi] += a * Au[i] + b * Bu[i] + c * Cu[i];
-      s.d_length[gi] += m * (3.0 * a * Au[i] + 2.0 * b * Bu[i] + c * Cu[i]);
-    }
-  }
+  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) {
+    s.d_mu[gi] += a * pp.a + b * pp.b + c * pp.c;
+    s.d_length[gi] += m * (3.0 * a * pp.a + 2.0 * b * pp.b + c * pp.c);
+  });
   // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
   s.d_Mc0.setZero(n);
   s.d_Mc0[0] = -1.0;

@@ -119,6 +119,9 @@ private:
   /// contact stiffness to the matrix values *jval, counts elements in contact (each optional).
   double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, double* jval = nullptr,
                       int* in_contact = nullptr) const;
+  /// visit(free index, row of (A u_e, B u_e, C u_e)) for every element and free dof.
+  template <class Visit>
+  void for_each_pattern_product(const Eigen::VectorXd& u, Visit&& visit) const;
   template <class Visit>
   void for_each_contact_piece(const std::array<double, 4>& ue, int e, Visit&& visit) const;
 };

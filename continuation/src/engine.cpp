@@ -145,14 +145,26 @@ bool Engine::linearize(Problem& p, const Eigen::VectorXd& x, double lambda) {
   return last_factored_;
 }
 
-void Engine::prepare_parameter_solve(Problem& p) {
-  if (lin_prepared_) return;
+bool Engine::prepare_parameter_solve(Problem& p, const Eigen::VectorXd* residual) {
+  if (lin_prepared_) return false;
   p.parameter_derivative(lin_Fl_);
-  if (last_factored_) {
-    p.solve(lin_Fl_, lin_a_);  // F_x⁻¹ F_λ: every bordered solve on this linearisation reuses it
-    ++work_.linear_solves;
-  }
   lin_prepared_ = true;
+  if (!last_factored_) return false;
+  // F_x⁻¹ F_λ: every bordered solve on this linearisation reuses it. With a Newton residual F,
+  // −F_x⁻¹ F shares the solve (two right sides for little more than one).
+  if (!residual) {
+    p.solve(lin_Fl_, lin_a_);
+    ++work_.linear_solves;
+    return false;
+  }
+  work_B_.resize(lin_Fl_.size(), 2);
+  work_B_.col(0) = lin_Fl_;
+  work_B_.col(1) = -*residual;
+  p.solve(work_B_, work_Y_);
+  work_.linear_solves += 2;
+  lin_a_ = work_Y_.col(0);
+  work_b_ = work_Y_.col(1);
+  return true;
 }
 
 int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
@@ -179,20 +191,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
       factored = linearize(p, x, lambda);
       have_linearization = true;
       if (!factored && fix_lambda) return -1;
-      if (!fix_lambda && factored && !lin_prepared_) {
-        // F_λ and the Newton right side share one solve with the new factorisation.
-        p.parameter_derivative(lin_Fl_);
-        work_B_.resize(F.size(), 2);
-        work_B_.col(0) = lin_Fl_;
-        work_B_.col(1) = -F;
-        p.solve(work_B_, work_Y_);
-        work_.linear_solves += 2;
-        lin_a_ = work_Y_.col(0);
-        work_b_ = work_Y_.col(1);
-        lin_prepared_ = b_known = true;
-      } else if (!fix_lambda) {
-        prepare_parameter_solve(p);
-      }
+      if (!fix_lambda) b_known = prepare_parameter_solve(p, &F);
     }
     previous = rnorm;
     if (fix_lambda) {

@@ -142,8 +142,9 @@ private:
 
   /// p.linearize with the bookkeeping above.
   bool linearize(Problem& p, const Eigen::VectorXd& x, double lambda);
-  /// F_λ and F_x⁻¹ F_λ at the current linearisation (once per linearisation).
-  void prepare_parameter_solve(Problem& p);
+  /// F_λ and F_x⁻¹ F_λ at the current linearisation (once per linearisation); with a residual,
+  /// also −F_x⁻¹ residual into work_b_ in the same solve (returns whether it did).
+  bool prepare_parameter_solve(Problem& p, const Eigen::VectorXd* residual = nullptr);
 
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination

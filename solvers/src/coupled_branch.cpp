@@ -115,16 +115,14 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
 void CoupledProblem::parameter_derivative(Eigen::VectorXd& F_lambda) { F_lambda = Fl_; }
 
 void CoupledProblem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) {
-  y.resize(size());
-  const Eigen::Matrix<double, 5, 1> yp = lu_.solve(Eigen::Matrix<double, 5, 1>(b.head(5)));
-  y.head(5) = yp;
-  rhs_ = b.tail(beam_.unknowns());
-  rhs_.noalias() -= Jbq_ * yp;
-  ldlt_.solve(rhs_, yb_);
-  y.tail(beam_.unknowns()) = yb_;
+  b1_ = b;  // a block of one column
+  solve(b1_, y1_);
+  y = y1_.col(0);
 }
 
 void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
+  // Block elimination: the posture block first (it does not see the beam), then the beam
+  // block with the coupling moved to the right side.
   const int nb = beam_.unknowns();
   Y.resize(size(), B.cols());
   const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(B.topRows(5));

@@ -64,8 +64,8 @@ private:
   Eigen::Matrix<double, Eigen::Dynamic, 5> Jbq_;
   Eigen::VectorXd Fl_;
   ResidualSensitivity sens_;
-  Eigen::VectorXd rb_, u_, dRde_, dRdt_, rhs_, yb_;  // workspaces
-  Eigen::MatrixXd rhs2_, yb2_;
+  Eigen::VectorXd rb_, u_, dRde_, dRdt_;  // workspaces
+  Eigen::MatrixXd b1_, y1_, rhs2_, yb2_;
 
   // Cache: the last post-processed shape.
   Eigen::VectorXd shape_x_;

@@ -279,6 +279,13 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     pt.label = std::move(label);
     return pt;
   };
+  // A point where label event k changes from `from` to `to`.
+  auto label_point = [&](Point pt, std::size_t k, int from, int to) {
+    pt.label = labels_[k].name + ":" + std::to_string(from) + "->" + std::to_string(to);
+    pt.label_from = from;
+    pt.label_to = to;
+    return pt;
+  };
   const bool start_requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
                                             [&](double l) { return std::abs(l - lambda) <= 1e-14; });
   res.points.push_back(make_point(x, lambda, 0.0, tl, it0, rn, PointKind::start, start_requested ? "requested" : ""));
@@ -418,9 +425,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
           for (std::size_t k = 0; k < labels_.size(); ++k) {
             const int lj2 = labels_[k].label(xj, lj);
             if (lj2 != labels_prev[k])
-              res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event,
-                                              labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
-                                                  std::to_string(lj2)));
+              res.points.push_back(
+                  label_point(make_point(xj, lj, s, tlj, kj, rj, PointKind::event), k, labels_prev[k], lj2));
           }
           move_to(xj, lj, txj, tlj, false);
           have_prev = false;
@@ -503,9 +509,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
         else { tb = tau; lb = lo; xb = xo; lab_b = lm; rb = ro; }
       }
       if (tb <= seg_end_tau)
-        specials.push_back({tb, make_point(xb, lb, s + tb * ds, tl + tb * (tln - tl), 0, rb, PointKind::event,
-                                           labels_[k].name + ":" + std::to_string(labels_prev[k]) + "->" +
-                                               std::to_string(lab_b))});
+        specials.push_back({tb, label_point(make_point(xb, lb, s + tb * ds, tl + tb * (tln - tl), 0, rb, PointKind::event),
+                                            k, labels_prev[k], lab_b)});
     }
     // Folds: the λ component of the tangent changes sign. Illinois on t_λ(τ) along the
     // segment; λ varies quadratically there, so the test is on t_λ and on τ.

@@ -249,11 +249,10 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
       if (p.kind == continuation::PointKind::fold) {
         ev.kind = "fold";
       } else if (p.label.rfind("pattern:", 0) == 0) {
-        const auto arrow = p.label.find("->");
         ev.kind = "pattern_change";
-        ev.detail = names(std::stoi(p.label.substr(8, arrow - 8))) + "->" + names(std::stoi(p.label.substr(arrow + 2)));
+        ev.detail = names(p.label_from) + "->" + names(p.label_to);
       } else if (p.label.rfind("contact:", 0) == 0) {
-        ev.kind = p.label.back() == '1' ? "contact_onset" : "contact_loss";
+        ev.kind = p.label_to == 1 ? "contact_onset" : "contact_loss";
       } else if (p.label == "jump") {
         ev.kind = "discontinuity";
         char buf[160];

@@ -65,7 +65,8 @@ struct Point {
   int corrector_iterations = 0;
   double residual_norm = 0;
   PointKind kind = PointKind::regular;
-  std::string label;      ///< for events: the event's name
+  std::string label;      ///< for events: the event's name ("name:from->to" for a label event)
+  int label_from = 0, label_to = 0;  ///< for a label event: the labels before and after
 };
 
 /// A continuous event: located where g changes sign.

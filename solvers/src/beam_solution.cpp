@@ -12,23 +12,17 @@ struct Local {
   double w, dw, d2w;
 };
 
-/// The Hermite interpolant on one element as a cubic in ξ ∈ [0, 1]:
-/// w(ξ) = c0 + c1 ξ + c2 ξ² + c3 ξ³, with w' = dw/dξ / h and w'' = d²w/dξ² / h².
+/// The Hermite interpolant on one element (HermiteBeam::deflection_cubic) with its first two
+/// derivatives in x: w' = dw/dξ / h, w'' = d²w/dξ² / h².
 struct ElementCubic {
-  double c0, c1, c2, c3, inv_h;
-  ElementCubic(const std::array<double, 4>& ue, double h)
-      : c0(ue[0]),
-        c1(h * ue[1]),
-        c2(-3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3]),
-        c3(2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3]),
-        inv_h(1.0 / h) {}
+  detail::Cubic w;
+  double inv_h;
+  ElementCubic(const HermiteBeam& beam, const Eigen::VectorXd& u, int e)
+      : w(beam.deflection_cubic(beam.element_dofs(u, e))), inv_h(1.0 / beam.element_size_m()) {}
   Local at(double xi) const {
-    return {c0 + xi * (c1 + xi * (c2 + xi * c3)), (c1 + xi * (2.0 * c2 + 3.0 * xi * c3)) * inv_h,
-            (2.0 * c2 + 6.0 * xi * c3) * inv_h * inv_h};
+    return {w(xi), w.derivative(xi) * inv_h, (2.0 * w.c2 + 6.0 * xi * w.c3) * inv_h * inv_h};
   }
 };
-
-Local hermite_local(const std::array<double, 4>& ue, double xi, double h) { return ElementCubic(ue, h).at(xi); }
 
 /// cos θ_G and sin θ_G of a beam, computed once per post-processing.
 struct Frame {
@@ -66,7 +60,7 @@ BeamPoint evaluate_in_frame(const HermiteBeam& beam, const Frame& f, const Secti
   int e = static_cast<int>(std::floor(x / h));
   e = std::clamp(e, 0, beam.elements() - 1);
   const double xi = std::clamp(x / h - e, 0.0, 1.0);
-  return make_point(beam, f, s, x, hermite_local(beam.element_dofs(u, e), xi, h));
+  return make_point(beam, f, s, x, ElementCubic(beam, u, e).at(xi));
 }
 }  // namespace
 
@@ -79,13 +73,13 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
                          const Eigen::VectorXd& u, const PatternOptions& po, int profile_points) {
   BeamSolution sol;
   const int N = beam.elements();
-  const double h = beam.element_size_m(), L = beam.length_m(), t = beam.tan_theta_g();
+  const double h = beam.element_size_m(), L = beam.length_m();
   sol.contact = beam.contact_measures(u);
   const Frame frame(beam);
 
   std::vector<ElementCubic> cubic;
   cubic.reserve(N);
-  for (int e = 0; e < N; ++e) cubic.emplace_back(beam.element_dofs(u, e), h);
+  for (int e = 0; e < N; ++e) cubic.emplace_back(beam, u, e);
 
   // Nodes: w'' is the mean of the two element limits.
   sol.nodes.resize(N + 1);
@@ -134,11 +128,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   double area = 0.0;
   for (int e = 0; e < N; ++e) {
     const ElementCubic& we = cubic[e];
-    detail::Cubic g;  // w − x tan θ_G on the element
-    g.c0 = we.c0 - e * h * t;
-    g.c1 = we.c1 - h * t;
-    g.c2 = we.c2;
-    g.c3 = we.c3;
+    const detail::Cubic g = beam.overlap_cubic(we.w, e);  // w − x tan θ_G on the element
     const detail::SignPieces pc = detail::sign_pieces(g);
     for (int k = 0; k + 1 < pc.count; ++k) {
       const double a = pc.t[k], b = pc.t[k + 1];

@@ -170,16 +170,27 @@ double HermiteBeam::nodal_slope(const Eigen::VectorXd& u, int node) const {
   return u[free_index(2 * node + 1)];
 }
 
+detail::Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
+  const double h = h_;
+  detail::Cubic w;
+  w.c0 = ue[0];
+  w.c1 = h * ue[1];
+  w.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
+  w.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+  return w;
+}
+
+detail::Cubic HermiteBeam::overlap_cubic(const detail::Cubic& w, int e) const {
+  detail::Cubic g = w;
+  g.c0 -= e * h_ * tan_theta_;
+  g.c1 -= h_ * tan_theta_;
+  return g;
+}
+
 template <class Visit>
 void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
                                          Visit&& visit) const {
-  // g(ξ) = w_h(ξ) − x(ξ) tan θ_G with x = (e + ξ) h, as a cubic in ξ.
-  const double h = h_, t = tan_theta_;
-  detail::Cubic g;
-  g.c0 = ue[0] - e * h * t;
-  g.c1 = h * ue[1] - h * t;
-  g.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
-  g.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+  const detail::Cubic g = overlap_cubic(deflection_cubic(ue), e);
   // Bernstein coefficients bound the cubic on [0, 1]: all ≤ 0 means no contact (cheap test).
   const double b0 = g.c0, b1 = g.c0 + g.c1 / 3.0, b3 = g.c0 + g.c1 + g.c2 + g.c3;
   const double b2 = b3 - (g.c1 + 2.0 * g.c2 + 3.0 * g.c3) / 3.0;

@@ -17,6 +17,7 @@
 
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/section.hpp"
+#include "vfbeam/solvers/detail/cubic.hpp"
 
 namespace vfbeam {
 
@@ -92,6 +93,11 @@ public:
 
   /// Element dof values [w_a, w'_a, w_b, w'_b] of element e (eliminated values are 0).
   std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;
+  /// The Hermite interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
+  /// [w_a, w'_a, w_b, w'_b] (w' = dw/dξ / h).
+  detail::Cubic deflection_cubic(const std::array<double, 4>& ue) const;
+  /// The overlap w_h − x tan θ_G on element e (x = (e + ξ) h), from w_h there.
+  detail::Cubic overlap_cubic(const detail::Cubic& w, int e) const;
   /// Free index of global dof g = 2k + j (−1 when eliminated).
   int free_index(int global) const;
   /// Nodal values w_k and w'_k from u.

@@ -234,6 +234,18 @@ bool Engine::tangent(Problem& p, const Eigen::VectorXd& x, double lambda, const 
 
 namespace {
 
+/// The cubic Hermite through (xa, λa) and (xb, λb) with unit tangents (ta, tλa), (tb, tλb),
+/// parametrised by σ (0 at a, 1 at b; σ > 1 extrapolates) on a segment of arclength len.
+void hermite_on_segment(const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& ta, double tla,
+                        const Eigen::VectorXd& xb, double lb, const Eigen::VectorXd& tb, double tlb, double len,
+                        double sigma, Eigen::VectorXd& xo, double& lo) {
+  const double s2 = sigma * sigma, s3 = s2 * sigma;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = (s3 - 2 * s2 + sigma) * len, h01 = -2 * s3 + 3 * s2,
+               h11 = (s3 - s2) * len;
+  xo = h00 * xa + h10 * ta + h01 * xb + h11 * tb;
+  lo = h00 * la + h10 * tla + h01 * lb + h11 * tlb;
+}
+
 /// A located special point with its position τ ∈ (0, 1] on the accepted segment.
 struct Special {
   double tau;
@@ -310,10 +322,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
   auto guess_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb, double tau,
                               Eigen::VectorXd& xo, double& lo) {
     if (seg_ta && seg_tb && seg_len > 0.0) {
-      const double t2 = tau * tau, t3 = t2 * tau;
-      const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + tau, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-      xo = h00 * xa + (h10 * seg_len) * *seg_ta + h01 * xb + (h11 * seg_len) * *seg_tb;
-      lo = h00 * la + h10 * seg_len * seg_tla + h01 * lb + h11 * seg_len * seg_tlb;
+      hermite_on_segment(xa, la, *seg_ta, seg_tla, xb, lb, *seg_tb, seg_tlb, seg_len, tau, xo, lo);
     } else {
       xo = xa + tau * (xb - xa);
       lo = la + tau * (lb - la);
@@ -378,10 +387,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     if (o_.predictor == Predictor::cubic && have_prev && ds_prev > 0.0) {
       // Cubic Hermite through the last two points with their tangents, in arclength,
       // extrapolated by h; the corrector's hyperplane stays normal to the current tangent.
-      const double sg = 1.0 + h / ds_prev, s2 = sg * sg, s3 = s2 * sg;
-      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + sg, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-      xp = h00 * x_prev_pt + (h10 * ds_prev) * tx_prev + h01 * x + (h11 * ds_prev) * tx;
-      lp = h00 * l_prev_pt + h10 * ds_prev * tl_prev + h01 * lambda + h11 * ds_prev * tl;
+      hermite_on_segment(x_prev_pt, l_prev_pt, tx_prev, tl_prev, x, lambda, tx, tl, ds_prev, 1.0 + h / ds_prev, xp,
+                         lp);
     }
     xn = xp;
     double ln = lp;

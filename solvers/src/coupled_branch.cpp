@@ -38,11 +38,6 @@ void CoupledProblem::set_beam(const BeamLoad& load, const SectionProperties* sec
   beam_set_ = true;
 }
 
-void CoupledProblem::beam_residual(const Eigen::VectorXd& u, const BeamLoad& load, Eigen::VectorXd& r) {
-  set_beam(load);
-  beam_.residual(u, r);
-}
-
 Eigen::VectorXd CoupledProblem::pack(const JointState<double>& q, const Eigen::VectorXd& u) const {
   Eigen::VectorXd x(5 + u.size());
   x << q.xi_a, q.psi_a, q.theta_a, q.eps_t, q.eps_r, u;
@@ -55,7 +50,8 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   const auto rp = posture_.static_residual(q, path_.at(lambda));
   for (int i = 0; i < 5; ++i) F[i] = rp[i];
   u_ = x.tail(beam_.unknowns());
-  beam_residual(u_, load_of(posture_.outputs(q), lambda), rb_);
+  set_beam(load_of(posture_.outputs(q), lambda));
+  beam_.residual(u_, rb_);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
   F.tail(beam_.unknowns()) = rb_;
 }

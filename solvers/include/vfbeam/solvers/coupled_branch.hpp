@@ -77,7 +77,6 @@ private:
   void set_beam(const BeamLoad& load, const SectionProperties* section = nullptr);
   BeamLoad beam_load_;     // the load beam_ is set up for
   bool beam_set_ = false;
-  void beam_residual(const Eigen::VectorXd& u, const BeamLoad& load, Eigen::VectorXd& r);
 };
 
 /// One point of a traced branch, with what the sweep reports.

@@ -234,6 +234,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.at = parse_lambda_list("--at", sa.at);
   o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   const CoupledSettings settings = ca.settings();
+  check_output_folder(sa.output);  // before the branch is traced, not after
   int last_pct = -1;
   const SweepResult r = run_sweep(settings, o, [&](double l) {
     const int pct = static_cast<int>(100 * l);
@@ -255,6 +256,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
 
 int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
+  check_output_folder(dir);
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
   write_files(dir, r.files);
   // The summary table on stdout.

@@ -82,6 +82,11 @@ TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", 
   const auto r = run_cli("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", dir);
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("cannot write") != std::string::npos);
+  CHECK(r.err.find("lambda =") == std::string::npos);  // found out before the branch was traced
+  const auto rp = run_cli("paper -o '" + (dir / "file" / "sub").string() + "'", dir);
+  CHECK(rp.exit_code == 3);
+  CHECK(rp.err.find("cannot write") != std::string::npos);
+  CHECK(rp.err.find("maneuver") == std::string::npos);
 }
 
 TEST_CASE("activation-list parser", "[apps]") {

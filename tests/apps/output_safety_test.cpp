@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli_harness.hpp"
+#include "vfbeam/cli/output_file.hpp"
 
 using vfbeam::test::run_cli;
 using vfbeam::test::slurp;
@@ -61,6 +62,18 @@ TEST_CASE("a failed write leaves the previous file and no temporary files", "[ap
   CHECK(slurp(file) == "previous");
   fs::remove(dir / "err");
   CHECK(count_files(dir.path) == 1);
+}
+
+TEST_CASE("check_output_folder accepts writable or creatable folders, creates nothing, rejects the rest", "[apps]") {
+  using vfbeam::cli::check_output_folder;
+  TempDir dir;
+  CHECK_NOTHROW(check_output_folder(dir.path.string()));
+  CHECK_NOTHROW(check_output_folder((dir / "a" / "b" / "c").string()));  // would be created
+  CHECK_FALSE(fs::exists(dir / "a"));
+  CHECK(count_files(dir.path) == 0);  // the probe leaves no file behind
+  std::ofstream(dir / "file") << "x";
+  CHECK_THROWS_WITH(check_output_folder((dir / "file").string()), Catch::Contains("not a writable folder"));
+  CHECK_THROWS_WITH(check_output_folder((dir / "file" / "sub").string()), Catch::Contains("not a writable folder"));
 }
 
 TEST_CASE("an interrupted run leaves no partial file", "[apps]") {

@@ -104,4 +104,23 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+void check_output_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(dir.empty() ? "." : dir), ec);
+  if (ec) throw std::runtime_error(write_error(dir, ec.value()));
+  // The folder itself, or the nearest existing one above it.
+  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+  if (!fs::is_directory(p, ec)) throw std::runtime_error("cannot write '" + dir + "': not a writable folder");
+  const int fd = ::open(p.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+  if (fd >= 0) {
+    ::close(fd);  // never linked: nothing was created
+    return;
+  }
+  const int err = errno;
+  // File systems without O_TMPFILE: the permission bits.
+  if ((err == EOPNOTSUPP || err == EISDIR || err == EINVAL) && ::access(p.c_str(), W_OK | X_OK) == 0) return;
+  throw std::runtime_error("cannot write '" + dir + "': not a writable folder (" + std::strerror(err) + ")");
+}
+
 }  // namespace vfbeam::cli

@@ -10,4 +10,11 @@ namespace vfbeam::cli {
 /// Throws std::runtime_error naming the path when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+/// Fails early, before a long computation, when the folder `dir` could not take the output:
+/// `dir` must be a writable folder, or be missing below a writable folder (where it would be
+/// created). Writability is probed with an unnamed temporary file (O_TMPFILE) that is never
+/// linked, so nothing is created. Throws std::runtime_error naming `dir`, with the same
+/// message the later write would give.
+void check_output_folder(const std::string& dir);
+
 }  // namespace vfbeam::cli

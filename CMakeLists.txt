@@ -22,6 +22,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CHOLMOD REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(solvers)

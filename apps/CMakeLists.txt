@@ -7,6 +7,8 @@ add_library(vfbeam_cli
   lib/src/activation_path.cpp
   lib/src/svg_plot.cpp
   lib/src/sweep_output.cpp
+  lib/src/batch_output.cpp
+  lib/src/input_file.cpp
   lib/src/paper.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)

@@ -3,6 +3,7 @@
 // Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -10,7 +11,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vfbeam/cli/batch_output.hpp"
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/parameter_file.hpp"
@@ -254,6 +257,43 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   return 0;
 }
 
+struct BatchArgs {
+  std::string input, grid, output, threads = "0";
+};
+
+int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
+  if (ba.input.empty() == ba.grid.empty())
+    throw InvalidInput("--input/--grid", "give exactly one of --input FILE.csv and --grid SPEC");
+  const std::vector<Activations> rows = ba.grid.empty()
+                                            ? parse_activation_table(ba.input, read_input_file("--input", ba.input))
+                                            : parse_activation_grid("--grid", ba.grid);
+  BatchOptions o;
+  o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
+  const CoupledSettings settings = ca.settings();
+  if (!ba.output.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(ba.output).parent_path();
+    check_output_folder(folder.empty() ? "." : folder.string());  // before the solves, not after
+  }
+  int last_tenth = 0;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    const int tenth = static_cast<int>(10 * done / total);
+    if (total >= 100 && tenth > last_tenth) {
+      std::fprintf(stderr, "vfbeam batch: %zu of %zu rows\n", done, total);
+      last_tenth = tenth;
+    }
+  };
+  const BatchResult r = solve_batch(settings, rows, o);
+  emit(ba.output, batch_csv(r));
+  const std::size_t failed = r.rows.size() - r.succeeded;
+  if (!ba.output.empty()) emit("", batch_summary_json(r, ba.output).dump(2) + "\n");
+  if (failed > 0) {
+    std::fprintf(stderr, "vfbeam batch: %zu of %zu rows did not converge (see their status column)\n", failed,
+                 r.rows.size());
+    return kExitNotConverged;
+  }
+  return 0;
+}
+
 int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
   check_output_folder(dir);
@@ -321,6 +361,15 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-o,--output", sweep.output, "output folder (default sweep-output)");
   sweep_coupled.add_to(sweep_cmd);
 
+  BatchArgs batch;
+  CoupledArgs batch_coupled;
+  CLI::App* batch_cmd = app.add_subcommand("batch", "Coupled point solves for many muscle combinations (a CSV table or a grid), one CSV row each");
+  batch_cmd->add_option("-i,--input", batch.input, "CSV file with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
+  batch_cmd->add_option("--grid", batch.grid, "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value; omitted muscles are 0)");
+  batch_cmd->add_option("--threads", batch.threads, "worker threads, 0 = one per hardware thread (default 0)");
+  batch_cmd->add_option("-o,--output", batch.output, "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");
+  batch_coupled.add_to(batch_cmd);
+
   std::string paper_dir = "paper-output";
   CoupledArgs paper_coupled;
   CLI::App* paper_cmd = app.add_subcommand("paper", "Reproduce the paper's Section 4: figures, data and summary.md");
@@ -343,6 +392,7 @@ int main(int argc, char** argv) {
     if (*posture_cmd) return run_posture_command(posture);
     if (*shape_cmd) return run_shape_command(shape_activations, shape_coupled, shape_format, shape_output, shape_allow);
     if (*sweep_cmd) return run_sweep_command(sweep, sweep_coupled);
+    if (*batch_cmd) return run_batch_command(batch, batch_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*params_cmd) {
       emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");

@@ -11,9 +11,10 @@ add_library(vfbeam_solvers
   src/posture_fixed_step.cpp
   src/coupled_model.cpp
   src/coupled_branch.cpp
+  src/coupled_batch.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vfbeam_solvers
-  PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen
+  PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen Threads::Threads
   PRIVATE CHOLMOD::CHOLMOD Boost::headers vfbeam_project_options)

@@ -19,26 +19,36 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
+const char* const kMuscles[5] = {"lca", "ia", "pca", "ct", "ta"};
+
+/// Index of a muscle key in kMuscles, or −1.
+int muscle_index(const std::string& key) {
+  for (int i = 0; i < 5; ++i)
+    if (key == kMuscles[i]) return i;
+  return -1;
+}
+
+double& slot(Activations& a, int k) {
+  double* slots[5] = {&a.lca, &a.ia, &a.pca, &a.ct, &a.ta};
+  return *slots[k];
+}
+
 }  // namespace
 
 Activations parse_activation_list(const std::string& option, const std::string& text) {
   if (text.empty()) throw InvalidInput(option, "empty activation list (expected e.g. lca=0.5,ia=0.5,ta=0.2)");
   Activations a;
   bool seen[5] = {false, false, false, false, false};
-  static const char* keys[5] = {"lca", "ia", "pca", "ct", "ta"};
-  double* slots[5] = {&a.lca, &a.ia, &a.pca, &a.ct, &a.ta};
   for (const std::string& item : split(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=value (keys: lca, ia, pca, ct, ta)");
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
-    int k = -1;
-    for (int i = 0; i < 5; ++i)
-      if (key == keys[i]) k = i;
+    const int k = muscle_index(key);
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
     seen[k] = true;
-    *slots[k] = parse_number_in(option + " " + key, value, 0.0, 1.0);
+    slot(a, k) = parse_number_in(option + " " + key, value, 0.0, 1.0);
   }
   return a;
 }
@@ -49,6 +59,112 @@ std::vector<double> parse_lambda_list(const std::string& option, const std::stri
   for (const std::string& item : split(text, ',')) out.push_back(parse_number_in(option, item, 0.0, 1.0));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<Activations> parse_activation_grid(const std::string& option, const std::string& text,
+                                               std::size_t max_rows) {
+  if (text.empty()) throw InvalidInput(option, "empty grid (expected e.g. lca=0:1:11,ia=0:1:11,ta=0.3)");
+  struct Axis {
+    int muscle;
+    std::vector<double> values;
+  };
+  std::vector<Axis> axes;
+  bool seen[5] = {false, false, false, false, false};
+  std::size_t rows = 1;
+  for (const std::string& item : split(text, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw InvalidInput(option, "'" + item + "' is not of the form key=start:end:count or key=value (keys: lca, ia, pca, ct, ta)");
+    const std::string key = item.substr(0, eq);
+    const int k = muscle_index(key);
+    if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
+    if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
+    seen[k] = true;
+    const std::string name = option + " " + key;
+    const std::vector<std::string> range = split(item.substr(eq + 1), ':');
+    Axis axis{k, {}};
+    if (range.size() == 1) {
+      axis.values.push_back(parse_number_in(name, range[0], 0.0, 1.0));
+    } else if (range.size() == 3) {
+      const double start = parse_number_in(name + " start", range[0], 0.0, 1.0);
+      const double end = parse_number_in(name + " end", range[1], 0.0, 1.0);
+      const int count = parse_int_in(name + " count", range[2], 1, 1000000);
+      if (count == 1 && start != end)
+        throw InvalidInput(name + " count", "1", "2 … 1000000 when start and end differ");
+      for (int i = 0; i < count; ++i) {
+        // Both ends exactly as written; the values in between evenly spaced.
+        const double v = i == count - 1 ? end : start + (end - start) * (static_cast<double>(i) / (count - 1));
+        axis.values.push_back(v);
+      }
+    } else {
+      throw InvalidInput(option, "'" + item + "' is not of the form key=start:end:count or key=value");
+    }
+    rows *= axis.values.size();
+    if (rows > max_rows)
+      throw InvalidInput(option, std::to_string(rows) + "+ rows", "at most " + std::to_string(max_rows) + " rows");
+    axes.push_back(std::move(axis));
+  }
+  std::vector<Activations> out;
+  out.reserve(rows);
+  std::vector<std::size_t> index(axes.size(), 0);
+  for (std::size_t r = 0; r < rows; ++r) {
+    Activations a;
+    for (std::size_t d = 0; d < axes.size(); ++d) slot(a, axes[d].muscle) = axes[d].values[index[d]];
+    out.push_back(a);
+    // The last axis varies fastest.
+    for (std::size_t d = axes.size(); d-- > 0;) {
+      if (++index[d] < axes[d].values.size()) break;
+      index[d] = 0;
+    }
+  }
+  return out;
+}
+
+std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv) {
+  std::vector<Activations> out;
+  std::vector<int> columns;  // muscle index per column
+  std::size_t line_no = 0, start = 0;
+  bool header = true;
+  while (start < csv.size()) {
+    std::size_t end = csv.find('\n', start);
+    if (end == std::string::npos) end = csv.size();
+    std::string line = csv.substr(start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank
+    const std::vector<std::string> fields = split(line, ',');
+    const std::string where = source + " line " + std::to_string(line_no);
+    auto trimmed = [](std::string f) {
+      const auto b = f.find_first_not_of(" \t\"");
+      const auto e = f.find_last_not_of(" \t\"");
+      return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
+    };
+    if (header) {
+      bool seen[5] = {false, false, false, false, false};
+      for (const std::string& raw : fields) {
+        std::string name = trimmed(raw);
+        int k = muscle_index(name);
+        if (k < 0 && name.rfind("a_", 0) == 0) k = muscle_index(name.substr(2));
+        if (k < 0)
+          throw InvalidInput(where, "unknown column '" + name + "' (columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
+        if (seen[k]) throw InvalidInput(where, "column '" + name + "' is given twice");
+        seen[k] = true;
+        columns.push_back(k);
+      }
+      header = false;
+      continue;
+    }
+    if (fields.size() != columns.size())
+      throw InvalidInput(where, std::to_string(fields.size()) + " fields", std::to_string(columns.size()) + " (one per header column)");
+    Activations a;
+    for (std::size_t c = 0; c < fields.size(); ++c)
+      slot(a, columns[c]) = parse_number_in(where + " column " + kMuscles[columns[c]], trimmed(fields[c]), 0.0, 1.0);
+    out.push_back(a);
+  }
+  if (header) throw InvalidInput(source, "no header row (expected e.g. lca,ia,pca,ct,ta)");
+  if (out.empty()) throw InvalidInput(source, "no data rows after the header");
   return out;
 }
 

@@ -1,9 +1,9 @@
 #include "vfbeam/cli/parameter_file.hpp"
 
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam::cli {
@@ -100,12 +100,7 @@ ParameterFile parse_parameter_file(const std::string& text) {
 }
 
 ParameterFile load_parameter_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput("--params", "cannot read file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InvalidInput("--params", "error reading file '" + path + "'");
-  return parse_parameter_file(ss.str());
+  return parse_parameter_file(read_input_file("--params", path));
 }
 
 }  // namespace vfbeam::cli

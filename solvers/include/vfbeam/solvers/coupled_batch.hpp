@@ -1,0 +1,54 @@
+#pragma once
+/// \file coupled_batch.hpp
+/// Point solves of the coupled model for many activation vectors (a study over muscle
+/// combinations), spread over threads. Every row is solved cold and independently of the
+/// others, so the result does not depend on the number of threads or on the row order.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vfbeam/core/glottal_pattern.hpp"
+#include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/solver_status.hpp"
+
+namespace vfbeam {
+
+struct BatchOptions {
+  int threads = 0;  ///< worker threads; 0: one per hardware thread
+  /// Called with (rows done, rows in all) after each row, from the worker that finished it,
+  /// one call at a time.
+  std::function<void(std::size_t done, std::size_t total)> progress;
+  void validate() const;  ///< throws InvalidInput naming the field
+};
+
+/// The scalar outcome of one point solve (what a study tabulates; no nodal fields).
+struct BatchRow {
+  Activations activations;
+  SolverStatus status = SolverStatus::max_iterations;  ///< of the coupled solve (the beam's, or the posture's when it failed)
+  SolverStatus posture_status = SolverStatus::max_iterations;
+  std::string message;
+  PostureOutputs posture;        ///< ε̄, θ_G [rad], ξ02 [m], …
+  double mu_c_N_m2 = 0;          ///< composite bending stiffness μ_c [N·m²]
+  double M_ta_N_m = 0, M_muc_N_m = 0, M_r_N_m = 0;  ///< induced moments [N·m]
+  double gap_area_m2 = 0, contact_length_m = 0, max_gap_m = 0, posterior_gap_m = 0;  ///< [m², m, m, m]
+  double max_abs_slope = 0;      ///< max |w'| [-] (small-deflection check)
+  Pattern pattern = Pattern::open;
+  Curvature curvature = Curvature::straight;
+  int beam_iterations = 0;
+};
+
+struct BatchResult {
+  std::vector<BatchRow> rows;    ///< in the order of the input
+  std::size_t succeeded = 0;     ///< rows whose status is a usable solution (succeeded())
+  int threads = 1;               ///< threads used
+  double seconds = 0;            ///< wall-clock time [s]
+};
+
+/// Solves every activation vector (each is validated; an invalid one throws InvalidInput
+/// before any solve starts).
+BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activations>& activations,
+                        const BatchOptions& options = {});
+
+}  // namespace vfbeam

@@ -15,6 +15,7 @@
 using vfbeam::InvalidInput;
 using vfbeam::cli::parse_activation_grid;
 using vfbeam::cli::parse_activation_table;
+using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::slurp;
 using vfbeam::test::TempDir;
@@ -167,13 +168,7 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable
       {"batch --grid lca=0.5 --threads -1", "--threads"},
       {"batch --grid lca=0.5 --elements 0", "--elements"},
   };
-  for (const auto& [args, name] : cases) {
-    INFO(args);
-    const auto r = run_cli(args + " -o '" + out.string() + "'", dir);
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find(name) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  check_rejected(cases, out, dir);
   std::ofstream(dir / "file") << "x";
   const auto r = run_cli("batch --grid lca=0:1:200 -o '" + (dir / "file" / "out.csv").string() + "'", dir);
   CHECK(r.exit_code == 3);

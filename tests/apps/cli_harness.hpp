@@ -1,5 +1,6 @@
 #pragma once
 // Runs the vfbeam executable in a shell and captures exit code, stdout and stderr.
+// Include after catch.hpp.
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace vfbeam::test {
 
@@ -49,6 +52,20 @@ inline CliRun run_cli(const std::string& args, const TempDir& dir) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// Every case (arguments, the parameter its message must name) run with "-o out" must be bad
+/// input: exit code 2, the parameter named on stderr, nothing on stdout and `out` not written.
+inline void check_rejected(const std::vector<std::pair<std::string, std::string>>& cases,
+                           const std::filesystem::path& out, const TempDir& dir) {
+  for (const auto& [args, name] : cases) {
+    INFO(args);
+    const auto r = run_cli(args + " -o '" + out.string() + "'", dir);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(name) != std::string::npos);
+    CHECK(r.out.empty());
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
 }
 
 }  // namespace vfbeam::test

@@ -8,6 +8,7 @@
 
 #include "cli_harness.hpp"
 
+using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::TempDir;
 namespace fs = std::filesystem;
@@ -71,14 +72,7 @@ TEST_CASE("bad input is rejected with the parameter named, exit 2 and no output 
       {base + "--strain 0 --params '" + (dir / "negative.json").string() + "'", "beam.layers.ta.area_m2"},
       {base + "--strain 0 --params '" + (dir / "stiffness.json").string() + "'", "beam.K_col_N_per_m2"},
   };
-  for (const auto& [args, name] : cases) {
-    INFO(args);
-    const auto r = run_cli(args + " -o '" + file.string() + "'", dir);
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find(name) != std::string::npos);
-    CHECK(r.out.empty());
-    CHECK_FALSE(fs::exists(file));
-  }
+  check_rejected(cases, file, dir);
   const auto missing = run_cli("beam --theta-g 0.1 --a-ta 0.2", dir);
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("--strain") != std::string::npos);

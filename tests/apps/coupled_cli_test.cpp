@@ -10,6 +10,7 @@
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
+using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::TempDir;
 namespace fs = std::filesystem;
@@ -70,13 +71,7 @@ TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", 
       {"sweep --start lca=0 --end lca=1 --max-step 0", "--max-step"},
       {"sweep --start '' --end lca=1", "--start"},
   };
-  for (const auto& [args, name] : cases) {
-    INFO(args);
-    const auto r = run_cli(args + " -o '" + out.string() + "'", dir);
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find(name) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  check_rejected(cases, out, dir);
   // An unwritable output folder (a regular file stands in its way).
   std::ofstream(dir / "file") << "x";
   const auto r = run_cli("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", dir);

@@ -7,6 +7,7 @@
 
 #include "cli_harness.hpp"
 
+using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::TempDir;
 namespace fs = std::filesystem;
@@ -51,13 +52,7 @@ TEST_CASE("bad posture input: clear message, exit 2, no output", "[apps]") {
       {"posture --trajectory t.csv", "--trajectory"},
       {"posture --collision-search newton", "--collision-search"},
   };
-  for (const auto& [args, name] : cases) {
-    INFO(args);
-    const auto r = run_cli(args + " -o '" + file.string() + "'", dir);
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find(name) != std::string::npos);
-    CHECK_FALSE(fs::exists(file));
-  }
+  check_rejected(cases, file, dir);
 }
 
 TEST_CASE("beam --theta0 posture uses the rest half-angle of the posture set", "[apps]") {

@@ -252,325 +252,352 @@ struct Special {
   Point point;
 };
 
+Point make_point(const Eigen::VectorXd& x, double lambda, double s, double t_lambda, int its, double r, PointKind k,
+                 std::string label = {}) {
+  Point pt;
+  pt.s = s;
+  pt.lambda = lambda;
+  pt.x = x;
+  pt.tangent_lambda = t_lambda;
+  pt.corrector_iterations = its;
+  pt.residual_norm = r;
+  pt.kind = k;
+  pt.label = std::move(label);
+  return pt;
+}
+
 }  // namespace
 
+/// The state of one run: the current point and tangent, the previous point, the event
+/// detectors armed at the current point, and the accepted step that guesses on it use.
+struct Engine::RunState {
+  RunState(Problem& problem, const Callback& callback) : p(problem), cb(callback) {}
+  Problem& p;
+  const Callback& cb;
+  std::chrono::steady_clock::time_point t_start = std::chrono::steady_clock::now();
+  Result res;
+  Eigen::VectorXd zero;
+  Eigen::VectorXd x, tx;           // the current point and its unit tangent
+  double lambda = 0.0, tl = 0.0, rn = 0.0;
+  double s = 0.0, h = 0.0;         // arclength so far, next step
+  Eigen::VectorXd x_prev_pt, tx_prev;  // the previous point and its tangent
+  double l_prev_pt = 0.0, tl_prev = 0.0, ds_prev = 0.0;  // …, and the last step's length
+  bool have_prev = false;
+  std::vector<int> labels_prev, labels_new;  // label events at the current / the new point
+  std::vector<double> g_prev, g_new;         // continuous events at the current / the new point
+  // The accepted step from (x, λ) with tangent seg_ta to the new point with tangent seg_tb,
+  // of arclength seg_len (unset: guesses on it are linear).
+  const Eigen::VectorXd *seg_ta = nullptr, *seg_tb = nullptr;
+  double seg_tla = 0.0, seg_tlb = 0.0, seg_len = 0.0;
+  std::vector<Special> specials;   // located on the accepted step
+};
+
+Result Engine::finish(RunState& st, Status status, std::string message) const {
+  st.res.status = status;
+  st.res.message = std::move(message);
+  st.res.work = work_;
+  st.res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - st.t_start).count();
+  return std::move(st.res);
+}
+
+bool Engine::emit(RunState& st, Point pt) const {
+  st.res.points.push_back(std::move(pt));
+  return !st.cb || st.cb(st.res.points.back());
+}
+
+Point Engine::label_point(Point pt, std::size_t k, int from, int to) const {
+  pt.label = labels_[k].name + ":" + std::to_string(from) + "->" + std::to_string(to);
+  pt.label_from = from;
+  pt.label_to = to;
+  return pt;
+}
+
+void Engine::guess_on_segment(const RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb,
+                              double lb, double tau, Eigen::VectorXd& xo, double& lo) const {
+  if (st.seg_ta && st.seg_tb && st.seg_len > 0.0) {
+    hermite_on_segment(xa, la, *st.seg_ta, st.seg_tla, xb, lb, *st.seg_tb, st.seg_tlb, st.seg_len, tau, xo, lo);
+  } else {
+    xo = xa + tau * (xb - xa);
+    lo = la + tau * (lb - la);
+  }
+}
+
+bool Engine::point_on_segment(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                              double tau, Eigen::VectorXd& xo, double& lo, double& ro) {
+  const Eigen::VectorXd cx = xb - xa;
+  const double cl = lb - la;
+  const double cn = std::sqrt(wdot(cx, cl, cx, cl));
+  ++work_.event_corrections;
+  guess_on_segment(st, xa, la, xb, lb, tau, xo, lo);
+  const Eigen::VectorXd xp = xo;
+  const double lp = lo;
+  return correct(st.p, xo, lo, cx / cn, cl / cn, xp, lp, false, ro) >= 0;
+}
+
+bool Engine::point_at_lambda(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                             double target, Eigen::VectorXd& xo, double& ro) {
+  ++work_.event_corrections;
+  const double tau = (target - la) / (lb - la);
+  double lo = target;
+  guess_on_segment(st, xa, la, xb, lb, tau, xo, lo);
+  lo = target;
+  return correct(st.p, xo, lo, st.zero, 1.0, xo, target, true, ro) >= 0;
+}
+
+void Engine::move_to(RunState& st, const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm,
+                     bool known) {
+  if (known) {
+    st.labels_prev = st.labels_new;
+    st.g_prev = st.g_new;
+  } else {
+    for (std::size_t k = 0; k < labels_.size(); ++k) st.labels_prev[k] = labels_[k].label(xm, lm);
+    for (std::size_t k = 0; k < continuous_.size(); ++k) st.g_prev[k] = continuous_[k].g(xm, lm);
+  }
+  st.x = xm;
+  st.lambda = lm;
+  st.tx = txm;
+  st.tl = tlm;
+}
+
+Engine::JumpOutcome Engine::try_jump(RunState& st) {
+  const double sgn = st.tl >= 0 ? 1.0 : -1.0;
+  if (!(o_.max_jump > 0 && std::abs(st.tl) > 1e-8)) return JumpOutcome::none;
+  for (double dl = 10 * o_.event_tol; dl <= o_.max_jump * (1 + 1e-12); dl *= 2.0) {
+    double lt = st.lambda + sgn * dl;
+    if (lt > o_.lambda_max || lt < o_.lambda_min) lt = sgn > 0 ? o_.lambda_max : o_.lambda_min;
+    Eigen::VectorXd xj = st.x + ((lt - st.lambda) / st.tl) * st.tx;
+    double lj = lt, rj = 0.0;
+    const int kj = correct(st.p, xj, lj, st.zero, 1.0, xj, lt, true, rj);
+    Eigen::VectorXd txj;
+    double tlj = 0.0;
+    if (kj < 0 || !tangent(st.p, xj, lj, st.tx, st.tl, txj, tlj)) {
+      if (lt == o_.lambda_max || lt == o_.lambda_min) break;
+      continue;
+    }
+    const Eigen::VectorXd dxj = xj - st.x;
+    st.s += std::sqrt(wdot(dxj, lj - st.lambda, dxj, lj - st.lambda));
+    if (!emit(st, make_point(xj, lj, st.s, tlj, kj, rj, PointKind::event, "jump"))) return JumpOutcome::stopped;
+    // Events passed over by the jump are reported at the far side of it.
+    for (std::size_t k = 0; k < continuous_.size(); ++k) {
+      const double gj = continuous_[k].g(xj, lj);
+      if ((gj < 0) != (st.g_prev[k] < 0) && st.g_prev[k] != 0.0)
+        st.res.points.push_back(make_point(xj, lj, st.s, tlj, kj, rj, PointKind::event, continuous_[k].name));
+    }
+    for (std::size_t k = 0; k < labels_.size(); ++k) {
+      const int lj2 = labels_[k].label(xj, lj);
+      if (lj2 != st.labels_prev[k])
+        st.res.points.push_back(
+            label_point(make_point(xj, lj, st.s, tlj, kj, rj, PointKind::event), k, st.labels_prev[k], lj2));
+    }
+    move_to(st, xj, lj, txj, tlj, false);
+    st.have_prev = false;
+    st.h = o_.initial_step;
+    return JumpOutcome::jumped;
+  }
+  return JumpOutcome::none;
+}
+
+bool Engine::locate_specials(RunState& st, const Eigen::VectorXd& xn, double ln, double tln, double rn, double ds,
+                             double seg_end_tau) {
+  const Eigen::VectorXd& x = st.x;
+  const double lambda = st.lambda, tl = st.tl, s = st.s;
+  std::vector<Special>& specials = st.specials;
+  specials.clear();
+  // Requested outputs inside (λ, λ_end].
+  const double l_end = lambda + seg_end_tau * (ln - lambda);
+  for (double target : o_.output_at) {
+    const bool inside = (ln > lambda) ? (target > lambda && target <= l_end) : (target < lambda && target >= l_end);
+    if (!inside) continue;
+    Eigen::VectorXd xo;
+    double ro = 0.0;
+    if (!point_at_lambda(st, x, lambda, xn, ln, target, xo, ro)) continue;
+    const double tau = (target - lambda) / (ln - lambda);
+    specials.push_back({tau, make_point(xo, target, s + tau * ds, tl + tau * (tln - tl), 0, ro, PointKind::requested, "requested")});
+  }
+  // Continuous events.
+  for (std::size_t k = 0; k < continuous_.size(); ++k) {
+    const double g1 = continuous_[k].g(xn, ln);
+    st.g_new[k] = g1;
+    const double g0 = st.g_prev[k];
+    if ((g0 < 0) == (g1 < 0) || g0 == 0.0) continue;
+    double ta = 0, tb = 1, ga = g0, gb = g1;
+    Eigen::VectorXd xo = xn;
+    double lo = ln, ro = 0.0, la = lambda, lb = ln;
+    int side = 0;
+    for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
+      double tau = ta - ga * (tb - ta) / (gb - ga);
+      if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
+      if (!point_on_segment(st, x, lambda, xn, ln, tau, xo, lo, ro)) break;
+      const double gm = continuous_[k].g(xo, lo);
+      if ((gm < 0) == (ga < 0)) { ta = tau; ga = gm; la = lo; if (side == -1) gb *= 0.5; side = -1; }
+      else { tb = tau; gb = gm; lb = lo; if (side == 1) ga *= 0.5; side = 1; }
+    }
+    // Report the point on the far side of the sign change.
+    if (!point_on_segment(st, x, lambda, xn, ln, tb, xo, lo, ro)) { xo = xn; lo = ln; ro = rn; }
+    if (tb <= seg_end_tau)
+      specials.push_back({tb, make_point(xo, lo, s + tb * ds, tl + tb * (tln - tl), 0, ro, PointKind::event, continuous_[k].name)});
+  }
+  // Label events (bisection).
+  for (std::size_t k = 0; k < labels_.size(); ++k) {
+    const int l1 = labels_[k].label(xn, ln);
+    st.labels_new[k] = l1;
+    if (l1 == st.labels_prev[k]) continue;
+    double ta = 0, tb = 1, la = lambda, lb = ln;
+    int lab_b = l1;
+    Eigen::VectorXd xb = xn, xo;
+    double lo = ln, ro = 0.0, rb = rn;
+    for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
+      const double tau = 0.5 * (ta + tb);
+      if (!point_on_segment(st, x, lambda, xn, ln, tau, xo, lo, ro)) break;
+      const int lm = labels_[k].label(xo, lo);
+      if (lm == st.labels_prev[k]) { ta = tau; la = lo; }
+      else { tb = tau; lb = lo; xb = xo; lab_b = lm; rb = ro; }
+    }
+    if (tb <= seg_end_tau)
+      specials.push_back({tb, label_point(make_point(xb, lb, s + tb * ds, tl + tb * (tln - tl), 0, rb, PointKind::event),
+                                          k, st.labels_prev[k], lab_b)});
+  }
+  // Folds: the λ component of the tangent changes sign. Illinois on t_λ(τ) along the
+  // segment; λ varies quadratically there, so the test is on t_λ and on τ.
+  if ((tl > 0) != (tln > 0) && tl != 0.0) {
+    double ta = 0, tb = 1, fa = tl, fb = tln;
+    Eigen::VectorXd xo, txo, xbest = xn;
+    double lo = ln, ro = 0.0, tlo = tln, lbest = ln, rbest = rn, tbest = tln, taubest = 1.0;
+    int side = 0;
+    for (int iter = 0; iter < 100; ++iter) {
+      double tau = ta - fa * (tb - ta) / (fb - fa);
+      if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
+      if (!point_on_segment(st, x, lambda, xn, ln, tau, xo, lo, ro)) break;
+      if (!tangent(st.p, xo, lo, st.tx, tl, txo, tlo)) break;
+      xbest = xo; lbest = lo; rbest = ro; tbest = tlo; taubest = tau;
+      if (std::abs(tlo) <= 1e-10 || tb - ta <= 1e-12) break;
+      if ((tlo > 0) == (fa > 0)) { ta = tau; fa = tlo; if (side == -1) fb *= 0.5; side = -1; }
+      else { tb = tau; fb = tlo; if (side == 1) fa *= 0.5; side = 1; }
+    }
+    specials.push_back({taubest, make_point(xbest, lbest, s + taubest * ds, tbest, 0, rbest, PointKind::fold, "fold")});
+  }
+  std::stable_sort(specials.begin(), specials.end(), [](const Special& a, const Special& b) { return a.tau < b.tau; });
+  for (Special& sp : specials)
+    if (!emit(st, std::move(sp.point))) return false;
+  return true;
+}
+
 Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const Callback& cb) {
-  const auto t_start = std::chrono::steady_clock::now();
+  RunState st(p, cb);
   set_weights(p);
   work_ = WorkCounters{};
   last_factored_ = lin_prepared_ = false;
-  Result res;
-  const int n = p.size();
-  Eigen::VectorXd x = x0;
-  double lambda = lambda0, rn = 0.0;
-  auto finish = [&](Status s, std::string msg) {
-    res.status = s;
-    res.message = std::move(msg);
-    res.work = work_;
-    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    return res;
-  };
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  int it0 = correct(p, x, lambda, zero, 1.0, x, lambda, true, rn);
-  if (it0 < 0) return finish(Status::start_failed, "the start point did not converge");
-  Eigen::VectorXd tx;
-  double tl = 0.0;
-  if (!tangent(p, x, lambda, zero, static_cast<double>(o_.direction), tx, tl))
-    return finish(Status::start_failed, "no tangent at the start point");
+  st.zero = Eigen::VectorXd::Zero(p.size());
+  st.x = x0;
+  st.lambda = lambda0;
+  const int it0 = correct(p, st.x, st.lambda, st.zero, 1.0, st.x, st.lambda, true, st.rn);
+  if (it0 < 0) return finish(st, Status::start_failed, "the start point did not converge");
+  if (!tangent(p, st.x, st.lambda, st.zero, static_cast<double>(o_.direction), st.tx, st.tl))
+    return finish(st, Status::start_failed, "no tangent at the start point");
 
-  auto make_point = [&](const Eigen::VectorXd& xx, double ll, double s, double t_l, int its, double r, PointKind k,
-                        std::string label = {}) {
-    Point pt;
-    pt.s = s;
-    pt.lambda = ll;
-    pt.x = xx;
-    pt.tangent_lambda = t_l;
-    pt.corrector_iterations = its;
-    pt.residual_norm = r;
-    pt.kind = k;
-    pt.label = std::move(label);
-    return pt;
-  };
-  // A point where label event k changes from `from` to `to`.
-  auto label_point = [&](Point pt, std::size_t k, int from, int to) {
-    pt.label = labels_[k].name + ":" + std::to_string(from) + "->" + std::to_string(to);
-    pt.label_from = from;
-    pt.label_to = to;
-    return pt;
-  };
   const bool start_requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
-                                            [&](double l) { return std::abs(l - lambda) <= 1e-14; });
-  res.points.push_back(make_point(x, lambda, 0.0, tl, it0, rn, PointKind::start, start_requested ? "requested" : ""));
-  if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
+                                            [&](double l) { return std::abs(l - st.lambda) <= 1e-14; });
+  if (!emit(st, make_point(st.x, st.lambda, 0.0, st.tl, it0, st.rn, PointKind::start, start_requested ? "requested" : "")))
+    return finish(st, Status::stopped_by_callback, "stopped by the callback");
 
-  std::vector<int> labels_prev(labels_.size());
-  for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(x, lambda);
-  std::vector<double> g_prev(continuous_.size());
-  for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(x, lambda);
+  st.labels_prev.resize(labels_.size());
+  st.labels_new.resize(labels_.size());
+  st.g_prev.resize(continuous_.size());
+  st.g_new.resize(continuous_.size());
+  for (std::size_t k = 0; k < labels_.size(); ++k) st.labels_prev[k] = labels_[k].label(st.x, st.lambda);
+  for (std::size_t k = 0; k < continuous_.size(); ++k) st.g_prev[k] = continuous_[k].g(st.x, st.lambda);
 
-  double h = o_.initial_step, s = 0.0;
-  Eigen::VectorXd x_prev_pt = x, tx_prev;
-  double l_prev_pt = lambda, tl_prev = 0.0, ds_prev = 0.0;  // the previous point, its tangent, the last step
-  bool have_prev = false;
-
-  // A point on the accepted segment at fraction τ: linear interpolation, corrected on the
-  // hyperplane through it orthogonal to the chord (works through folds).
-  // The first guess at fraction τ of the accepted step from (x, λ) to (xn, λn): the cubic
-  // Hermite through both ends with their tangents (error O(h⁴)), set up by the main loop.
-  const Eigen::VectorXd *seg_ta = nullptr, *seg_tb = nullptr;
-  double seg_tla = 0.0, seg_tlb = 0.0, seg_len = 0.0;
-  auto guess_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb, double tau,
-                              Eigen::VectorXd& xo, double& lo) {
-    if (seg_ta && seg_tb && seg_len > 0.0) {
-      hermite_on_segment(xa, la, *seg_ta, seg_tla, xb, lb, *seg_tb, seg_tlb, seg_len, tau, xo, lo);
-    } else {
-      xo = xa + tau * (xb - xa);
-      lo = la + tau * (lb - la);
-    }
-  };
-  auto point_on_segment = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
-                              double tau, Eigen::VectorXd& xo, double& lo, double& ro) {
-    const Eigen::VectorXd cx = xb - xa;
-    const double cl = lb - la;
-    const double cn = std::sqrt(wdot(cx, cl, cx, cl));
-    ++work_.event_corrections;
-    guess_on_segment(xa, la, xb, lb, tau, xo, lo);
-    const Eigen::VectorXd xp = xo;
-    const double lp = lo;
-    return correct(p, xo, lo, cx / cn, cl / cn, xp, lp, false, ro) >= 0;
-  };
-  auto point_at_lambda = [&](const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
-                             double target, Eigen::VectorXd& xo, double& ro) {
-    ++work_.event_corrections;
-    const double tau = (target - la) / (lb - la);
-    double lo = target;
-    guess_on_segment(xa, la, xb, lb, tau, xo, lo);
-    lo = target;
-    return correct(p, xo, lo, zero, 1.0, xo, target, true, ro) >= 0;
-  };
-
-  // Make (xm, lm) the current point with tangent (txm, tlm) and re-arm the event detectors.
-  // (known: the event values at xm were just evaluated and are in labels_new, g_new.)
-  std::vector<int> labels_new(labels_.size());
-  std::vector<double> g_new(continuous_.size());
-  auto move_to = [&](const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm, bool known) {
-    if (known) {
-      labels_prev = labels_new;
-      g_prev = g_new;
-    } else {
-      for (std::size_t k = 0; k < labels_.size(); ++k) labels_prev[k] = labels_[k].label(xm, lm);
-      for (std::size_t k = 0; k < continuous_.size(); ++k) g_prev[k] = continuous_[k].g(xm, lm);
-    }
-    x = xm;
-    lambda = lm;
-    tx = txm;
-    tl = tlm;
-  };
+  st.h = o_.initial_step;
+  st.x_prev_pt = st.x;
+  st.l_prev_pt = st.lambda;
 
   Eigen::VectorXd dirx, xp, xn, txn, dxs;  // per step, allocated once
   while (true) {
-    if (static_cast<int>(res.points.size()) >= o_.max_points) return finish(Status::max_points, "point limit reached");
-    if (s >= o_.max_arclength) return finish(Status::max_arclength, "arclength limit reached");
+    if (static_cast<int>(st.res.points.size()) >= o_.max_points) return finish(st, Status::max_points, "point limit reached");
+    if (st.s >= o_.max_arclength) return finish(st, Status::max_arclength, "arclength limit reached");
     // Predictor.
-    seg_ta = seg_tb = nullptr;  // no accepted segment yet
-    dirx = tx;
-    double dirl = tl;
-    if (o_.predictor == Predictor::secant && have_prev) {
-      dirx = x - x_prev_pt;
-      dirl = lambda - l_prev_pt;
+    st.seg_ta = st.seg_tb = nullptr;  // no accepted segment yet
+    dirx = st.tx;
+    double dirl = st.tl;
+    if (o_.predictor == Predictor::secant && st.have_prev) {
+      dirx = st.x - st.x_prev_pt;
+      dirl = st.lambda - st.l_prev_pt;
       const double nn = std::sqrt(wdot(dirx, dirl, dirx, dirl));
       dirx /= nn;
       dirl /= nn;
     }
-    xp = x + h * dirx;
-    double lp = lambda + h * dirl;
-    if (o_.predictor == Predictor::cubic && have_prev && ds_prev > 0.0) {
+    xp = st.x + st.h * dirx;
+    double lp = st.lambda + st.h * dirl;
+    if (o_.predictor == Predictor::cubic && st.have_prev && st.ds_prev > 0.0) {
       // Cubic Hermite through the last two points with their tangents, in arclength,
       // extrapolated by h; the corrector's hyperplane stays normal to the current tangent.
-      hermite_on_segment(x_prev_pt, l_prev_pt, tx_prev, tl_prev, x, lambda, tx, tl, ds_prev, 1.0 + h / ds_prev, xp,
-                         lp);
+      hermite_on_segment(st.x_prev_pt, st.l_prev_pt, st.tx_prev, st.tl_prev, st.x, st.lambda, st.tx, st.tl, st.ds_prev,
+                         1.0 + st.h / st.ds_prev, xp, lp);
     }
     xn = xp;
-    double ln = lp;
+    double ln = lp, rn = 0.0;
     const int its = correct(p, xn, ln, dirx, dirl, xp, lp, false, rn);
     double tln = 0.0;
-    bool ok = its >= 0 && tangent(p, xn, ln, tx, tl, txn, tln, !(o_.reuse_linearization && its >= 1));
+    bool ok = its >= 0 && tangent(p, xn, ln, st.tx, st.tl, txn, tln, !(o_.reuse_linearization && its >= 1));
     if (ok) {
-      const double cosang = std::clamp(wdot(txn, tln, tx, tl), -1.0, 1.0);
+      const double cosang = std::clamp(wdot(txn, tln, st.tx, st.tl), -1.0, 1.0);
       ok = std::acos(cosang) <= o_.max_tangent_angle_rad;
     }
     if (!ok) {
-      ++res.corrector_failures;
-      h *= 0.5;
-      if (h >= o_.min_step) continue;
+      ++st.res.corrector_failures;
+      st.h *= 0.5;
+      if (st.h >= o_.min_step) continue;
       // Jump over a discontinuity of F: corrections at fixed λ beyond the current point.
-      bool jumped = false;
-      const double sgn = tl >= 0 ? 1.0 : -1.0;
-      if (o_.max_jump > 0 && std::abs(tl) > 1e-8) {
-        for (double dl = 10 * o_.event_tol; dl <= o_.max_jump * (1 + 1e-12); dl *= 2.0) {
-          double lt = lambda + sgn * dl;
-          if (lt > o_.lambda_max || lt < o_.lambda_min) lt = sgn > 0 ? o_.lambda_max : o_.lambda_min;
-          Eigen::VectorXd xj = x + ((lt - lambda) / tl) * tx;
-          double lj = lt, rj = 0.0;
-          const int kj = correct(p, xj, lj, zero, 1.0, xj, lt, true, rj);
-          Eigen::VectorXd txj;
-          double tlj = 0.0;
-          if (kj < 0 || !tangent(p, xj, lj, tx, tl, txj, tlj)) {
-            if (lt == o_.lambda_max || lt == o_.lambda_min) break;
-            continue;
-          }
-          const Eigen::VectorXd dxj = xj - x;
-          s += std::sqrt(wdot(dxj, lj - lambda, dxj, lj - lambda));
-          res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event, "jump"));
-          if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
-          // Events passed over by the jump are reported at the far side of it.
-          for (std::size_t k = 0; k < continuous_.size(); ++k) {
-            const double gj = continuous_[k].g(xj, lj);
-            if ((gj < 0) != (g_prev[k] < 0) && g_prev[k] != 0.0)
-              res.points.push_back(make_point(xj, lj, s, tlj, kj, rj, PointKind::event, continuous_[k].name));
-          }
-          for (std::size_t k = 0; k < labels_.size(); ++k) {
-            const int lj2 = labels_[k].label(xj, lj);
-            if (lj2 != labels_prev[k])
-              res.points.push_back(
-                  label_point(make_point(xj, lj, s, tlj, kj, rj, PointKind::event), k, labels_prev[k], lj2));
-          }
-          move_to(xj, lj, txj, tlj, false);
-          have_prev = false;
-          h = o_.initial_step;
-          jumped = true;
-          break;
-        }
-      }
-      if (!jumped) return finish(Status::step_too_small, "the corrector failed at the smallest step");
-      if (lambda >= o_.lambda_max || lambda <= o_.lambda_min) {
-        res.points.back().kind = PointKind::end;
-        return finish(Status::finished, "reached the end of the parameter interval");
+      const JumpOutcome jump = try_jump(st);
+      if (jump == JumpOutcome::stopped) return finish(st, Status::stopped_by_callback, "stopped by the callback");
+      if (jump == JumpOutcome::none) return finish(st, Status::step_too_small, "the corrector failed at the smallest step");
+      if (st.lambda >= o_.lambda_max || st.lambda <= o_.lambda_min) {
+        st.res.points.back().kind = PointKind::end;
+        return finish(st, Status::finished, "reached the end of the parameter interval");
       }
       continue;
     }
-    dxs = xn - x;
-    const double ds = std::sqrt(wdot(dxs, ln - lambda, dxs, ln - lambda));
-    seg_ta = &tx;
-    seg_tla = tl;
-    seg_tb = &txn;
-    seg_tlb = tln;
-    seg_len = ds;
+    dxs = xn - st.x;
+    const double ds = std::sqrt(wdot(dxs, ln - st.lambda, dxs, ln - st.lambda));
+    st.seg_ta = &st.tx;
+    st.seg_tla = st.tl;
+    st.seg_tb = &txn;
+    st.seg_tlb = tln;
+    st.seg_len = ds;
 
     // Does this step leave the λ interval? Then the segment ends at the bound.
     const bool beyond = ln > o_.lambda_max || ln < o_.lambda_min;
-    double seg_end_tau = 1.0;
+    const double bound = ln > o_.lambda_max ? o_.lambda_max : o_.lambda_min;
+    const double seg_end_tau = beyond ? (bound - st.lambda) / (ln - st.lambda) : 1.0;
+    if (!locate_specials(st, xn, ln, tln, rn, ds, seg_end_tau))
+      return finish(st, Status::stopped_by_callback, "stopped by the callback");
     if (beyond) {
-      const double bound = ln > o_.lambda_max ? o_.lambda_max : o_.lambda_min;
-      seg_end_tau = (bound - lambda) / (ln - lambda);
-    }
-    std::vector<Special> specials;
-    // Requested outputs inside (λ, λ_end].
-    const double l_end = lambda + seg_end_tau * (ln - lambda);
-    for (double target : o_.output_at) {
-      const bool inside = (ln > lambda) ? (target > lambda && target <= l_end) : (target < lambda && target >= l_end);
-      if (!inside) continue;
       Eigen::VectorXd xo;
       double ro = 0.0;
-      if (!point_at_lambda(x, lambda, xn, ln, target, xo, ro)) continue;
-      const double tau = (target - lambda) / (ln - lambda);
-      specials.push_back({tau, make_point(xo, target, s + tau * ds, tl + tau * (tln - tl), 0, ro, PointKind::requested, "requested")});
-    }
-    // Continuous events.
-    for (std::size_t k = 0; k < continuous_.size(); ++k) {
-      const double g1 = continuous_[k].g(xn, ln);
-      g_new[k] = g1;
-      const double g0 = g_prev[k];
-      if ((g0 < 0) == (g1 < 0) || g0 == 0.0) continue;
-      double ta = 0, tb = 1, ga = g0, gb = g1;
-      Eigen::VectorXd xo = xn;
-      double lo = ln, ro = 0.0, la = lambda, lb = ln;
-      int side = 0;
-      for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
-        double tau = ta - ga * (tb - ta) / (gb - ga);
-        if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
-        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
-        const double gm = continuous_[k].g(xo, lo);
-        if ((gm < 0) == (ga < 0)) { ta = tau; ga = gm; la = lo; if (side == -1) gb *= 0.5; side = -1; }
-        else { tb = tau; gb = gm; lb = lo; if (side == 1) ga *= 0.5; side = 1; }
-      }
-      // Report the point on the far side of the sign change.
-      if (!point_on_segment(x, lambda, xn, ln, tb, xo, lo, ro)) { xo = xn; lo = ln; ro = rn; }
-      if (tb <= seg_end_tau)
-        specials.push_back({tb, make_point(xo, lo, s + tb * ds, tl + tb * (tln - tl), 0, ro, PointKind::event, continuous_[k].name)});
-    }
-    // Label events (bisection).
-    for (std::size_t k = 0; k < labels_.size(); ++k) {
-      const int l1 = labels_[k].label(xn, ln);
-      labels_new[k] = l1;
-      if (l1 == labels_prev[k]) continue;
-      double ta = 0, tb = 1, la = lambda, lb = ln;
-      int lab_b = l1;
-      Eigen::VectorXd xb = xn, xo;
-      double lo = ln, ro = 0.0, rb = rn;
-      for (int iter = 0; iter < 200 && std::abs(lb - la) > o_.event_tol; ++iter) {
-        const double tau = 0.5 * (ta + tb);
-        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
-        const int lm = labels_[k].label(xo, lo);
-        if (lm == labels_prev[k]) { ta = tau; la = lo; }
-        else { tb = tau; lb = lo; xb = xo; lab_b = lm; rb = ro; }
-      }
-      if (tb <= seg_end_tau)
-        specials.push_back({tb, label_point(make_point(xb, lb, s + tb * ds, tl + tb * (tln - tl), 0, rb, PointKind::event),
-                                            k, labels_prev[k], lab_b)});
-    }
-    // Folds: the λ component of the tangent changes sign. Illinois on t_λ(τ) along the
-    // segment; λ varies quadratically there, so the test is on t_λ and on τ.
-    if ((tl > 0) != (tln > 0) && tl != 0.0) {
-      double ta = 0, tb = 1, fa = tl, fb = tln;
-      Eigen::VectorXd xo, txo, xbest = xn;
-      double lo = ln, ro = 0.0, tlo = tln, lbest = ln, rbest = rn, tbest = tln, taubest = 1.0;
-      int side = 0;
-      for (int iter = 0; iter < 100; ++iter) {
-        double tau = ta - fa * (tb - ta) / (fb - fa);
-        if (!(tau > ta && tau < tb)) tau = 0.5 * (ta + tb);
-        if (!point_on_segment(x, lambda, xn, ln, tau, xo, lo, ro)) break;
-        if (!tangent(p, xo, lo, tx, tl, txo, tlo)) break;
-        xbest = xo; lbest = lo; rbest = ro; tbest = tlo; taubest = tau;
-        if (std::abs(tlo) <= 1e-10 || tb - ta <= 1e-12) break;
-        if ((tlo > 0) == (fa > 0)) { ta = tau; fa = tlo; if (side == -1) fb *= 0.5; side = -1; }
-        else { tb = tau; fb = tlo; if (side == 1) fa *= 0.5; side = 1; }
-      }
-      specials.push_back({taubest, make_point(xbest, lbest, s + taubest * ds, tbest, 0, rbest, PointKind::fold, "fold")});
-    }
-    std::stable_sort(specials.begin(), specials.end(), [](const Special& a, const Special& b) { return a.tau < b.tau; });
-    for (Special& sp : specials) {
-      res.points.push_back(std::move(sp.point));
-      if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
-    }
-    if (beyond) {
-      const double bound = ln > o_.lambda_max ? o_.lambda_max : o_.lambda_min;
-      Eigen::VectorXd xo;
-      double ro = 0.0;
-      const bool already = !res.points.empty() && std::abs(res.points.back().lambda - bound) <= 1e-14;
+      const bool already = !st.res.points.empty() && std::abs(st.res.points.back().lambda - bound) <= 1e-14;
       if (!already) {
-        if (!point_at_lambda(x, lambda, xn, ln, bound, xo, ro))
-          return finish(Status::step_too_small, "the end point did not converge");
-        res.points.push_back(make_point(xo, bound, s + seg_end_tau * ds, tl, 0, ro, PointKind::end));
+        if (!point_at_lambda(st, st.x, st.lambda, xn, ln, bound, xo, ro))
+          return finish(st, Status::step_too_small, "the end point did not converge");
+        st.res.points.push_back(make_point(xo, bound, st.s + seg_end_tau * ds, st.tl, 0, ro, PointKind::end));
       } else {
-        res.points.back().kind = PointKind::end;
+        st.res.points.back().kind = PointKind::end;
       }
-      if (cb) cb(res.points.back());
-      return finish(Status::finished, "reached the end of the parameter interval");
+      if (cb) cb(st.res.points.back());
+      return finish(st, Status::finished, "reached the end of the parameter interval");
     }
     // Accept the regular point.
-    s += ds;
-    res.points.push_back(make_point(xn, ln, s, tln, its, rn, PointKind::regular));
-    if (cb && !cb(res.points.back())) return finish(Status::stopped_by_callback, "stopped by the callback");
-    x_prev_pt = x;
-    l_prev_pt = lambda;
-    tx_prev = tx;
-    tl_prev = tl;
-    ds_prev = ds;
-    have_prev = true;
-    move_to(xn, ln, txn, tln, true);
-    if (its <= o_.target_corrector_iterations / 2) h = std::min(h * 1.5, o_.max_step);
-    else if (its > o_.target_corrector_iterations) h = std::max(h * 0.6, o_.min_step);
+    st.s += ds;
+    if (!emit(st, make_point(xn, ln, st.s, tln, its, rn, PointKind::regular)))
+      return finish(st, Status::stopped_by_callback, "stopped by the callback");
+    st.x_prev_pt = st.x;
+    st.l_prev_pt = st.lambda;
+    st.tx_prev = st.tx;
+    st.tl_prev = st.tl;
+    st.ds_prev = ds;
+    st.have_prev = true;
+    move_to(st, xn, ln, txn, tln, true);
+    if (its <= o_.target_corrector_iterations / 2) st.h = std::min(st.h * 1.5, o_.max_step);
+    else if (its > o_.target_corrector_iterations) st.h = std::max(st.h * 0.6, o_.min_step);
   }
 }
 

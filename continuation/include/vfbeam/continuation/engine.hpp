@@ -159,6 +159,36 @@ private:
   /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
   int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
               const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm);
+
+  // The steps of run(), on the state of one run (defined in engine.cpp).
+  struct RunState;
+  enum class JumpOutcome { none, jumped, stopped };
+  /// The result with its status, message, counters and time.
+  Result finish(RunState& st, Status status, std::string message) const;
+  /// Record a point and pass it to the callback; false when the callback stops the run.
+  bool emit(RunState& st, Point pt) const;
+  /// A point where label event k changes from `from` to `to`.
+  Point label_point(Point pt, std::size_t k, int from, int to) const;
+  /// The first guess at fraction τ of the accepted step from (xa, λa) to (xb, λb): the cubic
+  /// Hermite through both ends with their tangents (error O(h⁴)), or the chord.
+  void guess_on_segment(const RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb,
+                        double lb, double tau, Eigen::VectorXd& xo, double& lo) const;
+  /// The point at fraction τ of the step, corrected on the hyperplane through the guess
+  /// orthogonal to the chord (works through folds).
+  bool point_on_segment(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                        double tau, Eigen::VectorXd& xo, double& lo, double& ro);
+  /// The point of the step at λ = target, corrected at fixed λ.
+  bool point_at_lambda(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
+                       double target, Eigen::VectorXd& xo, double& ro);
+  /// Make (xm, λm) the current point with tangent (txm, tλm) and re-arm the event detectors
+  /// (known: their values at xm are in labels_new, g_new already).
+  void move_to(RunState& st, const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm, bool known);
+  /// At the smallest step: jump over a discontinuity of F by corrections at fixed λ + δ.
+  JumpOutcome try_jump(RunState& st);
+  /// Requested outputs, events and folds on the accepted step to (xn, λn), located, sorted
+  /// and recorded; false when the callback stops the run.
+  bool locate_specials(RunState& st, const Eigen::VectorXd& xn, double ln, double tln, double rn, double ds,
+                       double seg_end_tau);
 };
 
 }  // namespace vfbeam::continuation

@@ -37,8 +37,8 @@ std::string BeamSolverResult::brief_report() const {
 BeamSolver::BeamSolver(BeamSolverOptions options) : options_(options) { options_.validate(); }
 
 double BeamSolver::scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r) {
-  // Free unknowns alternate slope, w, slope, …: slope rows are moments, w rows forces.
-  // r = (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N): the odd rows but the last are forces.
+  // The force rows are those of HermiteBeam::is_deflection_unknown, the odd rows but the last
+  // (strided sums here; the test checks the two agree).
   const double h = beam.element_size_m();
   const Eigen::Index n = r.size();
   if (n < 2) return r.norm();

@@ -152,8 +152,8 @@ Eigen::VectorXd CoupledProblem::weights() const {
   w.head(5) << 1e3, 1e3, 10.0, 10.0, 10.0;  // 1 mm, 1 mm, 0.1 rad, 0.1, 0.1 count as 1
   const double sn = std::sqrt(static_cast<double>(beam_.elements()));
   for (int i = 0; i < beam_.unknowns(); ++i) {
-    const bool is_w = (i % 2 == 1) && i != beam_.unknowns() - 1;
-    w[5 + i] = is_w ? 1.0 / (1e-3 * sn) : 1.0 / (0.1 * sn);  // the whole fold counts as one unit
+    // The whole fold counts as one unit: 1 mm of deflection, 0.1 of slope.
+    w[5 + i] = beam_.is_deflection_unknown(i) ? 1.0 / (1e-3 * sn) : 1.0 / (0.1 * sn);
   }
   return w;
 }

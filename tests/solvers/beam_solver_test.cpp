@@ -148,13 +148,22 @@ TEST_CASE("scaled residual norm: force rows times h, moment rows as they are", "
     const int n = beam.unknowns();
     Eigen::VectorXd r(n);
     for (int i = 0; i < n; ++i) r[i] = std::cos(0.7 * i + 0.3);
-    // Unknowns (w'_0, w_1, w'_1, …, w'_N): w rows are the odd ones except the last.
+    // The deflection unknowns are exactly the free w_k of the interior nodes.
+    int deflections = 0;
+    for (int k = 0; k <= n_el; ++k) {
+      const int iw = beam.free_index(2 * k), is = beam.free_index(2 * k + 1);
+      CHECK(is >= 0);
+      CHECK_FALSE(beam.is_deflection_unknown(is));
+      if (k == 0 || k == n_el) CHECK(iw == -1);
+      else CHECK(beam.is_deflection_unknown(iw));
+    }
     double s = 0.0;
     for (int i = 0; i < n; ++i) {
-      const bool force = (i % 2 == 1) && i != n - 1;
-      const double v = force ? r[i] * beam.element_size_m() : r[i];
+      deflections += beam.is_deflection_unknown(i) ? 1 : 0;
+      const double v = beam.is_deflection_unknown(i) ? r[i] * beam.element_size_m() : r[i];
       s += v * v;
     }
+    CHECK(deflections == n_el - 1);
     CHECK(BeamSolver::scaled_norm(beam, r) == Approx(std::sqrt(s)).epsilon(1e-14));
   }
 }

@@ -98,8 +98,12 @@ public:
   detail::Cubic deflection_cubic(const std::array<double, 4>& ue) const;
   /// The overlap w_h − x tan θ_G on element e (x = (e + ξ) h), from w_h there.
   detail::Cubic overlap_cubic(const detail::Cubic& w, int e) const;
-  /// Free index of global dof g = 2k + j (−1 when eliminated).
+  /// Free index of global dof g = 2k + j (−1 when eliminated). The free unknowns are
+  /// u = (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N): w_0 = w_N = 0 are eliminated.
   int free_index(int global) const;
+  /// Whether free unknown i is a deflection w_k [m] (its residual row is a force [N]); the
+  /// others are slopes w'_k [-] (moment rows [N·m]).
+  bool is_deflection_unknown(int i) const { return i % 2 == 1 && i != unknowns() - 1; }
   /// Nodal values w_k and w'_k from u.
   double nodal_w(const Eigen::VectorXd& u, int node) const;
   double nodal_slope(const Eigen::VectorXd& u, int node) const;

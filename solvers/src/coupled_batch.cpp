@@ -22,7 +22,6 @@ BatchRow row_of(const Activations& a, const CoupledSolution& s) {
   r.activations = a;
   r.status = s.status;
   r.posture_status = s.posture.status;
-  r.message = s.message;
   r.posture = s.posture.outputs;
   r.mu_c_N_m2 = s.section.mu_c_N_m2;
   r.M_ta_N_m = s.section.M_ta_N_m;

@@ -2,6 +2,7 @@
 # scripts/run-fuzz.sh, which does that in build-fuzz/.
 add_library(vfbeam_fuzz_parsers STATIC
   ${CMAKE_SOURCE_DIR}/apps/lib/src/parameter_file.cpp
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp)
 target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include)

@@ -5,7 +5,6 @@
 /// others, so the result does not depend on the number of threads or on the row order.
 #include <cstddef>
 #include <functional>
-#include <string>
 #include <vector>
 
 #include "vfbeam/core/glottal_pattern.hpp"
@@ -28,7 +27,6 @@ struct BatchRow {
   Activations activations;
   SolverStatus status = SolverStatus::max_iterations;  ///< of the coupled solve (the beam's, or the posture's when it failed)
   SolverStatus posture_status = SolverStatus::max_iterations;
-  std::string message;
   PostureOutputs posture;        ///< ε̄, θ_G [rad], ξ02 [m], …
   double mu_c_N_m2 = 0;          ///< composite bending stiffness μ_c [N·m²]
   double M_ta_N_m = 0, M_muc_N_m = 0, M_r_N_m = 0;  ///< induced moments [N·m]

@@ -21,7 +21,7 @@ std::vector<double> parse_lambda_list(const std::string& option, const std::stri
 /// and end in [0, 1]) or one value; omitted muscles are 0, each muscle at most once. The first
 /// muscle named varies slowest (nested loops in the order written). At most `max_rows` rows.
 std::vector<Activations> parse_activation_grid(const std::string& option, const std::string& text,
-                                               std::size_t max_rows = 10000000);
+                                               std::size_t max_rows = 1000000);
 
 /// A table of activation vectors in CSV: a header row naming columns among lca, ia, pca, ct,
 /// ta (or a_lca, a_ia, a_pca, a_ct, a_ta, as branch.csv writes them), each at most once and in

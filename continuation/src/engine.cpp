@@ -184,7 +184,7 @@ int Engine::correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen:
     if (rnorm <= o_.corrector_tol) return k;
     if (k == o_.max_corrector_iterations) break;
     // Newton cycling (typically across a discontinuity of F): give up early.
-    if (rnorm < best) { best = rnorm; stalled = 0; }
+    if (rnorm < 0.9 * best) { best = rnorm; stalled = 0; }
     else if (++stalled >= o_.max_stalled_iterations) break;
     // Chord Newton: keep the linearisation while it contracts the residual well.
     if (!o_.chord_newton || !have_linearization || rnorm > 0.25 * previous) {

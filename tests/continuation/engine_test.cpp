@@ -238,6 +238,19 @@ TEST_CASE("a cycling corrector gives up after max_stalled_iterations", "[continu
     CHECK(r.status == Status::start_failed);
     CHECK(r.work.residual_evaluations == stalled + 1);  // the first residual, then `stalled` without progress
   }
+  // f(x) = sign(x)|x|^0.51: Newton maps x to −0.96 x, the residual creeps down by 2 % per
+  // iteration (it would take some 1000 to converge); that is no progress either.
+  DenseProblem creep(
+      1, [](const Eigen::VectorXd& x, double) { return v1(std::copysign(std::pow(std::abs(x[0]), 0.51), x[0])); },
+      [](const Eigen::VectorXd& x, double) { return m1(0.51 * std::pow(std::abs(x[0]), -0.49)); },
+      [](const Eigen::VectorXd&, double) { return v1(0.0); });
+  Options o;
+  o.max_corrector_iterations = 40;
+  o.max_stalled_iterations = 3;
+  Engine e(o);
+  const Result r = e.run(creep, v1(0.25), 0.0);
+  CHECK(r.status == Status::start_failed);
+  CHECK(r.work.residual_evaluations == 4);
   Options bad;
   bad.max_stalled_iterations = 0;
   CHECK_THROWS_WITH(Engine(bad), Catch::Contains("max_stalled_iterations"));

@@ -32,7 +32,9 @@ struct Options {
   double max_arclength = 1e9;    ///< stop after this arclength
   int max_corrector_iterations = 12;
   /// The corrector fails once this many iterations in a row have not lowered the residual
-  /// below its best so far (Newton cycling, e.g. at a discontinuity of F).
+  /// to a new minimum, at least 10 % below its best so far (Newton cycling, e.g. at a
+  /// discontinuity of F, whose period-2 cycle can creep down by round-off or by a few per
+  /// cent per cycle; a converging Newton or chord iteration gains far more).
   int max_stalled_iterations = 3;
   int target_corrector_iterations = 4;  ///< grow the step below half of this, shrink above
   double corrector_tol = 1e-9;   ///< Problem::residual_norm at convergence

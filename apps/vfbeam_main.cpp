@@ -271,6 +271,9 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
   const CoupledSettings settings = ca.settings();
   if (!ba.output.empty()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(ba.output, ec))
+      throw std::runtime_error("cannot write '" + ba.output + "': it is a folder (-o names the CSV file)");
     const std::filesystem::path folder = std::filesystem::path(ba.output).parent_path();
     check_output_folder(folder.empty() ? "." : folder.string());  // before the solves, not after
   }

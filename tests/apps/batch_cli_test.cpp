@@ -174,4 +174,8 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("cannot write") != std::string::npos);
   CHECK(r.err.find("rows") == std::string::npos);  // no progress: it failed before solving
+  const auto rd = run_cli("batch --grid lca=0:1:200 -o '" + dir.path.string() + "'", dir);  // a folder
+  CHECK(rd.exit_code == 3);
+  CHECK(rd.err.find("it is a folder") != std::string::npos);
+  CHECK(rd.err.find("rows") == std::string::npos);
 }

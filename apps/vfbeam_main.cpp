@@ -258,8 +258,17 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
 }
 
 struct BatchArgs {
-  std::string input, grid, output, threads = "0";
+  std::string input, grid, output, threads = "0", map;
 };
+
+/// Fails before any computation when `path` cannot be written as a file.
+void check_output_file(const std::string& option, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error("cannot write '" + path + "': it is a folder (" + option + " names a file)");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  check_output_folder(folder.empty() ? "." : folder.string());
+}
 
 int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   if (ba.input.empty() == ba.grid.empty())
@@ -270,13 +279,11 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   BatchOptions o;
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
   const CoupledSettings settings = ca.settings();
-  if (!ba.output.empty()) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(ba.output, ec))
-      throw std::runtime_error("cannot write '" + ba.output + "': it is a folder (-o names the CSV file)");
-    const std::filesystem::path folder = std::filesystem::path(ba.output).parent_path();
-    check_output_folder(folder.empty() ? "." : folder.string());  // before the solves, not after
-  }
+  std::optional<MapAxes> axes;
+  if (!ba.map.empty()) axes = pattern_map_axes("--map", rows);
+  // Before the solves, not after.
+  if (!ba.output.empty()) check_output_file("-o", ba.output);
+  if (!ba.map.empty()) check_output_file("--map", ba.map);
   int last_tenth = 0;
   o.progress = [&](std::size_t done, std::size_t total) {
     const int tenth = static_cast<int>(10 * done / total);
@@ -287,6 +294,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   };
   const BatchResult r = solve_batch(settings, rows, o);
   emit(ba.output, batch_csv(r));
+  if (axes) write_file_atomically(ba.map, pattern_map_svg(r, *axes, settings.set));
   const std::size_t failed = r.rows.size() - r.succeeded;
   if (!ba.output.empty()) emit("", batch_summary_json(r, ba.output).dump(2) + "\n");
   if (failed > 0) {
@@ -371,6 +379,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--grid", batch.grid, "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value; omitted muscles are 0)");
   batch_cmd->add_option("--threads", batch.threads, "worker threads, 0 = one per hardware thread (default 0)");
   batch_cmd->add_option("-o,--output", batch.output, "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");
+  batch_cmd->add_option("--map", batch.map, "with a 2-D grid: write an SVG map of the glottal pattern over its two activations to FILE");
   batch_coupled.add_to(batch_cmd);
 
   std::string paper_dir = "paper-output";

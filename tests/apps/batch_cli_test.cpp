@@ -10,6 +10,8 @@
 
 #include "cli_harness.hpp"
 #include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/batch_output.hpp"
+#include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 using vfbeam::InvalidInput;
@@ -20,6 +22,7 @@ using vfbeam::test::run_cli;
 using vfbeam::test::slurp;
 using vfbeam::test::TempDir;
 namespace fs = std::filesystem;
+using vfbeam::cli::pattern_map_axes;
 
 namespace {
 
@@ -178,4 +181,85 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable
   CHECK(rd.exit_code == 3);
   CHECK(rd.err.find("it is a folder") != std::string::npos);
   CHECK(rd.err.find("rows") == std::string::npos);
+}
+
+namespace {
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("category maps: one cell per grid point, a legend of the categories used, size checks", "[apps][batch]") {
+  vfbeam::cli::CategoryMap m;
+  m.title = "t";
+  m.x = {0, 0.5, 1};
+  m.y = {0, 1};
+  m.cell = {0, 1, 1, -1, 0, 0};
+  m.categories = {"alpha", "beta", "gamma"};
+  const std::string svg = vfbeam::cli::render_svg(m);
+  CHECK(count(svg, "class=\"cell\"") == 6);
+  CHECK(count(svg, "fill=\"#ffffff\" shape-rendering") == 1);  // the −1 cell is blank
+  CHECK(svg.find(">alpha<") != std::string::npos);
+  CHECK(svg.find(">beta<") != std::string::npos);
+  CHECK(svg.find(">gamma<") == std::string::npos);  // not used, not in the legend
+  CHECK(svg.find(">not converged<") != std::string::npos);
+  m.cell.pop_back();
+  CHECK_THROWS_AS(vfbeam::cli::render_svg(m), std::invalid_argument);
+  m.cell.push_back(7);
+  CHECK_THROWS_AS(vfbeam::cli::render_svg(m), std::invalid_argument);  // no name for category 7
+  m.cell.back() = 0;
+  m.x = {0, 1, 0.5};
+  CHECK_THROWS_AS(vfbeam::cli::render_svg(m), std::invalid_argument);
+}
+
+TEST_CASE("pattern map axes: two varying activations on a full grid; co-varying muscles share an axis", "[apps][batch]") {
+  const auto axes = pattern_map_axes("--map", parse_activation_grid("--grid", "lca=0:1:3,ct=0.2,ta=0:0.5:2"));
+  CHECK(axes.y_muscles == std::vector<int>{0});  // lca
+  CHECK(axes.x_muscles == std::vector<int>{4});  // ta
+  CHECK(axes.y == std::vector<double>{0, 0.5, 1});
+  CHECK(axes.x == std::vector<double>{0, 0.5});
+  CHECK(axes.fixed_muscles == std::vector<int>{1, 2, 3});
+  // a_lca = a_ia in a table: one axis.
+  const auto t = parse_activation_table("t.csv", "lca,ia,ta\n0,0,0\n0,0,1\n0.5,0.5,0\n0.5,0.5,1\n");
+  const auto ta = pattern_map_axes("--map", t);
+  CHECK(ta.y_muscles == std::vector<int>{0, 1});
+  CHECK(ta.x_muscles == std::vector<int>{4});
+  for (const char* bad : {"lca,ta\n0,0\n0,1\n0.5,0\n", "lca,ta\n0,0\n0,1\n0.5,0\n0.5,1\n0.5,1\n", "lca\n0\n1\n",
+                          "lca,ia,ta\n0,0,0\n1,0.5,1\n0,1,0.5\n"}) {
+    INFO(bad);
+    CHECK_THROWS_WITH(pattern_map_axes("--map", parse_activation_table("t.csv", bad)), Catch::Contains("--map"));
+  }
+}
+
+TEST_CASE("vfbeam batch --map writes the pattern map of a 2-D grid; other batches are refused before solving", "[apps][batch]") {
+  TempDir dir;
+  const auto map = dir / "map.svg", csv = dir / "map.csv";
+  const auto r = run_cli("batch --grid lca=0:1:5,ta=0:1:4 --map '" + map.string() + "' -o '" + csv.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  const std::string svg = slurp(map);
+  CHECK(count(svg, "class=\"cell\"") == 20);
+  CHECK(svg.find(">a_ta<") != std::string::npos);
+  CHECK(svg.find(">a_lca<") != std::string::npos);
+  // Each cell's colour is its row's pattern: as many cells of a colour as rows with that pattern.
+  const auto rows = read_csv(slurp(csv));
+  const std::size_t pc = column(rows[0], "pattern");
+  const std::vector<std::pair<std::string, std::string>> colours{{"complete", "#1f77b4"}, {"hourglass", "#ff7f0e"},
+                                                                 {"bowed", "#2ca02c"}, {"posterior-opening", "#d62728"},
+                                                                 {"open", "#9467bd"}};
+  for (const auto& [pattern, colour] : colours) {
+    std::size_t n = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) n += rows[i][pc] == pattern ? 1 : 0;
+    INFO(pattern);
+    CHECK(count(svg, "fill=\"" + colour + "\" shape-rendering") == n);
+  }
+  for (const std::string args : {"batch --grid lca=0:1:5 --map", "batch --grid lca=0:1:3,ia=0:1:3,ta=0:1:3 --map"}) {
+    INFO(args);
+    const auto bad = run_cli(args + " '" + (dir / "m2.svg").string() + "' -o '" + (dir / "m2.csv").string() + "'", dir);
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("--map") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "m2.svg"));
+    CHECK_FALSE(fs::exists(dir / "m2.csv"));
+  }
 }

@@ -1,6 +1,12 @@
 #include "vfbeam/cli/batch_output.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/svg_plot.hpp"
+#include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam::cli {
 
@@ -57,6 +63,102 @@ nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file)
   j["statuses"] = statuses;
   if (!file.empty()) j["file"] = file;
   return j;
+}
+
+namespace {
+
+const char* const kMuscleNames[5] = {"lca", "ia", "pca", "ct", "ta"};
+
+double muscle_value(const Activations& a, int k) {
+  const double v[5] = {a.lca, a.ia, a.pca, a.ct, a.ta};
+  return v[k];
+}
+
+std::vector<double> distinct_sorted(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+std::string axis_label(const std::vector<int>& muscles) {
+  std::string s;
+  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(kMuscleNames[k]);
+  return s;
+}
+
+}  // namespace
+
+MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows) {
+  // Group the varying muscles by their column of values.
+  std::vector<std::vector<int>> groups;
+  MapAxes axes;
+  for (int k = 0; k < 5; ++k) {
+    bool varies = false;
+    for (const Activations& a : rows) varies = varies || muscle_value(a, k) != muscle_value(rows.front(), k);
+    if (!varies) {
+      axes.fixed_muscles.push_back(k);
+      continue;
+    }
+    bool placed = false;
+    for (auto& g : groups) {
+      bool same = true;
+      for (const Activations& a : rows) same = same && muscle_value(a, k) == muscle_value(a, g.front());
+      if (same) {
+        g.push_back(k);
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) groups.push_back({k});
+  }
+  if (groups.size() != 2)
+    throw InvalidInput(option, std::to_string(groups.size()) + " varying activations",
+                       "2 (a map needs a 2-D grid, e.g. --grid lca=0:1:11,ta=0:1:11)");
+  axes.y_muscles = groups[0];
+  axes.x_muscles = groups[1];
+  std::vector<double> xs, ys;
+  for (const Activations& a : rows) {
+    xs.push_back(muscle_value(a, axes.x_muscles.front()));
+    ys.push_back(muscle_value(a, axes.y_muscles.front()));
+  }
+  axes.x = distinct_sorted(xs);
+  axes.y = distinct_sorted(ys);
+  std::map<std::pair<double, double>, int> seen;
+  for (std::size_t i = 0; i < rows.size(); ++i) ++seen[{xs[i], ys[i]}];
+  const bool full = seen.size() == axes.x.size() * axes.y.size() && seen.size() == rows.size();
+  if (!full)
+    throw InvalidInput(option, std::to_string(rows.size()) + " rows",
+                       "every combination of the " + std::to_string(axes.x.size()) + " values of " +
+                           axis_label(axes.x_muscles) + " and the " + std::to_string(axes.y.size()) + " values of " +
+                           axis_label(axes.y_muscles) + " exactly once");
+  return axes;
+}
+
+std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set) {
+  CategoryMap m;
+  m.x = axes.x;
+  m.y = axes.y;
+  m.xlabel = axis_label(axes.x_muscles);
+  m.ylabel = axis_label(axes.y_muscles);
+  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
+    m.categories.push_back(to_string(p));
+  m.cell.assign(m.x.size() * m.y.size(), -1);
+  for (const BatchRow& row : r.rows) {
+    const double xv = muscle_value(row.activations, axes.x_muscles.front());
+    const double yv = muscle_value(row.activations, axes.y_muscles.front());
+    const auto i = static_cast<std::size_t>(std::lower_bound(m.x.begin(), m.x.end(), xv) - m.x.begin());
+    const auto j = static_cast<std::size_t>(std::lower_bound(m.y.begin(), m.y.end(), yv) - m.y.begin());
+    if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.pattern);
+  }
+  m.title = "Glottal pattern (" + set;
+  for (int k : axes.fixed_muscles)
+  {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", muscle_value(r.rows.front().activations, k));
+    m.title += ", a_" + std::string(kMuscleNames[k]) + " = " + value;
+  }
+  m.title += ")";
+  return render_svg(m);
 }
 
 }  // namespace vfbeam::cli

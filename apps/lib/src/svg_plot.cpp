@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace vfbeam::cli {
 namespace {
@@ -41,6 +42,43 @@ double nice_step(double range, int target) {
   return 10 * mag;
 }
 
+/// Title, ticks (with grid lines when asked), the zero line, the frame and the axis labels of a
+/// plot area [L, L + W] × [T, T + H] showing [x0, x1] × [y0, y1].
+void draw_axes(std::string& svg, const std::string& title, const std::string& xlabel, const std::string& ylabel,
+               double x0, double x1, double y0, double y1, double L, double T, double W, double H, double height_px,
+               bool grid_lines) {
+  auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * W; };
+  auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
+  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escape(title) + "</text>\n";
+  const double sx = nice_step(x1 - x0, 6), sy = nice_step(y1 - y0, 6);
+  for (double v = std::ceil(x0 / sx) * sx; v <= x1 + 1e-12 * sx; v += sx) {
+    if (grid_lines)
+      svg += "<line x1=\"" + num(X(v)) + "\" y1=\"" + num(T) + "\" x2=\"" + num(X(v)) + "\" y2=\"" + num(T + H) +
+             "\" stroke=\"#e6e6e6\"/>\n";
+    svg += "<text x=\"" + num(X(v)) + "\" y=\"" + num(T + H + 16) + "\" text-anchor=\"middle\">" + label_num(v, sx) + "</text>\n";
+  }
+  for (double v = std::ceil(y0 / sy) * sy; v <= y1 + 1e-12 * sy; v += sy) {
+    if (grid_lines)
+      svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(v)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(v)) +
+             "\" stroke=\"#e6e6e6\"/>\n";
+    svg += "<text x=\"" + num(L - 6) + "\" y=\"" + num(Y(v) + 4) + "\" text-anchor=\"end\">" + label_num(v, sy) + "</text>\n";
+  }
+  if (grid_lines && y0 < 0 && y1 > 0)
+    svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(0)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(0)) +
+           "\" stroke=\"#999\" stroke-width=\"0.8\"/>\n";
+  svg += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W) + "\" height=\"" + num(H) +
+         "\" fill=\"none\" stroke=\"black\"/>\n";
+  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"" + num(height_px - 18) + "\" text-anchor=\"middle\">" + escape(xlabel) + "</text>\n";
+  svg += "<text x=\"18\" y=\"" + num(T + H / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " + num(T + H / 2) +
+         ")\">" + escape(ylabel) + "</text>\n";
+}
+
+std::string svg_header(double width_px, double height_px) {
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width_px) + "\" height=\"" + num(height_px) +
+         "\" viewBox=\"0 0 " + num(width_px) + " " + num(height_px) + "\" font-family=\"sans-serif\" font-size=\"12\">\n" +
+         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+}
+
 }  // namespace
 
 const char* palette(int i) {
@@ -74,31 +112,8 @@ std::string render_svg(const Plot& p) {
   auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * W; };
   auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
 
-  std::string svg;
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(p.width_px) + "\" height=\"" + num(p.height_px) +
-         "\" viewBox=\"0 0 " + num(p.width_px) + " " + num(p.height_px) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escape(p.title) + "</text>\n";
-  // Grid and ticks.
-  const double sx = nice_step(x1 - x0, 6), sy = nice_step(y1 - y0, 6);
-  for (double v = std::ceil(x0 / sx) * sx; v <= x1 + 1e-12 * sx; v += sx) {
-    svg += "<line x1=\"" + num(X(v)) + "\" y1=\"" + num(T) + "\" x2=\"" + num(X(v)) + "\" y2=\"" + num(T + H) +
-           "\" stroke=\"#e6e6e6\"/>\n";
-    svg += "<text x=\"" + num(X(v)) + "\" y=\"" + num(T + H + 16) + "\" text-anchor=\"middle\">" + label_num(v, sx) + "</text>\n";
-  }
-  for (double v = std::ceil(y0 / sy) * sy; v <= y1 + 1e-12 * sy; v += sy) {
-    svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(v)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(v)) +
-           "\" stroke=\"#e6e6e6\"/>\n";
-    svg += "<text x=\"" + num(L - 6) + "\" y=\"" + num(Y(v) + 4) + "\" text-anchor=\"end\">" + label_num(v, sy) + "</text>\n";
-  }
-  if (y0 < 0 && y1 > 0)
-    svg += "<line x1=\"" + num(L) + "\" y1=\"" + num(Y(0)) + "\" x2=\"" + num(L + W) + "\" y2=\"" + num(Y(0)) +
-           "\" stroke=\"#999\" stroke-width=\"0.8\"/>\n";
-  svg += "<rect x=\"" + num(L) + "\" y=\"" + num(T) + "\" width=\"" + num(W) + "\" height=\"" + num(H) +
-         "\" fill=\"none\" stroke=\"black\"/>\n";
-  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"" + num(p.height_px - 18) + "\" text-anchor=\"middle\">" + escape(p.xlabel) + "</text>\n";
-  svg += "<text x=\"18\" y=\"" + num(T + H / 2) + "\" text-anchor=\"middle\" transform=\"rotate(-90 18 " + num(T + H / 2) +
-         ")\">" + escape(p.ylabel) + "</text>\n";
+  std::string svg = svg_header(p.width_px, p.height_px);
+  draw_axes(svg, p.title, p.xlabel, p.ylabel, x0, x1, y0, y1, L, T, W, H, p.height_px, true);
   // Series.
   int legend_row = 0;
   for (const auto& s : p.series) {
@@ -120,6 +135,64 @@ std::string render_svg(const Plot& p) {
       svg += "<text x=\"" + num(L + W + 42) + "\" y=\"" + num(ly + 4) + "\">" + escape(s.name) + "</text>\n";
     }
   }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string render_svg(const CategoryMap& m) {
+  const std::size_t nx = m.x.size(), ny = m.y.size();
+  if (nx < 2 || ny < 2 || m.cell.size() != nx * ny)
+    throw std::invalid_argument("CategoryMap: need at least 2 × 2 cell centres and one category per cell");
+  for (std::size_t i = 1; i < nx; ++i)
+    if (!(m.x[i] > m.x[i - 1])) throw std::invalid_argument("CategoryMap: x must increase");
+  for (std::size_t j = 1; j < ny; ++j)
+    if (!(m.y[j] > m.y[j - 1])) throw std::invalid_argument("CategoryMap: y must increase");
+  // Cell edges halfway between centres; the outer cells as wide as their neighbours' halves.
+  auto edges = [](const std::vector<double>& c) {
+    std::vector<double> e(c.size() + 1);
+    for (std::size_t i = 1; i < c.size(); ++i) e[i] = 0.5 * (c[i - 1] + c[i]);
+    e.front() = c.front() - (e[1] - c.front());
+    e.back() = c.back() + (c.back() - e[c.size() - 1]);
+    return e;
+  };
+  const std::vector<double> ex = edges(m.x), ey = edges(m.y);
+  const double x0 = ex.front(), x1 = ex.back(), y0 = ey.front(), y1 = ey.back();
+  bool any_none = false;
+  std::vector<bool> used(m.categories.size(), false);
+  for (int c : m.cell) {
+    if (c < 0) any_none = true;
+    else if (static_cast<std::size_t>(c) < used.size()) used[static_cast<std::size_t>(c)] = true;
+    else throw std::invalid_argument("CategoryMap: a cell's category has no name");
+  }
+  std::size_t longest = any_none ? m.none_name.size() : 0;
+  for (const auto& n : m.categories) longest = std::max(longest, n.size());
+  const double L = 80, R = 60 + 7.0 * static_cast<double>(longest), T = 40, B = 60;
+  const double W = m.width_px - L - R, H = m.height_px - T - B;
+  auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * W; };
+  auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
+
+  std::string svg = svg_header(m.width_px, m.height_px);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const int c = m.cell[j * nx + i];
+      const std::string fill = c < 0 ? std::string("#ffffff") : std::string(palette(c));
+      // A hair wider than the cell and with crisp edges, so that no seams show between neighbours.
+      svg += "<rect class=\"cell\" x=\"" + num(X(ex[i])) + "\" y=\"" + num(Y(ey[j + 1])) + "\" width=\"" +
+             num(X(ex[i + 1]) - X(ex[i]) + 0.3) + "\" height=\"" + num(Y(ey[j]) - Y(ey[j + 1]) + 0.3) + "\" fill=\"" + fill +
+             "\" shape-rendering=\"crispEdges\"" +
+             (c < 0 ? std::string(" stroke=\"#bbbbbb\" stroke-width=\"0.5\"") : std::string()) + "/>\n";
+    }
+  draw_axes(svg, m.title, m.xlabel, m.ylabel, x0, x1, y0, y1, L, T, W, H, m.height_px, false);
+  int legend_row = 0;
+  auto legend = [&](const std::string& name, const std::string& fill) {
+    const double ly = T + 12 + 18 * legend_row++;
+    svg += "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 6) + "\" width=\"24\" height=\"12\" fill=\"" + fill +
+           "\" stroke=\"#888888\" stroke-width=\"0.5\"/>\n";
+    svg += "<text x=\"" + num(L + W + 42) + "\" y=\"" + num(ly + 4) + "\">" + escape(name) + "</text>\n";
+  };
+  for (std::size_t k = 0; k < m.categories.size(); ++k)
+    if (used[k]) legend(m.categories[k], palette(static_cast<int>(k)));
+  if (any_none) legend(m.none_name, "#ffffff");
   svg += "</svg>\n";
   return svg;
 }

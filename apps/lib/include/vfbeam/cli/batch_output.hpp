@@ -1,7 +1,9 @@
 #pragma once
 /// \file batch_output.hpp
-/// The batch command's output: one CSV row per activation vector and a JSON summary.
+/// The batch command's output: one CSV row per activation vector, a JSON summary, and a map of
+/// the glottal pattern when the batch is a 2-D grid.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,5 +21,21 @@ std::string batch_csv(const BatchResult& r);
 /// rows, succeeded, not_converged, threads, seconds, patterns (count per pattern among the
 /// usable rows), statuses (count per status), file (when written to one).
 nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file);
+
+/// The two axes of a batch laid out as a full 2-D grid: every combination of an x value and a
+/// y value exactly once, every other activation fixed. Muscles whose values are equal in every
+/// row share an axis (e.g. a_lca = a_ia).
+struct MapAxes {
+  std::vector<int> x_muscles, y_muscles;  ///< indices into (lca, ia, pca, ct, ta)
+  std::vector<double> x, y;               ///< the distinct values, increasing
+  std::vector<int> fixed_muscles;         ///< the others, constant over the batch
+};
+/// Throws InvalidInput(option, …) when the rows are not such a grid (y: the axis of the
+/// earlier muscle in the order lca, ia, pca, ct, ta).
+MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows);
+
+/// SVG map of the glottal pattern of every row over the two axes (rows that did not converge
+/// are blank cells).
+std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set);
 
 }  // namespace vfbeam::cli

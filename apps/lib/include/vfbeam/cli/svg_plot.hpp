@@ -1,6 +1,7 @@
 #pragma once
 /// \file svg_plot.hpp
-/// A small, dependency-free SVG line plot: axes with ticks, labelled series, a legend.
+/// Small, dependency-free SVG plots: a line plot (axes with ticks, labelled series, a legend)
+/// and a map of categories on a 2-D grid.
 #include <string>
 #include <vector>
 
@@ -23,6 +24,20 @@ struct Plot {
 
 /// Deterministic SVG text of the plot.
 std::string render_svg(const Plot& plot);
+
+/// Categories on a regular 2-D grid (e.g. the glottal pattern over two activations): one
+/// coloured cell per grid point, with a legend.
+struct CategoryMap {
+  std::string title, xlabel, ylabel;
+  std::vector<double> x, y;             ///< cell centres along each axis, strictly increasing (≥ 2 each)
+  std::vector<int> cell;                ///< category of the cell at (x[i], y[j]) in cell[j·x.size() + i]; −1: none
+  std::vector<std::string> categories;  ///< legend names; category k has palette(k)
+  std::string none_name = "not converged";  ///< legend name of −1 cells (shown when any is present)
+  double width_px = 640, height_px = 480;
+};
+
+/// Deterministic SVG text of the map. Throws std::invalid_argument if the sizes do not match.
+std::string render_svg(const CategoryMap& map);
 
 /// A colour from a fixed palette.
 const char* palette(int i);

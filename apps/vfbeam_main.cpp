@@ -274,7 +274,8 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   if (ba.input.empty() == ba.grid.empty())
     throw InvalidInput("--input/--grid", "give exactly one of --input FILE.csv and --grid SPEC");
   const std::vector<Activations> rows = ba.grid.empty()
-                                            ? parse_activation_table(ba.input, read_input_file("--input", ba.input))
+                                            ? parse_activation_table(ba.input == "-" ? "stdin" : ba.input,
+                                                                     read_input_file("--input", ba.input))
                                             : parse_activation_grid("--grid", ba.grid);
   BatchOptions o;
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
@@ -375,7 +376,7 @@ int main(int argc, char** argv) {
   BatchArgs batch;
   CoupledArgs batch_coupled;
   CLI::App* batch_cmd = app.add_subcommand("batch", "Coupled point solves for many muscle combinations (a CSV table or a grid), one CSV row each");
-  batch_cmd->add_option("-i,--input", batch.input, "CSV file with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
+  batch_cmd->add_option("-i,--input", batch.input, "CSV file (- for standard input) with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
   batch_cmd->add_option("--grid", batch.grid, "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value; omitted muscles are 0)");
   batch_cmd->add_option("--threads", batch.threads, "worker threads, 0 = one per hardware thread (default 0)");
   batch_cmd->add_option("-o,--output", batch.output, "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");

@@ -155,6 +155,20 @@ TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam sha
   REQUIRE(tcsv.size() == 2);
   CHECK(tcsv[1][column(h, "strain")] == row[column(h, "strain")]);
   CHECK(tcsv[1][column(h, "gap_area")] == row[column(h, "gap_area")]);
+  // The same table from standard input; its errors name it.
+  auto from_stdin = [&](const fs::path& input) {
+    std::string cmd = "'";
+    cmd += VFBEAM_EXECUTABLE;
+    cmd += "' batch --input - < '" + input.string() + "' > '" + (dir / "stdin.out").string() + "' 2> '" +
+           (dir / "stdin.err").string() + "'";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  REQUIRE(from_stdin(dir / "in.csv") == 0);
+  CHECK(slurp(dir / "stdin.out") == t.out);
+  std::ofstream(dir / "bad_in.csv") << "ta\n2\n";
+  CHECK(from_stdin(dir / "bad_in.csv") == 2);
+  CHECK(slurp(dir / "stdin.err").find("stdin line 2 column ta") != std::string::npos);
 }
 
 TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable file is exit 3 before solving", "[apps][batch]") {

@@ -5,7 +5,8 @@
 
 namespace vfbeam::cli {
 
-/// The file's bytes. Throws InvalidInput(option, "cannot read file '…'") when it cannot be read.
+/// The file's bytes ("-": standard input). Throws InvalidInput(option, "cannot read file '…'")
+/// when it cannot be read.
 std::string read_input_file(const std::string& option, const std::string& path);
 
 }  // namespace vfbeam::cli

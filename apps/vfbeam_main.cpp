@@ -228,6 +228,7 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
 
 struct SweepArgs {
   std::string start, end, at, max_step = "0.05", output = "sweep-output";
+  bool figures = false;
 };
 
 int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
@@ -251,7 +252,12 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
                  continuation::to_string(r.status), r.message.c_str());
     return kExitNotConverged;
   }
-  const auto files = sweep_files(o, r);
+  auto files = sweep_files(o, r);
+  if (sa.figures) {
+    const Maneuver m = sweep_maneuver(o);
+    files["shapes.svg"] = shapes_svg(m, r);
+    files["moments.svg"] = moments_svg(m, r);
+  }
   write_files(sa.output, files);
   emit("", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
   return 0;
@@ -371,6 +377,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--at", sweep.at, "lambda values in [0, 1] with an exact point and a profile file, e.g. 0,0.5,1");
   sweep_cmd->add_option("--max-step", sweep.max_step, "largest arclength step (default 0.05)");
   sweep_cmd->add_option("-o,--output", sweep.output, "output folder (default sweep-output)");
+  sweep_cmd->add_flag("--figures", sweep.figures, "also write shapes.svg (glottal shapes at the --at values, or at lambda = 0 and 1) and moments.svg (induced moments along lambda)");
   sweep_coupled.add_to(sweep_cmd);
 
   BatchArgs batch;

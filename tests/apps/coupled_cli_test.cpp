@@ -55,6 +55,31 @@ TEST_CASE("vfbeam sweep writes branch.csv, events.csv and the requested profiles
     INFO(f);
     CHECK(vfbeam::test::slurp(out / f).rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
   }
+  CHECK_FALSE(fs::exists(out / "shapes.svg"));  // figures only when asked
+}
+
+TEST_CASE("vfbeam sweep --figures adds the shapes at the requested lambda and the moments along the branch", "[apps]") {
+  TempDir dir;
+  const auto out = dir / "run";
+  const auto r = run_cli("sweep --start lca=0.6,ia=0.6 --end lca=0.6,ia=0.6,ta=0.2 --at 0,0.5,1 --figures -o '" +
+                             out.string() + "'",
+                         dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto files = j["files"].get<std::vector<std::string>>();
+  CHECK(std::count(files.begin(), files.end(), "shapes.svg") == 1);
+  CHECK(std::count(files.begin(), files.end(), "moments.svg") == 1);
+  const std::string shapes = vfbeam::test::slurp(out / "shapes.svg");
+  CHECK(shapes.rfind("<svg", 0) == 0);
+  // One legend entry per requested lambda, with the pattern reported for it.
+  for (const auto& q : j["requested"]) {
+    const std::string entry = "lambda = " + std::string(q["lambda"].get<double>() == 0.5 ? "0.5" : q["lambda"].get<double>() == 0 ? "0" : "1") +
+                              " (" + q["pattern"].get<std::string>() + ")";
+    INFO(entry);
+    CHECK(shapes.find(entry) != std::string::npos);
+  }
+  const std::string moments = vfbeam::test::slurp(out / "moments.svg");
+  for (const char* s : {">M_ta<", ">M_muc<", ">M_r<", ">lambda<"}) CHECK(moments.find(s) != std::string::npos);
 }
 
 TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", "[apps]") {

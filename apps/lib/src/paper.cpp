@@ -40,6 +40,8 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+}  // namespace
+
 std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
   Plot plot;
   plot.title = m.title;
@@ -86,7 +88,20 @@ std::string moments_svg(const Maneuver& m, const SweepResult& r) {
   return render_svg(plot);
 }
 
-}  // namespace
+Maneuver sweep_maneuver(const SweepOptions& o) {
+  auto act = [](const Activations& a) {
+    char b[160];
+    std::snprintf(b, sizeof b, "(%g, %g, %g, %g, %g)", a.lca, a.ia, a.pca, a.ct, a.ta);
+    return std::string(b);
+  };
+  Maneuver m;
+  m.id = "sweep";
+  m.title = "(a_lca, a_ia, a_pca, a_ct, a_ta) from " + act(o.path.start) + " to " + act(o.path.end);
+  m.varying = "lambda";
+  m.path = o.path;
+  m.levels = o.at.empty() ? std::vector<double>{0.0, 1.0} : o.at;
+  return m;
+}
 
 PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress) {
   PaperResult out;

@@ -27,6 +27,17 @@ struct Maneuver {
 /// The five maneuvers with their activation levels.
 std::vector<Maneuver> paper_maneuvers();
 
+/// Figure of the glottal shapes at the maneuver's levels: both folds mirrored in the paper's
+/// (x1, x2) frame [mm], one curve per level, labelled with its pattern (SVG).
+std::string shapes_svg(const Maneuver& m, const SweepResult& r);
+/// Figure of the induced moments M̃_ta, M̃_muc, M̃_r and their sum [N·mm] against the varying
+/// activation along the branch (SVG).
+std::string moments_svg(const Maneuver& m, const SweepResult& r);
+
+/// A sweep seen as a maneuver: λ is the varying quantity, the requested λ values (or λ = 0 and
+/// 1 when none) are the levels.
+Maneuver sweep_maneuver(const SweepOptions& o);
+
 struct ClaimCheck {
   std::string claim;
   bool holds = false;

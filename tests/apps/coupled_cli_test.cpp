@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -73,8 +74,9 @@ TEST_CASE("vfbeam sweep --figures adds the shapes at the requested lambda and th
   CHECK(shapes.rfind("<svg", 0) == 0);
   // One legend entry per requested lambda, with the pattern reported for it.
   for (const auto& q : j["requested"]) {
-    const std::string entry = "lambda = " + std::string(q["lambda"].get<double>() == 0.5 ? "0.5" : q["lambda"].get<double>() == 0 ? "0" : "1") +
-                              " (" + q["pattern"].get<std::string>() + ")";
+    char lambda[32];
+    std::snprintf(lambda, sizeof lambda, "%g", q["lambda"].get<double>());
+    const std::string entry = "lambda = " + std::string(lambda) + " (" + q["pattern"].get<std::string>() + ")";
     INFO(entry);
     CHECK(shapes.find(entry) != std::string::npos);
   }

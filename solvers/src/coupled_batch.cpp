@@ -17,25 +17,12 @@ void BatchOptions::validate() const {
 
 namespace {
 
-BatchRow row_of(const Activations& a, const CoupledSolution& s) {
-  BatchRow r;
-  r.activations = a;
-  r.status = s.status;
-  r.posture_status = s.posture.status;
-  r.posture = s.posture.outputs;
-  r.mu_c_N_m2 = s.section.mu_c_N_m2;
-  r.M_ta_N_m = s.section.M_ta_N_m;
-  r.M_muc_N_m = s.section.M_muc_N_m;
-  r.M_r_N_m = s.section.M_r_N_m;
-  r.gap_area_m2 = s.shape.gap_area_m2;
-  r.contact_length_m = s.shape.contact.contact_length_m;
-  r.max_gap_m = s.shape.max_gap_m;
-  r.posterior_gap_m = s.shape.posterior_gap_m;
-  r.max_abs_slope = s.shape.max_abs_slope;
-  r.pattern = s.shape.pattern;
-  r.curvature = s.shape.curvature;
-  r.beam_iterations = s.beam.newton_iterations;
-  return r;
+BatchRow row_of(const Activations& a, CoupledSolution s) {
+  // The nodal fields are most of a solution's memory; a study keeps the scalars.
+  s.shape.nodes = {};
+  s.shape.profile_s = {};
+  s.shape.profile_gap_m = {};
+  return {a, s.status, s.posture.status, s.posture.outputs, s.section, std::move(s.shape)};
 }
 
 }  // namespace

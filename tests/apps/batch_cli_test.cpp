@@ -277,3 +277,29 @@ TEST_CASE("vfbeam batch --map writes the pattern map of a 2-D grid; other batche
     CHECK_FALSE(fs::exists(dir / "m2.csv"));
   }
 }
+
+TEST_CASE("batch CSV: a row that did not converge keeps its activations and statuses, its results blank", "[apps][batch]") {
+  vfbeam::BatchResult r;
+  vfbeam::BatchRow ok, bad;
+  ok.activations = {0.5, 0.5, 0, 0, 0.2};
+  ok.status = ok.posture_status = vfbeam::SolverStatus::converged;
+  ok.posture.strain = -0.1;
+  ok.shape.pattern = vfbeam::Pattern::bowed;
+  bad.activations = {1, 0, 0, 0, 0};
+  bad.status = vfbeam::SolverStatus::max_iterations;
+  bad.posture_status = vfbeam::SolverStatus::converged;
+  r.rows = {ok, bad};
+  const auto csv = read_csv(vfbeam::cli::batch_csv(r));
+  REQUIRE(csv.size() == 3);
+  const auto& h = csv[0];
+  for (std::size_t i = 1; i < 3; ++i) CHECK(csv[i].size() == h.size());
+  CHECK(csv[1][column(h, "pattern")] == "bowed");
+  CHECK(std::stod(csv[1][column(h, "strain")]) == -0.1);
+  CHECK(csv[2][column(h, "a_lca")] == "1");
+  for (const char* name : {"strain", "theta_g", "gap_area", "pattern", "curvature", "xi02", "M_r", "max_abs_slope"}) {
+    INFO(name);
+    CHECK(csv[2][column(h, name)].empty());
+  }
+  CHECK(csv[2][column(h, "status")] == "max_iterations");
+  CHECK(csv[2][column(h, "posture_status")] == "converged");
+}

@@ -47,12 +47,12 @@ TEST_CASE("a batch gives, row by row and in order, what independent point solves
     CHECK(b.posture.strain == s.posture.outputs.strain);
     CHECK(b.posture.theta_g == s.posture.outputs.theta_g);
     CHECK(b.posture.xi02 == s.posture.outputs.xi02);
-    CHECK(b.gap_area_m2 == s.shape.gap_area_m2);
-    CHECK(b.posterior_gap_m == s.shape.posterior_gap_m);
-    CHECK(b.contact_length_m == s.shape.contact.contact_length_m);
-    CHECK(b.M_r_N_m == s.section.M_r_N_m);
-    CHECK(b.pattern == s.shape.pattern);
-    CHECK(b.curvature == s.shape.curvature);
+    CHECK(b.shape.gap_area_m2 == s.shape.gap_area_m2);
+    CHECK(b.shape.posterior_gap_m == s.shape.posterior_gap_m);
+    CHECK(b.shape.contact.contact_length_m == s.shape.contact.contact_length_m);
+    CHECK(b.section.M_r_N_m == s.section.M_r_N_m);
+    CHECK(b.shape.pattern == s.shape.pattern);
+    CHECK(b.shape.curvature == s.shape.curvature);
     ok += succeeded(s.status) ? 1 : 0;
   }
   CHECK(r.succeeded == ok);

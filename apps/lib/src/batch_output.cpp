@@ -6,14 +6,13 @@
 
 #include "vfbeam/cli/beam_run.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
+#include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam::cli {
 
 std::string batch_csv(const BatchResult& r) {
-  std::string csv =
-      "row,a_lca,a_ia,a_pca,a_ct,a_ta,strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,"
-      "xi02,mu_c,M_ta,M_muc,M_r,max_abs_slope,status,posture_status\n";
+  std::string csv = std::string("row,a_lca,a_ia,a_pca,a_ct,a_ta,") + kResultColumns + ",max_abs_slope,status,posture_status\n";
   std::size_t n = 0;
   for (const BatchRow& row : r.rows) {
     csv += std::to_string(++n);
@@ -23,18 +22,10 @@ std::string batch_csv(const BatchResult& r) {
       csv += format_double(v);
     }
     const bool usable = succeeded(row.status);
-    auto put = [&](double v) {
-      csv += ',';
-      if (usable) csv += format_double(v);
-    };
-    for (double v : {row.posture.strain, row.posture.theta_g, row.gap_area_m2, row.contact_length_m, row.max_gap_m,
-                     row.posterior_gap_m})
-      put(v);
     csv += ',';
-    if (usable) csv += to_string(row.pattern);
+    append_result_columns(csv, row.posture, row.section, row.shape, usable);
     csv += ',';
-    if (usable) csv += to_string(row.curvature);
-    for (double v : {row.posture.xi02, row.mu_c_N_m2, row.M_ta_N_m, row.M_muc_N_m, row.M_r_N_m, row.max_abs_slope}) put(v);
+    if (usable) csv += format_double(row.shape.max_abs_slope);
     csv += ',';
     csv += to_string(row.status);
     csv += ',';
@@ -50,7 +41,7 @@ nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file)
     const std::string st = to_string(row.status);
     statuses[st] = statuses.value(st, 0) + 1;
     if (!succeeded(row.status)) continue;
-    const std::string p = to_string(row.pattern);
+    const std::string p = to_string(row.shape.pattern);
     patterns[p] = patterns.value(p, 0) + 1;
   }
   nlohmann::json j;
@@ -148,7 +139,7 @@ std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std
     const double yv = muscle_value(row.activations, axes.y_muscles.front());
     const auto i = static_cast<std::size_t>(std::lower_bound(m.x.begin(), m.x.end(), xv) - m.x.begin());
     const auto j = static_cast<std::size_t>(std::lower_bound(m.y.begin(), m.y.end(), yv) - m.y.begin());
-    if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.pattern);
+    if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.shape.pattern);
   }
   m.title = "Glottal pattern (" + set;
   for (int k : axes.fixed_muscles)

@@ -35,24 +35,38 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
   return j;
 }
 
+const char* const kResultColumns =
+    "strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,xi02,mu_c,M_ta,M_muc,M_r";
+
+void append_result_columns(std::string& csv, const PostureOutputs& posture, const SectionProperties& section,
+                           const BeamSolution& shape, bool usable) {
+  if (!usable) {
+    csv += ",,,,,,,,,,,,";  // 13 empty fields
+    return;
+  }
+  for (double v : {posture.strain, posture.theta_g, shape.gap_area_m2, shape.contact.contact_length_m, shape.max_gap_m,
+                   shape.posterior_gap_m}) {
+    csv += format_double(v);
+    csv += ',';
+  }
+  csv += to_string(shape.pattern);
+  csv += ',';
+  csv += to_string(shape.curvature);
+  for (double v : {posture.xi02, section.mu_c_N_m2, section.M_ta_N_m, section.M_muc_N_m, section.M_r_N_m}) {
+    csv += ',';
+    csv += format_double(v);
+  }
+}
+
 std::string branch_csv(const SweepResult& r) {
-  std::string csv =
-      "lambda,a_lca,a_ia,a_pca,a_ct,a_ta,strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,"
-      "curvature,xi02,mu_c,M_ta,M_muc,M_r,kind\n";
+  std::string csv = std::string("lambda,a_lca,a_ia,a_pca,a_ct,a_ta,") + kResultColumns + ",kind\n";
   for (const BranchPoint& p : r.points) {
     const Activations& a = p.activations;
-    for (double v : {p.lambda, a.lca, a.ia, a.pca, a.ct, a.ta, p.posture.strain, p.posture.theta_g, p.shape.gap_area_m2,
-                     p.shape.contact.contact_length_m, p.shape.max_gap_m, p.shape.posterior_gap_m}) {
+    for (double v : {p.lambda, a.lca, a.ia, a.pca, a.ct, a.ta}) {
       csv += format_double(v);
       csv += ',';
     }
-    csv += to_string(p.shape.pattern);
-    csv += ',';
-    csv += to_string(p.shape.curvature);
-    for (double v : {p.posture.xi02, p.section.mu_c_N_m2, p.section.M_ta_N_m, p.section.M_muc_N_m, p.section.M_r_N_m}) {
-      csv += ',';
-      csv += format_double(v);
-    }
+    append_result_columns(csv, p.posture, p.section, p.shape);
     csv += ',';
     csv += continuation::to_string(p.kind);
     csv += '\n';

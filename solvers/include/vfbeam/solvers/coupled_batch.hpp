@@ -22,19 +22,15 @@ struct BatchOptions {
   void validate() const;  ///< throws InvalidInput naming the field
 };
 
-/// The scalar outcome of one point solve (what a study tabulates; no nodal fields).
+/// The outcome of one point solve, as a study tabulates it.
 struct BatchRow {
   Activations activations;
   SolverStatus status = SolverStatus::max_iterations;  ///< of the coupled solve (the beam's, or the posture's when it failed)
   SolverStatus posture_status = SolverStatus::max_iterations;
   PostureOutputs posture;        ///< ε̄, θ_G [rad], ξ02 [m], …
-  double mu_c_N_m2 = 0;          ///< composite bending stiffness μ_c [N·m²]
-  double M_ta_N_m = 0, M_muc_N_m = 0, M_r_N_m = 0;  ///< induced moments [N·m]
-  double gap_area_m2 = 0, contact_length_m = 0, max_gap_m = 0, posterior_gap_m = 0;  ///< [m², m, m, m]
-  double max_abs_slope = 0;      ///< max |w'| [-] (small-deflection check)
-  Pattern pattern = Pattern::open;
-  Curvature curvature = Curvature::straight;
-  int beam_iterations = 0;
+  SectionProperties section;     ///< μ_c [N·m²], the induced moments [N·m], …
+  BeamSolution shape;            ///< labels, gaps, contact measures; without its nodal fields
+                                 ///< and profile (nodes, profile_s, profile_gap_m are empty)
 };
 
 struct BatchResult {

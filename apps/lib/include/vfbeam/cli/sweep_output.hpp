@@ -16,6 +16,14 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
 
 /// branch.csv: one row per continuation point.
 std::string branch_csv(const SweepResult& r);
+
+/// The result columns that branch.csv and the batch CSV share, in this order:
+/// strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,xi02,mu_c,M_ta,M_muc,M_r
+extern const char* const kResultColumns;
+/// Appends those 13 fields, comma-separated, without a leading or trailing comma (all empty
+/// when `usable` is false).
+void append_result_columns(std::string& csv, const PostureOutputs& posture, const SectionProperties& section,
+                           const BeamSolution& shape, bool usable = true);
 /// events.csv: kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail.
 std::string events_csv(const SweepResult& r);
 /// profile file name for a requested λ: profile_lambda_0.200000.csv.

@@ -19,21 +19,25 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
-const char* const kMuscles[5] = {"lca", "ia", "pca", "ct", "ta"};
-
-/// Index of a muscle key in kMuscles, or −1.
-int muscle_index(const std::string& key) {
-  for (int i = 0; i < 5; ++i)
-    if (key == kMuscles[i]) return i;
-  return -1;
-}
-
-double& slot(Activations& a, int k) {
-  double* slots[5] = {&a.lca, &a.ia, &a.pca, &a.ct, &a.ta};
-  return *slots[k];
+/// Strips blanks and double quotes around a CSV field.
+std::string trimmed(const std::string& f) {
+  const auto b = f.find_first_not_of(" \t\"");
+  const auto e = f.find_last_not_of(" \t\"");
+  return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
 }
 
 }  // namespace
+
+const char* muscle_key(int k) {
+  static const char* const keys[5] = {"lca", "ia", "pca", "ct", "ta"};
+  return keys[k];
+}
+
+int muscle_index(const std::string& key) {
+  for (int i = 0; i < 5; ++i)
+    if (key == muscle_key(i)) return i;
+  return -1;
+}
 
 Activations parse_activation_list(const std::string& option, const std::string& text) {
   if (text.empty()) throw InvalidInput(option, "empty activation list (expected e.g. lca=0.5,ia=0.5,ta=0.2)");
@@ -48,7 +52,7 @@ Activations parse_activation_list(const std::string& option, const std::string& 
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
     seen[k] = true;
-    slot(a, k) = parse_number_in(option + " " + key, value, 0.0, 1.0);
+    a.muscle(k) = parse_number_in(option + " " + key, value, 0.0, 1.0);
   }
   return a;
 }
@@ -110,7 +114,7 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
   std::vector<std::size_t> index(axes.size(), 0);
   for (std::size_t r = 0; r < rows; ++r) {
     Activations a;
-    for (std::size_t d = 0; d < axes.size(); ++d) slot(a, axes[d].muscle) = axes[d].values[index[d]];
+    for (std::size_t d = 0; d < axes.size(); ++d) a.muscle(axes[d].muscle) = axes[d].values[index[d]];
     out.push_back(a);
     // The last axis varies fastest.
     for (std::size_t d = axes.size(); d-- > 0;) {
@@ -136,11 +140,6 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
     if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank
     const std::vector<std::string> fields = split(line, ',');
     const std::string where = source + " line " + std::to_string(line_no);
-    auto trimmed = [](std::string f) {
-      const auto b = f.find_first_not_of(" \t\"");
-      const auto e = f.find_last_not_of(" \t\"");
-      return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
-    };
     if (header) {
       bool seen[5] = {false, false, false, false, false};
       for (const std::string& raw : fields) {
@@ -160,7 +159,7 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
       throw InvalidInput(where, std::to_string(fields.size()) + " fields", std::to_string(columns.size()) + " (one per header column)");
     Activations a;
     for (std::size_t c = 0; c < fields.size(); ++c)
-      slot(a, columns[c]) = parse_number_in(where + " column " + kMuscles[columns[c]], trimmed(fields[c]), 0.0, 1.0);
+      a.muscle(columns[c]) = parse_number_in(where + " column " + muscle_key(columns[c]), trimmed(fields[c]), 0.0, 1.0);
     out.push_back(a);
   }
   if (header) throw InvalidInput(source, "no header row (expected e.g. lca,ia,pca,ct,ta)");

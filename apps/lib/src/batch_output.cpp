@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/beam_run.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
@@ -58,13 +59,6 @@ nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file)
 
 namespace {
 
-const char* const kMuscleNames[5] = {"lca", "ia", "pca", "ct", "ta"};
-
-double muscle_value(const Activations& a, int k) {
-  const double v[5] = {a.lca, a.ia, a.pca, a.ct, a.ta};
-  return v[k];
-}
-
 std::vector<double> distinct_sorted(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -73,7 +67,7 @@ std::vector<double> distinct_sorted(std::vector<double> v) {
 
 std::string axis_label(const std::vector<int>& muscles) {
   std::string s;
-  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(kMuscleNames[k]);
+  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
   return s;
 }
 
@@ -85,7 +79,7 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   MapAxes axes;
   for (int k = 0; k < 5; ++k) {
     bool varies = false;
-    for (const Activations& a : rows) varies = varies || muscle_value(a, k) != muscle_value(rows.front(), k);
+    for (const Activations& a : rows) varies = varies || a.muscle(k) != rows.front().muscle(k);
     if (!varies) {
       axes.fixed_muscles.push_back(k);
       continue;
@@ -93,7 +87,7 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
     bool placed = false;
     for (auto& g : groups) {
       bool same = true;
-      for (const Activations& a : rows) same = same && muscle_value(a, k) == muscle_value(a, g.front());
+      for (const Activations& a : rows) same = same && a.muscle(k) == a.muscle(g.front());
       if (same) {
         g.push_back(k);
         placed = true;
@@ -109,8 +103,8 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   axes.x_muscles = groups[1];
   std::vector<double> xs, ys;
   for (const Activations& a : rows) {
-    xs.push_back(muscle_value(a, axes.x_muscles.front()));
-    ys.push_back(muscle_value(a, axes.y_muscles.front()));
+    xs.push_back(a.muscle(axes.x_muscles.front()));
+    ys.push_back(a.muscle(axes.y_muscles.front()));
   }
   axes.x = distinct_sorted(xs);
   axes.y = distinct_sorted(ys);
@@ -135,8 +129,8 @@ std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std
     m.categories.push_back(to_string(p));
   m.cell.assign(m.x.size() * m.y.size(), -1);
   for (const BatchRow& row : r.rows) {
-    const double xv = muscle_value(row.activations, axes.x_muscles.front());
-    const double yv = muscle_value(row.activations, axes.y_muscles.front());
+    const double xv = row.activations.muscle(axes.x_muscles.front());
+    const double yv = row.activations.muscle(axes.y_muscles.front());
     const auto i = static_cast<std::size_t>(std::lower_bound(m.x.begin(), m.x.end(), xv) - m.x.begin());
     const auto j = static_cast<std::size_t>(std::lower_bound(m.y.begin(), m.y.end(), yv) - m.y.begin());
     if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.shape.pattern);
@@ -145,8 +139,8 @@ std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std
   for (int k : axes.fixed_muscles)
   {
     char value[32];
-    std::snprintf(value, sizeof value, "%.4g", muscle_value(r.rows.front().activations, k));
-    m.title += ", a_" + std::string(kMuscleNames[k]) + " = " + value;
+    std::snprintf(value, sizeof value, "%.4g", r.rows.front().activations.muscle(k));
+    m.title += ", a_" + std::string(muscle_key(k)) + " = " + value;
   }
   m.title += ")";
   return render_svg(m);

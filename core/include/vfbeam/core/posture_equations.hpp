@@ -17,6 +17,9 @@ struct Activations {
   double lca = 0, ia = 0, pca = 0, ct = 0, ta = 0;
   /// Per tissue in model order; the ligament and the mucosa get 0.
   std::array<double, kTissues> per_tissue() const { return {lca, ia, pca, ct, ta, 0.0, 0.0}; }
+  /// Muscle k ∈ [0, 5) in model order (lca, ia, pca, ct, ta; the Tissue enum's first five).
+  double& muscle(int k) { return *std::array<double*, 5>{&lca, &ia, &pca, &ct, &ta}[static_cast<std::size_t>(k)]; }
+  double muscle(int k) const { return per_tissue()[static_cast<std::size_t>(k)]; }
   /// Throws InvalidInput("--lca", …) etc. for values outside [0, 1] or NaN.
   void validate() const;
 };

@@ -12,6 +12,11 @@
 
 namespace vfbeam::cli {
 
+/// The command-line and CSV key of muscle k in Activations::muscle order ("lca", … "ta").
+const char* muscle_key(int k);
+/// The muscle index of a key, or −1.
+int muscle_index(const std::string& key);
+
 /// Throws InvalidInput(option, …) for anything malformed.
 Activations parse_activation_list(const std::string& option, const std::string& text);
 std::vector<double> parse_lambda_list(const std::string& option, const std::string& text);

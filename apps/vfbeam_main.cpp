@@ -3,7 +3,6 @@
 // Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -267,14 +266,6 @@ struct BatchArgs {
   std::string input, grid, output, threads = "0", map;
 };
 
-/// Fails before any computation when `path` cannot be written as a file.
-void check_output_file(const std::string& option, const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error("cannot write '" + path + "': it is a folder (" + option + " names a file)");
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  check_output_folder(folder.empty() ? "." : folder.string());
-}
 
 int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   if (ba.input.empty() == ba.grid.empty())

@@ -123,4 +123,13 @@ void check_output_folder(const std::string& dir) {
   throw std::runtime_error("cannot write '" + dir + "': not a writable folder (" + std::strerror(err) + ")");
 }
 
+void check_output_file(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw std::runtime_error("cannot write '" + path + "': it is a folder (" + option + " names a file)");
+  const fs::path folder = fs::path(path).parent_path();
+  check_output_folder(folder.empty() ? "." : folder.string());
+}
+
 }  // namespace vfbeam::cli

@@ -17,4 +17,8 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// message the later write would give.
 void check_output_folder(const std::string& dir);
 
+/// The same check for a file `path` named by `option`: it must not be a folder, and its folder
+/// must pass check_output_folder.
+void check_output_file(const std::string& option, const std::string& path);
+
 }  // namespace vfbeam::cli

@@ -251,12 +251,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
                  continuation::to_string(r.status), r.message.c_str());
     return kExitNotConverged;
   }
-  auto files = sweep_files(o, r);
-  if (sa.figures) {
-    const Maneuver m = sweep_maneuver(o);
-    files["shapes.svg"] = shapes_svg(m, r);
-    files["moments.svg"] = moments_svg(m, r);
-  }
+  const auto files = sweep_files(o, r, sa.figures);
   write_files(sa.output, files);
   emit("", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
   return 0;

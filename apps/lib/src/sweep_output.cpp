@@ -7,6 +7,7 @@
 
 #include "vfbeam/cli/beam_run.hpp"
 #include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/posture_run.hpp"
 
 namespace vfbeam::cli {
@@ -95,7 +96,7 @@ std::string profile_file_name(double lambda) {
   return b;
 }
 
-std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r) {
+std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r, bool figures) {
   std::map<std::string, std::string> files;
   files["branch.csv"] = branch_csv(r);
   files["events.csv"] = events_csv(r);
@@ -105,6 +106,11 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
         files[profile_file_name(l)] = beam_profile_csv(p.shape);
         break;
       }
+  if (figures) {
+    const Maneuver m = sweep_maneuver(o);
+    files["shapes.svg"] = shapes_svg(m, r);
+    files["moments.svg"] = moments_svg(m, r);
+  }
   return files;
 }
 

@@ -28,8 +28,9 @@ void append_result_columns(std::string& csv, const PostureOutputs& posture, cons
 std::string events_csv(const SweepResult& r);
 /// profile file name for a requested λ: profile_lambda_0.200000.csv.
 std::string profile_file_name(double lambda);
-/// All files of a sweep (name → content): branch.csv, events.csv, one profile per requested λ.
-std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r);
+/// All files of a sweep (name → content): branch.csv, events.csv, one profile per requested λ,
+/// and with `figures` shapes.svg and moments.svg (the paper's figures, λ as the varying quantity).
+std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r, bool figures = false);
 /// JSON summary of a sweep.
 nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
                                   const std::map<std::string, std::string>& files, const std::string& dir);

@@ -17,6 +17,7 @@
 using vfbeam::InvalidInput;
 using vfbeam::cli::parse_activation_grid;
 using vfbeam::cli::parse_activation_table;
+using vfbeam::test::check_output_refused;
 using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::slurp;
@@ -187,14 +188,10 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable
   };
   check_rejected(cases, out, dir);
   std::ofstream(dir / "file") << "x";
-  const auto r = run_cli("batch --grid lca=0:1:200 -o '" + (dir / "file" / "out.csv").string() + "'", dir);
-  CHECK(r.exit_code == 3);
-  CHECK(r.err.find("cannot write") != std::string::npos);
-  CHECK(r.err.find("rows") == std::string::npos);  // no progress: it failed before solving
-  const auto rd = run_cli("batch --grid lca=0:1:200 -o '" + dir.path.string() + "'", dir);  // a folder
-  CHECK(rd.exit_code == 3);
-  CHECK(rd.err.find("it is a folder") != std::string::npos);
-  CHECK(rd.err.find("rows") == std::string::npos);
+  // No progress line: it failed before solving.
+  check_output_refused("batch --grid lca=0:1:200 -o '" + (dir / "file" / "out.csv").string() + "'", "cannot write", "rows",
+                       dir);
+  check_output_refused("batch --grid lca=0:1:200 -o '" + dir.path.string() + "'", "it is a folder", "rows", dir);
 }
 
 namespace {

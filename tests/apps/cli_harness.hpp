@@ -68,4 +68,15 @@ inline void check_rejected(const std::vector<std::pair<std::string, std::string>
   }
 }
 
+/// `args` must be an output error found before any computation: exit code 3, `message` on
+/// stderr, and no progress line (nothing on stderr containing `progress`).
+inline void check_output_refused(const std::string& args, const std::string& message, const std::string& progress,
+                                 const TempDir& dir) {
+  INFO(args);
+  const auto r = run_cli(args, dir);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find(message) != std::string::npos);
+  CHECK(r.err.find(progress) == std::string::npos);
+}
+
 }  // namespace vfbeam::test

@@ -11,6 +11,7 @@
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
+using vfbeam::test::check_output_refused;
 using vfbeam::test::check_rejected;
 using vfbeam::test::run_cli;
 using vfbeam::test::TempDir;
@@ -101,14 +102,10 @@ TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", 
   check_rejected(cases, out, dir);
   // An unwritable output folder (a regular file stands in its way).
   std::ofstream(dir / "file") << "x";
-  const auto r = run_cli("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", dir);
-  CHECK(r.exit_code == 3);
-  CHECK(r.err.find("cannot write") != std::string::npos);
-  CHECK(r.err.find("lambda =") == std::string::npos);  // found out before the branch was traced
-  const auto rp = run_cli("paper -o '" + (dir / "file" / "sub").string() + "'", dir);
-  CHECK(rp.exit_code == 3);
-  CHECK(rp.err.find("cannot write") != std::string::npos);
-  CHECK(rp.err.find("maneuver") == std::string::npos);
+  // Found out before the branch is traced: no progress line.
+  check_output_refused("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", "cannot write",
+                       "lambda =", dir);
+  check_output_refused("paper -o '" + (dir / "file" / "sub").string() + "'", "cannot write", "maneuver", dir);
 }
 
 TEST_CASE("activation-list parser", "[apps]") {

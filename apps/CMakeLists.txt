@@ -9,6 +9,7 @@ add_library(vfbeam_cli
   lib/src/sweep_output.cpp
   lib/src/batch_output.cpp
   lib/src/input_file.cpp
+  lib/src/branch_figures.cpp
   lib/src/paper.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)

@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "vfbeam/cli/beam_run.hpp"
-#include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 
 namespace vfbeam::cli {
@@ -28,12 +27,6 @@ std::vector<Maneuver> paper_maneuvers() {
 
 namespace {
 
-const BranchPoint* point_at(const SweepResult& r, double lambda) {
-  for (const BranchPoint& p : r.points)
-    if (std::abs(p.lambda - lambda) <= 1e-9) return &p;
-  return nullptr;
-}
-
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -41,67 +34,6 @@ std::string fmt(const char* f, double v) {
 }
 
 }  // namespace
-
-std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
-  Plot plot;
-  plot.title = m.title;
-  plot.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
-  plot.ylabel = "x2 [mm] (both folds)";
-  plot.equal_aspect = true;
-  plot.height_px = 460;
-  plot.width_px = 900;
-  int k = 0;
-  for (double level : m.levels) {
-    const BranchPoint* p = point_at(r, m.lambda_of(level));
-    if (!p) continue;
-    PlotSeries left, right;
-    left.name = m.varying + " = " + fmt("%g", level) + " (" + to_string(p->shape.pattern) + ")";
-    left.color = right.color = palette(k++);
-    for (const BeamPoint& n : p->shape.nodes) {
-      left.x.push_back(1e3 * n.x1_m);
-      left.y.push_back(1e3 * n.x2_m);
-      right.x.push_back(1e3 * n.x1_m);
-      right.y.push_back(-1e3 * n.x2_m);
-    }
-    plot.series.push_back(std::move(left));
-    plot.series.push_back(std::move(right));
-  }
-  return render_svg(plot);
-}
-
-std::string moments_svg(const Maneuver& m, const SweepResult& r) {
-  Plot plot;
-  plot.title = "Induced moments: " + m.title;
-  plot.xlabel = m.varying;
-  plot.ylabel = "moment [N mm]";
-  plot.width_px = 820;
-  PlotSeries ta{"M_ta", {}, {}, palette(0)}, muc{"M_muc", {}, {}, palette(1)}, mr{"M_r", {}, {}, palette(2)},
-      sum{"M_ta + M_muc + M_r", {}, {}, "#444444", true};
-  for (const BranchPoint& p : r.points) {
-    const double x = m.level_of(p.lambda);
-    ta.x.push_back(x); ta.y.push_back(1e3 * p.section.M_ta_N_m);
-    muc.x.push_back(x); muc.y.push_back(1e3 * p.section.M_muc_N_m);
-    mr.x.push_back(x); mr.y.push_back(1e3 * p.section.M_r_N_m);
-    sum.x.push_back(x); sum.y.push_back(1e3 * (p.section.M_ta_N_m + p.section.M_muc_N_m + p.section.M_r_N_m));
-  }
-  plot.series = {ta, muc, mr, sum};
-  return render_svg(plot);
-}
-
-Maneuver sweep_maneuver(const SweepOptions& o) {
-  auto act = [](const Activations& a) {
-    char b[160];
-    std::snprintf(b, sizeof b, "(%g, %g, %g, %g, %g)", a.lca, a.ia, a.pca, a.ct, a.ta);
-    return std::string(b);
-  };
-  Maneuver m;
-  m.id = "sweep";
-  m.title = "(a_lca, a_ia, a_pca, a_ct, a_ta) from " + act(o.path.start) + " to " + act(o.path.end);
-  m.varying = "lambda";
-  m.path = o.path;
-  m.levels = o.at.empty() ? std::vector<double>{0.0, 1.0} : o.at;
-  return m;
-}
 
 PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress) {
   PaperResult out;
@@ -128,7 +60,7 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
     md += "| " + m.varying + " | strain | theta_G [rad] | pattern | curvature | gap area [mm^2] | max gap [mm] | posterior gap [mm] | M_ta [N mm] | M_muc [N mm] | M_r [N mm] |\n";
     md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (double level : m.levels) {
-      const BranchPoint* p = point_at(r, m.lambda_of(level));
+      const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
       if (!p) { md += "| " + fmt("%g", level) + " | (no point) |||||||||\n"; continue; }
       md += "| " + fmt("%g", level) + " | " + fmt("%.5f", p->posture.strain) + " | " + fmt("%.5f", p->posture.theta_g) + " | " +
             to_string(p->shape.pattern) + " | " + to_string(p->shape.curvature) + " | " + fmt("%.4f", 1e6 * p->shape.gap_area_m2) +
@@ -155,26 +87,26 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
            fmt("%.4f", 1e3 * p->shape.posterior_gap_m) + " mm";
   };
   {
-    const BranchPoint* p = point_at(out.sweeps[0], maneuvers[0].lambda_of(1.0));
+    const BranchPoint* p = branch_point_at(out.sweeps[0], maneuvers[0].lambda_of(1.0));
     check("LCA = IA = 1: bowed with the posterior end closed",
           p && p->shape.pattern == Pattern::bowed && p->shape.posterior_gap_m <= delta, describe(p));
   }
   {
-    const BranchPoint* p = point_at(out.sweeps[1], maneuvers[1].lambda_of(1.0));
+    const BranchPoint* p = branch_point_at(out.sweeps[1], maneuvers[1].lambda_of(1.0));
     check("TA = 1: posterior-opening, concave",
           p && p->shape.pattern == Pattern::posterior_opening && p->shape.curvature == Curvature::concave, describe(p));
   }
   {
-    const BranchPoint* p = point_at(out.sweeps[2], maneuvers[2].lambda_of(0.1));
+    const BranchPoint* p = branch_point_at(out.sweeps[2], maneuvers[2].lambda_of(0.1));
     check("LCA = IA = 0.6, TA = 0.1: hourglass", p && p->shape.pattern == Pattern::hourglass, describe(p));
   }
   {
-    const BranchPoint* p = point_at(out.sweeps[3], maneuvers[3].lambda_of(1.0));
+    const BranchPoint* p = branch_point_at(out.sweeps[3], maneuvers[3].lambda_of(1.0));
     check("(0.45, 0.45, 0, 0, 0.7): complete closure", p && p->shape.pattern == Pattern::complete, describe(p));
   }
   {
-    const BranchPoint* p1 = point_at(out.sweeps[4], maneuvers[4].lambda_of(0.1));
-    const BranchPoint* p2 = point_at(out.sweeps[4], maneuvers[4].lambda_of(0.2));
+    const BranchPoint* p1 = branch_point_at(out.sweeps[4], maneuvers[4].lambda_of(0.1));
+    const BranchPoint* p2 = branch_point_at(out.sweeps[4], maneuvers[4].lambda_of(0.2));
     auto po_concave = [](const BranchPoint* p) {
       return p && p->shape.pattern == Pattern::posterior_opening && p->shape.curvature == Curvature::concave;
     };

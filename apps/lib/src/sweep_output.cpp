@@ -7,7 +7,7 @@
 
 #include "vfbeam/cli/beam_run.hpp"
 #include "vfbeam/cli/output_file.hpp"
-#include "vfbeam/cli/paper.hpp"
+#include "vfbeam/cli/branch_figures.hpp"
 #include "vfbeam/cli/posture_run.hpp"
 
 namespace vfbeam::cli {

@@ -1,0 +1,39 @@
+#pragma once
+/// \file branch_figures.hpp
+/// Figures of a traced branch as the paper draws them: the glottal shapes at chosen levels of
+/// the varying activation, and the induced moments along the branch (SVG).
+#include <string>
+#include <vector>
+
+#include "vfbeam/solvers/coupled_branch.hpp"
+
+namespace vfbeam::cli {
+
+/// A branch along a straight activation path, with the activation that varies on it.
+struct Maneuver {
+  std::string id;          ///< file prefix, e.g. "1_lca_ia"
+  std::string title;       ///< the paper's figure, in words
+  std::string varying;     ///< name of the varying activation (axis label)
+  ActivationPath path;
+  double level_start = 0, level_end = 1;  ///< the varying activation at λ = 0 and λ = 1
+  std::vector<double> levels;  ///< values of the varying activation with a shape curve
+  /// Varying activation at λ (affine along the straight path) and its inverse.
+  double level_of(double lambda) const { return level_start + lambda * (level_end - level_start); }
+  double lambda_of(double level) const { return (level - level_start) / (level_end - level_start); }
+};
+
+/// The branch point at λ (within 1e-9), or null.
+const BranchPoint* branch_point_at(const SweepResult& r, double lambda);
+
+/// Figure of the glottal shapes at the maneuver's levels: both folds mirrored in the paper's
+/// (x1, x2) frame [mm], one curve per level, labelled with its pattern (SVG).
+std::string shapes_svg(const Maneuver& m, const SweepResult& r);
+/// Figure of the induced moments M̃_ta, M̃_muc, M̃_r and their sum [N·mm] against the varying
+/// activation along the branch (SVG).
+std::string moments_svg(const Maneuver& m, const SweepResult& r);
+
+/// A sweep seen as a maneuver: λ is the varying quantity, the requested λ values (or λ = 0 and
+/// 1 when none) are the levels.
+Maneuver sweep_maneuver(const SweepOptions& o);
+
+}  // namespace vfbeam::cli

@@ -5,8 +5,8 @@ include(Catch)
 add_library(vfbeam_catch_main OBJECT catch_main.cpp)
 target_link_libraries(vfbeam_catch_main PUBLIC Catch2::Catch2)
 
-set(VFBEAM_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/spec/reference" CACHE PATH
-    "Folder with the reference CSV files (shared/spec/reference)")
+# The reference CSV files, copied into the repository (see reference/README.md).
+set(VFBEAM_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/reference")
 
 # vfbeam_add_test_suite(name SOURCES ... LIBS ...): one executable per source folder.
 function(vfbeam_add_test_suite name)
@@ -17,7 +17,9 @@ function(vfbeam_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     VFBEAM_REFERENCE_DIR="${VFBEAM_REFERENCE_DIR}"
     VFBEAM_EXECUTABLE="$<TARGET_FILE:vfbeam>")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:")
+  # --warn NoTests: a CTest test whose filter matches no Catch test case fails instead of
+  # passing with nothing run (a ';' in a test name splits it into a filter that matches none).
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests)
 endfunction()
 
 vfbeam_add_test_suite(core_tests

@@ -1,5 +1,5 @@
 #pragma once
-// Reads the CSV files of shared/spec/reference (header row, comma separated).
+// Reads the CSV files of tests/reference (header row, comma separated; copied from shared/spec/reference).
 #include <fstream>
 #include <map>
 #include <sstream>

@@ -1,5 +1,5 @@
 // Agreement with the independent finite-difference reference solutions in
-// shared/spec/reference/beam_cases.csv (2000 intervals, accuracy about 2e-8 m).
+// tests/reference/beam_cases.csv (2000 intervals, accuracy about 2e-8 m).
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <map>

@@ -56,7 +56,7 @@ TEST_CASE("PGO area: trapezoid and the documented negative-product quirk", "[cor
   CHECK(quirk.pgo_area > 0);
 }
 
-TEST_CASE("collision search: the original loop stops on its cap; the closed form is converged", "[core]") {
+TEST_CASE("collision search: the original loop stops on its cap, the closed form is converged", "[core]") {
   const PostureParameters p = posture_parameter_set("Alzamendi2020");
   const double xi_a = -3.33e-3, theta_a = 0.08;
   const double th_orig = posture::collision_angle(p, xi_a, theta_a, CollisionSearch::original);
@@ -66,5 +66,8 @@ TEST_CASE("collision search: the original loop stops on its cap; the closed form
   // The capped descent moves toward the root but does not reach it.
   CHECK(std::abs(th_orig - th_exact) < std::abs(theta_a - th_exact));
   CHECK(std::abs(th_orig - th_exact) > 1e-6);
-  CHECK(posture::collision_angle(p, 0.0, 0.2, CollisionSearch::closed_form) == Approx(0.484143).epsilon(1e-5));
+  // At ξ_a = 0 the closed form lands on the root of the other start as well.
+  const double th0 = posture::collision_angle(p, 0.0, 0.2, CollisionSearch::closed_form);
+  CHECK(posture::xi02_at(p, 0.0, th0) == Approx(1e-6).epsilon(1e-9));
+  CHECK(th0 == Approx(0.484).margin(1e-3));
 }

@@ -102,7 +102,7 @@ struct BeamSetupArgs {
   void apply(const std::string& set, BeamParameters& params_out, int& elements_out, AnteriorCondition& anterior_out,
              PatternOptions& pattern_out) const {
     if (!params.empty()) params_out = load_parameter_file(params).beam;
-    elements_out = parse_int_in("--elements", elements, 1, 1000000);
+    elements_out = parse_int_in("--elements", elements, 1, kMaxBeamElements);
     anterior_out = parse_choice<AnteriorCondition>(
         "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
     pattern_out.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);

@@ -24,6 +24,7 @@ void BeamSolverOptions::validate() const {
   if (max_line_search_steps < 0 || max_line_search_steps > 200)
     throw InvalidInput("max_line_search_steps", std::to_string(max_line_search_steps), "[0, 200]");
   require_in_closed("armijo_c", armijo_c, 0.0, 0.5);
+  require_in_closed("precision_limited_accuracy", precision_limited_accuracy, 0.0, 1e-2);
 }
 
 std::string BeamSolverResult::brief_report() const {
@@ -88,6 +89,17 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     return eps * BeamSolver::scaled_norm(beam, s);
   };
 
+  // At the floor: precision_limited when the last correction is within the promised accuracy
+  // of the deflection scale, precision_insufficient otherwise.
+  auto at_floor = [&](const Eigen::VectorXd& x) {
+    double scale = beam.length_m() * std::abs(beam.tan_theta_g());
+    for (int i = 0; i < n; ++i)
+      if (beam.is_deflection_unknown(i)) scale = std::max(scale, std::abs(x[i]));
+    res.accuracy_bound_m = options_.precision_limited_accuracy * scale;
+    return res.last_correction_m <= res.accuracy_bound_m ? SolverStatus::precision_limited
+                                                         : SolverStatus::precision_insufficient;
+  };
+
   double rnorm = BeamSolver::scaled_norm(beam, r);
   bool stagnated = false;
   bool have_jacobian = false;  // J_ already holds J(u)
@@ -102,9 +114,18 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     if (stagnated) {  // only when Newton stopped making progress: the floor costs a pass
       const double floor = floor_estimate(u);
       res.residual_floor = floor;
-      if (rnorm <= floor && stagnated) { res.status = SolverStatus::precision_limited; break; }
+      // A correction above the promised accuracy means Newton is still moving (a contact set
+      // that changes under the floor): iterate on.
+      if (rnorm <= floor && at_floor(u) == SolverStatus::precision_limited) {
+        res.status = SolverStatus::precision_limited;
+        break;
+      }
     }
-    if (it >= options_.max_newton_iterations) { res.status = SolverStatus::max_iterations; break; }
+    if (it >= options_.max_newton_iterations) {
+      res.residual_floor = floor_estimate(u);
+      res.status = rnorm <= res.residual_floor ? at_floor(u) : SolverStatus::max_iterations;
+      break;
+    }
 
     t = Clock::now();
     if (!have_jacobian) in_contact = beam.jacobian(u, J_);  // else assembled with the last residual
@@ -168,11 +189,13 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     }
     if (!accepted) {
       res.residual_floor = floor_estimate(u);
-      res.status = (rnorm <= res.residual_floor) ? SolverStatus::precision_limited
-                                                 : SolverStatus::line_search_failed;
+      res.status = (rnorm <= res.residual_floor) ? at_floor(u) : SolverStatus::line_search_failed;
       break;
     }
     const double step_rel = alpha * du.norm() / std::max(u.norm(), 1e-300);
+    res.last_correction_m = 0.0;
+    for (int i = 1; i < n; i += 2)
+      if (beam.is_deflection_unknown(i)) res.last_correction_m = std::max(res.last_correction_m, std::abs(alpha * du[i]));
     u.swap(trial);
     r.swap(r_trial);
     const int contact_at_linearisation = in_contact;
@@ -200,7 +223,15 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     case SolverStatus::precision_limited:
       res.message = "residual reached the double-precision floor of this mesh (" +
                     format_value(res.residual_floor) + " N*m) above the requested tolerance (" +
-                    format_value(tol) + " N*m)";
+                    format_value(tol) + " N*m); the last correction moved the deflection by " +
+                    format_value(res.last_correction_m) + " m, within the promised " +
+                    format_value(res.accuracy_bound_m) + " m";
+      break;
+    case SolverStatus::precision_insufficient:
+      res.message = "residual reached the double-precision floor of this mesh (" +
+                    format_value(res.residual_floor) + " N*m), but the last correction moved the deflection by " +
+                    format_value(res.last_correction_m) + " m, more than the promised " +
+                    format_value(res.accuracy_bound_m) + " m: use fewer elements";
       break;
     case SolverStatus::max_iterations: res.message = "Newton iteration limit reached"; break;
     case SolverStatus::line_search_failed: res.message = "line search found no decrease"; break;

@@ -7,8 +7,8 @@ namespace vfbeam {
 void CoupledSettings::validate() const {
   posture_parameter_set(set);
   beam.validate();
-  if (elements < 1 || elements > 1000000)
-    throw InvalidInput("elements", std::to_string(elements), "[1, 1000000]");
+  if (elements < 1 || elements > kMaxBeamElements)
+    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
   pattern.validate();
   beam_solver.validate();
   posture_solver.validate();

@@ -44,8 +44,8 @@ const char* to_string(AnteriorCondition c) {
 
 HermiteBeam::HermiteBeam(int elements, AnteriorCondition anterior)
     : n_el_(elements), anterior_(anterior) {
-  if (elements < 1)
-    throw InvalidInput("elements", std::to_string(elements), "[1, 10000000]");
+  if (elements < 1 || elements > kMaxBeamElements)
+    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
   build_pattern();
 }
 

@@ -6,6 +6,7 @@ const char* to_string(SolverStatus s) {
   switch (s) {
     case SolverStatus::converged: return "converged";
     case SolverStatus::precision_limited: return "precision_limited";
+    case SolverStatus::precision_insufficient: return "precision_insufficient";
     case SolverStatus::max_iterations: return "max_iterations";
     case SolverStatus::line_search_failed: return "line_search_failed";
     case SolverStatus::linear_solver_failed: return "linear_solver_failed";

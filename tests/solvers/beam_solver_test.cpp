@@ -88,9 +88,11 @@ TEST_CASE("energy decreases at every accepted Newton step", "[solvers]") {
       CHECK(rec.energy_J <= previous + rec.energy_noise_J);
       previous = rec.energy_J;
     }
-    // Semi-smooth Newton ends fast: the last two steps cut the residual sharply.
+    // Semi-smooth Newton ends fast: once the contact set is found, the last step cuts the
+    // residual by orders of magnitude (locally quadratic convergence).
     const auto& h = sb.result.history;
     CHECK(h.back().residual_norm <= 1e-9 * sb.result.residual_reference);
+    CHECK(h.back().residual_norm <= 1e-3 * h[h.size() - 2].residual_norm);
     CHECK(sb.result.factorizations == sb.result.newton_iterations);
   }
 }
@@ -106,9 +108,42 @@ TEST_CASE("contact makes the solution satisfy the discrete equations and stay ne
   CHECK(m.contact_length_m > 0.2 * sb.section.length_m);
   CHECK(m.max_overlap_m > 0);
   CHECK(m.max_overlap_m < 5e-5);  // the penalty keeps the overlap to micrometres
-  // Global equilibrium: the contact force is balanced by the end shear forces, i.e. it equals
-  // K_col ∫ overlap and is positive.
   CHECK(m.contact_force_N > 0);
+}
+
+TEST_CASE("global equilibrium: the contact force and its moment against the end reactions",
+          "[solvers]") {
+  // Integrating μ_c w'''' + q = 0 (eq. BeamEqn) over [0, L], once plain and once times x:
+  //   μ_c (w'''(L) − w'''(0)) = −∫ q dx,
+  //   μ_c (L w'''(L) − w''(L) + w''(0)) = −∫ x q dx.
+  // The end shears μ_c w''' come from the end elements (w'' is linear on an element), the
+  // integrals of q by the trapezoidal rule on a fine grid of point values: independent of
+  // the solver's assembly. Both balances hold to the discretisation error.
+  for (const BeamLoad& load : {test::kTaLoad, test::kHourglassLoad}) {
+    const auto sb = solve_beam(load, 400);
+    REQUIRE(sb.result.status == SolverStatus::converged);
+    const double L = sb.section.length_m, h = sb.beam->element_size_m(), mu = sb.section.mu_c_N_m2;
+    auto at = [&](double x) { return evaluate_at(*sb.beam, sb.section, sb.result.u, x); };
+    const double w3_0 = (at(0.75 * h).d2w_per_m - at(0.25 * h).d2w_per_m) / (0.5 * h);
+    const double w3_L = (at(L - 0.25 * h).d2w_per_m - at(L - 0.75 * h).d2w_per_m) / (0.5 * h);
+    const int m = 200000;
+    double Q = 0.0, Qx = 0.0;
+    for (int i = 0; i <= m; ++i) {
+      const double x = L * i / m, wt = (i == 0 || i == m) ? 0.5 : 1.0;
+      const double q = at(x).q_N_per_m;
+      Q += wt * q * L / m;
+      Qx += wt * x * q * L / m;
+    }
+    const double force = mu * (w3_L - w3_0) + Q;
+    const double moment = mu * (L * w3_L - at(L).d2w_per_m + at(0).d2w_per_m) + Qx;
+    INFO("theta_g " << load.theta_g_rad << ": contact force " << Q << " N, force imbalance " << force
+                    << " N, moment imbalance " << moment << " N m (contact moment " << Qx << ")");
+    REQUIRE(Q > 0);
+    CHECK(std::abs(force) <= 1e-3 * Q);
+    CHECK(std::abs(moment) <= 1e-3 * Qx);
+    // The contact force reported by the solver is the same integral.
+    CHECK(sb.beam->contact_measures(sb.result.u).contact_force_N == Approx(Q).epsilon(1e-6));
+  }
 }
 
 TEST_CASE("not converging is a status, never a silent answer", "[solvers]") {
@@ -123,21 +158,54 @@ TEST_CASE("not converging is a status, never a silent answer", "[solvers]") {
   CHECK_THROWS_WITH(BeamSolver(bad), Catch::Contains("relative_residual_tol"));
 }
 
-TEST_CASE("very fine meshes report the double-precision floor instead of iterating to the cap",
+TEST_CASE("mesh refinement to the finest accepted mesh: every mesh gives the same answer",
           "[solvers][slow]") {
-  const auto ref = solve_beam(test::kTaLoad, 400);
-  const double x = 0.5 * ref.section.length_m;
-  for (int elements : {10000, 20000}) {
-    INFO("elements " << elements);
-    const auto sb = solve_beam(test::kTaLoad, elements);
-    CHECK(sb.result.status == SolverStatus::precision_limited);
-    CHECK(sb.result.newton_iterations < 30);
-    // The answer is still the converged one to a tenth of a micrometre (the floor of these
-    // meshes: the contact set chatters by a few elements there). A floor test on the residual
-    // alone stopped at 20000 elements while the contact set was still moving, 33 µm off.
-    CHECK(std::abs(evaluate_at(*sb.beam, sb.section, sb.result.u, x).w_m -
-                   evaluate_at(*ref.beam, ref.section, ref.result.u, x).w_m) < 1e-7);
+  // The hourglass case of the issue (ε̄ = 0, θ_G = 0.1, a_ta = 0.5) and two reference loads.
+  // The reference is the 1000-element solution (discretisation error ~1e-12 m); every mesh up
+  // to kMaxBeamElements must agree with it to 1e-3 of the largest gap in the half-gap profile,
+  // keep the pattern, and, where it stops at the round-off floor, keep its promise.
+  for (const BeamLoad& load : {BeamLoad{0.0, 0.1, 0.5}, test::kTaLoad, test::kHourglassLoad}) {
+    const auto ref = solve_beam(load, 1000);
+    REQUIRE(ref.result.status == SolverStatus::converged);
+    const BeamSolution ref_sol = postprocess(*ref.beam, ref.section, ref.result.u, PatternOptions{});
+    for (int elements : {100, 2000, 5000, 10000, 20000}) {
+      INFO("theta_g " << load.theta_g_rad << ", elements " << elements);
+      const auto sb = solve_beam(load, elements);
+      INFO(to_string(sb.result.status) << ": " << sb.result.message);
+      REQUIRE(succeeded(sb.result.status));
+      CHECK(sb.result.newton_iterations < 40);
+      const BeamSolution sol = postprocess(*sb.beam, sb.section, sb.result.u, PatternOptions{});
+      CHECK(sol.pattern == ref_sol.pattern);
+      double worst = 0.0;
+      for (std::size_t k = 0; k < sol.profile_gap_m.size(); ++k)
+        worst = std::max(worst, std::abs(sol.profile_gap_m[k] - ref_sol.profile_gap_m[k]));
+      INFO("max |gap - gap_1000| = " << worst << " m, max gap " << ref_sol.max_gap_m << " m");
+      CHECK(worst <= 1e-3 * ref_sol.max_gap_m);
+      CHECK(std::abs(sol.gap_area_m2 - ref_sol.gap_area_m2) <= 1e-3 * ref_sol.gap_area_m2);
+      if (sb.result.status == SolverStatus::precision_limited) {
+        CHECK(sb.result.last_correction_m <= sb.result.accuracy_bound_m);
+        CHECK(worst <= sb.result.accuracy_bound_m + 1e-10);
+      }
+    }
   }
+  // Finer meshes are refused, naming the largest accepted value.
+  CHECK_THROWS_WITH(HermiteBeam(kMaxBeamElements + 1, AnteriorCondition::full),
+                    Catch::Contains("elements") && Catch::Contains("20000"));
+}
+
+TEST_CASE("a solve stopped at the round-off floor with a large last correction is not usable",
+          "[solvers]") {
+  // A promise no solution at the floor can keep: every floor stop becomes precision_insufficient,
+  // never precision_limited, and is not counted as a success.
+  BeamSolverOptions o;
+  o.relative_residual_tol = 1e-16;
+  o.precision_limited_accuracy = 0.0;
+  o.max_newton_iterations = 30;
+  const auto sb = solve_beam(test::kTaLoad, 5000, AnteriorCondition::full, {}, o);
+  INFO(sb.result.message);
+  CHECK(sb.result.status == SolverStatus::precision_insufficient);
+  CHECK_FALSE(succeeded(sb.result.status));
+  CHECK(sb.result.last_correction_m > 0.0);
 }
 
 TEST_CASE("scaled residual norm: force rows times h, moment rows as they are", "[solvers]") {

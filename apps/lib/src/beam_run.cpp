@@ -35,6 +35,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["newton_iterations"] = r.newton_iterations;
   j["residual_norm"] = r.residual_norm;
   j["residual_reference"] = r.residual_reference;
+  j["last_correction"] = r.last_correction_m;
   j["elements"] = in.elements;
   j["anterior"] = to_string(in.anterior);
   j["strain"] = in.load.strain;

@@ -20,6 +20,10 @@ struct BeamSolverOptions {
   int max_newton_iterations = 60;
   int max_line_search_steps = 40;
   double armijo_c = 1e-4;               ///< sufficient-decrease constant
+  /// What precision_limited promises: at the round-off floor, the last Newton correction of
+  /// every nodal deflection is at most this fraction of the fold's deflection scale
+  /// max(max_k |w_k|, L |tan θ_G|) [–]; a larger one gives precision_insufficient.
+  double precision_limited_accuracy = 1e-4;
   /// Throws InvalidInput naming the field.
   void validate() const;
 };
@@ -45,6 +49,12 @@ struct BeamSolverResult {
   double residual_reference = 0.0;  ///< the scale the tolerance multiplies [N·m]
   double residual_floor = 0.0;      ///< estimated round-off floor of ‖R‖ [N·m]
   double initial_energy_J = 0.0;
+  /// Largest change of a nodal deflection in the last accepted Newton step [m]: at the
+  /// round-off floor, the size of the noise left in the deflections.
+  double last_correction_m = 0.0;
+  /// At the round-off floor: the accuracy precision_limited promises for the deflections [m]
+  /// (BeamSolverOptions::precision_limited_accuracy times the deflection scale); else 0.
+  double accuracy_bound_m = 0.0;
   std::vector<NewtonRecord> history;
   double assembly_seconds = 0.0, factorization_seconds = 0.0, solve_seconds = 0.0,
          total_seconds = 0.0;

@@ -46,9 +46,16 @@ struct ResidualSensitivity {
   Eigen::VectorXd d_Mr;         ///< ∂R/∂M̃_r [per N·m]
 };
 
+/// The finest mesh accepted (HermiteBeam, CoupledSettings::elements). The round-off floor of the residual grows like N⁴
+/// (the stiffness's condition number); with the paper's data the hourglass case
+/// (ε̄ = 0, θ_G = 0.1, a_ta = 0.5) keeps its gap area to 2e-7 relative at 20,000 elements,
+/// to 5e-5 at 30,000, and loses 5e-3 at 50,000, where a solution at the floor is no longer
+/// accurate to 1e-3 of the gap.
+inline constexpr int kMaxBeamElements = 20000;
+
 class HermiteBeam {
 public:
-  /// \param elements number of elements N ≥ 1
+  /// \param elements number of elements N in [1, kMaxBeamElements]
   HermiteBeam(int elements, AnteriorCondition anterior);
 
   /// Set the physical data (mesh size h = L/N, μ_c, loads, θ_G). The sparsity pattern is

@@ -7,7 +7,12 @@ namespace vfbeam {
 enum class SolverStatus {
   converged,             ///< residual below the requested tolerance
   precision_limited,     ///< the requested tolerance is below the round-off floor of this
-                         ///< problem; the residual reached that floor (a usable solution)
+                         ///< problem; the residual reached that floor with a settled contact
+                         ///< set and the last correction is within the promised accuracy
+                         ///< (beam: BeamSolverOptions::precision_limited_accuracy)
+  precision_insufficient,  ///< the residual reached its round-off floor, but the last
+                           ///< correction shows the solution is not within the promised
+                           ///< accuracy there (not usable)
   max_iterations,        ///< iteration cap reached
   line_search_failed,    ///< no step decreased the merit function
   linear_solver_failed,  ///< factorisation failed (singular or non-finite matrix)

@@ -40,8 +40,12 @@ TEST_CASE("nominal moment splits into the induced moments M_ta + M_muc", "[core]
     CHECK(-s.Mc0_N_m == Approx(s.M_ta_N_m + s.M_muc_N_m).epsilon(1e-12));
     CHECK(s.length_m == Approx((1 + eps) * p.L0_m));
     CHECK(s.M_r_N_m == Approx(p.K_r_N_m_per_rad * (p.theta0_rad - 0.05)));
-    // Compression: TA force negative, M_ta positive; the sign convention of eq. (TildeMta).
+    // Compression: the passive TA stress is negative, so the TA force lies below its active
+    // part a_ta σ_a,max A_ta; and M̃_ta has the opposite sign of the TA force (the TA layer lies
+    // on the lateral side of the neutral axis; the sign convention of eq. TildeMta).
     if (eps < 0) CHECK(s.force0_N[2] < 0.4 * 105e3 * p.layers[2].area_m2);
+    CHECK(s.force0_N[2] != 0.0);
+    CHECK((s.M_ta_N_m > 0) == (s.force0_N[2] < 0));
   }
 }
 

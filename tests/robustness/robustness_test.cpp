@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/beam_solution.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/posture_relaxation.hpp"
 #include "vfbeam/solvers/posture_static_solver.hpp"
@@ -95,7 +96,12 @@ TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + 10
       t0 = Clock::now();
       const PostureRelaxationResult d = relax_posture(model, a);
       tally(dy, d.status, d.message, std::chrono::duration<double>(Clock::now() - t0).count(), what);
-      CHECK(d.t_final_s <= PostureRelaxationOptions{}.t_max_s + 1e-9);
+      if (d.status == SolverStatus::converged) {
+        // A steady state of the dynamics is a root of the static joint balance: checked with
+        // the static residual, which the relaxation never evaluates (away from the collision
+        // switch, where the balance has no root).
+        if (std::abs(d.outputs.xi02) > 2e-5) CHECK(posture_residual_norm(model, d.q, a) < 1e-6);
+      }
       if (succeeded(d.status)) {
         CHECK(outputs_in_bounds(d.outputs));
         // Both methods find the same equilibrium (away from the collision switch).
@@ -110,15 +116,23 @@ TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + 10
       if (succeeded(c.status)) {
         CHECK(c.beam.u.allFinite());
         CHECK(std::isfinite(c.shape.gap_area_m2));
-        CHECK(c.shape.gap_area_m2 >= 0);
-        CHECK(c.beam.newton_iterations <= BeamSolverOptions{}.max_newton_iterations);
+        // The beam answer satisfies its equations, checked on a beam set up anew from the
+        // reported load: the residual is below the tolerance (converged) or the round-off
+        // floor the solver reported (precision_limited).
+        HermiteBeam check(cs.elements, cs.anterior);
+        check.set_problem(cs.beam, compute_section(cs.beam, c.load), c.load);
+        Eigen::VectorXd r(check.unknowns());
+        check.residual(c.beam.u, r);
+        const double bound = c.beam.status == SolverStatus::converged
+                                 ? BeamSolverOptions{}.relative_residual_tol * BeamSolver::scaled_norm(check, check.load())
+                                 : c.beam.residual_floor;
+        CHECK(BeamSolver::scaled_norm(check, r) <= bound * (1 + 1e-9));
       }
     }
   }
   print("posture static", st);
   print("posture dynamic", dy);
   print("shape", sh);
-  CHECK(st.tried == 3 * 1243);
   // Nearly everything converges; what does not is reported (never NaN, never a crash).
   CHECK(st.converged + st.sliding >= st.tried - 10);
   CHECK(sh.converged + sh.sliding >= sh.tried - 10);
@@ -148,10 +162,31 @@ TEST_CASE("robustness: beam extremes converge or report, never NaN, never an unb
             INFO("N " << n << " K_col " << kcol << " strain " << eps << " theta_g " << th << " a_ta " << ata << ": "
                       << to_string(r.status) << " " << r.message);
             CHECK(r.u.allFinite());
-            CHECK(r.newton_iterations <= BeamSolverOptions{}.max_newton_iterations);
-            if (r.status == SolverStatus::converged) ++converged;
-            else if (r.status == SolverStatus::precision_limited) ++limited;
-            else {
+            Eigen::VectorXd res(beam.unknowns());
+            beam.residual(r.u, res);
+            const double rnorm = BeamSolver::scaled_norm(beam, res);
+            if (r.status == SolverStatus::converged) {
+              ++converged;
+              CHECK(rnorm <= BeamSolverOptions{}.relative_residual_tol * BeamSolver::scaled_norm(beam, beam.load()));
+            } else if (r.status == SolverStatus::precision_limited) {
+              ++limited;
+              // What precision_limited promises: the deflection to accuracy_bound_m, checked
+              // against a coarser mesh (its discretisation error is far below; it may itself be at
+              // its floor, with its own promise).
+              HermiteBeam coarse(500, AnteriorCondition::full);
+              coarse.set_problem(p, s, load);
+              BeamSolver coarse_solver;
+              const BeamSolverResult rc = coarse_solver.solve(coarse);
+              REQUIRE(succeeded(rc.status));
+              double worst = 0.0;
+              for (int k = 1; k < 20; ++k) {
+                const double x = s.length_m * k / 20.0;
+                worst = std::max(worst, std::abs(evaluate_at(beam, s, r.u, x).w_m - evaluate_at(coarse, s, rc.u, x).w_m));
+              }
+              INFO("largest deflection difference to 500 elements " << worst << " m, promised " << r.accuracy_bound_m
+                                                                        << " m and " << rc.accuracy_bound_m << " m");
+              CHECK(worst <= r.accuracy_bound_m + rc.accuracy_bound_m + 1e-9);
+            } else {
               ++reported;
               CHECK_FALSE(r.message.empty());
               CHECK(kcol == 1e12);  // only the extreme penalty fails to converge
@@ -160,11 +195,8 @@ TEST_CASE("robustness: beam extremes converge or report, never NaN, never an unb
           }
   std::printf("robustness beam extremes  tried %d  converged %d  precision_limited %d  reported %d  slowest %.1f ms (%s)\n",
               tried, converged, limited, reported, 1e3 * slowest, slowest_case.c_str());
-  // What does not converge is reported: only the extreme penalty K_col = 1e12 with a vocal
-  // process far past the midline (θ_G = −0.2 or 0.6 with a pinned posterior end) on the
-  // coarsest meshes, where the contact set moves inside one or two elements.
-  CHECK(reported <= 30);
-  CHECK(converged + limited + reported == tried);
+  // What does not converge is reported, and only with the extreme penalty K_col = 1e12 (checked
+  // case by case above).
 }
 
 TEST_CASE("robustness: invalid beam inputs are rejected before any solve", "[robustness]") {

@@ -1,12 +1,16 @@
 // vfbeam: the command-line front end. It only parses, calls and prints.
 //
-// Exit codes: 0 success; 1 a solve did not converge; 2 bad input or usage; 3 output error.
+// Exit codes: 0 success; 1 a solve did not converge or could not give a result; 2 bad input
+// or usage; 3 an output could not be written; 4 an internal error (a bug: please report it).
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +24,7 @@
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
+#include "vfbeam/core/errors.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace {
@@ -30,6 +35,25 @@ using namespace vfbeam::cli;
 constexpr int kExitNotConverged = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitOutput = 3;
+constexpr int kExitInternal = 4;
+
+/// An option taking a value: `meta` names the value's kind and unit in the help (instead of
+/// CLI11's TEXT), `text` says what it is, its unit and its range; the default is the
+/// variable's initial value, shown by the help when not empty.
+CLI::Option* add_value(CLI::App* cmd, const std::string& flags, std::string& var, const std::string& meta,
+                       const std::string& text) {
+  CLI::Option* o = cmd->add_option(flags, var, text)->type_name(meta);
+  if (!var.empty()) o->capture_default_str();
+  return o;
+}
+
+/// True when the user gave option `flag` of `cmd`.
+bool given(const CLI::App* cmd, const std::string& flag) { return cmd->get_option(flag)->count() > 0; }
+
+/// Print each warning on stderr.
+void print_warnings(const char* command, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "vfbeam %s: warning: %s\n", command, w.c_str());
+}
 
 /// Send text to -o FILE (atomically) or stdout.
 void emit(const std::string& out_path, const std::string& text) {
@@ -56,11 +80,11 @@ double parse_theta0(const std::string& text, const std::string& set) {
 struct ActivationArgs {
   std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0";
   void add_to(CLI::App* cmd, const std::string& ta_note = "") {
-    cmd->add_option("--lca", lca, "LCA activation in [0, 1] (default 0)");
-    cmd->add_option("--ia", ia, "IA activation in [0, 1] (default 0)");
-    cmd->add_option("--pca", pca, "PCA activation in [0, 1] (default 0)");
-    cmd->add_option("--ct", ct, "CT activation in [0, 1] (default 0)");
-    cmd->add_option("--ta", ta, "TA activation in [0, 1] (default 0)" + ta_note);
+    add_value(cmd, "--lca", lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--ia", ia, "A", "interarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--pca", pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--ct", ct, "A", "cricothyroid activation [-], in [0, 1]");
+    add_value(cmd, "--ta", ta, "A", "thyroarytenoid activation [-], in [0, 1]" + ta_note);
   }
   Activations parse() const {
     return {parse_number_in("--lca", lca, 0.0, 1.0), parse_number_in("--ia", ia, 0.0, 1.0),
@@ -69,13 +93,20 @@ struct ActivationArgs {
   }
 };
 
-/// The posture model options shared by posture, shape, sweep and paper.
+/// The posture model options shared by posture, shape, sweep, batch and paper.
 struct PostureModelArgs {
   std::string set = "Alzamendi2020", collision = "on", search = "original";
   void add_to(CLI::App* cmd) {
-    cmd->add_option("--set", set, "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
-    cmd->add_option("--collision", collision, "arytenoid collision: on | off (default on)");
-    cmd->add_option("--collision-search", search, "collision angle: original (capped gradient descent) | closed-form");
+    add_value(cmd, "--set", set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+    add_value(cmd, "--collision", collision, "on|off", "arytenoid (vocal-process) collision reaction");
+    add_value(cmd, "--collision-search", search, "original|closed-form",
+              "collision angle: the original capped gradient descent, or the converged closed form");
+  }
+  /// Options given that have no effect.
+  std::vector<std::string> ineffective(const CLI::App* cmd) const {
+    if (collision == "off" && given(cmd, "--collision-search"))
+      return {"--collision-search has no effect with --collision off"};
+    return {};
   }
   PostureModelOptions parse() const {
     posture_parameter_set(set);  // validates the name
@@ -88,15 +119,21 @@ struct PostureModelArgs {
   }
 };
 
-/// The beam options shared by beam, shape, sweep and paper.
+/// The beam options shared by beam, shape, sweep, batch and paper.
 struct BeamSetupArgs {
   std::string elements = "100", anterior = "full", closure_threshold = "1e-4", params, theta0;
   void add_to(CLI::App* cmd) {
-    cmd->add_option("--elements", elements, "number of cubic Hermite elements (default 100)");
-    cmd->add_option("--anterior", anterior, "anterior moment condition: full | simplified (default full)");
-    cmd->add_option("--closure-threshold", closure_threshold, "closure threshold delta [m] (default 1e-4)");
-    cmd->add_option("--params", params, "JSON parameter file (see `vfbeam params`)");
-    cmd->add_option("--theta0", theta0, "rest half-angle theta0 [rad], or 'posture' for the rest angle of --set (default: the parameter file's, 0.2540)");
+    add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
+                                                    std::to_string(kMaxBeamElements) + "]");
+    add_value(cmd, "--anterior", anterior, "full|simplified",
+              "anterior moment condition: eq. (AnteriorMomentBC) or eq. (AnteriorMomentBCSimplified)");
+    add_value(cmd, "--closure-threshold", closure_threshold, "M",
+              "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
+    add_value(cmd, "--params", params, "FILE.json",
+              "JSON parameter file (see `vfbeam params`; - reads standard input); default: the paper's tables");
+    add_value(cmd, "--theta0", theta0, "RAD|posture",
+              "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
+              "default: the parameter file's (0.2540)");
   }
   /// Fills the beam parameters, mesh size, anterior condition and closure threshold.
   void apply(const std::string& set, BeamParameters& params_out, int& elements_out, AnteriorCondition& anterior_out,
@@ -115,6 +152,7 @@ struct PostureArgs {
   PostureModelArgs model;
   std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output, fs = "8820",
               duration = "2";
+  const CLI::App* cmd = nullptr;
 };
 
 int run_posture_command(const PostureArgs& a) {
@@ -134,14 +172,23 @@ int run_posture_command(const PostureArgs& a) {
       throw InvalidInput("--trajectory", "needs --method dynamic or fixed-step (the static solve has no time history)");
     in.relaxation.trajectory_interval_s = parse_number_in("--trajectory-interval", a.trajectory_interval, 1e-5, 1.0);
   }
+  std::vector<std::string> notes = a.model.ineffective(a.cmd);
+  if (in.method != PostureMethod::fixed_step)
+    for (const char* flag : {"--fs", "--duration"})
+      if (given(a.cmd, flag)) notes.push_back(std::string(flag) + " has no effect without --method fixed-step");
+  if (a.trajectory.empty() && given(a.cmd, "--trajectory-interval"))
+    notes.push_back("--trajectory-interval has no effect without --trajectory");
   const PostureRunOutput out = run_posture(in);
+  std::vector<std::string> all = out.warnings;
+  all.insert(all.end(), notes.begin(), notes.end());
+  print_warnings("posture", all);
   const bool ok = succeeded(out.status);
   if (!ok)
     std::fprintf(stderr, "vfbeam posture: %s (%s); the result below is the last state\n",
                  to_string(out.status), out.message.c_str());
   std::string text;
   if (json) {
-    text = posture_summary_json(in, out).dump(2) + "\n";
+    text = posture_summary_json(in, out, notes).dump(2) + "\n";
   } else {
     text = "status,set,method," + posture_outputs_csv_header() + "\n" + to_string(out.status) + "," +
            in.set + "," + to_string(in.method) + "," + posture_outputs_csv_row(out.outputs) + "\n";
@@ -175,6 +222,7 @@ struct BeamArgs {
                                       set = "Alzamendi2020";
   BeamSetupArgs setup;
   bool allow_unconverged = false;
+  const CLI::App* cmd = nullptr;
 };
 
 int run_beam_command(const BeamArgs& a) {
@@ -188,9 +236,15 @@ int run_beam_command(const BeamArgs& a) {
   in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
   in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
   const bool json = is_json(a.format);
+  std::vector<std::string> notes;
+  if (given(a.cmd, "--set") && a.setup.theta0 != "posture")
+    notes.push_back("--set has no effect without --theta0 posture (the beam alone has no posture)");
   const BeamRunOutput out = run_beam(in);
+  std::vector<std::string> all = out.solution.warnings;
+  all.insert(all.end(), notes.begin(), notes.end());
+  print_warnings("beam", all);
   return report("beam", out.result.status, out.result.message, a.allow_unconverged, a.output, [&] {
-    return json ? beam_summary_json(in, out).dump(2) + "\n" : beam_profile_csv(out);
+    return json ? beam_summary_json(in, out, notes).dump(2) + "\n" : beam_profile_csv(out);
   });
 }
 
@@ -198,9 +252,17 @@ int run_beam_command(const BeamArgs& a) {
 struct CoupledArgs {
   PostureModelArgs posture;
   BeamSetupArgs beam;
-  void add_to(CLI::App* cmd) {
-    posture.add_to(cmd);
-    beam.add_to(cmd);
+  const CLI::App* cmd = nullptr;
+  void add_to(CLI::App* c) {
+    posture.add_to(c);
+    beam.add_to(c);
+    cmd = c;
+  }
+  /// Options given that have no effect; printed on stderr.
+  std::vector<std::string> ineffective(const char* command) const {
+    std::vector<std::string> notes = posture.ineffective(cmd);
+    print_warnings(command, notes);
+    return notes;
   }
   CoupledSettings settings() const {
     CoupledSettings c;
@@ -216,12 +278,14 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
   const Activations a = aa.parse();
   const CoupledSettings settings = ca.settings();
   const bool json = is_json(format);
+  const std::vector<std::string> notes = ca.ineffective("shape");
   CoupledModel model(settings);
   const CoupledSolution s = model.solve(a);
   if (s.posture.status == SolverStatus::sliding_equilibrium)
     std::fprintf(stderr, "vfbeam shape: note: %s\n", s.posture.message.c_str());
+  print_warnings("shape", s.warnings());
   return report("shape", s.status, s.message, allow_unconverged, output, [&] {
-    return json ? shape_json(settings, a, s).dump(2) + "\n" : beam_profile_csv(s.shape);
+    return json ? shape_json(settings, a, s, notes).dump(2) + "\n" : beam_profile_csv(s.shape);
   });
 }
 
@@ -237,6 +301,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.at = parse_lambda_list("--at", sa.at);
   o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   const CoupledSettings settings = ca.settings();
+  ca.ineffective("sweep");
   check_output_folder(sa.output);  // before the branch is traced, not after
   int last_pct = -1;
   const SweepResult r = run_sweep(settings, o, [&](double l) {
@@ -272,6 +337,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   BatchOptions o;
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
   const CoupledSettings settings = ca.settings();
+  ca.ineffective("batch");
   std::optional<MapAxes> axes;
   if (!ba.map.empty()) axes = pattern_map_axes("--map", rows);
   // Before the solves, not after.
@@ -300,6 +366,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
 
 int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
+  ca.ineffective("paper");
   check_output_folder(dir);
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
   write_files(dir, r.files);
@@ -310,39 +377,76 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   return r.all_converged ? 0 : kExitNotConverged;
 }
 
+/// The command-line flag of a library field (InvalidInput::parameter()), for the error message;
+/// the field's own name when it has no flag (e.g. a parameter file's key path).
+std::string flag_of(const std::string& field) {
+  static const std::map<std::string, std::string> flags{
+      {"a_lca", "--lca"}, {"a_ia", "--ia"}, {"a_pca", "--pca"}, {"a_ct", "--ct"}, {"a_ta", "--ta"},
+      {"set", "--set"}, {"elements", "--elements"}, {"fs_hz", "--fs"}, {"duration_s", "--duration"},
+      {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"max_step", "--max-step"},
+      {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
+      {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold_m", "--closure-threshold"}};
+  const auto it = flags.find(field);
+  return it == flags.end() ? field : it->second;
+}
+
+/// The message of a library error with its field named by its flag.
+std::string with_flag(const InvalidInput& e) {
+  const std::string& field = e.parameter();
+  const std::string flag = flag_of(field);
+  const std::string what = e.what();
+  if (flag == field || what.compare(0, field.size(), field) != 0) return what;
+  return flag + what.substr(field.size());
+}
+
+/// The subcommand called `name`, or null.
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* c : app.get_subcommands({}))
+    if (c->get_name() == name) return c;
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // A file-size limit must fail the write (and leave the old file), not kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
-  CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model"};
+  CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model.\n"
+               "Exit codes: 0 success, 1 a solve did not converge, 2 bad input, 3 an output could not be "
+               "written, 4 internal error.",
+               "vfbeam"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vfbeam 0.1.0");
 
   BeamArgs beam;
   CLI::App* beam_cmd = app.add_subcommand("beam", "Solve the contact beam for given strain, glottal angle and TA activation");
-  beam_cmd->add_option("--strain", beam.strain, "nominal strain eps_bar [-], 1 + eps_bar > 0")->required();
-  beam_cmd->add_option("--theta-g", beam.theta_g, "glottal half-angle theta_G [rad]")->required();
-  beam_cmd->add_option("--a-ta", beam.a_ta, "TA activation in [0, 1]")->required();
+  add_value(beam_cmd, "--strain", beam.strain, "E", "nominal strain eps_bar [-], in (-1, 10]")->required();
+  add_value(beam_cmd, "--theta-g", beam.theta_g, "RAD", "glottal half-angle theta_G [rad], in [-1.5, 1.5]")->required();
+  add_value(beam_cmd, "--a-ta", beam.a_ta, "A", "TA activation in the TA layer's law [-], in [0, 1]")->required();
   beam.setup.add_to(beam_cmd);
-  beam_cmd->add_option("--format", beam.format, "json | csv (default json)");
-  beam_cmd->add_option("-o,--output", beam.output, "write the result to FILE (whole or not at all)");
-  beam_cmd->add_option("--max-newton-iterations", beam.max_newton, "Newton iteration cap (default 60)");
-  beam_cmd->add_option("--tolerance", beam.tolerance, "relative residual tolerance (default 1e-9)");
+  add_value(beam_cmd, "--format", beam.format, "json|csv", "a JSON summary, or the CSV profile (one row per node)");
+  add_value(beam_cmd, "-o,--output", beam.output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
+  add_value(beam_cmd, "--max-newton-iterations", beam.max_newton, "K", "Newton iteration cap, in [1, 100000]");
+  add_value(beam_cmd, "--tolerance", beam.tolerance, "T", "relative residual tolerance [-], in [1e-16, 1e-2]");
   beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
-  beam_cmd->add_option("--set", beam.set, "posture parameter set for --theta0 posture (default Alzamendi2020)");
+  add_value(beam_cmd, "--set", beam.set, "NAME", "posture parameter set whose rest angle --theta0 posture uses");
+  beam.cmd = beam_cmd;
 
   PostureArgs posture;
   CLI::App* posture_cmd = app.add_subcommand("posture", "Posture model: five muscle activations to strain and glottal angle");
   posture.activations.add_to(posture_cmd);
   posture.model.add_to(posture_cmd);
-  posture_cmd->add_option("--method", posture.method, "static (Newton on the equilibrium) | dynamic (odeint relaxation) | fixed-step (the original explicit scheme)");
-  posture_cmd->add_option("--fs", posture.fs, "fixed-step: sampling rate [Hz], >= 2000 (default 8820, the original drivers')");
-  posture_cmd->add_option("--duration", posture.duration, "fixed-step: simulated time [s] (default 2)");
-  posture_cmd->add_option("--format", posture.format, "json | csv (default json)");
-  posture_cmd->add_option("--trajectory", posture.trajectory, "with --method dynamic or fixed-step: write the time history to FILE.csv");
-  posture_cmd->add_option("--trajectory-interval", posture.trajectory_interval, "sampling interval of --trajectory [s] (default 0.001)");
-  posture_cmd->add_option("-o,--output", posture.output, "write the result to FILE (whole or not at all)");
+  add_value(posture_cmd, "--method", posture.method, "static|dynamic|fixed-step",
+            "static (Newton on the equilibrium), dynamic (odeint relaxation) or fixed-step (the original explicit scheme)");
+  add_value(posture_cmd, "--fs", posture.fs, "HZ", "fixed-step: sampling rate [Hz], in [2000, 1e6]");
+  add_value(posture_cmd, "--duration", posture.duration, "S", "fixed-step: simulated time [s], in [0, 100]");
+  add_value(posture_cmd, "--format", posture.format, "json|csv", "a JSON summary, or a CSV header and one row");
+  add_value(posture_cmd, "--trajectory", posture.trajectory, "FILE.csv",
+            "with --method dynamic or fixed-step: write the time history to FILE.csv");
+  add_value(posture_cmd, "--trajectory-interval", posture.trajectory_interval, "S",
+            "sampling interval of --trajectory [s], in [1e-5, 1]");
+  add_value(posture_cmd, "-o,--output", posture.output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
+  posture.cmd = posture_cmd;
 
   ActivationArgs shape_activations;
   CoupledArgs shape_coupled;
@@ -351,40 +455,53 @@ int main(int argc, char** argv) {
   CLI::App* shape_cmd = app.add_subcommand("shape", "Coupled model: muscle activations to the glottal shape");
   shape_activations.add_to(shape_cmd, ", shared by the beam");
   shape_coupled.add_to(shape_cmd);
-  shape_cmd->add_option("--format", shape_format, "json | csv (the beam profile) (default json)");
-  shape_cmd->add_option("-o,--output", shape_output, "write the result to FILE (whole or not at all)");
-  shape_cmd->add_flag("--allow-unconverged", shape_allow, "print the best iterate when a solve does not converge");
+  add_value(shape_cmd, "--format", shape_format, "json|csv", "a JSON summary, or the beam's CSV profile");
+  add_value(shape_cmd, "-o,--output", shape_output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
+  shape_cmd->add_flag("--allow-unconverged", shape_allow, "print the best iterate when a solve does not converge (exit code stays 1)");
 
   SweepArgs sweep;
   CoupledArgs sweep_coupled;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Trace glottal shapes by continuation along a straight activation path");
-  sweep_cmd->add_option("--start", sweep.start, "start activations, e.g. lca=0,ia=0 (omitted muscles are 0)")->required();
-  sweep_cmd->add_option("--end", sweep.end, "end activations, e.g. lca=1,ia=1 (omitted muscles are 0)")->required();
-  sweep_cmd->add_option("--at", sweep.at, "lambda values in [0, 1] with an exact point and a profile file, e.g. 0,0.5,1");
-  sweep_cmd->add_option("--max-step", sweep.max_step, "largest arclength step (default 0.05)");
-  sweep_cmd->add_option("-o,--output", sweep.output, "output folder (default sweep-output)");
+  add_value(sweep_cmd, "--start", sweep.start, "LIST", "start activations, e.g. lca=0,ia=0 (values in [0, 1]; omitted muscles are 0)")->required();
+  add_value(sweep_cmd, "--end", sweep.end, "LIST", "end activations, e.g. lca=1,ia=1 (values in [0, 1]; omitted muscles are 0)")->required();
+  add_value(sweep_cmd, "--at", sweep.at, "LAMBDAS", "lambda values in [0, 1] with an exact point and a profile file, e.g. 0,0.5,1");
+  add_value(sweep_cmd, "--max-step", sweep.max_step, "H", "largest arclength step [-], in [1e-6, 1]");
+  add_value(sweep_cmd, "-o,--output", sweep.output, "DIR", "output folder");
   sweep_cmd->add_flag("--figures", sweep.figures, "also write shapes.svg (glottal shapes at the --at values, or at lambda = 0 and 1) and moments.svg (induced moments along lambda)");
   sweep_coupled.add_to(sweep_cmd);
 
   BatchArgs batch;
   CoupledArgs batch_coupled;
   CLI::App* batch_cmd = app.add_subcommand("batch", "Coupled point solves for many muscle combinations (a CSV table or a grid), one CSV row each");
-  batch_cmd->add_option("-i,--input", batch.input, "CSV file (- for standard input) with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
-  batch_cmd->add_option("--grid", batch.grid, "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value; omitted muscles are 0)");
-  batch_cmd->add_option("--threads", batch.threads, "worker threads, 0 = one per hardware thread (default 0)");
-  batch_cmd->add_option("-o,--output", batch.output, "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");
-  batch_cmd->add_option("--map", batch.map, "with a 2-D grid: write an SVG map of the glottal pattern over its two activations to FILE");
+  add_value(batch_cmd, "-i,--input", batch.input, "FILE.csv", "CSV file (- for standard input) with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
+  add_value(batch_cmd, "--grid", batch.grid, "SPEC", "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value in [0, 1]; omitted muscles are 0)");
+  add_value(batch_cmd, "--threads", batch.threads, "N", "worker threads, in [0, 1024]; 0: one per hardware thread");
+  add_value(batch_cmd, "-o,--output", batch.output, "FILE.csv", "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");
+  add_value(batch_cmd, "--map", batch.map, "FILE.svg", "with a 2-D grid: write an SVG map of the glottal pattern over its two activations to FILE");
   batch_coupled.add_to(batch_cmd);
 
   std::string paper_dir = "paper-output";
   CoupledArgs paper_coupled;
   CLI::App* paper_cmd = app.add_subcommand("paper", "Reproduce the paper's Section 4: figures, data and summary.md");
-  paper_cmd->add_option("-o,--output", paper_dir, "output folder (default paper-output)");
+  add_value(paper_cmd, "-o,--output", paper_dir, "DIR", "output folder");
   paper_coupled.add_to(paper_cmd);
 
   std::string params_out;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
-  params_cmd->add_option("-o,--output", params_out, "write to FILE instead of stdout");
+  add_value(params_cmd, "-o,--output", params_out, "FILE", "write to FILE instead of stdout");
+
+  CLI::App* help_cmd = app.add_subcommand("help", "Print this help, or a command's: vfbeam help COMMAND");
+  std::string help_topic;
+  help_cmd->add_option("command", help_topic, "the command to describe")->type_name("COMMAND");
+
+  // An unknown command is named (CLI11 would only say that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-' && !find_command(app, argv[1])) {
+    std::string names;
+    for (const CLI::App* c : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + c->get_name();
+    std::fprintf(stderr, "vfbeam: error: unknown command '%s'; the commands are %s (vfbeam help lists them)\n",
+                 argv[1], names.c_str());
+    return kExitBadInput;
+  }
 
   try {
     app.parse(argc, argv);
@@ -394,6 +511,17 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*help_cmd) {
+      if (help_topic.empty()) {
+        std::fputs(app.get_formatter()->make_help(&app, "vfbeam", CLI::AppFormatMode::Normal).c_str(), stdout);
+        return 0;
+      }
+      const CLI::App* topic = find_command(app, help_topic);
+      if (!topic) throw InvalidInput("help", "unknown command '" + help_topic + "'");
+      std::fputs(app.get_formatter()->make_help(topic, "vfbeam " + help_topic, CLI::AppFormatMode::Normal).c_str(),
+                 stdout);
+      return 0;
+    }
     if (*beam_cmd) return run_beam_command(beam);
     if (*posture_cmd) return run_posture_command(posture);
     if (*shape_cmd) return run_shape_command(shape_activations, shape_coupled, shape_format, shape_output, shape_allow);
@@ -405,11 +533,20 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const InvalidInput& e) {
-    std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
+    std::fprintf(stderr, "vfbeam: error: %s\n", with_flag(e).c_str());
     return kExitBadInput;
-  } catch (const std::runtime_error& e) {
+  } catch (const OutputFailure& e) {
     std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
     return kExitOutput;
+  } catch (const SolverFailure& e) {
+    std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
+    return kExitNotConverged;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vfbeam: internal error: %s (please report it)\n", e.what());
+    return kExitInternal;
+  } catch (...) {
+    std::fprintf(stderr, "vfbeam: internal error: an unknown exception (please report it)\n");
+    return kExitInternal;
   }
   return kExitBadInput;
 }

@@ -8,11 +8,11 @@
 namespace vfbeam {
 
 void Activations::validate() const {
-  require_in_closed("--lca", lca, 0.0, 1.0);
-  require_in_closed("--ia", ia, 0.0, 1.0);
-  require_in_closed("--pca", pca, 0.0, 1.0);
-  require_in_closed("--ct", ct, 0.0, 1.0);
-  require_in_closed("--ta", ta, 0.0, 1.0);
+  require_in_closed("a_lca", lca, 0.0, 1.0);
+  require_in_closed("a_ia", ia, 0.0, 1.0);
+  require_in_closed("a_pca", pca, 0.0, 1.0);
+  require_in_closed("a_ct", ct, 0.0, 1.0);
+  require_in_closed("a_ta", ta, 0.0, 1.0);
 }
 
 PostureModel::PostureModel(PostureParameters params, PostureModelOptions options)

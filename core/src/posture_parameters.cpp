@@ -61,7 +61,7 @@ PostureParameters posture_parameter_set(const std::string& name) {
   if (name == "Alzamendi2020") set = kAlzamendi2020;
   else if (name == "Titze2006") set = kTitze2006;
   else if (name == "Palaparthi2019") set = kPalaparthi2019;
-  else throw InvalidInput("--set", "'" + name + "'", "{Alzamendi2020, Titze2006, Palaparthi2019}");
+  else throw InvalidInput("set", "'" + name + "' is not a parameter set (the sets are Alzamendi2020, Titze2006 and Palaparthi2019)");
   PostureParameters p;
   p.set_name = name;
   for (int m = 0; m < kTissues; ++m) {

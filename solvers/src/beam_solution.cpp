@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/detail/cubic.hpp"
 
 namespace vfbeam {
@@ -94,6 +95,11 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   }
   sol.anterior_slope = sol.nodes.front().dw;
   for (const BeamPoint& n : sol.nodes) sol.max_abs_slope = std::max(sol.max_abs_slope, std::abs(n.dw));
+  if (sol.max_abs_slope > kSmallDeflectionSlopeBound)
+    sol.warnings.push_back("the largest slope |w'| = " + format_value(sol.max_abs_slope) + " exceeds " +
+                           format_value(kSmallDeflectionSlopeBound) +
+                           ": the small-deflection assumption of the model (the paper's assumption 6) does not hold, "
+                           "so the shape is outside the model's validity");
   sol.posterior_gap_m = sol.nodes.back().x2_m;
 
   // Pattern samples: nodes and element midpoints; curvature samples: element ends + midpoint.

@@ -14,6 +14,12 @@ void CoupledSettings::validate() const {
   posture_solver.validate();
 }
 
+std::vector<std::string> CoupledSolution::warnings() const {
+  std::vector<std::string> all = posture.warnings;
+  all.insert(all.end(), shape.warnings.begin(), shape.warnings.end());
+  return all;
+}
+
 CoupledModel::CoupledModel(CoupledSettings settings)
     : settings_((settings.validate(), std::move(settings))),
       posture_(posture_parameter_set(settings_.set), settings_.posture),

@@ -27,9 +27,9 @@ void posture_fixed_step(const PostureModel& model, const Activations& a, double 
 
 PostureRelaxationResult simulate_fixed_step(const PostureModel& model, const Activations& a, double fs_hz,
                                             double duration_s, double trajectory_interval_s) {
-  require_in_closed("--fs", fs_hz, 2000.0, 1e6);
-  require_in_closed("--duration", duration_s, 0.0, 100.0);
-  require_in_closed("--trajectory-interval", trajectory_interval_s, 0.0, 100.0);
+  require_in_closed("fs_hz", fs_hz, 2000.0, 1e6);
+  require_in_closed("duration_s", duration_s, 0.0, 100.0);
+  require_in_closed("trajectory_interval_s", trajectory_interval_s, 0.0, 100.0);
   a.validate();
   const auto t0 = std::chrono::steady_clock::now();
   PostureRelaxationResult res;

@@ -160,6 +160,8 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
   if (succeeded(polished.status)) {
     polished.message += " (Newton from rest failed: " + r.message + "; started from the relaxed state)";
     polished.seconds += r.seconds + rel.seconds;
+    polished.warnings.push_back("the posture Newton from rest failed (" + r.message +
+                                "); the equilibrium was found by the slower path, from the odeint relaxation");
     return polished;
   }
   // The dynamics settled, but no root of the balance exists nearby: a steady state on the
@@ -175,6 +177,8 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
     s.iterations = r.iterations;
     s.residual_norm_N = posture_residual_norm(model, rel.q, a);
     s.seconds = r.seconds + rel.seconds + polished.seconds;
+    s.warnings.push_back("the posture Newton from rest failed (" + r.message +
+                         "); the steady state was found by the slower path, the odeint relaxation");
     return s;
   }
   return r;

@@ -5,6 +5,8 @@
 
 #include <Eigen/CholmodSupport>
 
+#include "vfbeam/core/errors.hpp"
+
 namespace vfbeam {
 namespace {
 
@@ -63,7 +65,7 @@ void SparseLdlt::analyze(const Eigen::SparseMatrix<double>& A) {
   impl_->solver.analyzePattern(A);
   impl_->analyzed = impl_->solver.info() == Eigen::Success;
   impl_->factored = false;
-  if (!impl_->analyzed) throw std::runtime_error("CHOLMOD symbolic analysis failed");
+  if (!impl_->analyzed) throw SolverFailure("CHOLMOD symbolic analysis failed");
 }
 
 bool SparseLdlt::factorize(const Eigen::SparseMatrix<double>& A) {

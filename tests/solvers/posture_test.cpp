@@ -206,9 +206,9 @@ TEST_CASE("the beam-drive gradients (strain, theta_G) match finite differences o
 
 TEST_CASE("bad posture input is rejected", "[solvers]") {
   const PostureModel model(posture_parameter_set("Alzamendi2020"));
-  CHECK_THROWS_WITH(solve_posture_static(model, Activations{1.2, 0, 0, 0, 0}), Catch::Contains("--lca"));
-  CHECK_THROWS_WITH(solve_posture_static(model, Activations{0, 0, NAN, 0, 0}), Catch::Contains("--pca"));
-  CHECK_THROWS_WITH(posture_parameter_set("Titze2007"), Catch::Contains("--set"));
+  CHECK_THROWS_WITH(solve_posture_static(model, Activations{1.2, 0, 0, 0, 0}), Catch::Contains("a_lca"));
+  CHECK_THROWS_WITH(solve_posture_static(model, Activations{0, 0, NAN, 0, 0}), Catch::Contains("a_pca"));
+  CHECK_THROWS_WITH(posture_parameter_set("Titze2007"), Catch::Contains("set"));
   PostureRelaxationOptions o;
   o.t_max_s = 0.05;
   o.t_min_s = 0.0;

@@ -25,7 +25,8 @@ std::string format_double(double v) {
   return buf;
 }
 
-nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out) {
+nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
+                                 const std::vector<std::string>& extra_warnings) {
   const SectionProperties& s = out.section;
   const BeamSolution& sol = out.solution;
   const BeamSolverResult& r = out.result;
@@ -61,6 +62,9 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["curvature"] = to_string(sol.curvature);
   j["pattern"] = to_string(sol.pattern);
   j["gap_profile"] = {{"s", sol.profile_s}, {"gap", sol.profile_gap_m}};
+  std::vector<std::string> warnings = sol.warnings;
+  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 

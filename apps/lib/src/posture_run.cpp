@@ -1,6 +1,7 @@
 #include "vfbeam/cli/posture_run.hpp"
 
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/core/errors.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"
 
 namespace vfbeam::cli {
@@ -22,6 +23,7 @@ PostureRunOutput posture_run_output(const PostureStaticResult& r) {
   out.residual_norm_N = r.residual_norm_N;
   out.q = r.q;
   out.outputs = r.outputs;
+  out.warnings = r.warnings;
   return out;
 }
 
@@ -53,7 +55,7 @@ double posture_rest_theta_g(const std::string& set) {
   in.set = set;
   const PostureRunOutput out = run_posture(in);
   if (!succeeded(out.status))
-    throw std::runtime_error(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
+    throw SolverFailure(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
   return out.outputs.theta_g;
 }
 
@@ -66,7 +68,8 @@ std::array<double, 13> output_values(const PostureOutputs& o) {
 }
 }  // namespace
 
-nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out) {
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+                                    const std::vector<std::string>& extra_warnings) {
   nlohmann::json j;
   j["status"] = to_string(out.status);
   j["message"] = out.message;
@@ -82,6 +85,9 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
   j["iterations"] = out.iterations;
   j["residual_norm"] = out.residual_norm_N;
   if (in.method != PostureMethod::static_solve) j["t_final"] = out.t_final_s;
+  std::vector<std::string> warnings = out.warnings;
+  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 

@@ -12,7 +12,8 @@
 
 namespace vfbeam::cli {
 
-nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s) {
+nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
+                          const std::vector<std::string>& extra_warnings) {
   PostureRunInput pin;
   pin.activations = a;
   pin.set = settings.set;
@@ -33,6 +34,9 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
   j["posture"] = posture_summary_json(pin, pout);
   j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
   j["status"] = to_string(s.status);
+  std::vector<std::string> warnings = extra_warnings;
+  for (const std::string& w : s.warnings()) warnings.push_back(w);
+  j["warnings"] = warnings;
   return j;
 }
 

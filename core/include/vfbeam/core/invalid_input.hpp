@@ -9,7 +9,8 @@ namespace vfbeam {
 
 class InvalidInput : public std::invalid_argument {
 public:
-  /// \param parameter name of the parameter as the user knows it (e.g. "--strain", "L0_m")
+  /// \param parameter the field's name in the library (e.g. "a_lca", "elements", or a parameter
+  ///                  file's key path "beam.L0_m"); front ends map it to their own names
   /// \param value     the offending value, as text
   /// \param allowed   the allowed range or set, as text (e.g. "(-1, inf)")
   InvalidInput(std::string parameter, std::string value, std::string allowed);

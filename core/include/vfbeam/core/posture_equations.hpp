@@ -20,7 +20,7 @@ struct Activations {
   /// Muscle k ∈ [0, 5) in model order (lca, ia, pca, ct, ta; the Tissue enum's first five).
   double& muscle(int k) { return *std::array<double*, 5>{&lca, &ia, &pca, &ct, &ta}[static_cast<std::size_t>(k)]; }
   double muscle(int k) const { return per_tissue()[static_cast<std::size_t>(k)]; }
-  /// Throws InvalidInput("--lca", …) etc. for values outside [0, 1] or NaN.
+  /// Throws InvalidInput("a_lca", …) etc. for values outside [0, 1] or NaN.
   void validate() const;
 };
 

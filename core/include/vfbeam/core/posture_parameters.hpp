@@ -63,7 +63,7 @@ struct PostureParameters {
 
 /// The parameter-set names, vfbeam's default first: Alzamendi2020, Titze2006, Palaparthi2019.
 const std::vector<std::string>& posture_set_names();
-/// The named set; throws InvalidInput("--set", …) for an unknown name.
+/// The named set; throws InvalidInput("set", …) for an unknown name.
 PostureParameters posture_parameter_set(const std::string& name);
 
 }  // namespace vfbeam

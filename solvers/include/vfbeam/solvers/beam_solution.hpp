@@ -2,6 +2,7 @@
 /// \file beam_solution.hpp
 /// Post-processing of a beam solution: nodal fields, contact measures, the glottal profile in
 /// the paper's (x1, x2) frame, the glottal gap area and the two shape labels.
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,12 @@ struct BeamPoint {
   double x2_m = 0;     ///< half-gap (perpendicular to the medial plane; < 0 is overlap) [m]
 };
 
+/// The largest |w'| the small-deflection assumption (the paper's assumption 6) is trusted
+/// to [–]: at |w'| = 0.3 the linearised curvature w'' differs from the exact w''/(1+w'²)^{3/2}
+/// by 14 % and the projection of the fold on its chord shortens it by 4 %; beyond it a
+/// solution carries a warning.
+inline constexpr double kSmallDeflectionSlopeBound = 0.3;
+
 struct BeamSolution {
   std::vector<BeamPoint> nodes;         ///< one per mesh node, anterior to posterior
   ContactMeasures contact;
@@ -39,6 +46,9 @@ struct BeamSolution {
   std::vector<double> profile_gap_m;    ///< x2 at profile_s [m]
   Curvature curvature = Curvature::straight;
   Pattern pattern = Pattern::open;
+  /// Sentences on what limits the solution's validity (e.g. a slope beyond
+  /// kSmallDeflectionSlopeBound); empty when none.
+  std::vector<std::string> warnings;
 };
 
 /// Point values at x ∈ [0, L] (Hermite interpolation of u).

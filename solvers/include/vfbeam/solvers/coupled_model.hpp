@@ -4,6 +4,7 @@
 /// static equilibrium → (ε̄, θ_G) → beam, with the TA activation shared.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/glottal_pattern.hpp"
@@ -40,6 +41,8 @@ struct CoupledSolution {
   SectionProperties section;
   BeamSolverResult beam;
   BeamSolution shape;
+  /// The posture's and the shape's warnings, in that order.
+  std::vector<std::string> warnings() const;
 };
 
 class CoupledModel {

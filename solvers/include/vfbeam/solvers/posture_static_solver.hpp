@@ -33,6 +33,9 @@ struct PostureStaticResult {
   JointState<double> q{};
   PostureOutputs outputs;
   double seconds = 0.0;
+  /// Sentences on how the result was reached when that matters to the user (e.g. the slower
+  /// relaxation path of solve_posture_equilibrium); empty when none.
+  std::vector<std::string> warnings;
 };
 
 /// Scaling of the residual rows to forces: (1, 1, 1/R_CAJ, 1/h, 1).

@@ -2,6 +2,7 @@
 /// \file beam_run.hpp
 /// One beam run as the command line sees it: inputs, the solve, and its JSON/CSV rendering.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,8 +32,10 @@ struct BeamRunOutput {
 /// Validate, set up, solve, post-process. Throws InvalidInput for bad input.
 BeamRunOutput run_beam(const BeamRunInput& in);
 
-/// JSON summary (keys documented in the README).
-nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out);
+/// JSON summary (keys documented in the README); `warnings` lists the solution's, then
+/// `extra_warnings` (the front end's).
+nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
+                                 const std::vector<std::string>& extra_warnings = {});
 /// CSV, one row per node: x,w,dw,d2w,Mc,q,x1,x2 (SI units).
 std::string beam_profile_csv(const BeamRunOutput& out);
 std::string beam_profile_csv(const BeamSolution& solution);

@@ -2,6 +2,7 @@
 /// \file posture_run.hpp
 /// One posture run as the command line sees it.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,7 @@ struct PostureRunOutput {
   PostureOutputs outputs;
   JointState<double> q{};
   std::vector<PostureTrajectoryPoint> trajectory;
+  std::vector<std::string> warnings;  ///< the solver's (e.g. the slower fallback path)
 };
 
 /// The run output of a static result.
@@ -45,7 +47,9 @@ PostureRunOutput run_posture(const PostureRunInput& in);
 /// The rest half-angle θ_G of a parameter set (all activations 0), static solve [rad].
 double posture_rest_theta_g(const std::string& set);
 
-nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out);
+/// The JSON summary; `warnings` lists out.warnings, then `extra_warnings` (the front end's).
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+                                    const std::vector<std::string>& extra_warnings = {});
 /// The JSON keys of the outputs, in order (CSV header of --format csv and the trajectory).
 std::string posture_outputs_csv_header();
 std::string posture_outputs_csv_row(const PostureOutputs& o);

@@ -11,8 +11,11 @@
 
 namespace vfbeam::cli {
 
-/// {"posture": {…keys of `vfbeam posture`…}, "beam": {…keys of `vfbeam beam`…}}.
-nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s);
+/// {"status": …, "warnings": […], "posture": {…keys of `vfbeam posture`…}, "beam": {…keys of
+/// `vfbeam beam`…}}; the top-level warnings are `extra_warnings` (the front end's), then the
+/// solution's (posture, then beam).
+nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
+                          const std::vector<std::string>& extra_warnings = {});
 
 /// branch.csv: one row per continuation point.
 std::string branch_csv(const SweepResult& r);

@@ -27,7 +27,7 @@ struct BeamPoint {
 
 /// The largest |w'| the small-deflection assumption (the paper's assumption 6) is trusted
 /// to [–]: at |w'| = 0.3 the linearised curvature w'' differs from the exact w''/(1+w'²)^{3/2}
-/// by 14 % and the projection of the fold on its chord shortens it by 4 %; beyond it a
+/// by 12 % and the fold is 4 % longer than its projection on the chord; beyond it a
 /// solution carries a warning.
 inline constexpr double kSmallDeflectionSlopeBound = 0.3;
 

@@ -1,0 +1,129 @@
+// The command line's own messages: help, unknown commands, warnings, library field names
+// mapped to flags.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.hpp"
+
+using vfbeam::test::run_cli;
+using vfbeam::test::TempDir;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+/// The warnings of a JSON summary that mention `what`.
+int warnings_about(const nlohmann::json& warnings, const std::string& what) {
+  int n = 0;
+  for (const auto& w : warnings) n += contains(w.get<std::string>(), what) ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("vfbeam help and an unknown command", "[apps]") {
+  TempDir dir;
+  const auto help = run_cli("help", dir);
+  CHECK(help.exit_code == 0);
+  CHECK(contains(help.out, "Usage: vfbeam [OPTIONS] SUBCOMMAND"));
+  for (const char* command : {"beam", "posture", "shape", "sweep", "batch", "paper", "params"})
+    CHECK(contains(help.out, command));
+  // The help of every command: `vfbeam COMMAND` in the usage line (not the build path), a
+  // value kind for every option instead of CLI11's TEXT, and the defaults.
+  for (const char* command : {"beam", "posture", "shape", "sweep", "batch", "paper", "params"}) {
+    INFO(command);
+    for (const std::string& args : {std::string("help ") + command, std::string(command) + " --help"}) {
+      const auto r = run_cli(args, dir);
+      CHECK(r.exit_code == 0);
+      CHECK(contains(r.out, std::string("Usage: vfbeam ") + command));
+      CHECK_FALSE(contains(r.out, "TEXT"));
+      CHECK_FALSE(contains(r.out, VFBEAM_EXECUTABLE));
+    }
+  }
+  const auto beam = run_cli("help beam", dir);
+  CHECK(contains(beam.out, "--elements N=100"));
+  CHECK(contains(beam.out, "[1, 20000]"));
+  CHECK(contains(beam.out, "[rad]"));
+  const auto unknown = run_cli("bream --strain 0", dir);
+  CHECK(unknown.exit_code == 2);
+  CHECK(contains(unknown.err, "unknown command 'bream'"));
+  CHECK(contains(unknown.err, "beam, posture, shape"));
+  CHECK(unknown.out.empty());
+  const auto topic = run_cli("help bream", dir);
+  CHECK(topic.exit_code == 2);
+  CHECK(contains(topic.err, "unknown command 'bream'"));
+}
+
+TEST_CASE("slopes beyond the small-deflection bound are warned of, in the JSON and on stderr", "[apps]") {
+  TempDir dir;
+  // All five muscles at 1 (|w'| about 4.2) and CT + TA (about 1.5): outside the model's
+  // validity; the complete closure of (0.45, 0.45, 0, 0, 0.7) (|w'| about 0.07) is not.
+  for (const std::string& args : {std::string("--lca 1 --ia 1 --pca 1 --ct 1 --ta 1"), std::string("--ct 1 --ta 1")}) {
+    INFO(args);
+    const auto r = run_cli("shape " + args, dir);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    const double slope = j["beam"]["max_abs_slope"].get<double>();
+    CHECK(slope > 0.3);
+    CHECK(warnings_about(j["warnings"], "small-deflection") == 1);
+    CHECK(warnings_about(j["beam"]["warnings"], "small-deflection") == 1);
+    CHECK(contains(r.err, "warning: the largest slope"));
+  }
+  const auto ok = run_cli("shape --lca 0.45 --ia 0.45 --ta 0.7", dir);
+  REQUIRE(ok.exit_code == 0);
+  const auto j = nlohmann::json::parse(ok.out);
+  CHECK(j["beam"]["max_abs_slope"].get<double>() < 0.3);
+  CHECK(j["warnings"].empty());
+  CHECK(j["beam"]["warnings"].empty());
+  CHECK(j["posture"]["warnings"].empty());
+  CHECK_FALSE(contains(ok.err, "warning"));
+  // The beam command: the same bound.
+  const auto b = run_cli("beam --strain 0 --theta-g 0.1 --a-ta 0.5", dir);
+  REQUIRE(b.exit_code == 0);
+  const auto jb = nlohmann::json::parse(b.out);
+  CHECK((jb["max_abs_slope"].get<double>() > 0.3) == (warnings_about(jb["warnings"], "small-deflection") == 1));
+}
+
+TEST_CASE("options without effect are warned of; exit codes stay", "[apps]") {
+  TempDir dir;
+  const auto beam = run_cli("beam --strain -0.07556 --theta-g 0.03964 --a-ta 0 --set Titze2006", dir);
+  CHECK(beam.exit_code == 0);
+  CHECK(warnings_about(nlohmann::json::parse(beam.out)["warnings"], "--set has no effect") == 1);
+  CHECK(contains(beam.err, "warning: --set has no effect"));
+  // With --theta0 posture the set is used: no warning.
+  const auto used = run_cli("beam --strain -0.07556 --theta-g 0.03964 --a-ta 0 --set Titze2006 --theta0 posture", dir);
+  CHECK(used.exit_code == 0);
+  CHECK(nlohmann::json::parse(used.out)["warnings"].empty());
+  const auto posture = run_cli("posture --ta 0.5 --fs 9000 --duration 1 --collision off --collision-search closed-form", dir);
+  CHECK(posture.exit_code == 0);
+  const auto jp = nlohmann::json::parse(posture.out);
+  CHECK(warnings_about(jp["warnings"], "--fs has no effect") == 1);
+  CHECK(warnings_about(jp["warnings"], "--duration has no effect") == 1);
+  CHECK(warnings_about(jp["warnings"], "--collision-search has no effect") == 1);
+  const auto fixed = run_cli("posture --ta 0.5 --method fixed-step --fs 9000 --duration 0.5", dir);
+  CHECK(fixed.exit_code <= 1);
+  CHECK(nlohmann::json::parse(fixed.out)["warnings"].empty());
+  const auto shape = run_cli("shape --ta 0.5 --collision off --collision-search closed-form", dir);
+  CHECK(shape.exit_code == 0);
+  CHECK(warnings_about(nlohmann::json::parse(shape.out)["warnings"], "--collision-search has no effect") == 1);
+}
+
+TEST_CASE("library errors name their fields, the command line names its flags", "[apps]") {
+  TempDir dir;
+  // Activations out of range reach the library's validation through the batch grid; the
+  // command line's own parsers and the library's name the same flag.
+  const auto lca = run_cli("shape --lca 1.5", dir);
+  CHECK(lca.exit_code == 2);
+  CHECK(contains(lca.err, "--lca"));
+  const auto set = run_cli("shape --set Titze2007", dir);
+  CHECK(set.exit_code == 2);
+  CHECK(contains(set.err, "--set: 'Titze2007' is not a parameter set"));
+  CHECK_FALSE(contains(set.err, "set: value"));
+  const auto elements = run_cli("shape --ta 1 --elements 1000000", dir);
+  CHECK(elements.exit_code == 2);
+  CHECK(contains(elements.err, "--elements"));
+  CHECK(contains(elements.err, "20000"));
+  CHECK(elements.out.empty());
+}

@@ -172,7 +172,7 @@ TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam sha
   CHECK(slurp(dir / "stdin.err").find("stdin line 2 column ta") != std::string::npos);
 }
 
-TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable file is exit 3 before solving", "[apps][batch]") {
+TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written, an unwritable file is exit 3 before solving", "[apps][batch]") {
   TempDir dir;
   const auto out = dir / "never.csv";
   std::ofstream(dir / "bad.csv") << "lca,ia\n0.2,0.3\n0.5,7\n";
@@ -225,7 +225,7 @@ TEST_CASE("category maps: one cell per grid point, a legend of the categories us
   CHECK_THROWS_AS(vfbeam::cli::render_svg(m), std::invalid_argument);
 }
 
-TEST_CASE("pattern map axes: two varying activations on a full grid; co-varying muscles share an axis", "[apps][batch]") {
+TEST_CASE("pattern map axes: two varying activations on a full grid, co-varying muscles share an axis", "[apps][batch]") {
   const auto axes = pattern_map_axes("--map", parse_activation_grid("--grid", "lca=0:1:3,ct=0.2,ta=0:0.5:2"));
   CHECK(axes.y_muscles == std::vector<int>{0});  // lca
   CHECK(axes.x_muscles == std::vector<int>{4});  // ta
@@ -244,7 +244,7 @@ TEST_CASE("pattern map axes: two varying activations on a full grid; co-varying 
   }
 }
 
-TEST_CASE("vfbeam batch --map writes the pattern map of a 2-D grid; other batches are refused before solving", "[apps][batch]") {
+TEST_CASE("vfbeam batch --map writes the pattern map of a 2-D grid, other batches are refused before solving", "[apps][batch]") {
   TempDir dir;
   const auto map = dir / "map.svg", csv = dir / "map.csv";
   const auto r = run_cli("batch --grid lca=0:1:5,ta=0:1:4 --map '" + map.string() + "' -o '" + csv.string() + "'", dir);

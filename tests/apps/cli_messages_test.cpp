@@ -86,7 +86,7 @@ TEST_CASE("slopes beyond the small-deflection bound are warned of, in the JSON a
   CHECK((jb["max_abs_slope"].get<double>() > 0.3) == (warnings_about(jb["warnings"], "small-deflection") == 1));
 }
 
-TEST_CASE("options without effect are warned of; exit codes stay", "[apps]") {
+TEST_CASE("options without effect are warned of, exit codes stay", "[apps]") {
   TempDir dir;
   const auto beam = run_cli("beam --strain -0.07556 --theta-g 0.03964 --a-ta 0 --set Titze2006", dir);
   CHECK(beam.exit_code == 0);

@@ -120,7 +120,7 @@ TEST_CASE("activation-list parser", "[apps]") {
   CHECK(vfbeam::cli::parse_lambda_list("--at", "1,0,0.5,0.5") == std::vector<double>{0, 0.5, 1});
 }
 
-TEST_CASE("vfbeam paper writes every figure and the summary; all claims hold", "[apps][slow]") {
+TEST_CASE("vfbeam paper writes every figure and the summary, all claims hold", "[apps][slow]") {
   TempDir dir;
   const auto out = dir / "paper";
   const auto r = run_cli("paper -o '" + out.string() + "'", dir);

@@ -189,7 +189,7 @@ TEST_CASE("the fallback solves the bordered system exactly at a fold", "[continu
   CHECK(tx[0] == Approx(-1.0));
 }
 
-TEST_CASE("invalid options are rejected; a failing start is a status", "[continuation]") {
+TEST_CASE("invalid options are rejected, a failing start is a status", "[continuation]") {
   Options bad;
   bad.lambda_min = 1;
   bad.lambda_max = 0;

@@ -13,6 +13,12 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Position-independent code everywhere: the static libraries link into shared objects too
+# (a consumer's plugin, the Python extension).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+set(VFBEAM_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(cmake/version.hpp.in "${VFBEAM_GENERATED_INCLUDE_DIR}/vfbeam/version.hpp" @ONLY)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 include(VfbeamWarnings)
@@ -28,6 +34,7 @@ add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(continuation)
 add_subdirectory(apps)
+include(VfbeamInstall)
 
 if(VFBEAM_BUILD_TESTS)
   enable_testing()

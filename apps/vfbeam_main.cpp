@@ -26,6 +26,7 @@
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/errors.hpp"
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/version.hpp"
 
 namespace {
 
@@ -416,7 +417,7 @@ int main(int argc, char** argv) {
                "written, 4 internal error.",
                "vfbeam"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "vfbeam 0.1.0");
+  app.set_version_flag("--version", std::string("vfbeam ") + version_string);
 
   BeamArgs beam;
   CLI::App* beam_cmd = app.add_subcommand("beam", "Solve the contact beam for given strain, glottal angle and TA activation");

@@ -8,6 +8,9 @@ add_library(vfbeam_core
   src/posture_model.cpp
 )
 add_library(vfbeam::core ALIAS vfbeam_core)
-target_include_directories(vfbeam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vfbeam_core PUBLIC Eigen3::Eigen PRIVATE vfbeam_project_options)
+target_include_directories(vfbeam_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${VFBEAM_GENERATED_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vfbeam_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:vfbeam_project_options>)
 target_compile_features(vfbeam_core PUBLIC cxx_std_20)

@@ -14,7 +14,8 @@ add_library(vfbeam_solvers
   src/coupled_batch.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
-target_include_directories(vfbeam_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(vfbeam_solvers PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vfbeam_solvers
   PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen Threads::Threads
-  PRIVATE CHOLMOD::CHOLMOD Boost::headers vfbeam_project_options)
+  PRIVATE CHOLMOD::CHOLMOD Boost::headers $<BUILD_INTERFACE:vfbeam_project_options>)

@@ -42,3 +42,11 @@ vfbeam_add_test_suite(continuation_tests
 vfbeam_add_test_suite(robustness_tests
   SOURCES robustness/robustness_test.cpp
   LIBS vfbeam::solvers)
+
+# The installed package from another project (not under the sanitizers: the consumer is built
+# without them and could not link their instrumented libraries).
+if(NOT VFBEAM_SANITIZE)
+  add_test(NAME install:consumer_project
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+endif()

@@ -177,12 +177,57 @@ BeamSolution CoupledProblem::take_shape(const Eigen::VectorXd& x, double lambda,
   return std::move(shape_cache_);
 }
 
+continuation::Options default_sweep_engine_options() {
+  continuation::Options o;
+  o.lambda_min = 0.0;
+  o.lambda_max = 1.0;
+  o.max_step = 0.05;
+  o.initial_step = 0.02;
+  o.min_step = 1e-6;
+  o.max_jump = 0.1;
+  o.event_tol = 1e-6;
+  o.corrector_tol = 1e-9;
+  o.max_corrector_iterations = 15;
+  o.target_corrector_iterations = 5;
+  o.chord_newton = true;
+  o.predictor = continuation::Predictor::cubic;
+  return o;
+}
+
 void SweepOptions::validate() const {
   path.start.validate();
   path.end.validate();
-  for (double l : at) require_in_closed("--at", l, 0.0, 1.0);
-  require_in_closed("--max-step", max_step, 1e-6, 1.0);
-  require_in_closed("event_tol", event_tol, 1e-12, 1e-2);
+  const Activations& a = path.start;
+  const Activations& b = path.end;
+  if (a.lca == b.lca && a.ia == b.ia && a.pca == b.pca && a.ct == b.ct && a.ta == b.ta)
+    throw InvalidInput("end", "equals start: the path has no length");
+  for (double l : at) require_in_closed("at", l, 0.0, 1.0);
+  require_in_closed("max_step", max_step, 1e-6, 1.0);
+  // The options the sweep owns.
+  const continuation::Options d = default_sweep_engine_options();
+  if (engine.lambda_min != d.lambda_min) throw InvalidInput("engine.lambda_min", format_value(engine.lambda_min), "{0} (the sweep runs over lambda in [0, 1])");
+  if (engine.lambda_max != d.lambda_max) throw InvalidInput("engine.lambda_max", format_value(engine.lambda_max), "{1} (the sweep runs over lambda in [0, 1])");
+  if (!engine.output_at.empty()) throw InvalidInput("engine.output_at", "must be empty: the sweep's requested lambda values are `at`");
+  if (engine.max_step != d.max_step && engine.max_step != max_step)
+    throw InvalidInput("engine.max_step", format_value(engine.max_step), "{" + format_value(max_step) + "} (the sweep's step is max_step)");
+  if (engine.direction != 1) throw InvalidInput("engine.direction", std::to_string(engine.direction), "{1} (the sweep runs from lambda = 0 to 1)");
+  // The rest.
+  require_in_closed("engine.min_step", engine.min_step, 1e-12, max_step);
+  require_in_closed("engine.initial_step", engine.initial_step, engine.min_step, 1.0);
+  auto require_count = [](const char* field, int v, int lo, int hi) {
+    if (v < lo || v > hi) throw InvalidInput(field, std::to_string(v), "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  };
+  require_count("engine.max_points", engine.max_points, 1, 100000000);
+  require_greater("engine.max_arclength", engine.max_arclength, 0.0);
+  require_count("engine.max_corrector_iterations", engine.max_corrector_iterations, 1, 1000);
+  require_count("engine.max_stalled_iterations", engine.max_stalled_iterations, 1, 1000);
+  require_count("engine.target_corrector_iterations", engine.target_corrector_iterations, 1,
+                engine.max_corrector_iterations);
+  require_in_closed("engine.corrector_tol", engine.corrector_tol, 1e-15, 1e-3);
+  require_greater("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0);
+  require_in_closed("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0, M_PI);
+  require_in_closed("engine.event_tol", engine.event_tol, 1e-12, 1e-2);
+  require_in_closed("engine.max_jump", engine.max_jump, 0.0, 1.0);
 }
 
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
@@ -201,21 +246,14 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   CoupledProblem problem(settings, options.path);
   const Eigen::VectorXd x0 = problem.pack(start.posture.q, start.beam.u);
 
-  continuation::Options co;
-  co.lambda_min = 0.0;
-  co.lambda_max = 1.0;
+  continuation::Options co = options.engine;
   co.max_step = options.max_step;
-  co.initial_step = std::min(0.02, options.max_step);
-  co.min_step = 1e-6;
-  co.max_jump = 0.1;  // the posture residual jumps at the collision switch (ξ02 = 0)
+  co.initial_step = std::min(co.initial_step, options.max_step);
   co.output_at = options.at;
-  co.event_tol = options.event_tol;
-  co.corrector_tol = 1e-9;
-  co.max_corrector_iterations = 15;
-  co.target_corrector_iterations = 5;
-  co.chord_newton = true;
-  co.predictor = continuation::Predictor::cubic;
 
+  // The detectors, in the engine's order: the labels (pattern, contact), then the continuous
+  // events (ξ02).
+  enum Detector : std::size_t { pattern_label, contact_label, vocal_process_sign };
   continuation::Engine engine(co);
   engine.add_event(continuation::LabelEvent{
       "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});
@@ -226,6 +264,36 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
       "vocal_process", [&](const Eigen::VectorXd& x, double) { return problem.posture_outputs(x).xi02; }});
 
   auto names = [](int pattern) { return std::string(to_string(static_cast<Pattern>(pattern))); };
+  auto branch_event = [&](const continuation::Event& e) {
+    BranchEvent ev;
+    ev.lambda = e.lambda;
+    ev.lambda_before = e.lambda_before;
+    ev.in_jump = e.in_jump;
+    ev.activations = options.path.at(e.lambda);
+    switch (e.kind) {
+      case continuation::EventKind::fold: ev.kind = "fold"; break;
+      case continuation::EventKind::jump: {
+        ev.kind = "discontinuity";
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "jump from lambda = %.9g (the posture balance jumps at the collision switch xi02 = 0)",
+                      e.jump_from_lambda);
+        ev.detail = buf;
+        break;
+      }
+      case continuation::EventKind::label_change:
+        if (e.detector == pattern_label) {
+          ev.kind = "pattern_change";
+          ev.detail = names(e.from) + "->" + names(e.to);
+        } else {
+          ev.kind = e.to == 1 ? "contact_onset" : "contact_loss";
+        }
+        break;
+      case continuation::EventKind::sign_change:
+        ev.kind = e.to < 0 ? "vocal_process_closure" : "vocal_process_opening";
+        break;
+    }
+    return ev;
+  };
   // Each accepted point is post-processed once, in the callback (the label events have just
   // evaluated the same state, so the shape comes from the problem's cache).
   const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
@@ -234,34 +302,12 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     bp.lambda = p.lambda;
     bp.activations = options.path.at(p.lambda);
     bp.kind = p.kind;
-    bp.label = p.label;
+    bp.event = p.event;
+    bp.requested = p.requested;
     bp.posture = problem.posture_outputs(p.x);
     bp.shape = problem.take_shape(p.x, p.lambda, &bp.section);  // the labels were evaluated already
     bp.u = problem.beam_state(p.x);
-    if (p.kind == continuation::PointKind::event || p.kind == continuation::PointKind::fold) {
-      BranchEvent ev;
-      ev.lambda = p.lambda;
-      ev.activations = bp.activations;
-      if (p.kind == continuation::PointKind::fold) {
-        ev.kind = "fold";
-      } else if (p.label.rfind("pattern:", 0) == 0) {
-        ev.kind = "pattern_change";
-        ev.detail = names(p.label_from) + "->" + names(p.label_to);
-      } else if (p.label.rfind("contact:", 0) == 0) {
-        ev.kind = p.label_to == 1 ? "contact_onset" : "contact_loss";
-      } else if (p.label == "jump") {
-        ev.kind = "discontinuity";
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "jump from lambda = %.9g (the posture balance jumps at the collision switch xi02 = 0)",
-                      res.points.empty() ? 0.0 : res.points.back().lambda);
-        ev.detail = buf;
-      } else if (p.label == "vocal_process") {
-        ev.kind = bp.posture.xi02 <= 0 ? "vocal_process_closure" : "vocal_process_opening";
-      } else {
-        ev.kind = p.label;
-      }
-      res.events.push_back(ev);
-    }
+    if (p.event) res.events.push_back(branch_event(*p.event));
     res.points.push_back(std::move(bp));
     return true;
   });
@@ -273,8 +319,8 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   // posture falls back to the relaxed steady state on the collision switch.
   for (double l : options.at) {
     const bool present = std::any_of(res.points.begin(), res.points.end(), [&](const BranchPoint& p) {
-      return std::abs(p.lambda - l) <= 1e-12 && (p.kind == continuation::PointKind::requested || p.label == "requested" ||
-                                                 p.kind == continuation::PointKind::start || p.kind == continuation::PointKind::end);
+      return std::abs(p.lambda - l) <= 1e-12 && (p.requested || p.kind == continuation::PointKind::start ||
+                                                 p.kind == continuation::PointKind::end);
     });
     if (present || res.status != continuation::Status::finished) continue;
     const CoupledSolution ps = model.solve(options.path.at(l));
@@ -283,7 +329,8 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     bp.lambda = l;
     bp.activations = options.path.at(l);
     bp.kind = continuation::PointKind::requested;
-    bp.label = std::string("point solve: ") + to_string(ps.posture.status);
+    bp.requested = true;
+    bp.note = std::string("point solve: ") + to_string(ps.posture.status);
     bp.posture = ps.posture.outputs;
     bp.section = ps.section;
     bp.shape = ps.shape;

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -157,16 +161,28 @@ TEST_CASE("linear problem: exact points, requested outputs and events located to
     CHECK((pt.x - pt.lambda * sol).norm() < 1e-12);
     CHECK(pt.s >= last_s);  // points are in branch order
     last_s = pt.s;
-    if (pt.kind == PointKind::requested || pt.label == "requested" ||
-        (pt.kind == PointKind::end && std::abs(pt.lambda - 1.0) < 1e-14))
-      requested.push_back(pt.lambda);
+    if (pt.requested) requested.push_back(pt.lambda);
+    CHECK(pt.requested == (pt.kind == PointKind::requested || std::abs(pt.lambda) < 1e-14 ||
+                           (pt.kind == PointKind::end && std::abs(pt.lambda - 1.0) < 1e-14)));
+    CHECK(pt.event.has_value() == (pt.kind == PointKind::event));
     if (pt.kind == PointKind::event) {
       ++events;
-      if (pt.label == "x2") CHECK(pt.lambda == Approx(0.37).margin(1e-9));
-      if (pt.label.rfind("half", 0) == 0) {
+      const Event& ev = *pt.event;
+      CHECK(ev.lambda == pt.lambda);
+      CHECK(!ev.in_jump);
+      CHECK(std::abs(ev.lambda - ev.lambda_before) <= o.event_tol);
+      if (ev.kind == EventKind::sign_change) {
+        CHECK(ev.detector == 0);
+        CHECK(pt.lambda == Approx(0.37).margin(1e-9));
+        CHECK(ev.from == -1);
+        CHECK(ev.to == 1);
+      } else {
+        REQUIRE(ev.kind == EventKind::label_change);
+        CHECK(ev.detector == 0);
         CHECK(pt.lambda == Approx(0.6).margin(1e-9));
         CHECK(pt.lambda > 0.6);  // reported on the side of the new label
-        CHECK(pt.label == "half:0->1");
+        CHECK(ev.from == 0);
+        CHECK(ev.to == 1);
       }
     }
   }
@@ -254,4 +270,137 @@ TEST_CASE("a cycling corrector gives up after max_stalled_iterations", "[continu
   Options bad;
   bad.max_stalled_iterations = 0;
   CHECK_THROWS_WITH(Engine(bad), Catch::Contains("max_stalled_iterations"));
+}
+
+namespace {
+
+/// x + k·H(x) = λ − λ0 (H(x) = 1 for x > 0, else 0): the branch x = λ − λ0 ends at (0, λ0),
+/// there is no root for λ0 < λ ≤ λ0 + k, and the branch x = λ − λ0 − k starts there: a
+/// discontinuity of F that the engine can only jump over.
+DenseProblem switch_problem(double lambda0, double k) {
+  return DenseProblem(
+      1, [=](const Eigen::VectorXd& x, double l) { return v1(x[0] + (x[0] > 0 ? k : 0.0) - (l - lambda0)); },
+      [](const Eigen::VectorXd&, double) { return m1(1.0); }, [](const Eigen::VectorXd&, double) { return v1(-1.0); });
+}
+
+/// Options for it: jumps of up to 0.1, events to 1e-6.
+Options switch_options() {
+  Options o;
+  o.max_step = 0.05;
+  o.min_step = 1e-6;
+  o.max_jump = 0.1;
+  o.event_tol = 1e-6;
+  return o;
+}
+
+/// The events of the switch problem, each a function of x alone (thresholds on the far branch
+/// x = λ − λ0 − k): a sign change at x = 0.002, labels changing at x = 0.005, at x = 0 (the
+/// discontinuity itself) and twice, at x = 0.003 and 0.006.
+void add_switch_events(Engine& e) {
+  e.add_event(ContinuousEvent{"x>0.002", [](const Eigen::VectorXd& x, double) { return x[0] - 0.002; }});
+  e.add_event(LabelEvent{"x>0.005", [](const Eigen::VectorXd& x, double) { return x[0] > 0.005 ? 1 : 0; }});
+  e.add_event(LabelEvent{"x>0", [](const Eigen::VectorXd& x, double) { return x[0] > 0 ? 1 : 0; }});
+  e.add_event(LabelEvent{"0.003<x<0.006", [](const Eigen::VectorXd& x, double) {
+                           return x[0] > 0.003 && x[0] < 0.006 ? 1 : 0;
+                         }});
+}
+
+}  // namespace
+
+TEST_CASE("events inside a jump over a discontinuity are located by corrections at fixed lambda", "[continuation]") {
+  const double lambda0 = 0.5, k = 0.03;
+  DenseProblem p = switch_problem(lambda0, k);
+  Engine e(switch_options());
+  add_switch_events(e);
+  std::vector<Point> seen;
+  const Result r = e.run(p, v1(-0.2), 0.3, [&](const Point& pt) {
+    seen.push_back(pt);
+    return true;
+  });
+  REQUIRE(r.status == Status::finished);
+  // Every point solves F = 0 (the event points inside the jump too), in branch order.
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const Point& pt = r.points[i];
+    const double x_exact = pt.lambda <= lambda0 ? pt.lambda - lambda0 : pt.lambda - lambda0 - k;
+    CHECK(std::abs(pt.x[0] - x_exact) < 1e-9);
+    if (i > 0) CHECK(pt.lambda >= r.points[i - 1].lambda);
+  }
+  // The jump, from the end of the first branch to beyond every threshold.
+  const auto jump = std::find_if(r.points.begin(), r.points.end(),
+                                 [](const Point& pt) { return pt.event && pt.event->kind == EventKind::jump; });
+  REQUIRE(jump != r.points.end());
+  CHECK(jump->event->jump_from_lambda == Approx(lambda0).margin(1e-5));
+  REQUIRE(jump->lambda > lambda0 + k + 0.006);
+  // The events inside it: where the far branch crosses each threshold, the label-at-the-switch
+  // at the discontinuity, the twice-changing label both times.
+  struct Expected {
+    EventKind kind;
+    std::size_t detector;
+    int from, to;
+    double lambda;
+  };
+  const std::vector<Expected> expected{{EventKind::sign_change, 0, -1, 1, lambda0 + k + 0.002},
+                                       {EventKind::label_change, 0, 0, 1, lambda0 + k + 0.005},
+                                       {EventKind::label_change, 1, 0, 1, lambda0 + k},
+                                       {EventKind::label_change, 2, 0, 1, lambda0 + k + 0.003},
+                                       {EventKind::label_change, 2, 1, 0, lambda0 + k + 0.006}};
+  std::vector<Event> inside;
+  for (const Point& pt : r.points)
+    if (pt.event && pt.event->in_jump) {
+      CHECK(pt.kind == PointKind::event);
+      CHECK(pt.event->jump_from_lambda == jump->event->jump_from_lambda);
+      CHECK(pt.lambda < jump->lambda);
+      inside.push_back(*pt.event);
+    }
+  REQUIRE(inside.size() == expected.size());
+  for (const Expected& x : expected) {
+    INFO("detector " << x.detector << " kind " << to_string(x.kind) << " at " << x.lambda);
+    const auto it = std::find_if(inside.begin(), inside.end(), [&](const Event& ev) {
+      return ev.kind == x.kind && ev.detector == x.detector && ev.from == x.from && ev.to == x.to;
+    });
+    REQUIRE(it != inside.end());
+    CHECK(it->lambda == Approx(x.lambda).margin(2e-6));
+    CHECK(it->lambda >= x.lambda - 1e-12);  // the first point with the new value
+    if (x.lambda == lambda0 + k) {
+      // At the discontinuity: the last old value is at the end of the first branch.
+      CHECK(it->lambda_before == Approx(lambda0).margin(1e-5));
+    } else {
+      CHECK(it->lambda - it->lambda_before <= 1e-6);
+    }
+  }
+  // The callback saw every point, the events inside the jump included.
+  REQUIRE(seen.size() == r.points.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    CHECK(seen[i].lambda == r.points[i].lambda);
+    CHECK(seen[i].event.has_value() == r.points[i].event.has_value());
+  }
+}
+
+TEST_CASE("one Engine runs two problems from two threads as it runs them one after the other", "[continuation]") {
+  Engine e(switch_options());
+  add_switch_events(e);
+  DenseProblem p1 = switch_problem(0.5, 0.03), p2 = switch_problem(0.4, 0.02);
+  DenseProblem q1 = switch_problem(0.5, 0.03), q2 = switch_problem(0.4, 0.02);
+  const Result s1 = e.run(p1, v1(-0.2), 0.3);
+  const Result s2 = e.run(p2, v1(-0.1), 0.3);
+  Result t1, t2;
+  std::thread a([&] { t1 = e.run(q1, v1(-0.2), 0.3); });
+  std::thread b([&] { t2 = e.run(q2, v1(-0.1), 0.3); });
+  a.join();
+  b.join();
+  for (const auto& [s, t] : {std::pair<const Result*, const Result*>{&s1, &t1}, {&s2, &t2}}) {
+    REQUIRE(s->status == Status::finished);
+    CHECK(t->status == s->status);
+    REQUIRE(t->points.size() == s->points.size());
+    for (std::size_t i = 0; i < s->points.size(); ++i) {
+      CHECK(t->points[i].lambda == s->points[i].lambda);
+      CHECK(t->points[i].x == s->points[i].x);
+      CHECK(t->points[i].kind == s->points[i].kind);
+      CHECK(t->points[i].event.has_value() == s->points[i].event.has_value());
+    }
+    CHECK(t->work.residual_evaluations == s->work.residual_evaluations);
+    CHECK(t->work.linearizations == s->work.linearizations);
+    CHECK(t->work.event_corrections == s->work.event_corrections);
+  }
+  CHECK(s1.points.back().x[0] != s2.points.back().x[0]);  // two different problems
 }

@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 
 #include "vfbeam/solvers/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/core/invalid_input.hpp"
 
 using namespace vfbeam;
 
@@ -36,7 +38,7 @@ TEST_CASE("continuation points agree with independent point solves", "[solvers][
     int compared = 0;
     for (std::size_t i = 0; i < r.points.size(); i += 5) {
       const BranchPoint& p = r.points[i];
-      if (p.label == "jump") continue;
+      if (p.event && p.event->kind == continuation::EventKind::jump) continue;
       const CoupledSolution s = model.solve(p.activations);
       REQUIRE(succeeded(s.status));
       if (s.posture.status != SolverStatus::converged) continue;  // sliding: no root to compare
@@ -63,13 +65,11 @@ TEST_CASE("events are located to 1e-4 in lambda and the labels differ across the
     const ActivationPath path{start, end};
     for (const BranchEvent& e : r.events) {
       INFO(e.kind << " at lambda = " << e.lambda << " " << e.detail);
-      // Events passed over by a jump of the branch (the collision switch) are located only to
-      // the jump's width, which the discontinuity event reports; they are checked on the branch.
-      const bool at_jump = std::any_of(r.events.begin(), r.events.end(), [&](const BranchEvent& d) {
-        return d.kind == "discontinuity" && d.lambda == e.lambda;
-      });
-      if (e.kind == "discontinuity" || at_jump) {
+      // Events inside a jump of the branch (the collision switch) are located between the
+      // jump's ends (checked against point solves in the paper-maneuver test).
+      if (e.kind == "discontinuity" || e.in_jump) {
         CHECK(e.lambda - (e.kind == "discontinuity" ? std::stod(e.detail.substr(e.detail.find('=') + 1)) : e.lambda) < 0.1);
+        CHECK(e.lambda_before < e.lambda);
         continue;
       }
       const double h = 1e-4;  // the issue's tolerance
@@ -198,4 +198,56 @@ TEST_CASE("the coupled continuation problem's Jacobian matches finite difference
     const Eigen::VectorXd dl = (Fp - Fm) / 2e-6;
     for (int i = 0; i < n; ++i) CHECK(dl[i] == Approx(Fl[i]).epsilon(1e-7).margin(1e-10 * Fl.cwiseAbs().maxCoeff()));
   }
+}
+
+TEST_CASE("sweep options: bad values are rejected naming the library field", "[solvers][coupled]") {
+  auto field = [](const std::function<void(SweepOptions&)>& edit) {
+    SweepOptions o;
+    o.path = {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}};
+    edit(o);
+    try {
+      o.validate();
+    } catch (const InvalidInput& e) {
+      return e.parameter();
+    }
+    return std::string("(accepted)");
+  };
+  CHECK(field([](SweepOptions&) {}) == "(accepted)");
+  CHECK(field([](SweepOptions& o) { o.path.end = o.path.start; }) == "end");
+  CHECK(field([](SweepOptions& o) { o.path = {{0.3, 0.3, 0, 0, 0.1}, {0.3, 0.3, 0, 0, 0.1}}; }) == "end");
+  CHECK(field([](SweepOptions& o) { o.at = {0.5, 1.5}; }) == "at");
+  CHECK(field([](SweepOptions& o) { o.max_step = 0; }) == "max_step");
+  CHECK(field([](SweepOptions& o) { o.engine.initial_step = 0; }) == "engine.initial_step");
+  CHECK(field([](SweepOptions& o) { o.engine.min_step = 0.5; }) == "engine.min_step");
+  CHECK(field([](SweepOptions& o) { o.engine.max_corrector_iterations = 0; }) == "engine.max_corrector_iterations");
+  CHECK(field([](SweepOptions& o) { o.engine.target_corrector_iterations = 99; }) == "engine.target_corrector_iterations");
+  CHECK(field([](SweepOptions& o) { o.engine.corrector_tol = -1; }) == "engine.corrector_tol");
+  CHECK(field([](SweepOptions& o) { o.engine.event_tol = NAN; }) == "engine.event_tol");
+  CHECK(field([](SweepOptions& o) { o.engine.max_jump = 2; }) == "engine.max_jump");
+  CHECK(field([](SweepOptions& o) { o.engine.max_points = 0; }) == "engine.max_points");
+  CHECK(field([](SweepOptions& o) { o.engine.output_at = {0.5}; }) == "engine.output_at");
+  CHECK(field([](SweepOptions& o) { o.engine.lambda_max = 2; }) == "engine.lambda_max");
+  CHECK(field([](SweepOptions& o) { o.engine.direction = -1; }) == "engine.direction");
+  CHECK(field([](SweepOptions& o) { o.engine.max_step = 0.3; }) == "engine.max_step");
+  CHECK(field([](SweepOptions& o) { o.max_step = 0.02; o.engine.max_step = 0.02; }) == "(accepted)");
+  // run_sweep validates before anything else.
+  SweepOptions same;
+  same.path = {{0.2, 0.2, 0, 0, 0}, {0.2, 0.2, 0, 0, 0}};
+  CHECK_THROWS_AS(run_sweep(CoupledSettings{}, same), InvalidInput);
+}
+
+TEST_CASE("sweep engine options set by a library user reach the engine", "[solvers][coupled]") {
+  SweepOptions o;
+  o.path = {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}};
+  const SweepResult standard = run_sweep(CoupledSettings{}, o);
+  REQUIRE(standard.status == continuation::Status::finished);
+  o.engine.max_points = 10;
+  const SweepResult capped = run_sweep(CoupledSettings{}, o);
+  CHECK(capped.status == continuation::Status::max_points);
+  CHECK(capped.points.size() == 10);
+  o.engine.max_points = default_sweep_engine_options().max_points;
+  o.engine.chord_newton = false;  // a full Newton corrector: a linearisation per iteration
+  const SweepResult newton = run_sweep(CoupledSettings{}, o);
+  REQUIRE(newton.status == continuation::Status::finished);
+  CHECK(newton.work.linearizations > standard.work.linearizations);
 }

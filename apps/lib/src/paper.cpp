@@ -25,6 +25,14 @@ std::vector<Maneuver> paper_maneuvers() {
   return m;
 }
 
+SweepOptions paper_sweep_options(const Maneuver& m) {
+  SweepOptions o;
+  o.path = m.path;
+  for (double level : m.levels) o.at.push_back(m.lambda_of(level));
+  o.max_step = 0.05;
+  return o;
+}
+
 namespace {
 
 std::string fmt(const char* f, double v) {
@@ -45,10 +53,7 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
   const auto maneuvers = paper_maneuvers();
   for (const Maneuver& m : maneuvers) {
     if (progress) progress("maneuver " + m.id + ": " + m.title);
-    SweepOptions o;
-    o.path = m.path;
-    for (double level : m.levels) o.at.push_back(m.lambda_of(level));
-    o.max_step = 0.05;
+    const SweepOptions o = paper_sweep_options(m);
     const SweepResult r = run_sweep(settings, o);
     if (r.status != continuation::Status::finished) out.all_converged = false;
     for (const auto& [name, content] : sweep_files(o, r)) out.files[m.id + "/" + name] = content;

@@ -1,5 +1,6 @@
 #include "vfbeam/cli/sweep_output.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -90,10 +91,28 @@ std::string events_csv(const SweepResult& r) {
   return csv;
 }
 
-std::string profile_file_name(double lambda) {
+namespace {
+
+/// λ with `decimals` decimals.
+std::string fixed(double lambda, int decimals) {
   char b[64];
-  std::snprintf(b, sizeof b, "profile_lambda_%.6f.csv", lambda);
+  std::snprintf(b, sizeof b, "%.*f", decimals, lambda);
   return b;
+}
+
+}  // namespace
+
+std::string profile_file_name(double lambda, const std::vector<double>& at) {
+  for (int decimals = 6; decimals <= 17; ++decimals) {
+    bool distinct = true;
+    for (std::size_t i = 0; i < at.size() && distinct; ++i)
+      for (std::size_t j = i + 1; j < at.size() && distinct; ++j)
+        distinct = at[i] == at[j] || fixed(at[i], decimals) != fixed(at[j], decimals);
+    if (distinct) return "profile_lambda_" + fixed(lambda, decimals) + ".csv";
+  }
+  char b[64];
+  const auto r = std::to_chars(b, b + sizeof b, lambda);
+  return "profile_lambda_" + std::string(b, r.ptr) + ".csv";
 }
 
 std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r, bool figures) {
@@ -103,7 +122,7 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
   for (double l : o.at)
     for (const BranchPoint& p : r.points)
       if (std::abs(p.lambda - l) <= 1e-12) {
-        files[profile_file_name(l)] = beam_profile_csv(p.shape);
+        files[profile_file_name(l, o.at)] = beam_profile_csv(p.shape);
         break;
       }
   if (figures) {
@@ -143,7 +162,7 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
         at.push_back({{"lambda", l}, {"activations", act(p.activations)}, {"pattern", to_string(p.shape.pattern)},
                       {"curvature", to_string(p.shape.curvature)}, {"strain", p.posture.strain},
                       {"theta_g", p.posture.theta_g}, {"gap_area", p.shape.gap_area_m2},
-                      {"posterior_gap", p.shape.posterior_gap_m}, {"file", profile_file_name(l)}});
+                      {"posterior_gap", p.shape.posterior_gap_m}, {"file", profile_file_name(l, o.at)}});
         break;
       }
   j["requested"] = at;

@@ -5,12 +5,16 @@
 /// factorisation (one step of iterative refinement; a sparse LU of the bordered matrix as the
 /// fallback), step-size control on the Newton count and the tangent angle, fold detection
 /// (sign change of the λ component of the tangent) and location, user events located by
-/// bisection or the Illinois method, output exactly at requested λ values, stop rules and a
-/// record of every point.
+/// bisection or the Illinois method (also inside a jump over a discontinuity of F, by
+/// corrections at fixed λ between the jump's ends), output exactly at requested λ values, stop
+/// rules and a record of every point. One Engine may run several problems at once: run() keeps
+/// all of a run's state in the run.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vfbeam/continuation/event.hpp"
 #include "vfbeam/continuation/problem.hpp"
 
 namespace vfbeam::continuation {
@@ -51,7 +55,8 @@ struct Options {
   int direction = +1;            ///< initial direction of λ: +1 increasing, −1 decreasing
   /// Piecewise-smooth problems: when the corrector fails at the smallest step, try to jump
   /// over a discontinuity of F by corrections at fixed λ + δ, δ = 10·event_tol … max_jump
-  /// (geometric), and record the jump as an event "jump". 0 disables jumps.
+  /// (geometric), and record the jump as an event of kind jump; events between the jump's ends
+  /// are located by corrections at fixed λ there. 0 disables jumps.
   double max_jump = 0.0;
   void validate() const;         ///< throws std::invalid_argument naming the field
 };
@@ -67,11 +72,11 @@ struct Point {
   int corrector_iterations = 0;
   double residual_norm = 0;
   PointKind kind = PointKind::regular;
-  std::string label;      ///< for events: the event's name ("name:from->to" for a label event)
-  int label_from = 0, label_to = 0;  ///< for a label event: the labels before and after
+  std::optional<Event> event;  ///< set for the points of kind event and fold
+  bool requested = false;      ///< λ is one of Options::output_at (kind requested, start or end)
 };
 
-/// A continuous event: located where g changes sign.
+/// A continuous event: located where g changes sign (g < 0 against g ≥ 0).
 struct ContinuousEvent {
   std::string name;
   std::function<double(const Eigen::VectorXd& x, double lambda)> g;
@@ -119,58 +124,60 @@ public:
   explicit Engine(Options options);
   void add_event(ContinuousEvent e) { continuous_.push_back(std::move(e)); }
   void add_event(LabelEvent e) { labels_.push_back(std::move(e)); }
+  const Options& options() const { return o_; }
 
   /// Continue from an approximate solution (x0, λ0): x0 is first corrected at fixed λ0.
-  Result run(Problem& problem, const Eigen::VectorXd& x0, double lambda0, const Callback& cb = {});
+  /// Reentrant: runs on different problems may proceed at once on one Engine (the event
+  /// functions are then called from each run's thread).
+  Result run(Problem& problem, const Eigen::VectorXd& x0, double lambda0, const Callback& cb = {}) const;
 
   /// Unit tangent at a converged point (x, λ), oriented to have a positive product with
   /// `reference` (a previous tangent, or (0, ±1) for the first point). Exposed for tests.
   bool tangent(Problem& problem, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
-               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize = true);
+               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda) const;
 
 private:
   Options o_;
   std::vector<ContinuousEvent> continuous_;
   std::vector<LabelEvent> labels_;
-  Eigen::VectorXd w_, w2_;  // arclength weights and their squares
-  void set_weights(Problem& p);
-  WorkCounters work_;  // of the current run
-  // The current linearisation of the problem: factorised?, F_λ and F_x⁻¹ F_λ there (valid
-  // when lin_prepared_).
-  bool last_factored_ = false, lin_prepared_ = false;
-  Eigen::VectorXd lin_Fl_, lin_a_;
-  Eigen::VectorXd work_a_, work_b_;  // bordered-solve workspaces (work_b_ = F_x⁻¹ r)
-  Eigen::MatrixXd work_B_, work_Y_;
-  Eigen::VectorXd work_c_, work_F_, work_dx_, work_d_, work_tc_;  // corrector and tangent workspaces
 
-  /// p.linearize with the bookkeeping above.
-  bool linearize(Problem& p, const Eigen::VectorXd& x, double lambda);
+  // The numerical kernels, on the workspace of one run (defined in engine.cpp): its arclength
+  // weights, counters, current linearisation and solve workspaces.
+  struct Workspace;
+  /// p.linearize with the workspace's bookkeeping.
+  bool linearize(Workspace& ws, Problem& p, const Eigen::VectorXd& x, double lambda) const;
   /// F_λ and F_x⁻¹ F_λ at the current linearisation (once per linearisation); with a residual,
-  /// also −F_x⁻¹ residual into work_b_ in the same solve (returns whether it did).
-  bool prepare_parameter_solve(Problem& p, const Eigen::VectorXd* residual = nullptr);
-
-  double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const;
+  /// also −F_x⁻¹ residual into the workspace in the same solve (returns whether it did).
+  bool prepare_parameter_solve(Workspace& ws, Problem& p, const Eigen::VectorXd* residual = nullptr) const;
   /// Solve [F_x F_λ; cᵀ d][dx; dλ] = [r; ρ] at the current linearisation (block elimination
   /// when F_x was factorised, else the sparse-LU fallback). a_known = F_x⁻¹ F_λ when known;
-  /// b_in_workspace: F_x⁻¹ r is already in work_b_.
-  bool bordered_solve(Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c, double d,
-                      const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
+  /// b_in_workspace: F_x⁻¹ r is already in the workspace.
+  bool bordered_solve(Workspace& ws, Problem& p, bool factored, const Eigen::VectorXd& Fl, const Eigen::VectorXd& c,
+                      double d, const Eigen::VectorXd& r, double rho, Eigen::VectorXd& dx, double& dl,
                       const Eigen::VectorXd* a_known = nullptr, bool r_is_zero = false,
-                      bool b_in_workspace = false);
+                      bool b_in_workspace = false) const;
   /// Newton on F = 0 with the constraint cᵀ(x − x_p) + d(λ − λ_p) = 0 (c = W²t_x, d = t_λ),
   /// or at fixed λ when fix_lambda. Returns iterations, or −1 on failure.
-  int correct(Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
-              const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm);
+  int correct(Workspace& ws, Problem& p, Eigen::VectorXd& x, double& lambda, const Eigen::VectorXd& tx, double tl,
+              const Eigen::VectorXd& xp, double lp, bool fix_lambda, double& rnorm) const;
+  /// The unit tangent (see the public tangent), linearising again or reusing the last
+  /// linearisation of the workspace.
+  bool tangent(Workspace& ws, Problem& p, const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& ref_x,
+               double ref_lambda, Eigen::VectorXd& t_x, double& t_lambda, bool relinearize) const;
 
   // The steps of run(), on the state of one run (defined in engine.cpp).
   struct RunState;
+  struct JumpEnd;
   enum class JumpOutcome { none, jumped, stopped };
   /// The result with its status, message, counters and time.
   Result finish(RunState& st, Status status, std::string message) const;
   /// Record a point and pass it to the callback; false when the callback stops the run.
   bool emit(RunState& st, Point pt) const;
-  /// A point where label event k changes from `from` to `to`.
-  Point label_point(Point pt, std::size_t k, int from, int to) const;
+  /// The values of every detector at (x, λ): labels, then the signs of the continuous events.
+  std::vector<int> detector_values(const Eigen::VectorXd& x, double lambda) const;
+  /// The event of detector d (labels first, then continuous events) changing from `from` to
+  /// `to` between λ_before and λ.
+  Event detector_event(std::size_t d, int from, int to, double lambda, double lambda_before) const;
   /// The first guess at fraction τ of the accepted step from (xa, λa) to (xb, λb): the cubic
   /// Hermite through both ends with their tangents (error O(h⁴)), or the chord.
   void guess_on_segment(const RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb,
@@ -178,19 +185,23 @@ private:
   /// The point at fraction τ of the step, corrected on the hyperplane through the guess
   /// orthogonal to the chord (works through folds).
   bool point_on_segment(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
-                        double tau, Eigen::VectorXd& xo, double& lo, double& ro);
+                        double tau, Eigen::VectorXd& xo, double& lo, double& ro) const;
   /// The point of the step at λ = target, corrected at fixed λ.
   bool point_at_lambda(RunState& st, const Eigen::VectorXd& xa, double la, const Eigen::VectorXd& xb, double lb,
-                       double target, Eigen::VectorXd& xo, double& ro);
+                       double target, Eigen::VectorXd& xo, double& ro) const;
   /// Make (xm, λm) the current point with tangent (txm, tλm) and re-arm the event detectors
   /// (known: their values at xm are in labels_new, g_new already).
-  void move_to(RunState& st, const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm, bool known);
+  void move_to(RunState& st, const Eigen::VectorXd& xm, double lm, const Eigen::VectorXd& txm, double tlm,
+               bool known) const;
   /// At the smallest step: jump over a discontinuity of F by corrections at fixed λ + δ.
-  JumpOutcome try_jump(RunState& st);
+  JumpOutcome try_jump(RunState& st) const;
+  /// The detector changes between the ends of a jump, located by corrections at fixed λ, as
+  /// points in order of λ.
+  std::vector<Point> locate_in_jump(RunState& st, const JumpEnd& a, const JumpEnd& b) const;
   /// Requested outputs, events and folds on the accepted step to (xn, λn), located, sorted
   /// and recorded; false when the callback stops the run.
   bool locate_specials(RunState& st, const Eigen::VectorXd& xn, double ln, double tln, double rn, double ds,
-                       double seg_end_tau);
+                       double seg_end_tau) const;
 };
 
 }  // namespace vfbeam::continuation

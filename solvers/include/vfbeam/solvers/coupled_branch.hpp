@@ -7,6 +7,7 @@
 /// vocal-process closure).
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,7 +85,11 @@ struct BranchPoint {
   double lambda = 0;
   Activations activations;
   continuation::PointKind kind = continuation::PointKind::regular;
-  std::string label;
+  std::optional<continuation::Event> event;  ///< the engine's record, for kinds event and fold
+  bool requested = false;  ///< λ is one of SweepOptions::at
+  /// Empty on the traced branch; for a requested λ inside a jump, which has no point on the
+  /// branch: "point solve: " and the status of its point solve.
+  std::string note;
   PostureOutputs posture;
   SectionProperties section;
   BeamSolution shape;
@@ -93,18 +98,34 @@ struct BranchPoint {
 
 struct BranchEvent {
   std::string kind;      ///< pattern_change, contact_onset, contact_loss, vocal_process_closure,
-                         ///< vocal_process_opening, fold
-  double lambda = 0;
+                         ///< vocal_process_opening, discontinuity, fold
+  double lambda = 0;     ///< the first point with the new state (discontinuity: the jump's far end)
+  /// The nearest λ known with the old state: |lambda − lambda_before| bounds the location
+  /// error (event_tol, or inside a jump the width of a gap without a branch point);
+  /// discontinuity: the λ where the jump starts.
+  double lambda_before = 0;
+  bool in_jump = false;  ///< located by point solves between the ends of a jump
   Activations activations;
   std::string detail;    ///< e.g. "bowed->hourglass"
 };
 
+/// The continuation options of a sweep unless a library user sets others: a cubic predictor,
+/// chord Newton, corrector tolerance 1e-9 in at most 15 iterations (5 targeted), steps from
+/// 0.02 (capped at max_step) down to 1e-6, events to 1e-6 in λ, and jumps of up to 0.1 in λ
+/// over the collision switch (ξ02 = 0), where the posture balance is discontinuous; the
+/// largest step is 0.05.
+continuation::Options default_sweep_engine_options();
+
 struct SweepOptions {
   ActivationPath path;
   std::vector<double> at;      ///< λ values with an exact point (and a profile file)
-  double max_step = 0.05;      ///< largest arclength step
-  double event_tol = 1e-6;     ///< events located to this in λ
-  void validate() const;       ///< throws InvalidInput
+  double max_step = default_sweep_engine_options().max_step;  ///< largest arclength step (0.05)
+  /// Every other continuation option. The sweep owns four of them: λ runs over [0, 1]
+  /// (engine.lambda_min, engine.lambda_max), output_at comes from `at` and the largest step
+  /// from `max_step`; those must be left at their defaults (engine.max_step may also equal
+  /// max_step), and engine.direction must be +1.
+  continuation::Options engine = default_sweep_engine_options();
+  void validate() const;       ///< throws InvalidInput naming the field (e.g. "engine.min_step")
 };
 
 struct SweepResult {

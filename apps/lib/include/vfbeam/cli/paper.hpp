@@ -15,6 +15,8 @@ namespace vfbeam::cli {
 
 /// The five maneuvers with their activation levels.
 std::vector<Maneuver> paper_maneuvers();
+/// The sweep that traces maneuver m: its path, a point at every level, steps of at most 0.05.
+SweepOptions paper_sweep_options(const Maneuver& m);
 
 struct ClaimCheck {
   std::string claim;

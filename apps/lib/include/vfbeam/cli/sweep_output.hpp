@@ -26,8 +26,10 @@ void append_result_columns(std::string& csv, const PostureOutputs& posture, cons
                            const BeamSolution& shape, bool usable = true);
 /// events.csv: kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail.
 std::string events_csv(const SweepResult& r);
-/// profile file name for a requested λ: profile_lambda_0.200000.csv.
-std::string profile_file_name(double lambda);
+/// The profile file name for a requested λ among the requested values `at`:
+/// profile_lambda_0.200000.csv, λ with 6 decimals or as many more as tell the distinct values
+/// of `at` apart (equal values share a name), else in its shortest round-trip form.
+std::string profile_file_name(double lambda, const std::vector<double>& at);
 /// All files of a sweep (name → content): branch.csv, events.csv, one profile per requested λ,
 /// and with `figures` shapes.svg and moments.svg (the paper's figures, λ as the varying quantity).
 std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r, bool figures = false);

@@ -276,7 +276,8 @@ namespace {
 
 /// x + k·H(x) = λ − λ0 (H(x) = 1 for x > 0, else 0): the branch x = λ − λ0 ends at (0, λ0),
 /// there is no root for λ0 < λ ≤ λ0 + k, and the branch x = λ − λ0 − k starts there: a
-/// discontinuity of F that the engine can only jump over.
+/// discontinuity of F. With k > √2 max_step Newton cycles between the two pieces on every
+/// step across it, so the engine has to jump.
 DenseProblem switch_problem(double lambda0, double k) {
   return DenseProblem(
       1, [=](const Eigen::VectorXd& x, double l) { return v1(x[0] + (x[0] > 0 ? k : 0.0) - (l - lambda0)); },
@@ -294,21 +295,21 @@ Options switch_options() {
 }
 
 /// The events of the switch problem, each a function of x alone (thresholds on the far branch
-/// x = λ − λ0 − k): a sign change at x = 0.002, labels changing at x = 0.005, at x = 0 (the
-/// discontinuity itself) and twice, at x = 0.003 and 0.006.
+/// x = λ − λ0 − k, all passed over by the jump): a sign change at x = 0.0003, labels changing
+/// at x = 0.0008, at x = 0 (the discontinuity itself) and twice, at x = 0.0005 and 0.0012.
 void add_switch_events(Engine& e) {
-  e.add_event(ContinuousEvent{"x>0.002", [](const Eigen::VectorXd& x, double) { return x[0] - 0.002; }});
-  e.add_event(LabelEvent{"x>0.005", [](const Eigen::VectorXd& x, double) { return x[0] > 0.005 ? 1 : 0; }});
+  e.add_event(ContinuousEvent{"x>0.0003", [](const Eigen::VectorXd& x, double) { return x[0] - 0.0003; }});
+  e.add_event(LabelEvent{"x>0.0008", [](const Eigen::VectorXd& x, double) { return x[0] > 0.0008 ? 1 : 0; }});
   e.add_event(LabelEvent{"x>0", [](const Eigen::VectorXd& x, double) { return x[0] > 0 ? 1 : 0; }});
-  e.add_event(LabelEvent{"0.003<x<0.006", [](const Eigen::VectorXd& x, double) {
-                           return x[0] > 0.003 && x[0] < 0.006 ? 1 : 0;
+  e.add_event(LabelEvent{"0.0005<x<0.0012", [](const Eigen::VectorXd& x, double) {
+                           return x[0] > 0.0005 && x[0] < 0.0012 ? 1 : 0;
                          }});
 }
 
 }  // namespace
 
 TEST_CASE("events inside a jump over a discontinuity are located by corrections at fixed lambda", "[continuation]") {
-  const double lambda0 = 0.5, k = 0.03;
+  const double lambda0 = 0.5, k = 0.08;
   DenseProblem p = switch_problem(lambda0, k);
   Engine e(switch_options());
   add_switch_events(e);
@@ -330,7 +331,7 @@ TEST_CASE("events inside a jump over a discontinuity are located by corrections 
                                  [](const Point& pt) { return pt.event && pt.event->kind == EventKind::jump; });
   REQUIRE(jump != r.points.end());
   CHECK(jump->event->jump_from_lambda == Approx(lambda0).margin(1e-5));
-  REQUIRE(jump->lambda > lambda0 + k + 0.006);
+  REQUIRE(jump->lambda > lambda0 + k + 0.0012);
   // The events inside it: where the far branch crosses each threshold, the label-at-the-switch
   // at the discontinuity, the twice-changing label both times.
   struct Expected {
@@ -339,11 +340,11 @@ TEST_CASE("events inside a jump over a discontinuity are located by corrections 
     int from, to;
     double lambda;
   };
-  const std::vector<Expected> expected{{EventKind::sign_change, 0, -1, 1, lambda0 + k + 0.002},
-                                       {EventKind::label_change, 0, 0, 1, lambda0 + k + 0.005},
+  const std::vector<Expected> expected{{EventKind::sign_change, 0, -1, 1, lambda0 + k + 0.0003},
+                                       {EventKind::label_change, 0, 0, 1, lambda0 + k + 0.0008},
                                        {EventKind::label_change, 1, 0, 1, lambda0 + k},
-                                       {EventKind::label_change, 2, 0, 1, lambda0 + k + 0.003},
-                                       {EventKind::label_change, 2, 1, 0, lambda0 + k + 0.006}};
+                                       {EventKind::label_change, 2, 0, 1, lambda0 + k + 0.0005},
+                                       {EventKind::label_change, 2, 1, 0, lambda0 + k + 0.0012}};
   std::vector<Event> inside;
   for (const Point& pt : r.points)
     if (pt.event && pt.event->in_jump) {
@@ -379,8 +380,8 @@ TEST_CASE("events inside a jump over a discontinuity are located by corrections 
 TEST_CASE("one Engine runs two problems from two threads as it runs them one after the other", "[continuation]") {
   Engine e(switch_options());
   add_switch_events(e);
-  DenseProblem p1 = switch_problem(0.5, 0.03), p2 = switch_problem(0.4, 0.02);
-  DenseProblem q1 = switch_problem(0.5, 0.03), q2 = switch_problem(0.4, 0.02);
+  DenseProblem p1 = switch_problem(0.5, 0.08), p2 = switch_problem(0.4, 0.075);
+  DenseProblem q1 = switch_problem(0.5, 0.08), q2 = switch_problem(0.4, 0.075);
   const Result s1 = e.run(p1, v1(-0.2), 0.3);
   const Result s2 = e.run(p2, v1(-0.1), 0.3);
   Result t1, t2;

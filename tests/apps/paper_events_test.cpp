@@ -43,9 +43,10 @@ TEST_CASE("paper maneuvers: every change of pattern, contact and xi02 sign betwe
         CHECK(has_event(r, q.posture.xi02 < 0 ? "vocal_process_closure" : "vocal_process_opening", p.lambda, q.lambda));
     }
     // Independent point solves either side of the events located inside a jump: the old state
-    // at the last λ known with it, the new one just beyond the event.
+    // just before the last λ known with it, the new one just beyond the event. (Between the
+    // two the balance may have no root; the point solve then falls back to the steady state of
+    // the dynamics on the collision switch, which is neither side.)
     for (const BranchEvent& e : r.events) {
-      WARN(m.id << " " << e.kind << " " << e.detail << " at " << e.lambda << " before " << e.lambda_before << " in jump " << e.in_jump);
       if (!e.in_jump) continue;
       ++in_jump;
       const double h = 1e-5;
@@ -55,11 +56,11 @@ TEST_CASE("paper maneuvers: every change of pattern, contact and xi02 sign betwe
       REQUIRE(succeeded(after.status));
       INFO(m.id << ": " << e.kind << " at lambda = " << e.lambda << ", last old state at " << e.lambda_before
                 << "; statuses " << to_string(before.posture.status) << ", " << to_string(after.posture.status));
-      WARN("xi02 before " << before.posture.outputs.xi02 << " after " << after.posture.outputs.xi02 << " contact " << before.shape.contact.contact_length_m << " " << after.shape.contact.contact_length_m);
-      for (double l = e.lambda_before; l < e.lambda; l += (e.lambda - e.lambda_before) / 10) {
-        const CoupledSolution g = model.solve(m.path.at(l));
-        WARN("  gap " << l << " " << to_string(g.posture.status) << " xi02 " << g.posture.outputs.xi02 << " contact " << g.shape.contact.contact_length_m << " " << to_string(g.shape.pattern));
-      }
+      CHECK(e.lambda_before < e.lambda);
+      const auto jump = std::find_if(r.events.begin(), r.events.end(),
+                                     [&](const BranchEvent& d) { return d.kind == "discontinuity" && d.lambda >= e.lambda; });
+      REQUIRE(jump != r.events.end());
+      CHECK(e.lambda_before >= jump->lambda_before);  // between the jump's ends
       if (e.kind == "contact_onset" || e.kind == "contact_loss") {
         CHECK(in_contact(before.shape) == (e.kind == "contact_loss"));
         CHECK(in_contact(after.shape) == (e.kind == "contact_onset"));

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "cli_harness.hpp"
 #include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 using vfbeam::test::check_output_refused;
@@ -63,21 +65,26 @@ TEST_CASE("vfbeam sweep writes branch.csv, events.csv and the requested profiles
 TEST_CASE("vfbeam sweep: --at values differing in the 7th digit get two profile files", "[apps]") {
   TempDir dir;
   const auto out = dir / "run";
-  const auto r = run_cli("sweep --start lca=0.6,ia=0.6 --end lca=0.6,ia=0.6,ta=0.3 --at 0.5,0.5000001,0.5 -o '" +
+  const auto r = run_cli("sweep --start lca=0.6,ia=0.6 --end lca=0.6,ia=0.6,ta=0.3 --at 0.5,0.5000001 -o '" +
                              out.string() + "'", dir);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   std::vector<std::string> names;
   for (const auto& q : j["requested"]) names.push_back(q["file"].get<std::string>());
-  REQUIRE(names.size() == 3);
+  REQUIRE(names.size() == 2);
   CHECK(names[0] != names[1]);
-  CHECK(names[0] == names[2]);  // the same lambda twice: one file
   for (const std::string& f : names) {
     INFO(f);
     CHECK(vfbeam::test::slurp(out / f).rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
   }
   // The two profiles are those of their own lambda (the gap differs slightly).
   CHECK(vfbeam::test::slurp(out / names[0]) != vfbeam::test::slurp(out / names[1]));
+  // The names: 6 decimals unless the values agree to 6; equal values share one.
+  using vfbeam::cli::profile_file_name;
+  CHECK(profile_file_name(0.5, {0.0, 0.5, 1.0}) == "profile_lambda_0.500000.csv");
+  CHECK(profile_file_name(0.5, {0.5, 0.5000001, 0.5}) == "profile_lambda_0.5000000.csv");
+  CHECK(profile_file_name(0.5000001, {0.5, 0.5000001, 0.5}) == "profile_lambda_0.5000001.csv");
+  CHECK(profile_file_name(0.5, {0.5, std::nextafter(0.5, 1.0)}) != profile_file_name(std::nextafter(0.5, 1.0), {0.5, std::nextafter(0.5, 1.0)}));
 }
 
 TEST_CASE("vfbeam sweep --figures adds the shapes at the requested lambda and the moments along the branch", "[apps]") {

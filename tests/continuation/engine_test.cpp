@@ -405,3 +405,29 @@ TEST_CASE("one Engine runs two problems from two threads as it runs them one aft
   }
   CHECK(s1.points.back().x[0] != s2.points.back().x[0]);  // two different problems
 }
+
+TEST_CASE("a label that changes twice within one step, through a third value, gives both events", "[continuation]") {
+  DenseProblem p(
+      1, [](const Eigen::VectorXd& x, double l) { return v1(x[0] - l); }, [](const Eigen::VectorXd&, double) { return m1(1.0); },
+      [](const Eigen::VectorXd&, double) { return v1(-1.0); });
+  Options o;
+  o.initial_step = o.max_step = 0.5;  // steps of about 0.35 in λ
+  Engine e(o);
+  e.add_event(LabelEvent{"x>0.4, x>0.45", [](const Eigen::VectorXd& x, double) { return x[0] > 0.45 ? 2 : x[0] > 0.4 ? 1 : 0; }});
+  const Result r = e.run(p, v1(0.0), 0.0);
+  REQUIRE(r.status == Status::finished);
+  std::vector<Event> events;
+  int regular_between = 0;
+  for (const Point& pt : r.points) {
+    if (pt.event) events.push_back(*pt.event);
+    if (pt.kind == PointKind::regular && pt.lambda > 0.4 && pt.lambda < 0.45) ++regular_between;
+  }
+  CHECK(regular_between == 0);  // both changes lie on one step
+  REQUIRE(events.size() == 2);
+  CHECK(events[0].lambda == Approx(0.4).margin(1e-6));
+  CHECK(events[0].from == 0);
+  CHECK(events[0].to == 1);
+  CHECK(events[1].lambda == Approx(0.45).margin(1e-6));
+  CHECK(events[1].from == 1);
+  CHECK(events[1].to == 2);
+}

@@ -424,9 +424,9 @@ void Engine::move_to(RunState& st, const Eigen::VectorXd& xm, double lm, const E
 std::vector<Point> Engine::locate_in_jump(RunState& st, const JumpEnd& a, const JumpEnd& b) const {
   const double tol = o_.event_tol;
   // A correction at fixed λ from a probe on the side of jump end `e`: first from the probe
-  // moved along e's tangent, then from the probe itself.
-  auto solve_from = [&](const Probe& near, const JumpEnd& e, double lambda, Probe& out) {
-    for (int guess = 0; guess < 2; ++guess) {
+  // moved along e's tangent, then (both_guesses) from the probe itself.
+  auto solve_from = [&](const Probe& near, const JumpEnd& e, double lambda, Probe& out, bool both_guesses) {
+    for (int guess = 0; guess < (both_guesses ? 2 : 1); ++guess) {
       if (guess == 0 && !(std::abs(e.tl) > 1e-12)) continue;
       out.x = guess == 0 ? Eigen::VectorXd(near.x + ((lambda - near.lambda) / e.tl) * e.tx) : near.x;
       double l = lambda;
@@ -441,7 +441,8 @@ std::vector<Point> Engine::locate_in_jump(RunState& st, const JumpEnd& a, const 
     return false;
   };
   // The points reached from `start` towards `limit` by corrections at fixed λ (a continuation
-  // in λ with steps of at most an eighth of the way, halved on failure down to event_tol).
+  // in λ with steps of at most an eighth of the way, halved on failure down to event_tol; a
+  // step from the tangent's guess alone, as a failure only halves it).
   auto march = [&](const Probe& start, const JumpEnd& e, double limit) {
     std::vector<Probe> path{start};
     const double max_step = std::abs(limit - start.lambda) / 8;
@@ -451,7 +452,7 @@ std::vector<Point> Engine::locate_in_jump(RunState& st, const JumpEnd& a, const 
       const double left = std::abs(limit - path.back().lambda);
       if (left <= tol) break;
       const double l = left <= step ? limit : path.back().lambda + std::copysign(step, limit - start.lambda);
-      if (solve_from(path.back(), e, l, q)) {
+      if (solve_from(path.back(), e, l, q, false)) {
         path.push_back(q);
         step = std::min(2 * step, max_step);
       } else {
@@ -495,7 +496,7 @@ std::vector<Point> Engine::locate_in_jump(RunState& st, const JumpEnd& a, const 
         Probe hi = end, q;
         while (std::abs(hi.lambda - lo.lambda) > tol) {
           const double m = 0.5 * (lo.lambda + hi.lambda);
-          if (!solve_from(lo, side, m, q) && !solve_from(hi, side, m, q)) break;
+          if (!solve_from(lo, side, m, q, true) && !solve_from(hi, side, m, q, true)) break;
           if (q.values[d] == lo.values[d]) lo = q;
           else hi = q;
         }

@@ -200,7 +200,7 @@ void SweepOptions::validate() const {
   const Activations& a = path.start;
   const Activations& b = path.end;
   if (a.lca == b.lca && a.ia == b.ia && a.pca == b.pca && a.ct == b.ct && a.ta == b.ta)
-    throw InvalidInput("end", "equals start: the path has no length");
+    throw InvalidInput("end", "the end activations equal the start activations, so the path has no length");
   for (double l : at) require_in_closed("at", l, 0.0, 1.0);
   require_in_closed("max_step", max_step, 1e-6, 1.0);
   // The options the sweep owns.

@@ -67,9 +67,19 @@ TEST_CASE("events are located to 1e-4 in lambda and the labels differ across the
       INFO(e.kind << " at lambda = " << e.lambda << " " << e.detail);
       // Events inside a jump of the branch (the collision switch) are located between the
       // jump's ends (checked against point solves in the paper-maneuver test).
-      if (e.kind == "discontinuity" || e.in_jump) {
-        CHECK(e.lambda - (e.kind == "discontinuity" ? std::stod(e.detail.substr(e.detail.find('=') + 1)) : e.lambda) < 0.1);
+      if (e.kind == "discontinuity") {
+        // A jump spans at most the sweep's max_jump; its detail names where it starts.
         CHECK(e.lambda_before < e.lambda);
+        CHECK(e.lambda - e.lambda_before <= default_sweep_engine_options().max_jump + 1e-12);
+        CHECK(std::stod(e.detail.substr(e.detail.find('=') + 1)) == Approx(e.lambda_before).margin(1e-6));
+        continue;
+      }
+      if (e.in_jump) {
+        // Located between the ends of a discontinuity reported on the same branch.
+        CHECK(e.lambda_before < e.lambda);
+        CHECK(std::any_of(r.events.begin(), r.events.end(), [&](const BranchEvent& d) {
+          return d.kind == "discontinuity" && d.lambda_before <= e.lambda_before + 1e-12 && e.lambda <= d.lambda + 1e-12;
+        }));
         continue;
       }
       const double h = 1e-4;  // the issue's tolerance

@@ -51,6 +51,19 @@ double BeamSolver::scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r
   return std::sqrt(h * h * forces + moments + last);
 }
 
+double BeamSolver::residual_floor(const HermiteBeam& beam, const Eigen::VectorXd& u) {
+  // eps times the size of the terms that cancel in R = K u − F + f_c: |K||u| + |F| + |f_c|,
+  // in the scaled norm.
+  const Eigen::SparseMatrix<double>& K = beam.stiffness();
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(u.size());
+  for (int j = 0; j < K.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) s[it.row()] += std::abs(it.value() * u[it.col()]);
+  Eigen::VectorXd fc(u.size());
+  beam.contact_force(u, fc);
+  s += beam.load().cwiseAbs() + fc.cwiseAbs();
+  return std::numeric_limits<double>::epsilon() * scaled_norm(beam, s);
+}
+
 BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorXd& u0) {
   const auto t_start = Clock::now();
   BeamSolverResult res;
@@ -64,7 +77,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     analysed_unknowns_ = n;
   }
 
-  Eigen::VectorXd r(n), fc(n), du(n), trial(n), r_trial(n);
+  Eigen::VectorXd r(n), du(n), trial(n), r_trial(n);
   auto t = Clock::now();
   double pi = beam.energy_and_residual(u, r);
   res.assembly_seconds += seconds_since(t);
@@ -76,18 +89,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   const double tol = options_.relative_residual_tol * ref;
   const double eps = std::numeric_limits<double>::epsilon();
 
-  // Round-off floor of the residual: eps times the size of the terms that cancel in it,
-  // |K||u| + |F| + |f_c|, in the same scaled norm (times a safety factor).
-  auto floor_estimate = [&](const Eigen::VectorXd& x) {
-    const Eigen::SparseMatrix<double>& K = beam.stiffness();
-    Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
-    for (int j = 0; j < K.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it)
-        s[it.row()] += std::abs(it.value() * x[it.col()]);
-    beam.contact_force(x, fc);
-    s += beam.load().cwiseAbs() + fc.cwiseAbs();
-    return eps * BeamSolver::scaled_norm(beam, s);
-  };
+  auto floor_estimate = [&](const Eigen::VectorXd& x) { return BeamSolver::residual_floor(beam, x); };
 
   // At the floor: precision_limited when the last correction is within the promised accuracy
   // of the deflection scale, precision_insufficient otherwise.

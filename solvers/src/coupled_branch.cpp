@@ -53,12 +53,15 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   set_beam(load_of(posture_.outputs(q), lambda));
   beam_.residual(u_, rb_);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
+  beam_floor_ = BeamSolver::residual_floor(beam_, u_);
   F.tail(beam_.unknowns()) = rb_;
 }
 
 double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
   const double rp = (D_.array() * F.head(5).array()).abs().maxCoeff() / 0.01;
-  const double rb = BeamSolver::scaled_norm(beam_, F.tail(beam_.unknowns())) / beam_ref_;
+  // The part of the beam residual above its round-off floor: on fine meshes the floor lies
+  // above any relative tolerance, and a residual at the floor is as converged as it can be.
+  const double rb = std::max(0.0, BeamSolver::scaled_norm(beam_, F.tail(beam_.unknowns())) - beam_floor_) / beam_ref_;
   return std::max(rp, rb);
 }
 

@@ -76,6 +76,10 @@ public:
 
   /// Scaled residual norm used by the stopping test.
   static double scaled_norm(const HermiteBeam& beam, const Eigen::VectorXd& r);
+  /// Estimated round-off floor of the scaled residual norm at u [N·m]: eps times the size of
+  /// the terms that cancel in R (|K||u| + |F| + |f_c|); below it the residual carries no
+  /// information.
+  static double residual_floor(const HermiteBeam& beam, const Eigen::VectorXd& u);
 
 private:
   BeamSolverOptions options_;

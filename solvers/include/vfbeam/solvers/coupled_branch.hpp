@@ -56,7 +56,8 @@ private:
   PostureModel posture_;
   HermiteBeam beam_;
   Eigen::Matrix<double, 5, 1> D_;
-  mutable double beam_ref_ = 1.0;
+  double beam_ref_ = 1.0;    // scaled norm of the beam load at the last residual [N·m]
+  double beam_floor_ = 0.0;  // round-off floor of the beam residual there [N·m]
   // Linearisation.
   Eigen::Matrix<double, 5, 5> Jpp_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu_;

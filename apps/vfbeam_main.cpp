@@ -31,15 +31,8 @@ constexpr int kExitNotConverged = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitOutput = 3;
 
-/// Send text to -o FILE (atomically) or stdout.
-void emit(const std::string& out_path, const std::string& text) {
-  if (out_path.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-  } else {
-    write_file_atomically(out_path, text);
-  }
-}
+/// Send text to -o FILE or, with "-", stdout.
+void emit(const std::string& out_path, const std::string& text) { write_output("-o", out_path, text); }
 
 /// --format json|csv.
 bool is_json(const std::string& format) {
@@ -113,7 +106,7 @@ struct BeamSetupArgs {
 struct PostureArgs {
   ActivationArgs activations;
   PostureModelArgs model;
-  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output, fs = "8820",
+  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output = "-", fs = "8820",
               duration = "2";
 };
 
@@ -129,7 +122,9 @@ int run_posture_command(const PostureArgs& a) {
   in.fs_hz = parse_number_in("--fs", a.fs, 2000.0, 1e6);
   in.duration_s = parse_number_in("--duration", a.duration, 0.0, 100.0);
   const bool json = is_json(a.format);
+  check_output_file("-o", a.output);
   if (!a.trajectory.empty()) {
+    check_output_file("--trajectory", a.trajectory);
     if (in.method == PostureMethod::static_solve)
       throw InvalidInput("--trajectory", "needs --method dynamic or fixed-step (the static solve has no time history)");
     in.relaxation.trajectory_interval_s = parse_number_in("--trajectory-interval", a.trajectory_interval, 1e-5, 1.0);
@@ -149,7 +144,7 @@ int run_posture_command(const PostureArgs& a) {
   if (!a.trajectory.empty()) {
     std::string csv = "t," + posture_outputs_csv_header() + "\n";
     for (const auto& p : out.trajectory) csv += format_double(p.t_s) + "," + posture_outputs_csv_row(p.outputs) + "\n";
-    write_file_atomically(a.trajectory, csv);
+    write_file(a.trajectory, csv);
   }
   emit(a.output, text);
   return ok ? 0 : kExitNotConverged;
@@ -171,7 +166,7 @@ int report(const char* command, SolverStatus status, const std::string& message,
 }
 
 struct BeamArgs {
-  std::string strain, theta_g, a_ta, format = "json", output, max_newton = "60", tolerance = "1e-9",
+  std::string strain, theta_g, a_ta, format = "json", output = "-", max_newton = "60", tolerance = "1e-9",
                                       set = "Alzamendi2020";
   BeamSetupArgs setup;
   bool allow_unconverged = false;
@@ -188,6 +183,7 @@ int run_beam_command(const BeamArgs& a) {
   in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
   in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
   const bool json = is_json(a.format);
+  check_output_file("-o", a.output);
   const BeamRunOutput out = run_beam(in);
   return report("beam", out.result.status, out.result.message, a.allow_unconverged, a.output, [&] {
     return json ? beam_summary_json(in, out).dump(2) + "\n" : beam_profile_csv(out);
@@ -216,6 +212,7 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
   const Activations a = aa.parse();
   const CoupledSettings settings = ca.settings();
   const bool json = is_json(format);
+  check_output_file("-o", output);
   CoupledModel model(settings);
   const CoupledSolution s = model.solve(a);
   if (s.posture.status == SolverStatus::sliding_equilibrium)
@@ -237,7 +234,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.at = parse_lambda_list("--at", sa.at);
   o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   const CoupledSettings settings = ca.settings();
-  check_output_folder(sa.output);  // before the branch is traced, not after
+  check_output_folder("-o", sa.output);  // before the branch is traced, not after
   int last_pct = -1;
   const SweepResult r = run_sweep(settings, o, [&](double l) {
     const int pct = static_cast<int>(100 * l);
@@ -253,12 +250,12 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   }
   const auto files = sweep_files(o, r, sa.figures);
   write_files(sa.output, files);
-  emit("", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
+  emit("-", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
   return 0;
 }
 
 struct BatchArgs {
-  std::string input, grid, output, threads = "0", map;
+  std::string input, grid, output = "-", threads = "0", map;
 };
 
 
@@ -275,7 +272,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   std::optional<MapAxes> axes;
   if (!ba.map.empty()) axes = pattern_map_axes("--map", rows);
   // Before the solves, not after.
-  if (!ba.output.empty()) check_output_file("-o", ba.output);
+  check_output_file("-o", ba.output);
   if (!ba.map.empty()) check_output_file("--map", ba.map);
   int last_tenth = 0;
   o.progress = [&](std::size_t done, std::size_t total) {
@@ -286,10 +283,10 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
     }
   };
   const BatchResult r = solve_batch(settings, rows, o);
+  if (axes) write_file(ba.map, pattern_map_svg(r, *axes, settings.set));
   emit(ba.output, batch_csv(r));
-  if (axes) write_file_atomically(ba.map, pattern_map_svg(r, *axes, settings.set));
   const std::size_t failed = r.rows.size() - r.succeeded;
-  if (!ba.output.empty()) emit("", batch_summary_json(r, ba.output).dump(2) + "\n");
+  if (ba.output != "-") emit("-", batch_summary_json(r, ba.output).dump(2) + "\n");
   if (failed > 0) {
     std::fprintf(stderr, "vfbeam batch: %zu of %zu rows did not converge (see their status column)\n", failed,
                  r.rows.size());
@@ -300,7 +297,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
 
 int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
-  check_output_folder(dir);
+  check_output_folder("-o", dir);
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
   write_files(dir, r.files);
   // The summary table on stdout.
@@ -346,7 +343,7 @@ int main(int argc, char** argv) {
 
   ActivationArgs shape_activations;
   CoupledArgs shape_coupled;
-  std::string shape_format = "json", shape_output;
+  std::string shape_format = "json", shape_output = "-";
   bool shape_allow = false;
   CLI::App* shape_cmd = app.add_subcommand("shape", "Coupled model: muscle activations to the glottal shape");
   shape_activations.add_to(shape_cmd, ", shared by the beam");
@@ -382,7 +379,7 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("-o,--output", paper_dir, "output folder (default paper-output)");
   paper_coupled.add_to(paper_cmd);
 
-  std::string params_out;
+  std::string params_out = "-";
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
   params_cmd->add_option("-o,--output", params_out, "write to FILE instead of stdout");
 

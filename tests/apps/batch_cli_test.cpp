@@ -192,6 +192,14 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written; an unwritable
   check_output_refused("batch --grid lca=0:1:200 -o '" + (dir / "file" / "out.csv").string() + "'", "cannot write", "rows",
                        dir);
   check_output_refused("batch --grid lca=0:1:200 -o '" + dir.path.string() + "'", "it is a folder", "rows", dir);
+  // A map into a missing folder (files do not create folders): refused before solving, so the
+  // CSV, which goes to stdout, is not printed either.
+  const auto map = run_cli("batch --grid lca=0:1:10,ta=0:1:10 --map '" + (dir / "nodir" / "m.svg").string() + "'", dir);
+  CHECK(map.exit_code == 3);
+  CHECK(map.err.find("nodir' does not exist") != std::string::npos);
+  CHECK(map.err.find("rows") == std::string::npos);
+  CHECK(map.out.empty());
+  CHECK_FALSE(fs::exists(dir / "nodir"));
 }
 
 namespace {

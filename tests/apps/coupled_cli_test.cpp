@@ -106,6 +106,9 @@ TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", 
   check_output_refused("sweep --start lca=0 --end lca=0.2 -o '" + (dir / "file" / "sub").string() + "'", "cannot write",
                        "lambda =", dir);
   check_output_refused("paper -o '" + (dir / "file" / "sub").string() + "'", "cannot write", "maneuver", dir);
+  // /proc takes no new folder, though (for root) its permission bits say it does.
+  check_output_refused("sweep --start lca=0 --end lca=0.2 -o /proc/x", "cannot write '/proc/x'", "lambda =", dir);
+  check_output_refused("paper -o /proc/x", "cannot write '/proc/x'", "maneuver", dir);
 }
 
 TEST_CASE("activation-list parser", "[apps]") {

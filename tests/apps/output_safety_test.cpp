@@ -3,13 +3,20 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <vector>
 #include <string>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "cli_harness.hpp"
 #include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/core/errors.hpp"
+#include "vfbeam/core/invalid_input.hpp"
 
 using vfbeam::test::run_cli;
 using vfbeam::test::slurp;
@@ -67,13 +74,31 @@ TEST_CASE("a failed write leaves the previous file and no temporary files", "[ap
 TEST_CASE("check_output_folder accepts writable or creatable folders, creates nothing, rejects the rest", "[apps]") {
   using vfbeam::cli::check_output_folder;
   TempDir dir;
-  CHECK_NOTHROW(check_output_folder(dir.path.string()));
-  CHECK_NOTHROW(check_output_folder((dir / "a" / "b" / "c").string()));  // would be created
+  CHECK_NOTHROW(check_output_folder("-o", dir.path.string()));
+  CHECK_NOTHROW(check_output_folder("-o", (dir / "a" / "b" / "c").string()));  // would be created
   CHECK_FALSE(fs::exists(dir / "a"));
   CHECK(count_files(dir.path) == 0);  // the probe leaves no file behind
   std::ofstream(dir / "file") << "x";
-  CHECK_THROWS_WITH(check_output_folder((dir / "file").string()), Catch::Contains("not a writable folder"));
-  CHECK_THROWS_WITH(check_output_folder((dir / "file" / "sub").string()), Catch::Contains("not a writable folder"));
+  CHECK_THROWS_WITH(check_output_folder("-o", (dir / "file").string()), Catch::Contains("not a writable folder"));
+  CHECK_THROWS_WITH(check_output_folder("-o", (dir / "file" / "sub").string()), Catch::Contains("not a writable folder"));
+  // /proc takes no new files or folders, though its permission bits say it does (for root).
+  CHECK_THROWS_AS(check_output_folder("-o", "/proc/x"), vfbeam::OutputFailure);
+  CHECK_THROWS_AS(check_output_folder("-o", "/proc/x/y"), vfbeam::OutputFailure);
+  CHECK_THROWS_AS(check_output_folder("-o", ""), vfbeam::InvalidInput);
+  CHECK_THROWS_AS(check_output_folder("-o", "-"), vfbeam::InvalidInput);
+}
+
+TEST_CASE("check_output_file: the folder of the file must exist and be writable; devices and stdout pass", "[apps]") {
+  using vfbeam::cli::check_output_file;
+  TempDir dir;
+  CHECK_NOTHROW(check_output_file("-o", (dir / "new.csv").string()));
+  CHECK_NOTHROW(check_output_file("-o", "-"));
+  CHECK_NOTHROW(check_output_file("-o", "/dev/null"));
+  CHECK_THROWS_WITH(check_output_file("--map", (dir / "nodir" / "m.svg").string()), Catch::Contains("does not exist"));
+  CHECK_THROWS_WITH(check_output_file("--map", dir.path.string()), Catch::Contains("it is a folder (--map names a file)"));
+  CHECK_THROWS_AS(check_output_file("-o", "/proc/x"), vfbeam::OutputFailure);
+  CHECK_THROWS_AS(check_output_file("-o", ""), vfbeam::InvalidInput);
+  CHECK(count_files(dir.path) == 0);
 }
 
 TEST_CASE("an interrupted run leaves no partial file", "[apps]") {
@@ -105,4 +130,150 @@ TEST_CASE("an interrupted run leaves no partial file", "[apps]") {
   // And a complete run afterwards replaces everything.
   REQUIRE(run_cli("paper -o '" + out.string() + "'", dir).exit_code == 0);
   CHECK(slurp(out / "summary.md").find("## The paper's claims") != std::string::npos);
+}
+
+namespace {
+
+/// The output of `args` written to stdout, the reference for the same output written elsewhere.
+std::string stdout_of(const std::string& args, const TempDir& dir) {
+  const auto r = run_cli(args, dir);
+  REQUIRE(r.exit_code == 0);
+  REQUIRE_FALSE(r.out.empty());
+  return r.out;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const char* const kParams = "params";
+const char* const kBeam = "beam --strain -0.2 --theta-g 0.05 --a-ta 0.3 --format csv";
+
+}  // namespace
+
+TEST_CASE("-o onto a symbolic link replaces the link's target and keeps the link", "[apps]") {
+  TempDir dir;
+  const std::string expected = stdout_of(kBeam, dir);
+  fs::create_directory(dir / "data");
+  fs::create_directory(dir / "links");
+  std::ofstream(dir / "data" / "profile.csv") << "previous";
+  // A relative link, resolved against the link's folder, and a link to that link.
+  fs::create_symlink("../data/profile.csv", dir / "links" / "latest.csv");
+  fs::create_symlink("latest.csv", dir / "links" / "chain.csv");
+  for (const char* name : {"latest.csv", "chain.csv"}) {
+    INFO(name);
+    std::ofstream(dir / "data" / "profile.csv") << "previous";
+    const auto link = dir / "links" / name;
+    const auto r = run_cli(std::string(kBeam) + " -o '" + link.string() + "'", dir);
+    REQUIRE(r.exit_code == 0);
+    CHECK(fs::is_symlink(link));
+    CHECK(fs::read_symlink(dir / "links" / "latest.csv") == fs::path("../data/profile.csv"));
+    CHECK(fs::is_regular_file(fs::symlink_status(dir / "data" / "profile.csv")));
+    CHECK(slurp(dir / "data" / "profile.csv") == expected);
+    // No temporary file is left in either folder.
+    CHECK(entries(dir / "data") == std::vector<std::string>{"profile.csv"});
+    CHECK(entries(dir / "links") == std::vector<std::string>{"chain.csv", "latest.csv"});
+  }
+}
+
+TEST_CASE("-o onto a dangling symbolic link creates its target; a target in a missing folder fails before solving",
+          "[apps]") {
+  TempDir dir;
+  const std::string expected = stdout_of(kParams, dir);
+  fs::create_directory(dir / "data");
+  const auto link = dir / "params.json";
+  fs::create_symlink("data/new.json", link);
+  const auto r = run_cli(std::string(kParams) + " -o '" + link.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(fs::is_symlink(link));
+  CHECK(slurp(dir / "data" / "new.json") == expected);
+  CHECK(entries(dir / "data") == std::vector<std::string>{"new.json"});
+
+  const auto lost = dir / "lost.csv";
+  fs::create_symlink("nodir/x.csv", lost);
+  const auto bad = run_cli(std::string(kBeam) + " -o '" + lost.string() + "'", dir);
+  CHECK(bad.exit_code == 3);
+  CHECK(bad.err.find("nodir") != std::string::npos);
+  CHECK(fs::is_symlink(lost));
+  CHECK_FALSE(fs::exists(dir / "nodir"));
+}
+
+TEST_CASE("-o onto a FIFO writes into the FIFO for its reader and leaves it a FIFO", "[apps]") {
+  TempDir dir;
+  const std::string expected = stdout_of(kBeam, dir);
+  const auto fifo = dir / "pipe";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // The reader is this process: with the FIFO open for reading, the writer's open() does not
+  // block, and the output (about 16 KiB) fits in the pipe's buffer until it is read below.
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  REQUIRE(reader >= 0);
+  const auto r = run_cli(std::string(kBeam) + " -o '" + fifo.string() + "'", dir);
+  CHECK(r.exit_code == 0);
+  std::string got;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(reader, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+  ::close(reader);
+  CHECK(got == expected);
+  struct stat st {};
+  REQUIRE(::lstat(fifo.c_str(), &st) == 0);
+  CHECK(S_ISFIFO(st.st_mode));
+}
+
+TEST_CASE("-o onto a character device writes to the device and leaves it a device", "[apps]") {
+  TempDir dir;
+  // A device node of our own with /dev/null's numbers (creating one needs root), then the real
+  // /dev/null. Should /dev/null ever be replaced by a file, it is restored and the test fails.
+  std::vector<fs::path> devices;
+  if (::mknod((dir / "null").c_str(), S_IFCHR | 0666, ::makedev(1, 3)) == 0) devices.push_back(dir / "null");
+  else WARN("mknod failed (not root?): only /dev/null is checked");
+  devices.push_back("/dev/null");
+  for (const auto& device : devices) {
+    for (const char* args : {kParams, kBeam}) {
+      INFO(args << " -o " << device);
+      const auto r = run_cli(std::string(args) + " -o '" + device.string() + "'", dir);
+      CHECK(r.exit_code == 0);
+      CHECK(r.out.empty());
+      struct stat st {};
+      REQUIRE(::lstat(device.c_str(), &st) == 0);
+      const bool still_device = S_ISCHR(st.st_mode);
+      CHECK(still_device);
+      if (!still_device && device == "/dev/null") {
+        ::unlink("/dev/null");
+        ::mknod("/dev/null", S_IFCHR | 0666, ::makedev(1, 3));
+        ::chmod("/dev/null", 0666);
+      }
+    }
+  }
+}
+
+TEST_CASE("-o - writes to standard output, -o '' is bad input", "[apps]") {
+  TempDir dir;
+  for (const std::string& args : {std::string(kParams), std::string(kBeam), std::string("beam --strain -0.2 --theta-g 0.05 --a-ta 0.3"),
+                                  std::string("shape --lca 0.5 --ia 0.5 --format csv"), std::string("posture --ta 0.5"),
+                                  std::string("batch --grid lca=0:1:3,ta=0.2")}) {
+    INFO(args);
+    const std::string expected = stdout_of(args, dir);
+    const auto r = run_cli(args + " -o -", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(r.out == expected);
+    CHECK_FALSE(fs::exists("-"));  // the tests run in the build folder
+    const auto empty = run_cli(args + " -o ''", dir);
+    CHECK(empty.exit_code == 2);
+    CHECK(empty.err.find("-o: the name is empty") != std::string::npos);
+    CHECK(empty.out.empty());
+  }
+  // The folder outputs cannot go to standard output.
+  for (const std::string args : {"sweep --start lca=0 --end lca=0.2", "paper"}) {
+    for (const std::string name : {"-", "''"}) {
+      INFO(args << " -o " << name);
+      const auto r = run_cli(args + " -o " + name, dir);
+      CHECK(r.exit_code == 2);
+      CHECK(r.err.find("-o: ") != std::string::npos);
+      CHECK(r.out.empty());
+      CHECK_FALSE(fs::exists("-"));
+    }
+  }
 }

@@ -2,26 +2,76 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "vfbeam/core/errors.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+
 namespace vfbeam::cli {
 namespace {
 
-std::string write_error(const std::string& path, int err) {
-  std::string m = "cannot write '";
-  m += path;
-  m += "': ";
-  m += std::strerror(err);
-  return m;
+namespace fs = std::filesystem;
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+/// "cannot write <shown>: <reason>", `shown` already quoted.
+OutputFailure write_error(const std::string& shown, const std::string& reason) {
+  return OutputFailure("cannot write " + shown + ": " + reason);
+}
+OutputFailure write_error(const std::string& shown, int err) { return write_error(shown, std::strerror(err)); }
+
+/// Error numbers of O_TMPFILE on a file system that does not support it.
+bool no_tmpfile_support(int err) { return err == EOPNOTSUPP || err == EISDIR || err == EINVAL; }
+
+/// A named output once symbolic links are followed.
+struct Target {
+  enum class Kind { replace, in_place, folder };
+  Kind kind = Kind::replace;
+  fs::path path;      ///< the file to write: the end of the chain of links
+  std::string shown;  ///< how messages name it: the name given, and the target if different
+};
+
+Target resolve(const std::string& name) {
+  Target t;
+  t.path = name;
+  struct stat st {};
+  if (::stat(name.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      t.kind = Target::Kind::folder;
+    } else if (!S_ISREG(st.st_mode)) {
+      t.kind = Target::Kind::in_place;  // open() follows any links
+    } else {
+      std::error_code ec;
+      if (fs::is_symlink(t.path, ec)) {
+        t.path = fs::canonical(t.path, ec);
+        if (ec) throw write_error(quoted(name), ec.value());
+      }
+    }
+  } else if (errno != ENOENT) {
+    throw write_error(quoted(name), errno);
+  } else {
+    // Missing: a new file, or the missing end of a chain of (dangling) links. A cycle of links
+    // fails stat() with ELOOP above, so the chain ends.
+    for (;;) {
+      std::error_code ec;
+      const fs::path next = fs::read_symlink(t.path, ec);
+      if (ec) break;
+      t.path = next.is_absolute() ? next : t.path.parent_path() / next;
+    }
+  }
+  t.shown = quoted(name);
+  if (t.path != fs::path(name)) t.shown += " (its target " + quoted(t.path.string()) + ")";
+  return t;
 }
 
+/// Writes all of `content` to `fd`, retrying short writes.
 bool write_all(int fd, const std::string& content) {
   const char* p = content.data();
   std::size_t left = content.size();
@@ -34,18 +84,25 @@ bool write_all(int fd, const std::string& content) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  return ::fsync(fd) == 0;
+  return true;
 }
 
-}  // namespace
+/// The file `fd` written (and with `sync` flushed to disk) and closed; throws, after closing,
+/// on any failure.
+void finish_file(int fd, const std::string& content, const std::string& shown, bool sync) {
+  const bool ok = write_all(fd, content) && (!sync || ::fsync(fd) == 0);
+  const int err = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!ok) throw write_error(shown, err);
+  if (!closed) throw write_error(shown, errno);
+}
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path dir = target.parent_path();
+/// A regular (or new) file `path` replaced atomically, through a temporary file in its folder.
+void write_atomically(const fs::path& path, const std::string& shown, const std::string& content) {
+  fs::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
-  std::string name = ".";
-  name += target.filename().string();
+  std::string name = ".";  // (not "." + …, which GCC 12 misreports under -Wrestrict)
+  name += path.filename().string();
   name += ".tmp-XXXXXX";
   std::string tmp = (dir / name).string();
 
@@ -53,17 +110,17 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   // complete; it gets a name only once fully written, and is then renamed over the target.
   int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
   if (fd >= 0) {
-    if (!write_all(fd, content)) {
+    const bool ok = write_all(fd, content) && ::fsync(fd) == 0;
+    if (!ok) {
       const int err = errno;
       ::close(fd);
-      throw std::runtime_error(write_error(path, err));
+      throw write_error(shown, err);
     }
     const std::string proc = "/proc/self/fd/" + std::to_string(fd);
     bool linked = false;
     for (int attempt = 0; attempt < 100 && !linked; ++attempt) {
       std::string candidate = tmp;
-      const std::string suffix = std::to_string(::getpid()) + "-" + std::to_string(attempt);
-      candidate.replace(candidate.size() - 6, 6, suffix);
+      candidate.replace(candidate.size() - 6, 6, std::to_string(::getpid()) + "-" + std::to_string(attempt));
       if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, candidate.c_str(), AT_SYMLINK_FOLLOW) == 0) {
         tmp = candidate;
         linked = true;
@@ -77,59 +134,123 @@ void write_file_atomically(const std::string& path, const std::string& content) 
       if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         const int err = errno;
         ::unlink(tmp.c_str());
-        throw std::runtime_error(write_error(path, err));
+        throw write_error(shown, err);
       }
       return;
     }
     if (link_err != ENOENT && link_err != EXDEV && link_err != EPERM && link_err != EOPNOTSUPP)
-      throw std::runtime_error(write_error(path, link_err));
-    // Fall through: /proc unavailable; use a named temporary file.
-  } else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
-    throw std::runtime_error(write_error(path, errno));
+      throw write_error(shown, link_err);
+    // /proc/self/fd is not available: a named temporary file instead.
+  } else if (!no_tmpfile_support(errno)) {
+    throw write_error(shown, errno);
   }
 
   fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw std::runtime_error(write_error(path, errno));
-  bool ok = write_all(fd, content);
-  int err = errno;
-  ok = (::close(fd) == 0) && ok;
-  if (ok) {
-    ::chmod(tmp.c_str(), 0644);
-    ok = std::rename(tmp.c_str(), path.c_str()) == 0;
-    if (!ok) err = errno;
-  }
-  if (!ok) {
+  if (fd < 0) throw write_error(shown, errno);
+  try {
+    finish_file(fd, content, shown, true);
+  } catch (...) {
     ::unlink(tmp.c_str());
-    throw std::runtime_error(write_error(path, err ? err : EIO));
+    throw;
+  }
+  ::chmod(tmp.c_str(), 0644);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw write_error(shown, err);
   }
 }
 
-void check_output_folder(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path p = fs::absolute(fs::path(dir.empty() ? "." : dir), ec);
-  if (ec) throw std::runtime_error(write_error(dir, ec.value()));
-  // The folder itself, or the nearest existing one above it.
-  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
-  if (!fs::is_directory(p, ec)) throw std::runtime_error("cannot write '" + dir + "': not a writable folder");
-  const int fd = ::open(p.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+/// A device or FIFO written where it is: no O_CREAT, no O_TRUNC, no fsync (which devices and
+/// FIFOs refuse).
+void write_in_place(const fs::path& path, const std::string& shown, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw write_error(shown, errno);
+  finish_file(fd, content, shown, false);
+}
+
+/// Can files be created in the existing folder `dir` (or, with `as_parent`, a folder below
+/// it)? O_TMPFILE creates nothing; without it, a named probe is created and removed at once.
+/// Returns 0 or the error number.
+int probe_folder(const fs::path& dir, bool as_parent) {
+  const int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
   if (fd >= 0) {
-    ::close(fd);  // never linked: nothing was created
+    ::close(fd);
+    return 0;
+  }
+  if (!no_tmpfile_support(errno)) return errno;
+  std::string probe = (dir / ".vfbeam-probe-XXXXXX").string();
+  if (as_parent) {
+    if (::mkdtemp(probe.data()) == nullptr) return errno;
+    ::rmdir(probe.c_str());
+    return 0;
+  }
+  const int named = ::mkstemp(probe.data());
+  if (named < 0) return errno;
+  ::close(named);
+  ::unlink(probe.c_str());
+  return 0;
+}
+
+void require_name(const std::string& option, const std::string& name, const char* what) {
+  if (name.empty())
+    throw InvalidInput(option, std::string("the name is empty; give ") + what);
+}
+
+}  // namespace
+
+void write_output(const std::string& option, const std::string& path, const std::string& content) {
+  require_name(option, path, "a file name, or - for standard output");
+  if (path != "-") {
+    write_file(path, content);
     return;
   }
-  const int err = errno;
-  // File systems without O_TMPFILE: the permission bits.
-  if ((err == EOPNOTSUPP || err == EISDIR || err == EINVAL) && ::access(p.c_str(), W_OK | X_OK) == 0) return;
-  throw std::runtime_error("cannot write '" + dir + "': not a writable folder (" + std::strerror(err) + ")");
+  const bool ok = std::fwrite(content.data(), 1, content.size(), stdout) == content.size();
+  if (std::fflush(stdout) != 0 || !ok) throw write_error("standard output", errno);
+}
+
+void write_file(const std::string& path, const std::string& content) {
+  const Target t = resolve(path);
+  switch (t.kind) {
+    case Target::Kind::folder: throw write_error(t.shown, "it is a folder");
+    case Target::Kind::in_place: write_in_place(t.path, t.shown, content); return;
+    case Target::Kind::replace: write_atomically(t.path, t.shown, content); return;
+  }
+}
+
+void check_output_folder(const std::string& option, const std::string& dir) {
+  require_name(option, dir, "a folder name");
+  if (dir == "-")
+    throw InvalidInput(option, "'-' (standard output) cannot take the several files this command writes; give a folder name");
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(dir), ec);
+  if (ec) throw write_error(quoted(dir), ec.value());
+  // The folder itself, or the nearest existing one above it.
+  bool missing = false;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) {
+    p = p.parent_path();
+    missing = true;
+  }
+  if (!fs::is_directory(p, ec)) throw write_error(quoted(dir), "not a writable folder");
+  if (const int err = probe_folder(p, missing))
+    throw write_error(quoted(dir), (missing ? "a folder cannot be created in " + quoted(p.string()) : std::string("not a writable folder")) +
+                                       " (" + std::strerror(err) + ")");
 }
 
 void check_output_file(const std::string& option, const std::string& path) {
-  namespace fs = std::filesystem;
+  require_name(option, path, "a file name, or - for standard output");
+  if (path == "-") return;
+  const Target t = resolve(path);
+  if (t.kind == Target::Kind::folder) throw write_error(t.shown, "it is a folder (" + option + " names a file)");
+  if (t.kind == Target::Kind::in_place) return;
+  fs::path folder = t.path.parent_path();
+  if (folder.empty()) folder = ".";
   std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw std::runtime_error("cannot write '" + path + "': it is a folder (" + option + " names a file)");
-  const fs::path folder = fs::path(path).parent_path();
-  check_output_folder(folder.empty() ? "." : folder.string());
+  if (!fs::is_directory(folder, ec))
+    throw write_error(t.shown, "the folder " + quoted(folder.string()) +
+                                   (fs::exists(folder, ec) ? " is not a folder" : " does not exist"));
+  if (const int err = probe_folder(folder, false))
+    throw write_error(t.shown, std::string("its folder is not writable (") + std::strerror(err) + ")");
 }
 
 }  // namespace vfbeam::cli

@@ -9,6 +9,7 @@
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/branch_figures.hpp"
 #include "vfbeam/cli/posture_run.hpp"
+#include "vfbeam/core/errors.hpp"
 
 namespace vfbeam::cli {
 
@@ -158,11 +159,12 @@ void write_files(const std::string& dir, const std::map<std::string, std::string
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) throw std::runtime_error(std::string("cannot write '").append(dir).append("': not a writable folder"));
+  if (!fs::is_directory(dir, ec))
+    throw OutputFailure("cannot write '" + dir + "': not a writable folder" + (ec ? " (" + ec.message() + ")" : ""));
   for (const auto& [name, content] : files) {
     const fs::path path = fs::path(dir) / name;
     fs::create_directories(path.parent_path(), ec);
-    write_file_atomically(path.string(), content);
+    write_file(path.string(), content);
   }
 }
 

@@ -34,8 +34,8 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
 /// JSON summary of a sweep.
 nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
                                   const std::map<std::string, std::string>& files, const std::string& dir);
-/// Write every file of `files` into `dir` (created if missing), each atomically. Throws
-/// std::runtime_error naming the path.
+/// Write every file of `files` into `dir` (created if missing), each with write_file (whole or
+/// not at all). Throws OutputFailure naming the path.
 void write_files(const std::string& dir, const std::map<std::string, std::string>& files);
 
 }  // namespace vfbeam::cli

@@ -105,6 +105,42 @@ TEST_CASE("activation tables: any column order, branch.csv names, CRLF, blank li
     INFO(text);
     CHECK_THROWS_WITH(parse_activation_table("t.csv", text), Catch::Contains(what));
   }
+  // The messages read as sentences.
+  CHECK_THROWS_WITH(parse_activation_table("t.csv", "lca,ia,ta\n0,0,0\n0,0.5\n"),
+                    "t.csv line 3: the row has 2 fields, but the header has 3 columns (one field per column)");
+  CHECK_THROWS_WITH(parse_activation_grid("--grid", "lca=0:1:101,ia=0:1:101,ta=0:1:101"),
+                    "--grid: the grid would have at least 1030301 rows; at most 1000000 are allowed");
+}
+
+TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter case, ';' explained", "[apps][batch]") {
+  const auto t = parse_activation_table("s.csv", "\xEF\xBB\xBFLCA,A_Ta,Ia\r\n0.5,0.25,1\r\n");
+  REQUIRE(t.size() == 1);
+  CHECK(t[0].lca == 0.5);
+  CHECK(t[0].ta == 0.25);
+  CHECK(t[0].ia == 1.0);
+  CHECK(parse_activation_table("s.csv", "\xEF\xBB\xBFta\n0.5\n")[0].ta == 0.5);
+  CHECK_THROWS_WITH(parse_activation_table("s.csv", "lca,LCA\n0,0\n"), Catch::Contains("given twice"));
+  // A byte-order mark only counts at the very start.
+  CHECK_THROWS_WITH(parse_activation_table("s.csv", "\n\xEF\xBB\xBFta\n0.5\n"), Catch::Contains("unknown column"));
+  // A locale with a decimal comma: ';' between fields, in the header or (after a one-column
+  // header) in the rows.
+  for (const char* text : {"lca;ta\n0,5;0,2\n", "\xEF\xBB\xBFLCA;TA\r\n0,5;0,2\r\n", "ta\n0;1\n"}) {
+    INFO(text);
+    CHECK_THROWS_WITH(parse_activation_table("s.csv", text),
+                      Catch::Contains("separated by ';', but the table needs ','") && Catch::Contains("s.csv line"));
+  }
+  // The same through the command line.
+  TempDir dir;
+  std::ofstream(dir / "excel.csv") << "\xEF\xBB\xBFLCA,IA,TA\r\n0.5,0.5,0.2\r\n";
+  std::ofstream(dir / "excel_de.csv") << "LCA;IA;TA\r\n0,5;0,5;0,2\r\n";
+  const auto ok = run_cli("batch --input '" + (dir / "excel.csv").string() + "'", dir);
+  CHECK(ok.exit_code == 0);
+  const auto same = run_cli("batch --grid lca=0.5,ia=0.5,ta=0.2", dir);
+  CHECK(ok.out == same.out);
+  const auto bad = run_cli("batch --input '" + (dir / "excel_de.csv").string() + "'", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("excel_de.csv line 1: the fields are separated by ';'") != std::string::npos);
+  CHECK(bad.out.empty());
 }
 
 TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam shape, any thread count", "[apps][batch]") {

@@ -1,6 +1,7 @@
 #include "vfbeam/cli/activation_path.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/core/invalid_input.hpp"
@@ -25,6 +26,29 @@ std::string trimmed(const std::string& f) {
   const auto e = f.find_last_not_of(" \t\"");
   return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
 }
+
+std::string lower_case(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
+/// The muscle a table's header names: lca … ta or a_lca … a_ta, in any letter case; or −1.
+int column_muscle(const std::string& name) {
+  const std::string key = lower_case(name);
+  const int k = muscle_index(key);
+  return k < 0 && key.rfind("a_", 0) == 0 ? muscle_index(key.substr(2)) : k;
+}
+
+/// Spreadsheets set to a locale with a decimal comma export CSV with ';' between fields.
+void reject_semicolons(const std::string& where, const std::string& line) {
+  if (line.find(';') != std::string::npos)
+    throw InvalidInput(where, "the fields are separated by ';', but the table needs ',' (a spreadsheet in a "
+                              "locale with a decimal comma writes ';'; save as CSV with ',' between fields and "
+                              "'.' as the decimal point)");
+}
+
+constexpr const char* kUtf8Bom = "\xEF\xBB\xBF";
 
 }  // namespace
 
@@ -106,7 +130,8 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
     }
     rows *= axis.values.size();
     if (rows > max_rows)
-      throw InvalidInput(option, std::to_string(rows) + "+ rows", "at most " + std::to_string(max_rows) + " rows");
+      throw InvalidInput(option, "the grid would have at least " + std::to_string(rows) + " rows; at most " +
+                                     std::to_string(max_rows) + " are allowed");
     axes.push_back(std::move(axis));
   }
   std::vector<Activations> out;
@@ -128,7 +153,9 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
 std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv) {
   std::vector<Activations> out;
   std::vector<int> columns;  // muscle index per column
-  std::size_t line_no = 0, start = 0;
+  std::size_t line_no = 0;
+  // A byte-order mark, as spreadsheets write before UTF-8 text, is not part of the header.
+  std::size_t start = csv.rfind(kUtf8Bom, 0) == 0 ? std::strlen(kUtf8Bom) : 0;
   bool header = true;
   while (start < csv.size()) {
     std::size_t end = csv.find('\n', start);
@@ -140,12 +167,12 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
     if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank
     const std::vector<std::string> fields = split(line, ',');
     const std::string where = source + " line " + std::to_string(line_no);
+    reject_semicolons(where, line);
     if (header) {
       bool seen[5] = {false, false, false, false, false};
       for (const std::string& raw : fields) {
-        std::string name = trimmed(raw);
-        int k = muscle_index(name);
-        if (k < 0 && name.rfind("a_", 0) == 0) k = muscle_index(name.substr(2));
+        const std::string name = trimmed(raw);
+        const int k = column_muscle(name);
         if (k < 0)
           throw InvalidInput(where, "unknown column '" + name + "' (columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
         if (seen[k]) throw InvalidInput(where, "column '" + name + "' is given twice");
@@ -156,7 +183,8 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
       continue;
     }
     if (fields.size() != columns.size())
-      throw InvalidInput(where, std::to_string(fields.size()) + " fields", std::to_string(columns.size()) + " (one per header column)");
+      throw InvalidInput(where, "the row has " + std::to_string(fields.size()) + (fields.size() == 1 ? " field" : " fields") + ", but the header has " +
+                                    std::to_string(columns.size()) + " columns (one field per column)");
     Activations a;
     for (std::size_t c = 0; c < fields.size(); ++c)
       a.muscle(columns[c]) = parse_number_in(where + " column " + muscle_key(columns[c]), trimmed(fields[c]), 0.0, 1.0);

@@ -97,8 +97,9 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
     if (!placed) groups.push_back({k});
   }
   if (groups.size() != 2)
-    throw InvalidInput(option, std::to_string(groups.size()) + " varying activations",
-                       "2 (a map needs a 2-D grid, e.g. --grid lca=0:1:11,ta=0:1:11)");
+    throw InvalidInput(option, "the rows vary " + std::to_string(groups.size()) +
+                                   " activations independently, but a map needs exactly 2 (a 2-D grid, e.g. "
+                                   "--grid lca=0:1:11,ta=0:1:11)");
   axes.y_muscles = groups[0];
   axes.x_muscles = groups[1];
   std::vector<double> xs, ys;
@@ -112,10 +113,10 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   for (std::size_t i = 0; i < rows.size(); ++i) ++seen[{xs[i], ys[i]}];
   const bool full = seen.size() == axes.x.size() * axes.y.size() && seen.size() == rows.size();
   if (!full)
-    throw InvalidInput(option, std::to_string(rows.size()) + " rows",
-                       "every combination of the " + std::to_string(axes.x.size()) + " values of " +
-                           axis_label(axes.x_muscles) + " and the " + std::to_string(axes.y.size()) + " values of " +
-                           axis_label(axes.y_muscles) + " exactly once");
+    throw InvalidInput(option, "the " + std::to_string(rows.size()) + " rows are not every combination of the " +
+                                   std::to_string(axes.x.size()) + " values of " + axis_label(axes.x_muscles) +
+                                   " and the " + std::to_string(axes.y.size()) + " values of " +
+                                   axis_label(axes.y_muscles) + " exactly once, which a map needs");
   return axes;
 }
 

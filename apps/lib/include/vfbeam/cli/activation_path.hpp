@@ -29,10 +29,12 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
                                                std::size_t max_rows = 1000000);
 
 /// A table of activation vectors in CSV: a header row naming columns among lca, ia, pca, ct,
-/// ta (or a_lca, a_ia, a_pca, a_ct, a_ta, as branch.csv writes them), each at most once and in
-/// any order; then one row per vector with a number in [0, 1] in every column. Omitted
-/// muscles are 0. Blank lines and Windows line ends (CRLF) are accepted. `source` names the
-/// input in messages, which give its line and column ("combos.csv line 7 column ta").
+/// ta (or a_lca, a_ia, a_pca, a_ct, a_ta, as branch.csv writes them), in any letter case, each
+/// at most once and in any order; then one row per vector with a number in [0, 1] in every
+/// column. Omitted muscles are 0. A leading UTF-8 byte-order mark, blank lines and Windows
+/// line ends (CRLF) are accepted; fields are separated by ',' (a line with ';' is rejected
+/// with a message that says so). `source` names the input in messages, which give its line and
+/// column ("combos.csv line 7 column ta").
 std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv);
 
 }  // namespace vfbeam::cli

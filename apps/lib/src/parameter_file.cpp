@@ -2,6 +2,7 @@
 
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/core/invalid_input.hpp"
@@ -26,12 +27,82 @@ const json& require_object(const json& j, const std::string& path) {
   return j;
 }
 
+/// JSON text parsed, with an object that has the same key twice rejected (nlohmann's parser
+/// would keep the last value without a word). The message names the key path ("beam.L0_m").
+json parse_without_duplicate_keys(const std::string& text) {
+  struct Open {
+    bool array = false;
+    std::string prefix;  ///< the key path of the members, e.g. "beam.layers."
+    std::set<std::string> keys;
+  };
+  std::vector<Open> open;  // the objects and arrays being read, innermost last
+  std::string key;         // the last key read
+  const json::parser_callback_t reject_duplicates = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: {
+        Open o;
+        o.array = event == json::parse_event_t::array_start;
+        if (!open.empty()) o.prefix = open.back().array ? open.back().prefix : open.back().prefix + key + (o.array ? "[]." : ".");
+        open.push_back(std::move(o));
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: open.pop_back(); break;
+      case json::parse_event_t::key:
+        key = parsed.get<std::string>();
+        if (!open.back().keys.insert(key).second)
+          throw InvalidInput(open.back().prefix + key, "the key is given twice in the same object; give each key once");
+        break;
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  };
+  return json::parse(text, reject_duplicates);
+}
+
 void read_number(const json& obj, const std::string& path, const char* key, double& out) {
   auto it = obj.find(key);
   if (it == obj.end()) return;
   if (!it->is_number())
     throw InvalidInput(path + key, "must be a number, got " + it->dump(-1, ' ', false, json::error_handler_t::replace));
   out = it->get<double>();
+}
+
+/// The ranges the parameter file accepts for the lengths, areas, moduli and stiffnesses: wide
+/// enough for any human vocal fold (newborn to adult male) and the material fits in the
+/// literature, narrow enough that each value at either bound, with the other parameters at
+/// their defaults, still gives converged solves (checked with `vfbeam shape`/`batch` on every
+/// activation vector of {0, 0.5, 1}^5 and `vfbeam beam` from strain -0.6 to 0.6). Several
+/// extremes at once can still fail to converge; that is reported as such (exit 1).
+void require_physical_ranges(const BeamParameters& b) {
+  // Membranous fold length: about 2.5 mm at birth, 8-11 mm in adult women, 14-21 mm in men.
+  // Longer folds deflect so far (slopes > 0.6) that contact solves fail from about 30 mm.
+  require_in_closed("beam.L0_m", b.L0_m, 1e-3, 0.025);
+  // Inferior-superior thickness of the layers: 2-5 mm in humans.
+  require_in_closed("beam.b_m", b.b_m, 1e-3, 0.015);
+  // Penalty stiffness: below 1e6 N/m^2 the folds overlap by more than half a millimetre; above
+  // 1e9 the contact problem is so stiff that Newton fails for some activations (at 5e9 for 23
+  // of the 243).
+  require_in_closed("beam.K_col_N_per_m2", b.K_col_N_per_m2, 1e6, 1e9);
+  // Anterior rotational spring: 0 is a hinge, 1 N m/rad is 20 times the paper's value and holds
+  // the anterior angle against the largest induced moments (about 0.01 N m).
+  require_in_closed("beam.K_r_N_m_per_rad", b.K_r_N_m_per_rad, 0.0, 1.0);
+  for (Layer l : kLayers) {
+    const std::string prefix = std::string("beam.layers.") + layer_name(l) + ".";
+    const LayerParameters& p = b.layer(l);
+    // Cross-sections: the cover (mucosa) and the ligament 1-50 mm^2; the TA muscle 20-100 mm^2
+    // (a thinner TA leaves the fold too soft in bending for the contact solve at some
+    // activations: 58 of 243 fail at 1 mm^2, 3 at 10 mm^2).
+    if (l == Layer::ta) require_in_closed(prefix + "area_m2", p.area_m2, 2e-5, 1e-4);
+    else require_in_closed(prefix + "area_m2", p.area_m2, 1e-6, 5e-5);
+    // Scale and exponent of the exponential passive law: fits of vocal-fold tissue give
+    // m of 1-10 kPa and n of 4-15.
+    require_in_closed(prefix + "m_Pa", p.law.m_Pa, 100.0, 1e5);
+    require_in_closed(prefix + "n", p.law.n, 0.1, 30.0);
+    // Largest active stress: about 0.1-0.3 MPa in skeletal muscle.
+    require_in_closed(prefix + "sigma_a_max_Pa", p.law.sigma_a_max_Pa, 0.0, 1e6);
+  }
 }
 
 }  // namespace
@@ -58,7 +129,7 @@ json to_json(const ParameterFile& f) {
 ParameterFile parse_parameter_file(const std::string& text) {
   json root;
   try {
-    root = json::parse(text);
+    root = parse_without_duplicate_keys(text);
   } catch (const json::exception& e) {  // parse errors, number overflow, …
     throw InvalidInput("--params", std::string("malformed JSON: ") + e.what());
   }
@@ -91,6 +162,7 @@ ParameterFile parse_parameter_file(const std::string& text) {
       }
     }
   }
+  require_physical_ranges(f.beam);
   try {
     f.beam.validate();
   } catch (const InvalidInput& e) {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file parameter_file.hpp
 /// The JSON parameter file: {"beam": {...}}. Every key is optional (missing keys keep the
-/// paper's defaults); unknown keys, wrong types and out-of-range values are errors that name
-/// the key path.
+/// paper's defaults); unknown keys, a key given twice in the same object, wrong types and
+/// values outside the file's ranges (physically reasoned, see parameter_file.cpp and the
+/// README) are errors that name the key path.
 #include <string>
 
 #include <nlohmann/json.hpp>

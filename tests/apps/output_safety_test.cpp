@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <vector>
 #include <string>
 
@@ -101,35 +103,49 @@ TEST_CASE("check_output_file: the folder of the file must exist and be writable;
   CHECK(count_files(dir.path) == 0);
 }
 
-TEST_CASE("an interrupted run leaves no partial file", "[apps]") {
+TEST_CASE("an interrupted run leaves every file complete: the previous version or the new one", "[apps]") {
   TempDir dir;
   const auto out = dir / "paper";
-  // Kill the paper run at several moments; whatever exists afterwards must be complete.
-  for (int delay_ms : {5, 40, 120}) {
+  // A complete run first, so that every later run replaces existing files. The output is
+  // deterministic, so after any interruption each file must still equal this version byte
+  // for byte: a partial or missing file, or a left-over temporary file, fails the test.
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(run_cli("paper -o '" + out.string() + "'", dir).exit_code == 0);
+  const auto run_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
+  std::map<std::string, std::string> complete;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.is_regular_file()) complete[fs::relative(e.path(), out).string()] = slurp(e.path());
+  REQUIRE(complete.size() > 40);
+  // Kill runs at 16 moments spread over the length of a run, so that some land while files
+  // are being written (at the end of a run).
+  for (int k = 1; k <= 16; ++k) {
+    const auto delay_us = static_cast<useconds_t>(run_us * k / 12);
+    INFO("killed after " << delay_us << " us of a " << run_us << " us run");
     const pid_t pid = ::fork();
     REQUIRE(pid >= 0);
     if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
       ::execl(VFBEAM_EXECUTABLE, VFBEAM_EXECUTABLE, "paper", "-o", out.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    ::usleep(delay_ms * 1000);
+    ::usleep(delay_us);
     ::kill(pid, SIGKILL);
     int st = 0;
     ::waitpid(pid, &st, 0);
-    if (!fs::exists(out)) continue;
+    std::size_t found = 0;
     for (const auto& e : fs::recursive_directory_iterator(out)) {
       if (!e.is_regular_file()) continue;
-      const std::string name = e.path().filename().string();
-      INFO(e.path().string());
-      CHECK(name.find(".tmp-") == std::string::npos);  // no temporary left behind
-      const std::string text = slurp(e.path());
-      if (name.size() > 4 && name.substr(name.size() - 4) == ".svg") CHECK(text.find("</svg>") != std::string::npos);
-      if (name.size() > 4 && name.substr(name.size() - 4) == ".csv") CHECK((!text.empty() && text.back() == '\n'));
+      const std::string rel = fs::relative(e.path(), out).string();
+      INFO(rel);
+      const auto it = complete.find(rel);
+      REQUIRE(it != complete.end());  // e.g. a temporary file left behind
+      CHECK(slurp(e.path()) == it->second);
+      ++found;
     }
+    CHECK(found == complete.size());
   }
-  // And a complete run afterwards replaces everything.
-  REQUIRE(run_cli("paper -o '" + out.string() + "'", dir).exit_code == 0);
-  CHECK(slurp(out / "summary.md").find("## The paper's claims") != std::string::npos);
 }
 
 namespace {

@@ -170,7 +170,7 @@ const char* const kBeam = "beam --strain -0.2 --theta-g 0.05 --a-ta 0.3 --format
 
 }  // namespace
 
-TEST_CASE("-o onto a symbolic link replaces the link's target and keeps the link", "[apps]") {
+TEST_CASE("output onto a symbolic link replaces the link's target and keeps the link", "[apps]") {
   TempDir dir;
   const std::string expected = stdout_of(kBeam, dir);
   fs::create_directory(dir / "data");
@@ -195,7 +195,7 @@ TEST_CASE("-o onto a symbolic link replaces the link's target and keeps the link
   }
 }
 
-TEST_CASE("-o onto a dangling symbolic link creates its target; a target in a missing folder fails before solving",
+TEST_CASE("output onto a dangling symbolic link creates its target; a target in a missing folder fails before solving",
           "[apps]") {
   TempDir dir;
   const std::string expected = stdout_of(kParams, dir);
@@ -217,7 +217,7 @@ TEST_CASE("-o onto a dangling symbolic link creates its target; a target in a mi
   CHECK_FALSE(fs::exists(dir / "nodir"));
 }
 
-TEST_CASE("-o onto a FIFO writes into the FIFO for its reader and leaves it a FIFO", "[apps]") {
+TEST_CASE("output onto a FIFO writes into the FIFO for its reader and leaves it a FIFO", "[apps]") {
   TempDir dir;
   const std::string expected = stdout_of(kBeam, dir);
   const auto fifo = dir / "pipe";
@@ -238,7 +238,7 @@ TEST_CASE("-o onto a FIFO writes into the FIFO for its reader and leaves it a FI
   CHECK(S_ISFIFO(st.st_mode));
 }
 
-TEST_CASE("-o onto a character device writes to the device and leaves it a device", "[apps]") {
+TEST_CASE("output onto a character device writes to the device and leaves it a device", "[apps]") {
   TempDir dir;
   // A device node of our own with /dev/null's numbers (creating one needs root), then the real
   // /dev/null. Should /dev/null ever be replaced by a file, it is restored and the test fails.
@@ -265,7 +265,7 @@ TEST_CASE("-o onto a character device writes to the device and leaves it a devic
   }
 }
 
-TEST_CASE("-o - writes to standard output, -o '' is bad input", "[apps]") {
+TEST_CASE("output to -o - is standard output, -o '' is bad input", "[apps]") {
   TempDir dir;
   for (const std::string& args : {std::string(kParams), std::string(kBeam), std::string("beam --strain -0.2 --theta-g 0.05 --a-ta 0.3"),
                                   std::string("shape --lca 0.5 --ia 0.5 --format csv"), std::string("posture --ta 0.5"),

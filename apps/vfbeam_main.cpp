@@ -144,7 +144,7 @@ int run_posture_command(const PostureArgs& a) {
   if (!a.trajectory.empty()) {
     std::string csv = "t," + posture_outputs_csv_header() + "\n";
     for (const auto& p : out.trajectory) csv += format_double(p.t_s) + "," + posture_outputs_csv_row(p.outputs) + "\n";
-    write_file(a.trajectory, csv);
+    write_output("--trajectory", a.trajectory, csv);
   }
   emit(a.output, text);
   return ok ? 0 : kExitNotConverged;
@@ -283,7 +283,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
     }
   };
   const BatchResult r = solve_batch(settings, rows, o);
-  if (axes) write_file(ba.map, pattern_map_svg(r, *axes, settings.set));
+  if (axes) write_output("--map", ba.map, pattern_map_svg(r, *axes, settings.set));
   emit(ba.output, batch_csv(r));
   const std::size_t failed = r.rows.size() - r.succeeded;
   if (ba.output != "-") emit("-", batch_summary_json(r, ba.output).dump(2) + "\n");

@@ -267,6 +267,13 @@ TEST_CASE("output onto a character device writes to the device and leaves it a d
 
 TEST_CASE("output to -o - is standard output, -o '' is bad input", "[apps]") {
   TempDir dir;
+  // Run in the temporary folder, where a file named "-" would show.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir.path);
+  struct Restore {
+    fs::path path;
+    ~Restore() { fs::current_path(path); }
+  } restore{cwd};
   for (const std::string& args : {std::string(kParams), std::string(kBeam), std::string("beam --strain -0.2 --theta-g 0.05 --a-ta 0.3"),
                                   std::string("shape --lca 0.5 --ia 0.5 --format csv"), std::string("posture --ta 0.5"),
                                   std::string("batch --grid lca=0:1:3,ta=0.2")}) {
@@ -275,7 +282,7 @@ TEST_CASE("output to -o - is standard output, -o '' is bad input", "[apps]") {
     const auto r = run_cli(args + " -o -", dir);
     CHECK(r.exit_code == 0);
     CHECK(r.out == expected);
-    CHECK_FALSE(fs::exists("-"));  // the tests run in the build folder
+    CHECK_FALSE(fs::exists("-"));
     const auto empty = run_cli(args + " -o ''", dir);
     CHECK(empty.exit_code == 2);
     CHECK(empty.err.find("-o: the name is empty") != std::string::npos);

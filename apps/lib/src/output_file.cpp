@@ -58,8 +58,9 @@ Target resolve(const std::string& name) {
     throw write_error(quoted(name), errno);
   } else {
     // Missing: a new file, or the missing end of a chain of (dangling) links. A cycle of links
-    // fails stat() with ELOOP above, so the chain ends.
-    for (;;) {
+    // fails stat() with ELOOP above; the bound (the kernel's own) only guards against links
+    // changed meanwhile.
+    for (int hops = 0; hops < 40; ++hops) {
       std::error_code ec;
       const fs::path next = fs::read_symlink(t.path, ec);
       if (ec) break;

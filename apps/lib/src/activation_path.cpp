@@ -183,7 +183,8 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
       continue;
     }
     if (fields.size() != columns.size())
-      throw InvalidInput(where, "the row has " + std::to_string(fields.size()) + (fields.size() == 1 ? " field" : " fields") + ", but the header has " +
+      throw InvalidInput(where, "the row has " + std::to_string(fields.size()) +
+                                    (fields.size() == 1 ? " field" : " fields") + ", but the header has " +
                                     std::to_string(columns.size()) + " columns (one field per column)");
     Activations a;
     for (std::size_t c = 0; c < fields.size(); ++c)

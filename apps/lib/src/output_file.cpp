@@ -233,9 +233,10 @@ void check_output_folder(const std::string& option, const std::string& dir) {
     missing = true;
   }
   if (!fs::is_directory(p, ec)) throw write_error(quoted(dir), "not a writable folder");
-  if (const int err = probe_folder(p, missing))
-    throw write_error(quoted(dir), (missing ? "a folder cannot be created in " + quoted(p.string()) : std::string("not a writable folder")) +
-                                       " (" + std::strerror(err) + ")");
+  if (const int err = probe_folder(p, missing)) {
+    const std::string reason = missing ? "a folder cannot be created in " + quoted(p.string()) : "not a writable folder";
+    throw write_error(quoted(dir), reason + " (" + std::strerror(err) + ")");
+  }
 }
 
 void check_output_file(const std::string& option, const std::string& path) {

@@ -112,7 +112,7 @@ TEST_CASE("activation tables: any column order, branch.csv names, CRLF, blank li
                     "--grid: the grid would have at least 1030301 rows; at most 1000000 are allowed");
 }
 
-TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter case, ';' explained", "[apps][batch]") {
+TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter case, a semicolon separator explained", "[apps][batch]") {
   const auto t = parse_activation_table("s.csv", "\xEF\xBB\xBFLCA,A_Ta,Ia\r\n0.5,0.25,1\r\n");
   REQUIRE(t.size() == 1);
   CHECK(t[0].lca == 0.5);

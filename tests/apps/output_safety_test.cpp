@@ -90,7 +90,7 @@ TEST_CASE("check_output_folder accepts writable or creatable folders, creates no
   CHECK_THROWS_AS(check_output_folder("-o", "-"), vfbeam::InvalidInput);
 }
 
-TEST_CASE("check_output_file: the folder of the file must exist and be writable; devices and stdout pass", "[apps]") {
+TEST_CASE("check_output_file: the folder of the file must exist and be writable, devices and stdout pass", "[apps]") {
   using vfbeam::cli::check_output_file;
   TempDir dir;
   CHECK_NOTHROW(check_output_file("-o", (dir / "new.csv").string()));
@@ -195,7 +195,7 @@ TEST_CASE("output onto a symbolic link replaces the link's target and keeps the 
   }
 }
 
-TEST_CASE("output onto a dangling symbolic link creates its target; a target in a missing folder fails before solving",
+TEST_CASE("output onto a dangling symbolic link creates its target, a target in a missing folder fails before solving",
           "[apps]") {
   TempDir dir;
   const std::string expected = stdout_of(kParams, dir);

@@ -11,6 +11,7 @@ add_library(vfbeam_cli
   lib/src/input_file.cpp
   lib/src/branch_figures.cpp
   lib/src/paper.cpp
+  lib/src/field_flags.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)

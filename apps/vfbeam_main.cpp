@@ -16,6 +16,7 @@
 
 #include "vfbeam/cli/batch_output.hpp"
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/field_flags.hpp"
 #include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
@@ -120,14 +121,15 @@ struct BeamSetupArgs {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
                                                     std::to_string(kMaxBeamElements) + "]");
     add_value(cmd, "--anterior", anterior, "full|simplified",
-              "anterior moment condition: eq. (AnteriorMomentBC) or eq. (AnteriorMomentBCSimplified)");
+              "anterior moment condition: full (M_c(0) = -K_r (theta_G - w'(0) - theta0), the paper's "
+              "simulations) or simplified (M_c(0) = -K_r (theta_G - theta0), its Section 3)");
     add_value(cmd, "--closure-threshold", closure_threshold, "M",
               "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
     add_value(cmd, "--params", params, "FILE.json",
               "JSON parameter file (see `vfbeam params`; - reads standard input); default: the paper's tables");
     add_value(cmd, "--theta0", theta0, "RAD|posture",
               "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
-              "default: the parameter file's (0.2540)");
+              "default: the parameter file's (" + format_value(BeamParameters{}.theta0_rad) + " without one)");
   }
   /// Fills the beam parameters, mesh size, anterior condition and closure threshold.
   void apply(const std::string& set, BeamParameters& params_out, int& elements_out, AnteriorCondition& anterior_out,
@@ -223,6 +225,7 @@ struct BeamArgs {
 
 int run_beam_command(const BeamArgs& a) {
   BeamRunInput in;
+  posture_parameter_set(a.set);  // validates the name, used or not
   a.setup.apply(a.set, in.params, in.elements, in.anterior, in.pattern);
   in.load.strain = parse_number("--strain", a.strain);
   if (!(1.0 + in.load.strain > 0.0) || in.load.strain > 10.0)
@@ -369,32 +372,9 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
   write_files(dir, r.files);
   // The summary table on stdout.
-  const std::string& md = r.files.at("summary.md");
-  std::fwrite(md.data(), 1, md.size(), stdout);
+  emit("-", r.files.at("summary.md"));
   std::fprintf(stderr, "vfbeam paper: %zu files written to %s\n", r.files.size(), dir.c_str());
   return r.all_converged ? 0 : kExitNotConverged;
-}
-
-/// The command-line flag of a library field (InvalidInput::parameter()), for the error message;
-/// the field's own name when it has no flag (e.g. a parameter file's key path).
-std::string flag_of(const std::string& field) {
-  static const std::map<std::string, std::string> flags{
-      {"a_lca", "--lca"}, {"a_ia", "--ia"}, {"a_pca", "--pca"}, {"a_ct", "--ct"}, {"a_ta", "--ta"},
-      {"set", "--set"}, {"elements", "--elements"}, {"fs_hz", "--fs"}, {"duration_s", "--duration"},
-      {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"max_step", "--max-step"},
-      {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
-      {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold_m", "--closure-threshold"}};
-  const auto it = flags.find(field);
-  return it == flags.end() ? field : it->second;
-}
-
-/// The message of a library error with its field named by its flag.
-std::string with_flag(const InvalidInput& e) {
-  const std::string& field = e.parameter();
-  const std::string flag = flag_of(field);
-  const std::string what = e.what();
-  if (flag == field || what.compare(0, field.size(), field) != 0) return what;
-  return flag + what.substr(field.size());
 }
 
 /// The subcommand called `name`, or null.
@@ -531,7 +511,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const InvalidInput& e) {
-    std::fprintf(stderr, "vfbeam: error: %s\n", with_flag(e).c_str());
+    const std::vector<CLI::App*> selected = app.get_subcommands();
+    const std::string command = selected.empty() ? std::string() : selected.front()->get_name();
+    std::fprintf(stderr, "vfbeam: error: %s\n", message_with_flag(command, e).c_str());
     return kExitBadInput;
   } catch (const OutputFailure& e) {
     std::fprintf(stderr, "vfbeam: error: %s\n", e.what());

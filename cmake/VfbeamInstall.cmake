@@ -27,3 +27,6 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/vfbeamConfigVersion.cmak
 install(FILES "${PROJECT_BINARY_DIR}/vfbeamConfig.cmake" "${PROJECT_BINARY_DIR}/vfbeamConfigVersion.cmake"
               "${PROJECT_SOURCE_DIR}/cmake/FindCHOLMOD.cmake"
         DESTINATION ${VFBEAM_CMAKE_DIR})
+
+# The command-line program.
+install(TARGETS vfbeam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -91,15 +91,17 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
 
   auto floor_estimate = [&](const Eigen::VectorXd& x) { return BeamSolver::residual_floor(beam, x); };
 
-  // At the floor: precision_limited when the last correction is within the promised accuracy
-  // of the deflection scale, precision_insufficient otherwise.
+  // At the floor: precision_limited when the last Newton correction left the contact set
+  // settled and is within the promised accuracy of the deflection scale,
+  // precision_insufficient otherwise.
+  bool correction_settled = false;
   auto at_floor = [&](const Eigen::VectorXd& x) {
     double scale = beam.length_m() * std::abs(beam.tan_theta_g());
     for (int i = 0; i < n; ++i)
       if (beam.is_deflection_unknown(i)) scale = std::max(scale, std::abs(x[i]));
     res.accuracy_bound_m = options_.precision_limited_accuracy * scale;
-    return res.last_correction_m <= res.accuracy_bound_m ? SolverStatus::precision_limited
-                                                         : SolverStatus::precision_insufficient;
+    return correction_settled && res.last_correction_m <= res.accuracy_bound_m ? SolverStatus::precision_limited
+                                                                               : SolverStatus::precision_insufficient;
   };
 
   double rnorm = BeamSolver::scaled_norm(beam, r);
@@ -142,6 +144,10 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     du = ldlt_.solve(-r);
     res.solve_seconds += seconds_since(t);
     if (!du.allFinite()) { res.status = SolverStatus::linear_solver_failed; break; }
+    // The undamped Newton correction of the deflections: at the floor, their noise.
+    res.last_correction_m = 0.0;
+    for (int i = 1; i < n; i += 2)
+      if (beam.is_deflection_unknown(i)) res.last_correction_m = std::max(res.last_correction_m, std::abs(du[i]));
 
     // Line search on Π along du. φ(α) = Π(u + α du) is convex and C¹ with φ'(α) = R·du, so
     // when the full step fails the Armijo test and φ'(1) > 0, the minimiser is bracketed in
@@ -189,15 +195,14 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
         alpha *= 0.5;
       }
     }
+    // The contact set is settled when the full Newton step changes it by at most one element.
+    correction_settled = std::abs(contact_trial - in_contact) <= 1;
     if (!accepted) {
       res.residual_floor = floor_estimate(u);
       res.status = (rnorm <= res.residual_floor) ? at_floor(u) : SolverStatus::line_search_failed;
       break;
     }
     const double step_rel = alpha * du.norm() / std::max(u.norm(), 1e-300);
-    res.last_correction_m = 0.0;
-    for (int i = 1; i < n; i += 2)
-      if (beam.is_deflection_unknown(i)) res.last_correction_m = std::max(res.last_correction_m, std::abs(alpha * du[i]));
     u.swap(trial);
     r.swap(r_trial);
     const int contact_at_linearisation = in_contact;

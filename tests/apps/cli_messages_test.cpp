@@ -110,10 +110,10 @@ TEST_CASE("options without effect are warned of, exit codes stay", "[apps]") {
   CHECK(warnings_about(nlohmann::json::parse(shape.out)["warnings"], "--collision-search has no effect") == 1);
 }
 
-TEST_CASE("library errors name their fields, the command line names its flags", "[apps]") {
+TEST_CASE("errors name the flags", "[apps]") {
   TempDir dir;
-  // Activations out of range reach the library's validation through the batch grid; the
-  // command line's own parsers and the library's name the same flag.
+  // The command line's own parsers and, for --set, the library's validation (mapped from its
+  // field name, see field_flags_test.cpp) name the flag to change.
   const auto lca = run_cli("shape --lca 1.5", dir);
   CHECK(lca.exit_code == 2);
   CHECK(contains(lca.err, "--lca"));
@@ -121,6 +121,9 @@ TEST_CASE("library errors name their fields, the command line names its flags", 
   CHECK(set.exit_code == 2);
   CHECK(contains(set.err, "--set: 'Titze2007' is not a parameter set"));
   CHECK_FALSE(contains(set.err, "set: value"));
+  const auto beam_set = run_cli("beam --strain 0 --theta-g 0.1 --a-ta 0.5 --set Foo", dir);
+  CHECK(beam_set.exit_code == 2);
+  CHECK(contains(beam_set.err, "--set: 'Foo' is not a parameter set"));
   const auto elements = run_cli("shape --ta 1 --elements 1000000", dir);
   CHECK(elements.exit_code == 2);
   CHECK(contains(elements.err, "--elements"));

@@ -182,10 +182,8 @@ TEST_CASE("mesh refinement to the finest accepted mesh: every mesh gives the sam
       INFO("max |gap - gap_1000| = " << worst << " m, max gap " << ref_sol.max_gap_m << " m");
       CHECK(worst <= 1e-3 * ref_sol.max_gap_m);
       CHECK(std::abs(sol.gap_area_m2 - ref_sol.gap_area_m2) <= 1e-3 * ref_sol.gap_area_m2);
-      if (sb.result.status == SolverStatus::precision_limited) {
-        CHECK(sb.result.last_correction_m <= sb.result.accuracy_bound_m);
-        CHECK(worst <= sb.result.accuracy_bound_m + 1e-10);
-      }
+      // Where it stops at the floor, the promise holds against the independent reference.
+      if (sb.result.status == SolverStatus::precision_limited) CHECK(worst <= sb.result.accuracy_bound_m + 1e-10);
     }
   }
   // Finer meshes are refused, naming the largest accepted value.

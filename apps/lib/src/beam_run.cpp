@@ -37,6 +37,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["residual_norm"] = r.residual_norm;
   j["residual_reference"] = r.residual_reference;
   j["last_correction"] = r.last_correction_m;
+  j["accuracy_bound"] = r.accuracy_bound_m;
   j["elements"] = in.elements;
   j["anterior"] = to_string(in.anterior);
   j["strain"] = in.load.strain;

@@ -36,8 +36,8 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
   j["posture"] = posture_summary_json(pin, pout);
   j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
   j["status"] = to_string(s.status);
-  std::vector<std::string> warnings = extra_warnings;
-  for (const std::string& w : s.warnings()) warnings.push_back(w);
+  std::vector<std::string> warnings = s.warnings();
+  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
   j["warnings"] = warnings;
   return j;
 }

@@ -49,8 +49,8 @@ struct BeamSolverResult {
   double residual_reference = 0.0;  ///< the scale the tolerance multiplies [N·m]
   double residual_floor = 0.0;      ///< estimated round-off floor of ‖R‖ [N·m]
   double initial_energy_J = 0.0;
-  /// Largest change of a nodal deflection in the last accepted Newton step [m]: at the
-  /// round-off floor, the size of the noise left in the deflections.
+  /// Largest change of a nodal deflection asked for by the last Newton correction (the
+  /// undamped step) [m]: at the round-off floor, the size of the noise left in the deflections.
   double last_correction_m = 0.0;
   /// At the round-off floor: the accuracy precision_limited promises for the deflections [m]
   /// (BeamSolverOptions::precision_limited_accuracy times the deflection scale); else 0.

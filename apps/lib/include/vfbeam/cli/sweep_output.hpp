@@ -12,8 +12,8 @@
 namespace vfbeam::cli {
 
 /// {"status": …, "warnings": […], "posture": {…keys of `vfbeam posture`…}, "beam": {…keys of
-/// `vfbeam beam`…}}; the top-level warnings are `extra_warnings` (the front end's), then the
-/// solution's (posture, then beam).
+/// `vfbeam beam`…}}; the top-level warnings are the solution's (posture, then beam), then
+/// `extra_warnings` (the front end's).
 nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
                           const std::vector<std::string>& extra_warnings = {});
 

@@ -302,7 +302,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.at = parse_lambda_list("--at", sa.at);
   o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   const CoupledSettings settings = ca.settings();
-  ca.ineffective("sweep");
+  const std::vector<std::string> notes = ca.ineffective("sweep");
   check_output_folder("-o", sa.output);  // before the branch is traced, not after
   int last_pct = -1;
   const SweepResult r = run_sweep(settings, o, [&](double l) {
@@ -319,7 +319,8 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   }
   const auto files = sweep_files(o, r, sa.figures);
   write_files(sa.output, files);
-  emit("-", sweep_summary_json(o, r, files, sa.output).dump(2) + "\n");
+  print_warnings("sweep", r.warnings);
+  emit("-", sweep_summary_json(o, r, files, sa.output, notes).dump(2) + "\n");
   return 0;
 }
 

@@ -233,6 +233,29 @@ void SweepOptions::validate() const {
   require_in_closed("engine.max_jump", engine.max_jump, 0.0, 1.0);
 }
 
+std::vector<std::string> branch_warnings(const SweepResult& r) {
+  std::vector<std::string> w;
+  std::size_t beyond = 0;
+  double largest = 0.0, at = 0.0, first = 0.0, last = 0.0;
+  for (const BranchPoint& p : r.points) {
+    if (p.shape.max_abs_slope <= kSmallDeflectionSlopeBound) continue;
+    if (beyond++ == 0) first = p.lambda;
+    last = p.lambda;
+    if (p.shape.max_abs_slope > largest) { largest = p.shape.max_abs_slope; at = p.lambda; }
+  }
+  if (beyond > 0)
+    w.push_back("the largest slope |w'| exceeds " + format_value(kSmallDeflectionSlopeBound) + " at " +
+                std::to_string(beyond) + " of " + std::to_string(r.points.size()) + " branch points (lambda " +
+                format_value(first) + " to " + format_value(last) + ", up to " + format_value(largest) +
+                " at lambda = " + format_value(at) +
+                "): there the small-deflection assumption of the model (the paper's assumption 6) does not hold");
+  if (r.work.fallback_solves > 0)
+    w.push_back(std::to_string(r.work.fallback_solves) +
+                " bordered solves took the slower path, a sparse LU of the whole system (block elimination was "
+                "ill-conditioned there)");
+  return w;
+}
+
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
                       const std::function<void(double)>& progress) {
   options.validate();
@@ -341,6 +364,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     const auto it = std::find_if(res.points.begin(), res.points.end(), [&](const BranchPoint& p) { return p.lambda > l; });
     res.points.insert(it, std::move(bp));
   }
+  res.warnings = branch_warnings(res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -130,3 +130,21 @@ TEST_CASE("errors name the flags", "[apps]") {
   CHECK(contains(elements.err, "20000"));
   CHECK(elements.out.empty());
 }
+
+TEST_CASE("a sweep reports the branch points beyond the small-deflection bound", "[apps]") {
+  TempDir dir;
+  // TA 0 → 1 ends at |w'| = 0.63 (a posterior opening); (0.45, 0.45, 0, 0, 0.7 → 0.75) stays
+  // in complete closure with |w'| below 0.1.
+  const auto ta = run_cli("sweep --start ta=0 --end ta=1 -o '" + (dir / "ta").string() + "'", dir);
+  REQUIRE(ta.exit_code == 0);
+  const auto j = nlohmann::json::parse(ta.out);
+  CHECK(warnings_about(j["warnings"], "small-deflection") == 1);
+  CHECK(contains(ta.err, "warning: the largest slope"));
+  const auto closed = run_cli("sweep --start lca=0.45,ia=0.45,ta=0.7 --end lca=0.45,ia=0.45,ta=0.75 -o '" +
+                                  (dir / "closed").string() + "' --collision off --collision-search closed-form",
+                              dir);
+  REQUIRE(closed.exit_code == 0);
+  const auto jc = nlohmann::json::parse(closed.out);
+  CHECK(warnings_about(jc["warnings"], "small-deflection") == 0);
+  CHECK(warnings_about(jc["warnings"], "--collision-search has no effect") == 1);
+}

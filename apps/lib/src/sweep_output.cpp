@@ -139,7 +139,8 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
 }
 
 nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
-                                  const std::map<std::string, std::string>& files, const std::string& dir) {
+                                  const std::map<std::string, std::string>& files, const std::string& dir,
+                                  const std::vector<std::string>& extra_warnings) {
   auto act = [](const Activations& a) {
     return nlohmann::json{{"lca", a.lca}, {"ia", a.ia}, {"pca", a.pca}, {"ct", a.ct}, {"ta", a.ta}};
   };
@@ -175,6 +176,9 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   for (const auto& [name, content] : files) names.push_back(name);
   j["directory"] = dir;
   j["files"] = names;
+  std::vector<std::string> warnings = r.warnings;
+  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 

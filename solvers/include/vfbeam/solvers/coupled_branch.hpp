@@ -137,7 +137,12 @@ struct SweepResult {
   int corrector_failures = 0;
   continuation::WorkCounters work;  ///< the continuation engine's
   double seconds = 0;
+  std::vector<std::string> warnings;  ///< branch_warnings of this result
 };
+
+/// Sentences on what limits a traced branch's validity: branch points whose slope exceeds
+/// kSmallDeflectionSlopeBound, bordered solves that took the slower sparse-LU path.
+std::vector<std::string> branch_warnings(const SweepResult& r);
 
 /// Trace the branch from λ = 0 to λ = 1. `progress` sees λ of every accepted point.
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,

@@ -36,9 +36,10 @@ std::string profile_file_name(double lambda, const std::vector<double>& at);
 /// All files of a sweep (name → content): branch.csv, events.csv, one profile per requested λ,
 /// and with `figures` shapes.svg and moments.svg (the paper's figures, λ as the varying quantity).
 std::map<std::string, std::string> sweep_files(const SweepOptions& o, const SweepResult& r, bool figures = false);
-/// JSON summary of a sweep.
+/// JSON summary of a sweep; `warnings` lists the branch's, then `extra_warnings` (the front end's).
 nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
-                                  const std::map<std::string, std::string>& files, const std::string& dir);
+                                  const std::map<std::string, std::string>& files, const std::string& dir,
+                                  const std::vector<std::string>& extra_warnings = {});
 /// Write every file of `files` into `dir` (created if missing), each with write_file (whole or
 /// not at all). Throws OutputFailure naming the path.
 void write_files(const std::string& dir, const std::map<std::string, std::string>& files);

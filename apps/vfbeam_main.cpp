@@ -164,8 +164,11 @@ int run_posture_command(const PostureArgs& a) {
   in.duration_s = parse_number_in("--duration", a.duration, 0.0, 100.0);
   const bool json = is_json(a.format);
   check_output_file("-o", a.output);
-  if (!a.trajectory.empty()) {
-    check_output_file("--trajectory", a.trajectory);
+  if (given(a.cmd, "--trajectory")) {
+    check_output_file("--trajectory", a.trajectory);  // refuses an empty name
+    if (a.trajectory == "-" && a.output == "-")
+      throw InvalidInput("--trajectory", "- would mix the time history with the summary on standard output; "
+                                         "give -o FILE for the summary");
     if (in.method == PostureMethod::static_solve)
       throw InvalidInput("--trajectory", "needs --method dynamic or fixed-step (the static solve has no time history)");
     in.relaxation.trajectory_interval_s = parse_number_in("--trajectory-interval", a.trajectory_interval, 1e-5, 1.0);
@@ -341,10 +344,15 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
   ca.ineffective("batch");
   std::optional<MapAxes> axes;
-  if (!ba.map.empty()) axes = pattern_map_axes("--map", rows);
+  const bool map = given(ca.cmd, "--map");
   // Before the solves, not after.
   check_output_file("-o", ba.output);
-  if (!ba.map.empty()) check_output_file("--map", ba.map);
+  if (map) {
+    check_output_file("--map", ba.map);  // refuses an empty name
+    if (ba.map == "-" && ba.output == "-")
+      throw InvalidInput("--map", "- would mix the map with the CSV on standard output; give -o FILE.csv for the CSV");
+    axes = pattern_map_axes("--map", rows);
+  }
   int last_tenth = 0;
   o.progress = [&](std::size_t done, std::size_t total) {
     const int tenth = static_cast<int>(10 * done / total);
@@ -484,9 +492,17 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    const std::vector<CLI::App*> selected = app.get_subcommands();
+    const std::string command = selected.empty() ? std::string() : " " + selected.front()->get_name();
+    std::fprintf(stderr, "vfbeam: error: %s (vfbeam help%s lists the options)\n", e.what(), command.c_str());
+    return kExitBadInput;
   }
 
   try {

@@ -148,3 +148,28 @@ TEST_CASE("a sweep reports the branch points beyond the small-deflection bound",
   CHECK(warnings_about(jc["warnings"], "small-deflection") == 0);
   CHECK(warnings_about(jc["warnings"], "--collision-search has no effect") == 1);
 }
+
+TEST_CASE("file options: an empty name and two outputs on standard output are bad input", "[apps]") {
+  TempDir dir;
+  const std::string grid = "batch --grid lca=0:1:3,ia=0:1:3 ";
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {grid + "--map '' -o '" + (dir / "b.csv").string() + "'", "--map: the name is empty"},
+           {grid + "--map -", "--map: - would mix the map with the CSV"},
+           {"posture --method dynamic --trajectory '' -o '" + (dir / "p.json").string() + "'",
+            "--trajectory: the name is empty"},
+           {"posture --method dynamic --trajectory -", "--trajectory: - would mix"}}) {
+    INFO(args);
+    const auto r = run_cli(args, dir);
+    CHECK(r.exit_code == 2);
+    CHECK(contains(r.err, message));
+    CHECK(r.out.empty());
+    CHECK_FALSE(std::filesystem::exists(dir / "b.csv"));
+    CHECK_FALSE(std::filesystem::exists(dir / "p.json"));
+  }
+  // Usage errors of the argument parser read like vfbeam's own, with where to look.
+  const auto typo = run_cli("beam --strain 0 --theta-g 0.1 --a-ta 0.5 --elemnts 200", dir);
+  CHECK(typo.exit_code == 2);
+  CHECK(contains(typo.err, "vfbeam: error: "));
+  CHECK(contains(typo.err, "--elemnts"));
+  CHECK(contains(typo.err, "vfbeam help beam"));
+}

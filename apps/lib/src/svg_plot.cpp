@@ -17,8 +17,13 @@ std::string num(double v) {
 
 std::string label_num(double v, double step) {
   char b[32];
-  const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  std::snprintf(b, sizeof b, "%.*f", std::min(digits, 6), std::abs(v) < 1e-12 * step ? 0.0 : v);
+  // As many decimals as the step needs to be exact (0.25: 2, 0.5: 1, 2.5e-4: 5), at most 6.
+  int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  for (; digits < 6; ++digits) {
+    const double scaled = step * std::pow(10.0, digits);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-6 * scaled) break;
+  }
+  std::snprintf(b, sizeof b, "%.*f", digits, std::abs(v) < 1e-12 * step ? 0.0 : v);
   return b;
 }
 

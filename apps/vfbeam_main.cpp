@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success; 1 a solve did not converge or could not give a result; 2 bad input
 // or usage; 3 an output could not be written; 4 an internal error (a bug: please report it).
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -68,6 +69,8 @@ bool is_json(const std::string& format) {
 /// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
 double parse_theta0(const std::string& text, const std::string& set) {
   if (text == "posture") return posture_rest_theta_g(set);
+  if (!text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) != 0) && text != "nan" && text != "inf")
+    throw InvalidInput("--theta0", "'" + text + "' is neither a half-angle in radians, in [-1.5, 1.5], nor the word posture");
   return parse_number_in("--theta0", text, -1.5, 1.5);
 }
 
@@ -524,6 +527,7 @@ int main(int argc, char** argv) {
     if (*batch_cmd) return run_batch_command(batch, batch_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*params_cmd) {
+      check_output_file("-o", params_out);
       emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");
       return 0;
     }

@@ -173,3 +173,20 @@ TEST_CASE("file options: an empty name and two outputs on standard output are ba
   CHECK(contains(typo.err, "--elemnts"));
   CHECK(contains(typo.err, "vfbeam help beam"));
 }
+
+TEST_CASE("messages for near misses: a file as the output folder, a missing folder, a misspelt keyword", "[apps]") {
+  TempDir dir;
+  std::ofstream(dir / "target.json") << "{}";
+  const auto file = run_cli("sweep --start ta=0 --end ta=0.1 -o '" + (dir / "target.json").string() + "'", dir);
+  CHECK(file.exit_code == 3);
+  CHECK(contains(file.err, "it is a file, not a folder"));
+  const auto params = run_cli("params -o '" + (dir / "nowhere" / "p.json").string() + "'", dir);
+  CHECK(params.exit_code == 3);
+  CHECK(contains(params.err, "does not exist"));
+  const auto theta0 = run_cli("shape --theta0 Posture", dir);
+  CHECK(theta0.exit_code == 2);
+  CHECK(contains(theta0.err, "nor the word posture"));
+  // Blanks after the commas of an activation list are accepted.
+  const auto spaced = run_cli("sweep --start 'lca=0, ia=0' --end 'lca=0.2, ia=0.2' -o '" + (dir / "s").string() + "'", dir);
+  CHECK(spaced.exit_code == 0);
+}

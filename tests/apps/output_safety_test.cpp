@@ -81,7 +81,7 @@ TEST_CASE("check_output_folder accepts writable or creatable folders, creates no
   CHECK_FALSE(fs::exists(dir / "a"));
   CHECK(count_files(dir.path) == 0);  // the probe leaves no file behind
   std::ofstream(dir / "file") << "x";
-  CHECK_THROWS_WITH(check_output_folder("-o", (dir / "file").string()), Catch::Contains("not a writable folder"));
+  CHECK_THROWS_WITH(check_output_folder("-o", (dir / "file").string()), Catch::Contains("it is a file, not a folder"));
   CHECK_THROWS_WITH(check_output_folder("-o", (dir / "file" / "sub").string()), Catch::Contains("not a writable folder"));
   // /proc takes no new files or folders, though its permission bits say it does (for root).
   CHECK_THROWS_AS(check_output_folder("-o", "/proc/x"), vfbeam::OutputFailure);

@@ -71,7 +71,7 @@ Activations parse_activation_list(const std::string& option, const std::string& 
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=value (keys: lca, ia, pca, ct, ta)");
-    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    const std::string key = trimmed(item.substr(0, eq)), value = trimmed(item.substr(eq + 1));
     const int k = muscle_index(key);
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");

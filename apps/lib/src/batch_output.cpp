@@ -98,7 +98,7 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   }
   if (groups.size() != 2)
     throw InvalidInput(option, "the rows vary " + std::to_string(groups.size()) +
-                                   " activations independently, but a map needs exactly 2 (a 2-D grid, e.g. "
+                                   (groups.size() == 1 ? " activation" : " activations") + " independently, but a map needs exactly 2 (a 2-D grid, e.g. "
                                    "--grid lca=0:1:11,ta=0:1:11)");
   axes.y_muscles = groups[0];
   axes.x_muscles = groups[1];

@@ -232,7 +232,9 @@ void check_output_folder(const std::string& option, const std::string& dir) {
     p = p.parent_path();
     missing = true;
   }
-  if (!fs::is_directory(p, ec)) throw write_error(quoted(dir), "not a writable folder");
+  if (!fs::is_directory(p, ec))
+    throw write_error(quoted(dir), missing ? "not a writable folder (" + quoted(p.string()) + " is a file)"
+                                           : "it is a file, not a folder (this command writes several files into a folder)");
   if (const int err = probe_folder(p, missing)) {
     const std::string reason = missing ? "a folder cannot be created in " + quoted(p.string()) : "not a writable folder";
     throw write_error(quoted(dir), reason + " (" + std::strerror(err) + ")");

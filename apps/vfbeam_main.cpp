@@ -383,6 +383,9 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   check_output_folder("-o", dir);
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
   write_files(dir, r.files);
+  const std::vector<Maneuver> maneuvers = paper_maneuvers();
+  for (std::size_t k = 0; k < r.sweeps.size() && k < maneuvers.size(); ++k)
+    for (const std::string& w : r.sweeps[k].warnings) print_warnings("paper", {maneuvers[k].id + ": " + w});
   // The summary table on stdout.
   emit("-", r.files.at("summary.md"));
   std::fprintf(stderr, "vfbeam paper: %zu files written to %s\n", r.files.size(), dir.c_str());

@@ -17,7 +17,9 @@ bash "$root/scripts/build.sh"
 if [ "${VFBEAM_QUICK:-0}" != "1" ]; then
   echo "== the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer" >&2
   asan="${ASAN_BUILD_DIR:-$root/build-asan}"
-  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_SANITIZE=ON -DVFBEAM_BUILD_BENCH=OFF >&2
+  # Line tables only (-g1): sanitizer reports keep file and line, the build stays quick.
+  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    -DVFBEAM_SANITIZE=ON -DVFBEAM_BUILD_BENCH=OFF >&2
   cmake --build "$asan" -j"$jobs" >&2
   (cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      ctest --output-on-failure -j"$jobs")

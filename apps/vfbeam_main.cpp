@@ -404,6 +404,8 @@ const CLI::App* find_command(const CLI::App& app, const std::string& name) {
 int main(int argc, char** argv) {
   // A file-size limit must fail the write (and leave the old file), not kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A reader that goes away (a FIFO, a pipe) must fail the write (EPIPE, exit 3), not kill.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model.\n"
                "Exit codes: 0 success, 1 a solve did not converge, 2 bad input, 3 an output could not be "
                "written, 4 internal error.",

@@ -300,3 +300,46 @@ TEST_CASE("output to -o - is standard output, -o '' is bad input", "[apps]") {
     }
   }
 }
+
+TEST_CASE("a replaced file keeps its permissions, a new one gets 0666 less the umask", "[apps]") {
+  TempDir dir;
+  const auto kept = dir / "private.json";
+  std::ofstream(kept) << "old";
+  ::chmod(kept.c_str(), 0600);
+  REQUIRE(run_cli("params -o '" + kept.string() + "'", dir).exit_code == 0);
+  struct stat st {};
+  REQUIRE(::stat(kept.c_str(), &st) == 0);
+  CHECK((st.st_mode & 07777) == 0600);
+  CHECK(slurp(kept) != "old");
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  const auto fresh = dir / "new.json";
+  REQUIRE(run_cli("params -o '" + fresh.string() + "'", dir).exit_code == 0);
+  REQUIRE(::stat(fresh.c_str(), &st) == 0);
+  CHECK((st.st_mode & 07777) == (0666 & ~mask));
+}
+
+TEST_CASE("links inside an output folder are replaced, never followed", "[apps]") {
+  // A link planted in a shared output folder under a name the program writes must not redirect
+  // the write to its target.
+  TempDir dir;
+  fs::create_directories(dir / "shared");
+  fs::create_directories(dir / "victim");
+  std::ofstream(dir / "victim" / "config") << "keep";
+  fs::create_symlink("../victim/config", dir / "shared" / "events.csv");
+  const auto r = run_cli("sweep --start ta=0 --end ta=0.1 -o '" + (dir / "shared").string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(dir / "victim" / "config") == "keep");
+  CHECK_FALSE(fs::is_symlink(dir / "shared" / "events.csv"));
+  CHECK(slurp(dir / "shared" / "events.csv").rfind("kind,lambda", 0) == 0);
+}
+
+TEST_CASE("output to /dev/stdout goes to standard output, never replaces the file behind it", "[apps]") {
+  TempDir dir;
+  const auto log = dir / "log";
+  std::ofstream(log) << "PRECIOUS\n";
+  const std::string cmd = std::string("'") + VFBEAM_EXECUTABLE + "' params -o /dev/stdout >> '" + log.string() + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string text = slurp(log);
+  CHECK(text.rfind("PRECIOUS\n{", 0) == 0);  // appended, as the shell's >> asked
+}

@@ -38,9 +38,24 @@ struct Target {
   std::string shown;  ///< how messages name it: the name given, and the target if different
 };
 
+/// Names of an already open file: /dev/stdout, /dev/stderr, /dev/fd/N, /proc/PID/fd/N. Their
+/// links lead to the file behind the descriptor, which must be written, never replaced.
+bool names_a_descriptor(const std::string& name) {
+  const std::string n = fs::path(name).lexically_normal().string();
+  if (n == "/dev/stdout" || n == "/dev/stderr" || n.rfind("/dev/fd/", 0) == 0) return true;
+  if (n.rfind("/proc/", 0) != 0) return false;
+  const auto fd = n.find("/fd/", 6);
+  return fd != std::string::npos && n.find('/', 6) == fd;
+}
+
 Target resolve(const std::string& name) {
   Target t;
   t.path = name;
+  if (names_a_descriptor(name)) {
+    t.kind = Target::Kind::in_place;
+    t.shown = quoted(name);
+    return t;
+  }
   struct stat st {};
   if (::stat(name.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
@@ -82,6 +97,10 @@ bool write_all(int fd, const std::string& content) {
       if (errno == EINTR) continue;
       return false;
     }
+    if (n == 0) {  // no progress and no error: give up rather than spin
+      errno = EIO;
+      return false;
+    }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
@@ -98,8 +117,19 @@ void finish_file(int fd, const std::string& content, const std::string& shown, b
   if (!closed) throw write_error(shown, errno);
 }
 
+/// The permissions a replacement of `path` gets: those of the file it replaces, or for a new
+/// file 0666 less the umask (as open(O_CREAT) gives).
+mode_t replacement_mode(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return st.st_mode & 07777;
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return 0666 & ~mask;
+}
+
 /// A regular (or new) file `path` replaced atomically, through a temporary file in its folder.
 void write_atomically(const fs::path& path, const std::string& shown, const std::string& content) {
+  const mode_t mode = replacement_mode(path);
   fs::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::string name = ".";  // (not "." + …, which GCC 12 misreports under -Wrestrict)
@@ -109,9 +139,9 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
 
   // Preferred: an unnamed file (O_TMPFILE) that vanishes if the process dies before it is
   // complete; it gets a name only once fully written, and is then renamed over the target.
-  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
   if (fd >= 0) {
-    const bool ok = write_all(fd, content) && ::fsync(fd) == 0;
+    const bool ok = ::fchmod(fd, mode) == 0 && write_all(fd, content) && ::fsync(fd) == 0;
     if (!ok) {
       const int err = errno;
       ::close(fd);
@@ -149,12 +179,16 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
   fd = ::mkstemp(tmp.data());
   if (fd < 0) throw write_error(shown, errno);
   try {
+    if (::fchmod(fd, mode) != 0) {
+      const int err = errno;
+      ::close(fd);
+      throw write_error(shown, err);
+    }
     finish_file(fd, content, shown, true);
   } catch (...) {
     ::unlink(tmp.c_str());
     throw;
   }
-  ::chmod(tmp.c_str(), 0644);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
@@ -162,11 +196,18 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
   }
 }
 
-/// A device or FIFO written where it is: no O_CREAT, no O_TRUNC, no fsync (which devices and
-/// FIFOs refuse).
+/// A device, FIFO or open descriptor written where it is: no O_CREAT, no fsync (which devices
+/// and FIFOs refuse); a regular file behind a descriptor's name is truncated first, as the
+/// shell's `>` would.
 void write_in_place(const fs::path& path, const std::string& shown, const std::string& content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) throw write_error(shown, errno);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && ::ftruncate(fd, 0) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw write_error(shown, err);
+  }
   finish_file(fd, content, shown, false);
 }
 
@@ -198,11 +239,17 @@ void require_name(const std::string& option, const std::string& name, const char
     throw InvalidInput(option, std::string("the name is empty; give ") + what);
 }
 
+/// Our own standard output under another name.
+bool names_standard_output(const std::string& name) {
+  const std::string n = fs::path(name).lexically_normal().string();
+  return n == "/dev/stdout" || n == "/dev/fd/1" || n == "/proc/self/fd/1";
+}
+
 }  // namespace
 
 void write_output(const std::string& option, const std::string& path, const std::string& content) {
   require_name(option, path, "a file name, or - for standard output");
-  if (path != "-") {
+  if (path != "-" && !names_standard_output(path)) {
     write_file(path, content);
     return;
   }
@@ -217,6 +264,12 @@ void write_file(const std::string& path, const std::string& content) {
     case Target::Kind::in_place: write_in_place(t.path, t.shown, content); return;
     case Target::Kind::replace: write_atomically(t.path, t.shown, content); return;
   }
+}
+
+void write_file_in_folder(const std::string& path, const std::string& content) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw write_error(quoted(path), "it is a folder");
+  write_atomically(path, quoted(path), content);
 }
 
 void check_output_folder(const std::string& option, const std::string& dir) {

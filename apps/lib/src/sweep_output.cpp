@@ -191,7 +191,7 @@ void write_files(const std::string& dir, const std::map<std::string, std::string
   for (const auto& [name, content] : files) {
     const fs::path path = fs::path(dir) / name;
     fs::create_directories(path.parent_path(), ec);
-    write_file(path.string(), content);
+    write_file_in_folder(path.string(), content);
   }
 }
 

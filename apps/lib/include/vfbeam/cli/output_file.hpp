@@ -19,11 +19,17 @@
 namespace vfbeam::cli {
 
 /// Writes `content` to the output `path` given to `option` (e.g. "-o"): "-" is standard
-/// output, "" is InvalidInput(option, …), anything else goes to write_file.
+/// output (so are /dev/stdout, /dev/fd/1 and /proc/self/fd/1), "" is InvalidInput(option, …),
+/// anything else goes to write_file.
 void write_output(const std::string& option, const std::string& path, const std::string& content);
 
 /// Writes `content` to the file `path` by its kind, as above.
 void write_file(const std::string& path, const std::string& content);
+
+/// A file the program names itself inside its output folder (sweep, paper): always replaced
+/// atomically, a symbolic link or FIFO at that name included, never followed (a link planted
+/// in a shared folder must not redirect the write). Throws OutputFailure.
+void write_file_in_folder(const std::string& path, const std::string& content);
 
 /// Fails early, before a long computation, when the folder `dir` given to `option` could not
 /// take the output: `dir` must be a writable folder, or be missing below a writable folder

@@ -494,8 +494,9 @@ std::vector<Point> Engine::locate_in_jump(RunState& st, const JumpEnd& a, const 
       for (int changes = 0; changes < 32 && lo.values[d] != end.values[d]; ++changes) {
         // Bisection in λ for the first change after lo.
         Probe hi = end, q;
-        while (std::abs(hi.lambda - lo.lambda) > tol) {
+        for (int halvings = 0; halvings < 200 && std::abs(hi.lambda - lo.lambda) > tol; ++halvings) {
           const double m = 0.5 * (lo.lambda + hi.lambda);
+          if (m == lo.lambda || m == hi.lambda) break;  // below the spacing of doubles at λ
           if (!solve_from(lo, side, m, q, true) && !solve_from(hi, side, m, q, true)) break;
           if (q.values[d] == lo.values[d]) lo = q;
           else hi = q;
@@ -744,10 +745,11 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
         end.requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
                                     [&](double l) { return std::abs(l - bound) <= 1e-14; });
         st.res.points.push_back(std::move(end));
+        if (cb) cb(st.res.points.back());
       } else {
+        // The callback has seen this point already (a requested λ or an event on the bound).
         st.res.points.back().kind = PointKind::end;
       }
-      if (cb) cb(st.res.points.back());
       return finish(st, Status::finished, "reached the end of the parameter interval");
     }
     // Accept the regular point.

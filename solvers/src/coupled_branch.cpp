@@ -337,6 +337,9 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     res.points.push_back(std::move(bp));
     return true;
   });
+  // The last point may have become the end after its callback.
+  if (!cr.points.empty() && !res.points.empty() && res.points.back().lambda == cr.points.back().lambda)
+    res.points.back().kind = cr.points.back().kind;
   res.status = cr.status;
   res.message = cr.message;
   res.corrector_failures = cr.corrector_failures;

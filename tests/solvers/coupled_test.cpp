@@ -261,3 +261,16 @@ TEST_CASE("sweep engine options set by a library user reach the engine", "[solve
   REQUIRE(newton.status == continuation::Status::finished);
   CHECK(newton.work.linearizations > standard.work.linearizations);
 }
+
+TEST_CASE("a requested lambda on the bound is one point, the end, seen once", "[solvers][coupled]") {
+  const SweepResult r = sweep({0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}, {0.5, 1.0});
+  REQUIRE(r.status == continuation::Status::finished);
+  const auto at_one = std::count_if(r.points.begin(), r.points.end(), [](const BranchPoint& p) { return p.lambda == 1.0; });
+  CHECK(at_one == 1);
+  CHECK(r.points.back().lambda == 1.0);
+  CHECK(r.points.back().kind == continuation::PointKind::end);
+  CHECK(r.points.back().requested);
+  // No event is recorded twice.
+  for (std::size_t i = 1; i < r.events.size(); ++i)
+    CHECK_FALSE((r.events[i].kind == r.events[i - 1].kind && r.events[i].lambda == r.events[i - 1].lambda));
+}

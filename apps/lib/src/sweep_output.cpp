@@ -82,7 +82,7 @@ std::string branch_csv(const SweepResult& r) {
 }
 
 std::string events_csv(const SweepResult& r) {
-  std::string csv = "kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail\n";
+  std::string csv = "kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail,lambda_before,in_jump\n";
   for (const BranchEvent& e : r.events) {
     csv += e.kind;
     for (double v : {e.lambda, e.activations.lca, e.activations.ia, e.activations.pca, e.activations.ct, e.activations.ta}) {
@@ -91,7 +91,9 @@ std::string events_csv(const SweepResult& r) {
     }
     csv += ',';
     csv += e.detail;
-    csv += '\n';
+    csv += ',';
+    csv += format_double(e.lambda_before);
+    csv += e.in_jump ? ",1\n" : ",0\n";
   }
   return csv;
 }
@@ -159,7 +161,8 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
                {"seconds", r.seconds}};
   nlohmann::json events = nlohmann::json::array();
   for (const BranchEvent& e : r.events)
-    events.push_back({{"kind", e.kind}, {"lambda", e.lambda}, {"activations", act(e.activations)}, {"detail", e.detail}});
+    events.push_back({{"kind", e.kind}, {"lambda", e.lambda}, {"lambda_before", e.lambda_before}, {"in_jump", e.in_jump},
+                      {"activations", act(e.activations)}, {"detail", e.detail}});
   j["events"] = events;
   nlohmann::json at = nlohmann::json::array();
   for (double l : o.at)

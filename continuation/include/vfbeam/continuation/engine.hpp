@@ -51,7 +51,9 @@ struct Options {
   double max_tangent_angle_rad = 0.5;   ///< reject steps that turn the tangent more than this
   double event_tol = 1e-6;       ///< events and folds are located to this in λ
   Predictor predictor = Predictor::tangent;  ///< secant and cubic need two points (tangent before)
-  std::vector<double> output_at; ///< λ values at which a point is computed exactly
+  /// λ values at which a point is computed exactly; one that falls inside a jump over a
+  /// discontinuity (no solution on the branch there) gets no point.
+  std::vector<double> output_at;
   int direction = +1;            ///< initial direction of λ: +1 increasing, −1 decreasing
   /// Piecewise-smooth problems: when the corrector fails at the smallest step, try to jump
   /// over a discontinuity of F by corrections at fixed λ + δ, δ = 10·event_tol … max_jump
@@ -116,7 +118,9 @@ struct Result {
   double seconds = 0;
 };
 
-/// Called after every accepted point; return false to stop.
+/// Called once for every recorded point, in order; return false to stop. A point recorded on
+/// the bound of the λ interval before the run knew it would end there (a requested λ, an event,
+/// the far end of a jump) becomes the `end` point of Result::points after its call.
 using Callback = std::function<bool(const Point&)>;
 
 class Engine {

@@ -27,7 +27,7 @@ extern const char* const kResultColumns;
 /// when `usable` is false).
 void append_result_columns(std::string& csv, const PostureOutputs& posture, const SectionProperties& section,
                            const BeamSolution& shape, bool usable = true);
-/// events.csv: kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail.
+/// events.csv: kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail,lambda_before,in_jump.
 std::string events_csv(const SweepResult& r);
 /// The profile file name for a requested λ among the requested values `at`:
 /// profile_lambda_0.200000.csv, λ with 6 decimals or as many more as tell the distinct values

@@ -240,12 +240,12 @@ TEST_CASE("output onto a FIFO writes into the FIFO for its reader and leaves it 
 
 TEST_CASE("output onto a character device writes to the device and leaves it a device", "[apps]") {
   TempDir dir;
-  // A device node of our own with /dev/null's numbers (creating one needs root), then the real
-  // /dev/null. Should /dev/null ever be replaced by a file, it is restored and the test fails.
+  // A device node of our own with /dev/null's numbers (creating one needs root, who could also
+  // replace the host's /dev/null: the test never risks that). Without root, the real /dev/null,
+  // which a user cannot replace.
   std::vector<fs::path> devices;
   if (::mknod((dir / "null").c_str(), S_IFCHR | 0666, ::makedev(1, 3)) == 0) devices.push_back(dir / "null");
-  else WARN("mknod failed (not root?): only /dev/null is checked");
-  devices.push_back("/dev/null");
+  else devices.push_back("/dev/null");
   for (const auto& device : devices) {
     for (const char* args : {kParams, kBeam}) {
       INFO(args << " -o " << device);
@@ -254,13 +254,7 @@ TEST_CASE("output onto a character device writes to the device and leaves it a d
       CHECK(r.out.empty());
       struct stat st {};
       REQUIRE(::lstat(device.c_str(), &st) == 0);
-      const bool still_device = S_ISCHR(st.st_mode);
-      CHECK(still_device);
-      if (!still_device && device == "/dev/null") {
-        ::unlink("/dev/null");
-        ::mknod("/dev/null", S_IFCHR | 0666, ::makedev(1, 3));
-        ::chmod("/dev/null", 0666);
-      }
+      CHECK(S_ISCHR(st.st_mode));
     }
   }
 }

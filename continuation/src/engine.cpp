@@ -349,6 +349,10 @@ Result Engine::finish(RunState& st, Status status, std::string message) const {
   return std::move(st.res);
 }
 
+bool Engine::is_requested(double lambda) const {
+  return std::any_of(o_.output_at.begin(), o_.output_at.end(), [&](double l) { return std::abs(l - lambda) <= 1e-14; });
+}
+
 bool Engine::emit(RunState& st, Point pt) const {
   st.res.points.push_back(std::move(pt));
   return !st.cb || st.cb(st.res.points.back());
@@ -659,8 +663,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     return finish(st, Status::start_failed, "no tangent at the start point");
 
   Point start = make_point(st.x, st.lambda, 0.0, st.tl, it0, st.rn, PointKind::start);
-  start.requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
-                                [&](double l) { return std::abs(l - st.lambda) <= 1e-14; });
+  start.requested = is_requested(st.lambda);
   if (!emit(st, std::move(start))) return finish(st, Status::stopped_by_callback, "stopped by the callback");
 
   st.labels_prev.resize(labels_.size());
@@ -742,10 +745,8 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
         if (!point_at_lambda(st, st.x, st.lambda, xn, ln, bound, xo, ro))
           return finish(st, Status::step_too_small, "the end point did not converge");
         Point end = make_point(xo, bound, st.s + seg_end_tau * ds, st.tl, 0, ro, PointKind::end);
-        end.requested = std::any_of(o_.output_at.begin(), o_.output_at.end(),
-                                    [&](double l) { return std::abs(l - bound) <= 1e-14; });
-        st.res.points.push_back(std::move(end));
-        if (cb) cb(st.res.points.back());
+        end.requested = is_requested(bound);
+        emit(st, std::move(end));  // the last point: the run ends whatever the callback says
       } else {
         // The callback has seen this point already (a requested λ or an event on the bound).
         st.res.points.back().kind = PointKind::end;

@@ -177,6 +177,8 @@ private:
   Result finish(RunState& st, Status status, std::string message) const;
   /// Record a point and pass it to the callback; false when the callback stops the run.
   bool emit(RunState& st, Point pt) const;
+  /// λ is one of Options::output_at (to 1e-14).
+  bool is_requested(double lambda) const;
   /// The values of every detector at (x, λ): labels, then the signs of the continuous events.
   std::vector<int> detector_values(const Eigen::VectorXd& x, double lambda) const;
   /// The event of detector d (labels first, then continuous events) changing from `from` to

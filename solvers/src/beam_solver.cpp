@@ -15,6 +15,14 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// The largest |v_i| over the deflection unknowns of v (nodal w; slopes left out) [m].
+double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (beam.is_deflection_unknown(static_cast<int>(i))) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
 }  // namespace
 
 void BeamSolverOptions::validate() const {
@@ -89,16 +97,12 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   const double tol = options_.relative_residual_tol * ref;
   const double eps = std::numeric_limits<double>::epsilon();
 
-  auto floor_estimate = [&](const Eigen::VectorXd& x) { return BeamSolver::residual_floor(beam, x); };
-
   // At the floor: precision_limited when the last Newton correction left the contact set
   // settled and is within the promised accuracy of the deflection scale,
   // precision_insufficient otherwise.
   bool correction_settled = false;
   auto at_floor = [&](const Eigen::VectorXd& x) {
-    double scale = beam.length_m() * std::abs(beam.tan_theta_g());
-    for (int i = 0; i < n; ++i)
-      if (beam.is_deflection_unknown(i)) scale = std::max(scale, std::abs(x[i]));
+    const double scale = std::max(beam.length_m() * std::abs(beam.tan_theta_g()), max_abs_deflection(beam, x));
     res.accuracy_bound_m = options_.precision_limited_accuracy * scale;
     return correction_settled && res.last_correction_m <= res.accuracy_bound_m ? SolverStatus::precision_limited
                                                                                : SolverStatus::precision_insufficient;
@@ -116,7 +120,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // but only once Newton has stagnated (the last step no longer halved the residual or
     // hardly moved u), so an unconverged contact set is never reported as a solution.
     if (stagnated) {  // only when Newton stopped making progress: the floor costs a pass
-      const double floor = floor_estimate(u);
+      const double floor = residual_floor(beam, u);
       res.residual_floor = floor;
       // A correction above the promised accuracy means Newton is still moving (a contact set
       // that changes under the floor): iterate on.
@@ -126,7 +130,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       }
     }
     if (it >= options_.max_newton_iterations) {
-      res.residual_floor = floor_estimate(u);
+      res.residual_floor = residual_floor(beam, u);
       res.status = rnorm <= res.residual_floor ? at_floor(u) : SolverStatus::max_iterations;
       break;
     }
@@ -145,9 +149,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     res.solve_seconds += seconds_since(t);
     if (!du.allFinite()) { res.status = SolverStatus::linear_solver_failed; break; }
     // The undamped Newton correction of the deflections: at the floor, their noise.
-    res.last_correction_m = 0.0;
-    for (int i = 1; i < n; i += 2)
-      if (beam.is_deflection_unknown(i)) res.last_correction_m = std::max(res.last_correction_m, std::abs(du[i]));
+    res.last_correction_m = max_abs_deflection(beam, du);
 
     // Line search on Π along du. φ(α) = Π(u + α du) is convex and C¹ with φ'(α) = R·du, so
     // when the full step fails the Armijo test and φ'(1) > 0, the minimiser is bracketed in
@@ -198,7 +200,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // The contact set is settled when the full Newton step changes it by at most one element.
     correction_settled = std::abs(contact_trial - in_contact) <= 1;
     if (!accepted) {
-      res.residual_floor = floor_estimate(u);
+      res.residual_floor = residual_floor(beam, u);
       res.status = (rnorm <= res.residual_floor) ? at_floor(u) : SolverStatus::line_search_failed;
       break;
     }

@@ -217,15 +217,12 @@ void SweepOptions::validate() const {
   // The rest.
   require_in_closed("engine.min_step", engine.min_step, 1e-12, max_step);
   require_in_closed("engine.initial_step", engine.initial_step, engine.min_step, 1.0);
-  auto require_count = [](const char* field, int v, int lo, int hi) {
-    if (v < lo || v > hi) throw InvalidInput(field, std::to_string(v), "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  };
-  require_count("engine.max_points", engine.max_points, 1, 100000000);
+  require_in_closed("engine.max_points", engine.max_points, 1, 100000000);
   require_greater("engine.max_arclength", engine.max_arclength, 0.0);
-  require_count("engine.max_corrector_iterations", engine.max_corrector_iterations, 1, 1000);
-  require_count("engine.max_stalled_iterations", engine.max_stalled_iterations, 1, 1000);
-  require_count("engine.target_corrector_iterations", engine.target_corrector_iterations, 1,
-                engine.max_corrector_iterations);
+  require_in_closed("engine.max_corrector_iterations", engine.max_corrector_iterations, 1, 1000);
+  require_in_closed("engine.max_stalled_iterations", engine.max_stalled_iterations, 1, 1000);
+  require_in_closed("engine.target_corrector_iterations", engine.target_corrector_iterations, 1,
+                    engine.max_corrector_iterations);
   require_in_closed("engine.corrector_tol", engine.corrector_tol, 1e-15, 1e-3);
   require_greater("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0);
   require_in_closed("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0, M_PI);

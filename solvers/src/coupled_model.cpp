@@ -7,8 +7,7 @@ namespace vfbeam {
 void CoupledSettings::validate() const {
   posture_parameter_set(set);
   beam.validate();
-  if (elements < 1 || elements > kMaxBeamElements)
-    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
+  require_in_closed("elements", elements, 1, kMaxBeamElements);
   pattern.validate();
   beam_solver.validate();
   posture_solver.validate();

@@ -44,8 +44,7 @@ const char* to_string(AnteriorCondition c) {
 
 HermiteBeam::HermiteBeam(int elements, AnteriorCondition anterior)
     : n_el_(elements), anterior_(anterior) {
-  if (elements < 1 || elements > kMaxBeamElements)
-    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
+  require_in_closed("elements", elements, 1, kMaxBeamElements);
   build_pattern();
 }
 

@@ -12,6 +12,7 @@
 #include "vfbeam/core/posture_model.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
 #include "vfbeam/core/section.hpp"
+#include "vfbeam/core/small_deflection.hpp"
 
 #include "vfbeam/continuation/engine.hpp"
 #include "vfbeam/continuation/problem.hpp"

@@ -9,6 +9,7 @@
 
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/section.hpp"
+#include "vfbeam/core/small_deflection.hpp"
 #include "vfbeam/solvers/hermite_beam.hpp"
 
 namespace vfbeam {
@@ -24,12 +25,6 @@ struct BeamPoint {
   double x1_m = 0;     ///< glottal frame, along the medial plane toward posterior [m]
   double x2_m = 0;     ///< half-gap (perpendicular to the medial plane; < 0 is overlap) [m]
 };
-
-/// The largest |w'| the small-deflection assumption (the paper's assumption 6) is trusted
-/// to [–]: at |w'| = 0.3 the linearised curvature w'' differs from the exact w''/(1+w'²)^{3/2}
-/// by 12 % and the fold is 4 % longer than its projection on the chord; beyond it a
-/// solution carries a warning.
-inline constexpr double kSmallDeflectionSlopeBound = 0.3;
 
 struct BeamSolution {
   std::vector<BeamPoint> nodes;         ///< one per mesh node, anterior to posterior

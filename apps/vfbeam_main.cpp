@@ -2,7 +2,6 @@
 //
 // Exit codes: 0 success; 1 a solve did not converge or could not give a result; 2 bad input
 // or usage; 3 an output could not be written; 4 an internal error (a bug: please report it).
-#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -69,9 +68,11 @@ bool is_json(const std::string& format) {
 /// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
 double parse_theta0(const std::string& text, const std::string& set) {
   if (text == "posture") return posture_rest_theta_g(set);
-  if (!text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) != 0) && text != "nan" && text != "inf")
+  try {
+    return parse_number_in("--theta0", text, -1.5, 1.5);
+  } catch (const InvalidInput&) {  // the option takes a word too: say both
     throw InvalidInput("--theta0", "'" + text + "' is neither a half-angle in radians, in [-1.5, 1.5], nor the word posture");
-  return parse_number_in("--theta0", text, -1.5, 1.5);
+  }
 }
 
 /// The five activation options, shared by posture and shape (omitted activations are 0).

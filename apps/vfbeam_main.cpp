@@ -25,6 +25,7 @@
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
+#include "vfbeam/cli/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/version.hpp"
@@ -184,9 +185,7 @@ int run_posture_command(const PostureArgs& a) {
   if (a.trajectory.empty() && given(a.cmd, "--trajectory-interval"))
     notes.push_back("--trajectory-interval has no effect without --trajectory");
   const PostureRunOutput out = run_posture(in);
-  std::vector<std::string> all = out.warnings;
-  all.insert(all.end(), notes.begin(), notes.end());
-  print_warnings("posture", all);
+  print_warnings("posture", joined(out.warnings, notes));
   const bool ok = succeeded(out.status);
   if (!ok)
     std::fprintf(stderr, "vfbeam posture: %s (%s); the result below is the last state\n",
@@ -247,9 +246,7 @@ int run_beam_command(const BeamArgs& a) {
   if (given(a.cmd, "--set") && a.setup.theta0 != "posture")
     notes.push_back("--set has no effect without --theta0 posture (the beam alone has no posture)");
   const BeamRunOutput out = run_beam(in);
-  std::vector<std::string> all = out.solution.warnings;
-  all.insert(all.end(), notes.begin(), notes.end());
-  print_warnings("beam", all);
+  print_warnings("beam", joined(out.solution.warnings, notes));
   return report("beam", out.result.status, out.result.message, a.allow_unconverged, a.output, [&] {
     return json ? beam_summary_json(in, out, notes).dump(2) + "\n" : beam_profile_csv(out);
   });

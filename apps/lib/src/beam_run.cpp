@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "vfbeam/cli/warnings.hpp"
+
 namespace vfbeam::cli {
 
 BeamRunOutput run_beam(const BeamRunInput& in) {
@@ -63,9 +65,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["curvature"] = to_string(sol.curvature);
   j["pattern"] = to_string(sol.pattern);
   j["gap_profile"] = {{"s", sol.profile_s}, {"gap", sol.profile_gap_m}};
-  std::vector<std::string> warnings = sol.warnings;
-  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
-  j["warnings"] = warnings;
+  j["warnings"] = joined(sol.warnings, extra_warnings);
   return j;
 }
 

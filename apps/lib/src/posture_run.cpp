@@ -1,6 +1,7 @@
 #include "vfbeam/cli/posture_run.hpp"
 
 #include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/cli/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"
 
@@ -85,9 +86,7 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
   j["iterations"] = out.iterations;
   j["residual_norm"] = out.residual_norm_N;
   if (in.method != PostureMethod::static_solve) j["t_final"] = out.t_final_s;
-  std::vector<std::string> warnings = out.warnings;
-  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
-  j["warnings"] = warnings;
+  j["warnings"] = joined(out.warnings, extra_warnings);
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/branch_figures.hpp"
 #include "vfbeam/cli/posture_run.hpp"
+#include "vfbeam/cli/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 
 namespace vfbeam::cli {
@@ -36,9 +37,7 @@ nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a,
   j["posture"] = posture_summary_json(pin, pout);
   j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
   j["status"] = to_string(s.status);
-  std::vector<std::string> warnings = s.warnings();
-  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
-  j["warnings"] = warnings;
+  j["warnings"] = joined(s.warnings(), extra_warnings);
   return j;
 }
 
@@ -179,9 +178,7 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   for (const auto& [name, content] : files) names.push_back(name);
   j["directory"] = dir;
   j["files"] = names;
-  std::vector<std::string> warnings = r.warnings;
-  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
-  j["warnings"] = warnings;
+  j["warnings"] = joined(r.warnings, extra_warnings);
   return j;
 }
 

@@ -30,7 +30,8 @@ public:
 
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
-  /// max(posture ‖D r‖∞ / 0.01 N, beam scaled ‖R‖ / ‖F_beam‖): dimensionless.
+  /// max(posture ‖D r‖∞ / 0.01 N, beam scaled ‖R‖ above its round-off floor / ‖F_beam‖):
+  /// dimensionless (the floor is the one residual() computed with F).
   double residual_norm(const Eigen::VectorXd& F) const override;
   bool linearize(const Eigen::VectorXd& x, double lambda) override;
   void parameter_derivative(Eigen::VectorXd& F_lambda) override;

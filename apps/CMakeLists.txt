@@ -1,9 +1,6 @@
 add_library(vfbeam_cli
-  lib/src/parameter_file.cpp
   lib/src/output_file.cpp
   lib/src/number_parse.cpp
-  lib/src/beam_run.cpp
-  lib/src/posture_run.cpp
   lib/src/activation_path.cpp
   lib/src/svg_plot.cpp
   lib/src/sweep_output.cpp

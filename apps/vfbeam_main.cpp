@@ -15,17 +15,19 @@
 #include <CLI/CLI.hpp>
 
 #include "vfbeam/cli/batch_output.hpp"
-#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/solvers/beam_run.hpp"
 #include "vfbeam/cli/field_flags.hpp"
 #include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
-#include "vfbeam/cli/parameter_file.hpp"
-#include "vfbeam/cli/posture_run.hpp"
+#include "vfbeam/solvers/parameter_file.hpp"
+#include "vfbeam/solvers/posture_run.hpp"
+#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/solvers/shape_summary.hpp"
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
-#include "vfbeam/cli/warnings.hpp"
+#include "vfbeam/core/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/version.hpp"
@@ -67,13 +69,24 @@ bool is_json(const std::string& format) {
 }
 
 /// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
-double parse_theta0(const std::string& text, const std::string& set) {
-  if (text == "posture") return posture_rest_theta_g(set);
+double parse_theta0(const std::string& text, const std::string& set, const PostureOverrides& overrides) {
+  if (text == "posture") return posture_rest_theta_g(set, overrides);
   try {
     return parse_number_in("--theta0", text, -1.5, 1.5);
   } catch (const InvalidInput&) {  // the option takes a word too: say both
     throw InvalidInput("--theta0", "'" + text + "' is neither a half-angle in radians, in [-1.5, 1.5], nor the word posture");
   }
+}
+
+/// --params FILE.json (or - for standard input).
+void add_params_option(CLI::App* cmd, std::string& var) {
+  add_value(cmd, "--params", var, "FILE.json",
+            "JSON parameter file with beam and posture values (see `vfbeam params`; - reads standard input); "
+            "default: the paper's tables and the posture set of --set");
+}
+
+ParameterFile read_parameter_file(const std::string& path) {
+  return parse_parameter_file(read_input_file("--params", path));
 }
 
 /// The five activation options, shared by posture and shape (omitted activations are 0).
@@ -95,7 +108,7 @@ struct ActivationArgs {
 
 /// The posture model options shared by posture, shape, sweep, batch and paper.
 struct PostureModelArgs {
-  std::string set = "Alzamendi2020", collision = "on", search = "original";
+  std::string set = CoupledSettings{}.set, collision = "on", search = "original";
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--set", set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
     add_value(cmd, "--collision", collision, "on|off", "arytenoid (vocal-process) collision reaction");
@@ -121,7 +134,8 @@ struct PostureModelArgs {
 
 /// The beam options shared by beam, shape, sweep, batch and paper.
 struct BeamSetupArgs {
-  std::string elements = "100", anterior = "full", closure_threshold = "1e-4", params, theta0;
+  std::string elements = std::to_string(CoupledSettings{}.elements), anterior = "full",
+              closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0;
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
                                                     std::to_string(kMaxBeamElements) + "]");
@@ -130,29 +144,34 @@ struct BeamSetupArgs {
               "simulations) or simplified (M_c(0) = -K_r (theta_G - theta0), its Section 3)");
     add_value(cmd, "--closure-threshold", closure_threshold, "M",
               "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
-    add_value(cmd, "--params", params, "FILE.json",
-              "JSON parameter file (see `vfbeam params`; - reads standard input); default: the paper's tables");
+    add_params_option(cmd, params);
     add_value(cmd, "--theta0", theta0, "RAD|posture",
               "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
               "default: the parameter file's (" + format_value(BeamParameters{}.theta0_rad) + " without one)");
   }
-  /// Fills the beam parameters, mesh size, anterior condition and closure threshold.
-  void apply(const std::string& set, BeamParameters& params_out, int& elements_out, AnteriorCondition& anterior_out,
-             PatternOptions& pattern_out) const {
-    if (!params.empty()) params_out = load_parameter_file(params).beam;
+  /// Fills the beam parameters, mesh size, anterior condition and closure threshold; with
+  /// --params also the posture set (`set`, chosen by --set when `set_given`) and its overrides.
+  void apply(std::string& set, bool set_given, PostureOverrides& overrides, BeamParameters& params_out,
+             int& elements_out, AnteriorCondition& anterior_out, PatternOptions& pattern_out) const {
+    if (!params.empty()) {
+      const ParameterFile file = read_parameter_file(params);
+      params_out = file.beam;
+      overrides = file.posture;
+      set = posture_set_with_file(file, set, set_given);
+    }
     elements_out = parse_int_in("--elements", elements, 1, kMaxBeamElements);
     anterior_out = parse_choice<AnteriorCondition>(
         "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
     pattern_out.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
-    if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set);
+    if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set, overrides);
   }
 };
 
 struct PostureArgs {
   ActivationArgs activations;
   PostureModelArgs model;
-  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output = "-", fs = "8820",
-              duration = "2";
+  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output = "-",
+              fs = format_value(PostureRunInput{}.fs_hz), duration = format_value(PostureRunInput{}.duration_s), params;
   const CLI::App* cmd = nullptr;
 };
 
@@ -161,6 +180,11 @@ int run_posture_command(const PostureArgs& a) {
   in.activations = a.activations.parse();
   in.model = a.model.parse();
   in.set = a.model.set;
+  if (!a.params.empty()) {
+    const ParameterFile file = read_parameter_file(a.params);
+    in.overrides = file.posture;
+    in.set = posture_set_with_file(file, in.set, given(a.cmd, "--set"));
+  }
   in.method = parse_choice<PostureMethod>("--method", a.method,
                                           {{"static", PostureMethod::static_solve},
                                            {"dynamic", PostureMethod::dynamic},
@@ -222,8 +246,9 @@ int report(const char* command, SolverStatus status, const std::string& message,
 }
 
 struct BeamArgs {
-  std::string strain, theta_g, a_ta, format = "json", output = "-", max_newton = "60", tolerance = "1e-9",
-                                      set = "Alzamendi2020";
+  std::string strain, theta_g, a_ta, format = "json", output = "-",
+              max_newton = std::to_string(BeamSolverOptions{}.max_newton_iterations),
+              tolerance = format_value(BeamSolverOptions{}.relative_residual_tol), set = CoupledSettings{}.set;
   BeamSetupArgs setup;
   bool allow_unconverged = false;
   const CLI::App* cmd = nullptr;
@@ -232,7 +257,9 @@ struct BeamArgs {
 int run_beam_command(const BeamArgs& a) {
   BeamRunInput in;
   posture_parameter_set(a.set);  // validates the name, used or not
-  a.setup.apply(a.set, in.params, in.elements, in.anterior, in.pattern);
+  std::string set = a.set;
+  PostureOverrides overrides;
+  a.setup.apply(set, given(a.cmd, "--set"), overrides, in.params, in.elements, in.anterior, in.pattern);
   in.load.strain = parse_number("--strain", a.strain);
   if (!(1.0 + in.load.strain > 0.0) || in.load.strain > 10.0)
     throw InvalidInput("--strain", a.strain, "(-1, 10] (1 + strain must be > 0)");
@@ -272,7 +299,7 @@ struct CoupledArgs {
     CoupledSettings c;
     c.posture = posture.parse();
     c.set = posture.set;
-    beam.apply(posture.set, c.beam, c.elements, c.anterior, c.pattern);
+    beam.apply(c.set, given(cmd, "--set"), c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern);
     return c;
   }
 };
@@ -290,12 +317,12 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
     std::fprintf(stderr, "vfbeam shape: note: %s\n", s.posture.message.c_str());
   print_warnings("shape", s.warnings());
   return report("shape", s.status, s.message, allow_unconverged, output, [&] {
-    return json ? shape_json(settings, a, s, notes).dump(2) + "\n" : beam_profile_csv(s.shape);
+    return json ? shape_summary_json(settings, a, s, notes).dump(2) + "\n" : beam_profile_csv(s.shape);
   });
 }
 
 struct SweepArgs {
-  std::string start, end, at, max_step = "0.05", output = "sweep-output";
+  std::string start, end, at, max_step = format_value(SweepOptions{}.max_step), output = "sweep-output";
   bool figures = false;
 };
 
@@ -315,6 +342,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
       std::fprintf(stderr, "vfbeam sweep: lambda = %.3f\n", l);
       last_pct = pct;
     }
+    return true;
   });
   if (r.status != continuation::Status::finished) {
     std::fprintf(stderr, "vfbeam sweep: the branch was not traced to lambda = 1: %s (%s); nothing written\n",
@@ -329,7 +357,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
 }
 
 struct BatchArgs {
-  std::string input, grid, output = "-", threads = "0", map;
+  std::string input, grid, output = "-", threads = std::to_string(BatchOptions{}.threads), map;
 };
 
 
@@ -361,6 +389,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
       std::fprintf(stderr, "vfbeam batch: %zu of %zu rows\n", done, total);
       last_tenth = tenth;
     }
+    return true;
   };
   const BatchResult r = solve_batch(settings, rows, o);
   if (axes) write_output("--map", ba.map, pattern_map_svg(r, *axes, settings.set));
@@ -439,6 +468,7 @@ int main(int argc, char** argv) {
   add_value(posture_cmd, "--trajectory-interval", posture.trajectory_interval, "S",
             "sampling interval of --trajectory [s], in [1e-5, 1]");
   add_value(posture_cmd, "-o,--output", posture.output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
+  add_params_option(posture_cmd, posture.params);
   posture.cmd = posture_cmd;
 
   ActivationArgs shape_activations;
@@ -479,9 +509,10 @@ int main(int argc, char** argv) {
   add_value(paper_cmd, "-o,--output", paper_dir, "DIR", "output folder");
   paper_coupled.add_to(paper_cmd);
 
-  std::string params_out = "-";
-  CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON)");
+  std::string params_out = "-", params_set = CoupledSettings{}.set;
+  CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");
   add_value(params_cmd, "-o,--output", params_out, "FILE", "write to FILE instead of stdout");
+  add_value(params_cmd, "--set", params_set, "NAME", "the posture parameter set to print: Alzamendi2020 | Titze2006 | Palaparthi2019");
 
   CLI::App* help_cmd = app.add_subcommand("help", "Print this help, or a command's: vfbeam help COMMAND");
   std::string help_topic;
@@ -531,7 +562,8 @@ int main(int argc, char** argv) {
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*params_cmd) {
       check_output_file("-o", params_out);
-      emit(params_out, to_json(ParameterFile{}).dump(2) + "\n");
+      const std::string text = to_json(BeamParameters{}, params_set).dump(2) + "\n";
+      emit(params_out, text);
       return 0;
     }
   } catch (const InvalidInput& e) {

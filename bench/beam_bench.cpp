@@ -27,7 +27,7 @@ struct Setup {
   SectionProperties section;
   HermiteBeam beam;
   Setup(const BeamLoad& load, int n) : section(compute_section(params, load)), beam(n, AnteriorCondition::full) {
-    beam.set_problem(params, section, load);
+    beam.set_problem_with_section(params, section, load);
   }
 };
 

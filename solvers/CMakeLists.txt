@@ -12,10 +12,15 @@ add_library(vfbeam_solvers
   src/coupled_model.cpp
   src/coupled_branch.cpp
   src/coupled_batch.cpp
+  src/beam_run.cpp
+  src/posture_run.cpp
+  src/parameter_file.cpp
+  src/result_table.cpp
+  src/shape_summary.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vfbeam_solvers
-  PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen Threads::Threads
+  PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE CHOLMOD::CHOLMOD Boost::headers $<BUILD_INTERFACE:vfbeam_project_options>)

@@ -6,12 +6,12 @@
 namespace vfbeam {
 
 InvalidInput::InvalidInput(std::string parameter, std::string value, std::string allowed)
-    : std::invalid_argument(parameter + ": value " + value + " is outside the allowed range " +
+    : Error(parameter + ": value " + value + " is outside the allowed range " +
                             allowed),
       parameter_(std::move(parameter)) {}
 
 InvalidInput::InvalidInput(std::string parameter, std::string message)
-    : std::invalid_argument(parameter + ": " + message), parameter_(std::move(parameter)) {}
+    : Error(parameter + ": " + message), parameter_(std::move(parameter)) {}
 
 std::string format_value(double v) {
   if (std::isnan(v)) return "nan";

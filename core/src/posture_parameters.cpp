@@ -90,4 +90,123 @@ PostureParameters posture_parameter_set(const std::string& name) {
   return p;
 }
 
+namespace {
+
+enum class Range { positive, non_negative, negative, cosine, finite };
+
+struct GlobalKey {
+  const char* name;
+  double PostureParameters::*field;
+  Range range;
+};
+constexpr GlobalKey kGlobalKeys[] = {
+    {"M_a_kg", &PostureParameters::M_a_kg, Range::positive},
+    {"I_a_kg_m2", &PostureParameters::I_a_kg_m2, Range::positive},
+    {"tau_ax_s", &PostureParameters::tau_ax_s, Range::positive},
+    {"tau_ay_s", &PostureParameters::tau_ay_s, Range::positive},
+    {"tau_ar0_s", &PostureParameters::tau_ar0_s, Range::positive},
+    {"x_caj_m", &PostureParameters::x_caj_m, Range::finite},
+    {"y_caj_m", &PostureParameters::y_caj_m, Range::finite},
+    {"x02_rest_m", &PostureParameters::x02_rest_m, Range::finite},
+    {"cos_phi", &PostureParameters::cos_phi, Range::cosine},
+    {"h_ta_m", &PostureParameters::h_ta_m, Range::positive},
+    {"w_ct_m", &PostureParameters::w_ct_m, Range::positive},
+    {"I_r_kg_m2", &PostureParameters::I_r_kg_m2, Range::positive},
+    {"M_t_kg", &PostureParameters::M_t_kg, Range::positive},
+    {"tau_r_s", &PostureParameters::tau_r_s, Range::positive},
+    {"tau_t_s", &PostureParameters::tau_t_s, Range::positive},
+    {"Lg0_m", &PostureParameters::Lg0_m, Range::positive},
+    {"xi_pgo_m", &PostureParameters::xi_pgo_m, Range::finite},
+    {"psi_pgo_m", &PostureParameters::psi_pgo_m, Range::finite},
+    {"T_pgo_m", &PostureParameters::T_pgo_m, Range::positive},
+    {"coef", &PostureParameters::coef, Range::finite},
+};
+
+struct TissueKey {
+  const char* name;
+  double TissueParameters::*field;
+  Range range;
+};
+constexpr TissueKey kTissueKeys[] = {
+    {"L0_m", &TissueParameters::L0_m, Range::positive},
+    {"area_m2", &TissueParameters::area_m2, Range::positive},
+    {"eps_m", &TissueParameters::eps_m, Range::non_negative},
+    {"b", &TissueParameters::b, Range::non_negative},
+    {"eps_dot_max", &TissueParameters::eps_dot_max, Range::positive},
+    {"tau_i_s", &TissueParameters::tau_i_s, Range::positive},
+    {"tau_p_s", &TissueParameters::tau_p_s, Range::positive},
+    {"tau_s_s", &TissueParameters::tau_s_s, Range::positive},
+    {"alpha", &TissueParameters::alpha, Range::cosine},
+    {"beta", &TissueParameters::beta, Range::cosine},
+    {"gamma_m", &TissueParameters::gamma_m, Range::finite},
+    {"sigma0_Pa", &TissueParameters::sigma0_Pa, Range::positive},
+    {"sigma2_Pa", &TissueParameters::sigma2_Pa, Range::positive},
+    {"eps1", &TissueParameters::eps1, Range::negative},
+    {"eps2", &TissueParameters::eps2, Range::finite},
+    {"B", &TissueParameters::B, Range::positive},
+    {"sigma_m_Pa", &TissueParameters::sigma_m_Pa, Range::non_negative},
+};
+
+void check_range(const std::string& key, double v, Range r) {
+  const std::string path = "posture." + key;
+  switch (r) {
+    case Range::positive: require_greater(path, v, 0.0); return;
+    case Range::non_negative: require_in_closed(path, v, 0.0, INFINITY); return;
+    case Range::negative:
+      if (!(std::isfinite(v) && v < 0.0)) throw InvalidInput(path, format_value(v), "(-inf, 0)");
+      return;
+    case Range::cosine: require_in_closed(path, v, -1.0, 1.0); return;
+    case Range::finite:
+      if (!std::isfinite(v)) throw InvalidInput(path, format_value(v), "(-inf, inf)");
+      return;
+  }
+}
+
+/// The field of key `key` in p, with its range; null for an unknown key.
+double* field_of(PostureParameters& p, const std::string& key, Range& range) {
+  for (const GlobalKey& g : kGlobalKeys)
+    if (key == g.name) {
+      range = g.range;
+      return &(p.*g.field);
+    }
+  const std::size_t dot = key.find('.');
+  if (dot == std::string::npos) return nullptr;
+  const std::string tissue = key.substr(0, dot), field = key.substr(dot + 1);
+  for (int m = 0; m < kTissues; ++m) {
+    if (tissue != tissue_name(static_cast<Tissue>(m))) continue;
+    for (const TissueKey& t : kTissueKeys)
+      if (field == t.name) {
+        range = t.range;
+        return &(p.tissue[m].*t.field);
+      }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> posture_parameter_values(const PostureParameters& p) {
+  std::vector<std::pair<std::string, double>> v;
+  for (const GlobalKey& g : kGlobalKeys) v.emplace_back(g.name, p.*g.field);
+  for (int m = 0; m < kTissues; ++m)
+    for (const TissueKey& t : kTissueKeys)
+      v.emplace_back(std::string(tissue_name(static_cast<Tissue>(m))) + "." + t.name, p.tissue[m].*t.field);
+  return v;
+}
+
+PostureParameters posture_parameters(const std::string& set, const PostureOverrides& overrides) {
+  PostureParameters p = posture_parameter_set(set);
+  for (const auto& [key, value] : overrides) {
+    Range range = Range::finite;
+    double* field = field_of(p, key, range);
+    if (!field)
+      throw InvalidInput("posture." + key, "unknown key (the keys are the global constants such as M_a_kg and "
+                                           "TISSUE.field such as TA.sigma_m_Pa; `vfbeam params` lists them all)");
+    check_range(key, value, range);
+    *field = value;
+  }
+  if (overrides.count("TA.L0_m") && !overrides.count("Lg0_m")) p.Lg0_m = p.tissue[static_cast<int>(Tissue::ta)].L0_m;
+  return p;
+}
+
 }  // namespace vfbeam

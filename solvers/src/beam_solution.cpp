@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
 namespace vfbeam {
 namespace {
@@ -16,7 +16,7 @@ struct Local {
 /// The Hermite interpolant on one element (HermiteBeam::deflection_cubic) with its first two
 /// derivatives in x: w' = dw/dξ / h, w'' = d²w/dξ² / h².
 struct ElementCubic {
-  detail::Cubic w;
+  Cubic w;
   double inv_h;
   ElementCubic(const HermiteBeam& beam, const Eigen::VectorXd& u, int e)
       : w(beam.deflection_cubic(beam.element_dofs(u, e))), inv_h(1.0 / beam.element_size_m()) {}
@@ -65,6 +65,25 @@ BeamPoint evaluate_in_frame(const HermiteBeam& beam, const Frame& f, const Secti
 }
 }  // namespace
 
+void NodalFields::resize(Eigen::Index n) {
+  for (Eigen::VectorXd* c : {&x_m, &w_m, &dw, &d2w_per_m, &Mc_N_m, &q_N_per_m, &x1_m, &x2_m}) c->resize(n);
+}
+
+BeamPoint NodalFields::at(Eigen::Index k) const {
+  return {x_m[k], w_m[k], dw[k], d2w_per_m[k], Mc_N_m[k], q_N_per_m[k], x1_m[k], x2_m[k]};
+}
+
+void NodalFields::set(Eigen::Index k, const BeamPoint& p) {
+  x_m[k] = p.x_m;
+  w_m[k] = p.w_m;
+  dw[k] = p.dw;
+  d2w_per_m[k] = p.d2w_per_m;
+  Mc_N_m[k] = p.Mc_N_m;
+  q_N_per_m[k] = p.q_N_per_m;
+  x1_m[k] = p.x1_m;
+  x2_m[k] = p.x2_m;
+}
+
 BeamPoint evaluate_at(const HermiteBeam& beam, const SectionProperties& s, const Eigen::VectorXd& u,
                       double x) {
   return evaluate_in_frame(beam, Frame(beam), s, u, x);
@@ -91,16 +110,16 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
     if (k > 0) { d2 += cubic[k - 1].at(1.0).d2w; ++cnt; }
     if (k < N) { d2 += cubic[k].at(0.0).d2w; ++cnt; }
     const Local l{beam.nodal_w(u, k), beam.nodal_slope(u, k), d2 / cnt};
-    sol.nodes[k] = make_point(beam, frame, s, x, l);
+    sol.nodes.set(k, make_point(beam, frame, s, x, l));
   }
-  sol.anterior_slope = sol.nodes.front().dw;
-  for (const BeamPoint& n : sol.nodes) sol.max_abs_slope = std::max(sol.max_abs_slope, std::abs(n.dw));
+  sol.anterior_slope = sol.nodes.dw[0];
+  sol.max_abs_slope = sol.nodes.dw.cwiseAbs().maxCoeff();
   if (sol.max_abs_slope > kSmallDeflectionSlopeBound)
     sol.warnings.push_back("the largest slope |w'| = " + format_value(sol.max_abs_slope) + " exceeds " +
                            format_value(kSmallDeflectionSlopeBound) +
                            ": the small-deflection assumption of the model (the paper's assumption 6) does not hold, "
                            "so the shape is outside the model's validity");
-  sol.posterior_gap_m = sol.nodes.back().x2_m;
+  sol.posterior_gap_m = sol.nodes.x2_m[N];
 
   // Pattern samples: nodes and element midpoints; curvature samples: element ends + midpoint.
   std::vector<double> ss, gg, d2;
@@ -134,16 +153,16 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   double area = 0.0;
   for (int e = 0; e < N; ++e) {
     const ElementCubic& we = cubic[e];
-    const detail::Cubic g = beam.overlap_cubic(we.w, e);  // w − x tan θ_G on the element
-    const detail::SignPieces pc = detail::sign_pieces(g);
+    const Cubic g = beam.overlap_cubic(we.w, e);  // w − x tan θ_G on the element
+    const SignPieces pc = sign_pieces(g);
     for (int k = 0; k + 1 < pc.count; ++k) {
       const double a = pc.t[k], b = pc.t[k + 1];
       if (b <= a || g(0.5 * (a + b)) >= 0.0) continue;
       double sum = 0.0;
       for (int q = 0; q < 4; ++q) {
-        const double xi = a + (b - a) * detail::Gauss4::x[q];
+        const double xi = a + (b - a) * Gauss4::x[q];
         const double dw = we.at(xi).dw;
-        sum += detail::Gauss4::w[q] * (-c * g(xi)) * std::max(0.0, c + dw * sn);
+        sum += Gauss4::w[q] * (-c * g(xi)) * std::max(0.0, c + dw * sn);
       }
       area += sum * (b - a) * h;
     }

@@ -247,7 +247,8 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     case SolverStatus::linear_solver_failed: res.message = "CHOLMOD factorisation failed"; break;
     case SolverStatus::non_finite: res.message = "non-finite iterate"; break;
     case SolverStatus::time_limit:
-    case SolverStatus::sliding_equilibrium: res.message = to_string(res.status); break;
+    case SolverStatus::sliding_equilibrium:
+    case SolverStatus::interrupted: res.message = to_string(res.status); break;
   }
   return res;
 }

@@ -19,7 +19,7 @@ namespace {
 
 BatchRow row_of(const Activations& a, CoupledSolution s) {
   // The nodal fields are most of a solution's memory; a study keeps the scalars.
-  s.shape.nodes = {};
+  s.shape.nodes.clear();
   s.shape.profile_s = {};
   s.shape.profile_gap_m = {};
   return {a, s.status, s.posture.status, s.posture.outputs, s.section, std::move(s.shape)};
@@ -36,6 +36,7 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
 
   BatchResult res;
   res.rows.resize(activations.size());
+  for (std::size_t i = 0; i < activations.size(); ++i) res.rows[i].activations = activations[i];
   const std::size_t total = activations.size();
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(total, 1)));
@@ -54,7 +55,10 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
         res.rows[i] = row_of(activations[i], model.solve(activations[i]));
         std::lock_guard<std::mutex> lock(progress_mutex);
         ++done;
-        if (options.progress) options.progress(done, total);
+        if (options.progress && !options.progress(done, total) && !res.interrupted) {
+          res.interrupted = true;
+          next = total;  // every worker stops at its next row
+        }
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(progress_mutex);

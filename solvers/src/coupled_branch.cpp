@@ -18,7 +18,7 @@ Activations ActivationPath::at(double l) const {
 CoupledProblem::CoupledProblem(const CoupledSettings& settings, ActivationPath path)
     : settings_(settings),
       path_(path),
-      posture_(posture_parameter_set(settings.set), settings.posture),
+      posture_(posture_parameters(settings.set, settings.posture_overrides), settings.posture),
       beam_(settings.elements, settings.anterior),
       D_(posture_residual_scale(posture_.params())) {
   Jbq_.resize(beam_.unknowns(), 5);
@@ -33,7 +33,9 @@ void CoupledProblem::set_beam(const BeamLoad& load, const SectionProperties* sec
   if (beam_set_ && load.strain == beam_load_.strain && load.theta_g_rad == beam_load_.theta_g_rad &&
       load.a_ta == beam_load_.a_ta)
     return;
-  beam_.set_problem(settings_.beam, section ? *section : compute_section(settings_.beam, load), load);
+  // Predicted states may lie just outside the activation range (λ slightly beyond 1), where
+  // the section is still defined: no range check here.
+  beam_.set_problem_with_section(settings_.beam, section ? *section : compute_section(settings_.beam, load), load);
   beam_load_ = load;
   beam_set_ = true;
 }
@@ -254,7 +256,7 @@ std::vector<std::string> branch_warnings(const SweepResult& r) {
 }
 
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
-                      const std::function<void(double)>& progress) {
+                      const std::function<bool(double)>& progress) {
   options.validate();
   settings.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -320,7 +322,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   // Each accepted point is post-processed once, in the callback (the label events have just
   // evaluated the same state, so the shape comes from the problem's cache).
   const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
-    if (progress) progress(p.lambda);
+    if (progress && !progress(p.lambda)) return false;
     BranchPoint bp;
     bp.lambda = p.lambda;
     bp.activations = options.path.at(p.lambda);

@@ -5,7 +5,7 @@
 namespace vfbeam {
 
 void CoupledSettings::validate() const {
-  posture_parameter_set(set);
+  posture_parameters(set, posture_overrides);
   beam.validate();
   require_in_closed("elements", elements, 1, kMaxBeamElements);
   pattern.validate();
@@ -21,7 +21,7 @@ std::vector<std::string> CoupledSolution::warnings() const {
 
 CoupledModel::CoupledModel(CoupledSettings settings)
     : settings_((settings.validate(), std::move(settings))),
-      posture_(posture_parameter_set(settings_.set), settings_.posture),
+      posture_(posture_parameters(settings_.set, settings_.posture_overrides), settings_.posture),
       beam_(settings_.elements, settings_.anterior),
       beam_solver_(settings_.beam_solver) {}
 
@@ -37,7 +37,7 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
   s.load = beam_load_from_posture(s.posture.outputs, a.ta);
   s.load.validate();
   s.section = compute_section(settings_.beam, s.load);
-  beam_.set_problem(settings_.beam, s.section, s.load);
+  beam_.set_problem_with_section(settings_.beam, s.section, s.load);
   s.beam = beam_solver_.solve(beam_, beam_guess ? *beam_guess : Eigen::VectorXd());
   s.shape = postprocess(beam_, s.section, s.beam.u, settings_.pattern);
   s.status = s.beam.status;

@@ -1,9 +1,9 @@
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace vfbeam::detail {
+namespace vfbeam {
 namespace {
 
 /// Critical points of the cubic inside (0, 1), ascending; returns how many (0–2).
@@ -84,4 +84,4 @@ double max_on_unit_interval(const Cubic& c) {
   return m;
 }
 
-}  // namespace vfbeam::detail
+}  // namespace vfbeam

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
 namespace vfbeam {
 namespace {
@@ -98,8 +98,15 @@ void HermiteBeam::build_pattern() {
       }
 }
 
-void HermiteBeam::set_problem(const BeamParameters& params, const SectionProperties& s,
-                              const BeamLoad& load) {
+void HermiteBeam::set_problem(const BeamParameters& params, const BeamLoad& load) {
+  params.validate();
+  load.validate();
+  set_problem_with_section(params, compute_section(params, load), load);
+}
+
+void HermiteBeam::set_problem_with_section(const BeamParameters& params, const SectionProperties& s,
+                                           const BeamLoad& load) {
+  section_ = s;
   L_ = s.length_m;
   h_ = L_ / n_el_;
   mu_ = s.mu_c_N_m2;
@@ -169,9 +176,9 @@ double HermiteBeam::nodal_slope(const Eigen::VectorXd& u, int node) const {
   return u[free_index(2 * node + 1)];
 }
 
-detail::Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
+Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
   const double h = h_;
-  detail::Cubic w;
+  Cubic w;
   w.c0 = ue[0];
   w.c1 = h * ue[1];
   w.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
@@ -179,8 +186,8 @@ detail::Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) con
   return w;
 }
 
-detail::Cubic HermiteBeam::overlap_cubic(const detail::Cubic& w, int e) const {
-  detail::Cubic g = w;
+Cubic HermiteBeam::overlap_cubic(const Cubic& w, int e) const {
+  Cubic g = w;
   g.c0 -= e * h_ * tan_theta_;
   g.c1 -= h_ * tan_theta_;
   return g;
@@ -189,12 +196,12 @@ detail::Cubic HermiteBeam::overlap_cubic(const detail::Cubic& w, int e) const {
 template <class Visit>
 void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
                                          Visit&& visit) const {
-  const detail::Cubic g = overlap_cubic(deflection_cubic(ue), e);
+  const Cubic g = overlap_cubic(deflection_cubic(ue), e);
   // Bernstein coefficients bound the cubic on [0, 1]: all ≤ 0 means no contact (cheap test).
   const double b0 = g.c0, b1 = g.c0 + g.c1 / 3.0, b3 = g.c0 + g.c1 + g.c2 + g.c3;
   const double b2 = b3 - (g.c1 + 2.0 * g.c2 + 3.0 * g.c3) / 3.0;
   if (b0 <= 0.0 && b1 <= 0.0 && b2 <= 0.0 && b3 <= 0.0) return;
-  const detail::SignPieces p = detail::sign_pieces(g);
+  const SignPieces p = sign_pieces(g);
   for (int k = 0; k + 1 < p.count; ++k) {
     const double a = p.t[k], b = p.t[k + 1];
     if (b <= a || g(0.5 * (a + b)) <= 0.0) continue;
@@ -228,17 +235,17 @@ double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, 
   double energy = 0.0;  // ∫ g₊² dx
   int last = -1;
   for (int e = 0; e < n_el_; ++e)
-    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+    for_each_contact_piece(element_dofs(u, e), e, [&](const Cubic& g, double a, double b) {
       if (in_contact && last != e) { ++*in_contact; last = e; }
       std::array<double, 4> fe{};
       double ke[4][4] = {};
       double s2 = 0.0;
       for (int q = 0; q < 4; ++q) {
-        const double xi = a + (b - a) * detail::Gauss4::x[q];
+        const double xi = a + (b - a) * Gauss4::x[q];
         const double gv = g(xi);
-        s2 += detail::Gauss4::w[q] * gv * gv;
+        s2 += Gauss4::w[q] * gv * gv;
         if (fc || jval) {
-          const double wq = detail::Gauss4::w[q] * (b - a) * h_ * K_col_;
+          const double wq = Gauss4::w[q] * (b - a) * h_ * K_col_;
           const auto N = shape(xi, h_);
           if (fc)
             for (int i = 0; i < 4; ++i) fe[i] += wq * gv * N[i];
@@ -325,11 +332,11 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   const double t = tan_theta_;
   for (int e = 0; e < n_el_; ++e) {
     const std::array<double, 4> ue = element_dofs(u, e);
-    for_each_contact_piece(ue, e, [&](const detail::Cubic& g, double pa, double pb) {
+    for_each_contact_piece(ue, e, [&](const Cubic& g, double pa, double pb) {
       std::array<double, 4> fh{}, ft{};
       for (int q = 0; q < 4; ++q) {
-        const double xi = pa + (pb - pa) * detail::Gauss4::x[q];
-        const double wq = detail::Gauss4::w[q] * (pb - pa) * K_col_;
+        const double xi = pa + (pb - pa) * Gauss4::x[q];
+        const double wq = Gauss4::w[q] * (pb - pa) * K_col_;
         const double gv = g(xi);
         const auto N = shape(xi, h);
         const double M1 = N[1] / h, M3 = N[3] / h;
@@ -355,13 +362,13 @@ ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {
   ContactMeasures m;
   for (int e = 0; e < n_el_; ++e) {
     bool any = false;
-    for_each_contact_piece(element_dofs(u, e), e, [&](const detail::Cubic& g, double a, double b) {
+    for_each_contact_piece(element_dofs(u, e), e, [&](const Cubic& g, double a, double b) {
       any = true;
       m.contact_length_m += (b - a) * h_;
       double s = 0.0;
-      for (int q = 0; q < 4; ++q) s += detail::Gauss4::w[q] * g(a + (b - a) * detail::Gauss4::x[q]);
+      for (int q = 0; q < 4; ++q) s += Gauss4::w[q] * g(a + (b - a) * Gauss4::x[q]);
       m.contact_force_N += K_col_ * s * (b - a) * h_;
-      m.max_overlap_m = std::max(m.max_overlap_m, detail::max_on_unit_interval(g));
+      m.max_overlap_m = std::max(m.max_overlap_m, max_on_unit_interval(g));
     });
     if (any) ++m.elements_in_contact;
   }

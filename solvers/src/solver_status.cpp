@@ -13,6 +13,7 @@ const char* to_string(SolverStatus s) {
     case SolverStatus::time_limit: return "time_limit";
     case SolverStatus::non_finite: return "non_finite";
     case SolverStatus::sliding_equilibrium: return "sliding_equilibrium";
+    case SolverStatus::interrupted: return "interrupted";
   }
   return "?";
 }

@@ -120,7 +120,7 @@ TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + 10
         // reported load: the residual is below the tolerance (converged) or the round-off
         // floor the solver reported (precision_limited).
         HermiteBeam check(cs.elements, cs.anterior);
-        check.set_problem(cs.beam, compute_section(cs.beam, c.load), c.load);
+        check.set_problem(cs.beam, c.load);
         Eigen::VectorXd r(check.unknowns());
         check.residual(c.beam.u, r);
         const double bound = c.beam.status == SolverStatus::converged
@@ -153,7 +153,7 @@ TEST_CASE("robustness: beam extremes converge or report, never NaN, never an unb
             const BeamLoad load{eps, th, ata};
             const SectionProperties s = compute_section(p, load);
             HermiteBeam beam(n, AnteriorCondition::full);
-            beam.set_problem(p, s, load);
+            beam.set_problem_with_section(p, s, load);
             BeamSolver solver;
             const auto t0 = std::chrono::steady_clock::now();
             const BeamSolverResult r = solver.solve(beam);
@@ -174,7 +174,7 @@ TEST_CASE("robustness: beam extremes converge or report, never NaN, never an unb
               // against a coarser mesh (its discretisation error is far below; it may itself be at
               // its floor, with its own promise).
               HermiteBeam coarse(500, AnteriorCondition::full);
-              coarse.set_problem(p, s, load);
+              coarse.set_problem_with_section(p, s, load);
               BeamSolver coarse_solver;
               const BeamSolverResult rc = coarse_solver.solve(coarse);
               REQUIRE(succeeded(rc.status));

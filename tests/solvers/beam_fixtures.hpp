@@ -26,7 +26,7 @@ inline SolvedBeam solve_beam(const BeamLoad& load, int elements,
   s.load = load;
   s.section = compute_section(params, load);
   s.beam = std::make_unique<HermiteBeam>(elements, anterior);
-  s.beam->set_problem(params, s.section, load);
+  s.beam->set_problem_with_section(params, s.section, load);
   BeamSolver solver(options);
   s.result = solver.solve(*s.beam);
   return s;

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "beam_fixtures.hpp"
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
 using namespace vfbeam;
 using vfbeam::test::solve_beam;
@@ -22,10 +22,10 @@ Errors l2_errors(const test::SolvedBeam& coarse, const test::SolvedBeam& fine) {
   double ew = 0, ed = 0;
   for (int e = 0; e < fb.elements(); ++e)
     for (int q = 0; q < 4; ++q) {
-      const double x = (e + detail::Gauss4::x[q]) * fb.element_size_m();
+      const double x = (e + Gauss4::x[q]) * fb.element_size_m();
       const BeamPoint a = evaluate_at(*coarse.beam, coarse.section, coarse.result.u, x);
       const BeamPoint b = evaluate_at(fb, fine.section, fine.result.u, x);
-      const double wq = detail::Gauss4::w[q] * fb.element_size_m();
+      const double wq = Gauss4::w[q] * fb.element_size_m();
       ew += wq * (a.w_m - b.w_m) * (a.w_m - b.w_m);
       ed += wq * (a.d2w_per_m - b.d2w_per_m) * (a.d2w_per_m - b.d2w_per_m);
     }
@@ -210,7 +210,7 @@ TEST_CASE("scaled residual norm: force rows times h, moment rows as they are", "
   for (int n_el : {1, 2, 5, 64}) {
     HermiteBeam beam(n_el, AnteriorCondition::full);
     const BeamParameters p;
-    beam.set_problem(p, compute_section(p, test::kBowedLoad), test::kBowedLoad);
+    beam.set_problem(p, test::kBowedLoad);
     const int n = beam.unknowns();
     Eigen::VectorXd r(n);
     for (int i = 0; i < n; ++i) r[i] = std::cos(0.7 * i + 0.3);

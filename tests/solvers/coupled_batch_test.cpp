@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <vector>
 
 #include "vfbeam/core/invalid_input.hpp"
@@ -27,6 +28,7 @@ TEST_CASE("a batch gives, row by row and in order, what independent point solves
     ++calls;
     increasing = increasing && done == last + 1 && total == rows.size();
     last = done;
+    return true;
   };
   const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
   CHECK(r.threads == o.threads);
@@ -64,7 +66,7 @@ TEST_CASE("a batch rejects bad input before solving anything", "[solvers][batch]
   rows[7].ct = 1.5;
   std::size_t calls = 0;
   BatchOptions o;
-  o.progress = [&](std::size_t, std::size_t) { ++calls; };
+  o.progress = [&](std::size_t, std::size_t) { ++calls; return true; };
   CHECK_THROWS_AS(solve_batch(CoupledSettings{}, rows, o), InvalidInput);
   CHECK(calls == 0);
   o.threads = -1;
@@ -74,4 +76,28 @@ TEST_CASE("a batch rejects bad input before solving anything", "[solvers][batch]
   const BatchResult r = solve_batch(CoupledSettings{}, {}, o);
   CHECK(r.rows.empty());
   CHECK(r.succeeded == 0);
+}
+
+TEST_CASE("a batch stops when its progress callback says so", "[solvers][batch]") {
+  const std::vector<Activations> rows = study();
+  REQUIRE(rows.size() > 6);
+  BatchOptions o;
+  o.threads = GENERATE(1, 2);
+  std::size_t calls = 0;
+  o.progress = [&](std::size_t done, std::size_t) {
+    ++calls;
+    return done < 3;
+  };
+  const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
+  CHECK(r.interrupted);
+  REQUIRE(r.rows.size() == rows.size());
+  // The rows being solved when the stop came finish (at most one per other worker); the
+  // others are not solved, keep their activations and say so.
+  const auto solved = std::count_if(r.rows.begin(), r.rows.end(),
+                                    [](const BatchRow& row) { return row.status != SolverStatus::interrupted; });
+  CHECK(solved >= 3);
+  CHECK(solved <= 3 + o.threads - 1);
+  CHECK(calls == static_cast<std::size_t>(solved));
+  for (std::size_t i = 0; i < rows.size(); ++i) CHECK(r.rows[i].activations.lca == rows[i].lca);
+  CHECK(r.succeeded <= static_cast<std::size_t>(solved));
 }

@@ -274,3 +274,20 @@ TEST_CASE("a requested lambda on the bound is one point, the end, seen once", "[
   for (std::size_t i = 1; i < r.events.size(); ++i)
     CHECK_FALSE((r.events[i].kind == r.events[i - 1].kind && r.events[i].lambda == r.events[i - 1].lambda));
 }
+
+TEST_CASE("a sweep stops when its progress callback says so, keeping the points so far", "[solvers][coupled]") {
+  SweepOptions o;
+  o.path = {Activations{}, Activations{0, 0, 0, 0, 1}};
+  std::vector<double> seen;
+  const SweepResult r = run_sweep(CoupledSettings{}, o, [&](double lambda) {
+    seen.push_back(lambda);
+    return lambda < 0.3;
+  });
+  CHECK(r.status == continuation::Status::stopped_by_callback);
+  REQUIRE(!seen.empty());
+  CHECK(seen.back() >= 0.3);
+  CHECK(seen.back() < 1.0);
+  // Every point the callback accepted is in the result, the one it refused is not.
+  REQUIRE(r.points.size() == seen.size() - 1);
+  for (std::size_t k = 0; k < r.points.size(); ++k) CHECK(r.points[k].lambda == seen[k]);
+}

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
-using vfbeam::detail::Cubic;
-using vfbeam::detail::sign_pieces;
+using vfbeam::Cubic;
+using vfbeam::sign_pieces;
 
 namespace {
 Cubic from_roots(double a, double b, double c, double k) {
@@ -34,5 +34,5 @@ TEST_CASE("sign pieces find every zero in (0, 1) to machine precision", "[solver
 
 TEST_CASE("max on the unit interval includes interior critical points", "[solvers]") {
   const Cubic c{0, 1, -1, 0};  // x − x², max 0.25 at 0.5
-  CHECK(vfbeam::detail::max_on_unit_interval(c) == Approx(0.25).epsilon(1e-15));
+  CHECK(vfbeam::max_on_unit_interval(c) == Approx(0.25).epsilon(1e-15));
 }

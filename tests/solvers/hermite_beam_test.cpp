@@ -165,14 +165,14 @@ TEST_CASE("residual sensitivity to L, mu_c, tan theta_G, M_c0 and M_r matches ce
         SectionProperties s = sb.section;
         BeamLoad l = load;
         perturb(s, l, h);
-        beam.set_problem(sb.params, s, l);
+        beam.set_problem_with_section(sb.params, s, l);
         beam.residual(u, rp);
         s = sb.section;
         l = load;
         perturb(s, l, -h);
-        beam.set_problem(sb.params, s, l);
+        beam.set_problem_with_section(sb.params, s, l);
         beam.residual(u, rm);
-        beam.set_problem(sb.params, sb.section, load);
+        beam.set_problem_with_section(sb.params, sb.section, load);
         return Eigen::VectorXd((rp - rm) / (2 * h));
       };
       const double t0 = std::tan(load.theta_g_rad);
@@ -202,7 +202,7 @@ TEST_CASE("residual sensitivity to L, mu_c, tan theta_G, M_c0 and M_r matches ce
 TEST_CASE("element stiffness is symmetric positive definite after the Dirichlet elimination",
           "[solvers]") {
   HermiteBeam beam(5, AnteriorCondition::simplified);
-  beam.set_problem(BeamParameters{}, compute_section(BeamParameters{}, test::kBowedLoad), test::kBowedLoad);
+  beam.set_problem(BeamParameters{}, test::kBowedLoad);
   const Eigen::MatrixXd K(beam.stiffness());
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(K);
   CHECK(es.eigenvalues().minCoeff() > 0);

@@ -12,7 +12,7 @@ TEST_CASE("CHOLMOD LDLt, the banded LDLt and a dense solve agree on the beam mat
   for (int n_el : {4, 50, 300}) {
     HermiteBeam beam(n_el, AnteriorCondition::full);
     const BeamParameters p;
-    beam.set_problem(p, compute_section(p, test::kTaLoad), test::kTaLoad);
+    beam.set_problem(p, test::kTaLoad);
     const Eigen::SparseMatrix<double>& K = beam.stiffness();
     const Eigen::VectorXd b = beam.load();
     SparseLdlt sparse;
@@ -42,7 +42,7 @@ TEST_CASE("SparseLdlt solves a sparse SPD matrix with fill-in, into a given vect
   {
     HermiteBeam beam(40, AnteriorCondition::full);
     const BeamParameters p;
-    beam.set_problem(p, compute_section(p, test::kTaLoad), test::kTaLoad);
+    beam.set_problem(p, test::kTaLoad);
     mats.push_back(beam.stiffness());
   }
   {

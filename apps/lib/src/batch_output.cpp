@@ -5,36 +5,15 @@
 #include <map>
 
 #include "vfbeam/cli/activation_path.hpp"
-#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/solvers/beam_run.hpp"
+#include "vfbeam/solvers/result_table.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam::cli {
 
-std::string batch_csv(const BatchResult& r) {
-  std::string csv = std::string("row,a_lca,a_ia,a_pca,a_ct,a_ta,") + kResultColumns + ",max_abs_slope,status,posture_status\n";
-  std::size_t n = 0;
-  for (const BatchRow& row : r.rows) {
-    csv += std::to_string(++n);
-    const Activations& a = row.activations;
-    for (double v : {a.lca, a.ia, a.pca, a.ct, a.ta}) {
-      csv += ',';
-      csv += format_double(v);
-    }
-    const bool usable = succeeded(row.status);
-    csv += ',';
-    append_result_columns(csv, row.posture, row.section, row.shape, usable);
-    csv += ',';
-    if (usable) csv += format_double(row.shape.max_abs_slope);
-    csv += ',';
-    csv += to_string(row.status);
-    csv += ',';
-    csv += to_string(row.posture_status);
-    csv += '\n';
-  }
-  return csv;
-}
+std::string batch_csv(const BatchResult& r) { return batch_table(r).to_csv(); }
 
 nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file) {
   nlohmann::json patterns = nlohmann::json::object(), statuses = nlohmann::json::object();

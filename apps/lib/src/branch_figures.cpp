@@ -30,11 +30,12 @@ std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
     std::snprintf(label, sizeof label, "%g", level);
     left.name = m.varying + " = " + label + " (" + to_string(p->shape.pattern) + ")";
     left.color = right.color = palette(k++);
-    for (const BeamPoint& n : p->shape.nodes) {
-      left.x.push_back(1e3 * n.x1_m);
-      left.y.push_back(1e3 * n.x2_m);
-      right.x.push_back(1e3 * n.x1_m);
-      right.y.push_back(-1e3 * n.x2_m);
+    const NodalFields& n = p->shape.nodes;
+    for (Eigen::Index i = 0; i < n.size(); ++i) {
+      left.x.push_back(1e3 * n.x1_m[i]);
+      left.y.push_back(1e3 * n.x2_m[i]);
+      right.x.push_back(1e3 * n.x1_m[i]);
+      right.y.push_back(-1e3 * n.x2_m[i]);
     }
     plot.series.push_back(std::move(left));
     plot.series.push_back(std::move(right));

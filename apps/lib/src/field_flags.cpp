@@ -14,7 +14,7 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
       {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"max_step", "--max-step"},
       {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
       {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold", "--closure-threshold"},
-      {"threads", "--threads"}};
+      {"threads", "--threads"}, {"params", "--params"}};
   const auto it = flags.find(field);
   return it == flags.end() ? field : it->second;
 }

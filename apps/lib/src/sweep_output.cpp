@@ -6,96 +6,19 @@
 #include <filesystem>
 #include <system_error>
 
-#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/solvers/beam_run.hpp"
+#include "vfbeam/solvers/result_table.hpp"
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/branch_figures.hpp"
-#include "vfbeam/cli/posture_run.hpp"
-#include "vfbeam/cli/warnings.hpp"
+#include "vfbeam/solvers/posture_run.hpp"
+#include "vfbeam/core/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 
 namespace vfbeam::cli {
 
-nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
-                          const std::vector<std::string>& extra_warnings) {
-  PostureRunInput pin;
-  pin.activations = a;
-  pin.set = settings.set;
-  pin.model = settings.posture;
-  const PostureRunOutput pout = posture_run_output(s.posture);
-  BeamRunInput bin;
-  bin.params = settings.beam;
-  bin.load = s.load;
-  bin.elements = settings.elements;
-  bin.anterior = settings.anterior;
-  bin.pattern = settings.pattern;
-  bin.solver = settings.beam_solver;
-  BeamRunOutput bout;
-  bout.section = s.section;
-  bout.result = s.beam;
-  bout.solution = s.shape;
-  nlohmann::json j;
-  j["posture"] = posture_summary_json(pin, pout);
-  j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
-  j["status"] = to_string(s.status);
-  j["warnings"] = joined(s.warnings(), extra_warnings);
-  return j;
-}
+std::string branch_csv(const SweepResult& r) { return branch_table(r).to_csv(); }
 
-const char* const kResultColumns =
-    "strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,xi02,mu_c,M_ta,M_muc,M_r";
-
-void append_result_columns(std::string& csv, const PostureOutputs& posture, const SectionProperties& section,
-                           const BeamSolution& shape, bool usable) {
-  if (!usable) {
-    csv += ",,,,,,,,,,,,";  // 13 empty fields
-    return;
-  }
-  for (double v : {posture.strain, posture.theta_g, shape.gap_area_m2, shape.contact.contact_length_m, shape.max_gap_m,
-                   shape.posterior_gap_m}) {
-    csv += format_double(v);
-    csv += ',';
-  }
-  csv += to_string(shape.pattern);
-  csv += ',';
-  csv += to_string(shape.curvature);
-  for (double v : {posture.xi02, section.mu_c_N_m2, section.M_ta_N_m, section.M_muc_N_m, section.M_r_N_m}) {
-    csv += ',';
-    csv += format_double(v);
-  }
-}
-
-std::string branch_csv(const SweepResult& r) {
-  std::string csv = std::string("lambda,a_lca,a_ia,a_pca,a_ct,a_ta,") + kResultColumns + ",kind\n";
-  for (const BranchPoint& p : r.points) {
-    const Activations& a = p.activations;
-    for (double v : {p.lambda, a.lca, a.ia, a.pca, a.ct, a.ta}) {
-      csv += format_double(v);
-      csv += ',';
-    }
-    append_result_columns(csv, p.posture, p.section, p.shape);
-    csv += ',';
-    csv += continuation::to_string(p.kind);
-    csv += '\n';
-  }
-  return csv;
-}
-
-std::string events_csv(const SweepResult& r) {
-  std::string csv = "kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail,lambda_before,in_jump\n";
-  for (const BranchEvent& e : r.events) {
-    csv += e.kind;
-    for (double v : {e.lambda, e.activations.lca, e.activations.ia, e.activations.pca, e.activations.ct, e.activations.ta}) {
-      csv += ',';
-      csv += format_double(v);
-    }
-    csv += ',';
-    csv += e.detail;
-    csv += ',';
-    csv += format_double(e.lambda_before);
-    csv += e.in_jump ? ",1\n" : ",0\n";
-  }
-  return csv;
-}
+std::string events_csv(const SweepResult& r) { return events_table(r).to_csv(); }
 
 namespace {
 

@@ -1,24 +1,32 @@
 #pragma once
 /// \file errors.hpp
-/// The error types besides InvalidInput (bad input, invalid_input.hpp): a computation that
-/// cannot produce its result (SolverFailure) and an output that cannot be written
-/// (OutputFailure). Front ends map each type to its own exit status.
+/// The library's error hierarchy. Every exception vfbeam throws on purpose derives from
+/// vfbeam::Error: bad input (InvalidInput, invalid_input.hpp, names the field), a computation
+/// that cannot produce its result (SolverFailure) and an output that cannot be written
+/// (OutputFailure). A solve that does not converge is not an exception but a status of its
+/// result. Front ends map each type to their own exit status or exception.
 #include <stdexcept>
 #include <string>
 
 namespace vfbeam {
 
+/// The base of every vfbeam error.
+class Error : public std::runtime_error {
+public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
 /// A solve that cannot give a result, where no status can carry the failure (e.g. the rest
 /// posture needed for another quantity does not converge, or the sparse analysis fails).
-class SolverFailure : public std::runtime_error {
+class SolverFailure : public Error {
 public:
-  explicit SolverFailure(const std::string& message) : std::runtime_error(message) {}
+  explicit SolverFailure(const std::string& message) : Error(message) {}
 };
 
 /// An output file or folder that cannot be written; the message names the path.
-class OutputFailure : public std::runtime_error {
+class OutputFailure : public Error {
 public:
-  explicit OutputFailure(const std::string& message) : std::runtime_error(message) {}
+  explicit OutputFailure(const std::string& message) : Error(message) {}
 };
 
 }  // namespace vfbeam

@@ -2,12 +2,13 @@
 /// \file invalid_input.hpp
 /// The one exception type for bad input: it names the parameter, the offending value and
 /// the allowed range, so every front end can print a message a user can act on.
-#include <stdexcept>
 #include <string>
+
+#include "vfbeam/core/errors.hpp"
 
 namespace vfbeam {
 
-class InvalidInput : public std::invalid_argument {
+class InvalidInput : public Error {
 public:
   /// \param parameter the field's name in the library (e.g. "a_lca", "elements", or a parameter
   ///                  file's key path "beam.L0_m"); front ends map it to their own names

@@ -4,7 +4,9 @@
 /// (spec posture-model.md §2–§3): seven tissues with the modified Kelvin law, the
 /// cricoarytenoid (CAJ) and cricothyroid (CTJ) joints, and the three parameter sets.
 #include <array>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vfbeam {
@@ -65,5 +67,21 @@ struct PostureParameters {
 const std::vector<std::string>& posture_set_names();
 /// The named set; throws InvalidInput("set", …) for an unknown name.
 PostureParameters posture_parameter_set(const std::string& name);
+
+/// Values that replace those of a named set, by key: a global constant by its field name
+/// ("M_a_kg", "x_caj_m", …) or a tissue's field as "TISSUE.field" with the tissue's name
+/// ("TA.sigma_m_Pa", "LCA.L0_m"; the names of tissue_name()). SI units, as the fields.
+using PostureOverrides = std::map<std::string, double>;
+
+/// Every key of PostureOverrides with its value in p, in a fixed order (globals, then the
+/// tissues in Tissue order).
+std::vector<std::pair<std::string, double>> posture_parameter_values(const PostureParameters& p);
+
+/// The named set with `overrides` applied (Lg0_m follows TA.L0_m unless it is given itself).
+/// Throws InvalidInput naming "posture.KEY" for an unknown key or a value outside its range:
+/// lengths, areas, masses, inertias, time constants, rates, σ0, σ2, B and the PGO thickness
+/// must be > 0 (σ_m, ε_m, b ≥ 0), ε1 < 0, the direction cosines and cos_phi in [-1, 1], and
+/// every value finite.
+PostureParameters posture_parameters(const std::string& set, const PostureOverrides& overrides);
 
 }  // namespace vfbeam

@@ -26,8 +26,23 @@ struct BeamPoint {
   double x2_m = 0;     ///< half-gap (perpendicular to the medial plane; < 0 is overlap) [m]
 };
 
+/// The fields of BeamPoint at every mesh node, anterior to posterior, as columns (entry k is
+/// node k): what a table, a plot or a binding reads without copying field by field.
+struct NodalFields {
+  Eigen::VectorXd x_m, w_m, dw, d2w_per_m, Mc_N_m, q_N_per_m, x1_m, x2_m;  ///< units as in BeamPoint
+
+  Eigen::Index size() const { return x_m.size(); }
+  bool empty() const { return x_m.size() == 0; }
+  /// n nodes, values unset.
+  void resize(Eigen::Index n);
+  /// Drops every column (size 0).
+  void clear() { resize(0); }
+  BeamPoint at(Eigen::Index k) const;
+  void set(Eigen::Index k, const BeamPoint& p);
+};
+
 struct BeamSolution {
-  std::vector<BeamPoint> nodes;         ///< one per mesh node, anterior to posterior
+  NodalFields nodes;                    ///< one entry per mesh node, anterior to posterior
   ContactMeasures contact;
   double gap_area_m2 = 0;               ///< glottal gap area between both folds, projected on the
                                         ///< medial plane [m²] (≥ 0)

@@ -17,16 +17,17 @@ namespace vfbeam {
 struct BatchOptions {
   int threads = 0;  ///< worker threads; 0: one per hardware thread
   /// Called with (rows done, rows in all) after each row, from the worker that finished it,
-  /// one call at a time.
-  std::function<void(std::size_t done, std::size_t total)> progress;
+  /// one call at a time. Returning false stops the batch: the rows being solved finish, the
+  /// rows not started keep the status interrupted, and BatchResult::interrupted is set.
+  std::function<bool(std::size_t done, std::size_t total)> progress;
   void validate() const;  ///< throws InvalidInput naming the field
 };
 
 /// The outcome of one point solve, as a study tabulates it.
 struct BatchRow {
   Activations activations;
-  SolverStatus status = SolverStatus::max_iterations;  ///< of the coupled solve (the beam's, or the posture's when it failed)
-  SolverStatus posture_status = SolverStatus::max_iterations;
+  SolverStatus status = SolverStatus::interrupted;  ///< of the coupled solve (the beam's, or the posture's when it failed)
+  SolverStatus posture_status = SolverStatus::interrupted;
   PostureOutputs posture;        ///< ε̄, θ_G [rad], ξ02 [m], …
   SectionProperties section;     ///< μ_c [N·m²], the induced moments [N·m], …
   BeamSolution shape;            ///< labels, gaps, contact measures; without its nodal fields
@@ -38,6 +39,7 @@ struct BatchResult {
   std::size_t succeeded = 0;     ///< rows whose status is a usable solution (succeeded())
   int threads = 1;               ///< threads used
   double seconds = 0;            ///< wall-clock time [s]
+  bool interrupted = false;      ///< the progress callback stopped the batch
 };
 
 /// Solves every activation vector (each is validated; an invalid one throws InvalidInput

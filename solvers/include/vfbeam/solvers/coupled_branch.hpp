@@ -145,8 +145,9 @@ struct SweepResult {
 /// kSmallDeflectionSlopeBound, bordered solves that took the slower sparse-LU path.
 std::vector<std::string> branch_warnings(const SweepResult& r);
 
-/// Trace the branch from λ = 0 to λ = 1. `progress` sees λ of every accepted point.
+/// Trace the branch from λ = 0 to λ = 1. `progress` sees λ of every accepted point; returning
+/// false stops the sweep there (status stopped_by_callback, the points so far kept).
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
-                      const std::function<void(double)>& progress = {});
+                      const std::function<bool(double)>& progress = {});
 
 }  // namespace vfbeam

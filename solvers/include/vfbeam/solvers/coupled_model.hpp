@@ -18,6 +18,7 @@ namespace vfbeam {
 
 struct CoupledSettings {
   std::string set = "Alzamendi2020";   ///< posture parameter set
+  PostureOverrides posture_overrides;  ///< values replacing the set's (posture_parameters())
   PostureModelOptions posture;
   BeamParameters beam;                 ///< θ0 of the beam lives here (default 0.2540 rad)
   int elements = 100;

@@ -17,7 +17,7 @@
 
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/section.hpp"
-#include "vfbeam/solvers/detail/cubic.hpp"
+#include "vfbeam/solvers/cubic.hpp"
 
 namespace vfbeam {
 
@@ -58,10 +58,19 @@ public:
   /// \param elements number of elements N in [1, kMaxBeamElements]
   HermiteBeam(int elements, AnteriorCondition anterior);
 
-  /// Set the physical data (mesh size h = L/N, μ_c, loads, θ_G). The sparsity pattern is
-  /// unchanged, so a symbolic factorisation stays valid.
-  void set_problem(const BeamParameters& params, const SectionProperties& section,
-                   const BeamLoad& load);
+  /// Set the physical data for parameters and load: the section (compute_section, eq.
+  /// McSimplified's μ_c and M_c,0, the length L = L0 (1 + ε̄), the induced moments), the mesh
+  /// size h = L/N, the loads and θ_G. The sparsity pattern is unchanged, so a symbolic
+  /// factorisation stays valid. Throws InvalidInput for bad parameters or load.
+  void set_problem(const BeamParameters& params, const BeamLoad& load);
+  /// The same with the section's scalars given instead of computed from (params, load): for
+  /// sensitivity studies that perturb L, μ_c, M_c,0 or M̃_r alone, and for callers that
+  /// already hold compute_section(params, load). Nothing checks that `section` belongs to
+  /// (params, load).
+  void set_problem_with_section(const BeamParameters& params, const SectionProperties& section,
+                                const BeamLoad& load);
+  /// The section of the last set_problem call.
+  const SectionProperties& section() const { return section_; }
 
   int elements() const { return n_el_; }
   int unknowns() const { return 2 * n_el_; }
@@ -102,9 +111,9 @@ public:
   std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;
   /// The Hermite interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
   /// [w_a, w'_a, w_b, w'_b] (w' = dw/dξ / h).
-  detail::Cubic deflection_cubic(const std::array<double, 4>& ue) const;
+  Cubic deflection_cubic(const std::array<double, 4>& ue) const;
   /// The overlap w_h − x tan θ_G on element e (x = (e + ξ) h), from w_h there.
-  detail::Cubic overlap_cubic(const detail::Cubic& w, int e) const;
+  Cubic overlap_cubic(const Cubic& w, int e) const;
   /// Free index of global dof g = 2k + j (−1 when eliminated). The free unknowns are
   /// u = (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N): w_0 = w_N = 0 are eliminated.
   int free_index(int global) const;
@@ -118,6 +127,7 @@ public:
 private:
   int n_el_;
   AnteriorCondition anterior_;
+  SectionProperties section_;
   double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0;
   mutable Eigen::SparseMatrix<double> K_;
   mutable bool k_stale_ = true;

@@ -21,6 +21,8 @@ enum class SolverStatus {
   sliding_equilibrium,   ///< posture only: the dynamics settle on the collision switch
                          ///< (ξ02 ≈ 0), where the joint balance jumps, so its residual is
                          ///< small but not zero (a usable steady state, reported as such)
+  interrupted,           ///< not solved: the caller stopped the run (a progress callback
+                         ///< returned false) before this solve started
 };
 
 const char* to_string(SolverStatus s);

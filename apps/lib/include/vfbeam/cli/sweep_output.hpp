@@ -11,23 +11,9 @@
 
 namespace vfbeam::cli {
 
-/// {"status": …, "warnings": […], "posture": {…keys of `vfbeam posture`…}, "beam": {…keys of
-/// `vfbeam beam`…}}; the top-level warnings are the solution's (posture, then beam), then
-/// `extra_warnings` (the front end's).
-nlohmann::json shape_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
-                          const std::vector<std::string>& extra_warnings = {});
-
-/// branch.csv: one row per continuation point.
+/// branch.csv: one row per continuation point (branch_table).
 std::string branch_csv(const SweepResult& r);
-
-/// The result columns that branch.csv and the batch CSV share, in this order:
-/// strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,xi02,mu_c,M_ta,M_muc,M_r
-extern const char* const kResultColumns;
-/// Appends those 13 fields, comma-separated, without a leading or trailing comma (all empty
-/// when `usable` is false).
-void append_result_columns(std::string& csv, const PostureOutputs& posture, const SectionProperties& section,
-                           const BeamSolution& shape, bool usable = true);
-/// events.csv: kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail,lambda_before,in_jump.
+/// events.csv: one row per event (events_table).
 std::string events_csv(const SweepResult& r);
 /// The profile file name for a requested λ among the requested values `at`:
 /// profile_lambda_0.200000.csv, λ with 6 decimals or as many more as tell the distinct values

@@ -4,7 +4,7 @@
 /// its sign pieces.
 #include <array>
 
-namespace vfbeam::detail {
+namespace vfbeam {
 
 /// c0 + c1 ξ + c2 ξ² + c3 ξ³.
 struct Cubic {
@@ -33,4 +33,4 @@ struct Gauss4 {
                                            0.3260725774312731, 0.1739274225687269};
 };
 
-}  // namespace vfbeam::detail
+}  // namespace vfbeam

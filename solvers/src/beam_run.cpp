@@ -1,10 +1,10 @@
-#include "vfbeam/cli/beam_run.hpp"
+#include "vfbeam/solvers/beam_run.hpp"
 
-#include <cstdio>
+#include "vfbeam/solvers/result_table.hpp"
 
-#include "vfbeam/cli/warnings.hpp"
+#include "vfbeam/core/warnings.hpp"
 
-namespace vfbeam::cli {
+namespace vfbeam {
 
 BeamRunOutput run_beam(const BeamRunInput& in) {
   in.params.validate();
@@ -12,19 +12,13 @@ BeamRunOutput run_beam(const BeamRunInput& in) {
   in.pattern.validate();
   in.solver.validate();
   BeamRunOutput out;
-  out.section = compute_section(in.params, in.load);
   HermiteBeam beam(in.elements, in.anterior);
-  beam.set_problem(in.params, out.section, in.load);
+  beam.set_problem(in.params, in.load);
+  out.section = beam.section();
   BeamSolver solver(in.solver);
   out.result = solver.solve(beam);
   out.solution = postprocess(beam, out.section, out.result.u, in.pattern);
   return out;
-}
-
-std::string format_double(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
@@ -73,7 +67,9 @@ std::string beam_profile_csv(const BeamRunOutput& out) { return beam_profile_csv
 
 std::string beam_profile_csv(const BeamSolution& solution) {
   std::string csv = "x,w,dw,d2w,Mc,q,x1,x2\n";
-  for (const BeamPoint& p : solution.nodes) {
+  const NodalFields& n = solution.nodes;
+  for (Eigen::Index k = 0; k < n.size(); ++k) {
+    const BeamPoint p = n.at(k);
     for (double v : {p.x_m, p.w_m, p.dw, p.d2w_per_m, p.Mc_N_m, p.q_N_per_m, p.x1_m}) {
       csv += format_double(v);
       csv += ',';
@@ -84,4 +80,4 @@ std::string beam_profile_csv(const BeamSolution& solution) {
   return csv;
 }
 
-}  // namespace vfbeam::cli
+}  // namespace vfbeam

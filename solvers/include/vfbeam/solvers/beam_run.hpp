@@ -12,7 +12,7 @@
 #include "vfbeam/solvers/beam_solution.hpp"
 #include "vfbeam/solvers/beam_solver.hpp"
 
-namespace vfbeam::cli {
+namespace vfbeam {
 
 struct BeamRunInput {
   BeamParameters params;
@@ -40,7 +40,4 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
 std::string beam_profile_csv(const BeamRunOutput& out);
 std::string beam_profile_csv(const BeamSolution& solution);
 
-/// Doubles as text with round-trip precision.
-std::string format_double(double v);
-
-}  // namespace vfbeam::cli
+}  // namespace vfbeam

@@ -1,13 +1,16 @@
-#include "vfbeam/cli/parameter_file.hpp"
+#include "vfbeam/solvers/parameter_file.hpp"
 
+#include <filesystem>
+#include <map>
+#include <fstream>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
-#include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
-namespace vfbeam::cli {
+namespace vfbeam {
 namespace {
 
 using nlohmann::json;
@@ -23,7 +26,7 @@ void reject_unknown(const json& obj, const std::string& path, const std::set<std
 }
 
 const json& require_object(const json& j, const std::string& path) {
-  if (!j.is_object()) throw InvalidInput(path.empty() ? "--params" : path, "must be a JSON object");
+  if (!j.is_object()) throw InvalidInput(path.empty() ? "params" : path, "must be a JSON object");
   return j;
 }
 
@@ -108,8 +111,7 @@ void require_physical_ranges(const BeamParameters& b) {
 
 }  // namespace
 
-json to_json(const ParameterFile& f) {
-  const BeamParameters& b = f.beam;
+json to_json(const BeamParameters& b, const std::string& posture_set) {
   json layers = json::object();
   for (Layer l : kLayers) {
     const LayerParameters& p = b.layer(l);
@@ -118,25 +120,91 @@ json to_json(const ParameterFile& f) {
                              {"n", p.law.n},
                              {"sigma_a_max_Pa", p.law.sigma_a_max_Pa}};
   }
+  json posture = json::object();
+  posture["set"] = posture_set;
+  for (const auto& [key, value] : posture_parameter_values(posture_parameter_set(posture_set))) {
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) posture[key] = value;
+    else posture[key.substr(0, dot)][key.substr(dot + 1)] = value;
+  }
   return json{{"beam",
                {{"L0_m", b.L0_m},
                 {"b_m", b.b_m},
                 {"theta0_rad", b.theta0_rad},
                 {"K_col_N_per_m2", b.K_col_N_per_m2},
                 {"K_r_N_m_per_rad", b.K_r_N_m_per_rad},
-                {"layers", layers}}}};
+                {"layers", layers}}},
+              {"posture", posture}};
 }
+
+namespace {
+
+void read_posture(const json& obj, ParameterFile& f) {
+  require_object(obj, "posture");
+  std::set<std::string> globals, tissues;
+  std::map<std::string, std::set<std::string>> fields;
+  for (const auto& [key, value] : posture_parameter_values(posture_parameter_set("Alzamendi2020"))) {
+    (void)value;
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) {
+      globals.insert(key);
+    } else {
+      tissues.insert(key.substr(0, dot));
+      fields[key.substr(0, dot)].insert(key.substr(dot + 1));
+    }
+  }
+  std::set<std::string> known = globals;
+  known.insert(tissues.begin(), tissues.end());
+  known.insert("set");
+  reject_unknown(obj, "posture.", known);
+  if (auto it = obj.find("set"); it != obj.end()) {
+    if (!it->is_string()) throw InvalidInput("posture.set", "must be the name of a parameter set, got " + it->dump());
+    f.posture_set = it->get<std::string>();
+    try {
+      posture_parameter_set(f.posture_set);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("posture.set", std::string(e.what()).substr(e.parameter().size() + 2));
+    }
+  }
+  for (const std::string& g : globals) {
+    double v = 0;
+    if (obj.contains(g)) {
+      read_number(obj, "posture.", g.c_str(), v);
+      f.posture[g] = v;
+    }
+  }
+  for (const std::string& t : tissues) {
+    auto ti = obj.find(t);
+    if (ti == obj.end()) continue;
+    const std::string tp = "posture." + t + ".";
+    require_object(*ti, "posture." + t);
+    reject_unknown(*ti, tp, fields[t]);
+    for (const std::string& field : fields[t]) {
+      double v = 0;
+      if (ti->contains(field)) {
+        read_number(*ti, tp, field.c_str(), v);
+        f.posture[t + "." + field] = v;
+      }
+    }
+  }
+}
+
+}  // namespace
 
 ParameterFile parse_parameter_file(const std::string& text) {
   json root;
   try {
     root = parse_without_duplicate_keys(text);
   } catch (const json::exception& e) {  // parse errors, number overflow, …
-    throw InvalidInput("--params", std::string("malformed JSON: ") + e.what());
+    throw InvalidInput("params", std::string("malformed JSON: ") + e.what());
   }
+  return parameter_file_from_json(root);
+}
+
+ParameterFile parameter_file_from_json(const json& root) {
   ParameterFile f;
   require_object(root, "");
-  reject_unknown(root, "", {"beam"});
+  reject_unknown(root, "", {"beam", "posture"});
   if (auto it = root.find("beam"); it != root.end()) {
     const std::string p = "beam.";
     const json& b = require_object(*it, "beam");
@@ -163,17 +231,36 @@ ParameterFile parse_parameter_file(const std::string& text) {
       }
     }
   }
+  if (auto it = root.find("posture"); it != root.end()) read_posture(*it, f);
   require_physical_ranges(f.beam);
   try {
     f.beam.validate();
   } catch (const InvalidInput& e) {
     throw InvalidInput("beam." + e.parameter(), std::string(e.what()).substr(e.parameter().size() + 2));
   }
+  posture_parameters(f.posture_set.empty() ? "Alzamendi2020" : f.posture_set, f.posture);
   return f;
 }
 
 ParameterFile load_parameter_file(const std::string& path) {
-  return parse_parameter_file(read_input_file("--params", path));
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InvalidInput("params", "cannot read file '" + path + "': it is a folder");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput("params", "cannot read file '" + path + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InvalidInput("params", "error reading file '" + path + "'");
+  return parse_parameter_file(ss.str());
 }
 
-}  // namespace vfbeam::cli
+std::string posture_set_with_file(const ParameterFile& file, const std::string& set, bool set_given) {
+  if (file.posture_set.empty()) return set;
+  if (!set_given) return file.posture_set;
+  if (file.posture_set != set)
+    throw InvalidInput("set", "'" + set + "' differs from the parameter file's posture set '" + file.posture_set +
+                                  "' (posture.set); give one of them, or the same in both");
+  return set;
+}
+
+}  // namespace vfbeam

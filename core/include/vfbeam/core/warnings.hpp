@@ -1,11 +1,11 @@
 #pragma once
 /// \file warnings.hpp
-/// The warnings a command reports: the result's own, then the front end's (options without
-/// effect), in one list for the JSON summary and stderr.
+/// The warnings a result reports, a list of sentences: the result's own, then a caller's (a front
+/// end's options without effect), in one list for the JSON summary and stderr.
 #include <string>
 #include <vector>
 
-namespace vfbeam::cli {
+namespace vfbeam {
 
 /// `own` followed by `extra`.
 inline std::vector<std::string> joined(std::vector<std::string> own, const std::vector<std::string>& extra) {
@@ -13,4 +13,4 @@ inline std::vector<std::string> joined(std::vector<std::string> own, const std::
   return own;
 }
 
-}  // namespace vfbeam::cli
+}  // namespace vfbeam

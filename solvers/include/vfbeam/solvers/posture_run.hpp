@@ -10,19 +10,25 @@
 #include "vfbeam/solvers/posture_relaxation.hpp"
 #include "vfbeam/solvers/posture_static_solver.hpp"
 
-namespace vfbeam::cli {
+namespace vfbeam {
+
+/// How a posture is solved.
 
 enum class PostureMethod { static_solve, dynamic, fixed_step };
 
 struct PostureRunInput {
   Activations activations;
-  std::string set = "Alzamendi2020";
+  std::string set = "Alzamendi2020";   ///< posture parameter set
+  PostureOverrides overrides;          ///< values replacing the set's (posture_parameters())
   PostureMethod method = PostureMethod::static_solve;
   PostureModelOptions model;
   PostureStaticOptions static_options;
   PostureRelaxationOptions relaxation;
-  double fs_hz = 8820.0;         ///< fixed-step: sampling rate [Hz]
-  double duration_s = 2.0;       ///< fixed-step: simulated time [s]
+  double fs_hz = 8820.0;         ///< fixed-step: sampling rate [Hz], in [2000, 1e6]
+  double duration_s = 2.0;       ///< fixed-step: simulated time [s], in [0, 100]
+  /// Throws InvalidInput naming the field (activations a_lca…, set, posture.KEY, fs_hz,
+  /// duration_s, the solver options' fields).
+  void validate() const;
 };
 
 struct PostureRunOutput {
@@ -45,7 +51,8 @@ PostureRunOutput posture_run_output(const PostureStaticResult& r);
 PostureRunOutput run_posture(const PostureRunInput& in);
 
 /// The rest half-angle θ_G of a parameter set (all activations 0), static solve [rad].
-double posture_rest_theta_g(const std::string& set);
+/// Throws SolverFailure when the rest posture does not converge.
+double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides = {});
 
 /// The JSON summary; `warnings` lists out.warnings, then `extra_warnings` (the front end's).
 nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
@@ -56,4 +63,4 @@ std::string posture_outputs_csv_row(const PostureOutputs& o);
 
 const char* to_string(PostureMethod m);
 
-}  // namespace vfbeam::cli
+}  // namespace vfbeam

@@ -1,11 +1,12 @@
-#include "vfbeam/cli/posture_run.hpp"
+#include "vfbeam/solvers/posture_run.hpp"
 
-#include "vfbeam/cli/beam_run.hpp"
-#include "vfbeam/cli/warnings.hpp"
+#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/core/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
+#include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"
 
-namespace vfbeam::cli {
+namespace vfbeam {
 
 const char* to_string(PostureMethod m) {
   switch (m) {
@@ -28,9 +29,18 @@ PostureRunOutput posture_run_output(const PostureStaticResult& r) {
   return out;
 }
 
+void PostureRunInput::validate() const {
+  activations.validate();
+  posture_parameters(set, overrides);
+  static_options.validate();
+  relaxation.validate();
+  require_in_closed("fs_hz", fs_hz, 2000.0, 1e6);
+  require_in_closed("duration_s", duration_s, 0.0, 100.0);
+}
+
 PostureRunOutput run_posture(const PostureRunInput& in) {
-  in.activations.validate();
-  const PostureModel model(posture_parameter_set(in.set), in.model);
+  in.validate();
+  const PostureModel model(posture_parameters(in.set, in.overrides), in.model);
   PostureRunOutput out;
   if (in.method == PostureMethod::static_solve) {
     out = posture_run_output(solve_posture_equilibrium(model, in.activations, in.static_options));
@@ -51,9 +61,10 @@ PostureRunOutput run_posture(const PostureRunInput& in) {
   return out;
 }
 
-double posture_rest_theta_g(const std::string& set) {
+double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides) {
   PostureRunInput in;
   in.set = set;
+  in.overrides = overrides;
   const PostureRunOutput out = run_posture(in);
   if (!succeeded(out.status))
     throw SolverFailure(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
@@ -75,6 +86,8 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
   j["status"] = to_string(out.status);
   j["message"] = out.message;
   j["set"] = in.set;
+  j["overrides"] = nlohmann::json::object();
+  for (const auto& [key, value] : in.overrides) j["overrides"][key] = value;
   j["method"] = to_string(in.method);
   j["collision"] = in.model.collision ? "on" : "off";
   j["collision_search"] = in.model.search == CollisionSearch::original ? "original" : "closed-form";
@@ -108,4 +121,4 @@ std::string posture_outputs_csv_row(const PostureOutputs& o) {
   return row;
 }
 
-}  // namespace vfbeam::cli
+}  // namespace vfbeam

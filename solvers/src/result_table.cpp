@@ -1,0 +1,191 @@
+#include "vfbeam/solvers/result_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace vfbeam {
+
+std::string format_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::size_t TableColumn::size() const {
+  switch (kind) {
+    case Kind::number: return numbers.size();
+    case Kind::integer: return integers.size();
+    case Kind::text: return text.size();
+  }
+  return 0;
+}
+
+const TableColumn& ResultTable::column(const std::string& name) const {
+  for (const TableColumn& c : columns)
+    if (c.name == name) return c;
+  throw std::out_of_range("ResultTable: no column " + name);
+}
+
+std::string ResultTable::to_csv() const {
+  std::string csv;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) csv += ',';
+    csv += columns[c].name;
+  }
+  csv += '\n';
+  const std::size_t n = rows();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (c) csv += ',';
+      const TableColumn& col = columns[c];
+      switch (col.kind) {
+        case TableColumn::Kind::number:
+          if (!std::isnan(col.numbers[i])) csv += format_double(col.numbers[i]);
+          break;
+        case TableColumn::Kind::integer: csv += std::to_string(col.integers[i]); break;
+        case TableColumn::Kind::text: csv += col.text[i]; break;
+      }
+    }
+    csv += '\n';
+  }
+  return csv;
+}
+
+const char* const kResultColumns =
+    "strain,theta_g,gap_area,contact_length,max_gap,posterior_gap,pattern,curvature,xi02,mu_c,M_ta,M_muc,M_r";
+
+namespace {
+
+/// Builds a table row by row; columns are created on first use, in order.
+class TableBuilder {
+public:
+  void number(const char* name, double v) { col(name, TableColumn::Kind::number).numbers.push_back(v); }
+  void integer(const char* name, std::int64_t v) { col(name, TableColumn::Kind::integer).integers.push_back(v); }
+  void text(const char* name, std::string v) { col(name, TableColumn::Kind::text).text.push_back(std::move(v)); }
+  void end_row() { next_ = 0; }
+  /// The header of an empty table.
+  void declare(const char* name, TableColumn::Kind kind) {
+    col(name, kind);
+  }
+  ResultTable take() { return std::move(t_); }
+
+private:
+  ResultTable t_;
+  std::size_t next_ = 0;
+  TableColumn& col(const char* name, TableColumn::Kind kind) {
+    if (next_ == t_.columns.size()) {
+      TableColumn c;
+      c.name = name;
+      c.kind = kind;
+      t_.columns.push_back(std::move(c));
+    }
+    return t_.columns[next_++];
+  }
+};
+
+void activation_columns(TableBuilder& b, const Activations& a) {
+  b.number("a_lca", a.lca);
+  b.number("a_ia", a.ia);
+  b.number("a_pca", a.pca);
+  b.number("a_ct", a.ct);
+  b.number("a_ta", a.ta);
+}
+
+void result_columns(TableBuilder& b, const PostureOutputs& posture, const SectionProperties& section,
+                    const BeamSolution& shape, bool usable) {
+  const double n = usable ? 1.0 : NAN;  // NaN propagates: an empty field
+  b.number("strain", n * posture.strain);
+  b.number("theta_g", n * posture.theta_g);
+  b.number("gap_area", n * shape.gap_area_m2);
+  b.number("contact_length", n * shape.contact.contact_length_m);
+  b.number("max_gap", n * shape.max_gap_m);
+  b.number("posterior_gap", n * shape.posterior_gap_m);
+  b.text("pattern", usable ? to_string(shape.pattern) : "");
+  b.text("curvature", usable ? to_string(shape.curvature) : "");
+  b.number("xi02", n * posture.xi02);
+  b.number("mu_c", n * section.mu_c_N_m2);
+  b.number("M_ta", n * section.M_ta_N_m);
+  b.number("M_muc", n * section.M_muc_N_m);
+  b.number("M_r", n * section.M_r_N_m);
+}
+
+void declare_result_columns(TableBuilder& b) {
+  for (const char* c : {"strain", "theta_g", "gap_area", "contact_length", "max_gap", "posterior_gap"})
+    b.declare(c, TableColumn::Kind::number);
+  b.declare("pattern", TableColumn::Kind::text);
+  b.declare("curvature", TableColumn::Kind::text);
+  for (const char* c : {"xi02", "mu_c", "M_ta", "M_muc", "M_r"}) b.declare(c, TableColumn::Kind::number);
+}
+
+void declare_activation_columns(TableBuilder& b) {
+  for (const char* c : {"a_lca", "a_ia", "a_pca", "a_ct", "a_ta"}) b.declare(c, TableColumn::Kind::number);
+}
+
+}  // namespace
+
+ResultTable branch_table(const SweepResult& r) {
+  TableBuilder b;
+  if (r.points.empty()) {
+    b.declare("lambda", TableColumn::Kind::number);
+    declare_activation_columns(b);
+    declare_result_columns(b);
+    b.declare("kind", TableColumn::Kind::text);
+  }
+  for (const BranchPoint& p : r.points) {
+    b.number("lambda", p.lambda);
+    activation_columns(b, p.activations);
+    result_columns(b, p.posture, p.section, p.shape, true);
+    b.text("kind", continuation::to_string(p.kind));
+    b.end_row();
+  }
+  return b.take();
+}
+
+ResultTable events_table(const SweepResult& r) {
+  TableBuilder b;
+  if (r.events.empty()) {
+    b.declare("kind", TableColumn::Kind::text);
+    b.declare("lambda", TableColumn::Kind::number);
+    declare_activation_columns(b);
+    b.declare("detail", TableColumn::Kind::text);
+    b.declare("lambda_before", TableColumn::Kind::number);
+    b.declare("in_jump", TableColumn::Kind::integer);
+  }
+  for (const BranchEvent& e : r.events) {
+    b.text("kind", e.kind);
+    b.number("lambda", e.lambda);
+    activation_columns(b, e.activations);
+    b.text("detail", e.detail);
+    b.number("lambda_before", e.lambda_before);
+    b.integer("in_jump", e.in_jump ? 1 : 0);
+    b.end_row();
+  }
+  return b.take();
+}
+
+ResultTable batch_table(const BatchResult& r) {
+  TableBuilder b;
+  if (r.rows.empty()) {
+    b.declare("row", TableColumn::Kind::integer);
+    declare_activation_columns(b);
+    declare_result_columns(b);
+    b.declare("max_abs_slope", TableColumn::Kind::number);
+    b.declare("status", TableColumn::Kind::text);
+    b.declare("posture_status", TableColumn::Kind::text);
+  }
+  std::int64_t n = 0;
+  for (const BatchRow& row : r.rows) {
+    const bool usable = succeeded(row.status);
+    b.integer("row", ++n);
+    activation_columns(b, row.activations);
+    result_columns(b, row.posture, row.section, row.shape, usable);
+    b.number("max_abs_slope", usable ? row.shape.max_abs_slope : NAN);
+    b.text("status", to_string(row.status));
+    b.text("posture_status", to_string(row.posture_status));
+    b.end_row();
+  }
+  return b.take();
+}
+
+}  // namespace vfbeam

@@ -5,6 +5,7 @@ option(VFBEAM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(VFBEAM_BUILD_BENCH "Build the Google Benchmark executables" ON)
 option(VFBEAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VFBEAM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(VFBEAM_BUILD_PYTHON "Build the Python package (python/) when pybind11 is installed" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -34,6 +35,21 @@ add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(continuation)
 add_subdirectory(apps)
+
+# The Python package, for Debian's python3 (whose numpy, pytest and matplotlib the package and
+# its tests use), unless another interpreter is named with -DPYTHON_EXECUTABLE. Not under the
+# sanitizers: the interpreter would have to preload their runtimes.
+if(VFBEAM_BUILD_PYTHON AND NOT VFBEAM_SANITIZE)
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 not found: the Python package is not built (apt-get install pybind11-dev)")
+  endif()
+endif()
 include(VfbeamInstall)
 
 if(VFBEAM_BUILD_TESTS)

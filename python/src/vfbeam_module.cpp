@@ -1,0 +1,413 @@
+// _vfbeam: the extension module under the Python package vfbeam. It only converts: Python
+// values into the library's options structs, the library's results (JSON summaries, result
+// tables, Eigen columns) into dicts and numpy arrays, and the library's errors into Python
+// exceptions. The keyword handling and the result classes are in vfbeam/__init__.py.
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <functional>
+#include <future>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "vfbeam/vfbeam.hpp"
+#include "vfbeam/version.hpp"
+
+namespace py = pybind11;
+using namespace vfbeam;
+using nlohmann::json;
+
+namespace {
+
+// ---- JSON <-> Python ---------------------------------------------------------------------
+
+py::object to_python(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return py::none();
+    case json::value_t::boolean: return py::bool_(j.get<bool>());
+    case json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case json::value_t::number_float: return py::float_(j.get<double>());
+    case json::value_t::string: return py::str(j.get<std::string>());
+    case json::value_t::array: {
+      py::list l;
+      for (const json& e : j) l.append(to_python(e));
+      return l;
+    }
+    case json::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value());
+      return d;
+    }
+    default: return py::none();
+  }
+}
+
+// ---- options -----------------------------------------------------------------------------
+
+/// The options a Python call passes, by the library's field names (the Python layer has
+/// mapped its keyword arguments onto them and checked their types).
+struct CallOptions {
+  const py::dict& d;
+  bool has(const char* key) const { return d.contains(key) && !d[key].is_none(); }
+  double number(const char* key) const { return d[key].cast<double>(); }
+  int integer(const char* key) const { return d[key].cast<int>(); }
+  std::string text(const char* key) const { return d[key].cast<std::string>(); }
+};
+
+template <class E>
+E choice(const std::string& field, const std::string& value, const std::map<std::string, E>& allowed) {
+  const auto it = allowed.find(value);
+  if (it != allowed.end()) return it->second;
+  std::string names;
+  for (const auto& [k, v] : allowed) names += (names.empty() ? "" : " | ") + k;
+  throw InvalidInput(field, "'" + value + "' is not one of " + names);
+}
+
+/// The parameter file given as `params`: JSON text (from a dict) or a file path.
+ParameterFile parameter_file_of(const CallOptions& o) {
+  if (o.has("params_json")) return parse_parameter_file(o.text("params_json"));
+  return load_parameter_file(o.text("params_path"));
+}
+
+/// The posture model options, set name and parameter-file overrides.
+void apply_posture_options(const CallOptions& o, std::string& set, PostureOverrides& overrides,
+                           PostureModelOptions& model) {
+  if (o.has("set")) set = o.text("set");
+  if (o.has("params_json") || o.has("params_path")) {
+    const ParameterFile f = parameter_file_of(o);
+    overrides = f.posture;
+    set = posture_set_with_file(f, set, o.has("set"));
+  }
+  posture_parameter_set(set);
+  if (o.has("collision"))
+    model.collision = choice<bool>("collision", o.text("collision"), {{"on", true}, {"off", false}});
+  if (o.has("collision_search"))
+    model.search = choice<CollisionSearch>("collision_search", o.text("collision_search"),
+                                           {{"original", CollisionSearch::original},
+                                            {"closed-form", CollisionSearch::closed_form}});
+}
+
+/// The beam options; the posture set and overrides are those of the parameter file and `set`
+/// (for theta0 = 'posture').
+void apply_beam_options(const CallOptions& o, const std::string& set, const PostureOverrides& overrides,
+                        BeamParameters& params, int& elements, AnteriorCondition& anterior, PatternOptions& pattern,
+                        BeamSolverOptions& solver) {
+  if (o.has("params_json") || o.has("params_path")) params = parameter_file_of(o).beam;
+  if (o.has("elements")) elements = o.integer("elements");
+  if (elements < 1 || elements > kMaxBeamElements)
+    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
+  if (o.has("anterior"))
+    anterior = choice<AnteriorCondition>("anterior", o.text("anterior"),
+                                         {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
+  if (o.has("closure_threshold")) pattern.closure_threshold_m = o.number("closure_threshold");
+  if (o.has("theta0_posture")) params.theta0_rad = posture_rest_theta_g(set, overrides);
+  if (o.has("theta0")) params.theta0_rad = o.number("theta0");
+  if (o.has("max_newton_iterations")) solver.max_newton_iterations = o.integer("max_newton_iterations");
+  if (o.has("tolerance")) solver.relative_residual_tol = o.number("tolerance");
+}
+
+CoupledSettings coupled_settings(const py::dict& d) {
+  const CallOptions o{d};
+  CoupledSettings c;
+  apply_posture_options(o, c.set, c.posture_overrides, c.posture);
+  apply_beam_options(o, c.set, c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern, c.beam_solver);
+  c.validate();
+  return c;
+}
+
+Activations activations_of(const std::array<double, 5>& a) { return {a[0], a[1], a[2], a[3], a[4]}; }
+
+// ---- results -----------------------------------------------------------------------------
+
+py::dict nodal_columns(const NodalFields& n) {
+  py::dict d;
+  d["x"] = n.x_m;
+  d["w"] = n.w_m;
+  d["dw"] = n.dw;
+  d["d2w"] = n.d2w_per_m;
+  d["Mc"] = n.Mc_N_m;
+  d["q"] = n.q_N_per_m;
+  d["x1"] = n.x1_m;
+  d["x2"] = n.x2_m;
+  return d;
+}
+
+py::dict table_columns(const ResultTable& t) {
+  py::dict d;
+  for (const TableColumn& c : t.columns) {
+    switch (c.kind) {
+      case TableColumn::Kind::number: d[py::str(c.name)] = py::array_t<double>(static_cast<py::ssize_t>(c.numbers.size()), c.numbers.data()); break;
+      case TableColumn::Kind::integer: d[py::str(c.name)] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(c.integers.size()), c.integers.data()); break;
+      case TableColumn::Kind::text: {  // an object array of str, as pandas keeps text
+        py::list l;
+        for (const std::string& s : c.text) l.append(py::str(s));
+        d[py::str(c.name)] = py::module_::import("numpy").attr("array")(l, py::arg("dtype") = "O");
+        break;
+      }
+    }
+  }
+  return d;
+}
+
+/// Runs `job` on another thread while this one, without the GIL, checks every 20 ms for a
+/// signal (Ctrl-C): then `stop` is set, the job (whose progress callback reads it) ends, and
+/// the Python exception of the signal is raised.
+template <class R>
+R run_interruptible(const std::function<R(const std::atomic<bool>& stop)>& job) {
+  std::atomic<bool> stop{false};
+  std::packaged_task<R()> task([&] { return job(stop); });
+  std::future<R> result = task.get_future();
+  bool signalled = false;
+  {
+    py::gil_scoped_release release;
+    std::thread worker(std::move(task));
+    while (result.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        signalled = true;
+        stop = true;
+        py::gil_scoped_release again;
+        result.wait();
+        break;
+      }
+    }
+    worker.join();
+  }
+  if (signalled) throw py::error_already_set();
+  return result.get();
+}
+
+// ---- the calls ---------------------------------------------------------------------------
+
+py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& d) {
+  const CallOptions o{d};
+  BeamRunInput in;
+  in.load = {strain, theta_g, a_ta};
+  std::string set = CoupledSettings{}.set;
+  PostureOverrides overrides;
+  PostureModelOptions unused;
+  apply_posture_options(o, set, overrides, unused);
+  apply_beam_options(o, set, overrides, in.params, in.elements, in.anterior, in.pattern, in.solver);
+  BeamRunOutput out;
+  {
+    py::gil_scoped_release release;
+    out = run_beam(in);
+  }
+  return py::make_tuple(to_python(beam_summary_json(in, out)), nodal_columns(out.solution.nodes));
+}
+
+py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
+  const CallOptions o{d};
+  PostureRunInput in;
+  in.activations = activations_of(a);
+  apply_posture_options(o, in.set, in.overrides, in.model);
+  if (o.has("method"))
+    in.method = choice<PostureMethod>("method", o.text("method"),
+                                      {{"static", PostureMethod::static_solve},
+                                       {"dynamic", PostureMethod::dynamic},
+                                       {"fixed-step", PostureMethod::fixed_step}});
+  if (o.has("fs")) in.fs_hz = o.number("fs");
+  if (o.has("duration")) in.duration_s = o.number("duration");
+  if (o.has("trajectory_interval")) {
+    if (in.method == PostureMethod::static_solve)
+      throw InvalidInput("trajectory_interval", "needs method 'dynamic' or 'fixed-step' (the static solve has no time history)");
+    in.relaxation.trajectory_interval_s = o.number("trajectory_interval");
+  }
+  PostureRunOutput out;
+  {
+    py::gil_scoped_release release;
+    out = run_posture(in);
+  }
+  py::object trajectory = py::none();
+  if (!out.trajectory.empty()) {
+    // The columns of the CLI's --trajectory CSV: t, then the outputs.
+    std::vector<std::string> keys{"t"};
+    const std::string header = posture_outputs_csv_header();
+    for (std::size_t p = 0, q; p <= header.size(); p = q + 1) {
+      q = header.find(',', p);
+      if (q == std::string::npos) q = header.size();
+      keys.push_back(header.substr(p, q - p));
+    }
+    std::vector<std::vector<double>> cols(keys.size());
+    for (const PostureTrajectoryPoint& pt : out.trajectory) {
+      const PostureOutputs& v = pt.outputs;
+      const double row[] = {pt.t_s, v.strain, v.strain_t, v.strain_r, v.strain_a, v.theta_g, v.xi02, v.psi02,
+                            v.theta_a, v.xi_a, v.psi_a, v.glottic_angle_deg, v.pgo_area, v.length};
+      for (std::size_t k = 0; k < cols.size() && k < std::size(row); ++k) cols[k].push_back(row[k]);
+    }
+    py::dict t;
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      t[py::str(keys[k])] = py::array_t<double>(static_cast<py::ssize_t>(cols[k].size()), cols[k].data());
+    trajectory = std::move(t);
+  }
+  return py::make_tuple(to_python(posture_summary_json(in, out)), trajectory);
+}
+
+py::tuple shape_call(const std::array<double, 5>& a, const py::dict& d) {
+  const CoupledSettings settings = coupled_settings(d);
+  const Activations act = activations_of(a);
+  act.validate();
+  CoupledSolution s;
+  {
+    py::gil_scoped_release release;
+    CoupledModel model(settings);
+    s = model.solve(act);
+  }
+  py::object fields = succeeded(s.posture.status) ? py::object(nodal_columns(s.shape.nodes)) : py::object(py::none());
+  return py::make_tuple(to_python(shape_summary_json(settings, act, s)), fields);
+}
+
+/// The beam summary of a branch point (its shape; the solver keys are the sweep's).
+json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
+  BeamRunInput in;
+  in.params = settings.beam;
+  in.load = beam_load_from_posture(p.posture, p.activations.ta);
+  in.elements = settings.elements;
+  in.anterior = settings.anterior;
+  in.pattern = settings.pattern;
+  in.solver = settings.beam_solver;
+  BeamRunOutput out;
+  out.section = p.section;
+  out.solution = p.shape;
+  out.result.status = SolverStatus::converged;
+  out.result.message = "a point of the traced branch";
+  json j = beam_summary_json(in, out);
+  j["lambda"] = p.lambda;
+  j["activations"] = {{"lca", p.activations.lca}, {"ia", p.activations.ia}, {"pca", p.activations.pca},
+                      {"ct", p.activations.ct}, {"ta", p.activations.ta}};
+  for (const char* k : {"newton_iterations", "residual_norm", "residual_reference", "last_correction", "accuracy_bound"})
+    j.erase(k);
+  return j;
+}
+
+py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,
+                    double max_step, const py::dict& d) {
+  const CoupledSettings settings = coupled_settings(d);
+  SweepOptions o;
+  o.path = {activations_of(start), activations_of(end)};
+  o.at = at;
+  o.max_step = max_step;
+  o.validate();
+  const SweepResult r = run_interruptible<SweepResult>([&](const std::atomic<bool>& stop) {
+    return run_sweep(settings, o, [&](double) { return !stop.load(); });
+  });
+  py::dict out;
+  out["status"] = continuation::to_string(r.status);
+  out["message"] = r.message;
+  out["points"] = table_columns(branch_table(r));
+  out["events"] = table_columns(events_table(r));
+  out["warnings"] = r.warnings;
+  out["seconds"] = r.seconds;
+  out["corrector_failures"] = r.corrector_failures;
+  py::list profiles;
+  for (const BranchPoint& p : r.points)
+    if (p.requested) profiles.append(py::make_tuple(p.lambda, to_python(branch_point_json(settings, p)), nodal_columns(p.shape.nodes)));
+  out["profiles"] = profiles;
+  py::dict work;
+  work["residual_evaluations"] = r.work.residual_evaluations;
+  work["linearizations"] = r.work.linearizations;
+  work["linear_solves"] = r.work.linear_solves;
+  work["fallback_solves"] = r.work.fallback_solves;
+  work["tangents"] = r.work.tangents;
+  work["event_corrections"] = r.work.event_corrections;
+  out["work"] = work;
+  return out;
+}
+
+py::dict batch_call(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads,
+                    const py::dict& d) {
+  const CoupledSettings settings = coupled_settings(d);
+  if (rows.ndim() != 2 || rows.shape(1) != 5)
+    throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
+  std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
+  const auto r = rows.unchecked<2>();
+  for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+  BatchOptions o;
+  o.threads = threads;
+  o.validate();
+  const BatchResult res = run_interruptible<BatchResult>([&](const std::atomic<bool>& stop) {
+    BatchOptions oo = o;
+    oo.progress = [&](std::size_t, std::size_t) { return !stop.load(); };
+    return solve_batch(settings, acts, oo);
+  });
+  py::dict out;
+  out["columns"] = table_columns(batch_table(res));
+  out["succeeded"] = res.succeeded;
+  out["threads"] = res.threads;
+  out["seconds"] = res.seconds;
+  return out;
+}
+
+/// Seconds of `repeat` C++ point solves, as a C++ program calls them (a model, a solve, the
+/// summary): the baseline of the Python overhead benchmark.
+double time_shape(const std::array<double, 5>& a, int repeat) {
+  py::gil_scoped_release release;
+  const CoupledSettings settings;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t sink = 0;
+  for (int k = 0; k < repeat; ++k) {
+    CoupledModel model(settings);
+    const CoupledSolution s = model.solve(activations_of(a));
+    sink += shape_summary_json(settings, activations_of(a), s).size();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sink > 0 ? seconds : -1.0;
+}
+
+/// Seconds of the C++ batch of `rows` with its result table (the Python batch's baseline).
+double time_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads) {
+  std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
+  const auto r = rows.unchecked<2>();
+  for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+  py::gil_scoped_release release;
+  const auto t0 = std::chrono::steady_clock::now();
+  BatchOptions o;
+  o.threads = threads;
+  const BatchResult res = solve_batch(CoupledSettings{}, acts, o);
+  const std::size_t n = batch_table(res).rows();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return n == acts.size() ? seconds : -1.0;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_vfbeam, m) {
+  m.doc() = "vfbeam's C++ library (use the package vfbeam, not this module)";
+  m.attr("__version__") = version_string;
+  m.attr("max_elements") = kMaxBeamElements;
+
+  static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<SolverFailure> solver_failure(m, "SolverFailure", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InvalidInput& e) {
+      // The field's name goes with the message, so the package can name the argument.
+      py::object exc = py::reinterpret_borrow<py::object>(invalid_input)(py::str(e.what()));
+      exc.attr("field") = e.parameter();
+      PyErr_SetObject(invalid_input.ptr(), exc.ptr());
+    } catch (const SolverFailure& e) {
+      solver_failure(e.what());
+    } catch (const OutputFailure& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+
+  m.def("beam", &beam_call, py::arg("strain"), py::arg("theta_g"), py::arg("a_ta"), py::arg("options"));
+  m.def("posture", &posture_call, py::arg("activations"), py::arg("options"));
+  m.def("shape", &shape_call, py::arg("activations"), py::arg("options"));
+  m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("options"));
+  m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("options"));
+  m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
+  m.def("check_params", [](const std::string& text) { parse_parameter_file(text); }, py::arg("text"));
+  m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));
+  m.def("time_batch", &time_batch, py::arg("activations"), py::arg("threads"));
+}

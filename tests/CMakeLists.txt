@@ -52,3 +52,17 @@ if(NOT VFBEAM_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 endif()
+
+# The Python package's pytest suite, one CTest test per file, with Debian's python3 (numpy,
+# pytest and matplotlib come from Debian).
+if(TARGET vfbeam_python_module)
+  file(GLOB VFBEAM_PYTESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test_file IN LISTS VFBEAM_PYTESTS)
+    get_filename_component(test_name "${test_file}" NAME_WE)
+    add_test(NAME python:${test_name}
+             COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/python")
+    set_tests_properties(python:${test_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VFBEAM_EXECUTABLE=$<TARGET_FILE:vfbeam>;MPLBACKEND=Agg")
+  endforeach()
+endif()

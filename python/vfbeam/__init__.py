@@ -7,7 +7,7 @@ is ``closure_threshold``), SI units and radians throughout, and returns numpy ar
     >>> import vfbeam
     >>> s = vfbeam.shape(lca=0.6, ia=0.6, ta=0.1)
     >>> s.status, s.beam.pattern
-    ('converged', 'complete')
+    ('converged', 'hourglass')
 
 Functions: beam, posture, shape, sweep, batch, params. Plots: vfbeam.plot (matplotlib).
 Bad input raises ValueError (InvalidInputError) naming the argument; a solve that does not
@@ -277,14 +277,17 @@ def beam(strain, theta_g, a_ta, *, check=False, **options):
     return _checked(BeamResult(summary, fields), check, "the beam solve")
 
 
-def posture(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, set="Alzamendi2020", method="static", check=False,
+def posture(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, set=None, method="static", check=False,
             **options):
-    """The posture model for five activations in [0, 1], as ``vfbeam posture``. method:
+    """The posture model for five activations in [0, 1], as ``vfbeam posture``. set: the
+    parameter set (Alzamendi2020 | Titze2006 | Palaparthi2019; None: the parameter file's
+    posture set, else Alzamendi2020). method:
     'static' | 'dynamic' | 'fixed-step'; options: collision ('on'|'off'), collision_search
     ('original'|'closed-form'), params, fs (Hz), duration (s), trajectory_interval (s; with
     a dynamic method, records ``trajectory``)."""
     o = _options("posture", _POSTURE_OPTIONS + ("fs", "duration", "trajectory_interval"), options)
-    o["set"] = _text("set", set)
+    if set is not None:
+        o["set"] = _text("set", set)
     o["method"] = _text("method", method)
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "posture")
     summary, trajectory = _call(_vfbeam.posture, a, o)

@@ -26,7 +26,7 @@ double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
 }  // namespace
 
 void BeamSolverOptions::validate() const {
-  require_in_closed("relative_residual_tol", relative_residual_tol, 0.0, 1.0);
+  require_in_closed("relative_residual_tol", relative_residual_tol, 1e-16, 1e-2);
   if (max_newton_iterations < 1 || max_newton_iterations > 100000)
     throw InvalidInput("max_newton_iterations", std::to_string(max_newton_iterations), "[1, 100000]");
   if (max_line_search_steps < 0 || max_line_search_steps > 200)

@@ -16,7 +16,7 @@
 namespace vfbeam {
 
 struct BeamSolverOptions {
-  double relative_residual_tol = 1e-9;   ///< stop when ‖R‖ ≤ tol · ‖F‖ (scaled norm, see below)
+  double relative_residual_tol = 1e-9;   ///< stop when ‖R‖ ≤ tol · ‖F‖ (scaled norm, see below), in [1e-16, 1e-2]
   int max_newton_iterations = 60;
   int max_line_search_steps = 40;
   double armijo_c = 1e-4;               ///< sufficient-decrease constant

@@ -1,0 +1,117 @@
+"""vfbeam.shape, sweep and batch: the CLI's results to the last printed digit, numpy types,
+thread-count independence."""
+import math
+
+import numpy as np
+import pytest
+
+import vfbeam
+from conftest import cli_json, read_csv, run_cli, same_numbers
+
+MANEUVER_ENDS = [dict(lca=0.6, ia=0.6, ta=0.1), dict(ta=1.0), dict(pca=0.5), dict(lca=1.0, ia=1.0, ct=0.3), dict()]
+
+
+def activation_flags(a):
+    return [x for m, v in a.items() for x in ("--" + m, repr(v))]
+
+
+@pytest.mark.parametrize("a", MANEUVER_ENDS)
+def test_shape_agrees_with_the_cli(a):
+    s = vfbeam.shape(**a)
+    assert s.to_dict() == cli_json("shape", *activation_flags(a))
+    csv = read_csv(run_cli("shape", *activation_flags(a), "--format", "csv")[1])
+    for name in vfbeam.BeamResult.FIELDS:
+        assert same_numbers(getattr(s.beam, name), csv[name]), name
+    assert s.status == s.to_dict()["status"]
+    assert isinstance(s.posture, vfbeam.PostureResult) and isinstance(s.beam, vfbeam.BeamResult)
+
+
+def test_shape_options_reach_the_solver():
+    a = dict(lca=0.5, ia=0.5, ta=0.2)
+    flags = activation_flags(a) + ["--elements", "40", "--set", "Titze2006", "--collision", "off",
+                                   "--closure-threshold", "5e-05", "--anterior", "simplified", "--theta0", "posture"]
+    s = vfbeam.shape(**a, elements=40, set="Titze2006", collision="off", closure_threshold=5e-5,
+                     anterior="simplified", theta0="posture")
+    assert s.to_dict() == cli_json("shape", *flags)
+    assert s.beam.x.shape == (41,)
+
+
+def test_sweep_agrees_with_the_cli(tmp_path):
+    at = [0.0, 0.25, 0.5, 1.0]
+    b = vfbeam.sweep(start={"ta": 0}, end={"ta": 1}, at=at, max_step=0.05)
+    assert b.status == "finished" and b.succeeded
+    run_cli("sweep", "--start", "ta=0", "--end", "ta=1", "--at", "0,0.25,0.5,1", "-o", tmp_path / "s")
+    branch = read_csv((tmp_path / "s" / "branch.csv").read_text())
+    assert list(b.points) == list(branch)
+    for name, column in b.points.items():
+        if column.dtype == np.float64:
+            assert same_numbers(column, branch[name]), name
+        else:
+            assert column.dtype == object and list(column) == branch[name], name
+    events = read_csv((tmp_path / "s" / "events.csv").read_text())
+    assert len(b.events) == len(events["kind"])
+    for k, e in enumerate(b.events):
+        assert e["kind"] == events["kind"][k] and e["detail"] == events["detail"][k]
+        assert e["lambda"] == float(events["lambda"][k]) and e["lambda_before"] == float(events["lambda_before"][k])
+        assert e["in_jump"] == (events["in_jump"][k] == "1")
+    assert sorted(b.profiles) == at
+    for lam, p in b.profiles.items():
+        profile = read_csv((tmp_path / "s" / f"profile_lambda_{lam:.6f}.csv").read_text())
+        for name in vfbeam.BeamResult.FIELDS:
+            assert same_numbers(getattr(p, name), profile[name]), (lam, name)
+        assert p.to_dict()["lambda"] == lam
+
+
+def test_sweep_profiles_agree_with_point_solves():
+    b = vfbeam.sweep(start={"lca": 0, "ia": 0}, end={"lca": 1, "ia": 1}, at=[0.6])
+    s = vfbeam.shape(lca=0.6, ia=0.6)
+    p = b.profiles[0.6]
+    assert p.pattern == s.beam.pattern
+    assert np.max(np.abs(p.x2 - s.beam.x2)) < 1e-8
+
+
+def test_batch_agrees_with_the_cli(tmp_path):
+    rows = np.array([[0.5, 0.5, 0, 0, 0.1], [0, 0, 0, 0, 0], [1, 1, 0, 0.3, 0], [0, 0, 0.7, 0, 0.2]])
+    got = vfbeam.batch(rows, threads=2)
+    table = tmp_path / "in.csv"
+    table.write_text("lca,ia,pca,ct,ta\n" + "\n".join(",".join(repr(float(v)) for v in r) for r in rows) + "\n")
+    code, out, _ = run_cli("batch", "--input", table, "--threads", "2")
+    csv = read_csv(out)
+    assert list(got) == list(csv)
+    for name, column in got.items():
+        assert len(column) == len(rows)
+        if column.dtype == np.float64:
+            assert same_numbers(column, csv[name]), name
+        elif column.dtype == np.int64:
+            assert column.tolist() == [int(v) for v in csv[name]], name
+        else:
+            assert column.dtype == object and list(column) == csv[name], name
+
+
+def test_batch_is_independent_of_the_thread_count_and_takes_columns():
+    grid = np.array([[a, a, 0, 0, t] for a in np.linspace(0, 1, 5) for t in np.linspace(0, 1, 4)])
+    one = vfbeam.batch(grid, threads=1)
+    two = vfbeam.batch(grid, threads=2)
+    cols = vfbeam.batch({"a_lca": grid[:, 0], "IA": grid[:, 1], "ta": grid[:, 4]}, threads=2)
+    for name in one:
+        for other in (two, cols):
+            a, b = one[name], other[name]
+            if a.dtype == np.float64:
+                assert np.array_equal(a, b, equal_nan=True), name
+            else:
+                assert list(a) == list(b), name
+    assert one["row"].tolist() == list(range(1, len(grid) + 1))
+
+
+def test_batch_single_row_and_empty():
+    r = vfbeam.batch([0.5, 0.5, 0, 0, 0.1])
+    assert len(r["row"]) == 1
+    e = vfbeam.batch(np.zeros((0, 5)))
+    assert all(len(c) == 0 for c in e.values())
+    assert "pattern" in e
+
+
+def test_batch_check_raises_for_unconverged_rows():
+    r = vfbeam.batch([[0.5, 0.5, 0, 0, 0.1]], check=True)
+    assert r["status"][0] == "converged"
+    assert math.isfinite(r["gap_area"][0])

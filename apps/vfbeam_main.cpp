@@ -170,7 +170,8 @@ struct BeamSetupArgs {
 struct PostureArgs {
   ActivationArgs activations;
   PostureModelArgs model;
-  std::string method = "static", format = "json", trajectory, trajectory_interval = "0.001", output = "-",
+  std::string method = "static", format = "json", trajectory,
+              trajectory_interval = format_value(kDefaultTrajectoryInterval_s), output = "-",
               fs = format_value(PostureRunInput{}.fs_hz), duration = format_value(PostureRunInput{}.duration_s), params;
   const CLI::App* cmd = nullptr;
 };

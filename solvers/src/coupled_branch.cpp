@@ -163,7 +163,7 @@ Eigen::VectorXd CoupledProblem::weights() const {
   return w;
 }
 
-const BeamSolution& CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+const BeamSolution& CoupledProblem::cached_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
   if (!(lambda == shape_lambda_ && shape_x_.size() == x.size() && shape_x_ == x)) {
     const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
     shape_section_ = compute_section(settings_.beam, load);
@@ -176,8 +176,18 @@ const BeamSolution& CoupledProblem::shape(const Eigen::VectorXd& x, double lambd
   return shape_cache_;
 }
 
+BeamSolution CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  return cached_shape(x, lambda, section);
+}
+
+Pattern CoupledProblem::pattern(const Eigen::VectorXd& x, double lambda) { return cached_shape(x, lambda, nullptr).pattern; }
+
+double CoupledProblem::contact_length_m(const Eigen::VectorXd& x, double lambda) {
+  return cached_shape(x, lambda, nullptr).contact.contact_length_m;
+}
+
 BeamSolution CoupledProblem::take_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
-  shape(x, lambda, section);
+  cached_shape(x, lambda, section);
   shape_lambda_ = NAN;  // the cache is moved out
   return std::move(shape_cache_);
 }
@@ -281,9 +291,9 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   enum Detector : std::size_t { pattern_label, contact_label, vocal_process_sign };
   continuation::Engine engine(co);
   engine.add_event(continuation::LabelEvent{
-      "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.shape(x, l).pattern); }});
+      "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.pattern(x, l)); }});
   engine.add_event(continuation::LabelEvent{"contact", [&](const Eigen::VectorXd& x, double l) {
-                                              return problem.shape(x, l).contact.contact_length_m > 0.0 ? 1 : 0;
+                                              return problem.contact_length_m(x, l) > 0.0 ? 1 : 0;
                                             }});
   engine.add_event(continuation::ContinuousEvent{
       "vocal_process", [&](const Eigen::VectorXd& x, double) { return problem.posture_outputs(x).xi02; }});

@@ -45,4 +45,9 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
   return s;
 }
 
+CoupledSolution solve_shape(const CoupledSettings& settings, const Activations& a) {
+  CoupledModel model(settings);
+  return model.solve(a);
+}
+
 }  // namespace vfbeam

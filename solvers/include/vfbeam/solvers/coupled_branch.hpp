@@ -45,10 +45,14 @@ public:
   Eigen::VectorXd pack(const JointState<double>& q, const Eigen::VectorXd& u) const;
   PostureOutputs posture_outputs(const Eigen::VectorXd& x) const { return posture_.outputs(joints(x)); }
   /// The shape (post-processing) of state x at λ; also returns the section if asked.
-  /// (A reference to the problem's cache: valid until the next call.)
-  const BeamSolution& shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
-  /// The same, moved out of the cache (the next shape() call computes it again).
+  BeamSolution shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
+  /// The same, moved out of the problem's cache (cheaper right after pattern() or
+  /// contact_length() at the same state; the next call post-processes again).
   BeamSolution take_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section = nullptr);
+  /// The glottal pattern and the contact length [m] of state x at λ (post-processed once per
+  /// state and kept for the calls that follow at the same state).
+  Pattern pattern(const Eigen::VectorXd& x, double lambda);
+  double contact_length_m(const Eigen::VectorXd& x, double lambda);
   const ActivationPath& path() const { return path_; }
 
 private:
@@ -77,6 +81,8 @@ private:
   SectionProperties shape_section_;
 
   BeamLoad load_of(const PostureOutputs& o, double lambda) const;
+  /// The cached shape of x at λ, post-processed when the state differs from the cached one.
+  const BeamSolution& cached_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section);
   void set_beam(const BeamLoad& load, const SectionProperties* section = nullptr);
   BeamLoad beam_load_;     // the load beam_ is set up for
   bool beam_set_ = false;

@@ -62,4 +62,8 @@ private:
   BeamSolver beam_solver_;
 };
 
+/// One coupled point solve, in one call: CoupledModel(settings).solve(a). For many solves
+/// with the same settings keep a CoupledModel (its set-up is reused) or use solve_batch.
+CoupledSolution solve_shape(const CoupledSettings& settings, const Activations& a);
+
 }  // namespace vfbeam

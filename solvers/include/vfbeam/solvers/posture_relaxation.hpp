@@ -15,6 +15,9 @@
 
 namespace vfbeam {
 
+/// The recording interval of a trajectory asked for without one (`vfbeam posture --trajectory`) [s].
+inline constexpr double kDefaultTrajectoryInterval_s = 1e-3;
+
 struct PostureRelaxationOptions {
   double t_max_s = 10.0;            ///< time limit (simulated) [s]
   double t_min_s = 0.2;             ///< never stop before this time [s]

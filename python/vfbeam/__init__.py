@@ -214,7 +214,7 @@ class Shape:
         self.warnings = summary["warnings"]
         self.posture = PostureResult(summary["posture"])
         self.beam = BeamResult(summary["beam"], fields) if summary["beam"] is not None else None
-        self.activations = dict(summary["posture"]["activations"])
+        self.activations = {m: summary["posture"]["activations"][m] for m in MUSCLES}
 
     @property
     def succeeded(self):

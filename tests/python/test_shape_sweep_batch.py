@@ -115,3 +115,23 @@ def test_batch_check_raises_for_unconverged_rows():
     r = vfbeam.batch([[0.5, 0.5, 0, 0, 0.1]], check=True)
     assert r["status"][0] == "converged"
     assert math.isfinite(r["gap_area"][0])
+
+
+def test_the_gil_is_released_during_solves():
+    import threading
+    import time
+
+    grid = np.array([[a, a, 0, 0, t] for a in np.linspace(0, 1, 70) for t in np.linspace(0, 1, 70)])
+    for call in (lambda: vfbeam.batch(grid, threads=1), lambda: vfbeam.sweep(end={"ta": 1}, max_step=0.002),
+                 lambda: [vfbeam.shape(lca=0.45, ia=0.45, ta=0.7, elements=2000) for _ in range(5)]):
+        worker = threading.Thread(target=call)
+        spins = 0
+        t0 = time.monotonic()
+        worker.start()
+        while worker.is_alive():
+            spins += 1
+        seconds = time.monotonic() - t0
+        worker.join()
+        # With the GIL held by the solve this thread would not run until it ends.
+        assert seconds > 0.02
+        assert spins > 10000 * seconds

@@ -108,7 +108,8 @@ struct ActivationArgs {
 
 /// The posture model options shared by posture, shape, sweep, batch and paper.
 struct PostureModelArgs {
-  std::string set = CoupledSettings{}.set, collision = "on", search = "original";
+  std::string set = CoupledSettings{}.set, collision = PostureModelOptions{}.collision ? "on" : "off",
+              search = PostureModelOptions{}.search == CollisionSearch::original ? "original" : "closed-form";
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--set", set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
     add_value(cmd, "--collision", collision, "on|off", "arytenoid (vocal-process) collision reaction");
@@ -134,7 +135,7 @@ struct PostureModelArgs {
 
 /// The beam options shared by beam, shape, sweep, batch and paper.
 struct BeamSetupArgs {
-  std::string elements = std::to_string(CoupledSettings{}.elements), anterior = "full",
+  std::string elements = std::to_string(CoupledSettings{}.elements), anterior = to_string(CoupledSettings{}.anterior),
               closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0;
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
@@ -170,7 +171,7 @@ struct BeamSetupArgs {
 struct PostureArgs {
   ActivationArgs activations;
   PostureModelArgs model;
-  std::string method = "static", format = "json", trajectory,
+  std::string method = to_string(PostureRunInput{}.method), format = "json", trajectory,
               trajectory_interval = format_value(kDefaultTrajectoryInterval_s), output = "-",
               fs = format_value(PostureRunInput{}.fs_hz), duration = format_value(PostureRunInput{}.duration_s), params;
   const CLI::App* cmd = nullptr;

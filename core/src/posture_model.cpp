@@ -24,7 +24,8 @@ std::array<double, 5> PostureModel::static_residual(const JointState<double>& q,
 }
 
 JointState<double> PostureModel::joints_of(const PostureState& y) {
-  return {y[0], y[2], y[4], y[6], y[8]};
+  using I = PostureStateIndex;
+  return {y[I::xi_a], y[I::psi_a], y[I::theta_a], y[I::eps_t], y[I::eps_r]};
 }
 
 PostureState PostureModel::steady_state_of(const JointState<double>& q, const Activations& a) const {

@@ -1,11 +1,11 @@
 # libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON, or run
 # scripts/run-fuzz.sh, which does that in build-fuzz/.
 add_library(vfbeam_fuzz_parsers STATIC
-  ${CMAKE_SOURCE_DIR}/apps/lib/src/parameter_file.cpp
+  ${CMAKE_SOURCE_DIR}/solvers/src/parameter_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp)
-target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include)
+target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/solvers/include)
 target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 target_compile_options(vfbeam_fuzz_parsers PRIVATE ${fuzz_flags})

@@ -10,9 +10,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const vfbeam::cli::ParameterFile f = vfbeam::cli::parse_parameter_file(text);
+    const vfbeam::ParameterFile f = vfbeam::parse_parameter_file(text);
     f.beam.validate();  // an accepted file is valid
-    (void)vfbeam::cli::to_json(f).dump();
+    (void)vfbeam::posture_parameters(f.posture_set.empty() ? "Alzamendi2020" : f.posture_set, f.posture);
+    (void)vfbeam::to_json(f.beam, f.posture_set.empty() ? "Alzamendi2020" : f.posture_set).dump();
   } catch (const vfbeam::InvalidInput&) {
     // a clean rejection
   }

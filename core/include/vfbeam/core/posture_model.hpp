@@ -29,6 +29,18 @@ struct PostureOutputs {
 inline constexpr int kPostureStateSize = 24;
 using PostureState = Eigen::Matrix<double, kPostureStateSize, 1>;
 
+/// Named positions in PostureState: y[PostureStateIndex::theta_a] is θ_a [rad],
+/// y[PostureStateIndex::sigma_y + m] the Kelvin stress σ_y of tissue m [Pa].
+struct PostureStateIndex {
+  static constexpr int xi_a = 0, xi_a_dot = 1;        ///< CAJ translation ξ_a [m], [m/s]
+  static constexpr int psi_a = 2, psi_a_dot = 3;      ///< CAJ translation ψ_a [m], [m/s]
+  static constexpr int theta_a = 4, theta_a_dot = 5;  ///< arytenoid rotation θ_a [rad], [rad/s]
+  static constexpr int eps_t = 6, eps_t_dot = 7;      ///< CTJ translational strain [-], [1/s]
+  static constexpr int eps_r = 8, eps_r_dot = 9;      ///< CTJ rotational strain [-], [1/s]
+  static constexpr int sigma_y = 10;                  ///< first of the 7 stresses σ_y,m [Pa]
+  static constexpr int sigma_i = 17;                  ///< first of the 7 stresses σ_i,m [Pa]
+};
+
 class PostureModel {
 public:
   PostureModel(PostureParameters params, PostureModelOptions options = {});

@@ -22,17 +22,31 @@ constexpr double kA[4][4] = {{1, 0, -1, 0}, {0, 0, 0, 0}, {-1, 0, 1, 0}, {0, 0, 
 constexpr double kB[4][4] = {{0, 1, 0, 1}, {1, 0, -1, 0}, {0, -1, 0, -1}, {1, 0, -1, 0}};
 constexpr double kC[4][4] = {{0, 0, 0, 0}, {0, 4, 0, 2}, {0, 0, 0, 0}, {0, 2, 0, 4}};
 
-/// Row i of (A u_e, B u_e, C u_e).
+// The Winkler foundation k_f ∫ N Nᵀ dx on an element (the Hermite "mass" matrix):
+// k_f h/420 [[156, 22h, 54, −13h], [22h, 4h², 13h, −3h²], [54, 13h, 156, −22h],
+// [−13h, −3h², −22h, 4h²]] = k_f h/420 (D + h E + h² G).
+constexpr double kD[4][4] = {{156, 0, 54, 0}, {0, 0, 0, 0}, {54, 0, 156, 0}, {0, 0, 0, 0}};
+constexpr double kE[4][4] = {{0, 22, 0, -13}, {22, 0, 13, 0}, {0, 13, 0, -22}, {-13, 0, -22, 0}};
+constexpr double kG[4][4] = {{0, 0, 0, 0}, {0, 4, 0, -3}, {0, 0, 0, 0}, {0, -3, 0, 4}};
+
+/// Row i of (A u_e, B u_e, C u_e) and of (D u_e, E u_e, G u_e).
 struct PatternProducts {
-  double a, b, c;
+  double a, b, c, d, e, g;
 };
-inline PatternProducts pattern_products(const std::array<double, 4>& ue, int i) {
-  PatternProducts r{0.0, 0.0, 0.0};
+/// (The foundation's products only `with_foundation`; else they are 0.)
+inline PatternProducts pattern_products(const std::array<double, 4>& ue, int i, bool with_foundation) {
+  PatternProducts r{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int j = 0; j < 4; ++j) {
     r.a += kA[i][j] * ue[j];
     r.b += kB[i][j] * ue[j];
     r.c += kC[i][j] * ue[j];
   }
+  if (with_foundation)
+    for (int j = 0; j < 4; ++j) {
+      r.d += kD[i][j] * ue[j];
+      r.e += kE[i][j] * ue[j];
+      r.g += kG[i][j] * ue[j];
+    }
   return r;
 }
 
@@ -82,11 +96,15 @@ void HermiteBeam::build_pattern() {
         if (i >= 0 && j >= 0) value_index_[16 * e + 4 * a + b] = position(i, j);
       }
   slope0_value_index_ = position(0, 0);
+  slope_last_value_index_ = position(n - 1, n - 1);
   F_ = Eigen::VectorXd::Zero(n);
   // Coefficients of 12μ/h³, 6μ/h² and μ/h in the element stiffness, summed into the pattern.
   unit_a_.assign(K_.nonZeros(), 0.0);
   unit_b_.assign(K_.nonZeros(), 0.0);
   unit_c_.assign(K_.nonZeros(), 0.0);
+  unit_d_.assign(K_.nonZeros(), 0.0);
+  unit_e_.assign(K_.nonZeros(), 0.0);
+  unit_g_.assign(K_.nonZeros(), 0.0);
   for (int e = 0; e < n_el_; ++e)
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
@@ -95,6 +113,9 @@ void HermiteBeam::build_pattern() {
         unit_a_[p] += kA[i][j];
         unit_b_[p] += kB[i][j];
         unit_c_[p] += kC[i][j];
+        unit_d_[p] += kD[i][j];
+        unit_e_[p] += kE[i][j];
+        unit_g_[p] += kG[i][j];
       }
 }
 
@@ -115,6 +136,8 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   tan_theta_ = std::tan(load.theta_g_rad);
   K_col_ = params.K_col_N_per_m2;
   K_r_ = params.K_r_N_m_per_rad;
+  k_f_ = params.foundation_N_per_m2;
+  K_p_ = params.K_p_N_m_per_rad;
 
   k_stale_ = true;  // K's values are written when first needed (update_stiffness)
 
@@ -130,7 +153,12 @@ void HermiteBeam::update_stiffness() const {
   double* val = K_.valuePtr();
   const int nnz = static_cast<int>(K_.nonZeros());
   for (int p = 0; p < nnz; ++p) val[p] = a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p];
+  if (k_f_ != 0.0) {
+    const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
+    for (int p = 0; p < nnz; ++p) val[p] += d * unit_d_[p] + e * unit_e_[p] + g * unit_g_[p];
+  }
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
+  val[slope_last_value_index_] += K_p_;
   k_stale_ = false;
 }
 
@@ -145,7 +173,7 @@ void HermiteBeam::for_each_pattern_product(const Eigen::VectorXd& u, Visit&& vis
     const std::array<double, 4> ue = element_dofs(u, e);
     for (int i = 0; i < 4; ++i) {
       const int gi = free_index(2 * e + i);
-      if (gi >= 0) visit(gi, pattern_products(ue, i));
+      if (gi >= 0) visit(gi, pattern_products(ue, i, k_f_ != 0.0));
     }
   }
 }
@@ -153,9 +181,13 @@ void HermiteBeam::for_each_pattern_product(const Eigen::VectorXd& u, Visit&& vis
 void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
   // K u element by element, without K's values: K_e u_e = a A u_e + b B u_e + c C u_e.
   const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
+  const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
   r.setZero(unknowns());
-  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) { r[gi] += a * pp.a + b * pp.b + c * pp.c; });
+  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) {
+    r[gi] += a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g;
+  });
   if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
+  r[unknowns() - 1] += K_p_ * u[unknowns() - 1];
 }
 
 std::array<double, 4> HermiteBeam::element_dofs(const Eigen::VectorXd& u, int e) const {
@@ -309,14 +341,15 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   // Elastic part μ (a A + b B + c C) u with a = 12/h³, b = 6/h², c = 1/h (set_problem):
   // ∂/∂μ = (a A + b B + c C) u, ∂/∂h = −(μ/h) (3a A + 2b B + c C) u, and h = L/N. Element by
   // element with the integer patterns of build_pattern applied to the element dofs.
+  // Foundation k_f (h/420) (D + h E + h² G) u: ∂/∂h = (k_f/420) (D + 2h E + 3h² G) u.
   const double h = h_, a = 12.0 / (h * h * h), b = 6.0 / (h * h), c = 1.0 / h;
-  const double m = -mu_ / h;
+  const double m = -mu_ / h, f = k_f_ / 420.0;
   s.d_mu.setZero(n);
   s.d_length.setZero(n);
   s.d_tan_theta.setZero(n);
   for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) {
     s.d_mu[gi] += a * pp.a + b * pp.b + c * pp.c;
-    s.d_length[gi] += m * (3.0 * a * pp.a + 2.0 * b * pp.b + c * pp.c);
+    s.d_length[gi] += m * (3.0 * a * pp.a + 2.0 * b * pp.b + c * pp.c) + f * (pp.d + 2.0 * h * pp.e + 3.0 * h * h * pp.g);
   });
   // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
   s.d_Mc0.setZero(n);

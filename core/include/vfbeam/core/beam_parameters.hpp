@@ -25,6 +25,12 @@ struct BeamParameters {
   double theta0_rad = 0.2540;       ///< rest glottal half-angle θ0 [rad]
   double K_col_N_per_m2 = 2e8;      ///< contact penalty stiffness K_col [N/m²]
   double K_r_N_m_per_rad = 0.05;    ///< anterior rotational stiffness K_r [N·m/rad]
+  /// Winkler foundation k_f [N/m²] (model-variants.md §1.2): the connective tissue lateral to
+  /// the TA layer resists the deflection w with the load k_f w; 0 (the paper) by default.
+  double foundation_N_per_m2 = 0.0;
+  /// Posterior rotational spring K_p [N·m/rad] (model-variants.md §1.3): M(L) = −K_p w'(L);
+  /// 0 is the paper's free posterior moment M(L) = 0.
+  double K_p_N_m_per_rad = 0.0;
   std::array<LayerParameters, 3> layers{{
       {5.0e-6, {1.5e3, 7.0, 0.0}},      // muc
       {6.1e-6, {2.0e3, 10.0, 0.0}},     // lig

@@ -8,6 +8,9 @@
 /// eliminated, leaving 2N free unknowns ordered (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N).
 /// The discrete problem is the minimiser of the convex energy
 ///   Π(u) = ½ uᵀ K u − Fᵀ u + ½ K_col ∫ (w_h − x tan θ_G)₊² dx,
+/// where K holds the bending stiffness, the anterior spring K_r, and the refinements of
+/// model-variants.md §1.2–1.3: the Winkler foundation ½ k_f ∫ w_h² dx and the posterior
+/// spring ½ K_p w'(L)² (both 0 in the paper's model),
 /// whose contact integral is evaluated exactly: each element is split at the zeros of
 /// w_h − x tan θ_G and a 4-point Gauss rule is used on each piece.
 #include <vector>
@@ -128,7 +131,7 @@ private:
   int n_el_;
   AnteriorCondition anterior_;
   SectionProperties section_;
-  double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0;
+  double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0, k_f_ = 0, K_p_ = 0;
   mutable Eigen::SparseMatrix<double> K_;
   mutable bool k_stale_ = true;
   Eigen::VectorXd F_;
@@ -137,6 +140,8 @@ private:
   std::vector<int> value_index_;
   int slope0_value_index_ = -1;
   std::vector<double> unit_a_, unit_b_, unit_c_;  // K = 12μ/h³ A + 6μ/h² B + μ/h C (+ K_r)
+  std::vector<double> unit_d_, unit_e_, unit_g_;  // + k_f h/420 (D + h E + h² G) (+ K_p)
+  int slope_last_value_index_ = -1;
 
   void build_pattern();
   void update_stiffness() const;

@@ -91,10 +91,9 @@ def main(argv=None):
     a = tuple(float(v) for v in args.activations)
     rows = np.ascontiguousarray(np.random.default_rng(args.seed).uniform(0.0, 1.0, (args.rows, 5)))
 
-    # Warm-up: loads everything, faults the pages in, starts the thread pool once.
-    _vfbeam.time_shape(a, 3)
-    time_python_shape(a, 3)
-    vfbeam.batch(rows[: min(200, len(rows))], threads=args.threads)
+    # Warm-up: loads everything and faults the pages in (the batch's just before its rounds).
+    _vfbeam.time_shape(a, 20)
+    time_python_shape(a, 20)
 
     print(f"vfbeam {vfbeam.__version__}, Python {sys.version.split()[0]}, {os.cpu_count()} cores, "
           f"{args.rounds} interleaved rounds per case", flush=True)
@@ -102,6 +101,7 @@ def main(argv=None):
                                    lambda: time_python_shape(a, args.repeat))
     print(f"shape rounds (s)  C++: {' '.join(f'{t:.4f}' for t in shape_c)}", flush=True)
     print(f"                  Py : {' '.join(f'{t:.4f}' for t in shape_p)}", flush=True)
+    vfbeam.batch(rows[: min(200, len(rows))], threads=args.threads)
     batch_c, batch_p = interleaved(args.rounds, lambda: _vfbeam.time_batch(rows, args.threads),
                                    lambda: time_python_batch(rows, args.threads))
     print(f"batch rounds (s)  C++: {' '.join(f'{t:.4f}' for t in batch_c)}", flush=True)

@@ -127,18 +127,33 @@ Activations activations_of(const std::array<double, 5>& a) { return {a[0], a[1],
 
 // ---- results -----------------------------------------------------------------------------
 
-py::dict nodal_columns(const NodalFields& n) {
-  py::dict d;
-  d["x"] = n.x_m;
-  d["w"] = n.w_m;
-  d["dw"] = n.dw;
-  d["d2w"] = n.d2w_per_m;
-  d["Mc"] = n.Mc_N_m;
-  d["q"] = n.q_N_per_m;
-  d["x1"] = n.x1_m;
-  d["x2"] = n.x2_m;
-  return d;
+/// The nodal fields as one (8, n) float64 array, rows x, w, dw, d2w, Mc, q, x1, x2 (the
+/// package hands out the rows as views).
+py::array_t<double> nodal_columns(const NodalFields& n) {
+  const py::ssize_t size = n.size();
+  py::array_t<double> a({py::ssize_t{8}, size});
+  double* out = a.mutable_data();
+  const Eigen::VectorXd* rows[] = {&n.x_m, &n.w_m, &n.dw, &n.d2w_per_m, &n.Mc_N_m, &n.q_N_per_m, &n.x1_m, &n.x2_m};
+  for (int r = 0; r < 8; ++r) std::copy(rows[r]->data(), rows[r]->data() + size, out + r * size);
+  return a;
 }
+
+/// A JSON summary held in C++ and converted key by key when read (a summary has some 80
+/// values, most of which a script never reads).
+struct Summary {
+  json value;
+  py::object get(const std::string& key) const {
+    const auto it = value.find(key);
+    if (it == value.end()) throw py::key_error(key);
+    return it->is_object() ? py::cast(Summary{*it}) : to_python(*it);
+  }
+  bool contains(const std::string& key) const { return value.contains(key); }
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k;
+    for (auto it = value.begin(); it != value.end(); ++it) k.push_back(it.key());
+    return k;
+  }
+};
 
 py::dict table_columns(const ResultTable& t) {
   py::dict d;
@@ -201,7 +216,7 @@ py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& 
     py::gil_scoped_release release;
     out = run_beam(in);
   }
-  return py::make_tuple(to_python(beam_summary_json(in, out)), nodal_columns(out.solution.nodes));
+  return py::make_tuple(Summary{beam_summary_json(in, out)}, nodal_columns(out.solution.nodes));
 }
 
 py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
@@ -248,11 +263,10 @@ py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
       t[py::str(keys[k])] = py::array_t<double>(static_cast<py::ssize_t>(cols[k].size()), cols[k].data());
     trajectory = std::move(t);
   }
-  return py::make_tuple(to_python(posture_summary_json(in, out)), trajectory);
+  return py::make_tuple(Summary{posture_summary_json(in, out)}, trajectory);
 }
 
-py::tuple shape_call(const std::array<double, 5>& a, const py::dict& d) {
-  const CoupledSettings settings = coupled_settings(d);
+py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& settings) {
   const Activations act = activations_of(a);
   act.validate();
   CoupledSolution s;
@@ -262,7 +276,7 @@ py::tuple shape_call(const std::array<double, 5>& a, const py::dict& d) {
     s = model.solve(act);
   }
   py::object fields = succeeded(s.posture.status) ? py::object(nodal_columns(s.shape.nodes)) : py::object(py::none());
-  return py::make_tuple(to_python(shape_summary_json(settings, act, s)), fields);
+  return py::make_tuple(Summary{shape_summary_json(settings, act, s)}, fields);
 }
 
 /// The beam summary of a branch point (its shape; the solver keys are the sweep's).
@@ -289,8 +303,7 @@ json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
 }
 
 py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,
-                    double max_step, const py::dict& d) {
-  const CoupledSettings settings = coupled_settings(d);
+                    double max_step, const CoupledSettings& settings) {
   SweepOptions o;
   o.path = {activations_of(start), activations_of(end)};
   o.at = at;
@@ -309,7 +322,7 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   out["corrector_failures"] = r.corrector_failures;
   py::list profiles;
   for (const BranchPoint& p : r.points)
-    if (p.requested) profiles.append(py::make_tuple(p.lambda, to_python(branch_point_json(settings, p)), nodal_columns(p.shape.nodes)));
+    if (p.requested) profiles.append(py::make_tuple(p.lambda, Summary{branch_point_json(settings, p)}, nodal_columns(p.shape.nodes)));
   out["profiles"] = profiles;
   py::dict work;
   work["residual_evaluations"] = r.work.residual_evaluations;
@@ -323,8 +336,7 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
 }
 
 py::dict batch_call(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads,
-                    const py::dict& d) {
-  const CoupledSettings settings = coupled_settings(d);
+                    const CoupledSettings& settings) {
   if (rows.ndim() != 2 || rows.shape(1) != 5)
     throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
   std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
@@ -364,6 +376,8 @@ double time_shape(const std::array<double, 5>& a, int repeat) {
 
 /// Seconds of the C++ batch of `rows` with its result table (the Python batch's baseline).
 double time_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads) {
+  if (rows.ndim() != 2 || rows.shape(1) != 5)
+    throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
   std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
   const auto r = rows.unchecked<2>();
   for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
@@ -401,11 +415,22 @@ PYBIND11_MODULE(_vfbeam, m) {
     }
   });
 
+  py::class_<Summary>(m, "Summary")
+      .def("__getitem__", &Summary::get)
+      .def("__contains__", &Summary::contains)
+      .def("keys", &Summary::keys)
+      .def("to_python", [](const Summary& s) { return to_python(s.value); });
+
+  // The settings of the coupled calls, built (and validated) once per set of options.
+  py::class_<CoupledSettings>(m, "CoupledSettings")
+      .def_property_readonly("set", [](const CoupledSettings& c) { return c.set; })
+      .def_property_readonly("elements", [](const CoupledSettings& c) { return c.elements; });
+  m.def("coupled_settings", &coupled_settings, py::arg("options"));
   m.def("beam", &beam_call, py::arg("strain"), py::arg("theta_g"), py::arg("a_ta"), py::arg("options"));
   m.def("posture", &posture_call, py::arg("activations"), py::arg("options"));
-  m.def("shape", &shape_call, py::arg("activations"), py::arg("options"));
-  m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("options"));
-  m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("options"));
+  m.def("shape", &shape_call, py::arg("activations"), py::arg("settings"));
+  m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"));
+  m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("check_params", [](const std::string& text) { parse_parameter_file(text); }, py::arg("text"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));

@@ -15,15 +15,19 @@ converge returns its status, and raises NotConvergedError only with check=True.
 """
 
 import json as _json
+import math as _math
 import os as _os
+import warnings as _warnings
 
 import numpy as _np
 
 from . import _vfbeam
+from . import plot  # matplotlib itself is imported only when a plot function is called
 
 __version__ = _vfbeam.__version__
-__all__ = ["beam", "posture", "shape", "sweep", "batch", "params", "BeamResult", "PostureResult", "Shape",
-           "Branch", "InvalidInputError", "NotConvergedError", "SolverError", "MUSCLES", "max_elements"]
+__all__ = ["beam", "posture", "shape", "sweep", "batch", "params", "plot", "BeamResult", "PostureResult", "Shape",
+           "Branch", "BatchResult", "InvalidInputError", "NotConvergedError", "SolverError", "ValidityWarning",
+           "MUSCLES", "max_elements"]
 
 #: The muscles in the order of every activation vector.
 MUSCLES = ("lca", "ia", "pca", "ct", "ta")
@@ -51,6 +55,16 @@ class NotConvergedError(RuntimeError):
 
 
 SolverError = _vfbeam.SolverFailure
+
+
+class ValidityWarning(UserWarning):
+    """A result outside the model's validity (e.g. a slope |w'| beyond the small-deflection
+    bound); the same sentences are in the result's ``warnings``."""
+
+
+def _warn(messages):
+    for m in messages:
+        _warnings.warn(m, ValidityWarning, stacklevel=3)
 
 # Library field names -> keyword arguments, where they differ.
 _ARGUMENT_OF_FIELD = {
@@ -91,12 +105,40 @@ def _number(name, value):
     return float(value)
 
 
+# The integer options and their ranges (those of the library, checked here only for values
+# beyond a C int, which the conversion to C++ could not carry).
+_INTEGER_RANGES = {"elements": (1, _vfbeam.max_elements), "max_newton_iterations": (1, 100000), "threads": (0, 1024)}
+
+
 def _integer(name, value):
     if isinstance(value, bool) or not isinstance(value, (int, _np.integer)):
-        if isinstance(value, (float, _np.floating)) and float(value).is_integer():
-            return int(value)
-        raise InvalidInputError(f"{name}: must be an integer, got {value!r}", name)
-    return int(value)
+        if not (isinstance(value, (float, _np.floating)) and _math.isfinite(value) and float(value).is_integer()):
+            raise InvalidInputError(f"{name}: must be an integer, got {value!r}", name)
+    v = int(value)
+    if not -2**31 < v < 2**31:
+        lo, hi = _INTEGER_RANGES.get(name, (-2**31 + 1, 2**31 - 1))
+        raise InvalidInputError(f"{name}: value {v} is outside the allowed range [{lo}, {hi}]", name)
+    return v
+
+
+def _params_json(value, path="params"):
+    """A params dict as JSON text: numpy scalars and 0-d arrays as numbers; a value that is
+    not finite, or not JSON, is an error naming its key."""
+    def plain(v, key):
+        if isinstance(v, dict):
+            return {str(k): plain(x, f"{key}.{k}" if key else str(k)) for k, x in v.items()}
+        if isinstance(v, (list, tuple)):
+            return [plain(x, key) for x in v]
+        if isinstance(v, _np.ndarray) and v.ndim == 0:
+            v = v.item()
+        if isinstance(v, _np.generic):
+            v = v.item()
+        if isinstance(v, float) and not _math.isfinite(v):
+            raise InvalidInputError(f"{key}: value {v} is not finite", key)
+        if v is None or isinstance(v, (bool, int, float, str)):
+            return v
+        raise InvalidInputError(f"{key}: must be a number (or, for posture.set, a name), got {v!r}", key)
+    return _json.dumps(plain(value, ""))
 
 
 def _text(name, value):
@@ -117,7 +159,7 @@ def _options(function, allowed, given):
             continue
         if key == "params":
             if isinstance(value, dict):
-                o["params_json"] = _json.dumps(value)
+                o["params_json"] = _params_json(value)
             elif isinstance(value, (str, _os.PathLike)):
                 o["params_path"] = _os.fspath(value)
             else:
@@ -145,47 +187,80 @@ def _activations(values, function):
 
 # ---- results ---------------------------------------------------------------------------
 
+_FIELDS = ("x", "w", "dw", "d2w", "Mc", "q", "x1", "x2")
+
+
 class _Summary:
-    """A result whose attributes are the keys of the CLI's JSON summary."""
+    """A result whose attributes are the keys of the CLI's JSON summary (read from the C++
+    summary when first asked for)."""
 
     def __init__(self, summary):
-        self._summary = summary
-        for key, value in summary.items():
-            setattr(self, key, value)
+        self._summary = summary  # the module's Summary: summary[key], key in summary, keys()
+
+    def __getattr__(self, name):
+        summary = self.__dict__.get("_summary")
+        if summary is not None:
+            key = name if name in summary else name[:-1] if name.endswith("_") else None  # lambda_: key lambda
+            if key is not None and key in summary:
+                value = summary[key]
+                if isinstance(value, _vfbeam.Summary):
+                    value = value.to_python()
+                self.__dict__[name] = value
+                return value
+        raise AttributeError(f"{type(self).__name__} has no attribute {name!r}")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self._summary.keys()))
 
     def to_dict(self):
-        """The JSON summary, as the command line writes it."""
-        return _json.loads(_json.dumps(self._summary))
+        """The JSON summary, as the command line writes it (a new dict at every call)."""
+        return self._summary.to_python()
 
     def keys(self):
         return self._summary.keys()
 
     @property
     def succeeded(self):
-        return self._summary.get("status") in _SUCCEEDED
+        return self.status in _SUCCEEDED
 
     def __repr__(self):
-        fields = ", ".join(f"{k}={self._summary[k]!r}" for k in self._repr_keys if k in self._summary)
+        fields = ", ".join(f"{k}={getattr(self, k)!r}" for k in self._repr_keys if k in self._summary)
         return f"{type(self).__name__}({fields})"
 
 
 class BeamResult(_Summary):
     """A beam solution: the keys of ``vfbeam beam``'s JSON summary as attributes, and the nodal
-    fields as numpy arrays (one entry per node, anterior to posterior): ``x`` (m, along the
-    fold), ``w`` (m, deflection toward the midline), ``dw`` (-), ``d2w`` (1/m), ``Mc`` (N·m),
-    ``q`` (N/m, contact load), ``x1``, ``x2`` (m, the glottal frame; x2 is the half-gap).
-    ``gap_profile`` is {'s': array, 'gap': array} (s = x/L, gap in m)."""
+    fields as numpy float64 arrays (one entry per node, anterior to posterior): ``x`` (m, along
+    the fold), ``w`` (m, deflection toward the midline), ``dw`` (-), ``d2w`` (1/m), ``Mc``
+    (N·m), ``q`` (N/m, contact load), ``x1``, ``x2`` (m, the glottal frame: x1 along the
+    medial plane from the anterior commissure, x2 the half-gap, < 0 overlap).
+
+    Summary keys (SI units): ``status``, ``message``, ``pattern`` (complete | open |
+    posterior-opening | bowed | hourglass | …, see the README's shape labels), ``curvature``,
+    ``gap_area`` (m², both folds), ``max_gap``, ``posterior_gap`` (m, half-gaps),
+    ``contact_length`` (m), ``contact_force`` (N), ``max_overlap`` (m), ``anterior_slope``,
+    ``max_abs_slope`` (-), ``strain`` (-), ``theta_g``, ``theta0`` (rad), ``a_ta`` (-),
+    ``length`` (m), ``mu_c`` (N·m²), ``Mc0``, ``M_ta``, ``M_muc``, ``M_r`` (N·m), ``F0``
+    (N per layer), ``closure_threshold`` (m), ``elements``, ``anterior``,
+    ``newton_iterations``, ``residual_norm``, ``last_correction`` (m), ``accuracy_bound`` (m),
+    ``warnings``; ``gap_profile`` is {'s': array, 'gap': array} (s = x/L, gap in m)."""
 
     _repr_keys = ("status", "pattern", "curvature", "gap_area", "max_gap", "posterior_gap")
-    FIELDS = ("x", "w", "dw", "d2w", "Mc", "q", "x1", "x2")
+    FIELDS = _FIELDS
 
     def __init__(self, summary, fields):
         super().__init__(summary)
-        profile = summary.get("gap_profile", {"s": [], "gap": []})
-        self.gap_profile = {"s": _np.asarray(profile["s"], dtype=float),
-                            "gap": _np.asarray(profile["gap"], dtype=float)}
-        for name in self.FIELDS:
-            setattr(self, name, _np.asarray(fields[name], dtype=float))
+        self._fields = fields  # (8, n): the rows are the arrays, in FIELDS order
+
+    def __getattr__(self, name):
+        if name in _FIELDS:
+            return self.__dict__["_fields"][_FIELDS.index(name)]
+        return super().__getattr__(name)
+
+    @property
+    def gap_profile(self):
+        profile = self._summary["gap_profile"]
+        return {"s": _np.asarray(profile["s"], dtype=float), "gap": _np.asarray(profile["gap"], dtype=float)}
 
     def profile(self):
         """The nodal fields as a dict of arrays (the columns of ``vfbeam beam --format csv``)."""
@@ -210,18 +285,29 @@ class Shape:
 
     def __init__(self, summary, fields):
         self._summary = summary
+        self._fields = fields
         self.status = summary["status"]
         self.warnings = summary["warnings"]
-        self.posture = PostureResult(summary["posture"])
-        self.beam = BeamResult(summary["beam"], fields) if summary["beam"] is not None else None
-        self.activations = {m: summary["posture"]["activations"][m] for m in MUSCLES}
+
+    @property
+    def posture(self):
+        return PostureResult(self._summary["posture"])
+
+    @property
+    def beam(self):
+        b = self._summary["beam"]
+        return BeamResult(b, self._fields) if b is not None else None
+
+    @property
+    def activations(self):
+        return {m: self._summary["posture"]["activations"][m] for m in MUSCLES}
 
     @property
     def succeeded(self):
         return self.status in _SUCCEEDED
 
     def to_dict(self):
-        return _json.loads(_json.dumps(self._summary))
+        return self._summary.to_python()
 
     def __repr__(self):
         pattern = self.beam.pattern if self.beam is not None else None
@@ -230,8 +316,12 @@ class Shape:
 
 class Branch:
     """A branch traced by continuation: ``points`` (dict of numpy columns, those of
-    branch.csv), ``events`` (list of dicts, the rows of events.csv), ``profiles`` ({λ:
-    BeamResult} at the requested λ), ``status``, ``message``, ``warnings``, ``seconds``."""
+    branch.csv: lambda, a_lca … a_ta, strain, theta_g (rad), gap_area (m²), contact_length,
+    max_gap, posterior_gap, xi02 (m), pattern, curvature, mu_c (N·m²), M_ta, M_muc, M_r (N·m),
+    kind), ``events`` (list of dicts, the rows of events.csv: kind, lambda, a_lca … a_ta,
+    detail, lambda_before, in_jump), ``profiles`` ({λ: BeamResult} at the requested λ; see
+    profile() for a tolerant lookup), ``status`` ('finished' when traced to λ = 1),
+    ``message``, ``warnings``, ``seconds``, ``work`` (the engine's counters)."""
 
     def __init__(self, raw, start, end):
         self.status = raw["status"]
@@ -254,8 +344,42 @@ class Branch:
     def succeeded(self):
         return self.status == "finished"
 
+    def profile(self, lam, tol=1e-9):
+        """The profile at the requested λ nearest to ``lam`` (within ``tol``): the keys of
+        ``profiles`` are the λ values as the sweep computed them, which may differ from a
+        literal in the last digit (numpy.linspace)."""
+        for key, p in self.profiles.items():
+            if abs(key - lam) <= tol:
+                return p
+        raise KeyError(f"no profile at lambda = {lam} (the profiles are at {sorted(self.profiles)})")
+
+    def to_dict(self):
+        """status, message, warnings, seconds, points (lists), events, profiles (λ -> summary)."""
+        return {"status": self.status, "message": self.message, "warnings": self.warnings, "seconds": self.seconds,
+                "start": self.start, "end": self.end,
+                "points": {k: v.tolist() for k, v in self.points.items()}, "events": self.events,
+                "profiles": {lam: p.to_dict() for lam, p in self.profiles.items()}}
+
     def __repr__(self):
         return f"Branch(status={self.status!r}, points={len(self.points['lambda'])}, events={len(self.events)})"
+
+
+_SETTINGS_CACHE = {}
+
+
+def _settings(options):
+    """The C++ settings of a coupled call, built once per set of options (a parameter file
+    given by path is read at every call: the file may change)."""
+    if "params_path" in options:
+        return _call(_vfbeam.coupled_settings, options)
+    key = tuple(sorted(options.items()))
+    s = _SETTINGS_CACHE.get(key)
+    if s is None:
+        s = _call(_vfbeam.coupled_settings, options)
+        if len(_SETTINGS_CACHE) > 256:
+            _SETTINGS_CACHE.clear()
+        _SETTINGS_CACHE[key] = s
+    return s
 
 
 def _checked(result, check, what):
@@ -274,6 +398,7 @@ def beam(strain, theta_g, a_ta, *, check=False, **options):
     o = _options("beam", _BEAM_OPTIONS, options)
     args = (_number("strain", strain), _number("theta_g", theta_g), _number("a_ta", a_ta), o)
     summary, fields = _call(_vfbeam.beam, *args, command="beam")
+    _warn(summary["warnings"])
     return _checked(BeamResult(summary, fields), check, "the beam solve")
 
 
@@ -291,6 +416,7 @@ def posture(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, set=None, method="stati
     o["method"] = _text("method", method)
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "posture")
     summary, trajectory = _call(_vfbeam.posture, a, o)
+    _warn(summary["warnings"])
     return _checked(PostureResult(summary, trajectory), check, "the posture solve")
 
 
@@ -298,64 +424,114 @@ def shape(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False, **options):
     """The coupled model: activations -> posture -> glottal shape, as ``vfbeam shape``.
     Options: those of posture (set, collision, collision_search) and of beam (elements,
     anterior, closure_threshold, params, theta0)."""
-    o = _options("shape", _COUPLED_OPTIONS, options)
+    settings = _settings(_options("shape", _COUPLED_OPTIONS, options) if options else {})
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "shape")
-    summary, fields = _call(_vfbeam.shape, a, o)
+    summary, fields = _call(_vfbeam.shape, a, settings)
+    if summary["warnings"]:
+        _warn(summary["warnings"])
     return _checked(Shape(summary, fields), check, "the shape solve")
+
+
+def _muscle_of(key):
+    """'lca', 'LCA', 'a_lca' -> 'lca'; None for anything else."""
+    k = str(key).lower()
+    k = k[2:] if k.startswith("a_") else k
+    return k if k in MUSCLES else None
 
 
 def _activation_dict(name, value):
     if not isinstance(value, dict):
-        raise InvalidInputError(f"{name}: must be a dict such as {{'lca': 0.6, 'ia': 0.6}}", name)
-    unknown = sorted(k for k in value if k not in MUSCLES)
-    if unknown:
-        raise InvalidInputError(f"{name}: unknown muscle(s) {', '.join(unknown)} (the muscles are "
-                                f"{', '.join(MUSCLES)})", name)
-    return tuple(_number(f"{name}.{m}", value.get(m, 0.0)) for m in MUSCLES)
+        raise InvalidInputError(f"{name}: must be a dict such as {{'lca': 0.6, 'ia': 0.6}}, got {value!r}", name)
+    a = {}
+    for key, v in value.items():
+        m = _muscle_of(key)
+        if m is None:
+            raise InvalidInputError(f"{name}: unknown muscle {key!r} (the muscles are {', '.join(MUSCLES)})", name)
+        if m in a:
+            raise InvalidInputError(f"{name}: the muscle {m} is given twice", name)
+        x = _number(f"{name}.{m}", v)
+        if not 0.0 <= x <= 1.0:
+            raise InvalidInputError(f"{name}.{m}: value {x} is outside the allowed range [0, 1]", f"{name}.{m}")
+        a[m] = x
+    return tuple(a.get(m, 0.0) for m in MUSCLES)
 
 
 def sweep(start=None, end=None, at=None, max_step=0.05, *, check=False, **options):
     """Trace glottal shapes by continuation along the straight path from activations ``start``
     to ``end`` (dicts, omitted muscles 0), as ``vfbeam sweep``; ``at``: λ values in [0, 1] with
     an exact point and a profile. Ctrl-C stops it (KeyboardInterrupt). Options as for shape."""
-    o = _options("sweep", _COUPLED_OPTIONS, options)
+    settings = _settings(_options("sweep", _COUPLED_OPTIONS, options))
     s = _activation_dict("start", {} if start is None else start)
     e = _activation_dict("end", {"ta": 1.0} if end is None else end)
     lambdas = [] if at is None else [_number("at", v) for v in _np.atleast_1d(at).tolist()]
-    raw = _call(_vfbeam.sweep, s, e, lambdas, _number("max_step", max_step), o)
+    raw = _call(_vfbeam.sweep, s, e, lambdas, _number("max_step", max_step), settings)
     branch = Branch(raw, dict(zip(MUSCLES, s)), dict(zip(MUSCLES, e)))
+    _warn(branch.warnings)
     if check and not branch.succeeded:
         raise NotConvergedError(f"the sweep was not traced to lambda = 1: {branch.status} ({branch.message})", branch)
     return branch
 
 
 def _activation_rows(activations):
+    """The (N, 5) float array of a batch's activations, every value checked (the message
+    names the row and the muscle)."""
+    def array(values, what):
+        try:
+            a = _np.asarray(values)
+        except (ValueError, TypeError) as e:
+            raise InvalidInputError(f"activations: {what} is not an array of numbers ({e})", "activations") from None
+        if a.dtype.kind not in "fiu":
+            raise InvalidInputError(f"activations: {what} must hold numbers, got {a.dtype} values", "activations")
+        return a.astype(float)
+
     if isinstance(activations, dict) or hasattr(activations, "columns"):  # a dict or a DataFrame
         columns = list(activations.keys()) if isinstance(activations, dict) else list(activations.columns)
         names = {}
         for c in columns:
-            key = str(c).lower()
-            key = key[2:] if key.startswith("a_") else key
-            if key not in MUSCLES:
+            m = _muscle_of(c)
+            if m is None:
                 raise InvalidInputError(f"activations: unknown column {c!r} (the columns are lca, ia, pca, ct, ta)",
                                         "activations")
-            names[key] = c
-        lengths = {len(_np.atleast_1d(_np.asarray(activations[c]))) for c in columns}
+            if m in names:
+                raise InvalidInputError(f"activations: the columns {names[m]!r} and {c!r} are the same muscle",
+                                        "activations")
+            names[m] = c
+        data = {m: array(activations[c], f"column {c!r}") for m, c in names.items()}
+        for m, d in data.items():
+            if d.ndim != 1:
+                raise InvalidInputError(f"activations: column {names[m]!r} must be one-dimensional", "activations")
+        lengths = {len(d) for d in data.values()}
         if len(lengths) > 1:
             raise InvalidInputError("activations: the columns differ in length", "activations")
         n = lengths.pop() if lengths else 0
         rows = _np.zeros((n, 5))
         for k, m in enumerate(MUSCLES):
-            if m in names:
-                rows[:, k] = _np.asarray(activations[names[m]], dtype=float)
-        return rows
-    rows = _np.asarray(activations, dtype=float)
-    if rows.ndim == 1 and rows.size == 5:
-        rows = rows.reshape(1, 5)
-    if rows.ndim != 2 or rows.shape[1] != 5:
-        raise InvalidInputError(f"activations: must be an (N, 5) array in the order lca, ia, pca, ct, ta, "
-                                f"got shape {rows.shape}", "activations")
-    return rows
+            if m in data:
+                rows[:, k] = data[m]
+    else:
+        rows = array(activations, "the table")
+        if rows.size == 0:
+            rows = rows.reshape(0, 5)
+        if rows.ndim == 1 and rows.size == 5:
+            rows = rows.reshape(1, 5)
+        if rows.ndim != 2 or rows.shape[1] != 5:
+            raise InvalidInputError(f"activations: must be an (N, 5) array in the order lca, ia, pca, ct, ta, "
+                                    f"got shape {rows.shape}", "activations")
+    bad = _np.argwhere(~(_np.isfinite(rows) & (rows >= 0.0) & (rows <= 1.0)))
+    if len(bad):
+        i, k = bad[0]
+        raise InvalidInputError(f"activations: row {i} (from 0), column {MUSCLES[k]}: value {rows[i, k]} is outside "
+                                f"the allowed range [0, 1]", "activations")
+    return _np.ascontiguousarray(rows)
+
+
+class BatchResult(dict):
+    """The columns of a batch (a dict of numpy arrays, the batch CSV's columns) with
+    ``seconds`` (wall-clock, s), ``threads`` and ``succeeded`` (rows with a usable solution)."""
+
+    def __init__(self, columns, seconds, threads, succeeded):
+        super().__init__(columns)
+        self.seconds, self.threads, self.succeeded = seconds, threads, succeeded
 
 
 def batch(activations, threads=0, *, check=False, **options):
@@ -365,10 +541,10 @@ def batch(activations, threads=0, *, check=False, **options):
     pattern, …, status, posture_status; NaN where a row has no solution), so that
     ``pandas.DataFrame(result)`` works. Uses ``threads`` C++ threads (0: one per core); Ctrl-C
     stops it. Options as for shape."""
-    o = _options("batch", _COUPLED_OPTIONS, options)
-    rows = _np.ascontiguousarray(_activation_rows(activations), dtype=float)
-    raw = _call(_vfbeam.batch, rows, _integer("threads", threads), o)
-    columns = raw["columns"]
+    settings = _settings(_options("batch", _COUPLED_OPTIONS, options))
+    rows = _activation_rows(activations)
+    raw = _call(_vfbeam.batch, rows, _integer("threads", threads), settings)
+    columns = BatchResult(raw["columns"], raw["seconds"], raw["threads"], raw["succeeded"])
     if check:
         failed = [i for i, s in enumerate(columns["status"]) if s not in _SUCCEEDED]
         if failed:
@@ -379,5 +555,10 @@ def batch(activations, threads=0, *, check=False, **options):
 
 def params(set="Alzamendi2020"):
     """The full default parameter file as a dict: the paper's beam parameters and the posture
-    set ``set`` with every value (``vfbeam params``). Change values and pass it as params=."""
+    set ``set`` with every value (``vfbeam params``). Change values and pass it as params=.
+
+    Its ``posture`` section names the set (``posture['set']``) and holds every value of it:
+    to study another posture set, start from ``params(set=...)`` of that set (a file naming
+    one set with set= another is refused; without ``posture['set']`` its values would replace
+    all of the other set's)."""
     return _call(_vfbeam.params, _text("set", set))

@@ -1,6 +1,7 @@
 """Errors name the argument; params() and params= agree with the CLI's parameter file."""
 import json
 
+import numpy as np
 import pytest
 
 import vfbeam
@@ -31,7 +32,18 @@ from conftest import cli_json
     (lambda: vfbeam.sweep(start={"ta": 0}, end={"ta": 1}, max_step=0.0), "max_step"),
     (lambda: vfbeam.sweep(start={"tx": 0}), "start"),
     (lambda: vfbeam.sweep(at=[1.5]), "at"),
-    (lambda: vfbeam.batch([[0, 0, 0, 0, 2]]), "ta"),
+    (lambda: vfbeam.batch([[0, 0, 0, 0, 2]]), "activations"),
+    (lambda: vfbeam.batch([[0, 0, 0], [0, 0]]), "activations"),
+    (lambda: vfbeam.batch([["x", 0, 0, 0, 0]]), "activations"),
+    (lambda: vfbeam.batch({"lca": [0.1], "LCA": [0.9]}), "activations"),
+    (lambda: vfbeam.batch({"lca": [0.1, 0.2], "ta": [0.1]}), "activations"),
+    (lambda: vfbeam.shape(elements=2**70), "elements"),
+    (lambda: vfbeam.shape(elements=1e30), "elements"),
+    (lambda: vfbeam.batch([[0, 0, 0, 0, 0]], threads=2**70), "threads"),
+    (lambda: vfbeam.sweep(end={"ta": 1.5}), "end.ta"),
+    (lambda: vfbeam.sweep(start=[0, 0, 0, 0, 0]), "start"),
+    (lambda: vfbeam.shape(params={"beam": {"L0_m": float("nan")}}), "beam.L0_m"),
+    (lambda: vfbeam.shape(params={"beam": {"L0_m": object()}}), "beam.L0_m"),
     (lambda: vfbeam.batch([[0, 0, 0]]), "activations"),
     (lambda: vfbeam.batch([[0, 0, 0, 0, 0]], threads=-1), "threads"),
     (lambda: vfbeam.shape(params={"beam": {"L0_m": 1.0}}), "beam.L0_m"),
@@ -84,3 +96,20 @@ def test_parameter_file_set_and_set_argument():
     with pytest.raises(ValueError) as e:
         vfbeam.posture(lca=0.3, set="Palaparthi2019", params=p)
     assert e.value.argument == "set"
+
+
+def test_batch_errors_name_the_row_and_column():
+    rows = np.zeros((1000, 5))
+    rows[999, 4] = 1.5
+    with pytest.raises(ValueError, match="row 999 .*column ta: value 1.5"):
+        vfbeam.batch(rows)
+
+
+def test_params_take_numpy_numbers():
+    import numpy as np
+    p = vfbeam.params()
+    p["beam"]["L0_m"] = np.float64(0.014)
+    p["beam"]["layers"]["ta"]["n"] = np.int64(8)
+    p["posture"]["TA"]["sigma_m_Pa"] = np.array(1.2e5)
+    s = vfbeam.shape(lca=0.5, ia=0.5, params=p)
+    assert s.beam.length == pytest.approx(0.014 * (1 + s.posture.strain))

@@ -135,3 +135,27 @@ def test_the_gil_is_released_during_solves():
         # With the GIL held by the solve this thread would not run until it ends.
         assert seconds > 0.02
         assert spins > 10000 * seconds
+
+
+def test_batch_result_carries_its_run_and_profiles_are_found_by_tolerance():
+    r = vfbeam.batch(np.array([[0.5, 0.5, 0, 0, 0.1]] * 3), threads=2)
+    assert r.succeeded == 3 and r.threads == 2 and r.seconds > 0
+    b = vfbeam.sweep(end={"ta": 1}, at=np.linspace(0, 1, 11))
+    assert b.profile(0.3).to_dict()["lambda"] == pytest.approx(0.3)
+    assert b.profile(0.3).lambda_ == pytest.approx(0.3)
+    d = b.to_dict()
+    assert d["points"]["lambda"] == b.points["lambda"].tolist()
+
+
+def test_validity_warnings_are_python_warnings():
+    with pytest.warns(vfbeam.ValidityWarning, match="small-deflection"):
+        s = vfbeam.shape(ta=1.0)
+    assert any("small-deflection" in w for w in s.warnings)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        vfbeam.shape(lca=0.45, ia=0.45, ta=0.7)  # within the model's validity: no warning
+
+
+def test_plot_is_reachable_from_the_package():
+    assert vfbeam.plot.shapes is not None

@@ -76,6 +76,7 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
   double next_record = 0.0;
   PostureState dy;
   res.status = SolverStatus::time_limit;
+  bool still_on_switch = false;  // the joints stood still over the last window, on the switch
   while (true) {
     if (o.trajectory_interval_s > 0.0 && t >= next_record - 1e-12) {
       res.trajectory.push_back({t, model.outputs(PostureModel::joints_of(y))});
@@ -92,7 +93,8 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
       const PostureOutputs now = model.outputs(q);
       const bool still = std::abs(now.strain - window_out.strain) < 1e-9 && std::abs(now.xi02 - window_out.xi02) < 1e-10 &&
                          std::abs(now.theta_a - window_out.theta_a) < 1e-8 && std::abs(now.psi_a - window_out.psi_a) < 1e-10;
-      if (t >= o.t_min_s && still && res.forced_steps > 0 && std::abs(now.xi02) < 1e-5) {
+      still_on_switch = t >= o.t_min_s && still && res.forced_steps > 0 && std::abs(now.xi02) < 1e-5;
+      if (still_on_switch) {
         // Only when the balance has no root here; a true equilibrium is left to the rate test.
         if (posture_residual_norm(model, q, a) > 1e-7) {
           res.status = SolverStatus::sliding_equilibrium;
@@ -134,6 +136,10 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
       break;
     }
   }
+  // Still on the switch at the time limit with a residual below the test above: the
+  // balance has no exact root there either (the original collision search is not smooth), and
+  // the joints stand still.
+  if (res.status == SolverStatus::time_limit && still_on_switch) res.status = SolverStatus::sliding_equilibrium;
   res.rhs_evaluations = rhs;
   res.t_final_s = t;
   res.state = y;

@@ -215,3 +215,19 @@ TEST_CASE("bad posture input is rejected", "[solvers]") {
   const auto r = relax_posture(model, Activations{0.5, 0.5, 0, 0, 0.5}, o);
   CHECK(r.status == SolverStatus::time_limit);  // reported, never silent
 }
+
+TEST_CASE("a steady state on the collision switch whose residual is small but not a root is a sliding equilibrium",
+          "[solvers][posture]") {
+  // Found by a 100 x 100 study of a_lca = a_ia against a_ta: Newton from rest fails, and the
+  // relaxation stands still on the switch with a residual of 3e-8 N, below the 1e-7 N that
+  // ends it early, until its time limit.
+  const PostureModel model(posture_parameter_set("Alzamendi2020"));
+  const Activations a{10.0 / 11.0, 10.0 / 11.0, 0.0, 0.0, 1.0 / 33.0};
+  const PostureRelaxationResult rel = relax_posture(model, a);
+  CHECK(rel.status == SolverStatus::sliding_equilibrium);
+  const PostureStaticResult s = solve_posture_equilibrium(model, a);
+  REQUIRE(succeeded(s.status));
+  CHECK(std::abs(s.outputs.xi02) < 1e-5);
+  CHECK(s.residual_norm_N < 1e-6);
+  CHECK(posture_residual_norm(model, s.q, a) == s.residual_norm_N);
+}

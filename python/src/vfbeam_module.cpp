@@ -281,13 +281,7 @@ py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& sett
 
 /// The beam summary of a branch point (its shape; the solver keys are the sweep's).
 json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
-  BeamRunInput in;
-  in.params = settings.beam;
-  in.load = beam_load_from_posture(p.posture, p.activations.ta);
-  in.elements = settings.elements;
-  in.anterior = settings.anterior;
-  in.pattern = settings.pattern;
-  in.solver = settings.beam_solver;
+  const BeamRunInput in = beam_run_input(settings, beam_load_from_posture(p.posture, p.activations.ta));
   BeamRunOutput out;
   out.section = p.section;
   out.solution = p.shape;

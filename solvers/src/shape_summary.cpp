@@ -6,21 +6,32 @@
 
 namespace vfbeam {
 
+BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& load) {
+  BeamRunInput in;
+  in.params = settings.beam;
+  in.load = load;
+  in.elements = settings.elements;
+  in.anterior = settings.anterior;
+  in.pattern = settings.pattern;
+  in.solver = settings.beam_solver;
+  return in;
+}
+
+PostureRunInput posture_run_input(const CoupledSettings& settings, const Activations& a) {
+  PostureRunInput in;
+  in.activations = a;
+  in.set = settings.set;
+  in.overrides = settings.posture_overrides;
+  in.model = settings.posture;
+  in.static_options = settings.posture_solver;
+  return in;
+}
+
 nlohmann::json shape_summary_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
                                   const std::vector<std::string>& extra_warnings) {
-  PostureRunInput pin;
-  pin.activations = a;
-  pin.set = settings.set;
-  pin.overrides = settings.posture_overrides;
-  pin.model = settings.posture;
+  const PostureRunInput pin = posture_run_input(settings, a);
   const PostureRunOutput pout = posture_run_output(s.posture);
-  BeamRunInput bin;
-  bin.params = settings.beam;
-  bin.load = s.load;
-  bin.elements = settings.elements;
-  bin.anterior = settings.anterior;
-  bin.pattern = settings.pattern;
-  bin.solver = settings.beam_solver;
+  const BeamRunInput bin = beam_run_input(settings, s.load);
   BeamRunOutput bout;
   bout.section = s.section;
   bout.result = s.beam;

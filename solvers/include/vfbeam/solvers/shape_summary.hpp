@@ -6,9 +6,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/solvers/beam_run.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/posture_run.hpp"
 
 namespace vfbeam {
+
+/// The beam run and the (static) posture run that the coupled settings make for load and
+/// activations, as their summaries report them.
+BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& load);
+PostureRunInput posture_run_input(const CoupledSettings& settings, const Activations& a);
 
 /// {"status": …, "warnings": […], "posture": {…posture_summary_json…}, "beam":
 /// {…beam_summary_json…, or null when the posture failed}}; the top-level warnings are the

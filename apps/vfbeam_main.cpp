@@ -136,7 +136,8 @@ struct PostureModelArgs {
 /// The beam options shared by beam, shape, sweep, batch and paper.
 struct BeamSetupArgs {
   std::string elements = std::to_string(CoupledSettings{}.elements), anterior = to_string(CoupledSettings{}.anterior),
-              closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0;
+              closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0, foundation,
+              posterior_spring;
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
                                                     std::to_string(kMaxBeamElements) + "]");
@@ -146,6 +147,14 @@ struct BeamSetupArgs {
     add_value(cmd, "--closure-threshold", closure_threshold, "M",
               "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
     add_params_option(cmd, params);
+    add_value(cmd, "--foundation", foundation, "K_F",
+              "Winkler foundation k_f of the connective tissue [N/m^2], in [0, " + format_value(kMaxFoundation_N_per_m2) +
+                  "]; default: the parameter file's "
+              "(0, the paper's model, without one)");
+    add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
+              "posterior rotational spring K_p, M(L) = -K_p w'(L) [N*m/rad], in [0, " +
+                  format_value(kMaxPosteriorSpring_N_m_per_rad) + "]; default: the parameter "
+              "file's (0, the paper's free end, without one)");
     add_value(cmd, "--theta0", theta0, "RAD|posture",
               "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
               "default: the parameter file's (" + format_value(BeamParameters{}.theta0_rad) + " without one)");
@@ -165,6 +174,9 @@ struct BeamSetupArgs {
         "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
     pattern_out.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
     if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set, overrides);
+    if (!foundation.empty()) params_out.foundation_N_per_m2 = parse_number_in("--foundation", foundation, 0.0, kMaxFoundation_N_per_m2);
+    if (!posterior_spring.empty())
+      params_out.K_p_N_m_per_rad = parse_number_in("--posterior-spring", posterior_spring, 0.0, kMaxPosteriorSpring_N_m_per_rad);
   }
 };
 

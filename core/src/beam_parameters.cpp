@@ -21,8 +21,8 @@ void BeamParameters::validate() const {
   require_in_closed("theta0_rad", theta0_rad, -1.5, 1.5);
   require_greater("K_col_N_per_m2", K_col_N_per_m2, 0.0);
   require_in_closed("K_r_N_m_per_rad", K_r_N_m_per_rad, 0.0, INFINITY);
-  require_in_closed("foundation_N_per_m2", foundation_N_per_m2, 0.0, 1e12);
-  require_in_closed("K_p_N_m_per_rad", K_p_N_m_per_rad, 0.0, 1e6);
+  require_in_closed("foundation_N_per_m2", foundation_N_per_m2, 0.0, kMaxFoundation_N_per_m2);
+  require_in_closed("K_p_N_m_per_rad", K_p_N_m_per_rad, 0.0, kMaxPosteriorSpring_N_m_per_rad);
   if (!std::isfinite(K_r_N_m_per_rad))
     throw InvalidInput("K_r_N_m_per_rad", format_value(K_r_N_m_per_rad), "[0, inf)");
   for (Layer l : kLayers) {

@@ -110,6 +110,9 @@ void apply_beam_options(const CallOptions& o, const std::string& set, const Post
   if (o.has("closure_threshold")) pattern.closure_threshold_m = o.number("closure_threshold");
   if (o.has("theta0_posture")) params.theta0_rad = posture_rest_theta_g(set, overrides);
   if (o.has("theta0")) params.theta0_rad = o.number("theta0");
+  if (o.has("foundation")) params.foundation_N_per_m2 = o.number("foundation");
+  if (o.has("posterior_spring")) params.K_p_N_m_per_rad = o.number("posterior_spring");
+  params.validate();
   if (o.has("max_newton_iterations")) solver.max_newton_iterations = o.integer("max_newton_iterations");
   if (o.has("tolerance")) solver.relative_residual_tol = o.number("tolerance");
 }

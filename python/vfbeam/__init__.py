@@ -72,6 +72,7 @@ _ARGUMENT_OF_FIELD = {
     "relative_residual_tol": "tolerance", "fs_hz": "fs", "duration_s": "duration",
     "trajectory_interval_s": "trajectory_interval", "theta0_rad": "theta0",
     "theta_g": "theta_g", "max_step": "max_step",
+    "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
 }
 
 
@@ -94,9 +95,9 @@ def _call(function, *args, command=None):
 
 _POSTURE_OPTIONS = ("set", "collision", "collision_search", "params")
 _BEAM_OPTIONS = ("elements", "anterior", "closure_threshold", "params", "theta0", "set",
-                 "max_newton_iterations", "tolerance")
+                 "max_newton_iterations", "tolerance", "foundation", "posterior_spring")
 _COUPLED_OPTIONS = ("set", "collision", "collision_search", "params", "elements", "anterior",
-                    "closure_threshold", "theta0")
+                    "closure_threshold", "theta0", "foundation", "posterior_spring")
 
 
 def _number(name, value):
@@ -174,7 +175,8 @@ def _options(function, allowed, given):
                 o["theta0"] = _number("theta0", value)
         elif key in ("elements", "max_newton_iterations"):
             o[key] = _integer(key, value)
-        elif key in ("closure_threshold", "tolerance", "fs", "duration", "trajectory_interval"):
+        elif key in ("closure_threshold", "tolerance", "fs", "duration", "trajectory_interval", "foundation",
+                     "posterior_spring"):
             o[key] = _number(key, value)
         else:
             o[key] = _text(key, value)

@@ -91,6 +91,7 @@ void require_physical_ranges(const BeamParameters& b) {
   // Anterior rotational spring: 0 is a hinge, 1 N m/rad is 20 times the paper's value and holds
   // the anterior angle against the largest induced moments (about 0.01 N m).
   require_in_closed("beam.K_r_N_m_per_rad", b.K_r_N_m_per_rad, 0.0, 1.0);
+  // The foundation and the posterior spring: BeamParameters::validate's ranges.
   for (Layer l : kLayers) {
     const std::string prefix = std::string("beam.layers.") + layer_name(l) + ".";
     const LayerParameters& p = b.layer(l);
@@ -133,6 +134,8 @@ json to_json(const BeamParameters& b, const std::string& posture_set) {
                 {"theta0_rad", b.theta0_rad},
                 {"K_col_N_per_m2", b.K_col_N_per_m2},
                 {"K_r_N_m_per_rad", b.K_r_N_m_per_rad},
+                {"foundation_N_per_m2", b.foundation_N_per_m2},
+                {"K_p_N_m_per_rad", b.K_p_N_m_per_rad},
                 {"layers", layers}}},
               {"posture", posture}};
 }
@@ -208,12 +211,15 @@ ParameterFile parameter_file_from_json(const json& root) {
   if (auto it = root.find("beam"); it != root.end()) {
     const std::string p = "beam.";
     const json& b = require_object(*it, "beam");
-    reject_unknown(b, p, {"L0_m", "b_m", "theta0_rad", "K_col_N_per_m2", "K_r_N_m_per_rad", "layers"});
+    reject_unknown(b, p, {"L0_m", "b_m", "theta0_rad", "K_col_N_per_m2", "K_r_N_m_per_rad", "foundation_N_per_m2",
+                          "K_p_N_m_per_rad", "layers"});
     read_number(b, p, "L0_m", f.beam.L0_m);
     read_number(b, p, "b_m", f.beam.b_m);
     read_number(b, p, "theta0_rad", f.beam.theta0_rad);
     read_number(b, p, "K_col_N_per_m2", f.beam.K_col_N_per_m2);
     read_number(b, p, "K_r_N_m_per_rad", f.beam.K_r_N_m_per_rad);
+    read_number(b, p, "foundation_N_per_m2", f.beam.foundation_N_per_m2);
+    read_number(b, p, "K_p_N_m_per_rad", f.beam.K_p_N_m_per_rad);
     if (auto lt = b.find("layers"); lt != b.end()) {
       const json& layers = require_object(*lt, p + "layers");
       reject_unknown(layers, p + "layers.", {"muc", "lig", "ta"});

@@ -123,3 +123,33 @@ TEST_CASE("an existing output file is replaced only by a complete one", "[apps]"
   for (const auto& e : fs::directory_iterator(dir.path)) { (void)e; ++entries; }
   CHECK(entries == 1);
 }
+
+TEST_CASE("--foundation and --posterior-spring reach the beam, from the flags and from the parameter file", "[apps]") {
+  TempDir dir;
+  // The Euler-Bernoulli row of tests/reference/variant_cases.csv (k_f = 1e4, K_p = 0.02).
+  const std::string load = "beam --strain -0.3685 --theta-g 0.1833 --a-ta 1 ";
+  const auto flags = run_cli(load + "--foundation 1e4 --posterior-spring 0.02", dir);
+  REQUIRE(flags.exit_code == 0);
+  const auto j = nlohmann::json::parse(flags.out);
+  CHECK(j["theory"] == "euler-bernoulli");
+  CHECK(j["foundation"] == 1e4);
+  CHECK(j["posterior_spring"] == 0.02);
+  CHECK(j["gap_profile"]["gap"][10].get<double>() == Approx(1.7620540935e-04).margin(1e-6));
+  CHECK(j["gap_profile"]["gap"][20].get<double>() == Approx(1.7266025605e-03).margin(1e-6));
+  std::ofstream(dir / "refined.json") << R"({"beam": {"foundation_N_per_m2": 1e4, "K_p_N_m_per_rad": 0.02}})";
+  const auto file = run_cli(load + "--params '" + (dir / "refined.json").string() + "'", dir);
+  REQUIRE(file.exit_code == 0);
+  CHECK(nlohmann::json::parse(file.out) == j);
+  const auto plain = nlohmann::json::parse(run_cli(load, dir).out);
+  CHECK(plain["foundation"] == 0.0);
+  CHECK(plain["posterior_spring"] == 0.0);
+  CHECK(plain["gap_profile"] != j["gap_profile"]);
+
+  std::ofstream(dir / "soft.json") << R"({"beam": {"foundation_N_per_m2": -5}})";
+  check_rejected({{load + "--foundation -1", "--foundation"},
+                  {load + "--foundation 1e9", "--foundation"},
+                  {load + "--posterior-spring nan", "--posterior-spring"},
+                  {load + "--posterior-spring 2", "--posterior-spring"},
+                  {load + "--params '" + (dir / "soft.json").string() + "'", "beam.foundation_N_per_m2"}},
+                 dir / "out.json", dir);
+}

@@ -9,6 +9,7 @@ BEAM_CASES = [
     (0.1, 0.05, 0.3, {}),
     (0.0, 0.1, 0.5, {"elements": 64, "anterior": "simplified"}),
     (-0.2, 0.02, 0.0, {"closure_threshold": 2e-4, "theta0": 0.2}),
+    (-0.3685, 0.1833, 1.0, {"foundation": 1e4, "posterior_spring": 0.02}),
 ]
 
 

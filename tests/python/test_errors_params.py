@@ -16,6 +16,8 @@ from conftest import cli_json
     (lambda: vfbeam.shape(elements=vfbeam.max_elements + 1), "elements"),
     (lambda: vfbeam.shape(elements=2.5), "elements"),
     (lambda: vfbeam.shape(closure_threshold=-1.0), "closure_threshold"),
+    (lambda: vfbeam.shape(foundation=-1.0), "foundation"),
+    (lambda: vfbeam.beam(0.1, 0.1, 0.1, posterior_spring=5.0), "posterior_spring"),
     (lambda: vfbeam.shape(anterior="middle"), "anterior"),
     (lambda: vfbeam.shape(set="Nobody"), "set"),
     (lambda: vfbeam.shape(theta0="rest"), "theta0"),

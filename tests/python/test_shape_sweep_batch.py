@@ -29,9 +29,10 @@ def test_shape_agrees_with_the_cli(a):
 def test_shape_options_reach_the_solver():
     a = dict(lca=0.5, ia=0.5, ta=0.2)
     flags = activation_flags(a) + ["--elements", "40", "--set", "Titze2006", "--collision", "off",
-                                   "--closure-threshold", "5e-05", "--anterior", "simplified", "--theta0", "posture"]
+                                   "--closure-threshold", "5e-05", "--anterior", "simplified", "--theta0", "posture",
+                                   "--foundation", "5000", "--posterior-spring", "0.01"]
     s = vfbeam.shape(**a, elements=40, set="Titze2006", collision="off", closure_threshold=5e-5,
-                     anterior="simplified", theta0="posture")
+                     anterior="simplified", theta0="posture", foundation=5e3, posterior_spring=0.01)
     assert s.to_dict() == cli_json("shape", *flags)
     assert s.beam.x.shape == (41,)
 

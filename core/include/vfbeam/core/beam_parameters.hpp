@@ -19,6 +19,14 @@ struct LayerParameters {
   LayerLaw law;          ///< constitutive law σ̄_i
 };
 
+/// The largest foundation k_f accepted [N/m²]: model-variants.md gives 1e3–1e5 as the
+/// sensible range; at 1e7 the foundation dominates the bending stiffness (k_f L⁴/μ_c ≈ 1e4)
+/// and the solves still converge.
+inline constexpr double kMaxFoundation_N_per_m2 = 1e7;
+/// The largest posterior spring K_p accepted [N·m/rad]: 1 (20 times the anterior K_r) all but
+/// clamps the posterior end.
+inline constexpr double kMaxPosteriorSpring_N_m_per_rad = 1.0;
+
 struct BeamParameters {
   double L0_m = 15e-3;              ///< rest length L0 [m]
   double b_m = 5e-3;                ///< common layer thickness b (inferior–superior) [m]

@@ -8,9 +8,14 @@ target_link_libraries(vfbeam_catch_main PUBLIC Catch2::Catch2)
 # The reference CSV files, copied into the repository (see reference/README.md).
 set(VFBEAM_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/reference")
 
-# vfbeam_add_test_suite(name SOURCES ... LIBS ...): one executable per source folder.
+# vfbeam_add_test_suite(name SOURCES ... LIBS ... [COST C]): one executable per source folder.
+# COST (CTest's estimate, seconds) lets a long suite start first with -j instead of last.
 function(vfbeam_add_test_suite name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
+  set(properties "")
+  if(ARG_COST)
+    set(properties PROPERTIES COST ${ARG_COST})
+  endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:vfbeam_catch_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} vfbeam_project_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -19,7 +24,7 @@ function(vfbeam_add_test_suite name)
     VFBEAM_EXECUTABLE="$<TARGET_FILE:vfbeam>")
   # --warn NoTests: a CTest test whose filter matches no Catch test case fails instead of
   # passing with nothing run (a ';' in a test name splits it into a filter that matches none).
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests ${properties})
 endfunction()
 
 vfbeam_add_test_suite(core_tests
@@ -43,7 +48,8 @@ vfbeam_add_test_suite(continuation_tests
   LIBS vfbeam::continuation)
 vfbeam_add_test_suite(robustness_tests
   SOURCES robustness/robustness_test.cpp
-  LIBS vfbeam::solvers)
+  LIBS vfbeam::solvers
+  COST 1000)
 
 # The installed package from another project (not under the sanitizers: the consumer is built
 # without them and could not link their instrumented libraries).

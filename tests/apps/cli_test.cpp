@@ -124,7 +124,7 @@ TEST_CASE("an existing output file is replaced only by a complete one", "[apps]"
   CHECK(entries == 1);
 }
 
-TEST_CASE("--foundation and --posterior-spring reach the beam, from the flags and from the parameter file", "[apps]") {
+TEST_CASE("the foundation and the posterior spring reach the beam, from the flags and from the parameter file", "[apps]") {
   TempDir dir;
   // The Euler-Bernoulli row of tests/reference/variant_cases.csv (k_f = 1e4, K_p = 0.02).
   const std::string load = "beam --strain -0.3685 --theta-g 0.1833 --a-ta 1 ";

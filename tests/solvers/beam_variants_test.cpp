@@ -183,7 +183,7 @@ TEST_CASE("foundation and posterior spring: residual, Jacobian and sensitivities
   CHECK((sens.d_length - fd).cwiseAbs().maxCoeff() < 1e-6 * fd.cwiseAbs().maxCoeff());
 }
 
-TEST_CASE("without refinements the beam is the paper's, bit for bit; a stiff posterior spring clamps the end",
+TEST_CASE("without refinements the beam is the paper's bit for bit, and a stiff posterior spring clamps the end",
           "[solvers][variants]") {
   const auto plain = solve_beam(test::kHourglassLoad, 50);
   const auto zero = solve_beam(test::kHourglassLoad, 50, AnteriorCondition::full, refined(0.0, 0.0));

@@ -54,6 +54,8 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["contact_length"] = sol.contact.contact_length_m;
   j["contact_force"] = sol.contact.contact_force_N;
   j["max_overlap"] = sol.contact.max_overlap_m;
+  j["anterior_reaction"] = sol.anterior_reaction_N;
+  j["posterior_reaction"] = sol.posterior_reaction_N;
   j["max_gap"] = sol.max_gap_m;
   j["posterior_gap"] = sol.posterior_gap_m;
   j["anterior_slope"] = sol.anterior_slope;

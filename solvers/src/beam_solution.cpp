@@ -95,6 +95,9 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   const int N = beam.elements();
   const double h = beam.element_size_m(), L = beam.length_m();
   sol.contact = beam.contact_measures(u);
+  const HermiteBeam::SupportReactions reactions = beam.support_reactions(u);
+  sol.anterior_reaction_N = reactions.anterior_N;
+  sol.posterior_reaction_N = reactions.posterior_N;
   const Frame frame(beam);
 
   std::vector<ElementCubic> cubic;

@@ -391,6 +391,26 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
   s.d_length /= n_el_;  // ∂/∂L = (1/N) ∂/∂h
 }
 
+HermiteBeam::SupportReactions HermiteBeam::support_reactions(const Eigen::VectorXd& u) const {
+  // Row 0 (w_0) of the first element and row 2 (w_N) of the last: elastic and foundation parts
+  // from the element patterns, contact from the element's pieces (as contact_pass).
+  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
+  const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
+  auto row = [&](int element, int i) {
+    const std::array<double, 4> ue = element_dofs(u, element);
+    const PatternProducts pp = pattern_products(ue, i, k_f_ != 0.0);
+    double r = a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g;
+    for_each_contact_piece(ue, element, [&](const Cubic& gap, double pa, double pb) {
+      for (int q = 0; q < 4; ++q) {
+        const double xi = pa + (pb - pa) * Gauss4::x[q];
+        r += Gauss4::w[q] * (pb - pa) * h * K_col_ * gap(xi) * shape(xi, h)[static_cast<std::size_t>(i)];
+      }
+    });
+    return r;
+  };
+  return {row(0, 0), row(n_el_ - 1, 2)};
+}
+
 ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {
   ContactMeasures m;
   for (int e = 0; e < n_el_; ++e) {

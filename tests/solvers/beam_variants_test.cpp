@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include "beam_fixtures.hpp"
+#include "vfbeam/solvers/coupled_model.hpp"
 
 using namespace vfbeam;
 using vfbeam::test::solve_beam;
@@ -194,4 +195,57 @@ TEST_CASE("without refinements the beam is the paper's bit for bit, and a stiff 
   const double end_slope = clamped.beam->nodal_slope(clamped.result.u, 50);
   const double free_end = free.beam->nodal_slope(free.result.u, 50);
   CHECK(std::abs(end_slope) < 1e-3 * std::abs(free_end));
+}
+
+TEST_CASE("the support reactions balance the distributed loads: forces and moments about the anterior end",
+          "[solvers][variants]") {
+  // A rigid translation (w = 1) and a rigid rotation (w = x) are virtual displacements that
+  // bending does not resist: at equilibrium R_0 + R_L = ∫ (k_f w + q) dx and
+  // R_L L = ∫ (k_f w + q) x dx + K_r w'(0) + K_p w'(L) + M̃_r (the loads F act on the slopes).
+  for (const auto& [k_f, K_p] : {std::pair{0.0, 0.0}, std::pair{1e4, 0.02}}) {
+    for (const BeamLoad& load : {test::kTaLoad, test::kBowedLoad, test::kHourglassLoad}) {
+      const BeamParameters p = refined(k_f, K_p);
+      const auto sb = solve_beam(load, 200, AnteriorCondition::full, p);
+      REQUIRE(succeeded(sb.result.status));
+      const HermiteBeam& beam = *sb.beam;
+      const auto R = beam.support_reactions(sb.result.u);
+      // The distributed loads by composite quadrature of the solution (independent of the
+      // element assembly): 8 Gauss points per element on a fine sub-grid.
+      const double L = sb.section.length_m, t = beam.tan_theta_g();
+      double force = 0, moment = 0;
+      const int m = 4000;
+      for (int k = 0; k < m; ++k)
+        for (int q = 0; q < 4; ++q) {
+          const double x = (k + Gauss4::x[q]) * L / m, wq = Gauss4::w[q] * L / m;
+          const double w = evaluate_at(beam, sb.section, sb.result.u, x).w_m;
+          const double load_x = k_f * w + beam.contact_stiffness() * std::max(w - x * t, 0.0);
+          force += wq * load_x;
+          moment += wq * load_x * x;
+        }
+      const double scale = std::abs(R.anterior_N) + std::abs(R.posterior_N) + 1e-6;
+      INFO("k_f " << k_f << " theta_G " << load.theta_g_rad << ": R0 " << R.anterior_N << " RL " << R.posterior_N);
+      CHECK(std::abs(R.anterior_N + R.posterior_N - force) < 1e-5 * scale + 1e-9);
+      const double n_slope0 = beam.nodal_slope(sb.result.u, 0), n_slopeL = beam.nodal_slope(sb.result.u, 200);
+      const double rhs = moment + p.K_r_N_m_per_rad * n_slope0 + K_p * n_slopeL + sb.section.M_r_N_m;
+      CHECK(std::abs(R.posterior_N * L - rhs) < 1e-5 * scale * L + 1e-11);
+    }
+  }
+}
+
+TEST_CASE("the posterior reaction has the magnitudes of the specification's reference discretisation",
+          "[solvers][variants][reference]") {
+  // model-variants.md §2 (one-way coupling): contact force 5.4 N and posterior end shear about
+  // 2.6 N for TA = 1; 13.9 N and about 13.8 N for (0.45, 0.45, 0, 0, 0.7); about 0.23 N without
+  // contact in the hourglass case (0.6, 0.6, 0, 0, 0.1), from the moments alone.
+  struct Case {
+    Activations a;
+    double contact_N, reaction_N, tol_N;
+  };
+  for (const Case& c : {Case{{0, 0, 0, 0, 1}, 5.4, 2.6, 0.05}, Case{{0.45, 0.45, 0, 0, 0.7}, 13.9, 13.8, 0.1},
+                        Case{{0.6, 0.6, 0, 0, 0.1}, 0.0, 0.23, 0.005}}) {
+    const CoupledSolution s = solve_shape(CoupledSettings{}, c.a);
+    REQUIRE(succeeded(s.status));
+    CHECK(s.shape.contact.contact_force_N == Approx(c.contact_N).margin(0.05));
+    CHECK(std::abs(s.shape.posterior_reaction_N) == Approx(c.reaction_N).margin(c.tol_N));
+  }
 }

@@ -48,6 +48,9 @@ struct BeamSolution {
                                         ///< medial plane [m²] (≥ 0)
   double max_gap_m = 0;                 ///< largest half-gap x2 [m]
   double posterior_gap_m = 0;           ///< x2 at the posterior end [m]
+  double anterior_reaction_N = 0;       ///< support reaction R_0 at the anterior end [N], +w
+  double posterior_reaction_N = 0;      ///< support reaction R_L at the vocal process [N], +w
+                                        ///< (the fold pushes the vocal process with −R_L)
   double anterior_slope = 0;            ///< w'(0) [-]
   double max_abs_slope = 0;             ///< max |w'| at the nodes [-]; the model assumes small
                                         ///< deflections (paper assumption 6): values near 1 or

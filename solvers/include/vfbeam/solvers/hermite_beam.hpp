@@ -109,6 +109,13 @@ public:
   void residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const;
   /// Contact measures of u.
   ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
+  /// The support reactions R_0, R_L [N]: the residuals ∂Π/∂w_0 and ∂Π/∂w_L of the eliminated
+  /// end deflections, the forces the supports exert on the beam in the +w direction to hold
+  /// w(0) = w(L) = 0 (model-variants.md §2; at equilibrium R_0 + R_L = ∫ (k_f w + q) dx).
+  struct SupportReactions {
+    double anterior_N = 0, posterior_N = 0;
+  };
+  SupportReactions support_reactions(const Eigen::VectorXd& u) const;
 
   /// Element dof values [w_a, w'_a, w_b, w'_b] of element e (eliminated values are 0).
   std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;

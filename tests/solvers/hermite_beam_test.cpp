@@ -124,26 +124,12 @@ TEST_CASE("residual is the gradient of the energy and the Jacobian matches finit
   const int n = beam.unknowns();
   Eigen::VectorXd u = sb.result.u;
   for (int i = 0; i < n; ++i) u[i] += 1e-7 * std::sin(3.0 * i);
-  Eigen::VectorXd r(n), rp(n), rm(n);
-  beam.residual(u, r);
+  const test::FiniteDifferenceErrors fd = test::finite_difference_errors(beam, u);
+  CHECK(fd.jacobian < 1e-6);
+  CHECK(fd.gradient < 1e-4);
   Eigen::SparseMatrix<double> J = beam.stiffness();
   beam.jacobian(u, J);
   const Eigen::MatrixXd Jd(J);
-  double worst_J = 0, worst_g = 0;
-  for (int j = 0; j < n; ++j) {
-    const double h = 1e-6 * std::max(1e-5, std::abs(u[j]));
-    Eigen::VectorXd up = u, um = u;
-    up[j] += h;
-    um[j] -= h;
-    beam.residual(up, rp);
-    beam.residual(um, rm);
-    const Eigen::VectorXd col = (rp - rm) / (2 * h);
-    worst_J = std::max(worst_J, (col - Jd.col(j)).cwiseAbs().maxCoeff() / Jd.col(j).cwiseAbs().maxCoeff());
-    const double gfd = (beam.energy(up) - beam.energy(um)) / (2 * h);
-    worst_g = std::max(worst_g, std::abs(gfd - r[j]) / (std::abs(r[j]) + 1e-3 * r.cwiseAbs().maxCoeff()));
-  }
-  CHECK(worst_J < 1e-6);
-  CHECK(worst_g < 1e-4);
   // Symmetry of the Newton matrix.
   CHECK((Jd - Jd.transpose()).cwiseAbs().maxCoeff() <= 1e-14 * Jd.cwiseAbs().maxCoeff());
 }

@@ -18,9 +18,3 @@ foreach(src IN LISTS VFBEAM_PYTHON_SOURCES)
   list(APPEND copied "${VFBEAM_PYTHON_DIR}/${name}")
 endforeach()
 add_custom_target(vfbeam_python ALL DEPENDS ${copied} vfbeam_python_module)
-
-if(VFBEAM_PYTHON_INSTALL_DIR)
-  # pip install (setup.py) puts the package into its own folder.
-  install(TARGETS vfbeam_python_module LIBRARY DESTINATION "${VFBEAM_PYTHON_INSTALL_DIR}/vfbeam" COMPONENT python)
-  install(FILES ${VFBEAM_PYTHON_SOURCES} DESTINATION "${VFBEAM_PYTHON_INSTALL_DIR}/vfbeam" COMPONENT python)
-endif()

@@ -429,7 +429,6 @@ PYBIND11_MODULE(_vfbeam, m) {
   m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
-  m.def("check_params", [](const std::string& text) { parse_parameter_file(text); }, py::arg("text"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));
   m.def("time_batch", &time_batch, py::arg("activations"), py::arg("threads"));
 }

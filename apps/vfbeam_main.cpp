@@ -236,9 +236,7 @@ int run_posture_command(const PostureArgs& a) {
            in.set + "," + to_string(in.method) + "," + posture_outputs_csv_row(out.outputs) + "\n";
   }
   if (!a.trajectory.empty()) {
-    std::string csv = "t," + posture_outputs_csv_header() + "\n";
-    for (const auto& p : out.trajectory) csv += format_double(p.t_s) + "," + posture_outputs_csv_row(p.outputs) + "\n";
-    write_output("--trajectory", a.trajectory, csv);
+    write_output("--trajectory", a.trajectory, trajectory_table(out.trajectory).to_csv());
   }
   emit(a.output, text);
   return ok ? 0 : kExitNotConverged;

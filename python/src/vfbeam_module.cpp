@@ -244,28 +244,9 @@ py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
     py::gil_scoped_release release;
     out = run_posture(in);
   }
-  py::object trajectory = py::none();
-  if (!out.trajectory.empty()) {
-    // The columns of the CLI's --trajectory CSV: t, then the outputs.
-    std::vector<std::string> keys{"t"};
-    const std::string header = posture_outputs_csv_header();
-    for (std::size_t p = 0, q; p <= header.size(); p = q + 1) {
-      q = header.find(',', p);
-      if (q == std::string::npos) q = header.size();
-      keys.push_back(header.substr(p, q - p));
-    }
-    std::vector<std::vector<double>> cols(keys.size());
-    for (const PostureTrajectoryPoint& pt : out.trajectory) {
-      const PostureOutputs& v = pt.outputs;
-      const double row[] = {pt.t_s, v.strain, v.strain_t, v.strain_r, v.strain_a, v.theta_g, v.xi02, v.psi02,
-                            v.theta_a, v.xi_a, v.psi_a, v.glottic_angle_deg, v.pgo_area, v.length};
-      for (std::size_t k = 0; k < cols.size() && k < std::size(row); ++k) cols[k].push_back(row[k]);
-    }
-    py::dict t;
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      t[py::str(keys[k])] = py::array_t<double>(static_cast<py::ssize_t>(cols[k].size()), cols[k].data());
-    trajectory = std::move(t);
-  }
+  // The columns of the CLI's --trajectory CSV: t, then the outputs.
+  const py::object trajectory =
+      out.trajectory.empty() ? py::object(py::none()) : py::object(table_columns(trajectory_table(out.trajectory)));
   return py::make_tuple(Summary{posture_summary_json(in, out)}, trajectory);
 }
 

@@ -71,14 +71,17 @@ double posture_rest_theta_g(const std::string& set, const PostureOverrides& over
   return out.outputs.theta_g;
 }
 
-namespace {
-const char* kOutputKeys[] = {"strain", "strain_t", "strain_r", "strain_a", "theta_g", "xi02", "psi02",
-                             "theta_a", "xi_a", "psi_a", "glottic_angle_deg", "pgo_area", "length"};
-std::array<double, 13> output_values(const PostureOutputs& o) {
+const std::array<const char*, kPostureOutputColumns>& posture_output_keys() {
+  static const std::array<const char*, kPostureOutputColumns> keys{
+      "strain", "strain_t", "strain_r", "strain_a", "theta_g", "xi02", "psi02",
+      "theta_a", "xi_a", "psi_a", "glottic_angle_deg", "pgo_area", "length"};
+  return keys;
+}
+
+std::array<double, kPostureOutputColumns> posture_output_values(const PostureOutputs& o) {
   return {o.strain, o.strain_t, o.strain_r, o.strain_a, o.theta_g, o.xi02, o.psi02,
           o.theta_a, o.xi_a, o.psi_a, o.glottic_angle_deg, o.pgo_area, o.length};
 }
-}  // namespace
 
 nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
                                     const std::vector<std::string>& extra_warnings) {
@@ -93,8 +96,8 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
   j["collision_search"] = in.model.search == CollisionSearch::original ? "original" : "closed-form";
   j["activations"] = {{"lca", in.activations.lca}, {"ia", in.activations.ia}, {"pca", in.activations.pca},
                       {"ct", in.activations.ct}, {"ta", in.activations.ta}};
-  const auto v = output_values(out.outputs);
-  for (std::size_t k = 0; k < v.size(); ++k) j[kOutputKeys[k]] = v[k];
+  const auto v = posture_output_values(out.outputs);
+  for (std::size_t k = 0; k < v.size(); ++k) j[posture_output_keys()[k]] = v[k];
   j["strain_ct"] = out.outputs.strain_ct;
   j["iterations"] = out.iterations;
   j["residual_norm"] = out.residual_norm_N;
@@ -105,7 +108,7 @@ nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunO
 
 std::string posture_outputs_csv_header() {
   std::string h;
-  for (const char* k : kOutputKeys) {
+  for (const char* k : posture_output_keys()) {
     if (!h.empty()) h += ',';
     h += k;
   }
@@ -114,7 +117,7 @@ std::string posture_outputs_csv_header() {
 
 std::string posture_outputs_csv_row(const PostureOutputs& o) {
   std::string row;
-  for (double v : output_values(o)) {
+  for (double v : posture_output_values(o)) {
     if (!row.empty()) row += ',';
     row += format_double(v);
   }

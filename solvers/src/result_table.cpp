@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "vfbeam/solvers/posture_run.hpp"
+
 namespace vfbeam {
 
 std::string format_double(double v) {
@@ -186,6 +188,19 @@ ResultTable batch_table(const BatchResult& r) {
     b.end_row();
   }
   return b.take();
+}
+
+ResultTable trajectory_table(const std::vector<PostureTrajectoryPoint>& trajectory) {
+  ResultTable t;
+  t.columns.reserve(1 + kPostureOutputColumns);
+  t.columns.push_back(TableColumn{"t", TableColumn::Kind::number, {}, {}, {}});
+  for (const char* key : posture_output_keys()) t.columns.push_back(TableColumn{key, TableColumn::Kind::number, {}, {}, {}});
+  for (const PostureTrajectoryPoint& p : trajectory) {
+    t.columns[0].numbers.push_back(p.t_s);
+    const auto v = posture_output_values(p.outputs);
+    for (std::size_t k = 0; k < v.size(); ++k) t.columns[k + 1].numbers.push_back(v[k]);
+  }
+  return t;
 }
 
 }  // namespace vfbeam

@@ -9,6 +9,7 @@
 
 #include "vfbeam/solvers/coupled_batch.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/posture_relaxation.hpp"
 
 namespace vfbeam {
 
@@ -48,5 +49,7 @@ ResultTable events_table(const SweepResult& r);
 /// max_abs_slope,status,posture_status. A row without a usable solution (its status) has no
 /// values in the result columns and max_abs_slope.
 ResultTable batch_table(const BatchResult& r);
+/// One row per recorded posture state: t [s], then the posture outputs (posture_output_keys).
+ResultTable trajectory_table(const std::vector<PostureTrajectoryPoint>& trajectory);
 
 }  // namespace vfbeam

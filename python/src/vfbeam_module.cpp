@@ -8,6 +8,7 @@
 #include <functional>
 #include <future>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -71,20 +72,21 @@ E choice(const std::string& field, const std::string& value, const std::map<std:
   throw InvalidInput(field, "'" + value + "' is not one of " + names);
 }
 
-/// The parameter file given as `params`: JSON text (from a dict) or a file path.
-ParameterFile parameter_file_of(const CallOptions& o) {
+/// The parameter file given as `params`, read once per call: JSON text (from a dict) or a
+/// file path; none without it.
+std::optional<ParameterFile> parameter_file_of(const CallOptions& o) {
   if (o.has("params_json")) return parse_parameter_file(o.text("params_json"));
-  return load_parameter_file(o.text("params_path"));
+  if (o.has("params_path")) return load_parameter_file(o.text("params_path"));
+  return std::nullopt;
 }
 
 /// The posture model options, set name and parameter-file overrides.
-void apply_posture_options(const CallOptions& o, std::string& set, PostureOverrides& overrides,
-                           PostureModelOptions& model) {
+void apply_posture_options(const CallOptions& o, const std::optional<ParameterFile>& file, std::string& set,
+                           PostureOverrides& overrides, PostureModelOptions& model) {
   if (o.has("set")) set = o.text("set");
-  if (o.has("params_json") || o.has("params_path")) {
-    const ParameterFile f = parameter_file_of(o);
-    overrides = f.posture;
-    set = posture_set_with_file(f, set, o.has("set"));
+  if (file) {
+    overrides = file->posture;
+    set = posture_set_with_file(*file, set, o.has("set"));
   }
   posture_parameter_set(set);
   if (o.has("collision"))
@@ -97,13 +99,11 @@ void apply_posture_options(const CallOptions& o, std::string& set, PostureOverri
 
 /// The beam options; the posture set and overrides are those of the parameter file and `set`
 /// (for theta0 = 'posture').
-void apply_beam_options(const CallOptions& o, const std::string& set, const PostureOverrides& overrides,
-                        BeamParameters& params, int& elements, AnteriorCondition& anterior, PatternOptions& pattern,
-                        BeamSolverOptions& solver) {
-  if (o.has("params_json") || o.has("params_path")) params = parameter_file_of(o).beam;
-  if (o.has("elements")) elements = o.integer("elements");
-  if (elements < 1 || elements > kMaxBeamElements)
-    throw InvalidInput("elements", std::to_string(elements), "[1, " + std::to_string(kMaxBeamElements) + "]");
+void apply_beam_options(const CallOptions& o, const std::optional<ParameterFile>& file, const std::string& set,
+                        const PostureOverrides& overrides, BeamParameters& params, int& elements,
+                        AnteriorCondition& anterior, PatternOptions& pattern, BeamSolverOptions& solver) {
+  if (file) params = file->beam;
+  if (o.has("elements")) elements = o.integer("elements");  // its range: the library's validation
   if (o.has("anterior"))
     anterior = choice<AnteriorCondition>("anterior", o.text("anterior"),
                                          {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
@@ -119,14 +119,27 @@ void apply_beam_options(const CallOptions& o, const std::string& set, const Post
 
 CoupledSettings coupled_settings(const py::dict& d) {
   const CallOptions o{d};
+  const std::optional<ParameterFile> file = parameter_file_of(o);
   CoupledSettings c;
-  apply_posture_options(o, c.set, c.posture_overrides, c.posture);
-  apply_beam_options(o, c.set, c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern, c.beam_solver);
+  apply_posture_options(o, file, c.set, c.posture_overrides, c.posture);
+  apply_beam_options(o, file, c.set, c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern, c.beam_solver);
   c.validate();
   return c;
 }
 
 Activations activations_of(const std::array<double, 5>& a) { return {a[0], a[1], a[2], a[3], a[4]}; }
+
+using Rows = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The activation vectors of an (N, 5) array in the order lca, ia, pca, ct, ta.
+std::vector<Activations> activation_rows(const Rows& rows) {
+  if (rows.ndim() != 2 || rows.shape(1) != 5)
+    throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
+  std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
+  const auto r = rows.unchecked<2>();
+  for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+  return acts;
+}
 
 // ---- results -----------------------------------------------------------------------------
 
@@ -212,8 +225,9 @@ py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& 
   std::string set = CoupledSettings{}.set;
   PostureOverrides overrides;
   PostureModelOptions unused;
-  apply_posture_options(o, set, overrides, unused);
-  apply_beam_options(o, set, overrides, in.params, in.elements, in.anterior, in.pattern, in.solver);
+  const std::optional<ParameterFile> file = parameter_file_of(o);
+  apply_posture_options(o, file, set, overrides, unused);
+  apply_beam_options(o, file, set, overrides, in.params, in.elements, in.anterior, in.pattern, in.solver);
   BeamRunOutput out;
   {
     py::gil_scoped_release release;
@@ -226,7 +240,7 @@ py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
   const CallOptions o{d};
   PostureRunInput in;
   in.activations = activations_of(a);
-  apply_posture_options(o, in.set, in.overrides, in.model);
+  apply_posture_options(o, parameter_file_of(o), in.set, in.overrides, in.model);
   if (o.has("method"))
     in.method = choice<PostureMethod>("method", o.text("method"),
                                       {{"static", PostureMethod::static_solve},
@@ -313,13 +327,9 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   return out;
 }
 
-py::dict batch_call(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads,
+py::dict batch_call(const Rows& rows, int threads,
                     const CoupledSettings& settings) {
-  if (rows.ndim() != 2 || rows.shape(1) != 5)
-    throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
-  std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
-  const auto r = rows.unchecked<2>();
-  for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+  const std::vector<Activations> acts = activation_rows(rows);
   BatchOptions o;
   o.threads = threads;
   o.validate();
@@ -353,12 +363,8 @@ double time_shape(const std::array<double, 5>& a, int repeat) {
 }
 
 /// Seconds of the C++ batch of `rows` with its result table (the Python batch's baseline).
-double time_batch(const py::array_t<double, py::array::c_style | py::array::forcecast>& rows, int threads) {
-  if (rows.ndim() != 2 || rows.shape(1) != 5)
-    throw InvalidInput("activations", "must be an (N, 5) array in the order lca, ia, pca, ct, ta");
-  std::vector<Activations> acts(static_cast<std::size_t>(rows.shape(0)));
-  const auto r = rows.unchecked<2>();
-  for (py::ssize_t i = 0; i < rows.shape(0); ++i) acts[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+double time_batch(const Rows& rows, int threads) {
+  const std::vector<Activations> acts = activation_rows(rows);
   py::gil_scoped_release release;
   const auto t0 = std::chrono::steady_clock::now();
   BatchOptions o;

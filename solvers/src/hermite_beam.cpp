@@ -50,6 +50,18 @@ inline PatternProducts pattern_products(const std::array<double, 4>& ue, int i, 
   return r;
 }
 
+/// The scalars of the element matrix K_e = a A + b B + c C + d D + e E + g G: bending
+/// μ (12/h³, 6/h², 1/h) and the foundation k_f h/420 (1, h, h²).
+struct ElementCoefficients {
+  double a, b, c, d, e, g;
+  /// Row i of K_e u_e from the pattern products of that row.
+  double row(const PatternProducts& pp) const { return a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g; }
+};
+inline ElementCoefficients element_coefficients(double mu, double k_f, double h) {
+  const double d = k_f * h / 420.0;
+  return {12.0 * mu / (h * h * h), 6.0 * mu / (h * h), mu / h, d, d * h, d * h * h};
+}
+
 }  // namespace
 
 const char* to_string(AnteriorCondition c) {
@@ -149,14 +161,12 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
 
 void HermiteBeam::update_stiffness() const {
   // K = μ (12/h³ A + 6/h² B + 1/h C) (+ K_r), the patterns summed over elements (build_pattern).
-  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
+  const ElementCoefficients k = element_coefficients(mu_, k_f_, h_);
   double* val = K_.valuePtr();
   const int nnz = static_cast<int>(K_.nonZeros());
-  for (int p = 0; p < nnz; ++p) val[p] = a * unit_a_[p] + b * unit_b_[p] + c * unit_c_[p];
-  if (k_f_ != 0.0) {
-    const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
-    for (int p = 0; p < nnz; ++p) val[p] += d * unit_d_[p] + e * unit_e_[p] + g * unit_g_[p];
-  }
+  for (int p = 0; p < nnz; ++p) val[p] = k.a * unit_a_[p] + k.b * unit_b_[p] + k.c * unit_c_[p];
+  if (k_f_ != 0.0)
+    for (int p = 0; p < nnz; ++p) val[p] += k.d * unit_d_[p] + k.e * unit_e_[p] + k.g * unit_g_[p];
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
   val[slope_last_value_index_] += K_p_;
   k_stale_ = false;
@@ -179,13 +189,10 @@ void HermiteBeam::for_each_pattern_product(const Eigen::VectorXd& u, Visit&& vis
 }
 
 void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  // K u element by element, without K's values: K_e u_e = a A u_e + b B u_e + c C u_e.
-  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
-  const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
+  // K u element by element, without K's values: K_e u_e from the pattern products.
+  const ElementCoefficients k = element_coefficients(mu_, k_f_, h_);
   r.setZero(unknowns());
-  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) {
-    r[gi] += a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g;
-  });
+  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) { r[gi] += k.row(pp); });
   if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
   r[unknowns() - 1] += K_p_ * u[unknowns() - 1];
 }
@@ -394,12 +401,11 @@ void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensiti
 HermiteBeam::SupportReactions HermiteBeam::support_reactions(const Eigen::VectorXd& u) const {
   // Row 0 (w_0) of the first element and row 2 (w_N) of the last: elastic and foundation parts
   // from the element patterns, contact from the element's pieces (as contact_pass).
-  const double h = h_, a = 12.0 * mu_ / (h * h * h), b = 6.0 * mu_ / (h * h), c = mu_ / h;
-  const double d = k_f_ * h / 420.0, e = d * h, g = e * h;
+  const double h = h_;
+  const ElementCoefficients k = element_coefficients(mu_, k_f_, h);
   auto row = [&](int element, int i) {
     const std::array<double, 4> ue = element_dofs(u, element);
-    const PatternProducts pp = pattern_products(ue, i, k_f_ != 0.0);
-    double r = a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g;
+    double r = k.row(pattern_products(ue, i, k_f_ != 0.0));
     for_each_contact_piece(ue, element, [&](const Cubic& gap, double pa, double pb) {
       for (int q = 0; q < 4; ++q) {
         const double xi = pa + (pb - pa) * Gauss4::x[q];

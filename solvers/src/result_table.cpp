@@ -66,11 +66,27 @@ public:
   void integer(const char* name, std::int64_t v) { col(name, TableColumn::Kind::integer).integers.push_back(v); }
   void text(const char* name, std::string v) { col(name, TableColumn::Kind::text).text.push_back(std::move(v)); }
   void end_row() { next_ = 0; }
-  /// The header of an empty table.
-  void declare(const char* name, TableColumn::Kind kind) {
-    col(name, kind);
-  }
   ResultTable take() { return std::move(t_); }
+
+  /// The table of `rows`, one write_row call each; with no rows, the header alone (the
+  /// columns of a default row, whose values are dropped).
+  template <class Row, class WriteRow>
+  static ResultTable of(const std::vector<Row>& rows, WriteRow&& write_row) {
+    TableBuilder b;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      write_row(b, rows[i], i);
+      b.end_row();
+    }
+    if (rows.empty()) {
+      write_row(b, Row{}, 0);
+      for (TableColumn& c : b.t_.columns) {
+        c.numbers.clear();
+        c.integers.clear();
+        c.text.clear();
+      }
+    }
+    return b.take();
+  }
 
 private:
   ResultTable t_;
@@ -112,82 +128,38 @@ void result_columns(TableBuilder& b, const PostureOutputs& posture, const Sectio
   b.number("M_r", n * section.M_r_N_m);
 }
 
-void declare_result_columns(TableBuilder& b) {
-  for (const char* c : {"strain", "theta_g", "gap_area", "contact_length", "max_gap", "posterior_gap"})
-    b.declare(c, TableColumn::Kind::number);
-  b.declare("pattern", TableColumn::Kind::text);
-  b.declare("curvature", TableColumn::Kind::text);
-  for (const char* c : {"xi02", "mu_c", "M_ta", "M_muc", "M_r"}) b.declare(c, TableColumn::Kind::number);
-}
-
-void declare_activation_columns(TableBuilder& b) {
-  for (const char* c : {"a_lca", "a_ia", "a_pca", "a_ct", "a_ta"}) b.declare(c, TableColumn::Kind::number);
-}
-
 }  // namespace
 
 ResultTable branch_table(const SweepResult& r) {
-  TableBuilder b;
-  if (r.points.empty()) {
-    b.declare("lambda", TableColumn::Kind::number);
-    declare_activation_columns(b);
-    declare_result_columns(b);
-    b.declare("kind", TableColumn::Kind::text);
-  }
-  for (const BranchPoint& p : r.points) {
+  return TableBuilder::of(r.points, [](TableBuilder& b, const BranchPoint& p, std::size_t) {
     b.number("lambda", p.lambda);
     activation_columns(b, p.activations);
     result_columns(b, p.posture, p.section, p.shape, true);
     b.text("kind", continuation::to_string(p.kind));
-    b.end_row();
-  }
-  return b.take();
+  });
 }
 
 ResultTable events_table(const SweepResult& r) {
-  TableBuilder b;
-  if (r.events.empty()) {
-    b.declare("kind", TableColumn::Kind::text);
-    b.declare("lambda", TableColumn::Kind::number);
-    declare_activation_columns(b);
-    b.declare("detail", TableColumn::Kind::text);
-    b.declare("lambda_before", TableColumn::Kind::number);
-    b.declare("in_jump", TableColumn::Kind::integer);
-  }
-  for (const BranchEvent& e : r.events) {
+  return TableBuilder::of(r.events, [](TableBuilder& b, const BranchEvent& e, std::size_t) {
     b.text("kind", e.kind);
     b.number("lambda", e.lambda);
     activation_columns(b, e.activations);
     b.text("detail", e.detail);
     b.number("lambda_before", e.lambda_before);
     b.integer("in_jump", e.in_jump ? 1 : 0);
-    b.end_row();
-  }
-  return b.take();
+  });
 }
 
 ResultTable batch_table(const BatchResult& r) {
-  TableBuilder b;
-  if (r.rows.empty()) {
-    b.declare("row", TableColumn::Kind::integer);
-    declare_activation_columns(b);
-    declare_result_columns(b);
-    b.declare("max_abs_slope", TableColumn::Kind::number);
-    b.declare("status", TableColumn::Kind::text);
-    b.declare("posture_status", TableColumn::Kind::text);
-  }
-  std::int64_t n = 0;
-  for (const BatchRow& row : r.rows) {
+  return TableBuilder::of(r.rows, [](TableBuilder& b, const BatchRow& row, std::size_t i) {
     const bool usable = succeeded(row.status);
-    b.integer("row", ++n);
+    b.integer("row", static_cast<std::int64_t>(i) + 1);
     activation_columns(b, row.activations);
     result_columns(b, row.posture, row.section, row.shape, usable);
     b.number("max_abs_slope", usable ? row.shape.max_abs_slope : NAN);
     b.text("status", to_string(row.status));
     b.text("posture_status", to_string(row.posture_status));
-    b.end_row();
-  }
-  return b.take();
+  });
 }
 
 ResultTable trajectory_table(const std::vector<PostureTrajectoryPoint>& trajectory) {

@@ -15,6 +15,16 @@ const char* layer_name(Layer layer) {
   return "?";
 }
 
+const char* to_string(BeamTheory theory) {
+  return theory == BeamTheory::timoshenko ? "timoshenko" : "euler-bernoulli";
+}
+
+BeamTheory beam_theory_from_string(const std::string& field, const std::string& name) {
+  if (name == "euler-bernoulli") return BeamTheory::euler_bernoulli;
+  if (name == "timoshenko") return BeamTheory::timoshenko;
+  throw InvalidInput(field, "'" + name + "'", "euler-bernoulli | timoshenko");
+}
+
 void BeamParameters::validate() const {
   require_greater("L0_m", L0_m, 0.0);
   require_greater("b_m", b_m, 0.0);
@@ -23,6 +33,8 @@ void BeamParameters::validate() const {
   require_in_closed("K_r_N_m_per_rad", K_r_N_m_per_rad, 0.0, INFINITY);
   require_in_closed("foundation_N_per_m2", foundation_N_per_m2, 0.0, kMaxFoundation_N_per_m2);
   require_in_closed("K_p_N_m_per_rad", K_p_N_m_per_rad, 0.0, kMaxPosteriorSpring_N_m_per_rad);
+  require_in_closed("poisson", poisson, 0.0, 0.4999);
+  require_in_closed("shear_correction", shear_correction, 1e-3, 1.0);
   if (!std::isfinite(K_r_N_m_per_rad))
     throw InvalidInput("K_r_N_m_per_rad", format_value(K_r_N_m_per_rad), "[0, inf)");
   for (Layer l : kLayers) {

@@ -3,63 +3,108 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <unsupported/Eigen/AutoDiff>
+
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/cubic.hpp"
 
 namespace vfbeam {
 namespace {
 
-/// Hermite shape functions on ξ ∈ [0, 1] for element size h: values.
-inline std::array<double, 4> shape(double xi, double h) {
-  const double x2 = xi * xi, x3 = x2 * xi;
-  return {1.0 - 3.0 * x2 + 2.0 * x3, h * (xi - 2.0 * x2 + x3), 3.0 * x2 - 2.0 * x3,
-          h * (x3 - x2)};
+using Vec4 = Eigen::Matrix<double, 4, 1>;
+/// A scalar with its derivatives in (μ_c, 1/S, h, tan θ_G), for residual_sensitivity.
+using AD = Eigen::AutoDiffScalar<Vec4>;
+
+/// Deflection shape functions of the interdependent interpolation element (IIE; Friedman &
+/// Kosmatka, Comput. Struct. 47 (1993) 473–481) on ξ ∈ [0, 1], for element size h and element
+/// shear parameter Φ_e = 12 μ_c/(S h²): N = (P + Φ_e Q)/(1 + Φ_e), where P are the cubic
+/// Hermite functions (1 − 3ξ² + 2ξ³, h (ξ − 2ξ² + ξ³), 3ξ² − 2ξ³, h (ξ³ − ξ²)) and
+/// Q = (1 − ξ, h (ξ − ξ²)/2, ξ, h (ξ² − ξ)/2). Φ_e = 0 is the Euler–Bernoulli Hermite element.
+template <class T>
+std::array<T, 4> shape(double xi, const T& h, const T& phi) {
+  const double x2 = xi * xi, x3 = x2 * xi, q = 0.5 * (xi - x2);
+  const T inv = T(1.0) / (1.0 + phi);
+  return {(1.0 - 3.0 * x2 + 2.0 * x3 + phi * (1.0 - xi)) * inv, h * ((xi - 2.0 * x2 + x3) + phi * q) * inv,
+          (3.0 * x2 - 2.0 * x3 + phi * xi) * inv, h * ((x3 - x2) - phi * q) * inv};
 }
 
-// Every element has the stiffness μ/h³ [[12, 6h, −12, 6h], [6h, 4h², −6h, 2h²], …]:
-// K_e = μ (12/h³ A + 6/h² B + 1/h C) with these integer patterns (dofs w_a, w'_a, w_b, w'_b).
+template <class T>
+using Matrix4 = std::array<std::array<T, 4>, 4>;
+
+/// The element matrix of ½∫ μ_c φ′² + S (w′ − φ)² + k_f w² dx in the dofs (w_a, φ_a, w_b, φ_b),
+/// with s_inv = 1/S (0: Euler–Bernoulli, φ = w′). Bending and shear are integrated exactly for
+/// the IIE interpolation, which gives the exact Timoshenko element
+///   μ_c/((1 + Φ_e) h³) [[12, 6h, −12, 6h], [6h, (4 + Φ_e) h², −6h, (2 − Φ_e) h²],
+///                        [−12, −6h, 12, −6h], [6h, (2 − Φ_e) h², −6h, (4 + Φ_e) h²]];
+/// the foundation k_f ∫ N Nᵀ dx by 4-point Gauss (exact, degree 6).
+template <class T>
+Matrix4<T> element_matrix(const T& mu, const T& s_inv, const T& h, double k_f) {
+  const T phi = 12.0 * mu * s_inv / (h * h);
+  const T c = mu / ((1.0 + phi) * h * h * h);
+  const T a = 12.0 * c, b = 6.0 * h * c, d = (4.0 + phi) * h * h * c, o = (2.0 - phi) * h * h * c;
+  Matrix4<T> k{{{a, b, -a, b}, {b, d, -b, o}, {-a, -b, a, -b}, {b, o, -b, d}}};
+  if (k_f != 0.0)
+    for (int q = 0; q < 4; ++q) {
+      const std::array<T, 4> N = shape(Gauss4::x[q], h, phi);
+      const T wq = Gauss4::w[q] * k_f * h;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) k[i][j] += wq * N[i] * N[j];
+    }
+  return k;
+}
+
+// Bending and shear as integer patterns: K_e = μ_e (12/h³ A + 6/h² B + 1/h C + Φ_e/h H) with
+// μ_e = μ_c/(1 + Φ_e) (element_matrix). The residual applies the patterns to u_e first, so
+// that differences of nearby nodal values are formed exactly (the round-off of K u stays
+// far below eps |K| |u|).
 constexpr double kA[4][4] = {{1, 0, -1, 0}, {0, 0, 0, 0}, {-1, 0, 1, 0}, {0, 0, 0, 0}};
 constexpr double kB[4][4] = {{0, 1, 0, 1}, {1, 0, -1, 0}, {0, -1, 0, -1}, {1, 0, -1, 0}};
 constexpr double kC[4][4] = {{0, 0, 0, 0}, {0, 4, 0, 2}, {0, 0, 0, 0}, {0, 2, 0, 4}};
+constexpr double kH[4][4] = {{0, 0, 0, 0}, {0, 1, 0, -1}, {0, 0, 0, 0}, {0, -1, 0, 1}};
 
-// The Winkler foundation k_f ∫ N Nᵀ dx on an element (the Hermite "mass" matrix):
-// k_f h/420 [[156, 22h, 54, −13h], [22h, 4h², 13h, −3h²], [54, 13h, 156, −22h],
-// [−13h, −3h², −22h, 4h²]] = k_f h/420 (D + h E + h² G).
-constexpr double kD[4][4] = {{156, 0, 54, 0}, {0, 0, 0, 0}, {54, 0, 156, 0}, {0, 0, 0, 0}};
-constexpr double kE[4][4] = {{0, 22, 0, -13}, {22, 0, 13, 0}, {0, 13, 0, -22}, {-13, 0, -22, 0}};
-constexpr double kG[4][4] = {{0, 0, 0, 0}, {0, 4, 0, -3}, {0, 0, 0, 0}, {0, -3, 0, 4}};
-
-/// Row i of (A u_e, B u_e, C u_e) and of (D u_e, E u_e, G u_e).
-struct PatternProducts {
-  double a, b, c, d, e, g;
-};
-/// (The foundation's products only `with_foundation`; else they are 0.)
-inline PatternProducts pattern_products(const std::array<double, 4>& ue, int i, bool with_foundation) {
-  PatternProducts r{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  for (int j = 0; j < 4; ++j) {
-    r.a += kA[i][j] * ue[j];
-    r.b += kB[i][j] * ue[j];
-    r.c += kC[i][j] * ue[j];
+/// The pattern coefficients (12 μ_e/h³, 6 μ_e/h², μ_e/h, μ_e Φ_e/h) of K_e's bending and shear.
+struct PatternCoefficients {
+  double a = 0, b = 0, c = 0, s = 0;
+  PatternCoefficients() = default;
+  PatternCoefficients(double mu, double phi, double h) {
+    const double m = phi == 0.0 ? mu : mu / (1.0 + phi);
+    a = 12.0 * m / (h * h * h);
+    b = 6.0 * m / (h * h);
+    c = m / h;
+    s = m * phi / h;
   }
-  if (with_foundation)
+  /// Row i of the bending-shear part of K_e u_e.
+  double row(int i, const std::array<double, 4>& ue) const {
+    double pa = 0, pb = 0, pc = 0, ph = 0;
     for (int j = 0; j < 4; ++j) {
-      r.d += kD[i][j] * ue[j];
-      r.e += kE[i][j] * ue[j];
-      r.g += kG[i][j] * ue[j];
+      pa += kA[i][j] * ue[j];
+      pb += kB[i][j] * ue[j];
+      pc += kC[i][j] * ue[j];
+      ph += kH[i][j] * ue[j];
     }
-  return r;
+    return a * pa + b * pb + c * pc + (s != 0.0 ? s * ph : 0.0);
+  }
+  double entry(int i, int j) const { return a * kA[i][j] + b * kB[i][j] + c * kC[i][j] + s * kH[i][j]; }
+};
+
+/// The foundation part k_f ∫ N Nᵀ dx of element_matrix.
+inline Matrix4<double> foundation_matrix(double phi, double h, double k_f) {
+  Matrix4<double> k{};
+  for (int q = 0; q < 4; ++q) {
+    const std::array<double, 4> N = shape(Gauss4::x[q], h, phi);
+    const double wq = Gauss4::w[q] * k_f * h;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) k[i][j] += wq * N[i] * N[j];
+  }
+  return k;
 }
 
-/// The scalars of the element matrix K_e = a A + b B + c C + d D + e E + g G: bending
-/// μ (12/h³, 6/h², 1/h) and the foundation k_f h/420 (1, h, h²).
-struct ElementCoefficients {
-  double a, b, c, d, e, g;
-  /// Row i of K_e u_e from the pattern products of that row.
-  double row(const PatternProducts& pp) const { return a * pp.a + b * pp.b + c * pp.c + d * pp.d + e * pp.e + g * pp.g; }
-};
-inline ElementCoefficients element_coefficients(double mu, double k_f, double h) {
-  const double d = k_f * h / 420.0;
-  return {12.0 * mu / (h * h * h), 6.0 * mu / (h * h), mu / h, d, d * h, d * h * h};
+/// Row i of K_e u_e.
+template <class T>
+T element_row(const Matrix4<T>& k, int i, const std::array<double, 4>& ue) {
+  T r = k[i][0] * ue[0];
+  for (int j = 1; j < 4; ++j) r += k[i][j] * ue[j];
+  return r;
 }
 
 }  // namespace
@@ -110,25 +155,6 @@ void HermiteBeam::build_pattern() {
   slope0_value_index_ = position(0, 0);
   slope_last_value_index_ = position(n - 1, n - 1);
   F_ = Eigen::VectorXd::Zero(n);
-  // Coefficients of 12μ/h³, 6μ/h² and μ/h in the element stiffness, summed into the pattern.
-  unit_a_.assign(K_.nonZeros(), 0.0);
-  unit_b_.assign(K_.nonZeros(), 0.0);
-  unit_c_.assign(K_.nonZeros(), 0.0);
-  unit_d_.assign(K_.nonZeros(), 0.0);
-  unit_e_.assign(K_.nonZeros(), 0.0);
-  unit_g_.assign(K_.nonZeros(), 0.0);
-  for (int e = 0; e < n_el_; ++e)
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const int p = value_index_[16 * e + 4 * i + j];
-        if (p < 0) continue;
-        unit_a_[p] += kA[i][j];
-        unit_b_[p] += kB[i][j];
-        unit_c_[p] += kC[i][j];
-        unit_d_[p] += kD[i][j];
-        unit_e_[p] += kE[i][j];
-        unit_g_[p] += kG[i][j];
-      }
 }
 
 void HermiteBeam::set_problem(const BeamParameters& params, const BeamLoad& load) {
@@ -150,6 +176,14 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   K_r_ = params.K_r_N_m_per_rad;
   k_f_ = params.foundation_N_per_m2;
   K_p_ = params.K_p_N_m_per_rad;
+  theory_ = params.theory;
+  S_ = s.shear_stiffness_N;
+  if (theory_ == BeamTheory::timoshenko && (!(S_ > 0.0) || !std::isfinite(S_)))
+    throw InvalidInput("shear_stiffness", format_value(S_), "(0, inf) (Timoshenko shear stiffness)");
+  s_inv_ = theory_ == BeamTheory::timoshenko ? 1.0 / S_ : 0.0;
+  phi_e_ = 12.0 * mu_ * s_inv_ / (h_ * h_);
+  ke_ = element_matrix(mu_, s_inv_, h_, k_f_);
+  kf_ = foundation_matrix(phi_e_, h_, k_f_);
 
   k_stale_ = true;  // K's values are written when first needed (update_stiffness)
 
@@ -160,13 +194,19 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
 }
 
 void HermiteBeam::update_stiffness() const {
-  // K = μ (12/h³ A + 6/h² B + 1/h C) (+ K_r), the patterns summed over elements (build_pattern).
-  const ElementCoefficients k = element_coefficients(mu_, k_f_, h_);
+  // K = Σ_e K_e (+ K_r, + K_p), every element having the same K_e (uniform mesh).
+  const PatternCoefficients k(mu_, phi_e_, h_);
+  Matrix4<double> ke{};
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) ke[a][b] = k.entry(a, b) + kf_[a][b];
   double* val = K_.valuePtr();
-  const int nnz = static_cast<int>(K_.nonZeros());
-  for (int p = 0; p < nnz; ++p) val[p] = k.a * unit_a_[p] + k.b * unit_b_[p] + k.c * unit_c_[p];
-  if (k_f_ != 0.0)
-    for (int p = 0; p < nnz; ++p) val[p] += k.d * unit_d_[p] + k.e * unit_e_[p] + k.g * unit_g_[p];
+  std::fill(val, val + K_.nonZeros(), 0.0);
+  for (int e = 0; e < n_el_; ++e)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        const int p = value_index_[16 * e + 4 * a + b];
+        if (p >= 0) val[p] += ke[a][b];
+      }
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
   val[slope_last_value_index_] += K_p_;
   k_stale_ = false;
@@ -177,22 +217,17 @@ const Eigen::SparseMatrix<double>& HermiteBeam::stiffness() const {
   return K_;
 }
 
-template <class Visit>
-void HermiteBeam::for_each_pattern_product(const Eigen::VectorXd& u, Visit&& visit) const {
+void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
+  // K u element by element, without K's values.
+  r.setZero(unknowns());
+  const PatternCoefficients k(mu_, phi_e_, h_);
   for (int e = 0; e < n_el_; ++e) {
     const std::array<double, 4> ue = element_dofs(u, e);
     for (int i = 0; i < 4; ++i) {
       const int gi = free_index(2 * e + i);
-      if (gi >= 0) visit(gi, pattern_products(ue, i, k_f_ != 0.0));
+      if (gi >= 0) r[gi] += element_force_row(k, i, ue);
     }
   }
-}
-
-void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
-  // K u element by element, without K's values: K_e u_e from the pattern products.
-  const ElementCoefficients k = element_coefficients(mu_, k_f_, h_);
-  r.setZero(unknowns());
-  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) { r[gi] += k.row(pp); });
   if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
   r[unknowns() - 1] += K_p_ * u[unknowns() - 1];
 }
@@ -222,6 +257,13 @@ Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
   w.c1 = h * ue[1];
   w.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
   w.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+  if (phi_e_ != 0.0) {  // the IIE: (P u + Φ_e Q u)/(1 + Φ_e), Q u = u_a + (u_b − u_a + h (u'_a − u'_b)/2) ξ + h (u'_b − u'_a)/2 ξ²
+    const double inv = 1.0 / (1.0 + phi_e_);
+    w.c0 = (w.c0 + phi_e_ * ue[0]) * inv;
+    w.c1 = (w.c1 + phi_e_ * (ue[2] - ue[0] + 0.5 * h * (ue[1] - ue[3]))) * inv;
+    w.c2 = (w.c2 + phi_e_ * 0.5 * h * (ue[3] - ue[1])) * inv;
+    w.c3 *= inv;
+  }
   return w;
 }
 
@@ -285,7 +327,7 @@ double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, 
         s2 += Gauss4::w[q] * gv * gv;
         if (fc || jval) {
           const double wq = Gauss4::w[q] * (b - a) * h_ * K_col_;
-          const auto N = shape(xi, h_);
+          const auto N = shape(xi, h_, phi_e_);
           if (fc)
             for (int i = 0; i < 4; ++i) fe[i] += wq * gv * N[i];
           if (jval)
@@ -344,77 +386,86 @@ double HermiteBeam::energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::Ve
 }
 
 void HermiteBeam::residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const {
+  // R_e = K_e(μ, 1/S, h) u_e + f_c,e(u_e; h, Φ_e, tan θ) differentiated in (μ, 1/S, h, tan θ)
+  // by forward-mode AD, element by element. In the contact part the pieces' moving ends add
+  // nothing (g₊ vanishes there), so the split points are held; 4-point Gauss is exact on a piece.
   const int n = unknowns();
-  // Elastic part μ (a A + b B + c C) u with a = 12/h³, b = 6/h², c = 1/h (set_problem):
-  // ∂/∂μ = (a A + b B + c C) u, ∂/∂h = −(μ/h) (3a A + 2b B + c C) u, and h = L/N. Element by
-  // element with the integer patterns of build_pattern applied to the element dofs.
-  // Foundation k_f (h/420) (D + h E + h² G) u: ∂/∂h = (k_f/420) (D + 2h E + 3h² G) u.
-  const double h = h_, a = 12.0 / (h * h * h), b = 6.0 / (h * h), c = 1.0 / h;
-  const double m = -mu_ / h, f = k_f_ / 420.0;
-  s.d_mu.setZero(n);
-  s.d_length.setZero(n);
-  s.d_tan_theta.setZero(n);
-  for_each_pattern_product(u, [&](int gi, const PatternProducts& pp) {
-    s.d_mu[gi] += a * pp.a + b * pp.b + c * pp.c;
-    s.d_length[gi] += m * (3.0 * a * pp.a + 2.0 * b * pp.b + c * pp.c) + f * (pp.d + 2.0 * h * pp.e + 3.0 * h * h * pp.g);
-  });
+  const AD mu(mu_, 4, 0), s_inv(s_inv_, 4, 1), h(h_, 4, 2), t(tan_theta_, 4, 3);
+  const AD phi = 12.0 * mu * s_inv / (h * h);
+  const Matrix4<AD> ke = element_matrix(mu, s_inv, h, k_f_);
+  for (Eigen::VectorXd* v : {&s.d_length, &s.d_mu, &s.d_shear, &s.d_tan_theta}) v->setZero(n);
+  s.reaction = {};
+  const double dS = -s_inv_ * s_inv_;  // d(1/S)/dS
+  for (int e = 0; e < n_el_; ++e) {
+    const std::array<double, 4> ue = element_dofs(u, e);
+    std::array<AD, 4> re;
+    for (int i = 0; i < 4; ++i) re[i] = element_row(ke, i, ue);
+    for_each_contact_piece(ue, e, [&](const Cubic&, double pa, double pb) {
+      for (int q = 0; q < 4; ++q) {
+        const double xi = pa + (pb - pa) * Gauss4::x[q];
+        const std::array<AD, 4> N = shape(xi, h, phi);
+        AD g = -(e + xi) * h * t;
+        for (int j = 0; j < 4; ++j) g += N[j] * ue[j];
+        const AD wq = Gauss4::w[q] * (pb - pa) * K_col_ * h * g;
+        for (int i = 0; i < 4; ++i) re[i] += wq * N[i];
+      }
+    });
+    for (int i = 0; i < 4; ++i) {
+      const Vec4& d = re[i].derivatives();
+      const int gi = free_index(2 * e + i);
+      if (gi >= 0) {
+        s.d_mu[gi] += d[0];
+        s.d_shear[gi] += d[1] * dS;
+        s.d_length[gi] += d[2] / n_el_;  // ∂/∂L = (1/N) ∂/∂h
+        s.d_tan_theta[gi] += d[3];
+      } else if (e == n_el_ - 1 && i == 2) {  // the eliminated w_N: the posterior reaction R_L
+        s.reaction = {d[2] / n_el_, d[0], d[1] * dS, d[3]};
+      }
+    }
+  }
   // Loads: R = … − F with F_0 = M_c,0 − M̃_r and F_last = −M_c,0.
   s.d_Mc0.setZero(n);
   s.d_Mc0[0] = -1.0;
   s.d_Mc0[n - 1] = 1.0;
   s.d_Mr.setZero(n);
   s.d_Mr[0] = 1.0;
-  // Contact f_c,i = K_col h Σ ∫ g₊ N_i dξ with N = (N0, h M1, N2, h M3) and
-  // g = Σ N_i u_i − (e + ξ) h t. Then
-  //   ∂f_c,i/∂h = K_col ∫ [g₊ N_i + h H(g) (u_1 M1 + u_3 M3 − (e + ξ) t) N_i + h g₊ ∂N_i/∂h] dξ,
-  //   ∂f_c,i/∂t = −K_col h² ∫ H(g) (e + ξ) N_i dξ,
-  // with ∂N_i/∂h = M_i for the slope functions. 4-point Gauss is exact (degree ≤ 6) on a piece.
-  const double t = tan_theta_;
-  for (int e = 0; e < n_el_; ++e) {
-    const std::array<double, 4> ue = element_dofs(u, e);
-    for_each_contact_piece(ue, e, [&](const Cubic& g, double pa, double pb) {
-      std::array<double, 4> fh{}, ft{};
-      for (int q = 0; q < 4; ++q) {
-        const double xi = pa + (pb - pa) * Gauss4::x[q];
-        const double wq = Gauss4::w[q] * (pb - pa) * K_col_;
-        const double gv = g(xi);
-        const auto N = shape(xi, h);
-        const double M1 = N[1] / h, M3 = N[3] / h;
-        const double dg_dh = ue[1] * M1 + ue[3] * M3 - (e + xi) * t;
-        for (int i = 0; i < 4; ++i) {
-          const double dN_dh = (i == 1) ? M1 : (i == 3) ? M3 : 0.0;
-          fh[i] += wq * (gv * N[i] + h * dg_dh * N[i] + h * gv * dN_dh);
-          ft[i] -= wq * h * h * (e + xi) * N[i];
-        }
-      }
-      for (int i = 0; i < 4; ++i) {
-        const int gi = free_index(2 * e + i);
-        if (gi < 0) continue;
-        s.d_length[gi] += fh[i];
-        s.d_tan_theta[gi] += ft[i];
-      }
-    });
-  }
-  s.d_length /= n_el_;  // ∂/∂L = (1/N) ∂/∂h
 }
 
 HermiteBeam::SupportReactions HermiteBeam::support_reactions(const Eigen::VectorXd& u) const {
-  // Row 0 (w_0) of the first element and row 2 (w_N) of the last: elastic and foundation parts
-  // from the element patterns, contact from the element's pieces (as contact_pass).
-  const double h = h_;
-  const ElementCoefficients k = element_coefficients(mu_, k_f_, h);
+  // Row 0 (w_0) of the first element and row 2 (w_N) of the last: K_e u_e plus the contact
+  // pieces of the element (as contact_pass).
   auto row = [&](int element, int i) {
     const std::array<double, 4> ue = element_dofs(u, element);
-    double r = k.row(pattern_products(ue, i, k_f_ != 0.0));
+    double r = element_force_row(PatternCoefficients(mu_, phi_e_, h_), i, ue);
     for_each_contact_piece(ue, element, [&](const Cubic& gap, double pa, double pb) {
       for (int q = 0; q < 4; ++q) {
         const double xi = pa + (pb - pa) * Gauss4::x[q];
-        r += Gauss4::w[q] * (pb - pa) * h * K_col_ * gap(xi) * shape(xi, h)[static_cast<std::size_t>(i)];
+        r += Gauss4::w[q] * (pb - pa) * h_ * K_col_ * gap(xi) * shape(xi, h_, phi_e_)[static_cast<std::size_t>(i)];
       }
     });
     return r;
   };
   return {row(0, 0), row(n_el_ - 1, 2)};
+}
+
+void HermiteBeam::posterior_reaction_gradient(const Eigen::VectorXd& u, Eigen::VectorXd& g) const {
+  // ∂/∂u of row 2 of the last element: K_e's row and the contact stiffness K_col ∫ N_2 N_j.
+  g.setZero(unknowns());
+  const int e = n_el_ - 1;
+  const std::array<double, 4> ue = element_dofs(u, e);
+  std::array<double, 4> row = ke_[2];
+  for_each_contact_piece(ue, e, [&](const Cubic&, double pa, double pb) {
+    for (int q = 0; q < 4; ++q) {
+      const double xi = pa + (pb - pa) * Gauss4::x[q];
+      const auto N = shape(xi, h_, phi_e_);
+      const double wq = Gauss4::w[q] * (pb - pa) * h_ * K_col_ * N[2];
+      for (int j = 0; j < 4; ++j) row[j] += wq * N[j];
+    }
+  });
+  for (int j = 0; j < 4; ++j) {
+    const int gj = free_index(2 * e + j);
+    if (gj >= 0) g[gj] += row[j];
+  }
 }
 
 ContactMeasures HermiteBeam::contact_measures(const Eigen::VectorXd& u) const {

@@ -116,11 +116,11 @@ TEST_CASE("foundation and posterior spring, no contact: the closed form, at four
   }
 }
 
-TEST_CASE("foundation and posterior spring: the independent reference within 1 um", "[solvers][variants][reference]") {
+TEST_CASE("both theories with foundation and posterior spring: the independent reference within 1 um", "[solvers][variants][reference]") {
   int checked = 0;
   for (const auto& row : read_csv(std::string(VFBEAM_REFERENCE_DIR) + "/variant_cases.csv")) {
-    if (row.at("theory") != "euler-bernoulli") continue;  // Timoshenko rows: not implemented yet
-    const BeamParameters p = refined(std::stod(row.at("foundation")), std::stod(row.at("posterior_spring")));
+    BeamParameters p = refined(std::stod(row.at("foundation")), std::stod(row.at("posterior_spring")));
+    p.theory = beam_theory_from_string("theory", row.at("theory"));
     const BeamLoad load{std::stod(row.at("strain")), std::stod(row.at("theta_g")), std::stod(row.at("a_ta"))};
     for (int n : {100, 400}) {
       const auto sb = solve_beam(load, n, AnteriorCondition::full, p);
@@ -132,12 +132,12 @@ TEST_CASE("foundation and posterior spring: the independent reference within 1 u
         std::snprintf(key, sizeof key, "gap_s%02d", k);
         worst = std::max(worst, std::abs(sol.profile_gap_m[k] - std::stod(row.at(key))));
       }
-      INFO(n << " elements: largest difference " << worst << " m");
+      INFO(row.at("theory") << ", " << n << " elements: largest difference " << worst << " m");
       CHECK(worst < 1e-6);
       ++checked;
     }
   }
-  CHECK(checked == 2);
+  CHECK(checked == 6);
 }
 
 TEST_CASE("foundation and posterior spring: residual, Jacobian and sensitivities against finite differences",

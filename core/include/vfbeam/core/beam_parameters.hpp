@@ -27,6 +27,15 @@ inline constexpr double kMaxFoundation_N_per_m2 = 1e7;
 /// clamps the posterior end.
 inline constexpr double kMaxPosteriorSpring_N_m_per_rad = 1.0;
 
+/// The beam theory (model-variants.md §1.1): Euler–Bernoulli (the paper; no shear
+/// deformation, the section rotation is w') or Timoshenko (shear stiffness S, rotation φ ≠ w').
+enum class BeamTheory { euler_bernoulli, timoshenko };
+/// "euler-bernoulli" or "timoshenko" (the CLI's and the parameter file's spelling).
+const char* to_string(BeamTheory theory);
+/// The theory named `name` ("euler-bernoulli" | "timoshenko"); throws InvalidInput naming
+/// `field` otherwise.
+BeamTheory beam_theory_from_string(const std::string& field, const std::string& name);
+
 struct BeamParameters {
   double L0_m = 15e-3;              ///< rest length L0 [m]
   double b_m = 5e-3;                ///< common layer thickness b (inferior–superior) [m]
@@ -39,6 +48,13 @@ struct BeamParameters {
   /// Posterior rotational spring K_p [N·m/rad] (model-variants.md §1.3): M(L) = −K_p w'(L);
   /// 0 is the paper's free posterior moment M(L) = 0.
   double K_p_N_m_per_rad = 0.0;
+  /// The beam theory; Euler–Bernoulli (the paper) by default.
+  BeamTheory theory = BeamTheory::euler_bernoulli;
+  /// Poisson's ratio ν of every layer [-], in [0, 0.5): G_i = E_i / (2 (1 + ν)) in the shear
+  /// stiffness (model-variants.md §1.1); 0.49, nearly incompressible tissue.
+  double poisson = 0.49;
+  /// Shear correction factor κ [-], in (0, 1]: S = κ (1 + ε̄) Σ G_i A_i; 5/6 (rectangle).
+  double shear_correction = 5.0 / 6.0;
   std::array<LayerParameters, 3> layers{{
       {5.0e-6, {1.5e3, 7.0, 0.0}},      // muc
       {6.1e-6, {2.0e3, 10.0, 0.0}},     // lig

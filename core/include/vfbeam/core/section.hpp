@@ -36,6 +36,11 @@ struct SectionProperties {
   double M_ta_N_m = 0.0;                 ///< M̃_ta, eq. (TildeMta) [N·m]
   double M_muc_N_m = 0.0;                ///< M̃_muc, eq. (TildeMmuc) [N·m]
   double M_r_N_m = 0.0;                  ///< M̃_r = K_r (θ0 − θ_G), eq. (TildeMr) [N·m]
+  /// Shear stiffness S = κ (1 + ε̄) Σ G_i A_i with G_i = E_i / (2 (1 + ν)), the tangent moduli
+  /// at ε̄ (model-variants.md §1.1) [N]. Computed for both theories; only Timoshenko uses it.
+  double shear_stiffness_N = 0.0;
+  /// Φ = 12 μ_c / (S L²) [-], the size of the shear effect (0 would be Euler–Bernoulli).
+  double shear_parameter = 0.0;
 };
 
 /// Section quantities for a validated parameter set and load.
@@ -50,6 +55,7 @@ struct SectionLoadDerivatives {
   double dMc0_dstrain_N_m = 0.0;        ///< dM_c,0/dε̄ = Σ (r_c − r_i) A_i E_i, eq. (M0) [N·m]
   double dMc0_da_ta_N_m = 0.0;          ///< dM_c,0/da_ta = (r_c − r_ta) A_ta σ_a,max [N·m]
   double dMr_dtheta_N_m_per_rad = 0.0;  ///< dM̃_r/dθ_G = −K_r, eq. (TildeMr) [N·m/rad]
+  double dS_dstrain_N = 0.0;            ///< dS/dε̄ = κ/(2(1+ν)) Σ A_i (E_i + (1+ε̄) E_i') [N]
 };
 
 /// The derivatives at `load`, given s = compute_section(params, load).

@@ -4,13 +4,19 @@
 /// of the deformed length L (weak form of eq. BeamEqn with eqs. ContactModel,
 /// ZeroDisplacementBCs, PosteriorMomentBC and AnteriorMomentBC or its simplified form).
 ///
-/// Unknowns: nodal deflection w_k [m] and slope w'_k [-] at nodes k = 0..N; w_0 = w_N = 0 are
-/// eliminated, leaving 2N free unknowns ordered (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N).
-/// The discrete problem is the minimiser of the convex energy
+/// Unknowns: nodal deflection w_k [m] and section rotation φ_k [-] at nodes k = 0..N
+/// (φ = w' for Euler–Bernoulli); w_0 = w_N = 0 are eliminated, leaving 2N free unknowns
+/// ordered (φ_0, w_1, φ_1, …, w_{N−1}, φ_{N−1}, φ_N).
+/// The discrete problem is the minimiser of the convex energy of model-variants.md §1
 ///   Π(u) = ½ uᵀ K u − Fᵀ u + ½ K_col ∫ (w_h − x tan θ_G)₊² dx,
 /// where K holds the bending stiffness, the anterior spring K_r, and the refinements of
-/// model-variants.md §1.2–1.3: the Winkler foundation ½ k_f ∫ w_h² dx and the posterior
-/// spring ½ K_p w'(L)² (both 0 in the paper's model),
+/// model-variants.md §1.1–1.3: shear ½ ∫ S (w' − φ)² dx (Timoshenko), the Winkler
+/// foundation ½ k_f ∫ w_h² dx and the posterior spring ½ K_p φ(L)² (all absent in the
+/// paper's model). Euler–Bernoulli elements are the cubic Hermite elements; Timoshenko
+/// elements are the interdependent interpolation elements (IIE) of Friedman & Kosmatka (1993):
+/// cubic w and quadratic φ with Φ_e-dependent Hermite-type shape functions (Φ_e = 12 μ_c/(S h²)),
+/// exact for the load-free equations and free of shear locking (Φ_e → 0 gives the Hermite
+/// element). The contact and the foundation act on the same interpolant w_h,
 /// whose contact integral is evaluated exactly: each element is split at the zeros of
 /// w_h − x tan θ_G and a 4-point Gauss rule is used on each piece.
 #include <vector>
@@ -47,6 +53,12 @@ struct ResidualSensitivity {
   Eigen::VectorXd d_tan_theta;  ///< ∂R/∂(tan θ_G): the contact gap only
   Eigen::VectorXd d_Mc0;        ///< ∂R/∂M_c,0 [per N·m]
   Eigen::VectorXd d_Mr;         ///< ∂R/∂M̃_r [per N·m]
+  Eigen::VectorXd d_shear;      ///< ∂R/∂S [per N] (0 for Euler–Bernoulli)
+  /// The same derivatives of the posterior reaction R_L (support_reactions) [N per unit];
+  /// R_L does not depend on M_c,0 or M̃_r.
+  struct Reaction {
+    double d_length = 0, d_mu = 0, d_shear = 0, d_tan_theta = 0;
+  } reaction;
 };
 
 /// The finest mesh accepted (HermiteBeam, CoupledSettings::elements). The round-off floor of the residual grows like N⁴
@@ -81,6 +93,11 @@ public:
   double element_size_m() const { return h_; }
   double tan_theta_g() const { return tan_theta_; }
   double contact_stiffness() const { return K_col_; }  ///< K_col [N/m²]
+  BeamTheory theory() const { return theory_; }
+  /// Shear stiffness S of the last set_problem [N] (the section's; unused by Euler–Bernoulli).
+  double shear_stiffness_N() const { return S_; }
+  /// Φ_e = 12 μ_c/(S h²) of the elements [-] (0 for Euler–Bernoulli).
+  double element_shear_parameter() const { return phi_e_; }
   AnteriorCondition anterior() const { return anterior_; }
 
   /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F. K's values
@@ -104,8 +121,9 @@ public:
   /// Jacobian J(u) = K + K_c(u) written into J (given the pattern of stiffness() when it has
   /// another size). Returns the number of elements in contact at u.
   int jacobian(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>& J) const;
-  /// ∂R/∂(L, μ_c, tan θ_G, M_c,0, M̃_r) at u, exact (the contact pieces are integrated as in
-  /// residual(); their moving ends add nothing because g₊ vanishes there).
+  /// ∂R/∂(L, μ_c, S, tan θ_G, M_c,0, M̃_r) at u and the same of R_L, exact (the contact
+  /// pieces are integrated as in residual(); their moving ends add nothing because g₊
+  /// vanishes there).
   void residual_sensitivity(const Eigen::VectorXd& u, ResidualSensitivity& s) const;
   /// Contact measures of u.
   ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
@@ -116,11 +134,14 @@ public:
     double anterior_N = 0, posterior_N = 0;
   };
   SupportReactions support_reactions(const Eigen::VectorXd& u) const;
+  /// ∂R_L/∂u [N per unit of each free unknown]: nonzero only on the last element's dofs.
+  void posterior_reaction_gradient(const Eigen::VectorXd& u, Eigen::VectorXd& g) const;
 
   /// Element dof values [w_a, w'_a, w_b, w'_b] of element e (eliminated values are 0).
   std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;
-  /// The Hermite interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
-  /// [w_a, w'_a, w_b, w'_b] (w' = dw/dξ / h).
+  /// The interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
+  /// [w_a, φ_a, w_b, φ_b] (Hermite for Euler–Bernoulli, φ = w' = dw/dξ / h; the IIE for
+  /// Timoshenko, where w_h' − φ_h is the element's constant shear strain).
   Cubic deflection_cubic(const std::array<double, 4>& ue) const;
   /// The overlap w_h − x tan θ_G on element e (x = (e + ξ) h), from w_h there.
   Cubic overlap_cubic(const Cubic& w, int e) const;
@@ -128,9 +149,9 @@ public:
   /// u = (w'_0, w_1, w'_1, …, w_{N−1}, w'_{N−1}, w'_N): w_0 = w_N = 0 are eliminated.
   int free_index(int global) const;
   /// Whether free unknown i is a deflection w_k [m] (its residual row is a force [N]); the
-  /// others are slopes w'_k [-] (moment rows [N·m]).
+  /// others are rotations φ_k [-] (moment rows [N·m]).
   bool is_deflection_unknown(int i) const { return i % 2 == 1 && i != unknowns() - 1; }
-  /// Nodal values w_k and w'_k from u.
+  /// Nodal values w_k and φ_k (the rotation unknown; = w'_k for Euler–Bernoulli) from u.
   double nodal_w(const Eigen::VectorXd& u, int node) const;
   double nodal_slope(const Eigen::VectorXd& u, int node) const;
 
@@ -139,6 +160,18 @@ private:
   AnteriorCondition anterior_;
   SectionProperties section_;
   double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0, k_f_ = 0, K_p_ = 0;
+  BeamTheory theory_ = BeamTheory::euler_bernoulli;
+  double S_ = 0, s_inv_ = 0, phi_e_ = 0;  // S [N], 1/S (0 for Euler–Bernoulli), Φ_e
+  std::array<std::array<double, 4>, 4> ke_{};  // the element matrix (the same for every element)
+  std::array<std::array<double, 4>, 4> kf_{};  // its foundation part
+  /// Row i of K_e u_e: the bending-shear patterns applied to u_e, plus the foundation.
+  template <class Coefficients>
+  double element_force_row(const Coefficients& k, int i, const std::array<double, 4>& ue) const {
+    double r = k.row(i, ue);
+    if (k_f_ != 0.0)
+      for (int j = 0; j < 4; ++j) r += kf_[i][j] * ue[j];
+    return r;
+  }
   mutable Eigen::SparseMatrix<double> K_;
   mutable bool k_stale_ = true;
   Eigen::VectorXd F_;
@@ -146,8 +179,6 @@ private:
   // element e, or −1 when a row or column is eliminated.
   std::vector<int> value_index_;
   int slope0_value_index_ = -1;
-  std::vector<double> unit_a_, unit_b_, unit_c_;  // K = 12μ/h³ A + 6μ/h² B + μ/h C (+ K_r)
-  std::vector<double> unit_d_, unit_e_, unit_g_;  // + k_f h/420 (D + h E + h² G) (+ K_p)
   int slope_last_value_index_ = -1;
 
   void build_pattern();
@@ -158,9 +189,6 @@ private:
   /// contact stiffness to the matrix values *jval, counts elements in contact (each optional).
   double contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, double* jval = nullptr,
                       int* in_contact = nullptr) const;
-  /// visit(free index, row of (A u_e, B u_e, C u_e)) for every element and free dof.
-  template <class Visit>
-  void for_each_pattern_product(const Eigen::VectorXd& u, Visit&& visit) const;
   template <class Visit>
   void for_each_contact_piece(const std::array<double, 4>& ue, int e, Visit&& visit) const;
 };

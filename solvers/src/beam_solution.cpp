@@ -104,15 +104,17 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   cubic.reserve(N);
   for (int e = 0; e < N; ++e) cubic.emplace_back(beam, u, e);
 
-  // Nodes: w'' is the mean of the two element limits.
+  // Nodes: w'' is the mean of the two element limits, and so is w' for Timoshenko (where the
+  // nodal unknown is the rotation φ and w' jumps by the elements' shear strains).
+  const bool rotation_is_slope = beam.theory() == BeamTheory::euler_bernoulli;
   sol.nodes.resize(N + 1);
   for (int k = 0; k <= N; ++k) {
     const double x = (k == N) ? L : k * h;
-    double d2 = 0.0;
+    double d1 = 0.0, d2 = 0.0;
     int cnt = 0;
-    if (k > 0) { d2 += cubic[k - 1].at(1.0).d2w; ++cnt; }
-    if (k < N) { d2 += cubic[k].at(0.0).d2w; ++cnt; }
-    const Local l{beam.nodal_w(u, k), beam.nodal_slope(u, k), d2 / cnt};
+    if (k > 0) { const Local l = cubic[k - 1].at(1.0); d1 += l.dw; d2 += l.d2w; ++cnt; }
+    if (k < N) { const Local l = cubic[k].at(0.0); d1 += l.dw; d2 += l.d2w; ++cnt; }
+    const Local l{beam.nodal_w(u, k), rotation_is_slope ? beam.nodal_slope(u, k) : d1 / cnt, d2 / cnt};
     sol.nodes.set(k, make_point(beam, frame, s, x, l));
   }
   sol.anterior_slope = sol.nodes.dw[0];

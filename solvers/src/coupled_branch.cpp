@@ -91,6 +91,7 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   beam_.residual_sensitivity(u, sens_);
   const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
   dRde_ = sens_.d_length * sd.dL_dstrain_m + sens_.d_mu * sd.dmu_dstrain_N_m2 + sens_.d_Mc0 * sd.dMc0_dstrain_N_m;
+  if (beam_.theory() == BeamTheory::timoshenko) dRde_ += sens_.d_shear * sd.dS_dstrain_N;
   dRdt_ = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
   Jbq_.noalias() = dRde_ * de;
   Jbq_.noalias() += dRdt_ * dth;

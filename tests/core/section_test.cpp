@@ -80,6 +80,7 @@ TEST_CASE("section load derivatives match central differences of compute_section
       CHECK(d.dL_dstrain_m == Approx((sp.length_m - sm.length_m) / (2 * h)).epsilon(1e-8));
       CHECK(d.dmu_dstrain_N_m2 == Approx((sp.mu_c_N_m2 - sm.mu_c_N_m2) / (2 * h)).epsilon(1e-7));
       CHECK(d.dMc0_dstrain_N_m == Approx((sp.Mc0_N_m - sm.Mc0_N_m) / (2 * h)).epsilon(1e-7));
+      CHECK(d.dS_dstrain_N == Approx((sp.shear_stiffness_N - sm.shear_stiffness_N) / (2 * h)).epsilon(1e-7));
       lp = load;
       lm = load;
       lp.a_ta += 1e-3;

@@ -169,11 +169,20 @@ TEST_CASE("the coupled continuation problem's Jacobian matches finite difference
   // With contact (TA high) and without (bowed, LCA = IA moderate); the beam-posture coupling
   // block and F_λ are exact (chain rule through the section), so central differences agree
   // to their own truncation error.
-  struct Case { ActivationPath path; double lambda; bool contact; };
-  for (const Case& cs : {Case{{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}}, 0.6, true},
-                         Case{{{0.5, 0.5, 0.1, 0.2, 0.0}, {0.7, 0.7, 0.0, 0.0, 0.05}}, 0.4, false}}) {
+  // Also for the refined beam (Timoshenko, foundation, posterior spring): the shear
+  // stiffness S(ε̄) adds ∂R/∂S dS/dε̄ to the coupling block.
+  struct Case { ActivationPath path; double lambda; bool contact; bool refined; };
+  for (const Case& cs : {Case{{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}}, 0.6, true, false},
+                         Case{{{0.5, 0.5, 0.1, 0.2, 0.0}, {0.7, 0.7, 0.0, 0.0, 0.05}}, 0.4, false, false},
+                         Case{{{0.3, 0.3, 0, 0, 0.2}, {0.3, 0.3, 0, 0, 0.9}}, 0.6, true, true},
+                         Case{{{0.5, 0.5, 0.1, 0.2, 0.0}, {0.7, 0.7, 0.0, 0.0, 0.05}}, 0.4, false, true}}) {
     CoupledSettings settings;
     settings.elements = 12;
+    if (cs.refined) {
+      settings.beam.theory = BeamTheory::timoshenko;
+      settings.beam.foundation_N_per_m2 = 1e4;
+      settings.beam.K_p_N_m_per_rad = 0.01;
+    }
     CoupledProblem problem(settings, cs.path);
     CoupledModel model(settings);
     const double lambda = cs.lambda;
@@ -191,7 +200,9 @@ TEST_CASE("the coupled continuation problem's Jacobian matches finite difference
     const Eigen::VectorXd w = problem.weights();
     Eigen::VectorXd Fp, Fm;
     for (int j = 0; j < n; ++j) {
-      const double h = 1e-6 / w[j];
+      // (The contact Jacobian is only Lipschitz: a step much larger than this straddles the
+      // moving end of a contact piece and the difference loses its second-order accuracy.)
+      const double h = 1e-7 / w[j];
       Eigen::VectorXd xp = x, xm = x;
       xp[j] += h;
       xm[j] -= h;
@@ -199,7 +210,7 @@ TEST_CASE("the coupled continuation problem's Jacobian matches finite difference
       problem.residual(xm, lambda, Fm);
       const Eigen::VectorXd col = (Fp - Fm) / (2 * h);
       for (int i = 0; i < n; ++i) {
-        INFO("contact " << cs.contact << " i " << i << " j " << j);
+        INFO("contact " << cs.contact << " refined " << cs.refined << " i " << i << " j " << j);
         CHECK(col[i] == Approx(Jd(i, j)).epsilon(1e-6).margin(1e-8 * Jd.row(i).cwiseAbs().maxCoeff()));
       }
     }

@@ -137,7 +137,7 @@ struct PostureModelArgs {
 struct BeamSetupArgs {
   std::string elements = std::to_string(CoupledSettings{}.elements), anterior = to_string(CoupledSettings{}.anterior),
               closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0, foundation,
-              posterior_spring;
+              posterior_spring, theory, poisson, shear_correction;
   void add_to(CLI::App* cmd) {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
                                                     std::to_string(kMaxBeamElements) + "]");
@@ -152,9 +152,19 @@ struct BeamSetupArgs {
                   "]; default: the parameter file's "
               "(0, the paper's model, without one)");
     add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
-              "posterior rotational spring K_p, M(L) = -K_p w'(L) [N*m/rad], in [0, " +
+              "posterior rotational spring K_p, M(L) = -K_p phi(L) (phi = w' for Euler-Bernoulli) [N*m/rad], in [0, " +
                   format_value(kMaxPosteriorSpring_N_m_per_rad) + "]; default: the parameter "
               "file's (0, the paper's free end, without one)");
+    add_value(cmd, "--beam-theory", theory, "euler-bernoulli|timoshenko",
+              "beam theory: euler-bernoulli (the paper) or timoshenko (shear deformation with the shear "
+              "stiffness S = kappa (1 + strain) sum E_i A_i / (2 (1 + nu))); default: the parameter file's "
+              "(euler-bernoulli without one)");
+    add_value(cmd, "--poisson", poisson, "NU",
+              "Poisson's ratio nu of the layers in S (Timoshenko), in [0, 0.4999]; default: the parameter file's (" +
+                  format_value(BeamParameters{}.poisson) + " without one)");
+    add_value(cmd, "--shear-correction", shear_correction, "KAPPA",
+              "shear correction factor kappa in S (Timoshenko), in [0.001, 1]; default: the parameter file's (5/6 "
+              "without one)");
     add_value(cmd, "--theta0", theta0, "RAD|posture",
               "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
               "default: the parameter file's (" + format_value(BeamParameters{}.theta0_rad) + " without one)");
@@ -177,6 +187,12 @@ struct BeamSetupArgs {
     if (!foundation.empty()) params_out.foundation_N_per_m2 = parse_number_in("--foundation", foundation, 0.0, kMaxFoundation_N_per_m2);
     if (!posterior_spring.empty())
       params_out.K_p_N_m_per_rad = parse_number_in("--posterior-spring", posterior_spring, 0.0, kMaxPosteriorSpring_N_m_per_rad);
+    if (!theory.empty())
+      params_out.theory = parse_choice<BeamTheory>(
+          "--beam-theory", theory, {{"euler-bernoulli", BeamTheory::euler_bernoulli}, {"timoshenko", BeamTheory::timoshenko}});
+    if (!poisson.empty()) params_out.poisson = parse_number_in("--poisson", poisson, 0.0, 0.4999);
+    if (!shear_correction.empty())
+      params_out.shear_correction = parse_number_in("--shear-correction", shear_correction, 1e-3, 1.0);
   }
 };
 

@@ -112,6 +112,9 @@ void apply_beam_options(const CallOptions& o, const std::optional<ParameterFile>
   if (o.has("theta0")) params.theta0_rad = o.number("theta0");
   if (o.has("foundation")) params.foundation_N_per_m2 = o.number("foundation");
   if (o.has("posterior_spring")) params.K_p_N_m_per_rad = o.number("posterior_spring");
+  if (o.has("beam_theory")) params.theory = beam_theory_from_string("theory", o.text("beam_theory"));
+  if (o.has("poisson")) params.poisson = o.number("poisson");
+  if (o.has("shear_correction")) params.shear_correction = o.number("shear_correction");
   params.validate();
   if (o.has("max_newton_iterations")) solver.max_newton_iterations = o.integer("max_newton_iterations");
   if (o.has("tolerance")) solver.relative_residual_tol = o.number("tolerance");

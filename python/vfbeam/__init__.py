@@ -73,6 +73,7 @@ _ARGUMENT_OF_FIELD = {
     "trajectory_interval_s": "trajectory_interval", "theta0_rad": "theta0",
     "theta_g": "theta_g", "max_step": "max_step",
     "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
+    "theory": "beam_theory",
 }
 
 
@@ -95,9 +96,11 @@ def _call(function, *args, command=None):
 
 _POSTURE_OPTIONS = ("set", "collision", "collision_search", "params")
 _BEAM_OPTIONS = ("elements", "anterior", "closure_threshold", "params", "theta0", "set",
-                 "max_newton_iterations", "tolerance", "foundation", "posterior_spring")
+                 "max_newton_iterations", "tolerance", "foundation", "posterior_spring", "beam_theory", "poisson",
+                 "shear_correction")
 _COUPLED_OPTIONS = ("set", "collision", "collision_search", "params", "elements", "anterior",
-                    "closure_threshold", "theta0", "foundation", "posterior_spring")
+                    "closure_threshold", "theta0", "foundation", "posterior_spring", "beam_theory", "poisson",
+                    "shear_correction")
 
 
 def _number(name, value):
@@ -176,7 +179,7 @@ def _options(function, allowed, given):
         elif key in ("elements", "max_newton_iterations"):
             o[key] = _integer(key, value)
         elif key in ("closure_threshold", "tolerance", "fs", "duration", "trajectory_interval", "foundation",
-                     "posterior_spring"):
+                     "posterior_spring", "poisson", "shear_correction"):
             o[key] = _number(key, value)
         else:
             o[key] = _text(key, value)

@@ -41,7 +41,9 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["a_ta"] = in.load.a_ta;
   j["length"] = s.length_m;
   j["theta0"] = in.params.theta0_rad;
-  j["theory"] = "euler-bernoulli";
+  j["theory"] = to_string(in.params.theory);
+  j["shear_stiffness"] = s.shear_stiffness_N;
+  j["Phi"] = s.shear_parameter;
   j["foundation"] = in.params.foundation_N_per_m2;
   j["posterior_spring"] = in.params.K_p_N_m_per_rad;
   j["mu_c"] = s.mu_c_N_m2;

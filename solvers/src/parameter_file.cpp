@@ -91,7 +91,8 @@ void require_physical_ranges(const BeamParameters& b) {
   // Anterior rotational spring: 0 is a hinge, 1 N m/rad is 20 times the paper's value and holds
   // the anterior angle against the largest induced moments (about 0.01 N m).
   require_in_closed("beam.K_r_N_m_per_rad", b.K_r_N_m_per_rad, 0.0, 1.0);
-  // The foundation and the posterior spring: BeamParameters::validate's ranges.
+  // The foundation, the posterior spring, Poisson's ratio and the shear correction:
+  // BeamParameters::validate's ranges.
   for (Layer l : kLayers) {
     const std::string prefix = std::string("beam.layers.") + layer_name(l) + ".";
     const LayerParameters& p = b.layer(l);
@@ -136,6 +137,9 @@ json to_json(const BeamParameters& b, const std::string& posture_set) {
                 {"K_r_N_m_per_rad", b.K_r_N_m_per_rad},
                 {"foundation_N_per_m2", b.foundation_N_per_m2},
                 {"K_p_N_m_per_rad", b.K_p_N_m_per_rad},
+                {"theory", to_string(b.theory)},
+                {"poisson", b.poisson},
+                {"shear_correction", b.shear_correction},
                 {"layers", layers}}},
               {"posture", posture}};
 }
@@ -212,7 +216,7 @@ ParameterFile parameter_file_from_json(const json& root) {
     const std::string p = "beam.";
     const json& b = require_object(*it, "beam");
     reject_unknown(b, p, {"L0_m", "b_m", "theta0_rad", "K_col_N_per_m2", "K_r_N_m_per_rad", "foundation_N_per_m2",
-                          "K_p_N_m_per_rad", "layers"});
+                          "K_p_N_m_per_rad", "theory", "poisson", "shear_correction", "layers"});
     read_number(b, p, "L0_m", f.beam.L0_m);
     read_number(b, p, "b_m", f.beam.b_m);
     read_number(b, p, "theta0_rad", f.beam.theta0_rad);
@@ -220,6 +224,14 @@ ParameterFile parameter_file_from_json(const json& root) {
     read_number(b, p, "K_r_N_m_per_rad", f.beam.K_r_N_m_per_rad);
     read_number(b, p, "foundation_N_per_m2", f.beam.foundation_N_per_m2);
     read_number(b, p, "K_p_N_m_per_rad", f.beam.K_p_N_m_per_rad);
+    read_number(b, p, "poisson", f.beam.poisson);
+    read_number(b, p, "shear_correction", f.beam.shear_correction);
+    if (auto th = b.find("theory"); th != b.end()) {
+      if (!th->is_string())
+        throw InvalidInput(p + "theory", "must be a string (euler-bernoulli | timoshenko), got " +
+                                              th->dump(-1, ' ', false, json::error_handler_t::replace));
+      f.beam.theory = beam_theory_from_string(p + "theory", th->get<std::string>());
+    }
     if (auto lt = b.find("layers"); lt != b.end()) {
       const json& layers = require_object(*lt, p + "layers");
       reject_unknown(layers, p + "layers.", {"muc", "lig", "ta"});

@@ -153,3 +153,41 @@ TEST_CASE("the foundation and the posterior spring reach the beam, from the flag
                   {load + "--params '" + (dir / "soft.json").string() + "'", "beam.foundation_N_per_m2"}},
                  dir / "out.json", dir);
 }
+
+TEST_CASE("the Timoshenko beam from the flags and from the parameter file, with S and Phi in the summary", "[apps]") {
+  TempDir dir;
+  // The first Timoshenko row of tests/reference/variant_cases.csv (no foundation, no spring).
+  const std::string load = "beam --strain -0.0756 --theta-g 0.0396 --a-ta 0 ";
+  const auto flags = run_cli(load + "--beam-theory timoshenko --poisson 0.49 --shear-correction 0.8333333333333334", dir);
+  REQUIRE(flags.exit_code == 0);
+  const auto j = nlohmann::json::parse(flags.out);
+  CHECK(j["theory"] == "timoshenko");
+  CHECK(j["gap_profile"]["gap"][12].get<double>() == Approx(8.8587307508e-04).margin(1e-6));
+  CHECK(j["gap_profile"]["gap"][20].get<double>() == Approx(5.4895010015e-04).margin(1e-6));
+  // Phi = 12 mu_c / (S L^2) from the summary's own mu_c, S and length.
+  const double L = j["length"].get<double>();
+  CHECK(j["Phi"].get<double>() == Approx(12 * j["mu_c"].get<double>() / (j["shear_stiffness"].get<double>() * L * L)));
+  std::ofstream(dir / "timo.json") << R"({"beam": {"theory": "timoshenko", "poisson": 0.49, "shear_correction": 0.8333333333333334}})";
+  const auto file = run_cli(load + "--params '" + (dir / "timo.json").string() + "'", dir);
+  REQUIRE(file.exit_code == 0);
+  CHECK(nlohmann::json::parse(file.out) == j);
+  const auto plain = nlohmann::json::parse(run_cli(load, dir).out);
+  CHECK(plain["theory"] == "euler-bernoulli");
+  CHECK(plain["shear_stiffness"] == j["shear_stiffness"]);  // a section property in both theories
+  CHECK(std::abs(plain["max_gap"].get<double>() - j["max_gap"].get<double>()) > 1e-5);  // shear is large
+  // kappa reaches the shear stiffness: S is proportional to it.
+  const auto soft = nlohmann::json::parse(run_cli(load + "--beam-theory timoshenko --shear-correction 0.5", dir).out);
+  CHECK(soft["shear_stiffness"].get<double>() == Approx(0.6 * j["shear_stiffness"].get<double>()));
+  CHECK(soft["max_gap"] != j["max_gap"]);
+
+  std::ofstream(dir / "bad_theory.json") << R"({"beam": {"theory": "reissner"}})";
+  std::ofstream(dir / "bad_nu.json") << R"({"beam": {"poisson": 0.5}})";
+  check_rejected({{load + "--beam-theory thick", "--beam-theory"},
+                  {load + "--poisson 0.5", "--poisson"},
+                  {load + "--poisson -0.1", "--poisson"},
+                  {load + "--shear-correction 0", "--shear-correction"},
+                  {load + "--shear-correction 1.5", "--shear-correction"},
+                  {load + "--params '" + (dir / "bad_theory.json").string() + "'", "beam.theory"},
+                  {load + "--params '" + (dir / "bad_nu.json").string() + "'", "beam.poisson"}},
+                 dir / "out.json", dir);
+}

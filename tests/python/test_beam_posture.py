@@ -10,6 +10,8 @@ BEAM_CASES = [
     (0.0, 0.1, 0.5, {"elements": 64, "anterior": "simplified"}),
     (-0.2, 0.02, 0.0, {"closure_threshold": 2e-4, "theta0": 0.2}),
     (-0.3685, 0.1833, 1.0, {"foundation": 1e4, "posterior_spring": 0.02}),
+    (-0.1786, 0.0249, 0.1, {"beam_theory": "timoshenko", "foundation": 5e3, "posterior_spring": 0.01,
+                            "poisson": 0.45, "shear_correction": 0.8}),
 ]
 
 

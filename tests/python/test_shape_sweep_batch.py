@@ -30,9 +30,11 @@ def test_shape_options_reach_the_solver():
     a = dict(lca=0.5, ia=0.5, ta=0.2)
     flags = activation_flags(a) + ["--elements", "40", "--set", "Titze2006", "--collision", "off",
                                    "--closure-threshold", "5e-05", "--anterior", "simplified", "--theta0", "posture",
-                                   "--foundation", "5000", "--posterior-spring", "0.01"]
+                                   "--foundation", "5000", "--posterior-spring", "0.01", "--beam-theory", "timoshenko",
+                                   "--poisson", "0.45", "--shear-correction", "0.8"]
     s = vfbeam.shape(**a, elements=40, set="Titze2006", collision="off", closure_threshold=5e-5,
-                     anterior="simplified", theta0="posture", foundation=5e3, posterior_spring=0.01)
+                     anterior="simplified", theta0="posture", foundation=5e3, posterior_spring=0.01,
+                     beam_theory="timoshenko", poisson=0.45, shear_correction=0.8)
     assert s.to_dict() == cli_json("shape", *flags)
     assert s.beam.x.shape == (41,)
 

@@ -15,7 +15,8 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
       {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
       {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold", "--closure-threshold"},
       {"threads", "--threads"}, {"params", "--params"},
-      {"foundation_N_per_m2", "--foundation"}, {"K_p_N_m_per_rad", "--posterior-spring"}};
+      {"foundation_N_per_m2", "--foundation"}, {"K_p_N_m_per_rad", "--posterior-spring"},
+      {"theory", "--beam-theory"}, {"poisson", "--poisson"}, {"shear_correction", "--shear-correction"}};
   const auto it = flags.find(field);
   return it == flags.end() ? field : it->second;
 }

@@ -6,6 +6,7 @@ add_library(vfbeam_core
   src/glottal_pattern.cpp
   src/posture_parameters.cpp
   src/posture_model.cpp
+  src/vocal_process_load.cpp
 )
 add_library(vfbeam::core ALIAS vfbeam_core)
 target_include_directories(vfbeam_core PUBLIC

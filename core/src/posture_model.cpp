@@ -18,9 +18,9 @@ void Activations::validate() const {
 PostureModel::PostureModel(PostureParameters params, PostureModelOptions options)
     : params_(std::move(params)), options_(options) {}
 
-std::array<double, 5> PostureModel::static_residual(const JointState<double>& q,
-                                                    const Activations& a) const {
-  return posture::static_residual(params_, q, a, options_);
+void PostureModel::set_vocal_process_load(const VocalProcessLoad& load) {
+  load.validate();
+  load_ = load;
 }
 
 JointState<double> PostureModel::joints_of(const PostureState& y) {
@@ -60,7 +60,8 @@ void PostureModel::dynamics(const PostureState& y, const Activations& a, Posture
     dydt[17 + m] = (-si + posture::active_stress(t, act[m], e[m])) / t.tau_i_s;
     F[m] = t.area_m2 * sy;
   }
-  const auto r = posture::joint_balance(p, q, F, options_);
+  auto r = posture::joint_balance(p, q, F, options_);
+  posture::add_vocal_process_load(p, q, load_, r);  // model-variants.md §2
   const double xi02 = posture::xi02_at(p, q.xi_a, q.theta_a);
   const double tau_ar = xi02 > 0.0 ? p.tau_ar0_s : 10.0 * p.tau_ar0_s;  // spec §7.3
   dydt[0] = y[1];

@@ -60,7 +60,7 @@ double posture_residual_norm(const PostureModel& model, const JointState<double>
 void posture_residual_jacobian(const PostureModel& model, const JointState<double>& q,
                                const Activations& a, Vec5& r, Mat5& J) {
   const JointState<AD> qa = seeded(q);
-  const auto ra = posture::static_residual(model.params(), qa, a, model.options());
+  const auto ra = model.static_residual(qa, a);  // with the vocal-process load and its ∂Q/∂θ_a
   for (int i = 0; i < 5; ++i) {
     r[i] = ra[i].value();
     J.row(i) = ra[i].derivatives().transpose();

@@ -252,7 +252,8 @@ std::array<S, kTissues> steady_forces(const PostureParameters& p, const JointSta
   return F;
 }
 
-/// The static residual: joint_balance with the steady-state forces.
+/// The static residual: joint_balance with the steady-state forces (no vocal-process load;
+/// PostureModel::static_residual adds it, see vocal_process_load.hpp).
 template <class S>
 std::array<S, 5> static_residual(const PostureParameters& p, const JointState<S>& q,
                                  const Activations& a, const PostureModelOptions& o) {

@@ -9,6 +9,7 @@
 
 #include "vfbeam/core/posture_equations.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
+#include "vfbeam/core/vocal_process_load.hpp"
 
 namespace vfbeam {
 
@@ -48,11 +49,25 @@ public:
   const PostureParameters& params() const { return params_; }
   const PostureModelOptions& options() const { return options_; }
 
-  /// Static residual of the joint balance at q with steady Kelvin stresses (spec §6 at rest).
-  std::array<double, 5> static_residual(const JointState<double>& q, const Activations& a) const;
+  /// The external load on the vocal process (model-variants.md §2), zero unless set. Its
+  /// generalised forces Q (vocal_process_load.hpp) enter the ξ_a, ψ_a and θ_a rows of
+  /// static_residual and of dynamics, and so every solver built on them. Throws InvalidInput
+  /// ("vocal_process_load.fx_N", …) for a non-finite component.
+  void set_vocal_process_load(const VocalProcessLoad& load);
+  const VocalProcessLoad& vocal_process_load() const { return load_; }
+
+  /// Static residual of the joint balance at q with steady Kelvin stresses (spec §6 at rest),
+  /// plus the vocal-process load. S = double, or a forward-mode AD scalar for the solvers'
+  /// exact Jacobian (the load is constant in q; its Q depends on θ_a).
+  template <class S>
+  std::array<S, 5> static_residual(const JointState<S>& q, const Activations& a) const {
+    std::array<S, 5> r = posture::static_residual(params_, q, a, options_);
+    posture::add_vocal_process_load(params_, q, load_, r);
+    return r;
+  }
   /// Right side of the ODE: dy/dt for state y and activations a. The Kelvin stresses relax with
-  /// zero strain rate (spec §3.2), the joints are driven by F_m = A_m σ_y,m with constant damping
-  /// and the rotational damping switch of §7.3.
+  /// zero strain rate (spec §3.2), the joints are driven by F_m = A_m σ_y,m and the vocal-process
+  /// load, with constant damping and the rotational damping switch of §7.3.
   void dynamics(const PostureState& y, const Activations& a, PostureState& dydt) const;
   /// Outputs of spec §9 at joint state q.
   PostureOutputs outputs(const JointState<double>& q) const;
@@ -64,6 +79,7 @@ public:
 private:
   PostureParameters params_;
   PostureModelOptions options_;
+  VocalProcessLoad load_{};
 };
 
 }  // namespace vfbeam

@@ -29,7 +29,7 @@ endfunction()
 
 vfbeam_add_test_suite(core_tests
   SOURCES core/layer_law_test.cpp core/section_test.cpp core/glottal_pattern_test.cpp
-          core/posture_equations_test.cpp
+          core/posture_equations_test.cpp core/vocal_process_load_test.cpp
   LIBS vfbeam::core)
 vfbeam_add_test_suite(solvers_tests
   SOURCES solvers/cubic_test.cpp solvers/linear_solvers_test.cpp solvers/hermite_beam_test.cpp

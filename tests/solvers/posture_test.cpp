@@ -231,3 +231,120 @@ TEST_CASE("a steady state on the collision switch whose residual is small but no
   CHECK(s.residual_norm_N < 1e-6);
   CHECK(posture_residual_norm(model, s.q, a) == s.residual_norm_N);
 }
+
+// ---- The vocal-process load of two-way coupling (spec model-variants.md §2) ----
+
+namespace {
+
+/// The test load: F = R (cos θ, sin θ) with R = 0.5 N, θ = 0.1 rad (lateral and slightly
+/// anterior, the direction of the fold's push at a glottal half-angle of 0.1 rad).
+VocalProcessLoad test_load(double R_N = 0.5) { return {R_N * std::cos(0.1), R_N * std::sin(0.1), 0.0}; }
+
+/// Q of the spec written out (model-variants.md §2), independently of vocal_process_load.hpp.
+std::array<double, 3> spec_Q(const PostureParameters& p, double theta, const VocalProcessLoad& F) {
+  const double c = p.x_caj_m - p.x02_rest_m, y = p.y_caj_m;
+  return {F.fx_N, F.fy_N,
+          F.fx_N * (c * std::sin(theta) + y * std::cos(theta)) + F.fy_N * (y * std::sin(theta) - c * std::cos(theta)) +
+              F.moment_N_m};
+}
+
+}  // namespace
+
+TEST_CASE("the static Jacobian with a vocal-process load matches finite differences", "[solvers][two-way]") {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const PostureParameters params = posture_parameter_set("Alzamendi2020");
+  const PostureModel plain(params);
+  PostureModel model(params);
+  const VocalProcessLoad F{0.5 * std::cos(0.1), 0.5 * std::sin(0.1), 2e-4};
+  model.set_vocal_process_load(F);
+  const Activations a{0.6, 0.5, 0.1, 0.3, 0.4};
+  for (bool collision_state : {false, true})
+    for (int k = 0; k < 5; ++k) {
+      JointState<double> q{-5e-4 + 5e-4 * U(rng), 1e-3 * U(rng), 0.1 + 0.2 * U(rng), 0.05 * U(rng), 0.1 * U(rng)};
+      if (collision_state) { q.xi_a = -3.5e-3 + 2e-4 * U(rng); q.theta_a = 0.1 + 0.05 * U(rng); }
+      REQUIRE((posture::xi02_at(params, q.xi_a, q.theta_a) <= 0) == collision_state);
+      Eigen::Matrix<double, 5, 1> r, r0;
+      Eigen::Matrix<double, 5, 5> J, J0;
+      posture_residual_jacobian(model, q, a, r, J);
+      posture_residual_jacobian(plain, q, a, r0, J0);
+      const double h[5] = {1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
+      for (int j = 0; j < 5; ++j) {
+        auto qp = q, qm = q;
+        double* vp[5] = {&qp.xi_a, &qp.psi_a, &qp.theta_a, &qp.eps_t, &qp.eps_r};
+        double* vm[5] = {&qm.xi_a, &qm.psi_a, &qm.theta_a, &qm.eps_t, &qm.eps_r};
+        *vp[j] += h[j];
+        *vm[j] -= h[j];
+        const auto rp = model.static_residual(qp, a), rm = model.static_residual(qm, a);
+        for (int i = 0; i < 5; ++i) {
+          const double fd = (rp[i] - rm[i]) / (2 * h[j]);
+          INFO("collision " << collision_state << " k " << k << " row " << i << " column " << j);
+          CHECK(fd == Approx(J(i, j)).epsilon(1e-5).margin(1e-6 * J.row(i).cwiseAbs().maxCoeff()));
+        }
+      }
+      // The load changes the Jacobian by ∂Q/∂θ_a alone, in the θ_a row: the second derivative
+      // of the vocal-process position, d/dθ of the spec's ∂(ξ02, ψ02)/∂θ_a.
+      const double c = params.x_caj_m - params.x02_rest_m, y = params.y_caj_m, th = q.theta_a;
+      const double dQth = F.fx_N * (c * std::cos(th) - y * std::sin(th)) + F.fy_N * (y * std::cos(th) + c * std::sin(th));
+      const Eigen::Matrix<double, 5, 5> dJ = J - J0;
+      CHECK(dJ(2, 2) == Approx(dQth).epsilon(1e-8).margin(1e-12 * std::abs(J0(2, 2))));
+      for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+          if (i != 2 || j != 2) CHECK(dJ(i, j) == 0.0);
+    }
+}
+
+TEST_CASE("with a vocal-process load the static solve and the relaxation agree, and a lateral force abducts",
+          "[solvers][two-way]") {
+  const PostureParameters params = posture_parameter_set("Alzamendi2020");
+  const PostureModel plain(params);
+  PostureModel model(params);
+  model.set_vocal_process_load(test_load());
+  // Rest, an hourglass-like adduction, and full LCA = IA whose unloaded vocal processes touch.
+  for (const Activations& a : {Activations{}, Activations{0.5, 0.5, 0, 0, 0.3}, Activations{1, 1, 0, 0, 0}}) {
+    INFO("a = " << a.lca << " " << a.ia << " " << a.pca << " " << a.ct << " " << a.ta);
+    const auto s = solve_posture_static(model, a);
+    const auto e = solve_posture_equilibrium(model, a);
+    const auto d = relax_posture(model, a);
+    const auto s0 = solve_posture_static(plain, a);
+    REQUIRE(s.status == SolverStatus::converged);
+    REQUIRE(e.status == SolverStatus::converged);
+    REQUIRE(d.status == SolverStatus::converged);
+    REQUIRE(s0.status == SolverStatus::converged);
+    // The static-versus-dynamic tolerances of the unloaded test above, and the joint states.
+    CHECK(std::abs(s.outputs.strain - d.outputs.strain) < 1e-7);
+    CHECK(std::abs(s.outputs.theta_g - d.outputs.theta_g) < 1e-7);
+    CHECK(std::abs(s.outputs.xi02 - d.outputs.xi02) < 1e-9);
+    CHECK(std::abs(s.q.xi_a - d.q.xi_a) < 1e-9);
+    CHECK(std::abs(s.q.psi_a - d.q.psi_a) < 1e-9);
+    CHECK(std::abs(s.q.theta_a - d.q.theta_a) < 1e-7);
+    CHECK(std::abs(s.q.eps_t - d.q.eps_t) < 1e-7);
+    CHECK(std::abs(s.q.eps_r - d.q.eps_r) < 1e-7);
+    CHECK(std::abs(e.outputs.xi02 - s.outputs.xi02) < 1e-12);
+    // A lateral push abducts: the vocal process moves laterally by millimetres, the arytenoid
+    // rotates abductorily (θ_a decreases).
+    CHECK(s.outputs.xi02 - s0.outputs.xi02 > 1e-3);
+    CHECK(s.q.theta_a < s0.q.theta_a);
+    // The residual at the loaded solution is within the solver's tolerance, and there the
+    // unloaded balance is −Q: the load enters rows 0–2 exactly as Q, and nothing else.
+    const PostureStaticOptions o;
+    CHECK(s.residual_norm_N <= o.force_tol_N);
+    CHECK(posture_residual_norm(model, s.q, a) <= o.force_tol_N);
+    const auto Q = spec_Q(params, s.q.theta_a, test_load());
+    const auto r0 = plain.static_residual(s.q, a);
+    const Eigen::Matrix<double, 5, 1> D = posture_residual_scale(params);
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(D[i] * (r0[i] + Q[i])) <= 2 * o.force_tol_N);
+    CHECK(std::abs(D[3] * r0[3]) <= o.force_tol_N);
+    CHECK(std::abs(D[4] * r0[4]) <= o.force_tol_N);
+    CHECK(std::abs(r0[0]) > 0.4);  // the unloaded balance there is far from zero
+  }
+  // A larger lateral push abducts further.
+  PostureModel light(params);
+  light.set_vocal_process_load(test_load(0.1));
+  const auto s_light = solve_posture_static(light, Activations{});
+  const auto s_full = solve_posture_static(model, Activations{});
+  const auto s_none = solve_posture_static(plain, Activations{});
+  REQUIRE(s_light.status == SolverStatus::converged);
+  CHECK(s_none.outputs.xi02 < s_light.outputs.xi02);
+  CHECK(s_light.outputs.xi02 < s_full.outputs.xi02);
+}

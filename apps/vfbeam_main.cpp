@@ -311,10 +311,14 @@ int run_beam_command(const BeamArgs& a) {
 struct CoupledArgs {
   PostureModelArgs posture;
   BeamSetupArgs beam;
+  std::string coupling = to_string(CoupledSettings{}.coupling);
   const CLI::App* cmd = nullptr;
   void add_to(CLI::App* c) {
     posture.add_to(c);
     beam.add_to(c);
+    add_value(c, "--coupling", coupling, "one-way|two-way",
+              "one-way (the paper: posture -> beam) or two-way (the fold's posterior reaction also acts on the "
+              "arytenoid; posture and beam solved together, from the one-way solution)");
     cmd = c;
   }
   /// Options given that have no effect; printed on stderr.
@@ -328,6 +332,7 @@ struct CoupledArgs {
     c.posture = posture.parse();
     c.set = posture.set;
     beam.apply(c.set, given(cmd, "--set"), c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern);
+    c.coupling = parse_choice<Coupling>("--coupling", coupling, {{"one-way", Coupling::one_way}, {"two-way", Coupling::two_way}});
     return c;
   }
 };
@@ -380,7 +385,9 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   const auto files = sweep_files(o, r, sa.figures);
   write_files(sa.output, files);
   print_warnings("sweep", r.warnings);
-  emit("-", sweep_summary_json(o, r, files, sa.output, notes).dump(2) + "\n");
+  nlohmann::json summary = sweep_summary_json(o, r, files, sa.output, notes);
+  summary["coupling"] = to_string(settings.coupling);
+  emit("-", summary.dump(2) + "\n");
   return 0;
 }
 
@@ -423,7 +430,11 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   if (axes) write_output("--map", ba.map, pattern_map_svg(r, *axes, settings.set));
   emit(ba.output, batch_csv(r));
   const std::size_t failed = r.rows.size() - r.succeeded;
-  if (ba.output != "-") emit("-", batch_summary_json(r, ba.output).dump(2) + "\n");
+  if (ba.output != "-") {
+    nlohmann::json summary = batch_summary_json(r, ba.output);
+    summary["coupling"] = to_string(settings.coupling);
+    emit("-", summary.dump(2) + "\n");
+  }
   if (failed > 0) {
     std::fprintf(stderr, "vfbeam batch: %zu of %zu rows did not converge (see their status column)\n", failed,
                  r.rows.size());

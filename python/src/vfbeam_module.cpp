@@ -126,6 +126,8 @@ CoupledSettings coupled_settings(const py::dict& d) {
   CoupledSettings c;
   apply_posture_options(o, file, c.set, c.posture_overrides, c.posture);
   apply_beam_options(o, file, c.set, c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern, c.beam_solver);
+  if (o.has("coupling"))
+    c.coupling = choice<Coupling>("coupling", o.text("coupling"), {{"one-way", Coupling::one_way}, {"two-way", Coupling::two_way}});
   c.validate();
   return c;
 }

@@ -100,7 +100,7 @@ _BEAM_OPTIONS = ("elements", "anterior", "closure_threshold", "params", "theta0"
                  "shear_correction")
 _COUPLED_OPTIONS = ("set", "collision", "collision_search", "params", "elements", "anterior",
                     "closure_threshold", "theta0", "foundation", "posterior_spring", "beam_theory", "poisson",
-                    "shear_correction")
+                    "shear_correction", "coupling")
 
 
 def _number(name, value):
@@ -399,7 +399,9 @@ def beam(strain, theta_g, a_ta, *, check=False, **options):
     """Solve the contact beam for nominal strain ε̄ (-), glottal half-angle θ_G (rad) and TA
     activation (-), as ``vfbeam beam``. Options: elements, anterior ('full'|'simplified'),
     closure_threshold (m), params (dict or file), theta0 (rad or 'posture'), set,
-    max_newton_iterations, tolerance."""
+    max_newton_iterations, tolerance, and the refinements: beam_theory ('euler-bernoulli'|
+    'timoshenko'), poisson (-), shear_correction (-), foundation (N/m^2), posterior_spring
+    (N m/rad)."""
     o = _options("beam", _BEAM_OPTIONS, options)
     args = (_number("strain", strain), _number("theta_g", theta_g), _number("a_ta", a_ta), o)
     summary, fields = _call(_vfbeam.beam, *args, command="beam")
@@ -428,7 +430,10 @@ def posture(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, set=None, method="stati
 def shape(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False, **options):
     """The coupled model: activations -> posture -> glottal shape, as ``vfbeam shape``.
     Options: those of posture (set, collision, collision_search) and of beam (elements,
-    anterior, closure_threshold, params, theta0)."""
+    anterior, closure_threshold, params, theta0, beam_theory, poisson, shear_correction,
+    foundation, posterior_spring), and coupling ('one-way'|'two-way'). Under two-way coupling
+    the summary's ``two_way`` and ``one_way`` entries report how the joint solution was
+    reached and the paper's one-way solution at the same activations."""
     settings = _settings(_options("shape", _COUPLED_OPTIONS, options) if options else {})
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "shape")
     summary, fields = _call(_vfbeam.shape, a, settings)

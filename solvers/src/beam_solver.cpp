@@ -248,7 +248,8 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     case SolverStatus::non_finite: res.message = "non-finite iterate"; break;
     case SolverStatus::time_limit:
     case SolverStatus::sliding_equilibrium:
-    case SolverStatus::interrupted: res.message = to_string(res.status); break;
+    case SolverStatus::interrupted:
+    case SolverStatus::homotopy_failed: res.message = to_string(res.status); break;
   }
   return res;
 }

@@ -22,6 +22,23 @@ CoupledProblem::CoupledProblem(const CoupledSettings& settings, ActivationPath p
       beam_(settings.elements, settings.anterior),
       D_(posture_residual_scale(posture_.params())) {
   Jbq_.resize(beam_.unknowns(), 5);
+  strength_ = settings.coupling == Coupling::two_way ? 1.0 : 0.0;
+}
+
+VocalProcessLoad CoupledProblem::load_on_vocal_process(const Eigen::VectorXd& u) const {
+  const double R = beam_.support_reactions(u).posterior_N;
+  const double th = std::atan(beam_.tan_theta_g());
+  return {R * std::cos(th), R * std::sin(th), -settings_.beam.K_p_N_m_per_rad * u[beam_.unknowns() - 1]};
+}
+
+VocalProcessLoad CoupledProblem::fold_load(const Eigen::VectorXd& x, double lambda) {
+  set_beam(load_of(posture_.outputs(joints(x)), lambda));
+  return load_on_vocal_process(x.tail(beam_.unknowns()));
+}
+
+void CoupledProblem::coupling_derivative(Eigen::VectorXd& F_s) const {
+  F_s.setZero(size());
+  F_s.head(5) = Qs_;
 }
 
 BeamLoad CoupledProblem::load_of(const PostureOutputs& o, double lambda) const {
@@ -49,10 +66,18 @@ Eigen::VectorXd CoupledProblem::pack(const JointState<double>& q, const Eigen::V
 void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) {
   const JointState<double> q = joints(x);
   F.resize(size());
-  const auto rp = posture_.static_residual(q, path_.at(lambda));
-  for (int i = 0; i < 5; ++i) F[i] = rp[i];
   u_ = x.tail(beam_.unknowns());
   set_beam(load_of(posture_.outputs(q), lambda));
+  VocalProcessLoad load;
+  if (strength_ != 0.0) {
+    load = load_on_vocal_process(u_);
+    load.fx_N *= strength_;
+    load.fy_N *= strength_;
+    load.moment_N_m *= strength_;
+  }
+  posture_.set_vocal_process_load(load);
+  const auto rp = posture_.static_residual(q, path_.at(lambda));
+  for (int i = 0; i < 5; ++i) F[i] = rp[i];
   beam_.residual(u_, rb_);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
   beam_floor_ = BeamSolver::residual_floor(beam_, u_);
@@ -70,10 +95,6 @@ double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
 bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const JointState<double> q = joints(x);
   const Activations a = path_.at(lambda);
-  Eigen::Matrix<double, 5, 1> rp;
-  posture_residual_jacobian(posture_, q, a, rp, Jpp_);
-  lu_.compute(Jpp_);
-  const bool posture_ok = lu_.rcond() > 1e-14;
 
   // dε̄/dq and dθ_G/dq.
   const PostureOutputs o = posture_.outputs(q);
@@ -87,6 +108,12 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const Eigen::VectorXd& u = u_;
   const SectionProperties sec = compute_section(settings_.beam, load);
   set_beam(load, &sec);
+  const VocalProcessLoad fold = load_on_vocal_process(u);  // at strength 1
+  posture_.set_vocal_process_load(strength_ != 0.0 ? VocalProcessLoad{strength_ * fold.fx_N, strength_ * fold.fy_N,
+                                                                        strength_ * fold.moment_N_m}
+                                                   : VocalProcessLoad{});
+  Eigen::Matrix<double, 5, 1> rp;
+  posture_residual_jacobian(posture_, q, a, rp, Jpp_);  // with ∂Q/∂θ_a at the fixed load
   const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
   beam_.residual_sensitivity(u, sens_);
   const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
@@ -95,6 +122,34 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   dRdt_ = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
   Jbq_.noalias() = dRde_ * de;
   Jbq_.noalias() += dRdt_ * dth;
+
+  // Two-way: F = s R_L (cos θ_G, sin θ_G) depends on q through R_L's section and θ_G, and on u
+  // through R_L; the moment −s K_p φ(L) on u alone.
+  {
+    const auto Jv = posture::vocal_process_jacobian(posture_.params(), q.theta_a);
+    const double th = std::atan(beam_.tan_theta_g()), c = std::cos(th), sn = std::sin(th);
+    const double R = beam_.support_reactions(u).posterior_N;
+    const ResidualSensitivity::Reaction& r = sens_.reaction;
+    double dR_de = r.d_length * sd.dL_dstrain_m + r.d_mu * sd.dmu_dstrain_N_m2;
+    if (beam_.theory() == BeamTheory::timoshenko) dR_de += r.d_shear * sd.dS_dstrain_N;
+    const Eigen::Matrix<double, 1, 5> dR_dq = dR_de * de + r.d_tan_theta * sec2 * dth;
+    // ∂F/∂q (2 × 5) at strength 1, and Jᵀ (3 × 2).
+    Eigen::Matrix<double, 2, 5> dF;
+    dF.row(0) = c * dR_dq - R * sn * dth;
+    dF.row(1) = sn * dR_dq + R * c * dth;
+    Eigen::Matrix<double, 3, 2> Jt;
+    for (int i = 0; i < 3; ++i) {
+      Jt(i, 0) = Jv[0][static_cast<std::size_t>(i)];
+      Jt(i, 1) = Jv[1][static_cast<std::size_t>(i)];
+    }
+    Qs_.setZero();
+    Qs_.head(3) = Jt * Eigen::Vector2d(fold.fx_N, fold.fy_N);
+    Qs_[2] += fold.moment_N_m;
+    P_.setZero();
+    P_.block<3, 1>(0, 0) = Jt * Eigen::Vector2d(c, sn);
+    P_(2, 1) = 1.0;
+    if (strength_ != 0.0) Jpp_.topRows(3).noalias() += strength_ * (Jt * dF);
+  }
   const double dta = path_.end.ta - path_.start.ta;
 
   Fl_.resize(size());
@@ -111,6 +166,20 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   }
   beam_.jacobian(u, Jbb_);
   const bool beam_ok = ldlt_.factorize(Jbb_);
+  Eigen::Matrix<double, 5, 5> A = Jpp_;
+  if (strength_ != 0.0 && beam_ok) {
+    // The posture block of the Schur complement: Jpp − s P (Zᵀ Jbq), Z = Jbb⁻¹ W.
+    const int nb = beam_.unknowns();
+    W_.setZero(nb, 2);
+    Eigen::VectorXd g;
+    beam_.posterior_reaction_gradient(u, g);
+    W_.col(0) = g;
+    W_(nb - 1, 1) = -settings_.beam.K_p_N_m_per_rad;
+    ldlt_.solve(W_, Z_);
+    A.noalias() -= strength_ * P_ * (Z_.transpose() * Jbq_);
+  }
+  lu_.compute(A);
+  const bool posture_ok = lu_.rcond() > 1e-14;
   return posture_ok && beam_ok;
 }
 
@@ -127,7 +196,9 @@ void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
   // block with the coupling moved to the right side.
   const int nb = beam_.unknowns();
   Y.resize(size(), B.cols());
-  const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(B.topRows(5));
+  Eigen::Matrix<double, 5, Eigen::Dynamic> bp = B.topRows(5);
+  if (strength_ != 0.0) bp.noalias() -= strength_ * P_ * (Z_.transpose() * B.bottomRows(nb));
+  const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(bp);
   Y.topRows(5) = yp;
   rhs2_ = B.bottomRows(nb);
   for (Eigen::Index j = 0; j < B.cols(); ++j)  // (a GEMM call costs more than it saves here)
@@ -148,6 +219,13 @@ bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
   for (int k = 0; k < Jbb_.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Jbb_, k); it; ++it)
       t.emplace_back(5 + it.row(), 5 + it.col(), it.value());
+  if (strength_ != 0.0) {  // s P Wᵀ: nonzero in the last element's columns only
+    const int m = std::min(6, nb);
+    const Eigen::MatrixXd PW = strength_ * P_ * W_.bottomRows(m).transpose();
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < m; ++j)
+        if (PW(i, j) != 0.0) t.emplace_back(i, 5 + nb - m + j, PW(i, j));
+  }
   J.resize(n, n);
   J.setFromTriplets(t.begin(), t.end());
   return true;

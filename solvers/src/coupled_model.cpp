@@ -1,8 +1,11 @@
 #include "vfbeam/solvers/coupled_model.hpp"
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/coupled_branch.hpp"
 
 namespace vfbeam {
+
+const char* to_string(Coupling c) { return c == Coupling::two_way ? "two-way" : "one-way"; }
 
 void CoupledSettings::validate() const {
   posture_parameters(set, posture_overrides);
@@ -25,6 +28,9 @@ CoupledModel::CoupledModel(CoupledSettings settings)
       beam_(settings_.elements, settings_.anterior),
       beam_solver_(settings_.beam_solver) {}
 
+CoupledModel::~CoupledModel() = default;
+CoupledModel::CoupledModel(CoupledModel&&) noexcept = default;
+
 CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd* beam_guess) {
   a.validate();
   CoupledSolution s;
@@ -42,6 +48,160 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
   s.shape = postprocess(beam_, s.section, s.beam.u, settings_.pattern);
   s.status = s.beam.status;
   s.message = "beam: " + s.beam.message;
+  if (settings_.coupling == Coupling::two_way && succeeded(s.status)) return solve_two_way(a, std::move(s));
+  return s;
+}
+
+namespace {
+
+/// Damped Newton on the joint system at fixed λ: the step is cut to 1 mm / 0.1 rad in the
+/// arclength weights and halved (at most 8 times) until the residual norm falls. Returns the
+/// iterations, or −1 (then the caller takes the homotopy: from far away Newton crawls).
+int joint_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iterations, double& rnorm) {
+  Eigen::VectorXd F, dx, xt, Ft;
+  const Eigen::VectorXd w = p.weights();
+  p.residual(x, 0.0, F);
+  rnorm = p.residual_norm(F);
+  for (int it = 0; it < max_iterations; ++it) {
+    if (rnorm <= tol) return it;
+    if (!p.linearize(x, 0.0)) return -1;
+    p.solve(F, dx);
+    if (!dx.allFinite()) return -1;
+    double t = std::min(1.0, 1.0 / std::max(1e-300, (w.array() * dx.array()).abs().maxCoeff()));
+    bool accepted = false;
+    for (int k = 0; k < 8 && !accepted; ++k, t *= 0.5) {
+      xt = x - t * dx;
+      p.residual(xt, 0.0, Ft);
+      const double rt = p.residual_norm(Ft);
+      if (std::isfinite(rt) && rt < (1.0 - 1e-4 * t) * rnorm) {
+        x = xt;
+        F = Ft;
+        rnorm = rt;
+        accepted = true;
+      }
+    }
+    if (!accepted) return -1;
+  }
+  return rnorm <= tol ? max_iterations : -1;
+}
+
+/// The joint system with the coupling strength s as the continuation parameter, at the fixed
+/// activations of the problem's (constant) path.
+class CouplingHomotopy : public continuation::Problem {
+public:
+  explicit CouplingHomotopy(CoupledProblem& p) : p_(p) {}
+  int size() const override { return p_.size(); }
+  void residual(const Eigen::VectorXd& x, double s, Eigen::VectorXd& F) override {
+    p_.set_coupling_strength(s);
+    p_.residual(x, 0.0, F);
+  }
+  double residual_norm(const Eigen::VectorXd& F) const override { return p_.residual_norm(F); }
+  bool linearize(const Eigen::VectorXd& x, double s) override {
+    p_.set_coupling_strength(s);
+    return p_.linearize(x, 0.0);
+  }
+  void parameter_derivative(Eigen::VectorXd& F_s) override { p_.coupling_derivative(F_s); }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override { p_.solve(b, y); }
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) override { p_.solve(B, Y); }
+  bool jacobian(Eigen::SparseMatrix<double>& J) override { return p_.jacobian(J); }
+  Eigen::VectorXd weights() const override { return p_.weights(); }
+
+private:
+  CoupledProblem& p_;
+};
+
+}  // namespace
+
+CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolution one_way) {
+  constexpr double kTol = 1e-9;  // as the sweep's corrector
+  const ActivationPath here{a, a};
+  if (!problem_) problem_ = std::make_unique<CoupledProblem>(settings_, here);
+  CoupledProblem& p = *problem_;
+  p.set_path(here);
+  TwoWayReport report;
+  report.one_way_posture = one_way.posture.outputs;
+  report.one_way_shape = one_way.shape;
+  const Eigen::VectorXd x_one = p.pack(one_way.posture.q, one_way.beam.u);
+  Eigen::VectorXd x = x_one;
+  p.set_coupling_strength(1.0);
+  double rnorm = 0;
+  int its = joint_newton(p, x, kTol, 20, rnorm);
+  if (its < 0) {
+    report.homotopy = true;
+    // Two tries: long steps with up to 10 corrector iterations each (the state moves by
+    // millimetres and the arclength counts 1 mm as 1; measured on TA = 1: 16 points, against
+    // 186 with the sweep's step control), then the sweep's own careful steps.
+    continuation::Result r;
+    const continuation::Point* full = nullptr;
+    for (int attempt = 0; attempt < 2 && !full; ++attempt) {
+      continuation::Options o = default_sweep_engine_options();
+      o.output_at = {1.0};
+      o.max_points = 2000;
+      if (attempt == 0) {
+        o.max_step = 1.0;
+        o.initial_step = 0.2;
+        o.target_corrector_iterations = 10;
+      } else {
+        o.max_step = 0.1;
+      }
+      continuation::Engine engine(o);
+      CouplingHomotopy h(p);
+      r = engine.run(h, x_one, 0.0);
+      report.homotopy_points += static_cast<int>(r.points.size());
+      for (const continuation::Point& pt : r.points)
+        if (std::abs(pt.lambda - 1.0) <= 1e-12) { full = &pt; break; }
+    }
+    p.set_coupling_strength(1.0);
+    if (full) {
+      x = full->x;
+      its = joint_newton(p, x, kTol, 20, rnorm);
+    }
+    if (!full || its < 0) {
+      CoupledSolution failed = std::move(one_way);
+      failed.coupling = Coupling::two_way;
+      failed.status = SolverStatus::homotopy_failed;
+      failed.message = "two-way coupling: no solution at full coupling connected to the one-way solution (homotopy: " +
+                       std::string(continuation::to_string(r.status)) + ", " + r.message + "); the fields are the one-way solution's";
+      report.residual_norm = rnorm;
+      failed.two_way = std::move(report);
+      return failed;
+    }
+  }
+  report.newton_iterations = its;
+  report.residual_norm = rnorm;
+  report.load = p.fold_load(x, 0.0);
+
+  CoupledSolution s;
+  s.coupling = Coupling::two_way;
+  s.posture = std::move(one_way.posture);
+  s.posture.q = CoupledProblem::joints(x);
+  s.posture.outputs = p.posture_outputs(x);
+  s.posture.residual_norm_N = 0.0;
+  {
+    PostureModel loaded = posture_;
+    loaded.set_vocal_process_load(report.load);
+    s.posture.residual_norm_N = posture_residual_norm(loaded, s.posture.q, a);
+  }
+  s.posture.status = SolverStatus::converged;
+  s.posture.message = "two-way coupling: joint Newton on posture and beam";
+  s.load = beam_load_from_posture(s.posture.outputs, a.ta);
+  s.shape = p.take_shape(x, 0.0, &s.section);
+  s.beam = std::move(one_way.beam);
+  s.beam.u = p.beam_state(x);
+  s.beam.status = SolverStatus::converged;
+  s.beam.newton_iterations = its;
+  s.beam.message = "converged jointly with the posture (two-way coupling)";
+  {
+    beam_.set_problem_with_section(settings_.beam, s.section, s.load);
+    Eigen::VectorXd r;
+    beam_.residual(s.beam.u, r);
+    s.beam.residual_norm = BeamSolver::scaled_norm(beam_, r);
+    s.beam.residual_reference = BeamSolver::scaled_norm(beam_, beam_.load());
+  }
+  s.status = SolverStatus::converged;
+  s.message = std::string("two-way coupling: converged in ") + std::to_string(its) + " joint Newton iterations" +
+              (report.homotopy ? " after a homotopy of " + std::to_string(report.homotopy_points) + " points" : "");
+  s.two_way = std::move(report);
   return s;
 }
 

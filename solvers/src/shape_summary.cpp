@@ -40,6 +40,30 @@ nlohmann::json shape_summary_json(const CoupledSettings& settings, const Activat
   j["posture"] = posture_summary_json(pin, pout);
   j["beam"] = succeeded(s.posture.status) ? beam_summary_json(bin, bout) : nlohmann::json(nullptr);
   j["status"] = to_string(s.status);
+  j["coupling"] = to_string(settings.coupling);
+  if (s.two_way) {
+    const TwoWayReport& t = *s.two_way;
+    const BeamSolution& o = t.one_way_shape;
+    j["two_way"] = {{"status", to_string(s.status)},
+                    {"message", s.message},
+                    {"newton_iterations", t.newton_iterations},
+                    {"homotopy", t.homotopy},
+                    {"homotopy_points", t.homotopy_points},
+                    {"residual_norm", t.residual_norm},
+                    {"force_x", t.load.fx_N},
+                    {"force_y", t.load.fy_N},
+                    {"moment", t.load.moment_N_m}};
+    // The paper's one-way solution at the same activations, to compare with.
+    j["one_way"] = {{"pattern", to_string(o.pattern)},
+                    {"posterior_gap", o.posterior_gap_m},
+                    {"max_gap", o.max_gap_m},
+                    {"gap_area", o.gap_area_m2},
+                    {"contact_length", o.contact.contact_length_m},
+                    {"posterior_reaction", o.posterior_reaction_N},
+                    {"strain", t.one_way_posture.strain},
+                    {"theta_g", t.one_way_posture.theta_g},
+                    {"xi02", t.one_way_posture.xi02}};
+  }
   j["warnings"] = joined(s.warnings(), extra_warnings);
   return j;
 }

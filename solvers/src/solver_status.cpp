@@ -14,6 +14,7 @@ const char* to_string(SolverStatus s) {
     case SolverStatus::non_finite: return "non_finite";
     case SolverStatus::sliding_equilibrium: return "sliding_equilibrium";
     case SolverStatus::interrupted: return "interrupted";
+    case SolverStatus::homotopy_failed: return "homotopy_failed";
   }
   return "?";
 }

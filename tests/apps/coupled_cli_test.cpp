@@ -35,6 +35,36 @@ TEST_CASE("vfbeam shape prints the posture and beam keys", "[apps]") {
   CHECK(csv.out.rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
 }
 
+TEST_CASE("--coupling two-way in shape, sweep and batch: the joint solution, the one-way one beside it", "[apps]") {
+  TempDir dir;
+  const auto one = run_cli("shape --ta 1 --elements 40", dir);
+  const auto two = run_cli("shape --ta 1 --elements 40 --coupling two-way", dir);
+  REQUIRE(one.exit_code == 0);
+  REQUIRE(two.exit_code == 0);
+  const auto j1 = nlohmann::json::parse(one.out), j2 = nlohmann::json::parse(two.out);
+  CHECK(j1["coupling"] == "one-way");
+  CHECK_FALSE(j1.contains("two_way"));
+  CHECK(j2["coupling"] == "two-way");
+  CHECK(j2["two_way"]["status"] == "converged");
+  // The one-way solution is reported as it is computed without coupling.
+  CHECK(j2["one_way"]["posterior_gap"] == j1["beam"]["posterior_gap"]);
+  CHECK(j2["one_way"]["posterior_reaction"] == j1["beam"]["posterior_reaction"]);
+  CHECK(j2["one_way"]["theta_g"] == j1["posture"]["theta_g"]);
+  // The fold's load is the posterior reaction along the fold's normal: |F| = |R_L|.
+  const double fx = j2["two_way"]["force_x"], fy = j2["two_way"]["force_y"];
+  CHECK(std::hypot(fx, fy) == Approx(std::abs(j2["beam"]["posterior_reaction"].get<double>())).epsilon(1e-9));
+  CHECK(j2["beam"]["theta_g"] == j2["posture"]["theta_g"]);
+  const fs::path out = dir / "sw";
+  const auto sw = run_cli("sweep --start ta=0 --end ta=0.5 --elements 40 --coupling two-way -o '" + out.string() + "'", dir);
+  REQUIRE(sw.exit_code == 0);
+  CHECK(nlohmann::json::parse(sw.out)["coupling"] == "two-way");
+  const auto b = run_cli("batch --grid ta=0:1:3 --elements 40 --coupling two-way -o '" + (dir / "b.csv").string() + "'", dir);
+  REQUIRE(b.exit_code == 0);
+  CHECK(nlohmann::json::parse(b.out)["coupling"] == "two-way");
+  check_rejected({{"shape --coupling both", "--coupling"}, {"sweep --start ta=0 --end ta=1 --coupling 2 -o x", "--coupling"}},
+                 dir / "out.json", dir);
+}
+
 TEST_CASE("vfbeam sweep writes branch.csv, events.csv and the requested profiles", "[apps]") {
   TempDir dir;
   const auto out = dir / "run";

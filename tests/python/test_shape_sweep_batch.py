@@ -162,3 +162,15 @@ def test_validity_warnings_are_python_warnings():
 
 def test_plot_is_reachable_from_the_package():
     assert vfbeam.plot.shapes is not None
+
+
+def test_two_way_coupling_agrees_with_the_cli():
+    a = dict(lca=0.3, ia=0.3, ta=0.3)
+    s = vfbeam.shape(**a, coupling="two-way", posterior_spring=0.01)
+    assert s.to_dict() == cli_json("shape", *activation_flags(a), "--coupling", "two-way", "--posterior-spring", "0.01")
+    d = s.to_dict()
+    assert d["coupling"] == "two-way" and d["two_way"]["status"] == "converged"
+    assert d["one_way"]["posterior_gap"] != d["beam"]["posterior_gap"]
+    with pytest.raises(vfbeam.InvalidInputError) as e:
+        vfbeam.shape(coupling="both")
+    assert e.value.argument == "coupling"

@@ -24,9 +24,28 @@ struct ActivationPath {
   Activations at(double lambda) const;
 };
 
+/// Under two-way coupling (CoupledSettings::coupling, model-variants.md §2) the posture rows
+/// carry the fold's load on the vocal process, scaled by the coupling strength s ∈ [0, 1]
+/// (s = 1 is the model; intermediate s are the homotopy from the one-way solution):
+///   F = s R_L (cos θ_G, sin θ_G) and the moment s M(L) = −s K_p φ(L) on θ_a,
+/// entered as Q = Jᵀ F (VocalProcessLoad). R_L(u, q) is the beam's posterior reaction
+/// (HermiteBeam::support_reactions). The moment's sign is that of the virtual work of the
+/// posterior spring ½ K_p (φ(L) − φ_vp)², with φ_vp the vocal process's rotation in the
+/// beam's sense (clockwise in the posture frame: +w is the tangent turned clockwise), which
+/// is −θ_a: Q_θ = −∂/∂θ_a = −K_p φ(L). The Jacobian includes every new block exactly.
 class CoupledProblem : public continuation::Problem {
 public:
   CoupledProblem(const CoupledSettings& settings, ActivationPath path);
+  /// The coupling strength s ∈ [0, 1] (1 under two-way coupling, 0 under one-way by default).
+  void set_coupling_strength(double s) { strength_ = s; }
+  double coupling_strength() const { return strength_; }
+  /// Follow another straight activation path (the beam's set-up is kept).
+  void set_path(const ActivationPath& path) { path_ = path; }
+  /// The load the fold puts on the vocal process at state x and λ, at strength 1 [N, N·m]
+  /// (zero in the one-way model's sense only if R_L = 0 and φ(L) = 0).
+  VocalProcessLoad fold_load(const Eigen::VectorXd& x, double lambda);
+  /// ∂F/∂s at the last linearisation: the posture rows of Q at strength 1, zero beam rows.
+  void coupling_derivative(Eigen::VectorXd& F_s) const;
 
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
@@ -69,6 +88,15 @@ private:
   Eigen::SparseMatrix<double> Jbb_;
   SparseLdlt ldlt_;
   Eigen::Matrix<double, Eigen::Dynamic, 5> Jbq_;
+  // Two-way coupling: strength s, and the posture-beam block s P Wᵀ (rank 2): P = [Jᵀ(cos θ_G,
+  // sin θ_G), e_θ] (5 × 2), W = [∂R_L/∂u, −K_p e_last] (nb × 2); Z = Jbb⁻¹ W, and the posture
+  // block of the Schur complement Jpp − s P Zᵀ Jbq is factorised in lu_.
+  double strength_ = 0.0;
+  Eigen::Matrix<double, 5, 2> P_;
+  Eigen::MatrixXd W_, Z_;
+  Eigen::Matrix<double, 5, 1> Qs_;  // the posture rows of Q at strength 1
+  /// The load at strength 1 for beam unknowns u (beam_ set up for the state's load).
+  VocalProcessLoad load_on_vocal_process(const Eigen::VectorXd& u) const;
   Eigen::VectorXd Fl_;
   ResidualSensitivity sens_;
   Eigen::VectorXd rb_, u_, dRde_, dRdt_;  // workspaces

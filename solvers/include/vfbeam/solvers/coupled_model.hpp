@@ -3,6 +3,7 @@
 /// The coupled model of the paper's Section 4 (one way, assumption 7): activations → posture
 /// static equilibrium → (ε̄, θ_G) → beam, with the TA activation shared.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@
 
 namespace vfbeam {
 
+/// How posture and beam are coupled (model-variants.md §2).
+enum class Coupling {
+  one_way,  ///< the paper (assumption 7): posture → (ε̄, θ_G) → beam
+  two_way,  ///< the beam's posterior reaction also acts on the arytenoid; solved jointly
+};
+/// "one-way" or "two-way".
+const char* to_string(Coupling c);
+
 struct CoupledSettings {
   std::string set = "Alzamendi2020";   ///< posture parameter set
   PostureOverrides posture_overrides;  ///< values replacing the set's (posture_parameters())
@@ -25,6 +34,7 @@ struct CoupledSettings {
   AnteriorCondition anterior = AnteriorCondition::full;
   PatternOptions pattern;
   BeamSolverOptions beam_solver;
+  Coupling coupling = Coupling::one_way;
   PostureStaticOptions posture_solver;
   void validate() const;               ///< throws InvalidInput
 };
@@ -34,6 +44,17 @@ inline BeamLoad beam_load_from_posture(const PostureOutputs& o, double a_ta) {
   return {o.strain, o.theta_g, a_ta};
 }
 
+/// How a two-way solution was reached, and the one-way solution it started from.
+struct TwoWayReport {
+  int newton_iterations = 0;       ///< joint Newton iterations at full coupling
+  bool homotopy = false;           ///< Newton from the one-way solution failed; the homotopy in s was used
+  int homotopy_points = 0;         ///< branch points of the homotopy (0 without one)
+  double residual_norm = 0;        ///< CoupledProblem::residual_norm at the solution [-]
+  VocalProcessLoad load;           ///< the fold's load on the vocal process at the solution [N, N·m]
+  PostureOutputs one_way_posture;  ///< the one-way (paper's) solution at the same activations
+  BeamSolution one_way_shape;
+};
+
 struct CoupledSolution {
   SolverStatus status = SolverStatus::max_iterations;
   std::string message;
@@ -42,17 +63,26 @@ struct CoupledSolution {
   SectionProperties section;
   BeamSolverResult beam;
   BeamSolution shape;
+  Coupling coupling = Coupling::one_way;
+  std::optional<TwoWayReport> two_way;  ///< set under two-way coupling once the one-way solve succeeded
   /// The posture's and the shape's warnings, in that order.
   std::vector<std::string> warnings() const;
 };
 
+class CoupledProblem;
+
 class CoupledModel {
 public:
   explicit CoupledModel(CoupledSettings settings);
+  ~CoupledModel();
+  CoupledModel(CoupledModel&&) noexcept;
   const CoupledSettings& settings() const { return settings_; }
   const PostureModel& posture_model() const { return posture_; }
 
-  /// Point solve. `beam_guess` (free beam unknowns) warm-starts the beam Newton.
+  /// Point solve. `beam_guess` (free beam unknowns) warm-starts the beam Newton. Under two-way
+  /// coupling the one-way solution comes first; from it, Newton on the joint system (posture
+  /// and beam with the fold's load, exact Jacobian), and where that fails the homotopy in the
+  /// coupling strength s from 0 to 1 by pseudo-arclength continuation, polished by Newton.
   CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr);
 
 private:
@@ -60,6 +90,8 @@ private:
   PostureModel posture_;
   HermiteBeam beam_;
   BeamSolver beam_solver_;
+  std::unique_ptr<CoupledProblem> problem_;  // the joint system, for two-way coupling
+  CoupledSolution solve_two_way(const Activations& a, CoupledSolution one_way);
 };
 
 /// One coupled point solve, in one call: CoupledModel(settings).solve(a). For many solves

@@ -23,6 +23,10 @@ enum class SolverStatus {
                          ///< small but not zero (a usable steady state, reported as such)
   interrupted,           ///< not solved: the caller stopped the run (a progress callback
                          ///< returned false) before this solve started
+  homotopy_failed,       ///< two-way coupling only: neither Newton nor the homotopy from the
+                         ///< one-way solution reached full coupling (the branch turns back
+                         ///< at a fold in the coupling strength, or its steps became too
+                         ///< small): no two-way solution connected to the one-way one
 };
 
 const char* to_string(SolverStatus s);

@@ -61,7 +61,7 @@ TEST_CASE("--coupling two-way in shape, sweep and batch: the joint solution, the
   const auto b = run_cli("batch --grid ta=0:1:3 --elements 40 --coupling two-way -o '" + (dir / "b.csv").string() + "'", dir);
   REQUIRE(b.exit_code == 0);
   CHECK(nlohmann::json::parse(b.out)["coupling"] == "two-way");
-  check_rejected({{"shape --coupling both", "--coupling"}, {"sweep --start ta=0 --end ta=1 --coupling 2 -o x", "--coupling"}},
+  check_rejected({{"shape --coupling both", "--coupling"}, {"sweep --start ta=0 --end ta=1 --coupling 2", "--coupling"}},
                  dir / "out.json", dir);
 }
 

@@ -8,6 +8,7 @@ add_library(vfbeam_cli
   lib/src/input_file.cpp
   lib/src/branch_figures.cpp
   lib/src/paper.cpp
+  lib/src/compare.cpp
   lib/src/field_flags.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)

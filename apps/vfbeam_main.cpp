@@ -25,6 +25,7 @@
 #include "vfbeam/solvers/result_table.hpp"
 #include "vfbeam/solvers/shape_summary.hpp"
 #include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/compare.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/warnings.hpp"
@@ -458,6 +459,52 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   return r.all_converged ? 0 : kExitNotConverged;
 }
 
+int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
+  for (const char* flag : {"--beam-theory", "--coupling"})
+    if (given(ca.cmd, flag))
+      throw InvalidInput(flag, "is not an option of compare: it runs every beam theory and both couplings (use "
+                               "--foundation, --posterior-spring, --poisson and --shear-correction for the refinements' values)");
+  const CoupledSettings base = ca.settings();
+  ca.ineffective("compare");
+  const double k_f = given(ca.cmd, "--foundation") ? base.beam.foundation_N_per_m2 : kCompareFoundation_N_per_m2;
+  const double K_p = given(ca.cmd, "--posterior-spring") ? base.beam.K_p_N_m_per_rad : kComparePosteriorSpring_N_m_per_rad;
+  if (!(k_f > 0.0)) throw InvalidInput("--foundation", format_value(k_f), "(0, " + format_value(kMaxFoundation_N_per_m2) + "] (compare needs a foundation to compare)");
+  if (!(K_p > 0.0)) throw InvalidInput("--posterior-spring", format_value(K_p), "(0, " + format_value(kMaxPosteriorSpring_N_m_per_rad) + "] (compare needs a spring to compare)");
+  check_output_folder("-o", dir);
+  const CompareResult r = run_compare(base, k_f, K_p, [](const std::string& line) { std::fprintf(stderr, "vfbeam compare: %s\n", line.c_str()); });
+  write_files(dir, r.files);
+  nlohmann::json j;
+  j["status"] = r.unfinished.empty() ? "finished" : "unfinished";
+  j["directory"] = dir;
+  j["seconds"] = r.seconds;
+  j["unfinished"] = r.unfinished;
+  nlohmann::json models = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.models.size(); ++i) {
+    const ModelVariant& m = r.models[i];
+    nlohmann::json claims = nlohmann::json::object();
+    for (const ClaimCheck& c : r.claims[i]) claims[c.claim] = c.holds;
+    nlohmann::json ct = nlohmann::json::object();
+    if (r.ct[i].traced)
+      ct = {{"direction", r.ct[i].direction}, {"theta_g_ct0", r.ct[i].theta_g0_rad}, {"theta_g_ct1", r.ct[i].theta_g1_rad},
+            {"pattern_ct1", to_string(r.ct[i].pattern1)}, {"curvature_ct1", to_string(r.ct[i].curvature1)}};
+    models.push_back({{"id", m.id},
+                      {"title", m.title},
+                      {"theory", to_string(m.settings.beam.theory)},
+                      {"foundation", m.settings.beam.foundation_N_per_m2},
+                      {"posterior_spring", m.settings.beam.K_p_N_m_per_rad},
+                      {"coupling", to_string(m.settings.coupling)},
+                      {"claims", claims},
+                      {"ct_alone", ct}});
+  }
+  j["models"] = models;
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& [name, content] : r.files) names.push_back(name);
+  j["files"] = names;
+  emit("-", j.dump(2) + "\n");
+  std::fprintf(stderr, "vfbeam compare: %zu files written to %s\n", r.files.size(), dir.c_str());
+  return r.unfinished.empty() ? 0 : kExitNotConverged;
+}
+
 /// The subcommand called `name`, or null.
 const CLI::App* find_command(const CLI::App& app, const std::string& name) {
   for (const CLI::App* c : app.get_subcommands({}))
@@ -548,6 +595,13 @@ int main(int argc, char** argv) {
   add_value(paper_cmd, "-o,--output", paper_dir, "DIR", "output folder");
   paper_coupled.add_to(paper_cmd);
 
+  std::string compare_dir = "compare-output";
+  CoupledArgs compare_coupled;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "The paper's maneuvers and CT alone under the paper's model and each refinement: claims, figures, summary.md");
+  add_value(compare_cmd, "-o,--output", compare_dir, "DIR", "output folder");
+  compare_coupled.add_to(compare_cmd);
+
   std::string params_out = "-", params_set = CoupledSettings{}.set;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");
   add_value(params_cmd, "-o,--output", params_out, "FILE", "write to FILE instead of stdout");
@@ -599,6 +653,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return run_sweep_command(sweep, sweep_coupled);
     if (*batch_cmd) return run_batch_command(batch, batch_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
+    if (*compare_cmd) return run_compare_command(compare_dir, compare_coupled);
     if (*params_cmd) {
       check_output_file("-o", params_out);
       const std::string text = to_json(BeamParameters{}, params_set).dump(2) + "\n";

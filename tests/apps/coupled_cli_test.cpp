@@ -35,7 +35,7 @@ TEST_CASE("vfbeam shape prints the posture and beam keys", "[apps]") {
   CHECK(csv.out.rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
 }
 
-TEST_CASE("--coupling two-way in shape, sweep and batch: the joint solution, the one-way one beside it", "[apps]") {
+TEST_CASE("two-way coupling in shape, sweep and batch (--coupling): the joint solution, the one-way one beside it", "[apps]") {
   TempDir dir;
   const auto one = run_cli("shape --ta 1 --elements 40", dir);
   const auto two = run_cli("shape --ta 1 --elements 40 --coupling two-way", dir);

@@ -43,46 +43,12 @@ std::string fmt(const char* f, double v) {
 
 }  // namespace
 
-PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress) {
-  PaperResult out;
-  const double delta = settings.pattern.closure_threshold_m;
-  std::string md = "# vfbeam: the paper's Section 4 reproduced\n\n";
-  md += "Posture set " + settings.set + ", collision " + (settings.posture.collision ? "on" : "off") + ", beam theta0 = " +
-        fmt("%.5f", settings.beam.theta0_rad) + " rad, " + std::to_string(settings.elements) +
-        " elements, closure threshold " + fmt("%.3g", 1e3 * delta) + " mm.\n\n";
-  const auto maneuvers = paper_maneuvers();
-  for (const Maneuver& m : maneuvers) {
-    if (progress) progress("maneuver " + m.id + ": " + m.title);
-    const SweepOptions o = paper_sweep_options(m);
-    const SweepResult r = run_sweep(settings, o);
-    if (r.status != continuation::Status::finished) out.all_converged = false;
-    for (const auto& [name, content] : sweep_files(o, r)) out.files[m.id + "/" + name] = content;
-    out.files[m.id + "_shapes.svg"] = shapes_svg(m, r);
-    out.files[m.id + "_moments.svg"] = moments_svg(m, r);
-    md += "## " + m.id + ": " + m.title + "\n\n";
-    md += "Continuation: " + std::string(continuation::to_string(r.status)) + ", " + std::to_string(r.points.size()) +
-          " points. Figures: `" + m.id + "_shapes.svg`, `" + m.id + "_moments.svg`; data in `" + m.id + "/`.\n\n";
-    md += "| " + m.varying + " | strain | theta_G [rad] | pattern | curvature | gap area [mm^2] | max gap [mm] | posterior gap [mm] | M_ta [N mm] | M_muc [N mm] | M_r [N mm] |\n";
-    md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (double level : m.levels) {
-      const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
-      if (!p) { md += "| " + fmt("%g", level) + " | (no point) |||||||||\n"; continue; }
-      md += "| " + fmt("%g", level) + " | " + fmt("%.5f", p->posture.strain) + " | " + fmt("%.5f", p->posture.theta_g) + " | " +
-            to_string(p->shape.pattern) + " | " + to_string(p->shape.curvature) + " | " + fmt("%.4f", 1e6 * p->shape.gap_area_m2) +
-            " | " + fmt("%.4f", 1e3 * p->shape.max_gap_m) + " | " + fmt("%.4f", 1e3 * p->shape.posterior_gap_m) + " | " +
-            fmt("%.3f", 1e3 * p->section.M_ta_N_m) + " | " + fmt("%.3f", 1e3 * p->section.M_muc_N_m) + " | " +
-            fmt("%.3f", 1e3 * p->section.M_r_N_m) + " |\n";
-    }
-    md += "\nEvents along the branch:\n\n";
-    if (r.events.empty()) md += "- none\n";
-    for (const BranchEvent& e : r.events)
-      md += "- " + e.kind + " at " + m.varying + " = " + fmt("%.5f", m.level_of(e.lambda)) +
-            (e.detail.empty() ? "" : " (" + e.detail + ")") + "\n";
-    md += "\n";
-    out.sweeps.push_back(r);
-  }
-
-  // The paper's claims (issue 4), checked on the traced branches.
+std::vector<ClaimCheck> paper_claims(const std::vector<Maneuver>& maneuvers, const std::vector<SweepResult>& sweeps,
+                                     double delta) {
+  struct Out {
+    std::vector<ClaimCheck> claims;
+    const std::vector<SweepResult>& sweeps;
+  } out{{}, sweeps};
   auto check = [&](const std::string& claim, bool holds, const std::string& observed) {
     out.claims.push_back({claim, holds, observed});
   };
@@ -129,6 +95,49 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
     check("PCA rising further from 0.1: the posterior gap grows monotonically", monotone,
           "posterior gap " + fmt("%.4f", 1e3 * lo) + " mm at PCA 0.1 to " + fmt("%.4f", 1e3 * hi) + " mm at PCA 0.6");
   }
+  return out.claims;
+}
+
+PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress) {
+  PaperResult out;
+  const double delta = settings.pattern.closure_threshold_m;
+  std::string md = "# vfbeam: the paper's Section 4 reproduced\n\n";
+  md += "Posture set " + settings.set + ", collision " + (settings.posture.collision ? "on" : "off") + ", beam theta0 = " +
+        fmt("%.5f", settings.beam.theta0_rad) + " rad, " + std::to_string(settings.elements) +
+        " elements, closure threshold " + fmt("%.3g", 1e3 * delta) + " mm.\n\n";
+  const auto maneuvers = paper_maneuvers();
+  for (const Maneuver& m : maneuvers) {
+    if (progress) progress("maneuver " + m.id + ": " + m.title);
+    const SweepOptions o = paper_sweep_options(m);
+    const SweepResult r = run_sweep(settings, o);
+    if (r.status != continuation::Status::finished) out.all_converged = false;
+    for (const auto& [name, content] : sweep_files(o, r)) out.files[m.id + "/" + name] = content;
+    out.files[m.id + "_shapes.svg"] = shapes_svg(m, r);
+    out.files[m.id + "_moments.svg"] = moments_svg(m, r);
+    md += "## " + m.id + ": " + m.title + "\n\n";
+    md += "Continuation: " + std::string(continuation::to_string(r.status)) + ", " + std::to_string(r.points.size()) +
+          " points. Figures: `" + m.id + "_shapes.svg`, `" + m.id + "_moments.svg`; data in `" + m.id + "/`.\n\n";
+    md += "| " + m.varying + " | strain | theta_G [rad] | pattern | curvature | gap area [mm^2] | max gap [mm] | posterior gap [mm] | M_ta [N mm] | M_muc [N mm] | M_r [N mm] |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (double level : m.levels) {
+      const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
+      if (!p) { md += "| " + fmt("%g", level) + " | (no point) |||||||||\n"; continue; }
+      md += "| " + fmt("%g", level) + " | " + fmt("%.5f", p->posture.strain) + " | " + fmt("%.5f", p->posture.theta_g) + " | " +
+            to_string(p->shape.pattern) + " | " + to_string(p->shape.curvature) + " | " + fmt("%.4f", 1e6 * p->shape.gap_area_m2) +
+            " | " + fmt("%.4f", 1e3 * p->shape.max_gap_m) + " | " + fmt("%.4f", 1e3 * p->shape.posterior_gap_m) + " | " +
+            fmt("%.3f", 1e3 * p->section.M_ta_N_m) + " | " + fmt("%.3f", 1e3 * p->section.M_muc_N_m) + " | " +
+            fmt("%.3f", 1e3 * p->section.M_r_N_m) + " |\n";
+    }
+    md += "\nEvents along the branch:\n\n";
+    if (r.events.empty()) md += "- none\n";
+    for (const BranchEvent& e : r.events)
+      md += "- " + e.kind + " at " + m.varying + " = " + fmt("%.5f", m.level_of(e.lambda)) +
+            (e.detail.empty() ? "" : " (" + e.detail + ")") + "\n";
+    md += "\n";
+    out.sweeps.push_back(r);
+  }
+
+  out.claims = paper_claims(maneuvers, out.sweeps, delta);
   md += "## The paper's claims\n\n| claim | holds | observed |\n|---|---|---|\n";
   for (const ClaimCheck& c : out.claims) md += "| " + c.claim + " | " + (c.holds ? "yes" : "**no**") + " | " + c.observed + " |\n";
   md += "\nPattern rules and thresholds: see the README (\"Shape labels\").\n";

@@ -31,6 +31,12 @@ struct PaperResult {
   bool all_converged = true;
 };
 
+/// The paper's five Section 4 claims checked on the traced branches of `maneuvers` (the first
+/// five of paper_maneuvers(), in order) with closure threshold delta [m]; a branch without the
+/// point a claim needs makes the claim fail ("no point").
+std::vector<ClaimCheck> paper_claims(const std::vector<Maneuver>& maneuvers, const std::vector<SweepResult>& sweeps,
+                                     double delta);
+
 /// Run everything in memory (nothing is written). `progress` receives one line per stage.
 PaperResult run_paper(const CoupledSettings& settings, const std::function<void(const std::string&)>& progress = {});
 

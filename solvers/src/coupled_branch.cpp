@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "vfbeam/core/invalid_input.hpp"
 
@@ -67,7 +68,14 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   const JointState<double> q = joints(x);
   F.resize(size());
   u_ = x.tail(beam_.unknowns());
-  set_beam(load_of(posture_.outputs(q), lambda));
+  try {
+    set_beam(load_of(posture_.outputs(q), lambda));
+  } catch (const InvalidInput&) {
+    // A trial state far from any solution (a wild Newton step) can give a section without
+    // bending stiffness: no residual there, which Newton and the engine treat as a failed step.
+    F.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   VocalProcessLoad load;
   if (strength_ != 0.0) {
     load = load_on_vocal_process(u_);
@@ -107,7 +115,11 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   u_ = x.tail(beam_.unknowns());
   const Eigen::VectorXd& u = u_;
   const SectionProperties sec = compute_section(settings_.beam, load);
-  set_beam(load, &sec);
+  try {
+    set_beam(load, &sec);
+  } catch (const InvalidInput&) {
+    return false;  // as in residual(): no beam at this state
+  }
   const VocalProcessLoad fold = load_on_vocal_process(u);  // at strength 1
   posture_.set_vocal_process_load(strength_ != 0.0 ? VocalProcessLoad{strength_ * fold.fx_N, strength_ * fold.fy_N,
                                                                         strength_ * fold.moment_N_m}

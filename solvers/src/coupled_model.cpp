@@ -54,6 +54,32 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
 
 namespace {
 
+/// Plain Newton on the joint system at fixed λ, at most `max_iterations`; −1 when the residual
+/// norm grows beyond 1e3 times its start or stops being finite. From the one-way solution the
+/// first step often raises the norm before Newton converges quadratically (at rest: 1.2 → 7.4
+/// → 8e-4 → 9e-7 → 2e-13), which a monotone line search would refuse.
+int plain_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iterations, double& rnorm) {
+  Eigen::VectorXd F, dx, xt = x;
+  p.residual(xt, 0.0, F);
+  rnorm = p.residual_norm(F);
+  const double start = rnorm;
+  for (int it = 0; it < max_iterations; ++it) {
+    if (rnorm <= tol) {
+      x = xt;
+      return it;
+    }
+    if (!p.linearize(xt, 0.0)) return -1;
+    p.solve(F, dx);
+    xt -= dx;
+    p.residual(xt, 0.0, F);
+    rnorm = p.residual_norm(F);
+    if (!std::isfinite(rnorm) || rnorm > 1e3 * start) return -1;
+  }
+  if (rnorm > tol) return -1;
+  x = xt;
+  return max_iterations;
+}
+
 /// Damped Newton on the joint system at fixed λ: the step is cut to 1 mm / 0.1 rad in the
 /// arclength weights and halved (at most 8 times) until the residual norm falls. Returns the
 /// iterations, or −1 (then the caller takes the homotopy: from far away Newton crawls).
@@ -125,7 +151,11 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   Eigen::VectorXd x = x_one;
   p.set_coupling_strength(1.0);
   double rnorm = 0;
-  int its = joint_newton(p, x, kTol, 20, rnorm);
+  int its = plain_newton(p, x, kTol, 8, rnorm);
+  if (its < 0) {
+    x = x_one;
+    its = joint_newton(p, x, kTol, 20, rnorm);
+  }
   if (its < 0) {
     report.homotopy = true;
     // Two tries: long steps with up to 10 corrector iterations each (the state moves by

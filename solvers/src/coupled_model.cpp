@@ -166,7 +166,10 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
     for (int attempt = 0; attempt < 2 && !full; ++attempt) {
       continuation::Options o = default_sweep_engine_options();
       o.output_at = {1.0};
-      o.max_points = 2000;
+      o.max_points = 5000;
+      // Smaller steps than a sweep allows: near full coupling some paths (LCA = 1 with TA = 1)
+      // need steps below 1e-6 in arclength to get past the collision switch.
+      o.min_step = 1e-9;
       if (attempt == 0) {
         o.max_step = 1.0;
         o.initial_step = 0.2;

@@ -466,8 +466,11 @@ int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
                                "--foundation, --posterior-spring, --poisson and --shear-correction for the refinements' values)");
   const CoupledSettings base = ca.settings();
   ca.ineffective("compare");
-  const double k_f = given(ca.cmd, "--foundation") ? base.beam.foundation_N_per_m2 : kCompareFoundation_N_per_m2;
-  const double K_p = given(ca.cmd, "--posterior-spring") ? base.beam.K_p_N_m_per_rad : kComparePosteriorSpring_N_m_per_rad;
+  // The flag's or the parameter file's value, else the documented default.
+  const double k_f = given(ca.cmd, "--foundation") || base.beam.foundation_N_per_m2 != 0.0 ? base.beam.foundation_N_per_m2
+                                                                                         : kCompareFoundation_N_per_m2;
+  const double K_p = given(ca.cmd, "--posterior-spring") || base.beam.K_p_N_m_per_rad != 0.0 ? base.beam.K_p_N_m_per_rad
+                                                                                            : kComparePosteriorSpring_N_m_per_rad;
   if (!(k_f > 0.0)) throw InvalidInput("--foundation", format_value(k_f), "(0, " + format_value(kMaxFoundation_N_per_m2) + "] (compare needs a foundation to compare)");
   if (!(K_p > 0.0)) throw InvalidInput("--posterior-spring", format_value(K_p), "(0, " + format_value(kMaxPosteriorSpring_N_m_per_rad) + "] (compare needs a spring to compare)");
   check_output_folder("-o", dir);

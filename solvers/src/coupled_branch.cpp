@@ -52,7 +52,9 @@ void CoupledProblem::set_beam(const BeamLoad& load, const SectionProperties* sec
       load.a_ta == beam_load_.a_ta)
     return;
   // Predicted states may lie just outside the activation range (λ slightly beyond 1), where
-  // the section is still defined: no range check here.
+  // the section is still defined: no range check here. A refused section leaves the beam as
+  // it was but no longer set up for beam_load_.
+  beam_set_ = false;
   beam_.set_problem_with_section(settings_.beam, section ? *section : compute_section(settings_.beam, load), load);
   beam_load_ = load;
   beam_set_ = true;
@@ -68,6 +70,10 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   const JointState<double> q = joints(x);
   F.resize(size());
   u_ = x.tail(beam_.unknowns());
+  if (!x.allFinite()) {
+    F.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   try {
     set_beam(load_of(posture_.outputs(q), lambda));
   } catch (const InvalidInput&) {
@@ -82,6 +88,10 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
     load.fx_N *= strength_;
     load.fy_N *= strength_;
     load.moment_N_m *= strength_;
+    if (!std::isfinite(load.fx_N) || !std::isfinite(load.fy_N) || !std::isfinite(load.moment_N_m)) {
+      F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
   }
   posture_.set_vocal_process_load(load);
   const auto rp = posture_.static_residual(q, path_.at(lambda));
@@ -103,6 +113,9 @@ double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
 bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   const JointState<double> q = joints(x);
   const Activations a = path_.at(lambda);
+  lin_ok_ = false;
+  lin_strength_ = strength_;
+  if (!x.allFinite()) return false;
 
   // dε̄/dq and dθ_G/dq.
   const PostureOutputs o = posture_.outputs(q);
@@ -121,6 +134,7 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
     return false;  // as in residual(): no beam at this state
   }
   const VocalProcessLoad fold = load_on_vocal_process(u);  // at strength 1
+  if (!std::isfinite(fold.fx_N) || !std::isfinite(fold.fy_N) || !std::isfinite(fold.moment_N_m)) return false;
   posture_.set_vocal_process_load(strength_ != 0.0 ? VocalProcessLoad{strength_ * fold.fx_N, strength_ * fold.fy_N,
                                                                         strength_ * fold.moment_N_m}
                                                    : VocalProcessLoad{});
@@ -179,17 +193,21 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   beam_.jacobian(u, Jbb_);
   const bool beam_ok = ldlt_.factorize(Jbb_);
   Eigen::Matrix<double, 5, 5> A = Jpp_;
-  if (strength_ != 0.0 && beam_ok) {
-    // The posture block of the Schur complement: Jpp − s P (Zᵀ Jbq), Z = Jbb⁻¹ W.
+  if (strength_ != 0.0) {
+    // The posture-beam block s P Wᵀ, and the posture block of the Schur complement
+    // Jpp − s P (Zᵀ Jbq), Z = Jbb⁻¹ W.
     const int nb = beam_.unknowns();
     W_.setZero(nb, 2);
     Eigen::VectorXd g;
     beam_.posterior_reaction_gradient(u, g);
     W_.col(0) = g;
     W_(nb - 1, 1) = -settings_.beam.K_p_N_m_per_rad;
-    ldlt_.solve(W_, Z_);
-    A.noalias() -= strength_ * P_ * (Z_.transpose() * Jbq_);
+    if (beam_ok) {
+      ldlt_.solve(W_, Z_);
+      A.noalias() -= strength_ * P_ * (Z_.transpose() * Jbq_);
+    }
   }
+  lin_ok_ = true;  // every block is assembled (jacobian() works even if a factorisation failed)
   lu_.compute(A);
   const bool posture_ok = lu_.rcond() > 1e-14;
   return posture_ok && beam_ok;
@@ -209,7 +227,7 @@ void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
   const int nb = beam_.unknowns();
   Y.resize(size(), B.cols());
   Eigen::Matrix<double, 5, Eigen::Dynamic> bp = B.topRows(5);
-  if (strength_ != 0.0) bp.noalias() -= strength_ * P_ * (Z_.transpose() * B.bottomRows(nb));
+  if (lin_strength_ != 0.0) bp.noalias() -= lin_strength_ * P_ * (Z_.transpose() * B.bottomRows(nb));
   const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(bp);
   Y.topRows(5) = yp;
   rhs2_ = B.bottomRows(nb);
@@ -220,6 +238,7 @@ void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
 }
 
 bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
+  if (!lin_ok_) return false;
   const int n = size(), nb = beam_.unknowns();
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(25 + 5 * nb + Jbb_.nonZeros());
@@ -231,9 +250,9 @@ bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
   for (int k = 0; k < Jbb_.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Jbb_, k); it; ++it)
       t.emplace_back(5 + it.row(), 5 + it.col(), it.value());
-  if (strength_ != 0.0) {  // s P Wᵀ: nonzero in the last element's columns only
+  if (lin_strength_ != 0.0) {  // s P Wᵀ: nonzero in the last element's columns only
     const int m = std::min(6, nb);
-    const Eigen::MatrixXd PW = strength_ * P_ * W_.bottomRows(m).transpose();
+    const Eigen::MatrixXd PW = lin_strength_ * P_ * W_.bottomRows(m).transpose();
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < m; ++j)
         if (PW(i, j) != 0.0) t.emplace_back(i, 5 + nb - m + j, PW(i, j));

@@ -1,5 +1,7 @@
 #include "vfbeam/solvers/coupled_model.hpp"
 
+#include <limits>
+
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
 
@@ -70,6 +72,7 @@ int plain_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iter
     }
     if (!p.linearize(xt, 0.0)) return -1;
     p.solve(F, dx);
+    if (!dx.allFinite()) return -1;
     xt -= dx;
     p.residual(xt, 0.0, F);
     rnorm = p.residual_norm(F);
@@ -193,6 +196,12 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
       CoupledSolution failed = std::move(one_way);
       failed.coupling = Coupling::two_way;
       failed.status = SolverStatus::homotopy_failed;
+      // No two-way load to report (null in JSON); the beam and posture fields are the one-way
+      // solution's, which the beam's status says.
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      report.load = {nan, nan, nan};
+      failed.beam.status = SolverStatus::homotopy_failed;
+      failed.beam.message = "the one-way solution: two-way coupling did not converge";
       failed.message = "two-way coupling: no solution at full coupling connected to the one-way solution (homotopy: " +
                        std::string(continuation::to_string(r.status)) + ", " + r.message + "); the fields are the one-way solution's";
       report.residual_norm = rnorm;
@@ -223,6 +232,16 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   s.beam.u = p.beam_state(x);
   s.beam.status = SolverStatus::converged;
   s.beam.newton_iterations = its;
+  // The one-way solve's counters do not describe the joint solve.
+  s.beam.factorizations = its;
+  s.beam.energy_evaluations = 0;
+  s.beam.last_correction_m = 0.0;
+  s.beam.accuracy_bound_m = 0.0;
+  s.beam.residual_floor = 0.0;
+  s.beam.history.clear();
+  s.beam.assembly_seconds = s.beam.factorization_seconds = s.beam.solve_seconds = s.beam.total_seconds = 0.0;
+  s.posture.iterations = its;
+  s.posture.warnings.clear();  // those of the one-way posture solve
   s.beam.message = "converged jointly with the posture (two-way coupling)";
   {
     beam_.set_problem_with_section(settings_.beam, s.section, s.load);

@@ -37,19 +37,24 @@ using Matrix4 = std::array<std::array<T, 4>, 4>;
 ///   μ_c/((1 + Φ_e) h³) [[12, 6h, −12, 6h], [6h, (4 + Φ_e) h², −6h, (2 − Φ_e) h²],
 ///                        [−12, −6h, 12, −6h], [6h, (2 − Φ_e) h², −6h, (4 + Φ_e) h²]];
 /// the foundation k_f ∫ N Nᵀ dx by 4-point Gauss (exact, degree 6).
+/// Adds the foundation k_f ∫ N Nᵀ dx (4-point Gauss, exact: degree 6) to k.
+template <class T>
+void add_foundation(Matrix4<T>& k, const T& phi, const T& h, double k_f) {
+  for (int q = 0; q < 4; ++q) {
+    const std::array<T, 4> N = shape(Gauss4::x[q], h, phi);
+    const T wq = Gauss4::w[q] * k_f * h;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) k[i][j] += wq * N[i] * N[j];
+  }
+}
+
 template <class T>
 Matrix4<T> element_matrix(const T& mu, const T& s_inv, const T& h, double k_f) {
   const T phi = 12.0 * mu * s_inv / (h * h);
   const T c = mu / ((1.0 + phi) * h * h * h);
   const T a = 12.0 * c, b = 6.0 * h * c, d = (4.0 + phi) * h * h * c, o = (2.0 - phi) * h * h * c;
   Matrix4<T> k{{{a, b, -a, b}, {b, d, -b, o}, {-a, -b, a, -b}, {b, o, -b, d}}};
-  if (k_f != 0.0)
-    for (int q = 0; q < 4; ++q) {
-      const std::array<T, 4> N = shape(Gauss4::x[q], h, phi);
-      const T wq = Gauss4::w[q] * k_f * h;
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) k[i][j] += wq * N[i] * N[j];
-    }
+  if (k_f != 0.0) add_foundation(k, phi, h, k_f);
   return k;
 }
 
@@ -90,12 +95,7 @@ struct PatternCoefficients {
 /// The foundation part k_f ∫ N Nᵀ dx of element_matrix.
 inline Matrix4<double> foundation_matrix(double phi, double h, double k_f) {
   Matrix4<double> k{};
-  for (int q = 0; q < 4; ++q) {
-    const std::array<double, 4> N = shape(Gauss4::x[q], h, phi);
-    const double wq = Gauss4::w[q] * k_f * h;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) k[i][j] += wq * N[i] * N[j];
-  }
+  add_foundation(k, phi, h, k_f);
   return k;
 }
 
@@ -165,12 +165,15 @@ void HermiteBeam::set_problem(const BeamParameters& params, const BeamLoad& load
 
 void HermiteBeam::set_problem_with_section(const BeamParameters& params, const SectionProperties& s,
                                            const BeamLoad& load) {
+  // Checked before any member changes: a refused section leaves the beam as it was.
+  if (!(s.mu_c_N_m2 > 0.0) || !std::isfinite(s.mu_c_N_m2))
+    throw InvalidInput("mu_c", format_value(s.mu_c_N_m2), "(0, inf) (bending stiffness)");
+  if (params.theory == BeamTheory::timoshenko && (!(s.shear_stiffness_N > 0.0) || !std::isfinite(s.shear_stiffness_N)))
+    throw InvalidInput("shear_stiffness", format_value(s.shear_stiffness_N), "(0, inf) (Timoshenko shear stiffness)");
   section_ = s;
   L_ = s.length_m;
   h_ = L_ / n_el_;
   mu_ = s.mu_c_N_m2;
-  if (!(mu_ > 0.0) || !std::isfinite(mu_))
-    throw InvalidInput("mu_c", format_value(mu_), "(0, inf) (bending stiffness)");
   tan_theta_ = std::tan(load.theta_g_rad);
   K_col_ = params.K_col_N_per_m2;
   K_r_ = params.K_r_N_m_per_rad;
@@ -178,8 +181,6 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   K_p_ = params.K_p_N_m_per_rad;
   theory_ = params.theory;
   S_ = s.shear_stiffness_N;
-  if (theory_ == BeamTheory::timoshenko && (!(S_ > 0.0) || !std::isfinite(S_)))
-    throw InvalidInput("shear_stiffness", format_value(S_), "(0, inf) (Timoshenko shear stiffness)");
   s_inv_ = theory_ == BeamTheory::timoshenko ? 1.0 / S_ : 0.0;
   phi_e_ = 12.0 * mu_ * s_inv_ / (h_ * h_);
   ke_ = element_matrix(mu_, s_inv_, h_, k_f_);

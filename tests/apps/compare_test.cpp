@@ -1,7 +1,10 @@
 // vfbeam compare: the claims table under the paper's model and the refinements.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -47,6 +50,26 @@ TEST_CASE("vfbeam compare: six models, the paper's column as vfbeam paper, CT al
   CHECK(slurp(out / "claims.csv").rfind("claim,model,holds,observed\n", 0) == 0);
   CHECK(slurp(out / "3_ta_hourglass_overlay.svg").rfind("<svg", 0) == 0);
   CHECK(slurp(out / "summary.md").find("## CT alone") != std::string::npos);
+  // Each model really is another model: at TA = 1 the shapes differ from the paper's.
+  {
+    std::map<std::string, std::string> max_gap;
+    std::istringstream levels(slurp(out / "levels.csv"));
+    std::string line;
+    std::getline(levels, line);
+    REQUIRE(line.rfind("maneuver,level,model,pattern,curvature,strain,theta_g,xi02,posterior_gap,max_gap,", 0) == 0);
+    while (std::getline(levels, line)) {
+      if (line.rfind("2_ta,1,", 0) != 0) continue;
+      std::vector<std::string> cells;
+      std::istringstream row(line);
+      for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+      max_gap[cells[2]] = cells[9];
+    }
+    REQUIRE(max_gap.size() == 6);
+    for (const char* m : {"timoshenko", "foundation", "posterior-spring", "two-way", "combined"}) {
+      INFO(m);
+      CHECK(max_gap[m] != max_gap["paper"]);
+    }
+  }
   // A Timoshenko model under one-way coupling has the paper's posture: the same theta_G.
   CHECK(j["models"][1]["ct_alone"]["theta_g_ct1"].get<double>() ==
         Approx(paper["ct_alone"]["theta_g_ct1"].get<double>()).epsilon(1e-9));

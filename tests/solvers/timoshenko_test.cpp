@@ -1,7 +1,8 @@
 // The Timoshenko beam of model-variants.md §1.1 (interdependent interpolation elements):
 // a closed-form contact-free solution, the Euler–Bernoulli limit S → ∞, the convergence order
-// with contact, the independent reference of tests/reference/variant_cases.csv, and finite
-// differences of the residual, the Jacobian, every sensitivity and the posterior reaction.
+// with contact, and finite differences of the residual, the Jacobian, every sensitivity and the
+// posterior reaction (the independent reference of tests/reference/variant_cases.csv is checked
+// in beam_variants_test.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -191,15 +192,20 @@ TEST_CASE("Timoshenko with contact converges at second order between the nodes",
 
 TEST_CASE("Timoshenko: residual, Jacobian, every sensitivity and the posterior reaction against finite differences",
           "[solvers][timoshenko]") {
+  // The closing adductors' load (0.45, 0.45, 0, 0, 0.7): θ_G ≈ 0, so the contact reaches the
+  // posterior element and the reaction's contact part is checked too.
   const BeamParameters p = timoshenko(2e4, 0.03);
-  auto sb = solve_beam(test::kTaLoad, 24, AnteriorCondition::full, p);
+  auto sb = solve_beam(BeamLoad{-0.3509, -0.0033, 0.7}, 24, AnteriorCondition::full, p);
   REQUIRE(succeeded(sb.result.status));
   HermiteBeam& beam = *sb.beam;
   REQUIRE(beam.contact_measures(sb.result.u).elements_in_contact > 0);
+  {
+    const double L = sb.section.length_m, h = L / 24;
+    REQUIRE(evaluate_at(beam, sb.section, sb.result.u, L - 0.25 * h).q_N_per_m > 0.0);
+  }
   const int n = beam.unknowns();
   Eigen::VectorXd u = sb.result.u;
   for (int i = 0; i < n; ++i) u[i] *= 1.0 + 0.01 * std::sin(5.0 * i);
-  // Contact must reach the last element, so that the reaction's contact part is checked.
   const test::FiniteDifferenceErrors errors = test::finite_difference_errors(beam, u);
   CHECK(errors.jacobian < 1e-6);
   CHECK(errors.gradient < 1e-4);
@@ -240,8 +246,8 @@ TEST_CASE("Timoshenko: residual, Jacobian, every sensitivity and the posterior r
     CHECK((*c.analytic - fd).cwiseAbs().maxCoeff() <= 1e-6 * fd.cwiseAbs().maxCoeff());
     CHECK(std::abs(c.reaction - fd_reaction) <= 1e-6 * std::abs(fd_reaction) + 1e-9);
   }
-  {  // tan θ_G through the load
-    const double th = sb.load.theta_g_rad, step = 1e-7;
+  {  // tan θ_G through the load (a small step: the contact pieces move, and the residual is only C¹)
+    const double th = sb.load.theta_g_rad, step = 1e-9;
     BeamLoad lp = sb.load, lm = sb.load;
     lp.theta_g_rad = std::atan(std::tan(th) + step);
     lm.theta_g_rad = std::atan(std::tan(th) - step);

@@ -88,12 +88,14 @@ TEST_CASE("the two-way Jacobian and the homotopy derivative match finite differe
     CoupledSettings st = two_way(K_p);
     st.elements = 10;
     st.beam.theory = BeamTheory::timoshenko;
-    // With contact reaching the posterior element (TA high) and at an intermediate strength.
-    const ActivationPath path{{0.3, 0.3, 0, 0, 0.6}, {0.3, 0.3, 0, 0, 0.6}};
+    // At the closing adductors, where the contact reaches the posterior element (so the
+    // reaction's contact part enters the new block), at full and at an intermediate strength.
+    const ActivationPath path{{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0, 0, 0.7}};
     CoupledSettings one = st;
     one.coupling = Coupling::one_way;
     const CoupledSolution s = solve_shape(one, path.start);
     REQUIRE(succeeded(s.status));
+    REQUIRE(s.shape.nodes.q_N_per_m[s.shape.nodes.q_N_per_m.size() - 1] > 0.0);  // at x = L
     CoupledProblem problem(st, path);
     for (double strength : {1.0, 0.4}) {
       problem.set_coupling_strength(strength);
@@ -123,11 +125,18 @@ TEST_CASE("the two-way Jacobian and the homotopy derivative match finite differe
       CHECK(worst < 1e-6);
       // The posture rows really depend on the beam unknowns (the new block is there).
       CHECK(Jd.block(0, n - 6, 3, 6).cwiseAbs().maxCoeff() > 0.0);
-      // The linear solve inverts J.
+      // The linear solve inverts J, row by row to the size of the row's terms; also after the
+      // strength has moved on (a chord iteration solves with the last linearisation).
       const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+      problem.set_coupling_strength(0.5 * strength);
       Eigen::VectorXd y;
       problem.solve(b, y);
-      CHECK((Jd * y - b).norm() <= 1e-9 * b.norm() * Jd.cwiseAbs().maxCoeff() * y.cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff() + 1e-9 * b.norm());
+      problem.set_coupling_strength(strength);
+      const Eigen::VectorXd terms = Jd.cwiseAbs() * y.cwiseAbs();
+      for (int i = 0; i < n; ++i) {
+        INFO("row " << i);
+        CHECK(std::abs((Jd.row(i) * y)(0) - b[i]) <= 1e-10 * terms[i] + 1e-12 * std::abs(b[i]));
+      }
       // ∂F/∂s.
       Eigen::VectorXd Fs;
       problem.coupling_derivative(Fs);
@@ -163,8 +172,9 @@ TEST_CASE("the posterior moment's sign: +w is the fold's tangent turned clockwis
   const double oy = posture::psi02(p, q) - p.y_caj_m;
   CHECK(J[0][2] == Approx(-oy).margin(1e-12));
   CHECK(J[1][2] == Approx(ox).margin(1e-12));
-  // So turning the arytenoid by δθ_a turns the vocal process by −δθ_a in the fold's sense, and
-  // the spring ½ K_p (φ(L) + δθ_a)² pushes back with Q_θ = −K_p φ(L): the problem's moment.
+  // The problem's moment is the virtual work of the posterior spring ½ K_p (φ(L) − φ_vp)², with
+  // the vocal process's rotation φ_vp measured in the fold's (clockwise) sense from the geometry:
+  // the counterclockwise angle of its offset from the joint, atan2, at θ_a ± δ.
   CoupledSettings st = two_way(0.05);
   st.elements = 20;
   const ActivationPath here{{0.2, 0.2, 0, 0, 0.1}, {0.2, 0.2, 0, 0, 0.1}};
@@ -175,8 +185,20 @@ TEST_CASE("the posterior moment's sign: +w is the fold's tangent turned clockwis
   const Eigen::VectorXd x = problem.pack(s.posture.q, s.beam.u);
   const VocalProcessLoad F = problem.fold_load(x, 0.0);
   const double phi_L = s.beam.u[s.beam.u.size() - 1];
-  auto spring = [&](double dtheta) { return 0.5 * st.beam.K_p_N_m_per_rad * (phi_L + dtheta) * (phi_L + dtheta); };
-  CHECK(F.moment_N_m == Approx(-(spring(1e-6) - spring(-1e-6)) / 2e-6).epsilon(1e-8));
+  const JointState<double> q0 = s.posture.q;
+  auto ccw_angle = [&](double dtheta) {
+    JointState<double> q = q0;
+    q.theta_a += dtheta;
+    const double vx = posture::xi02_at(p, q.xi_a, q.theta_a) - (p.x_caj_m + q.xi_a);
+    const double vy = posture::psi02(p, q) - (p.y_caj_m + q.psi_a - p.Lg0_m * (q.eps_r + q.eps_t));
+    return std::atan2(vy, vx);
+  };
+  auto spring = [&](double dtheta) {
+    const double phi_vp = -(ccw_angle(dtheta) - ccw_angle(0.0));  // clockwise
+    return 0.5 * st.beam.K_p_N_m_per_rad * (phi_L - phi_vp) * (phi_L - phi_vp);
+  };
+  CHECK(phi_L != 0.0);
+  CHECK(F.moment_N_m == Approx(-(spring(1e-6) - spring(-1e-6)) / 2e-6).epsilon(1e-6));
 }
 
 TEST_CASE("a very soft fold recovers the one-way model: the change falls with the fold's stiffness", "[solvers][two-way]") {

@@ -7,6 +7,22 @@
 
 namespace vfbeam::cli {
 
+void add_folds(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color, bool dashed) {
+  PlotSeries left, right;
+  left.name = name;
+  left.color = right.color = color;
+  left.dashed = right.dashed = dashed;
+  const NodalFields& n = shape.nodes;
+  for (Eigen::Index i = 0; i < n.size(); ++i) {
+    left.x.push_back(1e3 * n.x1_m[i]);
+    left.y.push_back(1e3 * n.x2_m[i]);
+    right.x.push_back(1e3 * n.x1_m[i]);
+    right.y.push_back(-1e3 * n.x2_m[i]);
+  }
+  plot.series.push_back(std::move(left));
+  plot.series.push_back(std::move(right));
+}
+
 const BranchPoint* branch_point_at(const SweepResult& r, double lambda) {
   for (const BranchPoint& p : r.points)
     if (std::abs(p.lambda - lambda) <= 1e-9) return &p;
@@ -25,20 +41,9 @@ std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
   for (double level : m.levels) {
     const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
     if (!p) continue;
-    PlotSeries left, right;
     char label[32];
     std::snprintf(label, sizeof label, "%g", level);
-    left.name = m.varying + " = " + label + " (" + to_string(p->shape.pattern) + ")";
-    left.color = right.color = palette(k++);
-    const NodalFields& n = p->shape.nodes;
-    for (Eigen::Index i = 0; i < n.size(); ++i) {
-      left.x.push_back(1e3 * n.x1_m[i]);
-      left.y.push_back(1e3 * n.x2_m[i]);
-      right.x.push_back(1e3 * n.x1_m[i]);
-      right.y.push_back(-1e3 * n.x2_m[i]);
-    }
-    plot.series.push_back(std::move(left));
-    plot.series.push_back(std::move(right));
+    add_folds(plot, p->shape, m.varying + " = " + label + " (" + to_string(p->shape.pattern) + ")", palette(k++));
   }
   return render_svg(plot);
 }

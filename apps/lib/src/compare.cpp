@@ -17,23 +17,6 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-/// Both folds of a branch point in the paper's (x1, x2) frame [mm].
-void add_shape(Plot& plot, const BranchPoint& p, const std::string& name, const char* color, bool dashed) {
-  PlotSeries left, right;
-  left.name = name;
-  left.color = right.color = color;
-  left.dashed = right.dashed = dashed;
-  const NodalFields& n = p.shape.nodes;
-  for (Eigen::Index i = 0; i < n.size(); ++i) {
-    left.x.push_back(1e3 * n.x1_m[i]);
-    left.y.push_back(1e3 * n.x2_m[i]);
-    right.x.push_back(1e3 * n.x1_m[i]);
-    right.y.push_back(-1e3 * n.x2_m[i]);
-  }
-  plot.series.push_back(std::move(left));
-  plot.series.push_back(std::move(right));
-}
-
 std::string level_text(double v) { return fmt("%g", v); }
 
 }  // namespace
@@ -120,7 +103,7 @@ CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
     for (std::size_t i = 0; i < out.models.size(); ++i) {
       const BranchPoint* p = branch_point_at(sweeps[i][k], m.lambda_of(level));
       if (!p) continue;
-      add_shape(plot, *p, out.models[i].id + " (" + to_string(p->shape.pattern) + ")", palette(static_cast<int>(i)),
+      add_folds(plot, p->shape, out.models[i].id + " (" + to_string(p->shape.pattern) + ")", palette(static_cast<int>(i)),
                 i == 0);
     }
     out.files[m.id + "_overlay.svg"] = render_svg(plot);

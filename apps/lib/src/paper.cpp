@@ -92,7 +92,11 @@ std::vector<ClaimCheck> paper_claims(const std::vector<Maneuver>& maneuvers, con
       prev = p.shape.posterior_gap_m;
       hi = prev;
     }
-    check("PCA rising further from 0.1: the posterior gap grows monotonically", monotone,
+    // Judged on the whole branch only: both ends must have been traced.
+    const bool ends = branch_point_at(out.sweeps[4], maneuvers[4].lambda_of(0.1)) &&
+                      branch_point_at(out.sweeps[4], maneuvers[4].lambda_of(0.6));
+    check("PCA rising further from 0.1: the posterior gap grows monotonically", monotone && ends,
+          !ends ? std::string("no point at PCA 0.1 or 0.6 (the branch was not traced to its end)") :
           "posterior gap " + fmt("%.4f", 1e3 * lo) + " mm at PCA 0.1 to " + fmt("%.4f", 1e3 * hi) + " mm at PCA 0.6");
   }
   return out.claims;

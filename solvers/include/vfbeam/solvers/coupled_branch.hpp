@@ -40,7 +40,10 @@ public:
   void set_coupling_strength(double s) { strength_ = s; }
   double coupling_strength() const { return strength_; }
   /// Follow another straight activation path (the beam's set-up is kept).
-  void set_path(const ActivationPath& path) { path_ = path; }
+  void set_path(const ActivationPath& path) {
+    path_ = path;
+    shape_lambda_ = NAN;  // the cached shape belongs to the old path
+  }
   /// The load the fold puts on the vocal process at state x and λ, at strength 1 [N, N·m]
   /// (zero in the one-way model's sense only if R_L = 0 and φ(L) = 0).
   VocalProcessLoad fold_load(const Eigen::VectorXd& x, double lambda);
@@ -92,6 +95,8 @@ private:
   // sin θ_G), e_θ] (5 × 2), W = [∂R_L/∂u, −K_p e_last] (nb × 2); Z = Jbb⁻¹ W, and the posture
   // block of the Schur complement Jpp − s P Zᵀ Jbq is factorised in lu_.
   double strength_ = 0.0;
+  double lin_strength_ = 0.0;  // the strength of the last linearisation (solve and jacobian use it)
+  bool lin_ok_ = false;        // the last linearisation assembled every block
   Eigen::Matrix<double, 5, 2> P_;
   Eigen::MatrixXd W_, Z_;
   Eigen::Matrix<double, 5, 1> Qs_;  // the posture rows of Q at strength 1

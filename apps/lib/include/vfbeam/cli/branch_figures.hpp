@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
 
 namespace vfbeam::cli {
@@ -21,6 +22,11 @@ struct Maneuver {
   double level_of(double lambda) const { return level_start + lambda * (level_end - level_start); }
   double lambda_of(double level) const { return (level - level_start) / (level_end - level_start); }
 };
+
+/// Both folds of `shape` in the paper's (x1, x2) frame [mm], mirrored about the medial plane, as
+/// two series of `plot` (the left fold carries `name` in the legend).
+void add_folds(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color,
+               bool dashed = false);
 
 /// The branch point at λ (within 1e-9), or null.
 const BranchPoint* branch_point_at(const SweepResult& r, double lambda);

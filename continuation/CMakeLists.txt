@@ -1,4 +1,4 @@
-add_library(vfbeam_continuation src/engine.cpp)
+add_library(vfbeam_continuation src/engine.cpp src/level_set.cpp)
 add_library(vfbeam::continuation ALIAS vfbeam_continuation)
 target_include_directories(vfbeam_continuation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -44,7 +44,7 @@ vfbeam_add_test_suite(apps_tests
   LIBS vfbeam::cli)
 add_dependencies(apps_tests vfbeam)
 vfbeam_add_test_suite(continuation_tests
-  SOURCES continuation/engine_test.cpp
+  SOURCES continuation/engine_test.cpp continuation/level_set_test.cpp
   LIBS vfbeam::continuation)
 vfbeam_add_test_suite(robustness_tests
   SOURCES robustness/robustness_test.cpp

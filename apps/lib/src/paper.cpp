@@ -108,7 +108,9 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
   std::string md = "# vfbeam: the paper's Section 4 reproduced\n\n";
   md += "Posture set " + settings.set + ", collision " + (settings.posture.collision ? "on" : "off") + ", beam theta0 = " +
         fmt("%.5f", settings.beam.theta0_rad) + " rad, " + std::to_string(settings.elements) +
-        " elements, closure threshold " + fmt("%.3g", 1e3 * delta) + " mm.\n\n";
+        " elements, closure threshold " + fmt("%.3g", 1e3 * delta) + " mm; beam " + to_string(settings.beam.theory) +
+        ", foundation " + fmt("%g", settings.beam.foundation_N_per_m2) + " N/m^2, posterior spring " +
+        fmt("%g", settings.beam.K_p_N_m_per_rad) + " N m/rad, " + to_string(settings.coupling) + " coupling.\n\n";
   const auto maneuvers = paper_maneuvers();
   for (const Maneuver& m : maneuvers) {
     if (progress) progress("maneuver " + m.id + ": " + m.title);

@@ -16,6 +16,7 @@
 #include "vfbeam/core/warnings.hpp"
 
 #include "vfbeam/continuation/engine.hpp"
+#include "vfbeam/continuation/level_set.hpp"
 #include "vfbeam/continuation/event.hpp"
 #include "vfbeam/continuation/problem.hpp"
 

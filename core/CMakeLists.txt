@@ -4,6 +4,7 @@ add_library(vfbeam_core
   src/beam_parameters.cpp
   src/section.cpp
   src/glottal_pattern.cpp
+  src/pattern_indicators.cpp
   src/posture_parameters.cpp
   src/posture_model.cpp
   src/vocal_process_load.cpp

@@ -28,7 +28,7 @@ function(vfbeam_add_test_suite name)
 endfunction()
 
 vfbeam_add_test_suite(core_tests
-  SOURCES core/layer_law_test.cpp core/section_test.cpp core/glottal_pattern_test.cpp
+  SOURCES core/layer_law_test.cpp core/section_test.cpp core/glottal_pattern_test.cpp core/pattern_indicators_test.cpp
           core/posture_equations_test.cpp core/vocal_process_load_test.cpp
   LIBS vfbeam::core)
 vfbeam_add_test_suite(solvers_tests

@@ -139,7 +139,8 @@ struct BeamSetupArgs {
   std::string elements = std::to_string(CoupledSettings{}.elements), anterior = to_string(CoupledSettings{}.anterior),
               closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0, foundation,
               posterior_spring, theory, poisson, shear_correction;
-  void add_to(CLI::App* cmd) {
+  /// `for_compare`: compare sets the theory itself and gives the refinements other defaults.
+  void add_to(CLI::App* cmd, bool for_compare = false) {
     add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
                                                     std::to_string(kMaxBeamElements) + "]");
     add_value(cmd, "--anterior", anterior, "full|simplified",
@@ -148,18 +149,27 @@ struct BeamSetupArgs {
     add_value(cmd, "--closure-threshold", closure_threshold, "M",
               "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
     add_params_option(cmd, params);
-    add_value(cmd, "--foundation", foundation, "K_F",
-              "Winkler foundation k_f of the connective tissue [N/m^2], in [0, " + format_value(kMaxFoundation_N_per_m2) +
-                  "]; default: the parameter file's "
-              "(0, the paper's model, without one)");
-    add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
-              "posterior rotational spring K_p, M(L) = -K_p phi(L) (phi = w' for Euler-Bernoulli) [N*m/rad], in [0, " +
-                  format_value(kMaxPosteriorSpring_N_m_per_rad) + "]; default: the parameter "
-              "file's (0, the paper's free end, without one)");
-    add_value(cmd, "--beam-theory", theory, "euler-bernoulli|timoshenko",
-              "beam theory: euler-bernoulli (the paper) or timoshenko (shear deformation with the shear "
-              "stiffness S = kappa (1 + strain) sum E_i A_i / (2 (1 + nu))); default: the parameter file's "
-              "(euler-bernoulli without one)");
+    if (for_compare) {
+      add_value(cmd, "--foundation", foundation, "K_F",
+                "the foundation model's k_f [N/m^2], in (0, " + format_value(kMaxFoundation_N_per_m2) +
+                    "]; default: the parameter file's when > 0, else " + format_value(kCompareFoundation_N_per_m2));
+      add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
+                "the posterior-spring model's K_p [N*m/rad], in (0, " + format_value(kMaxPosteriorSpring_N_m_per_rad) +
+                    "]; default: the parameter file's when > 0, else " + format_value(kComparePosteriorSpring_N_m_per_rad));
+    } else {
+      add_value(cmd, "--foundation", foundation, "K_F",
+                "Winkler foundation k_f of the connective tissue [N/m^2], in [0, " + format_value(kMaxFoundation_N_per_m2) +
+                    "]; default: the parameter file's "
+                "(0, the paper's model, without one)");
+      add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
+                "posterior rotational spring K_p, M(L) = -K_p phi(L) (phi = w' for Euler-Bernoulli) [N*m/rad], in [0, " +
+                    format_value(kMaxPosteriorSpring_N_m_per_rad) + "]; default: the parameter "
+                "file's (0, the paper's free end, without one)");
+      add_value(cmd, "--beam-theory", theory, "euler-bernoulli|timoshenko",
+                "beam theory: euler-bernoulli (the paper) or timoshenko (shear deformation with the shear "
+                "stiffness S = kappa (1 + strain) sum E_i A_i / (2 (1 + nu))); default: the parameter file's "
+                "(euler-bernoulli without one)");
+    }
     add_value(cmd, "--poisson", poisson, "NU",
               "Poisson's ratio nu of the layers in S (Timoshenko), in [0, 0.4999]; default: the parameter file's (" +
                   format_value(BeamParameters{}.poisson) + " without one)");
@@ -314,12 +324,13 @@ struct CoupledArgs {
   BeamSetupArgs beam;
   std::string coupling = to_string(CoupledSettings{}.coupling);
   const CLI::App* cmd = nullptr;
-  void add_to(CLI::App* c) {
+  void add_to(CLI::App* c, bool for_compare = false) {
     posture.add_to(c);
-    beam.add_to(c);
-    add_value(c, "--coupling", coupling, "one-way|two-way",
-              "one-way (the paper: posture -> beam) or two-way (the fold's posterior reaction also acts on the "
-              "arytenoid; posture and beam solved together, from the one-way solution)");
+    beam.add_to(c, for_compare);
+    if (!for_compare)
+      add_value(c, "--coupling", coupling, "one-way|two-way",
+                "one-way (the paper: posture -> beam) or two-way (the fold's posterior reaction also acts on the "
+                "arytenoid; posture and beam solved together, from the one-way solution)");
     cmd = c;
   }
   /// Options given that have no effect; printed on stderr.
@@ -460,10 +471,6 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
 }
 
 int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
-  for (const char* flag : {"--beam-theory", "--coupling"})
-    if (given(ca.cmd, flag))
-      throw InvalidInput(flag, "is not an option of compare: it runs every beam theory and both couplings (use "
-                               "--foundation, --posterior-spring, --poisson and --shear-correction for the refinements' values)");
   const CoupledSettings base = ca.settings();
   ca.ineffective("compare");
   // The flag's or the parameter file's value, else the documented default.
@@ -603,7 +610,7 @@ int main(int argc, char** argv) {
   CLI::App* compare_cmd = app.add_subcommand(
       "compare", "The paper's maneuvers and CT alone under the paper's model and each refinement: claims, figures, summary.md");
   add_value(compare_cmd, "-o,--output", compare_dir, "DIR", "output folder");
-  compare_coupled.add_to(compare_cmd);
+  compare_coupled.add_to(compare_cmd, /*for_compare=*/true);
 
   std::string params_out = "-", params_set = CoupledSettings{}.set;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");

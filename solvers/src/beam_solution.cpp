@@ -149,6 +149,8 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
   ss.back() = 1.0;
   sol.max_gap_m = *std::max_element(gg.begin(), gg.end());
   sol.pattern = classify_pattern(ss, gg, po);
+  sol.pattern_s = std::move(ss);
+  sol.pattern_gap_m = std::move(gg);
   sol.curvature = classify_curvature(d2, contact_flags, curvature_tolerance_per_m(L));
 
   // Gap area between the two folds, projected on the medial plane: 2 ∫ max(x2, 0) max(dx1, 0)

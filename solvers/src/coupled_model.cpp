@@ -242,6 +242,16 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   s.beam.assembly_seconds = s.beam.factorization_seconds = s.beam.solve_seconds = s.beam.total_seconds = 0.0;
   s.posture.iterations = its;
   s.posture.warnings.clear();  // those of the one-way posture solve
+  {
+    const double th1 = report.one_way_posture.theta_g, th2 = s.posture.outputs.theta_g;
+    if (std::abs(th2 - th1) > kLargeTwoWayChange_rad)
+      s.posture.warnings.push_back(
+          "two-way coupling moves the glottal half-angle theta_G from " + format_value(th1) + " rad (one-way) to " +
+          format_value(th2) + " rad: the fold's posterior reaction (" +
+          format_value(report.one_way_shape.posterior_reaction_N) +
+          " N in the one-way solution) acts against the posture model's joint stiffness, which was not fitted "
+          "against such loads; treat the two-way shape with care");
+  }
   s.beam.message = "converged jointly with the posture (two-way coupling)";
   {
     beam_.set_problem_with_section(settings_.beam, s.section, s.load);

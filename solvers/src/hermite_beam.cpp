@@ -268,6 +268,19 @@ Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
   return w;
 }
 
+std::array<double, 4> HermiteBeam::shape_functions(double xi, std::array<double, 4>* dN_dh,
+                                                   std::array<double, 4>* dN_dphi) const {
+  using AD2 = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  const std::array<AD2, 4> N = shape(xi, AD2(h_, 2, 0), AD2(phi_e_, 2, 1));
+  std::array<double, 4> v{};
+  for (int j = 0; j < 4; ++j) {
+    v[j] = N[j].value();
+    if (dN_dh) (*dN_dh)[j] = N[j].derivatives()[0];
+    if (dN_dphi) (*dN_dphi)[j] = N[j].derivatives()[1];
+  }
+  return v;
+}
+
 Cubic HermiteBeam::overlap_cubic(const Cubic& w, int e) const {
   Cubic g = w;
   g.c0 -= e * h_ * tan_theta_;

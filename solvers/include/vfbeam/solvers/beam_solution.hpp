@@ -57,6 +57,10 @@ struct BeamSolution {
                                         ///< above are outside its validity
   std::vector<double> profile_s;        ///< s = x/L of the gap profile (0, 0.05, …, 1)
   std::vector<double> profile_gap_m;    ///< x2 at profile_s [m]
+  /// The samples the pattern is classified from: s = x/L and the half-gap x2 [m] at the nodes
+  /// and element midpoints, in order (sample k at element k/2, ξ = (k mod 2)/2; the last, 2N,
+  /// at the posterior end).
+  std::vector<double> pattern_s, pattern_gap_m;
   Curvature curvature = Curvature::straight;
   Pattern pattern = Pattern::open;
   /// Sentences on what limits the solution's validity (e.g. a slope beyond

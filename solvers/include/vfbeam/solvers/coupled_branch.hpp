@@ -49,6 +49,14 @@ public:
   VocalProcessLoad fold_load(const Eigen::VectorXd& x, double lambda);
   /// ∂F/∂s at the last linearisation: the posture rows of Q at strength 1, zero beam rows.
   void coupling_derivative(Eigen::VectorXd& F_s) const;
+  /// ∂F/∂a · direction at the last linearisation: the derivative of the residual along a
+  /// change of the activations (F is affine in them: the posture balance, and the beam
+  /// through M_c,0(a_ta)).
+  void activation_derivative(const Activations& direction, Eigen::VectorXd& F_a) const;
+  /// Gradient of the pattern sample k's half-gap (BeamSolution::pattern_gap_m[k]) with
+  /// respect to the state, at state x and λ [m per unit of each unknown]: through θ_G and ε̄
+  /// (posture) and the beam unknowns of its element.
+  void sample_gap_gradient(const Eigen::VectorXd& x, double lambda, int k, Eigen::VectorXd& grad);
 
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
@@ -100,6 +108,8 @@ private:
   Eigen::Matrix<double, 5, 2> P_;
   Eigen::MatrixXd W_, Z_;
   Eigen::Matrix<double, 5, 1> Qs_;  // the posture rows of Q at strength 1
+  JointState<double> lin_q_{};      // the joints of the last linearisation
+  double dMc0_da_ta_ = 0.0;         // dM_c,0/da_ta there [N·m]
   /// The load at strength 1 for beam unknowns u (beam_ set up for the state's load).
   VocalProcessLoad load_on_vocal_process(const Eigen::VectorXd& u) const;
   Eigen::VectorXd Fl_;

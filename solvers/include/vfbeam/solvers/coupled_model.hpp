@@ -44,6 +44,10 @@ inline BeamLoad beam_load_from_posture(const PostureOutputs& o, double a_ta) {
   return {o.strain, o.theta_g, a_ta};
 }
 
+/// A change of θ_G between the one-way and the two-way solution beyond which the two-way
+/// result carries a warning [rad] (0.1 rad is 11° of glottic angle).
+inline constexpr double kLargeTwoWayChange_rad = 0.1;
+
 /// How a two-way solution was reached, and the one-way solution it started from.
 struct TwoWayReport {
   int newton_iterations = 0;       ///< joint Newton iterations at full coupling

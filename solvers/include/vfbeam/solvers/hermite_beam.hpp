@@ -143,6 +143,10 @@ public:
   /// [w_a, φ_a, w_b, φ_b] (Hermite for Euler–Bernoulli, φ = w' = dw/dξ / h; the IIE for
   /// Timoshenko, where w_h' − φ_h is the element's constant shear strain).
   Cubic deflection_cubic(const std::array<double, 4>& ue) const;
+  /// The deflection shape functions N_j(ξ) of the elements (w_h = Σ N_j u_e,j) and, when
+  /// asked, their derivatives in h at fixed Φ_e and in Φ_e at fixed h.
+  std::array<double, 4> shape_functions(double xi, std::array<double, 4>* dN_dh = nullptr,
+                                        std::array<double, 4>* dN_dphi = nullptr) const;
   /// The overlap w_h − x tan θ_G on element e (x = (e + ξ) h), from w_h there.
   Cubic overlap_cubic(const Cubic& w, int e) const;
   /// Free index of global dof g = 2k + j (−1 when eliminated). The free unknowns are

@@ -10,6 +10,7 @@ add_library(vfbeam_solvers
   src/posture_relaxation.cpp
   src/posture_fixed_step.cpp
   src/coupled_model.cpp
+  src/boundary_tracing.cpp
   src/coupled_branch.cpp
   src/coupled_batch.cpp
   src/beam_run.cpp

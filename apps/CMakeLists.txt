@@ -9,6 +9,7 @@ add_library(vfbeam_cli
   lib/src/branch_figures.cpp
   lib/src/paper.cpp
   lib/src/compare.cpp
+  lib/src/boundaries_output.cpp
   lib/src/field_flags.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)

@@ -9,7 +9,9 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -25,6 +27,7 @@
 #include "vfbeam/solvers/result_table.hpp"
 #include "vfbeam/solvers/shape_summary.hpp"
 #include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/boundaries_output.hpp"
 #include "vfbeam/cli/compare.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
@@ -515,6 +518,51 @@ int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
   return r.unfinished.empty() ? 0 : kExitNotConverged;
 }
 
+struct BoundariesArgs {
+  std::string x = "lca,ia", y = "ta", x_range = "0:1", y_range = "0:1", fixed,
+              resolution = format_value(BoundaryOptions{}.resolution), coarse = std::to_string(BoundaryOptions{}.coarse),
+              output = "boundaries-output";
+};
+
+int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
+  BoundaryOptions o;
+  o.x_muscles = parse_muscle_list("--x", ba.x);
+  o.y_muscles = parse_muscle_list("--y", ba.y);
+  for (int a : o.x_muscles)
+    for (int b : o.y_muscles)
+      if (a == b) throw InvalidInput("--y", "names " + std::string(muscle_key(b)) + ", which --x names too");
+  std::tie(o.x_min, o.x_max) = parse_range("--x-range", ba.x_range);
+  std::tie(o.y_min, o.y_max) = parse_range("--y-range", ba.y_range);
+  if (!ba.fixed.empty()) {
+    o.fixed = parse_activation_list("--fixed", ba.fixed);
+    std::stringstream ss(ba.fixed);
+    for (std::string item; std::getline(ss, item, ',');) {
+      const int k = muscle_index(item.substr(0, item.find('=')));
+      for (int a : o.x_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --x");
+      for (int a : o.y_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --y");
+    }
+  }
+  o.resolution = parse_number_in("--resolution", ba.resolution, 1e-4, 0.5);
+  o.coarse = parse_int_in("--coarse", ba.coarse, 3, 201);
+  const CoupledSettings settings = ca.settings();
+  ca.ineffective("boundaries");
+  check_output_folder("-o", ba.output);
+  const BoundaryResult r = trace_boundaries(settings, o, [](const std::string& line) {
+    std::fprintf(stderr, "vfbeam boundaries: %s\n", line.c_str());
+    return true;
+  });
+  std::map<std::string, std::string> files;
+  files["boundaries.csv"] = boundaries_csv(r);
+  files["map.svg"] = boundaries_map_svg(r, o, settings.set);
+  write_files(ba.output, files);
+  nlohmann::json j = boundaries_summary_json(r, o);
+  j["directory"] = ba.output;
+  j["files"] = {"boundaries.csv", "map.svg"};
+  j["coupling"] = to_string(settings.coupling);
+  emit("-", j.dump(2) + "\n");
+  return 0;
+}
+
 /// The subcommand called `name`, or null.
 const CLI::App* find_command(const CLI::App& app, const std::string& name) {
   for (const CLI::App* c : app.get_subcommands({}))
@@ -612,6 +660,23 @@ int main(int argc, char** argv) {
   add_value(compare_cmd, "-o,--output", compare_dir, "DIR", "output folder");
   compare_coupled.add_to(compare_cmd, /*for_compare=*/true);
 
+  BoundariesArgs boundaries;
+  CoupledArgs boundaries_coupled;
+  CLI::App* boundaries_cmd = app.add_subcommand(
+      "boundaries", "Trace the boundaries between glottal patterns in a plane of two activations by continuation");
+  add_value(boundaries_cmd, "--x", boundaries.x, "MUSCLES", "muscles tied to the x axis, e.g. lca,ia (a_lca = a_ia = x)");
+  add_value(boundaries_cmd, "--y", boundaries.y, "MUSCLES", "muscles tied to the y axis");
+  add_value(boundaries_cmd, "--x-range", boundaries.x_range, "A:B", "x from A to B, 0 <= A < B <= 1");
+  add_value(boundaries_cmd, "--y-range", boundaries.y_range, "A:B", "y from A to B, 0 <= A < B <= 1");
+  add_value(boundaries_cmd, "--fixed", boundaries.fixed, "MUSCLE=VALUE,...",
+            "activations of the muscles on neither axis (omitted: 0)");
+  add_value(boundaries_cmd, "--resolution", boundaries.resolution, "H",
+            "largest step along a curve, in activation, in [1e-4, 0.5]");
+  add_value(boundaries_cmd, "--coarse", boundaries.coarse, "N",
+            "points per axis of the coarse grid of point solves that finds the boundaries, in [3, 201]");
+  add_value(boundaries_cmd, "-o,--output", boundaries.output, "DIR", "output folder (boundaries.csv, map.svg)");
+  boundaries_coupled.add_to(boundaries_cmd);
+
   std::string params_out = "-", params_set = CoupledSettings{}.set;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");
   add_value(params_cmd, "-o,--output", params_out, "FILE", "write to FILE instead of stdout");
@@ -664,6 +729,7 @@ int main(int argc, char** argv) {
     if (*batch_cmd) return run_batch_command(batch, batch_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*compare_cmd) return run_compare_command(compare_dir, compare_coupled);
+    if (*boundaries_cmd) return run_boundaries_command(boundaries, boundaries_coupled);
     if (*params_cmd) {
       check_output_file("-o", params_out);
       const std::string text = to_json(BeamParameters{}, params_set).dump(2) + "\n";

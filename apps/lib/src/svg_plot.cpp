@@ -187,6 +187,23 @@ std::string render_svg(const CategoryMap& m) {
              "\" shape-rendering=\"crispEdges\"" +
              (c < 0 ? std::string(" stroke=\"#bbbbbb\" stroke-width=\"0.5\"") : std::string()) + "/>\n";
     }
+  for (const CategoryMap::Line& line : m.lines) {
+    if (line.x.size() != line.y.size()) throw std::invalid_argument("CategoryMap: a line's x and y differ in length");
+    if (line.x.size() < 2) continue;
+    std::string pts;
+    for (std::size_t k = 0; k < line.x.size(); ++k) {
+      if (k) pts += ' ';
+      pts += num(X(line.x[k]));
+      pts += ',';
+      pts += num(Y(line.y[k]));
+    }
+    svg += "<polyline class=\"boundary\" points=\"" + pts + "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1.6\"/>\n";
+    if (!line.label.empty()) {
+      const std::size_t mid = line.x.size() / 2;
+      svg += "<text class=\"boundary-label\" x=\"" + num(X(line.x[mid]) + 3) + "\" y=\"" + num(Y(line.y[mid]) - 3) +
+             "\" font-size=\"10\">" + escape(line.label) + "</text>\n";
+    }
+  }
   draw_axes(svg, m.title, m.xlabel, m.ylabel, x0, x1, y0, y1, L, T, W, H, m.height_px, false);
   int legend_row = 0;
   auto legend = [&](const std::string& name, const std::string& fill) {

@@ -33,6 +33,13 @@ struct CategoryMap {
   std::vector<int> cell;                ///< category of the cell at (x[i], y[j]) in cell[j·x.size() + i]; −1: none
   std::vector<std::string> categories;  ///< legend names; category k has palette(k)
   std::string none_name = "not converged";  ///< legend name of −1 cells (shown when any is present)
+  /// Curves drawn over the cells (e.g. traced boundaries), in the axes' units, each with a
+  /// label written at its middle point.
+  struct Line {
+    std::vector<double> x, y;
+    std::string label;
+  };
+  std::vector<Line> lines;
   double width_px = 640, height_px = 480;
 };
 

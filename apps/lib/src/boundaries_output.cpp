@@ -1,0 +1,123 @@
+#include "vfbeam/cli/boundaries_output.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/number_parse.hpp"
+#include "vfbeam/cli/svg_plot.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/result_table.hpp"
+
+namespace vfbeam::cli {
+
+std::vector<int> parse_muscle_list(const std::string& option, const std::string& text) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  for (std::string key; std::getline(ss, key, ',');) {
+    const int k = muscle_index(key);
+    if (k < 0) throw InvalidInput(option, "'" + key + "' is not a muscle (lca, ia, pca, ct, ta)");
+    for (int m : out)
+      if (m == k) throw InvalidInput(option, "names '" + key + "' twice");
+    out.push_back(k);
+  }
+  if (out.empty()) throw InvalidInput(option, "must name at least one muscle (lca, ia, pca, ct, ta)");
+  return out;
+}
+
+std::pair<double, double> parse_range(const std::string& option, const std::string& text) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) throw InvalidInput(option, "'" + text + "' is not a range A:B");
+  const double a = parse_number_in(option, text.substr(0, colon), 0.0, 1.0);
+  const double b = parse_number_in(option, text.substr(colon + 1), 0.0, 1.0);
+  if (!(a < b)) throw InvalidInput(option, "'" + text + "': the range A:B needs A < B");
+  return {a, b};
+}
+
+namespace {
+std::string axis_name(const std::vector<int>& muscles) {
+  std::string s;
+  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
+  return s;
+}
+}  // namespace
+
+std::string boundaries_csv(const BoundaryResult& r) {
+  std::string csv = "curve,index,a_x,a_y,from,to,indicator\n";
+  for (std::size_t c = 0; c < r.curves.size(); ++c) {
+    const BoundaryCurve& curve = r.curves[c];
+    for (std::size_t k = 0; k < curve.points.size(); ++k)
+      csv += std::to_string(c) + "," + std::to_string(k) + "," + format_double(curve.points[k].a_x) + "," +
+             format_double(curve.points[k].a_y) + "," + to_string(curve.from) + "," + to_string(curve.to) + "," +
+             to_string(curve.indicator) + "\n";
+  }
+  return csv;
+}
+
+std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o, const std::string& set) {
+  CategoryMap m;
+  m.x = r.grid_x;
+  m.y = r.grid_y;
+  m.xlabel = axis_name(o.x_muscles);
+  m.ylabel = axis_name(o.y_muscles);
+  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
+    m.categories.push_back(to_string(p));
+  m.cell = r.grid_pattern;
+  m.title = "Pattern boundaries (" + set;
+  for (int k = 0; k < 5; ++k) {
+    bool on_axis = false;
+    for (int a : o.x_muscles) on_axis = on_axis || a == k;
+    for (int a : o.y_muscles) on_axis = on_axis || a == k;
+    if (on_axis) continue;
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", o.fixed.muscle(k));
+    m.title += ", a_" + std::string(muscle_key(k)) + " = " + value;
+  }
+  m.title += "): traced curves over the coarse grid";
+  for (const BoundaryCurve& c : r.curves) {
+    CategoryMap::Line line;
+    for (const BoundaryPoint& p : c.points) {
+      line.x.push_back(p.a_x);
+      line.y.push_back(p.a_y);
+    }
+    line.label = std::string(to_string(c.from)) + "|" + to_string(c.to);
+    m.lines.push_back(std::move(line));
+  }
+  return render_svg(m);
+}
+
+nlohmann::json boundaries_summary_json(const BoundaryResult& r, const BoundaryOptions& o) {
+  nlohmann::json j;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  std::size_t points = 0;
+  nlohmann::json curves = nlohmann::json::array();
+  for (std::size_t c = 0; c < r.curves.size(); ++c) {
+    const BoundaryCurve& curve = r.curves[c];
+    points += curve.points.size();
+    curves.push_back({{"curve", c},
+                      {"indicator", to_string(curve.indicator)},
+                      {"from", to_string(curve.from)},
+                      {"to", to_string(curve.to)},
+                      {"points", curve.points.size()},
+                      {"closed", curve.closed},
+                      {"ends", curve.end}});
+  }
+  j["curves"] = r.curves.size();
+  j["points"] = points;
+  // A linearisation is one Newton step, a point solve several: counting each as a solve is
+  // the conservative comparison with a grid of point solves.
+  j["solves"] = r.point_solves + r.linearizations;
+  j["point_solves"] = r.point_solves;
+  j["linearizations"] = r.linearizations;
+  j["residual_evaluations"] = r.residual_evaluations;
+  j["seconds"] = r.seconds;
+  j["x"] = {{"muscles", axis_name(o.x_muscles)}, {"range", {o.x_min, o.x_max}}};
+  j["y"] = {{"muscles", axis_name(o.y_muscles)}, {"range", {o.y_min, o.y_max}}};
+  j["coarse"] = o.coarse;
+  j["resolution"] = o.resolution;
+  j["curve_list"] = curves;
+  return j;
+}
+
+}  // namespace vfbeam::cli

@@ -69,7 +69,13 @@ public:
     p_.residual(x, 0.0, F);
   }
   double residual_norm(const Eigen::VectorXd& F) const override { return p_.residual_norm(F); }
-  double indicator(const Eigen::VectorXd& x, double m1, double m2) override { return indicators(x, m1, m2)[indicator_].value_m; }
+  double indicator(const Eigen::VectorXd& x, double m1, double m2) override {
+    try {
+      return indicators(x, m1, m2)[indicator_].value_m;
+    } catch (const InvalidInput&) {
+      return NAN;  // a trial state without a beam section (a wild predictor): a failed step
+    }
+  }
   double indicator_scale() const override { return 1e-4; }  // the closure threshold's size
   bool linearize(const Eigen::VectorXd& x, double m1, double m2) override {
     set(m1, m2);
@@ -77,14 +83,18 @@ public:
     p_.activation_derivative(d1_, F1_);
     p_.activation_derivative(d2_, F2_);
     // The samples attaining the indicator at x, frozen: their gradient (semi-smooth Newton).
-    const IndicatorValue v = indicators(x, m1, m2)[indicator_];
     gx_.setZero(size());
-    Eigen::VectorXd g;
-    for (int t = 0; t < 2; ++t)
-      if (v.sample[t] >= 0) {
-        p_.sample_gap_gradient(x, 0.0, v.sample[t], g);
-        gx_ += v.coefficient[t] * g;
-      }
+    try {
+      const IndicatorValue v = indicators(x, m1, m2)[indicator_];
+      Eigen::VectorXd g;
+      for (int t = 0; t < 2; ++t)
+        if (v.sample[t] >= 0) {
+          p_.sample_gap_gradient(x, 0.0, v.sample[t], g);
+          gx_ += v.coefficient[t] * g;
+        }
+    } catch (const InvalidInput&) {
+      gx_.setConstant(NAN);
+    }
     return ok && gx_.allFinite();
   }
   void parameter_derivatives(Eigen::VectorXd& F1, Eigen::VectorXd& F2) override {
@@ -242,9 +252,11 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     const double m1_lo = swapped ? o.y_min : o.x_min, m1_hi = swapped ? o.y_max : o.x_max;
     const Eigen::VectorXd X0 = ls.pack(t < 0.5 ? A.x : B.x, m1);
 
-    BoundaryCurve curve;
-    curve.indicator = seed.indicator;
-    std::vector<BoundaryPoint> halves[2];
+    struct Traced {
+      BoundaryPoint point;
+      Pattern from, to;
+    };
+    std::vector<Traced> halves[2];
     std::string ends[2];
     bool closed = false;
     double start_x = NAN, start_y = NAN;
@@ -270,7 +282,13 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           why = "box";
           return false;
         }
-        const PatternIndicators ind = pp.indicators(pt.x.head(pp.size()), q1, q2);
+        PatternIndicators ind;
+        try {
+          ind = pp.indicators(pt.x.head(pp.size()), q1, q2);
+        } catch (const InvalidInput&) {
+          why = "no beam section";
+          return false;
+        }
         const Pattern from = pattern_with(ind, seed.indicator, -1e-12), to = pattern_with(ind, seed.indicator, 1e-12);
         if (from == to) {
           why = "another boundary";
@@ -285,9 +303,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           why = "closed";
           return false;
         }
-        curve.from = from;
-        curve.to = to;
-        halves[half].push_back({px, py, ind[seed.indicator].value_m});
+        halves[half].push_back({{px, py, ind[seed.indicator].value_m}, from, to});
         return true;
       });
       res.linearizations += r.work.linearizations;
@@ -295,14 +311,32 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       if (why.empty()) why = r.status == continuation::Status::finished ? "box" : std::string(continuation::to_string(r.status));
       ends[half] = why;
     }
-    std::vector<BoundaryPoint> pts(halves[1].rbegin(), halves[1].rend());
+    std::vector<Traced> pts(halves[1].rbegin(), halves[1].rend());
     pts.insert(pts.end(), halves[0].begin(), halves[0].end());
     if (pts.size() < 2) continue;  // the start did not converge onto the boundary
     if (closed) pts.push_back(pts.front());
-    curve.points = std::move(pts);
-    curve.closed = closed;
-    curve.end = closed ? "closed" : ends[1] + " / " + ends[0];
-    res.curves.push_back(std::move(curve));
+    // One curve per stretch with the same patterns on its two sides: where they change, the
+    // level set goes on but the boundary there is another one (another pair of patterns).
+    std::size_t first = 0;
+    const std::size_t before = res.curves.size();
+    for (std::size_t k = 1; k <= pts.size(); ++k) {
+      if (k < pts.size() && pts[k].from == pts[first].from && pts[k].to == pts[first].to) continue;
+      BoundaryCurve curve;
+      curve.indicator = seed.indicator;
+      curve.from = pts[first].from;
+      curve.to = pts[first].to;
+      // The stretch ends at the first point with other sides, which the next stretch starts
+      // from: no segment of the traced level set is dropped.
+      for (std::size_t m = first; m < std::min(k + 1, pts.size()); ++m) curve.points.push_back(pts[m].point);
+      const bool whole = first == 0 && k == pts.size();
+      curve.closed = closed && whole;
+      curve.end = curve.closed ? "closed"
+                               : (first == 0 ? ends[1] : std::string("another boundary")) + " / " +
+                                     (k == pts.size() ? ends[0] : std::string("another boundary"));
+      first = k;
+      if (curve.points.size() >= 2) res.curves.push_back(std::move(curve));
+    }
+    if (res.curves.size() == before) continue;
     if (stopped("curve " + std::to_string(res.curves.size()) + " (" + to_string(seed.indicator) + "): " +
                 std::to_string(res.curves.back().points.size()) + " points"))
       return finish();

@@ -299,6 +299,58 @@ json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
   return j;
 }
 
+py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<int>& y_muscles,
+                         const std::array<double, 2>& x_range, const std::array<double, 2>& y_range,
+                         const std::array<double, 5>& fixed, double resolution, int coarse, const CoupledSettings& settings) {
+  BoundaryOptions o;
+  o.x_muscles = x_muscles;
+  o.y_muscles = y_muscles;
+  o.x_min = x_range[0];
+  o.x_max = x_range[1];
+  o.y_min = y_range[0];
+  o.y_max = y_range[1];
+  o.fixed = activations_of(fixed);
+  o.resolution = resolution;
+  o.coarse = coarse;
+  o.validate();
+  const BoundaryResult r = run_interruptible<BoundaryResult>([&](const std::atomic<bool>& stop) {
+    return trace_boundaries(settings, o, [&](const std::string&) { return !stop.load(); });
+  });
+  py::dict out;
+  out["status"] = to_string(r.status);
+  out["message"] = r.message;
+  py::list curves;
+  for (const BoundaryCurve& c : r.curves) {
+    Eigen::VectorXd ax(static_cast<Eigen::Index>(c.points.size())), ay(ax.size()), g(ax.size());
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      ax[static_cast<Eigen::Index>(k)] = c.points[k].a_x;
+      ay[static_cast<Eigen::Index>(k)] = c.points[k].a_y;
+      g[static_cast<Eigen::Index>(k)] = c.points[k].indicator_m;
+    }
+    py::dict d;
+    d["indicator"] = to_string(c.indicator);
+    d["from"] = to_string(c.from);
+    d["to"] = to_string(c.to);
+    d["closed"] = c.closed;
+    d["ends"] = c.end;
+    d["a_x"] = ax;
+    d["a_y"] = ay;
+    d["indicator_value"] = g;
+    curves.append(d);
+  }
+  out["curves"] = curves;
+  out["grid_x"] = r.grid_x;
+  out["grid_y"] = r.grid_y;
+  std::vector<std::string> patterns;
+  for (int p : r.grid_pattern) patterns.push_back(p < 0 ? "not converged" : to_string(static_cast<Pattern>(p)));
+  out["grid_pattern"] = patterns;
+  out["point_solves"] = r.point_solves;
+  out["linearizations"] = r.linearizations;
+  out["residual_evaluations"] = r.residual_evaluations;
+  out["seconds"] = r.seconds;
+  return out;
+}
+
 py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,
                     double max_step, const CoupledSettings& settings) {
   SweepOptions o;
@@ -419,6 +471,8 @@ PYBIND11_MODULE(_vfbeam, m) {
   m.def("posture", &posture_call, py::arg("activations"), py::arg("options"));
   m.def("shape", &shape_call, py::arg("activations"), py::arg("settings"));
   m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"));
+  m.def("boundaries", &boundaries_call, py::arg("x_muscles"), py::arg("y_muscles"), py::arg("x_range"),
+        py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));

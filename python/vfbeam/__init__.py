@@ -25,7 +25,7 @@ from . import _vfbeam
 from . import plot  # matplotlib itself is imported only when a plot function is called
 
 __version__ = _vfbeam.__version__
-__all__ = ["beam", "posture", "shape", "sweep", "batch", "params", "plot", "BeamResult", "PostureResult", "Shape",
+__all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "params", "plot", "BeamResult", "PostureResult", "Shape",
            "Branch", "BatchResult", "InvalidInputError", "NotConvergedError", "SolverError", "ValidityWarning",
            "MUSCLES", "max_elements"]
 
@@ -74,6 +74,8 @@ _ARGUMENT_OF_FIELD = {
     "theta_g": "theta_g", "max_step": "max_step",
     "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
     "theory": "beam_theory",
+    "x_muscles": "x", "y_muscles": "y", "x_min": "x_range", "x_max": "x_range", "y_min": "y_range",
+    "y_max": "y_range",
 }
 
 
@@ -480,6 +482,55 @@ def sweep(start=None, end=None, at=None, max_step=0.05, *, check=False, **option
     if check and not branch.succeeded:
         raise NotConvergedError(f"the sweep was not traced to lambda = 1: {branch.status} ({branch.message})", branch)
     return branch
+
+
+def _muscle_list(name, value):
+    names = [value] if isinstance(value, str) else list(value)
+    out = []
+    for key in names:
+        m = _muscle_of(key)
+        if m is None:
+            raise InvalidInputError(f"{name}: unknown muscle {key!r} (the muscles are {', '.join(MUSCLES)})", name)
+        if MUSCLES.index(m) in out:
+            raise InvalidInputError(f"{name}: the muscle {m} is given twice", name)
+        out.append(MUSCLES.index(m))
+    if not out:
+        raise InvalidInputError(f"{name}: must name at least one muscle", name)
+    return out
+
+
+def _range(name, value):
+    try:
+        a, b = (_number(name, v) for v in value)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"{name}: must be a pair (A, B) with 0 <= A < B <= 1, got {value!r}", name) from None
+    if not (0.0 <= a < b <= 1.0):
+        raise InvalidInputError(f"{name}: ({a}, {b}) is not a range with 0 <= A < B <= 1", name)
+    return (a, b)
+
+
+def boundaries(x=("lca", "ia"), y=("ta",), x_range=(0.0, 1.0), y_range=(0.0, 1.0), fixed=None, resolution=0.02,
+               coarse=11, **options):
+    """Trace the boundaries between glottal patterns in the plane of two activations by
+    continuation, as ``vfbeam boundaries``: ``x`` and ``y`` name the muscles tied to each axis
+    (``x=('lca', 'ia')`` is a_lca = a_ia = x), ``fixed`` the activations of the others (a dict,
+    omitted muscles 0). Returns a dict: ``curves`` (a list of dicts with numpy arrays ``a_x``,
+    ``a_y`` and ``indicator_value`` (m), and ``indicator``, ``from``, ``to`` (the patterns on the
+    indicator's negative and positive side), ``closed``, ``ends``), the coarse grid
+    (``grid_x``, ``grid_y``, ``grid_pattern`` as a (ny, nx) array of str), ``point_solves``,
+    ``linearizations``, ``residual_evaluations``, ``seconds``, ``status`` and ``message``.
+    Options as for shape. Ctrl-C stops it (KeyboardInterrupt)."""
+    settings = _settings(_options("boundaries", _COUPLED_OPTIONS, options))
+    xs, ys = _muscle_list("x", x), _muscle_list("y", y)
+    f = _activation_dict("fixed", {} if fixed is None else fixed)
+    if coarse is None or isinstance(coarse, bool) or not isinstance(coarse, (int, _np.integer)):
+        raise InvalidInputError(f"coarse: must be an integer, got {coarse!r}", "coarse")
+    raw = _call(_vfbeam.boundaries, xs, ys, _range("x_range", x_range), _range("y_range", y_range), f,
+                _number("resolution", resolution), int(coarse), settings)
+    raw["grid_x"] = _np.asarray(raw["grid_x"])
+    raw["grid_y"] = _np.asarray(raw["grid_y"])
+    raw["grid_pattern"] = _np.asarray(raw["grid_pattern"], dtype=object).reshape(len(raw["grid_y"]), len(raw["grid_x"]))
+    return raw
 
 
 def _activation_rows(activations):

@@ -174,3 +174,22 @@ def test_two_way_coupling_agrees_with_the_cli():
     with pytest.raises(vfbeam.InvalidInputError) as e:
         vfbeam.shape(coupling="both")
     assert e.value.argument == "coupling"
+
+
+def test_boundaries_agree_with_the_cli(tmp_path):
+    r = vfbeam.boundaries(x=("pca",), y=("ta",), fixed={"lca": 0.45, "ia": 0.45}, coarse=6, elements=30)
+    assert r["status"] == "converged" and r["point_solves"] == 36
+    assert r["grid_pattern"].shape == (6, 6)
+    run_cli("boundaries", "--x", "pca", "--y", "ta", "--fixed", "lca=0.45,ia=0.45", "--coarse", "6", "--elements", "30",
+            "-o", tmp_path / "b")
+    rows = read_csv((tmp_path / "b" / "boundaries.csv").read_text())
+    assert len(rows["curve"]) == sum(len(c["a_x"]) for c in r["curves"])
+    flat_x = np.concatenate([c["a_x"] for c in r["curves"]])
+    assert same_numbers(flat_x, rows["a_x"])
+    assert [c["from"] for c in r["curves"] for _ in c["a_x"]] == list(rows["from"])
+    for c in r["curves"]:
+        assert c["from"] != c["to"]
+        assert np.all(np.abs(c["indicator_value"]) < 1e-11)
+    with pytest.raises(vfbeam.InvalidInputError) as e:
+        vfbeam.boundaries(x="lca", y="lca")
+    assert e.value.argument == "y"

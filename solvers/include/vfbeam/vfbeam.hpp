@@ -23,6 +23,7 @@
 #include "vfbeam/solvers/beam_run.hpp"
 #include "vfbeam/solvers/beam_solution.hpp"
 #include "vfbeam/solvers/beam_solver.hpp"
+#include "vfbeam/solvers/boundary_tracing.hpp"
 #include "vfbeam/solvers/coupled_batch.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"

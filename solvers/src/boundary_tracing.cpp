@@ -255,6 +255,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     struct Traced {
       BoundaryPoint point;
       Pattern from, to;
+      Eigen::VectorXd X;  // the augmented state (x, μ1) at μ2 = lambda
+      double lambda;
     };
     std::vector<Traced> halves[2];
     std::string ends[2];
@@ -303,7 +305,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           why = "closed";
           return false;
         }
-        halves[half].push_back({{px, py, ind[seed.indicator].value_m}, from, to});
+        halves[half].push_back({{px, py, ind[seed.indicator].value_m}, from, to, pt.x, q2});
         return true;
       });
       res.linearizations += r.work.linearizations;
@@ -315,6 +317,52 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     pts.insert(pts.end(), halves[0].begin(), halves[0].end());
     if (pts.size() < 2) continue;  // the start did not converge onto the boundary
     if (closed) pts.push_back(pts.front());
+    // The patterns on the two sides, from the solution a small step η off the curve along the
+    // normal of the level set: n ∝ ∇_μ g with dg/dμ_i = g_x · dx/dμ_i, dx/dμ_i = −F_x⁻¹ F_μi
+    // (one linearisation and two solves per point), the state at μ ± η n predicted to first
+    // order (error O(η²)). This is what point solves at ±η give, also where a second indicator
+    // is near zero and the signs at the point itself are ambiguous.
+    constexpr double eta = 1e-5;
+    std::vector<Traced> labelled;
+    for (Traced& t : pts) {
+      ++res.linearizations;
+      if (!ls.linearize(t.X, t.lambda)) {
+        labelled.push_back(t);
+        continue;
+      }
+      Eigen::VectorXd F1, F2, gx, d1, d2;
+      double g1 = 0, g2 = 0;
+      pp.parameter_derivatives(F1, F2);
+      pp.indicator_gradient(gx, g1, g2);
+      pp.solve(-F1, d1);
+      pp.solve(-F2, d2);
+      const double n1 = gx.dot(d1) + g1, n2 = gx.dot(d2) + g2, nn = std::hypot(n1, n2);
+      if (!(nn > 0) || !std::isfinite(nn)) {
+        labelled.push_back(t);
+        continue;
+      }
+      const int ns = pp.size();
+      const double q1 = continuation::LevelSetProblem::mu1(t.X);
+      Pattern side[2] = {t.from, t.to};
+      bool ok = true;
+      for (int k = 0; k < 2 && ok; ++k) {
+        const double sg = k == 0 ? -1.0 : 1.0;
+        const double e1 = sg * eta * n1 / nn, e2 = sg * eta * n2 / nn;
+        const Eigen::VectorXd xs = t.X.head(ns) + e1 * d1 + e2 * d2;
+        try {
+          side[k] = pattern_of(pp.indicators(xs, q1 + e1, t.lambda + e2));
+        } catch (const InvalidInput&) {
+          ok = false;
+        }
+      }
+      if (ok) {
+        t.from = side[0];
+        t.to = side[1];
+      }
+      if (t.from != t.to) labelled.push_back(t);  // a point whose sides agree is on no boundary
+    }
+    pts = std::move(labelled);
+    if (pts.size() < 2) continue;
     // One curve per stretch with the same patterns on its two sides: where they change, the
     // level set goes on but the boundary there is another one (another pair of patterns).
     std::size_t first = 0;

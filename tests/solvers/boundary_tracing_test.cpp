@@ -1,6 +1,7 @@
 // trace_boundaries: the traced curves lie on pattern changes found independently by point
 // solves, and cover the changes a finer grid of point solves shows.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 
 #include "vfbeam/core/invalid_input.hpp"
@@ -50,6 +51,27 @@ TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid'
   }
   INFO(on_zero << " of " << points << " points have |indicator| < 1e-8 m in a point solve");
   CHECK(on_zero >= 0.97 * points);
+  // Point solves 1e-5 off the curve on either side (normal from the neighbouring points) give
+  // the curve's two patterns.
+  int normals = 0, sides_right = 0;
+  for (const BoundaryCurve& c : r.curves)
+    for (std::size_t k = 1; k + 1 < c.points.size(); k += 3) {
+      const BoundaryPoint &a = c.points[k - 1], &p = c.points[k], &q = c.points[k + 1];
+      const double tx = q.a_x - a.a_x, ty = q.a_y - a.a_y, len = std::hypot(tx, ty);
+      if (len == 0) continue;
+      const double nx = -ty / len, ny = tx / len, e = 1e-5;
+      auto pattern_at = [&](double x, double y) {
+        const CoupledSolution s = model.solve(plane_activations(o, std::clamp(x, 0.0, 1.0), std::clamp(y, 0.0, 1.0)));
+        return succeeded(s.status) ? static_cast<int>(s.shape.pattern) : -1;
+      };
+      const int p1 = pattern_at(p.a_x + e * nx, p.a_y + e * ny), p2 = pattern_at(p.a_x - e * nx, p.a_y - e * ny);
+      ++normals;
+      const int f = static_cast<int>(c.from), t = static_cast<int>(c.to);
+      sides_right += (p1 == f && p2 == t) || (p1 == t && p2 == f);
+    }
+  INFO(sides_right << " of " << normals << " normal checks give the curve's two patterns");
+  CHECK(normals > 30);
+  CHECK(sides_right >= 0.95 * normals);
   // A 41 x 41 grid of point solves: the neighbouring cells with different patterns.
   const int G = 41;
   std::vector<Activations> acts;

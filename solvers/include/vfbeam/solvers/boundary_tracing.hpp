@@ -10,7 +10,9 @@
 /// generalised derivative), so Newton is semi-smooth across a change of the attaining sample.
 /// A curve ends where it leaves the box, where it closes on itself, where the indicator's sign
 /// no longer changes the pattern (the boundary met another one), or where continuation fails
-/// (recorded as its end).
+/// (recorded as its end). The patterns on its two sides are those of the solution 1e-5 off the
+/// curve along the level set's normal (predicted to first order from the point's
+/// linearisation); a curve is split where they change.
 #include <functional>
 #include <string>
 #include <vector>
@@ -50,7 +52,7 @@ struct BoundaryResult {
   std::vector<int> grid_pattern;       ///< Pattern per coarse cell (−1: not converged), index j·nx + i
   std::vector<BoundaryCurve> curves;
   int point_solves = 0;       ///< coarse-grid point solves
-  int linearizations = 0;     ///< of the traced curves (each one factorisation of the coupled system)
+  int linearizations = 0;     ///< of the traced curves and their side labels (each one factorisation of the coupled system)
   int residual_evaluations = 0;
   double seconds = 0;
 };

@@ -99,6 +99,16 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   return axes;
 }
 
+std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a) {
+  std::string text;
+  for (int k : muscles) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", a.muscle(k));
+    text += ", a_" + std::string(muscle_key(k)) + " = " + value;
+  }
+  return text;
+}
+
 std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set) {
   CategoryMap m;
   m.x = axes.x;
@@ -115,14 +125,7 @@ std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std
     const auto j = static_cast<std::size_t>(std::lower_bound(m.y.begin(), m.y.end(), yv) - m.y.begin());
     if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.shape.pattern);
   }
-  m.title = "Glottal pattern (" + set;
-  for (int k : axes.fixed_muscles)
-  {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.4g", r.rows.front().activations.muscle(k));
-    m.title += ", a_" + std::string(muscle_key(k)) + " = " + value;
-  }
-  m.title += ")";
+  m.title = "Glottal pattern (" + set + fixed_activations_text(axes.fixed_muscles, r.rows.front().activations) + ")";
   return render_svg(m);
 }
 

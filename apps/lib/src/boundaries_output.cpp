@@ -1,9 +1,10 @@
 #include "vfbeam/cli/boundaries_output.hpp"
 
-#include <cstdio>
+#include <algorithm>
 #include <sstream>
 
 #include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/batch_output.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/core/invalid_input.hpp"
@@ -63,17 +64,12 @@ std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o
   for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
     m.categories.push_back(to_string(p));
   m.cell = r.grid_pattern;
-  m.title = "Pattern boundaries (" + set;
-  for (int k = 0; k < 5; ++k) {
-    bool on_axis = false;
-    for (int a : o.x_muscles) on_axis = on_axis || a == k;
-    for (int a : o.y_muscles) on_axis = on_axis || a == k;
-    if (on_axis) continue;
-    char value[32];
-    std::snprintf(value, sizeof value, "%.4g", o.fixed.muscle(k));
-    m.title += ", a_" + std::string(muscle_key(k)) + " = " + value;
-  }
-  m.title += "): traced curves over the coarse grid";
+  std::vector<int> fixed;
+  for (int k = 0; k < 5; ++k)
+    if (std::find(o.x_muscles.begin(), o.x_muscles.end(), k) == o.x_muscles.end() &&
+        std::find(o.y_muscles.begin(), o.y_muscles.end(), k) == o.y_muscles.end())
+      fixed.push_back(k);
+  m.title = "Pattern boundaries (" + set + fixed_activations_text(fixed, o.fixed) + "): traced curves over the coarse grid";
   for (const BoundaryCurve& c : r.curves) {
     CategoryMap::Line line;
     for (const BoundaryPoint& p : c.points) {

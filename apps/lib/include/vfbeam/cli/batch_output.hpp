@@ -34,6 +34,9 @@ struct MapAxes {
 /// earlier muscle in the order lca, ia, pca, ct, ta).
 MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows);
 
+/// ", a_pca = 0.45, a_ct = 0" for `muscles` at activations a (a map title's fixed muscles).
+std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a);
+
 /// SVG map of the glottal pattern of every row over the two axes (rows that did not converge
 /// are blank cells).
 std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set);

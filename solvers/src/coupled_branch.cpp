@@ -180,8 +180,14 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
   } catch (const InvalidInput&) {
     return false;  // as in residual(): no beam at this state
   }
-  const VocalProcessLoad fold = load_on_vocal_process(u);  // at strength 1
-  if (!std::isfinite(fold.fx_N) || !std::isfinite(fold.fy_N) || !std::isfinite(fold.moment_N_m)) return false;
+  // The fold's load is computed under two-way coupling only (also at strength 0: the
+  // homotopy's derivative ∂F/∂s needs it); the one-way model has none.
+  const bool two_way = settings_.coupling == Coupling::two_way || strength_ != 0.0;
+  VocalProcessLoad fold;
+  if (two_way) {
+    fold = load_on_vocal_process(u);  // at strength 1
+    if (!std::isfinite(fold.fx_N) || !std::isfinite(fold.fy_N) || !std::isfinite(fold.moment_N_m)) return false;
+  }
   posture_.set_vocal_process_load(strength_ != 0.0 ? VocalProcessLoad{strength_ * fold.fx_N, strength_ * fold.fy_N,
                                                                         strength_ * fold.moment_N_m}
                                                    : VocalProcessLoad{});
@@ -200,7 +206,9 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
 
   // Two-way: F = s R_L (cos θ_G, sin θ_G) depends on q through R_L's section and θ_G, and on u
   // through R_L; the moment −s K_p φ(L) on u alone.
-  {
+  Qs_.setZero();
+  P_.setZero();
+  if (two_way) {
     const auto Jv = posture::vocal_process_jacobian(posture_.params(), q.theta_a);
     const double th = std::atan(beam_.tan_theta_g()), c = std::cos(th), sn = std::sin(th);
     const double R = beam_.support_reactions(u).posterior_N;
@@ -217,10 +225,8 @@ bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
       Jt(i, 0) = Jv[0][static_cast<std::size_t>(i)];
       Jt(i, 1) = Jv[1][static_cast<std::size_t>(i)];
     }
-    Qs_.setZero();
     Qs_.head(3) = Jt * Eigen::Vector2d(fold.fx_N, fold.fy_N);
     Qs_[2] += fold.moment_N_m;
-    P_.setZero();
     P_.block<3, 1>(0, 0) = Jt * Eigen::Vector2d(c, sn);
     P_(2, 1) = 1.0;
     if (strength_ != 0.0) Jpp_.topRows(3).noalias() += strength_ * (Jt * dF);

@@ -251,20 +251,13 @@ double HermiteBeam::nodal_slope(const Eigen::VectorXd& u, int node) const {
   return u[free_index(2 * node + 1)];
 }
 
-Cubic HermiteBeam::deflection_cubic(const std::array<double, 4>& ue) const {
-  const double h = h_;
-  Cubic w;
-  w.c0 = ue[0];
-  w.c1 = h * ue[1];
-  w.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
-  w.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
-  if (phi_e_ != 0.0) {  // the IIE: (P u + Φ_e Q u)/(1 + Φ_e), Q u = u_a + (u_b − u_a + h (u'_a − u'_b)/2) ξ + h (u'_b − u'_a)/2 ξ²
-    const double inv = 1.0 / (1.0 + phi_e_);
-    w.c0 = (w.c0 + phi_e_ * ue[0]) * inv;
-    w.c1 = (w.c1 + phi_e_ * (ue[2] - ue[0] + 0.5 * h * (ue[1] - ue[3]))) * inv;
-    w.c2 = (w.c2 + phi_e_ * 0.5 * h * (ue[3] - ue[1])) * inv;
-    w.c3 *= inv;
-  }
+Cubic HermiteBeam::shear_corrected(Cubic w, const std::array<double, 4>& ue) const {
+  // The IIE: (P u + Φ_e Q u)/(1 + Φ_e), Q u = u_a + (u_b − u_a + h (u'_a − u'_b)/2) ξ + h (u'_b − u'_a)/2 ξ².
+  const double h = h_, inv = 1.0 / (1.0 + phi_e_);
+  w.c0 = (w.c0 + phi_e_ * ue[0]) * inv;
+  w.c1 = (w.c1 + phi_e_ * (ue[2] - ue[0] + 0.5 * h * (ue[1] - ue[3]))) * inv;
+  w.c2 = (w.c2 + phi_e_ * 0.5 * h * (ue[3] - ue[1])) * inv;
+  w.c3 *= inv;
   return w;
 }
 

@@ -142,7 +142,15 @@ public:
   /// The interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
   /// [w_a, φ_a, w_b, φ_b] (Hermite for Euler–Bernoulli, φ = w' = dw/dξ / h; the IIE for
   /// Timoshenko, where w_h' − φ_h is the element's constant shear strain).
-  Cubic deflection_cubic(const std::array<double, 4>& ue) const;
+  Cubic deflection_cubic(const std::array<double, 4>& ue) const {
+    const double h = h_;
+    Cubic w;
+    w.c0 = ue[0];
+    w.c1 = h * ue[1];
+    w.c2 = -3.0 * ue[0] - 2.0 * h * ue[1] + 3.0 * ue[2] - h * ue[3];
+    w.c3 = 2.0 * ue[0] + h * ue[1] - 2.0 * ue[2] + h * ue[3];
+    return phi_e_ == 0.0 ? w : shear_corrected(w, ue);
+  }
   /// The deflection shape functions N_j(ξ) of the elements (w_h = Σ N_j u_e,j) and, when
   /// asked, their derivatives in h at fixed Φ_e and in Φ_e at fixed h.
   std::array<double, 4> shape_functions(double xi, std::array<double, 4>* dN_dh = nullptr,
@@ -185,6 +193,8 @@ private:
   int slope0_value_index_ = -1;
   int slope_last_value_index_ = -1;
 
+  /// The Hermite cubic w of deflection_cubic turned into the IIE's (Φ_e ≠ 0).
+  Cubic shear_corrected(Cubic w, const std::array<double, 4>& ue) const;
   void build_pattern();
   void update_stiffness() const;
   /// r = K u, element by element from μ and h (no use of K's values).

@@ -218,12 +218,9 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   s.posture = std::move(one_way.posture);
   s.posture.q = CoupledProblem::joints(x);
   s.posture.outputs = p.posture_outputs(x);
-  s.posture.residual_norm_N = 0.0;
-  {
-    PostureModel loaded = posture_;
-    loaded.set_vocal_process_load(report.load);
-    s.posture.residual_norm_N = posture_residual_norm(loaded, s.posture.q, a);
-  }
+  posture_.set_vocal_process_load(report.load);  // the joint balance with the fold's load
+  s.posture.residual_norm_N = posture_residual_norm(posture_, s.posture.q, a);
+  posture_.set_vocal_process_load({});
   s.posture.status = SolverStatus::converged;
   s.posture.message = "two-way coupling: joint Newton on posture and beam";
   s.load = beam_load_from_posture(s.posture.outputs, a.ta);

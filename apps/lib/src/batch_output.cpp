@@ -44,11 +44,6 @@ std::vector<double> distinct_sorted(std::vector<double> v) {
   return v;
 }
 
-std::string axis_label(const std::vector<int>& muscles) {
-  std::string s;
-  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
-  return s;
-}
 
 }  // namespace
 
@@ -99,6 +94,25 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   return axes;
 }
 
+std::string axis_label(const std::vector<int>& muscles) {
+  std::string s;
+  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
+  return s;
+}
+
+CategoryMap pattern_category_map(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<int>& x_muscles, const std::vector<int>& y_muscles) {
+  CategoryMap m;
+  m.x = x;
+  m.y = y;
+  m.xlabel = axis_label(x_muscles);
+  m.ylabel = axis_label(y_muscles);
+  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
+    m.categories.push_back(to_string(p));
+  m.cell.assign(x.size() * y.size(), -1);
+  return m;
+}
+
 std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a) {
   std::string text;
   for (int k : muscles) {
@@ -110,14 +124,7 @@ std::string fixed_activations_text(const std::vector<int>& muscles, const Activa
 }
 
 std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set) {
-  CategoryMap m;
-  m.x = axes.x;
-  m.y = axes.y;
-  m.xlabel = axis_label(axes.x_muscles);
-  m.ylabel = axis_label(axes.y_muscles);
-  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
-    m.categories.push_back(to_string(p));
-  m.cell.assign(m.x.size() * m.y.size(), -1);
+  CategoryMap m = pattern_category_map(axes.x, axes.y, axes.x_muscles, axes.y_muscles);
   for (const BatchRow& row : r.rows) {
     const double xv = row.activations.muscle(axes.x_muscles.front());
     const double yv = row.activations.muscle(axes.y_muscles.front());

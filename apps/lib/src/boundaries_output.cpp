@@ -35,13 +35,6 @@ std::pair<double, double> parse_range(const std::string& option, const std::stri
   return {a, b};
 }
 
-namespace {
-std::string axis_name(const std::vector<int>& muscles) {
-  std::string s;
-  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
-  return s;
-}
-}  // namespace
 
 std::string boundaries_csv(const BoundaryResult& r) {
   std::string csv = "curve,index,a_x,a_y,from,to,indicator\n";
@@ -56,13 +49,7 @@ std::string boundaries_csv(const BoundaryResult& r) {
 }
 
 std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o, const std::string& set) {
-  CategoryMap m;
-  m.x = r.grid_x;
-  m.y = r.grid_y;
-  m.xlabel = axis_name(o.x_muscles);
-  m.ylabel = axis_name(o.y_muscles);
-  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
-    m.categories.push_back(to_string(p));
+  CategoryMap m = pattern_category_map(r.grid_x, r.grid_y, o.x_muscles, o.y_muscles);
   m.cell = r.grid_pattern;
   std::vector<int> fixed;
   for (int k = 0; k < 5; ++k)
@@ -108,8 +95,8 @@ nlohmann::json boundaries_summary_json(const BoundaryResult& r, const BoundaryOp
   j["linearizations"] = r.linearizations;
   j["residual_evaluations"] = r.residual_evaluations;
   j["seconds"] = r.seconds;
-  j["x"] = {{"muscles", axis_name(o.x_muscles)}, {"range", {o.x_min, o.x_max}}};
-  j["y"] = {{"muscles", axis_name(o.y_muscles)}, {"range", {o.y_min, o.y_max}}};
+  j["x"] = {{"muscles", axis_label(o.x_muscles)}, {"range", {o.x_min, o.x_max}}};
+  j["y"] = {{"muscles", axis_label(o.y_muscles)}, {"range", {o.y_min, o.y_max}}};
   j["coarse"] = o.coarse;
   j["resolution"] = o.resolution;
   j["curve_list"] = curves;

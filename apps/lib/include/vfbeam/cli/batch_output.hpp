@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/solvers/coupled_batch.hpp"
 
 namespace vfbeam::cli {
@@ -34,6 +35,12 @@ struct MapAxes {
 /// earlier muscle in the order lca, ia, pca, ct, ta).
 MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows);
 
+/// "a_lca = a_ia" for the muscles tied to a map axis.
+std::string axis_label(const std::vector<int>& muscles);
+/// A pattern map over cell centres x, y with the axes' labels and the five patterns as its
+/// categories; every cell −1 (not converged) until set.
+CategoryMap pattern_category_map(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<int>& x_muscles, const std::vector<int>& y_muscles);
 /// ", a_pca = 0.45, a_ct = 0" for `muscles` at activations a (a map title's fixed muscles).
 std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a);
 

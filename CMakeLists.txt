@@ -30,6 +30,7 @@ find_package(CHOLMOD REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2.0 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(solvers)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs vfbeam's build dependencies from Debian's apt when any is missing (the C++ libraries,
-# and pybind11 with Debian's python3, numpy, pytest, matplotlib, pip and setuptools for the
+# Ceres Solver, and pybind11 with Debian's python3, numpy, pytest, matplotlib, pip and setuptools for the
 # Python package).
 # Usage: scripts/install-deps.sh [extra-package ...]
 set -euo pipefail
 packages=(g++ cmake make libeigen3-dev libsuitesparse-dev libboost-dev catch2
-          nlohmann-json3-dev libcli11-dev libbenchmark-dev
+          nlohmann-json3-dev libcli11-dev libbenchmark-dev libceres-dev
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pip python3-setuptools "$@")
 missing=()
 for p in "${packages[@]}"; do

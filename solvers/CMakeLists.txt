@@ -12,6 +12,11 @@ add_library(vfbeam_solvers
   src/coupled_model.cpp
   src/boundary_tracing.cpp
   src/coupled_branch.cpp
+  src/observed_half_gap.cpp
+  src/glottis_observation.cpp
+  src/glottis_misfit.cpp
+  src/glottis_fit.cpp
+  src/identifiability.cpp
   src/coupled_batch.cpp
   src/beam_run.cpp
   src/posture_run.cpp
@@ -24,4 +29,4 @@ target_include_directories(vfbeam_solvers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vfbeam_solvers
   PUBLIC vfbeam::core vfbeam::continuation Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE CHOLMOD::CHOLMOD Boost::headers $<BUILD_INTERFACE:vfbeam_project_options>)
+  PRIVATE CHOLMOD::CHOLMOD Ceres::ceres Boost::headers $<BUILD_INTERFACE:vfbeam_project_options>)

@@ -46,42 +46,10 @@ void CoupledProblem::activation_derivative(const Activations& d, Eigen::VectorXd
 }
 
 void CoupledProblem::sample_gap_gradient(const Eigen::VectorXd& x, double lambda, int k, Eigen::VectorXd& grad) {
-  // g = x_k sin θ − w(x_k) cos θ at x_k = (e + ξ) h, h = L0 (1 + ε̄)/N, w = Σ N_j(ξ; h, Φ_e) u_e,j.
-  const JointState<double> q = joints(x);
-  const PostureOutputs o = posture_.outputs(q);
-  const BeamLoad load = load_of(o, lambda);
-  const SectionProperties sec = compute_section(settings_.beam, load);
-  set_beam(load, &sec);
-  const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
-  Eigen::Matrix<double, 1, 5> de, dth;
-  posture_drive_gradients(posture_, q, de, dth);
-  const int N = beam_.elements();
-  const int e = std::min(k / 2, N - 1);
-  const double xi = k >= 2 * N ? 1.0 : 0.5 * (k % 2);
-  std::array<double, 4> dN_dh{}, dN_dphi{};
-  const std::array<double, 4> Nv = beam_.shape_functions(xi, &dN_dh, &dN_dphi);
-  const std::array<double, 4> ue = beam_.element_dofs(x.tail(beam_.unknowns()), e);
-  double w = 0, dw_dh = 0, dw_dphi = 0;
-  for (int j = 0; j < 4; ++j) {
-    w += Nv[j] * ue[j];
-    dw_dh += dN_dh[j] * ue[j];
-    dw_dphi += dN_dphi[j] * ue[j];
-  }
-  const double h = beam_.element_size_m(), phi = beam_.element_shear_parameter();
-  const double th = std::atan(beam_.tan_theta_g()), c = std::cos(th), sn = std::sin(th);
-  const double xk = (e + xi) * h;
-  const double dh_de = sd.dL_dstrain_m / N;
-  double dphi_de = 0.0;
-  if (phi != 0.0)
-    dphi_de = phi * (sd.dmu_dstrain_N_m2 / sec.mu_c_N_m2 - sd.dS_dstrain_N / sec.shear_stiffness_N - 2.0 * dh_de / h);
-  const double dg_dth = xk * c + w * sn;
-  const double dg_de = sn * (e + xi) * dh_de - c * (dw_dh * dh_de + dw_dphi * dphi_de);
-  grad.setZero(size());
-  grad.head(5) = (dg_dth * dth + dg_de * de).transpose();
-  for (int j = 0; j < 4; ++j) {
-    const int gj = beam_.free_index(2 * e + j);
-    if (gj >= 0) grad[5 + gj] += -c * Nv[j];
-  }
+  const int N = settings_.elements;
+  FramePoint p;
+  frame_point(x, lambda, std::min(k / 2, N - 1), k >= 2 * N ? 1.0 : 0.5 * (k % 2), p, true);
+  grad = std::move(p.grad_x2);
 }
 
 void CoupledProblem::coupling_derivative(Eigen::VectorXd& F_s) const {

@@ -57,6 +57,24 @@ public:
   /// respect to the state, at state x and λ [m per unit of each unknown]: through θ_G and ε̄
   /// (posture) and the beam unknowns of its element.
   void sample_gap_gradient(const Eigen::VectorXd& x, double lambda, int k, Eigen::VectorXd& grad);
+  /// A material point of the fold (element e, ξ ∈ [0, 1]) in the paper's glottal frame, at
+  /// state x and λ: its coordinates x1, x2 [m], their derivatives along the fold dx1/dx,
+  /// dx2/dx [-], and (when `gradients`) their gradients with respect to the state [m per unit
+  /// of each unknown], through θ_G and ε̄ (posture) and the beam unknowns of element e.
+  struct FramePoint {
+    double x1_m = 0, x2_m = 0, dx1_dx = 0, dx2_dx = 0;
+    Eigen::VectorXd grad_x1, grad_x2;
+  };
+  void frame_point(const Eigen::VectorXd& x, double lambda, int e, double xi, FramePoint& p, bool gradients);
+  /// The model's half-gap x2 [m] at the glottal-frame positions x1_m [m] (each ≥ 0) at state x
+  /// and λ, by interpolation on the fold's profile: the material point with that x1 is found on
+  /// the deformed fold, and x2 taken there. Posterior to the fold's end (the vocal process) the
+  /// half-gap is the posterior end's. With `grad` (size m × size()): the gradient of each
+  /// half-gap with respect to the state at fixed x1, exact (the material point moves with the
+  /// state: ∂x2 − (dx2/dx)/(dx1/dx) ∂x1). `beyond_end` (optional) counts the positions
+  /// posterior to the fold's end.
+  void half_gaps_at(const Eigen::VectorXd& x, double lambda, const std::vector<double>& x1_m,
+                    Eigen::VectorXd& gap_m, Eigen::MatrixXd* grad = nullptr, int* beyond_end = nullptr);
 
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
@@ -124,6 +142,11 @@ private:
   SectionProperties shape_section_;
 
   BeamLoad load_of(const PostureOutputs& o, double lambda) const;
+  /// What frame_point needs of a state beyond the element: the beam set up for it, the
+  /// frame's angle, and the gradients of h, Φ_e and θ_G in the joints.
+  struct FrameContext;
+  FrameContext frame_context(const Eigen::VectorXd& x, double lambda, bool gradients);
+  void frame_point_in(const FrameContext& c, const Eigen::VectorXd& x, int e, double xi, FramePoint& p) const;
   /// The cached shape of x at λ, post-processed when the state differs from the cached one.
   const BeamSolution& cached_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section);
   void set_beam(const BeamLoad& load, const SectionProperties* section = nullptr);

@@ -1,0 +1,84 @@
+#pragma once
+/// \file glottis_fit.hpp
+/// The inverse problem: which muscle activations explain an observed glottis. Bounded
+/// nonlinear least squares on GlottisMisfit's residuals with Ceres Solver (trust region,
+/// Levenberg–Marquardt, exact sensitivities), from several starting points spread over the
+/// box by a Halton sequence; the local solutions are clustered and every distinct minimum is
+/// reported, best first, with its identifiability (identifiability.hpp), linearised 95 %
+/// intervals per activation and the one-sigma band of the fitted half-gap.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vfbeam/solvers/glottis_misfit.hpp"
+#include "vfbeam/solvers/identifiability.hpp"
+
+namespace vfbeam {
+
+struct FitOptions {
+  FitParameters parameters;                      ///< free muscles, fixed values, priors
+  std::array<double, 5> lower{0, 0, 0, 0, 0};    ///< bounds per muscle [-], within [0, 1]
+  std::array<double, 5> upper{1, 1, 1, 1, 1};
+  int starts = 16;                 ///< starting points (Halton points in the box), ≥ 1
+  int max_iterations = 100;        ///< Ceres iterations per start
+  double cluster_tolerance = 0.02; ///< two local minima are one when no activation differs by more [-]
+  int threads = 0;                 ///< starts run in parallel on this many threads (0: the machine's cores)
+  int band_points = 41;            ///< points of the one-sigma band along the fitted fold, ≥ 2
+  /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
+  /// "starts" outside [1, 10000], "max_iterations" outside [1, 10000], "cluster_tolerance"
+  /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], and those of
+  /// parameters.validate().
+  void validate() const;
+};
+
+struct ActivationInterval {
+  double lower = 0, upper = 0;  ///< [-], clipped to the bounds
+};
+
+struct FitSolution {
+  Activations activations;
+  double cost = 0;       ///< ½ Σ r² over every residual, priors included [-]
+  double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
+  Pattern pattern = Pattern::open;
+  std::array<ActivationInterval, 5> intervals;  ///< 95 %, linearised; a fixed muscle's is its value
+  std::array<bool, 5> at_bound{};               ///< the activation sits on a bound (within 1e-6)
+  Identifiability identifiability;              ///< of the data rows (priors excluded)
+  int starts = 0;                               ///< starting points that ended in this minimum
+  /// The range of each activation over the starts merged into this minimum [-]: those within
+  /// cluster_tolerance of it and those whose fitted residuals agree with its own (RMS
+  /// difference ≤ 0.01): other activations that explain the observation as well, along the
+  /// undetermined directions. A fixed muscle's is its value.
+  std::array<ActivationInterval, 5> family;
+  CoupledSolution solution;                     ///< the point solve at the activations
+  /// The fitted half-gap along the fold with its one-sigma band from the activations'
+  /// linearised covariance: x1 [m], x2 [m], σ [m] (NaN where a direction is undetermined).
+  std::vector<double> band_x1_m, band_gap_m, band_sigma_m;
+  std::vector<std::string> warnings;
+};
+
+struct FitResult {
+  SolverStatus status = SolverStatus::max_iterations;  ///< converged when at least one start converged
+  std::string message;
+  std::vector<FitSolution> solutions;  ///< distinct minima, lowest cost first
+  std::vector<int> free_muscles;
+  int starts = 0;                ///< starting points run
+  int starts_converged = 0;      ///< of which Ceres reported convergence
+  int evaluations = 0;           ///< point solves (residual evaluations at new activations)
+  int sensitivity_evaluations = 0;  ///< Jacobians (one factorisation and one back-solve per free activation)
+  double solve_seconds = 0;      ///< in point solves, summed over threads [s]
+  double sensitivity_seconds = 0;///< in sensitivities, summed over threads [s]
+  double seconds = 0;            ///< wall clock [s]
+};
+
+/// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),
+/// skipping the sequence's origin: coordinates in (0, 1).
+std::array<double, 5> halton_point(int i, int dimensions);
+
+/// Fit. `progress` receives a line per finished start; returning false stops (status
+/// interrupted, the minima so far kept). Throws InvalidInput for bad settings, observation or
+/// options.
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const std::function<bool(const std::string&)>& progress = {});
+
+}  // namespace vfbeam

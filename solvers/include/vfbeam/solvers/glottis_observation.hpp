@@ -1,0 +1,52 @@
+#pragma once
+/// \file glottis_observation.hpp
+/// What is observed of a glottis for the inverse problem (glottis_fit.hpp): points of the left
+/// fold's medial edge in the paper's glottal frame, and/or shape features, each with its
+/// uncertainty.
+#include <optional>
+#include <vector>
+
+#include "vfbeam/core/glottal_pattern.hpp"
+
+namespace vfbeam {
+
+/// An observed scalar and its standard deviation (same unit; sigma > 0).
+struct MeasuredValue {
+  double value = 0;
+  double sigma = 0;
+};
+
+/// An observed closure pattern. The fit penalises each of the pattern's rules that the model
+/// violates by (violation of the rule's indicator, pattern_indicators.hpp) / sigma_m.
+struct ObservedPattern {
+  Pattern pattern = Pattern::complete;
+  double sigma_m = 20e-6;  ///< length scale of a rule's violation that costs one unit of r [m]
+};
+
+/// Largest observed x1 as a multiple of the fold's rest length L0: the posture model's
+/// strains stay well inside ±50 %.
+inline constexpr double kObservedLengthFactor = 1.5;
+
+struct GlottisObservation {
+  /// Points of the medial edge: x1 along the medial plane from the anterior commissure
+  /// toward posterior [m], x2 the half-gap [m]; any number ≥ 2 (or none when features are
+  /// given), any spacing and order, possibly covering part of the fold only.
+  std::vector<double> x1_m, x2_m;
+  double noise_m = 20e-6;  ///< standard deviation of each observed x2 [m]
+  std::optional<ObservedPattern> pattern;
+  std::optional<MeasuredValue> posterior_gap_m;    ///< half-gap at the vocal process [m]
+  std::optional<MeasuredValue> max_gap_m;          ///< largest half-gap [m]
+  std::optional<MeasuredValue> gap_area_m2;        ///< glottal gap area (both folds) [m²]
+  std::optional<MeasuredValue> glottic_angle_deg;  ///< 2 θ_G [deg]
+
+  int points() const { return static_cast<int>(x1_m.size()); }
+  /// The number of features given (pattern included).
+  int features() const;
+  /// Throws InvalidInput naming the field ("x1_m[3]", "noise_m", "max_gap_m.sigma", …) unless:
+  /// x1 and x2 have the same size; there are ≥ 2 points, or none and ≥ 1 feature; every x1 in
+  /// [0, kObservedLengthFactor·rest_length_m]; every x2 finite with |x2| ≤ rest_length_m; the
+  /// noise and every sigma finite and > 0; feature values finite and in their range.
+  void validate(double rest_length_m) const;
+};
+
+}  // namespace vfbeam

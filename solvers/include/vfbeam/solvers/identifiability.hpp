@@ -1,0 +1,43 @@
+#pragma once
+/// \file identifiability.hpp
+/// How well an observation determines the activations near a solution of the inverse problem:
+/// the singular value decomposition of the weighted sensitivity matrix S = ∂r/∂a (r the
+/// residuals divided by their standard deviations), read as the linearised Gaussian posterior
+/// of the activations. A combination v·a along a right singular vector v (unit length) has the
+/// standard deviation 1/σ_v.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vfbeam {
+
+/// The 95 % two-sided normal quantile.
+inline constexpr double kNormalQuantile95 = 1.959963984540054;
+
+struct ActivationDirection {
+  std::array<double, 5> weights{};  ///< unit vector over (lca, ia, pca, ct, ta); 0 for muscles not fitted
+  double singular_value = 0;        ///< σ [1 per unit activation]
+  double half_width = 0;            ///< 95 % half-width of the combination, kNormalQuantile95/σ [-] (inf for σ = 0)
+  std::string combination;          ///< in words, e.g. "a_lca + 0.98 a_ia - 0.21 a_ta"
+  std::string determination;        ///< "well determined" (half-width ≤ 0.1), "determined" (≤ 0.5),
+                                    ///< "poorly determined" (≤ 1) or "not determined"
+};
+
+struct Identifiability {
+  std::vector<ActivationDirection> directions;  ///< best determined first
+  std::string summary;                          ///< e.g. "only a_lca + a_ia is determined"
+  /// The singular values, in the order of directions.
+  std::vector<double> singular_values() const;
+};
+
+/// Decompose S (rows: weighted residuals; columns: the muscles listed in `muscles`, indices
+/// 0 lca … 4 ta).
+Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles);
+
+/// The linearised covariance (SᵀS)⁻¹ of the activations in `muscles`' order, with +inf on the
+/// diagonal (and NaN off it) for a muscle that enters a direction with σ ≤ 1e-12 σ_max.
+Eigen::MatrixXd linearised_covariance(const Eigen::MatrixXd& S);
+
+}  // namespace vfbeam

@@ -1,0 +1,321 @@
+#include "vfbeam/solvers/glottis_fit.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <ceres/ceres.h>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+void FitOptions::validate() const {
+  parameters.validate();
+  for (int k : parameters.free_muscles()) {
+    const double lo = lower[static_cast<std::size_t>(k)], hi = upper[static_cast<std::size_t>(k)];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo < 0.0 || hi > 1.0 || !(lo < hi))
+      throw InvalidInput(std::string("bounds.") + kMuscleNames[k], format_value(lo) + ":" + format_value(hi),
+                         "lower:upper with 0 <= lower < upper <= 1");
+  }
+  require_in_closed("starts", starts, 1, 10000);
+  require_in_closed("max_iterations", max_iterations, 1, 10000);
+  if (!std::isfinite(cluster_tolerance) || !(cluster_tolerance > 0.0) || cluster_tolerance > 1.0)
+    throw InvalidInput("cluster_tolerance", format_value(cluster_tolerance), "(0, 1]");
+  require_in_closed("threads", threads, 0, 256);
+  require_in_closed("band_points", band_points, 2, 10000);
+}
+
+std::array<double, 5> halton_point(int i, int dimensions) {
+  static constexpr std::array<int, 5> bases{2, 3, 5, 7, 11};
+  std::array<double, 5> p{};
+  for (int d = 0; d < std::min(dimensions, 5); ++d) {
+    const int b = bases[static_cast<std::size_t>(d)];
+    double f = 1.0, v = 0.0;
+    for (long n = i + 1; n > 0; n /= b) {
+      f /= b;
+      v += f * static_cast<double>(n % b);
+    }
+    p[static_cast<std::size_t>(d)] = v;
+  }
+  return p;
+}
+
+namespace {
+
+/// GlottisMisfit as a Ceres cost function of one parameter block (the free activations).
+class MisfitCost final : public ceres::CostFunction {
+public:
+  explicit MisfitCost(GlottisMisfit& m) : m_(m) {
+    set_num_residuals(m.residuals());
+    mutable_parameter_block_sizes()->push_back(m.parameters());
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
+    if (!m_.evaluate(parameters[0], r_, want_j ? &J_ : nullptr)) return false;
+    std::copy(r_.data(), r_.data() + r_.size(), residuals);
+    if (want_j) {
+      const int k = m_.parameters();
+      for (Eigen::Index i = 0; i < J_.rows(); ++i)
+        for (int j = 0; j < k; ++j) jacobians[0][i * k + j] = J_(i, j);  // row-major
+    }
+    return true;
+  }
+
+private:
+  GlottisMisfit& m_;
+  mutable Eigen::VectorXd r_;
+  mutable Eigen::MatrixXd J_;
+};
+
+struct LocalSolution {
+  std::vector<double> p;
+  double cost = std::numeric_limits<double>::infinity();
+  bool converged = false;
+  int iterations = 0;
+  std::string message;
+  Eigen::VectorXd r;  // the data residuals at p
+};
+
+LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o) {
+  const std::vector<int>& free = misfit.free_muscles();
+  MisfitCost cost(misfit);
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(&cost, nullptr, p.data());
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    problem.SetParameterLowerBound(p.data(), static_cast<int>(j), o.lower[static_cast<std::size_t>(free[j])]);
+    problem.SetParameterUpperBound(p.data(), static_cast<int>(j), o.upper[static_cast<std::size_t>(free[j])]);
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = 1e-10;
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-14;  // the valleys of unidentified combinations are long: stop on the cost
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  LocalSolution s;
+  s.p = p;
+  s.cost = summary.IsSolutionUsable() ? summary.final_cost : std::numeric_limits<double>::infinity();
+  s.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
+  s.message = summary.message;
+  s.iterations = static_cast<int>(summary.iterations.size());
+  if (s.converged) {
+    Eigen::VectorXd r;
+    if (misfit.evaluate(s.p.data(), r, nullptr)) s.r = r.head(misfit.data_residuals());
+  }
+  return s;
+}
+
+/// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
+FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o) {
+  FitSolution s;
+  const std::vector<int>& free = misfit.free_muscles();
+  const int k = misfit.parameters();
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  s.activations = misfit.activations(ls.p.data());
+  s.starts = starts;
+  if (!misfit.evaluate(ls.p.data(), r, &J)) {
+    s.cost = ls.cost;
+    s.warnings.push_back("the sensitivities could not be evaluated at this minimum: no intervals");
+    s.rms_m = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  s.solution = misfit.solution();
+  s.cost = 0.5 * r.squaredNorm();
+  s.rms_m = misfit.rms_m(r);
+  s.pattern = s.solution.shape.pattern;
+  s.identifiability = analyse_identifiability(J.topRows(misfit.data_residuals()), free);
+  const Eigen::MatrixXd C = linearised_covariance(J);
+  for (int m = 0; m < 5; ++m) {
+    const double v = s.activations.muscle(m);
+    s.intervals[static_cast<std::size_t>(m)] = {v, v};
+  }
+  for (int j = 0; j < k; ++j) {
+    const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+    const double v = ls.p[static_cast<std::size_t>(j)], hw = kNormalQuantile95 * std::sqrt(C(j, j));
+    s.intervals[m] = std::isfinite(hw) ? ActivationInterval{std::max(o.lower[m], v - hw), std::min(o.upper[m], v + hw)}
+                                       : ActivationInterval{o.lower[m], o.upper[m]};
+    s.at_bound[m] = v - o.lower[m] < 1e-6 || o.upper[m] - v < 1e-6;
+  }
+  // The band along the fitted fold.
+  const double end = misfit.fold_end_x1_m();
+  s.band_x1_m.resize(static_cast<std::size_t>(o.band_points));
+  for (int i = 0; i < o.band_points; ++i) s.band_x1_m[static_cast<std::size_t>(i)] = end * i / (o.band_points - 1);
+  Eigen::VectorXd gap;
+  Eigen::MatrixXd D;
+  misfit.half_gaps(s.band_x1_m, gap, D);
+  s.band_gap_m.assign(gap.data(), gap.data() + gap.size());
+  s.band_sigma_m.resize(s.band_x1_m.size());
+  for (Eigen::Index i = 0; i < gap.size(); ++i) {
+    const double var = D.row(i) * C * D.row(i).transpose();
+    s.band_sigma_m[static_cast<std::size_t>(i)] = std::isfinite(var) && var >= 0 ? std::sqrt(var) : NAN;
+  }
+  if (misfit.points_beyond_end() > 0) {
+    misfit.evaluate(ls.p.data(), r, nullptr);
+    if (misfit.points_beyond_end() > 0)
+      s.warnings.push_back(std::to_string(misfit.points_beyond_end()) +
+                           " observed points lie posterior to the fitted fold's vocal process (x1 = " +
+                           format_value(end) + " m); they are compared with its posterior gap");
+  }
+  for (int m : free)
+    if (s.at_bound[static_cast<std::size_t>(m)])
+      s.warnings.push_back(std::string("a_") + kMuscleNames[m] +
+                           " sits on a bound: its interval is the linearised one clipped to the bounds");
+  for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
+  FitResult result;
+  result.free_muscles = main_misfit.free_muscles();
+  const std::vector<int>& free = result.free_muscles;
+  const int k = static_cast<int>(free.size());
+
+  std::vector<std::vector<double>> starts(static_cast<std::size_t>(options.starts));
+  for (int i = 0; i < options.starts; ++i) {
+    const std::array<double, 5> h = halton_point(i, k);
+    for (int j = 0; j < k; ++j) {
+      const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+      starts[static_cast<std::size_t>(i)].push_back(options.lower[m] + h[static_cast<std::size_t>(j)] * (options.upper[m] - options.lower[m]));
+    }
+  }
+
+  std::vector<LocalSolution> local(starts.size());
+  std::vector<bool> ran(starts.size(), false);
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  int done = 0;
+  auto worker = [&](GlottisMisfit* own) {
+    std::unique_ptr<GlottisMisfit> made;
+    if (!own) {
+      made = std::make_unique<GlottisMisfit>(settings, observation, options.parameters);
+      own = made.get();
+    }
+    for (int i = next++; i < options.starts && !stop; i = next++) {
+      LocalSolution s = local_fit(*own, starts[static_cast<std::size_t>(i)], options);
+      std::lock_guard<std::mutex> lock(mutex);
+      local[static_cast<std::size_t>(i)] = std::move(s);
+      ran[static_cast<std::size_t>(i)] = true;
+      ++done;
+      if (progress) {
+        const LocalSolution& l = local[static_cast<std::size_t>(i)];
+        const std::string line = "start " + std::to_string(done) + "/" + std::to_string(options.starts) + ": " +
+                                 (l.converged ? "converged" : "not converged") + ", cost " + format_value(l.cost) + " (" + l.message + ")";
+        if (!progress(line)) stop = true;
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    if (own != &main_misfit) {
+      result.evaluations += own->point_solves();
+      result.sensitivity_evaluations += own->sensitivity_evaluations();
+      result.solve_seconds += own->solve_seconds();
+      result.sensitivity_seconds += own->sensitivity_seconds();
+    }
+  };
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, options.starts);
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, nullptr);
+    worker(&main_misfit);
+    for (std::thread& t : pool) t.join();
+  }
+
+  // Cluster the local solutions, lowest cost first.
+  std::vector<int> order;
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    if (!ran[i]) continue;
+    ++result.starts;
+    if (local[i].converged) ++result.starts_converged;
+    if (std::isfinite(local[i].cost)) order.push_back(static_cast<int>(i));
+  }
+  const bool any_converged = result.starts_converged > 0;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return local[static_cast<std::size_t>(a)].cost < local[static_cast<std::size_t>(b)].cost; });
+  constexpr double kSameFit = 0.01;  // RMS difference of the data residuals [σ]
+  std::vector<int> reps, counts;
+  std::vector<std::vector<ActivationInterval>> families;
+  for (int i : order) {
+    const LocalSolution& l = local[static_cast<std::size_t>(i)];
+    if (any_converged && !l.converged) continue;
+    bool merged = false;
+    for (std::size_t c = 0; c < reps.size() && !merged; ++c) {
+      const LocalSolution& r = local[static_cast<std::size_t>(reps[c])];
+      double d = 0;
+      for (int j = 0; j < k; ++j) d = std::max(d, std::abs(l.p[static_cast<std::size_t>(j)] - r.p[static_cast<std::size_t>(j)]));
+      // The same minimum, or one that explains the observation alike (the same fitted
+      // residuals: a valley of undetermined combinations).
+      const bool same_fit = l.r.size() > 0 && l.r.size() == r.r.size() &&
+                            (l.r - r.r).norm() <= kSameFit * std::sqrt(static_cast<double>(l.r.size()));
+      if (d <= options.cluster_tolerance || same_fit) {
+        for (int j = 0; j < k; ++j) {
+          auto& f = families[c][static_cast<std::size_t>(j)];
+          f.lower = std::min(f.lower, l.p[static_cast<std::size_t>(j)]);
+          f.upper = std::max(f.upper, l.p[static_cast<std::size_t>(j)]);
+        }
+        ++counts[c];
+        merged = true;
+      }
+    }
+    if (!merged) {
+      reps.push_back(i);
+      counts.push_back(1);
+      std::vector<ActivationInterval> f;
+      for (int j = 0; j < k; ++j) f.push_back({l.p[static_cast<std::size_t>(j)], l.p[static_cast<std::size_t>(j)]});
+      families.push_back(f);
+    }
+  }
+  for (std::size_t c = 0; c < reps.size(); ++c) {
+    FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options);
+    for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
+    for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
+    result.solutions.push_back(std::move(s));
+  }
+  std::stable_sort(result.solutions.begin(), result.solutions.end(),
+                   [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
+
+  result.evaluations += main_misfit.point_solves();
+  result.sensitivity_evaluations += main_misfit.sensitivity_evaluations();
+  result.solve_seconds += main_misfit.solve_seconds();
+  result.sensitivity_seconds += main_misfit.sensitivity_seconds();
+  if (stop) {
+    result.status = SolverStatus::interrupted;
+    result.message = "stopped after " + std::to_string(result.starts) + " of " + std::to_string(options.starts) + " starts";
+  } else if (any_converged) {
+    result.status = SolverStatus::converged;
+    result.message = std::to_string(result.starts_converged) + " of " + std::to_string(result.starts) +
+                     " starts converged to " + std::to_string(result.solutions.size()) + " distinct minim" +
+                     (result.solutions.size() == 1 ? "um" : "a");
+  } else {
+    result.status = SolverStatus::max_iterations;
+    result.message = "no start converged (" + std::to_string(result.starts) + " starts); " +
+                     (result.solutions.empty() ? "no usable point" : "the best points reached are reported") +
+                     (order.empty() ? "" : ": " + local[static_cast<std::size_t>(order.front())].message);
+  }
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace vfbeam

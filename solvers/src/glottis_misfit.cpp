@@ -1,0 +1,201 @@
+#include "vfbeam/solvers/glottis_misfit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+std::vector<int> FitParameters::free_muscles() const {
+  std::vector<int> f;
+  for (int k = 0; k < 5; ++k)
+    if (free[static_cast<std::size_t>(k)]) f.push_back(k);
+  return f;
+}
+
+void FitParameters::validate() const {
+  if (free_muscles().empty()) throw InvalidInput("free", "(none)", "at least one of lca, ia, pca, ct, ta");
+  for (int k = 0; k < 5; ++k)
+    require_in_closed(std::string("fixed.a_") + kMuscleNames[k], fixed.muscle(k), 0.0, 1.0);
+  for (int k = 0; k < 5; ++k) {
+    const auto& pr = priors[static_cast<std::size_t>(k)];
+    if (!pr) continue;
+    const std::string name = std::string("priors.") + kMuscleNames[k];
+    require_in_closed(name + ".mean", pr->mean, 0.0, 1.0);
+    if (!std::isfinite(pr->sigma) || !(pr->sigma > 0.0) || pr->sigma > 100.0)
+      throw InvalidInput(name + ".sigma", format_value(pr->sigma), "(0, 100]");
+  }
+}
+
+std::array<double, 5> pattern_penalties(const PatternIndicators& ind, Pattern target) {
+  constexpr double mu = 1e-6;  // [m]
+  const double c = ind[PatternIndicator::closure].value_m, p = ind[PatternIndicator::posterior].value_m,
+               d = ind[PatternIndicator::dip].value_m, b = ind[PatternIndicator::bowing].value_m,
+               a = ind[PatternIndicator::anterior].value_m;
+  auto at_least = [](double v) { return std::max(0.0, mu - v); };  // v ≥ μ
+  auto at_most = [](double v) { return std::max(0.0, v + mu); };   // v ≤ −μ
+  switch (target) {
+    case Pattern::complete: return {at_most(c), 0, 0, 0, 0};
+    case Pattern::hourglass: return {at_least(c), at_least(p), at_least(d), 0, 0};
+    case Pattern::bowed: return {at_least(c), std::min(at_most(p), at_most(d)), at_least(b), 0, 0};
+    case Pattern::posterior_opening: return {at_least(c), at_least(p), at_most(d), at_most(b), at_least(a)};
+    case Pattern::open:
+      return {at_least(c), std::min(at_most(p), at_most(d)), at_most(b), std::min(at_most(a), at_most(p)), 0};
+  }
+  return {0, 0, 0, 0, 0};
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation observation, FitParameters parameters)
+    : settings_((settings.validate(), settings)),
+      observation_((observation.validate(settings.beam.L0_m), std::move(observation))),
+      parameters_((parameters.validate(), std::move(parameters))),
+      free_(parameters_.free_muscles()),
+      model_(settings_),
+      problem_(settings_, ActivationPath{parameters_.fixed, parameters_.fixed}) {
+  for (int k : free_)
+    if (parameters_.priors[static_cast<std::size_t>(k)]) prior_rows_.push_back(k);
+  const GlottisObservation& o = observation_;
+  feature_rows_ = (o.posterior_gap_m ? 1 : 0) + (o.max_gap_m ? 1 : 0) + (o.gap_area_m2 ? 1 : 0) +
+                  (o.glottic_angle_deg ? 1 : 0) + (o.pattern ? 5 : 0);
+}
+
+GlottisMisfit::~GlottisMisfit() = default;
+
+Activations GlottisMisfit::activations(const double* p) const {
+  Activations a = parameters_.fixed;
+  for (std::size_t j = 0; j < free_.size(); ++j) a.muscle(free_[j]) = p[j];
+  return a;
+}
+
+bool GlottisMisfit::solve_at(const double* p) {
+  const std::vector<double> pv(p, p + free_.size());
+  if (have_solution_ && pv == last_p_) return true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Activations a = activations(p);
+  have_solution_ = false;
+  dx_valid_ = false;
+  ++solves_;
+  CoupledSolution s = model_.solve(a, warm_u_.size() > 0 ? &warm_u_ : nullptr);
+  solve_seconds_ += seconds_since(t0);
+  if (!succeeded(s.status)) return false;
+  solution_ = std::move(s);
+  warm_u_ = solution_.beam.u;
+  problem_.set_path(ActivationPath{a, a});
+  x_ = problem_.pack(solution_.posture.q, solution_.beam.u);
+  last_p_ = pv;
+  have_solution_ = true;
+  return true;
+}
+
+void GlottisMisfit::state_tangent() {
+  if (dx_valid_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  ++jacobians_;
+  const int k = parameters();
+  dx_dp_.resize(problem_.size(), k);
+  if (!problem_.linearize(x_, 0.0)) {
+    dx_dp_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  } else {
+    Eigen::MatrixXd B(problem_.size(), k);
+    Eigen::VectorXd Fa;
+    for (int j = 0; j < k; ++j) {
+      Activations e{};
+      e.muscle(free_[static_cast<std::size_t>(j)]) = 1.0;
+      problem_.activation_derivative(e, Fa);
+      B.col(j) = Fa;
+    }
+    Eigen::MatrixXd Y;
+    problem_.solve(B, Y);
+    dx_dp_ = -Y;
+  }
+  dx_valid_ = true;
+  sensitivity_seconds_ += seconds_since(t0);
+}
+
+void GlottisMisfit::feature_values(const Eigen::VectorXd& x, double* out) {
+  const GlottisObservation& o = observation_;
+  const BeamSolution shape = problem_.shape(x, 0.0);
+  int i = 0;
+  if (o.posterior_gap_m) out[i++] = (shape.posterior_gap_m - o.posterior_gap_m->value) / o.posterior_gap_m->sigma;
+  if (o.max_gap_m) out[i++] = (shape.max_gap_m - o.max_gap_m->value) / o.max_gap_m->sigma;
+  if (o.gap_area_m2) out[i++] = (shape.gap_area_m2 - o.gap_area_m2->value) / o.gap_area_m2->sigma;
+  if (o.glottic_angle_deg)
+    out[i++] = (problem_.posture_outputs(x).glottic_angle_deg - o.glottic_angle_deg->value) / o.glottic_angle_deg->sigma;
+  if (o.pattern) {
+    const std::array<double, 5> pen =
+        pattern_penalties(pattern_indicators(shape.pattern_s, shape.pattern_gap_m, settings_.pattern), o.pattern->pattern);
+    for (double v : pen) out[i++] = v / o.pattern->sigma_m;
+  }
+}
+
+bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+  for (std::size_t j = 0; j < free_.size(); ++j)
+    if (!std::isfinite(p[j])) return false;
+  if (!solve_at(p)) return false;
+  const int m = observation_.points(), k = parameters();
+  r.resize(residuals());
+  Eigen::MatrixXd G;  // state gradient of the profile's half-gaps
+  Eigen::VectorXd gap;
+  if (m > 0) {
+    problem_.half_gaps_at(x_, 0.0, observation_.x1_m, gap, J ? &G : nullptr, &beyond_end_);
+    for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
+  }
+  if (feature_rows_ > 0) feature_values(x_, r.data() + m);
+  for (std::size_t i = 0; i < prior_rows_.size(); ++i) {
+    const int mus = prior_rows_[i];
+    const ActivationPrior& pr = *parameters_.priors[static_cast<std::size_t>(mus)];
+    r[data_residuals() + static_cast<int>(i)] = (activations(p).muscle(mus) - pr.mean) / pr.sigma;
+  }
+  if (!J) return true;
+  state_tangent();
+  const auto t0 = std::chrono::steady_clock::now();
+  J->setZero(residuals(), k);
+  if (m > 0) J->topRows(m) = G * dx_dp_ / observation_.noise_m;
+  if (feature_rows_ > 0) {
+    constexpr double h = 1e-6;  // [unit activation]
+    std::vector<double> fp(static_cast<std::size_t>(feature_rows_)), fm(fp.size());
+    for (int j = 0; j < k; ++j) {
+      feature_values(x_ + h * dx_dp_.col(j), fp.data());
+      feature_values(x_ - h * dx_dp_.col(j), fm.data());
+      for (int i = 0; i < feature_rows_; ++i)
+        (*J)(m + i, j) = (fp[static_cast<std::size_t>(i)] - fm[static_cast<std::size_t>(i)]) / (2 * h);
+    }
+  }
+  for (std::size_t i = 0; i < prior_rows_.size(); ++i) {
+    const int mus = prior_rows_[i];
+    const auto col = std::find(free_.begin(), free_.end(), mus) - free_.begin();
+    (*J)(data_residuals() + static_cast<int>(i), col) = 1.0 / parameters_.priors[static_cast<std::size_t>(mus)]->sigma;
+  }
+  sensitivity_seconds_ += seconds_since(t0);
+  return J->allFinite();
+}
+
+double GlottisMisfit::rms_m(const Eigen::VectorXd& r) const {
+  const int m = observation_.points();
+  if (m == 0) return std::numeric_limits<double>::quiet_NaN();
+  return observation_.noise_m * std::sqrt(r.head(m).squaredNorm() / m);
+}
+
+void GlottisMisfit::half_gaps(const std::vector<double>& x1_m, Eigen::VectorXd& gap_m, Eigen::MatrixXd& d_gap_dp) {
+  Eigen::MatrixXd G;
+  problem_.half_gaps_at(x_, 0.0, x1_m, gap_m, &G);
+  state_tangent();
+  d_gap_dp = G * dx_dp_;
+}
+
+double GlottisMisfit::fold_end_x1_m() {
+  CoupledProblem::FramePoint p;
+  problem_.frame_point(x_, 0.0, settings_.elements - 1, 1.0, p, false);
+  return p.x1_m;
+}
+
+}  // namespace vfbeam

@@ -11,6 +11,9 @@ add_library(vfbeam_cli
   lib/src/compare.cpp
   lib/src/boundaries_output.cpp
   lib/src/field_flags.cpp
+  lib/src/csv_table.cpp
+  lib/src/fit_input.cpp
+  lib/src/fit_figure.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)

@@ -26,9 +26,12 @@
 #include "vfbeam/solvers/posture_run.hpp"
 #include "vfbeam/solvers/result_table.hpp"
 #include "vfbeam/solvers/shape_summary.hpp"
+#include "vfbeam/solvers/fit_summary.hpp"
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/boundaries_output.hpp"
 #include "vfbeam/cli/compare.hpp"
+#include "vfbeam/cli/fit_figure.hpp"
+#include "vfbeam/cli/fit_input.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/warnings.hpp"
@@ -563,6 +566,75 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   return 0;
 }
 
+struct FitArgs {
+  std::string observed, features, noise = format_value(GlottisObservation{}.noise_m), free = "lca,ia,pca,ct,ta", fixed,
+              bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
+              max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure;
+  bool allow_unconverged = false;
+};
+
+int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
+  if (fa.observed.empty() && fa.features.empty())
+    throw InvalidInput("--observed", "is required (or --features): the observed points, a CSV with header x1,x2 [m]");
+  GlottisObservation obs;
+  obs.noise_m = parse_number("--noise", fa.noise);
+  if (!(obs.noise_m > 0.0)) throw InvalidInput("--noise", fa.noise, "(0, 0.015] m (the standard deviation of each observed x2)");
+  if (!fa.observed.empty()) parse_observed_csv(fa.observed, read_input_file("--observed", fa.observed), obs);
+  if (!fa.features.empty()) parse_features_json(fa.features, read_input_file("--features", fa.features), obs);
+  FitOptions o;
+  const std::vector<int> free = parse_muscle_list("--free", fa.free);
+  o.parameters.free = {false, false, false, false, false};
+  for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;
+  if (!fa.fixed.empty()) {
+    o.parameters.fixed = parse_activation_list("--fixed", fa.fixed);
+    std::stringstream ss(fa.fixed);
+    for (std::string item; std::getline(ss, item, ',');) {
+      const int k = muscle_index(item.substr(0, item.find('=')));
+      if (k >= 0 && o.parameters.free[static_cast<std::size_t>(k)])
+        throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which --free fits (a muscle is either free or fixed)");
+    }
+  }
+  if (!fa.bounds.empty()) {
+    parse_bounds("--bounds", fa.bounds, o.lower, o.upper);
+    for (int k = 0; k < 5; ++k)
+      if (!o.parameters.free[static_cast<std::size_t>(k)] && (o.lower[static_cast<std::size_t>(k)] != 0.0 || o.upper[static_cast<std::size_t>(k)] != 1.0))
+        throw InvalidInput("--bounds", "bounds " + std::string(muscle_key(k)) + ", which --free does not fit");
+  }
+  if (!fa.prior.empty()) {
+    parse_priors("--prior", fa.prior, o.parameters.priors);
+    for (int k = 0; k < 5; ++k)
+      if (o.parameters.priors[static_cast<std::size_t>(k)] && !o.parameters.free[static_cast<std::size_t>(k)])
+        throw InvalidInput("--prior", "gives a prior for " + std::string(muscle_key(k)) + ", which --free does not fit");
+  }
+  o.starts = parse_int_in("--starts", fa.starts, 1, 10000);
+  o.threads = parse_int_in("--threads", fa.threads, 0, 256);
+  o.max_iterations = parse_int_in("--max-iterations", fa.max_iterations, 1, 10000);
+  const CoupledSettings settings = ca.settings();
+  obs.validate(settings.beam.L0_m);
+  o.validate();
+  const std::vector<std::string> notes = ca.ineffective("fit");
+  check_output_file("-o", fa.output);
+  if (!fa.figure.empty()) check_output_file("--figure", fa.figure);
+  const FitResult r = fit_activations(settings, obs, o, [](const std::string& line) {
+    std::fprintf(stderr, "vfbeam fit: %s\n", line.c_str());
+    return true;
+  });
+  nlohmann::json j = fit_summary_json(settings, obs, o, r);
+  j["warnings"] = notes;
+  for (std::size_t i = 0; i < r.solutions.size() && i < 1; ++i) print_warnings("fit", r.solutions[i].warnings);
+  const bool ok = r.status == SolverStatus::converged;
+  if (!ok) {
+    std::fprintf(stderr, "vfbeam fit: the fit did not converge: %s (%s)\n", to_string(r.status), r.message.c_str());
+    if (!fa.allow_unconverged) {
+      std::fprintf(stderr, "vfbeam fit: no output written; pass --allow-unconverged to write the best points reached\n");
+      return kExitNotConverged;
+    }
+  }
+  if (!fa.figure.empty()) write_output("--figure", fa.figure, fit_figure_svg(obs, r));
+  emit(fa.output, j.dump(2) + "\n");
+  return ok ? 0 : kExitNotConverged;
+}
+
 /// The subcommand called `name`, or null.
 const CLI::App* find_command(const CLI::App& app, const std::string& name) {
   for (const CLI::App* c : app.get_subcommands({}))
@@ -677,6 +749,35 @@ int main(int argc, char** argv) {
   add_value(boundaries_cmd, "-o,--output", boundaries.output, "DIR", "output folder (boundaries.csv, map.svg)");
   boundaries_coupled.add_to(boundaries_cmd);
 
+  FitArgs fit;
+  CoupledArgs fit_coupled;
+  CLI::App* fit_cmd = app.add_subcommand(
+      "fit", "The inverse problem: the muscle activations that explain an observed glottis, with their uncertainty");
+  add_value(fit_cmd, "--observed", fit.observed, "FILE.csv",
+            "observed points of the left fold's medial edge: a CSV with header x1,x2 [m] (x1 along the medial plane "
+            "from the anterior commissure, x2 the half-gap), any number >= 2 and spacing, part of the fold allowed; "
+            "- reads standard input");
+  add_value(fit_cmd, "--features", fit.features, "FILE.json",
+            "observed features instead of (or with) points: a JSON object with any of pattern (a name or "
+            "{\"value\": name, \"sigma\": m}), posterior_gap, max_gap [m], gap_area [m^2], glottic_angle_deg [deg], each "
+            "{\"value\": v, \"sigma\": s}");
+  add_value(fit_cmd, "--noise", fit.noise, "SIGMA", "standard deviation of each observed x2 [m], in (0, 0.015]");
+  add_value(fit_cmd, "--free", fit.free, "MUSCLES", "the activations fitted, e.g. lca,ia,ta");
+  add_value(fit_cmd, "--fixed", fit.fixed, "MUSCLE=VALUE,...", "values of the activations not fitted (omitted: 0)");
+  add_value(fit_cmd, "--bounds", fit.bounds, "MUSCLE=LO:HI,...",
+            "bounds of fitted activations, 0 <= LO < HI <= 1 (omitted: 0:1)");
+  add_value(fit_cmd, "--starts", fit.starts, "N", "starting points spread over the bounds (Halton sequence), in [1, 10000]");
+  add_value(fit_cmd, "--prior", fit.prior, "MUSCLE=MEAN:SIGMA,...",
+            "Gaussian priors on fitted activations (MEAN in [0, 1], SIGMA in (0, 100])");
+  add_value(fit_cmd, "--threads", fit.threads, "N", "threads running the starts, in [0, 256]; 0: one per hardware thread");
+  add_value(fit_cmd, "--max-iterations", fit.max_iterations, "K", "Ceres iterations per start, in [1, 10000]");
+  add_value(fit_cmd, "-o,--output", fit.output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
+  add_value(fit_cmd, "--figure", fit.figure, "FILE.svg",
+            "write the observed points, the fitted shapes of the distinct minima and the best one's one-sigma band");
+  fit_cmd->add_flag("--allow-unconverged", fit.allow_unconverged,
+                    "write the best points reached when no start converges (exit code stays 1)");
+  fit_coupled.add_to(fit_cmd);
+
   std::string params_out = "-", params_set = CoupledSettings{}.set;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");
   add_value(params_cmd, "-o,--output", params_out, "FILE", "write to FILE instead of stdout");
@@ -730,6 +831,7 @@ int main(int argc, char** argv) {
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);
     if (*compare_cmd) return run_compare_command(compare_dir, compare_coupled);
     if (*boundaries_cmd) return run_boundaries_command(boundaries, boundaries_coupled);
+    if (*fit_cmd) return run_fit_command(fit, fit_coupled);
     if (*params_cmd) {
       check_output_file("-o", params_out);
       const std::string text = to_json(BeamParameters{}, params_set).dump(2) + "\n";

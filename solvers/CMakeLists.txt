@@ -17,6 +17,7 @@ add_library(vfbeam_solvers
   src/glottis_misfit.cpp
   src/glottis_fit.cpp
   src/identifiability.cpp
+  src/fit_summary.cpp
   src/coupled_batch.cpp
   src/beam_run.cpp
   src/posture_run.cpp

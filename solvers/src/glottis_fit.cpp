@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <ceres/ceres.h>
@@ -28,6 +29,7 @@ void FitOptions::validate() const {
     throw InvalidInput("cluster_tolerance", format_value(cluster_tolerance), "(0, 1]");
   require_in_closed("threads", threads, 0, 256);
   require_in_closed("band_points", band_points, 2, 10000);
+  require_in_closed("profile_bisections", profile_bisections, 1, 50);
 }
 
 std::array<double, 5> halton_point(int i, int dimensions) {
@@ -46,6 +48,8 @@ std::array<double, 5> halton_point(int i, int dimensions) {
 }
 
 namespace {
+
+bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
 
 /// GlottisMisfit as a Ceres cost function of one parameter block (the free activations).
 class MisfitCost final : public ceres::CostFunction {
@@ -81,14 +85,30 @@ struct LocalSolution {
   Eigen::VectorXd r;  // the data residuals at p
 };
 
-LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o) {
+/// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile).
+LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held = -1) {
   const std::vector<int>& free = misfit.free_muscles();
+  if (held >= 0 && free.size() == 1) {  // nothing left to fit
+    LocalSolution s;
+    s.p = p;
+    Eigen::VectorXd r;
+    s.converged = misfit.evaluate(p.data(), r, nullptr);
+    s.cost = s.converged ? 0.5 * r.squaredNorm() : std::numeric_limits<double>::infinity();
+    return s;
+  }
   MisfitCost cost(misfit);
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   problem.AddResidualBlock(&cost, nullptr, p.data());
+  std::optional<ceres::SubsetManifold> hold;
+  if (held >= 0) {
+    hold.emplace(static_cast<int>(free.size()), std::vector<int>{held});
+    problem.SetManifold(p.data(), &*hold);
+  }
   for (std::size_t j = 0; j < free.size(); ++j) {
+    if (static_cast<int>(j) == held) continue;
     problem.SetParameterLowerBound(p.data(), static_cast<int>(j), o.lower[static_cast<std::size_t>(free[j])]);
     problem.SetParameterUpperBound(p.data(), static_cast<int>(j), o.upper[static_cast<std::size_t>(free[j])]);
   }
@@ -117,8 +137,44 @@ LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitO
   return s;
 }
 
+/// The 95 % profile-likelihood interval's end of column j on one side (+1 upper, −1 lower):
+/// the farthest value of p_j toward its bound at which the least cost over the other
+/// activations stays within `threshold` (cost_best + ½ χ²₁(0.95)), by bisection on the profile
+/// (each point a local fit with p_j held, warm-started from the nearest point inside).
+double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int side, double threshold,
+                   const FitOptions& o, int bisections) {
+  const auto m = static_cast<std::size_t>(misfit.free_muscles()[static_cast<std::size_t>(j)]);
+  const double bound = side > 0 ? o.upper[m] : o.lower[m];
+  const auto ju = static_cast<std::size_t>(j);
+  double in = best.p[ju], out = bound, c_in = best.cost, c_out = 0;
+  if (std::abs(bound - in) < 1e-9) return bound;
+  std::vector<double> inside = best.p;
+  auto profile = [&](double v) {
+    std::vector<double> start = inside;
+    start[ju] = v;
+    return local_fit(misfit, start, o, j);
+  };
+  const LocalSolution at_bound = profile(bound);
+  if (at_bound.cost <= threshold) return bound;
+  c_out = at_bound.cost;
+  for (int it = 0; it < bisections; ++it) {
+    const double mid = 0.5 * (in + out);
+    const LocalSolution l = profile(mid);
+    if (l.cost <= threshold) {
+      in = mid;
+      c_in = l.cost;
+      inside = l.p;
+    } else {
+      out = mid;
+      c_out = l.cost;
+    }
+  }
+  if (!std::isfinite(c_out) || !(c_out > c_in)) return in;
+  return in + (out - in) * std::clamp((threshold - c_in) / (c_out - c_in), 0.0, 1.0);
+}
+
 /// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
-FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o) {
+FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o, double best_cost) {
   FitSolution s;
   const std::vector<int>& free = misfit.free_muscles();
   const int k = misfit.parameters();
@@ -145,9 +201,26 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
   for (int j = 0; j < k; ++j) {
     const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
     const double v = ls.p[static_cast<std::size_t>(j)], hw = kNormalQuantile95 * std::sqrt(C(j, j));
-    s.intervals[m] = std::isfinite(hw) ? ActivationInterval{std::max(o.lower[m], v - hw), std::min(o.upper[m], v + hw)}
-                                       : ActivationInterval{o.lower[m], o.upper[m]};
+    s.linearised_intervals[m] = std::isfinite(hw) ? ActivationInterval{std::max(o.lower[m], v - hw), std::min(o.upper[m], v + hw)}
+                                                  : ActivationInterval{o.lower[m], o.upper[m]};
     s.at_bound[m] = v - o.lower[m] < 1e-6 || o.upper[m] - v < 1e-6;
+  }
+  for (int m = 0; m < 5; ++m)
+    if (!misfit_is_free(free, m)) s.linearised_intervals[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
+  s.intervals = s.linearised_intervals;
+  for (int m = 0; m < 5; ++m)
+    if (!misfit_is_free(free, m)) s.intervals[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
+  const double threshold = best_cost + kProfileThreshold95;
+  if (o.profile_intervals && s.cost <= threshold) {
+    LocalSolution at = ls;
+    at.cost = s.cost;
+    for (int j = 0; j < k; ++j) {
+      const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+      s.intervals[m] = {profile_end(misfit, at, j, -1, threshold, o, o.profile_bisections),
+                        profile_end(misfit, at, j, +1, threshold, o, o.profile_bisections)};
+    }
+    s.interval_method = "profile";
+    misfit.evaluate(ls.p.data(), r, &J);  // back to the minimum for the band
   }
   // The band along the fitted fold.
   const double end = misfit.fold_end_x1_m();
@@ -288,7 +361,8 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     }
   }
   for (std::size_t c = 0; c < reps.size(); ++c) {
-    FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options);
+    FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options,
+                             local[static_cast<std::size_t>(reps.front())].cost);
     for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
     result.solutions.push_back(std::move(s));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "vfbeam/cli/csv_table.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
@@ -40,15 +41,7 @@ int column_muscle(const std::string& name) {
   return k < 0 && key.rfind("a_", 0) == 0 ? muscle_index(key.substr(2)) : k;
 }
 
-/// Spreadsheets set to a locale with a decimal comma export CSV with ';' between fields.
-void reject_semicolons(const std::string& where, const std::string& line) {
-  if (line.find(';') != std::string::npos)
-    throw InvalidInput(where, "the fields are separated by ';', but the table needs ',' (a spreadsheet in a "
-                              "locale with a decimal comma writes ';'; save as CSV with ',' between fields and "
-                              "'.' as the decimal point)");
-}
 
-constexpr const char* kUtf8Bom = "\xEF\xBB\xBF";
 
 }  // namespace
 
@@ -151,47 +144,26 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
 }
 
 std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv) {
-  std::vector<Activations> out;
+  const CsvTable t = read_csv_table(source, csv, "e.g. lca,ia,pca,ct,ta");
   std::vector<int> columns;  // muscle index per column
-  std::size_t line_no = 0;
-  // A byte-order mark, as spreadsheets write before UTF-8 text, is not part of the header.
-  std::size_t start = csv.rfind(kUtf8Bom, 0) == 0 ? std::strlen(kUtf8Bom) : 0;
-  bool header = true;
-  while (start < csv.size()) {
-    std::size_t end = csv.find('\n', start);
-    if (end == std::string::npos) end = csv.size();
-    std::string line = csv.substr(start, end - start);
-    start = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;  // blank
-    const std::vector<std::string> fields = split(line, ',');
-    const std::string where = source + " line " + std::to_string(line_no);
-    reject_semicolons(where, line);
-    if (header) {
-      bool seen[5] = {false, false, false, false, false};
-      for (const std::string& raw : fields) {
-        const std::string name = trimmed(raw);
-        const int k = column_muscle(name);
-        if (k < 0)
-          throw InvalidInput(where, "unknown column '" + name + "' (columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
-        if (seen[k]) throw InvalidInput(where, "column '" + name + "' is given twice");
-        seen[k] = true;
-        columns.push_back(k);
-      }
-      header = false;
-      continue;
-    }
-    if (fields.size() != columns.size())
-      throw InvalidInput(where, "the row has " + std::to_string(fields.size()) +
-                                    (fields.size() == 1 ? " field" : " fields") + ", but the header has " +
-                                    std::to_string(columns.size()) + " columns (one field per column)");
+  const std::string header_where = source + " line " + std::to_string(t.header_line);
+  bool seen[5] = {false, false, false, false, false};
+  for (const std::string& name : t.header) {
+    const int k = column_muscle(name);
+    if (k < 0)
+      throw InvalidInput(header_where, "unknown column '" + name + "' (columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
+    if (seen[k]) throw InvalidInput(header_where, "column '" + name + "' is given twice");
+    seen[k] = true;
+    columns.push_back(k);
+  }
+  std::vector<Activations> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string where = source + " line " + std::to_string(t.lines[r]);
     Activations a;
-    for (std::size_t c = 0; c < fields.size(); ++c)
-      a.muscle(columns[c]) = parse_number_in(where + " column " + muscle_key(columns[c]), trimmed(fields[c]), 0.0, 1.0);
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      a.muscle(columns[c]) = parse_number_in(where + " column " + muscle_key(columns[c]), t.rows[r][c], 0.0, 1.0);
     out.push_back(a);
   }
-  if (header) throw InvalidInput(source, "no header row (expected e.g. lca,ia,pca,ct,ta)");
   if (out.empty()) throw InvalidInput(source, "no data rows after the header");
   return out;
 }

@@ -5,6 +5,24 @@
 namespace vfbeam::cli {
 
 std::string flag_of_field(const std::string& command, const std::string& field) {
+  if (command == "fit") {
+    // The observation's and the fit's fields, by the option that gave them.
+    auto point = [&](const char* column) {
+      const std::string index = field.substr(5, field.size() - 6);
+      return "--observed point " + std::to_string(std::stoul(index) + 1) + " " + column;
+    };
+    if (field.rfind("x1_m[", 0) == 0) return point("x1");
+    if (field.rfind("x2_m[", 0) == 0) return point("x2");
+    if (field == "x1_m" || field == "x2_m" || field == "observation") return "--observed";
+    if (field == "noise_m") return "--noise";
+    if (field == "free" || field == "starts" || field == "threads") return "--" + field;
+    if (field == "max_iterations") return "--max-iterations";
+    for (const char* f : {"pattern", "posterior_gap", "max_gap", "gap_area", "glottic_angle_deg"})
+      if (field.rfind(f, 0) == 0) return "--features " + field;
+    if (field.rfind("fixed.a_", 0) == 0) return "--fixed " + field.substr(8);
+    if (field.rfind("bounds.", 0) == 0) return "--bounds " + field.substr(7);
+    if (field.rfind("priors.", 0) == 0) return "--prior " + field.substr(7);
+  }
   // `beam` takes the TA activation as --a-ta; every other command as --ta.
   if (command == "beam" && field == "a_ta") return "--a-ta";
   static const std::map<std::string, std::string> flags{

@@ -127,12 +127,18 @@ std::string render_svg(const Plot& p) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       pts += num(X(s.x[i])) + "," + num(Y(s.y[i])) + " ";
     }
-    svg += "<polyline fill=\"none\" stroke=\"" + s.color + "\" stroke-width=\"1.6\"" +
-           (s.dashed ? std::string(" stroke-dasharray=\"5,3\"") : std::string()) + " points=\"" + pts + "\"/>\n";
-    if (s.markers)
+    if (s.line)
+      svg += "<polyline fill=\"none\" stroke=\"" + s.color + "\" stroke-width=\"1.6\"" +
+             (s.dashed ? std::string(" stroke-dasharray=\"5,3\"") : std::string()) + " points=\"" + pts + "\"/>\n";
+    if (s.markers || !s.line)
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
         svg += "<circle cx=\"" + num(X(s.x[i])) + "\" cy=\"" + num(Y(s.y[i])) + "\" r=\"3\" fill=\"" + s.color + "\"/>\n";
-    if (!s.name.empty()) {
+    if (!s.name.empty() && !s.line) {
+      const double ly = T + 12 + 18 * legend_row++;
+      svg += "<circle cx=\"" + num(L + W + 24) + "\" cy=\"" + num(ly) + "\" r=\"3\" fill=\"" + s.color + "\"/>\n";
+      svg += "<text x=\"" + num(L + W + 42) + "\" y=\"" + num(ly + 4) + "\">" + escape(s.name) + "</text>\n";
+    } else if (!s.name.empty()) {
       const double ly = T + 12 + 18 * legend_row++;
       svg += "<line x1=\"" + num(L + W + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(L + W + 36) + "\" y2=\"" + num(ly) +
              "\" stroke=\"" + s.color + "\" stroke-width=\"2\"" +

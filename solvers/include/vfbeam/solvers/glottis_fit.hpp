@@ -25,6 +25,10 @@ struct FitOptions {
   double cluster_tolerance = 0.02; ///< two local minima are one when no activation differs by more [-]
   int threads = 0;                 ///< starts run in parallel on this many threads (0: the machine's cores)
   int band_points = 41;            ///< points of the one-sigma band along the fitted fold, ≥ 2
+  /// Profile-likelihood intervals (true) for every minimum within the 95 % threshold of the
+  /// best, or linearised ones only (false).
+  bool profile_intervals = true;
+  int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁸)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
   /// "starts" outside [1, 10000], "max_iterations" outside [1, 10000], "cluster_tolerance"
   /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], and those of
@@ -41,7 +45,15 @@ struct FitSolution {
   double cost = 0;       ///< ½ Σ r² over every residual, priors included [-]
   double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
   Pattern pattern = Pattern::open;
-  std::array<ActivationInterval, 5> intervals;  ///< 95 %, linearised; a fixed muscle's is its value
+  /// 95 % intervals per activation (a fixed muscle's is its value): the profile likelihood's
+  /// where interval_method is "profile", {a_k : min over the other activations of the cost ≤
+  /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
+  /// else the linearised ones.
+  std::array<ActivationInterval, 5> intervals;
+  std::string interval_method = "linearised";   ///< "profile" or "linearised"
+  /// a ± 1.96 √C_kk with C = (SᵀS)⁻¹ (priors included), clipped to the bounds; the whole box
+  /// for a muscle in an undetermined direction.
+  std::array<ActivationInterval, 5> linearised_intervals;
   std::array<bool, 5> at_bound{};               ///< the activation sits on a bound (within 1e-6)
   Identifiability identifiability;              ///< of the data rows (priors excluded)
   int starts = 0;                               ///< starting points that ended in this minimum
@@ -74,6 +86,9 @@ struct FitResult {
 /// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),
 /// skipping the sequence's origin: coordinates in (0, 1).
 std::array<double, 5> halton_point(int i, int dimensions);
+
+/// ½ χ²₁(0.95): the cost above the best's that bounds the 95 % profile-likelihood intervals.
+inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 
 /// Fit. `progress` receives a line per finished start; returning false stops (status
 /// interrupted, the minima so far kept). Throws InvalidInput for bad settings, observation or

@@ -13,6 +13,7 @@ struct PlotSeries {
   std::string color = "#1f77b4";
   bool dashed = false;
   bool markers = false;      ///< a circle at every point
+  bool line = true;          ///< the polyline through the points (false: markers alone)
 };
 
 struct Plot {

@@ -1,0 +1,148 @@
+#include "vfbeam/cli/fit_input.hpp"
+
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "vfbeam/cli/activation_path.hpp"
+#include "vfbeam/cli/csv_table.hpp"
+#include "vfbeam/cli/number_parse.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam::cli {
+
+void parse_observed_csv(const std::string& source, const std::string& csv, GlottisObservation& o) {
+  const CsvTable t = read_csv_table(source, csv, "x1,x2");
+  const std::string header_where = source + " line " + std::to_string(t.header_line);
+  int c1 = -1, c2 = -1;
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    const std::string& name = t.header[c];
+    int& slot = name == "x1" ? c1 : name == "x2" ? c2 : c1;
+    if (name != "x1" && name != "x2")
+      throw InvalidInput(header_where, "unknown column '" + name + "' (the columns are x1,x2, in metres)");
+    if (slot >= 0) throw InvalidInput(header_where, "column '" + name + "' is given twice");
+    slot = static_cast<int>(c);
+  }
+  if (c1 < 0 || c2 < 0) throw InvalidInput(header_where, "the header must name the columns x1 and x2");
+  if (t.rows.empty()) throw InvalidInput(source, "no data rows after the header");
+  o.x1_m.clear();
+  o.x2_m.clear();
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string where = source + " line " + std::to_string(t.lines[r]);
+    o.x1_m.push_back(parse_number(where + " column x1", t.rows[r][static_cast<std::size_t>(c1)]));
+    o.x2_m.push_back(parse_number(where + " column x2", t.rows[r][static_cast<std::size_t>(c2)]));
+  }
+}
+
+Pattern parse_pattern(const std::string& option, const std::string& name) {
+  return parse_choice<Pattern>(option, name,
+                               {{"complete", Pattern::complete},
+                                {"hourglass", Pattern::hourglass},
+                                {"bowed", Pattern::bowed},
+                                {"posterior-opening", Pattern::posterior_opening},
+                                {"open", Pattern::open}});
+}
+
+namespace {
+
+double json_number(const std::string& where, const nlohmann::json& j) {
+  if (!j.is_number()) throw InvalidInput(where, "must be a number, not " + j.dump());
+  return j.get<double>();
+}
+
+MeasuredValue measured(const std::string& where, const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("value") || !j.contains("sigma") || j.size() != 2)
+    throw InvalidInput(where, "must be {\"value\": number, \"sigma\": number}, not " + j.dump());
+  return {json_number(where + ".value", j["value"]), json_number(where + ".sigma", j["sigma"])};
+}
+
+}  // namespace
+
+void parse_features_json(const std::string& source, const std::string& text, GlottisObservation& o) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InvalidInput(source, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object() || j.empty())
+    throw InvalidInput(source, "must be a JSON object with any of pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg");
+  for (const auto& [key, value] : j.items()) {
+    const std::string where = source + " " + key;
+    if (key == "pattern") {
+      ObservedPattern p;
+      if (value.is_string()) {
+        p.pattern = parse_pattern(where, value.get<std::string>());
+        p.sigma_m = o.noise_m;
+      } else if (value.is_object() && value.contains("value") && value["value"].is_string() &&
+                 (value.size() == 1 || (value.size() == 2 && value.contains("sigma")))) {
+        p.pattern = parse_pattern(where + ".value", value["value"].get<std::string>());
+        p.sigma_m = value.contains("sigma") ? json_number(where + ".sigma", value["sigma"]) : o.noise_m;
+      } else {
+        throw InvalidInput(where, "must be a pattern name or {\"value\": name, \"sigma\": metres}, not " + value.dump());
+      }
+      o.pattern = p;
+    } else if (key == "posterior_gap") {
+      o.posterior_gap_m = measured(where, value);
+    } else if (key == "max_gap") {
+      o.max_gap_m = measured(where, value);
+    } else if (key == "gap_area") {
+      o.gap_area_m2 = measured(where, value);
+    } else if (key == "glottic_angle_deg") {
+      o.glottic_angle_deg = measured(where, value);
+    } else {
+      throw InvalidInput(where, "unknown feature '" + key +
+                                    "' (the features are pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg)");
+    }
+  }
+}
+
+namespace {
+
+/// Items "muscle=A:B" of a comma-separated list, each muscle at most once.
+template <class F>
+void for_each_pair(const std::string& option, const std::string& text, const char* what, F&& f) {
+  std::stringstream ss(text);
+  bool seen[5] = {false, false, false, false, false};
+  int items = 0;
+  for (std::string item; std::getline(ss, item, ',');) {
+    ++items;
+    const auto eq = item.find('='), colon = item.find(':');
+    if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+      throw InvalidInput(option, "item '" + item + "' must be muscle=" + what);
+    const std::string key = item.substr(0, eq);
+    const int k = muscle_index(key);
+    if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (the muscles are lca, ia, pca, ct, ta)");
+    if (seen[k]) throw InvalidInput(option, "names " + key + " twice");
+    seen[k] = true;
+    f(k, item.substr(eq + 1, colon - eq - 1), item.substr(colon + 1));
+  }
+  if (items == 0) throw InvalidInput(option, "is empty; give muscle=" + std::string(what) + ",…");
+}
+
+}  // namespace
+
+void parse_bounds(const std::string& option, const std::string& text, std::array<double, 5>& lower,
+                  std::array<double, 5>& upper) {
+  for_each_pair(option, text, "lower:upper", [&](int k, const std::string& a, const std::string& b) {
+    const std::string where = option + " " + muscle_key(k);
+    const double lo = parse_number_in(where, a, 0.0, 1.0), hi = parse_number_in(where, b, 0.0, 1.0);
+    if (!(lo < hi)) throw InvalidInput(where, a + ":" + b, "lower:upper with 0 <= lower < upper <= 1");
+    lower[static_cast<std::size_t>(k)] = lo;
+    upper[static_cast<std::size_t>(k)] = hi;
+  });
+}
+
+void parse_priors(const std::string& option, const std::string& text,
+                  std::array<std::optional<ActivationPrior>, 5>& priors) {
+  for_each_pair(option, text, "mean:sigma", [&](int k, const std::string& a, const std::string& b) {
+    const std::string where = option + " " + muscle_key(k);
+    ActivationPrior p;
+    p.mean = parse_number_in(where + " mean", a, 0.0, 1.0);
+    p.sigma = parse_number(where + " sigma", b);
+    if (!(p.sigma > 0.0) || p.sigma > 100.0) throw InvalidInput(where + " sigma", b, "(0, 100]");
+    priors[static_cast<std::size_t>(k)] = p;
+  });
+}
+
+}  // namespace vfbeam::cli

@@ -33,10 +33,16 @@ CoupledModel::CoupledModel(CoupledSettings settings)
 CoupledModel::~CoupledModel() = default;
 CoupledModel::CoupledModel(CoupledModel&&) noexcept = default;
 
-CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd* beam_guess) {
+CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd* beam_guess,
+                                    const JointState<double>* posture_guess) {
   a.validate();
   CoupledSolution s;
-  s.posture = solve_posture_equilibrium(posture_, a, settings_.posture_solver);
+  if (posture_guess) {
+    s.posture = solve_posture_static(posture_, a, settings_.posture_solver, posture_guess);
+    if (!succeeded(s.posture.status)) s.posture = solve_posture_equilibrium(posture_, a, settings_.posture_solver);
+  } else {
+    s.posture = solve_posture_equilibrium(posture_, a, settings_.posture_solver);
+  }
   if (!succeeded(s.posture.status)) {
     s.status = s.posture.status;
     s.message = "posture: " + s.posture.message;

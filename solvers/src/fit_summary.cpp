@@ -113,6 +113,8 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
   j["starts"] = r.starts;
   j["starts_converged"] = r.starts_converged;
   j["evaluations"] = r.evaluations;
+  j["screening_evaluations"] = r.screening_evaluations;
+  j["interval_evaluations"] = r.interval_evaluations;
   j["sensitivity_evaluations"] = r.sensitivity_evaluations;
   j["solve_seconds"] = r.solve_seconds;
   j["sensitivity_seconds"] = r.sensitivity_seconds;

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -24,6 +26,7 @@ void FitOptions::validate() const {
                          "lower:upper with 0 <= lower < upper <= 1");
   }
   require_in_closed("starts", starts, 1, 10000);
+  require_in_closed("screening", screening, 1, 100);
   require_in_closed("max_iterations", max_iterations, 1, 10000);
   if (!std::isfinite(cluster_tolerance) || !(cluster_tolerance > 0.0) || cluster_tolerance > 1.0)
     throw InvalidInput("cluster_tolerance", format_value(cluster_tolerance), "(0, 1]");
@@ -49,29 +52,94 @@ std::array<double, 5> halton_point(int i, int dimensions) {
 
 namespace {
 
+int thread_count(const FitOptions& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Runs work(misfit) on `threads` threads: one on `main`, the others on copies of it whose
+/// counters are added to main's. An exception in any of them is rethrown once all have joined.
+template <class Work>
+void on_threads(GlottisMisfit& main, int threads, Work&& work) {
+  std::vector<std::unique_ptr<GlottisMisfit>> others;
+  for (int t = 1; t < threads; ++t) others.push_back(std::make_unique<GlottisMisfit>(main));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(threads, 1)));
+  auto guarded = [&](GlottisMisfit* m, std::size_t slot) {
+    try {
+      work(*m);
+    } catch (...) {
+      errors[slot] = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < others.size(); ++t) pool.emplace_back(guarded, others[t].get(), t + 1);
+    guarded(&main, 0);
+    for (std::thread& t : pool) t.join();
+  }
+  for (auto& m : others) main.add_counters(*m);
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
 
-/// GlottisMisfit as a Ceres cost function of one parameter block (the free activations).
+/// GlottisMisfit as a Ceres cost function of one parameter block t, with the bounds built in:
+/// a_j = lo_j + (hi_j − lo_j) sin² t_j, so that every t is feasible. (With Ceres' own bounds,
+/// SetParameterLower/UpperBound, its projected steps stalled on an active bound: starts ended
+/// "converged" with gradients of 10²–10³ in the interior activations.)
 class MisfitCost final : public ceres::CostFunction {
 public:
-  explicit MisfitCost(GlottisMisfit& m) : m_(m) {
+  /// `held` ≥ 0: that column stays at `held_value` whatever its t.
+  /// `transformed` false: t is a itself (for a run with Ceres' own bounds).
+  MisfitCost(GlottisMisfit& m, std::vector<double> lo, std::vector<double> hi, bool transformed, int held = -1,
+             double held_value = 0)
+      : m_(m), lo_(std::move(lo)), hi_(std::move(hi)), transformed_(transformed), held_(held), held_value_(held_value) {
     set_num_residuals(m.residuals());
     mutable_parameter_block_sizes()->push_back(m.parameters());
   }
+  /// The activations of t, and back (t ∈ [0, π/2]).
+  void to_activations(const double* t, std::vector<double>& a) const {
+    a.resize(lo_.size());
+    for (std::size_t j = 0; j < lo_.size(); ++j) {
+      if (!transformed_) {
+        a[j] = t[j];
+        continue;
+      }
+      const double sn = std::sin(t[j]);
+      a[j] = std::clamp(lo_[j] + (hi_[j] - lo_[j]) * sn * sn, lo_[j], hi_[j]);
+    }
+    if (held_ >= 0) a[static_cast<std::size_t>(held_)] = held_value_;
+  }
+  std::vector<double> to_parameters(const std::vector<double>& a) const {
+    if (!transformed_) return a;
+    std::vector<double> t(a.size());
+    for (std::size_t j = 0; j < a.size(); ++j)
+      t[j] = std::asin(std::sqrt(std::clamp((a[j] - lo_[j]) / (hi_[j] - lo_[j]), 0.0, 1.0)));
+    return t;
+  }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
-    if (!m_.evaluate(parameters[0], r_, want_j ? &J_ : nullptr)) return false;
+    to_activations(parameters[0], a_);
+    if (!m_.evaluate(a_.data(), r_, want_j ? &J_ : nullptr)) return false;
     std::copy(r_.data(), r_.data() + r_.size(), residuals);
     if (want_j) {
       const int k = m_.parameters();
-      for (Eigen::Index i = 0; i < J_.rows(); ++i)
-        for (int j = 0; j < k; ++j) jacobians[0][i * k + j] = J_(i, j);  // row-major
+      for (int j = 0; j < k; ++j) {
+        const auto ju = static_cast<std::size_t>(j);
+        const double da_dt = transformed_ ? (hi_[ju] - lo_[ju]) * std::sin(2.0 * parameters[0][j]) : 1.0;
+        for (Eigen::Index i = 0; i < J_.rows(); ++i) jacobians[0][i * k + j] = J_(i, j) * da_dt;  // row-major
+      }
     }
     return true;
   }
 
 private:
   GlottisMisfit& m_;
+  std::vector<double> lo_, hi_;
+  bool transformed_;
+  int held_;
+  double held_value_;
+  mutable std::vector<double> a_;
   mutable Eigen::VectorXd r_;
   mutable Eigen::MatrixXd J_;
 };
@@ -85,7 +153,62 @@ struct LocalSolution {
   Eigen::VectorXd r;  // the data residuals at p
 };
 
-/// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile).
+/// One Ceres run from p: in t with the bounds built in (`transformed`), or in a with Ceres'
+/// own bounds; with `held` ≥ 0 that column stays at its value in p.
+LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, const FitOptions& o, int held,
+                        bool transformed) {
+  const std::vector<int>& free = misfit.free_muscles();
+  std::vector<double> lo, hi;
+  for (int m : free) {
+    lo.push_back(o.lower[static_cast<std::size_t>(m)]);
+    hi.push_back(o.upper[static_cast<std::size_t>(m)]);
+  }
+  MisfitCost cost(misfit, lo, hi, transformed, held, held >= 0 ? p[static_cast<std::size_t>(held)] : 0.0);
+  std::vector<double> t = cost.to_parameters(p);
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(&cost, nullptr, t.data());
+  std::optional<ceres::SubsetManifold> hold;
+  if (held >= 0) {
+    hold.emplace(static_cast<int>(free.size()), std::vector<int>{held});
+    problem.SetManifold(t.data(), &*hold);
+  }
+  if (!transformed)
+    for (std::size_t j = 0; j < free.size(); ++j) {
+      if (static_cast<int>(j) == held) continue;
+      problem.SetParameterLowerBound(t.data(), static_cast<int>(j), lo[j]);
+      problem.SetParameterUpperBound(t.data(), static_cast<int>(j), hi[j]);
+    }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Unscaled damping keeps the steps in the row space of the Jacobian: no motion along the
+  // undetermined directions, where the curved valley of equal cost would refuse them.
+  so.jacobi_scaling = false;
+  so.max_num_iterations = o.max_iterations;
+  // A profile point needs its cost to ~1e-6 of the threshold only.
+  so.function_tolerance = held >= 0 ? 1e-8 : 1e-10;
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-14;  // the valleys of unidentified combinations are long: stop on the cost
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  LocalSolution s;
+  cost.to_activations(t.data(), s.p);
+  s.cost = summary.IsSolutionUsable() ? summary.final_cost : std::numeric_limits<double>::infinity();
+  s.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
+  s.message = summary.message;
+  s.iterations = static_cast<int>(summary.iterations.size());
+  return s;
+}
+
+/// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile). First in
+/// t (bounds built in), which moves freely along active bounds but approaches a minimum on a
+/// bound only linearly (da/dt vanishes there); then polished with Ceres' own bounds from there.
 LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held = -1) {
   const std::vector<int>& free = misfit.free_muscles();
   if (held >= 0 && free.size() == 1) {  // nothing left to fit
@@ -96,41 +219,17 @@ LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitO
     s.cost = s.converged ? 0.5 * r.squaredNorm() : std::numeric_limits<double>::infinity();
     return s;
   }
-  MisfitCost cost(misfit);
-  ceres::Problem::Options po;
-  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(po);
-  problem.AddResidualBlock(&cost, nullptr, p.data());
-  std::optional<ceres::SubsetManifold> hold;
-  if (held >= 0) {
-    hold.emplace(static_cast<int>(free.size()), std::vector<int>{held});
-    problem.SetManifold(p.data(), &*hold);
+  LocalSolution first = run_ceres(misfit, p, o, held, true);
+  LocalSolution s = first;
+  if (std::isfinite(first.cost)) {
+    LocalSolution polished = run_ceres(misfit, first.p, o, held, false);
+    if (polished.cost <= first.cost) {
+      polished.converged = polished.converged || first.converged;
+      polished.iterations += first.iterations;
+      s = std::move(polished);
+    }
   }
-  for (std::size_t j = 0; j < free.size(); ++j) {
-    if (static_cast<int>(j) == held) continue;
-    problem.SetParameterLowerBound(p.data(), static_cast<int>(j), o.lower[static_cast<std::size_t>(free[j])]);
-    problem.SetParameterUpperBound(p.data(), static_cast<int>(j), o.upper[static_cast<std::size_t>(free[j])]);
-  }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.max_num_iterations = o.max_iterations;
-  so.function_tolerance = 1e-10;
-  so.gradient_tolerance = 1e-12;
-  so.parameter_tolerance = 1e-14;  // the valleys of unidentified combinations are long: stop on the cost
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
-  so.num_threads = 1;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  LocalSolution s;
-  s.p = p;
-  s.cost = summary.IsSolutionUsable() ? summary.final_cost : std::numeric_limits<double>::infinity();
-  s.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
-  s.message = summary.message;
-  s.iterations = static_cast<int>(summary.iterations.size());
-  if (s.converged) {
+  if (s.converged && held < 0) {
     Eigen::VectorXd r;
     if (misfit.evaluate(s.p.data(), r, nullptr)) s.r = r.head(misfit.data_residuals());
   }
@@ -174,7 +273,8 @@ double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int 
 }
 
 /// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
-FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o, double best_cost) {
+FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o, double best_cost,
+                     bool best) {
   FitSolution s;
   const std::vector<int>& free = misfit.free_muscles();
   const int k = misfit.parameters();
@@ -210,15 +310,20 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
   s.intervals = s.linearised_intervals;
   for (int m = 0; m < 5; ++m)
     if (!misfit_is_free(free, m)) s.intervals[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
-  const double threshold = best_cost + kProfileThreshold95;
-  if (o.profile_intervals && s.cost <= threshold) {
+  const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
+  if (o.profile_intervals && best) {
     LocalSolution at = ls;
     at.cost = s.cost;
-    for (int j = 0; j < k; ++j) {
-      const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
-      s.intervals[m] = {profile_end(misfit, at, j, -1, threshold, o, o.profile_bisections),
-                        profile_end(misfit, at, j, +1, threshold, o, o.profile_bisections)};
-    }
+    // The 2k interval ends are independent: spread over the threads, each with its own misfit.
+    std::vector<double> ends(static_cast<std::size_t>(2 * k));
+    std::atomic<int> next{0};
+    on_threads(misfit, std::min(2 * k, thread_count(o)), [&](GlottisMisfit& own) {
+      for (int e = next++; e < 2 * k; e = next++)
+        ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
+    });
+    for (int j = 0; j < k; ++j)
+      s.intervals[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = {ends[static_cast<std::size_t>(2 * j)],
+                                                                                 ends[static_cast<std::size_t>(2 * j + 1)]};
     s.interval_method = "profile";
     misfit.evaluate(ls.p.data(), r, &J);  // back to the minimum for the band
   }
@@ -240,7 +345,7 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
     if (misfit.points_beyond_end() > 0)
       s.warnings.push_back(std::to_string(misfit.points_beyond_end()) +
                            " observed points lie posterior to the fitted fold's vocal process (x1 = " +
-                           format_value(end) + " m); they are compared with its posterior gap");
+                           format_value(end) + " m); they are compared with the fold's end tangent, extended");
   }
   for (int m : free)
     if (s.at_bound[static_cast<std::size_t>(m)])
@@ -266,14 +371,51 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const std::vector<int>& free = result.free_muscles;
   const int k = static_cast<int>(free.size());
 
-  std::vector<std::vector<double>> starts(static_cast<std::size_t>(options.starts));
-  for (int i = 0; i < options.starts; ++i) {
+  // Candidates: Halton points in the box; with screening, `screening` per start, of which the
+  // starts are the lowest-cost ones that lie apart (∞-distance ≥ 0.1 of the box; the rest by cost).
+  const int candidates = options.starts * options.screening;
+  std::vector<std::vector<double>> points(static_cast<std::size_t>(candidates));
+  for (int i = 0; i < candidates; ++i) {
     const std::array<double, 5> h = halton_point(i, k);
     for (int j = 0; j < k; ++j) {
       const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
-      starts[static_cast<std::size_t>(i)].push_back(options.lower[m] + h[static_cast<std::size_t>(j)] * (options.upper[m] - options.lower[m]));
+      points[static_cast<std::size_t>(i)].push_back(options.lower[m] + h[static_cast<std::size_t>(j)] * (options.upper[m] - options.lower[m]));
     }
   }
+  std::vector<std::vector<double>> starts;
+  if (options.screening == 1 || options.starts >= candidates) {
+    starts = points;
+  } else {
+    std::vector<double> cost(points.size(), std::numeric_limits<double>::infinity());
+    std::atomic<int> next_point{0};
+    on_threads(main_misfit, std::min(thread_count(options), candidates), [&](GlottisMisfit& own) {
+      Eigen::VectorXd r;
+      for (int i = next_point++; i < candidates; i = next_point++)
+        if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
+    });
+    std::vector<int> by_cost(points.size());
+    for (std::size_t i = 0; i < by_cost.size(); ++i) by_cost[i] = static_cast<int>(i);
+    std::stable_sort(by_cost.begin(), by_cost.end(), [&](int a, int b) { return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)]; });
+    std::vector<bool> taken(points.size(), false);
+    for (int i : by_cost) {
+      if (static_cast<int>(starts.size()) == options.starts) break;
+      const std::vector<double>& c = points[static_cast<std::size_t>(i)];
+      auto distance = [&](const std::vector<double>& q) {  // ∞-norm in units of the box
+        double d = 0;
+        for (int j = 0; j < k; ++j) {
+          const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+          d = std::max(d, std::abs(q[static_cast<std::size_t>(j)] - c[static_cast<std::size_t>(j)]) / (options.upper[m] - options.lower[m]));
+        }
+        return d;
+      };
+      if (std::any_of(starts.begin(), starts.end(), [&](const std::vector<double>& q) { return distance(q) < 0.1; })) continue;
+      starts.push_back(points[static_cast<std::size_t>(i)]);
+      taken[static_cast<std::size_t>(i)] = true;
+    }
+    for (int i : by_cost)
+      if (static_cast<int>(starts.size()) < options.starts && !taken[static_cast<std::size_t>(i)]) starts.push_back(points[static_cast<std::size_t>(i)]);
+  }
+  result.screening_evaluations = main_misfit.point_solves();
 
   std::vector<LocalSolution> local(starts.size());
   std::vector<bool> ran(starts.size(), false);
@@ -281,14 +423,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   std::atomic<bool> stop{false};
   std::mutex mutex;
   int done = 0;
-  auto worker = [&](GlottisMisfit* own) {
-    std::unique_ptr<GlottisMisfit> made;
-    if (!own) {
-      made = std::make_unique<GlottisMisfit>(settings, observation, options.parameters);
-      own = made.get();
-    }
+  on_threads(main_misfit, std::min(thread_count(options), options.starts), [&](GlottisMisfit& own) {
     for (int i = next++; i < options.starts && !stop; i = next++) {
-      LocalSolution s = local_fit(*own, starts[static_cast<std::size_t>(i)], options);
+      LocalSolution s = local_fit(own, starts[static_cast<std::size_t>(i)], options);
       std::lock_guard<std::mutex> lock(mutex);
       local[static_cast<std::size_t>(i)] = std::move(s);
       ran[static_cast<std::size_t>(i)] = true;
@@ -300,22 +437,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
         if (!progress(line)) stop = true;
       }
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    if (own != &main_misfit) {
-      result.evaluations += own->point_solves();
-      result.sensitivity_evaluations += own->sensitivity_evaluations();
-      result.solve_seconds += own->solve_seconds();
-      result.sensitivity_seconds += own->sensitivity_seconds();
-    }
-  };
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, options.starts);
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, nullptr);
-    worker(&main_misfit);
-    for (std::thread& t : pool) t.join();
-  }
+  });
 
   // Cluster the local solutions, lowest cost first.
   std::vector<int> order;
@@ -360,9 +482,10 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       families.push_back(f);
     }
   }
+  const int start_solves = main_misfit.point_solves();
   for (std::size_t c = 0; c < reps.size(); ++c) {
     FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options,
-                             local[static_cast<std::size_t>(reps.front())].cost);
+                             local[static_cast<std::size_t>(reps.front())].cost, c == 0);
     for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
     result.solutions.push_back(std::move(s));
@@ -370,10 +493,11 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   std::stable_sort(result.solutions.begin(), result.solutions.end(),
                    [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
 
-  result.evaluations += main_misfit.point_solves();
-  result.sensitivity_evaluations += main_misfit.sensitivity_evaluations();
-  result.solve_seconds += main_misfit.solve_seconds();
-  result.sensitivity_seconds += main_misfit.sensitivity_seconds();
+  result.evaluations = main_misfit.point_solves();
+  result.interval_evaluations = result.evaluations - start_solves;
+  result.sensitivity_evaluations = main_misfit.sensitivity_evaluations();
+  result.solve_seconds = main_misfit.solve_seconds();
+  result.sensitivity_seconds = main_misfit.sensitivity_seconds();
   if (stop) {
     result.status = SolverStatus::interrupted;
     result.message = "stopped after " + std::to_string(result.starts) + " of " + std::to_string(options.starts) + " starts";

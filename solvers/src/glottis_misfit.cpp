@@ -68,7 +68,22 @@ GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation
                   (o.glottic_angle_deg ? 1 : 0) + (o.pattern ? 5 : 0);
 }
 
+GlottisMisfit::GlottisMisfit(const GlottisMisfit& other)
+    : GlottisMisfit(other.settings_, other.observation_, other.parameters_) {
+  warm_u_ = other.warm_u_;
+  warm_q_ = other.warm_q_;
+  have_q_ = other.have_q_;
+  recent_ = other.recent_;
+}
+
 GlottisMisfit::~GlottisMisfit() = default;
+
+void GlottisMisfit::add_counters(const GlottisMisfit& other) {
+  solves_ += other.solves_;
+  jacobians_ += other.jacobians_;
+  solve_seconds_ += other.solve_seconds_;
+  sensitivity_seconds_ += other.sensitivity_seconds_;
+}
 
 Activations GlottisMisfit::activations(const double* p) const {
   Activations a = parameters_.fixed;
@@ -83,12 +98,23 @@ bool GlottisMisfit::solve_at(const double* p) {
   const Activations a = activations(p);
   have_solution_ = false;
   dx_valid_ = false;
-  ++solves_;
-  CoupledSolution s = model_.solve(a, warm_u_.size() > 0 ? &warm_u_ : nullptr);
-  solve_seconds_ += seconds_since(t0);
-  if (!succeeded(s.status)) return false;
-  solution_ = std::move(s);
+  // A trust region returns to points it has seen (a rejected step, then the Jacobian at the
+  // accepted point): the last few solutions are kept.
+  const auto hit = std::find_if(recent_.begin(), recent_.end(), [&](const auto& e) { return e.first == pv; });
+  if (hit != recent_.end()) {
+    solution_ = hit->second;
+  } else {
+    ++solves_;
+    CoupledSolution s = model_.solve(a, warm_u_.size() > 0 ? &warm_u_ : nullptr, have_q_ ? &warm_q_ : nullptr);
+    solve_seconds_ += seconds_since(t0);
+    if (!succeeded(s.status)) return false;
+    solution_ = std::move(s);
+    if (recent_.size() == kRecent) recent_.erase(recent_.begin());
+    recent_.emplace_back(pv, solution_);
+  }
   warm_u_ = solution_.beam.u;
+  warm_q_ = solution_.posture.q;
+  have_q_ = solution_.posture.status == SolverStatus::converged;
   problem_.set_path(ActivationPath{a, a});
   x_ = problem_.pack(solution_.posture.q, solution_.beam.u);
   last_p_ = pv;

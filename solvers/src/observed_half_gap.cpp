@@ -71,6 +71,43 @@ void CoupledProblem::frame_point_in(const FrameContext& c, const Eigen::VectorXd
   }
 }
 
+double CoupledProblem::end_slope_in(const FrameContext& c, const Eigen::VectorXd& x, Eigen::VectorXd* grad) const {
+  const int e = beam_.elements() - 1;
+  const std::array<double, 4> ue = beam_.element_dofs(x.tail(beam_.unknowns()), e);
+  // The shape functions are cubics in ξ: their derivative at ξ = 1 from the values at 1, 2/3,
+  // 1/3 and 0 is exact, N'(1) = (11 N(1) − 18 N(2/3) + 9 N(1/3) − 2 N(0)) / 2; so are those of
+  // their h- and Φ-derivatives.
+  static constexpr std::array<double, 4> xs{1.0, 2.0 / 3.0, 1.0 / 3.0, 0.0}, ws{5.5, -9.0, 4.5, -1.0};
+  std::array<double, 4> Np{}, Np_h{}, Np_phi{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    std::array<double, 4> dh{}, dphi{};
+    const std::array<double, 4> Nv = beam_.shape_functions(xs[i], &dh, &dphi);
+    for (std::size_t j = 0; j < 4; ++j) {
+      Np[j] += ws[i] * Nv[j];
+      Np_h[j] += ws[i] * dh[j];
+      Np_phi[j] += ws[i] * dphi[j];
+    }
+  }
+  double wxi = 0, wxi_de = 0;
+  for (std::size_t j = 0; j < 4; ++j) {
+    wxi += Np[j] * ue[j];
+    wxi_de += (Np_h[j] * c.dh_de + Np_phi[j] * c.dphi_de) * ue[j];
+  }
+  const double wp = wxi / c.h;
+  const double th = std::atan2(c.sn, c.c), s = std::tan(th - std::atan(wp));
+  if (grad && c.gradients) {
+    const double k = 1.0 + s * s, kw = k / (1.0 + wp * wp);
+    const double dwp_de = wxi_de / c.h - wxi / (c.h * c.h) * c.dh_de;
+    grad->setZero(size());
+    grad->head(5) = (k * c.dth - kw * dwp_de * c.de).transpose();
+    for (std::size_t j = 0; j < 4; ++j) {
+      const int gj = beam_.free_index(2 * e + static_cast<int>(j));
+      if (gj >= 0) (*grad)[5 + gj] += -kw * Np[j] / c.h;
+    }
+  }
+  return s;
+}
+
 void CoupledProblem::frame_point(const Eigen::VectorXd& x, double lambda, int e, double xi, FramePoint& p,
                                  bool gradients) {
   const FrameContext c = frame_context(x, lambda, gradients);
@@ -97,7 +134,7 @@ void CoupledProblem::half_gaps_at(const Eigen::VectorXd& x, double lambda, const
     const double target = x1_m[i];
     int e = N - 1;
     double xi = 1.0;
-    const bool beyond = target >= node_x1[N];
+    const bool beyond = target > node_x1[N];
     if (beyond) {
       if (beyond_end) ++*beyond_end;
     } else {
@@ -119,12 +156,16 @@ void CoupledProblem::half_gaps_at(const Eigen::VectorXd& x, double lambda, const
       }
     }
     frame_point_in(c, x, e, xi, p);
-    gap_m[static_cast<Eigen::Index>(i)] = p.x2_m;
-    if (!grad) continue;
-    if (beyond)
-      grad->row(static_cast<Eigen::Index>(i)) = p.grad_x2.transpose();
-    else
-      grad->row(static_cast<Eigen::Index>(i)) = (p.grad_x2 - (p.dx2_dx / p.dx1_dx) * p.grad_x1).transpose();
+    if (!beyond) {
+      gap_m[static_cast<Eigen::Index>(i)] = p.x2_m;
+      if (grad) grad->row(static_cast<Eigen::Index>(i)) = (p.grad_x2 - (p.dx2_dx / p.dx1_dx) * p.grad_x1).transpose();
+      continue;
+    }
+    // Along the end's tangent: x2 = x2(L) + s (x1 − x1(L)).
+    Eigen::VectorXd grad_s;
+    const double s = end_slope_in(c, x, grad ? &grad_s : nullptr), d = target - p.x1_m;
+    gap_m[static_cast<Eigen::Index>(i)] = p.x2_m + s * d;
+    if (grad) grad->row(static_cast<Eigen::Index>(i)) = (p.grad_x2 - s * p.grad_x1 + d * grad_s).transpose();
   }
 }
 

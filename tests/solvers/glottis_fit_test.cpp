@@ -1,11 +1,13 @@
-// The inverse problem (glottis_fit.hpp): the misfit's sensitivities against finite differences
-// of whole point solves, round trips from known activations with added noise, identifiability
-// and coverage of the intervals, partial observations, features, and bad input.
+// The inverse problem (glottis_fit.hpp): the observed half-gap's state gradient and the
+// misfit's sensitivities against finite differences (of the state, and of whole point solves),
+// the pattern penalties against the classifier, the identifiability analysis on matrices with a
+// known null space, round trips from known activations with added noise, the coverage of the
+// intervals over many noise draws, partial observations, features, and bad input.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <random>
+
+#include <Eigen/Dense>
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/glottis_fit.hpp"
@@ -20,13 +22,13 @@ CoupledSettings settings40() {
   return s;
 }
 
-/// 25 points of the model's half-gap at activations a over x1 ∈ [from, to] × the fold's x1
-/// extent, with Gaussian noise σ (seeded).
+/// The model's half-gap at activations a at n points evenly over [from, to] × the fold's x1
+/// extent, plus Gaussian noise σ (seeded; σ = 0: none). The observation's noise_m is σ (or
+/// 20 µm without noise).
 GlottisObservation observe(const CoupledSettings& st, const Activations& a, double from, double to, int n,
                            double sigma, unsigned seed) {
   FitParameters fp;
-  fp.free = {false, false, false, false, false};
-  fp.free[0] = true;
+  fp.free = {true, false, false, false, false};
   fp.fixed = a;
   GlottisObservation probe;
   probe.posterior_gap_m = MeasuredValue{0, 1e-3};
@@ -41,55 +43,388 @@ GlottisObservation observe(const CoupledSettings& st, const Activations& a, doub
   Eigen::MatrixXd d;
   m.half_gaps(o.x1_m, gap, d);
   std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, sigma);
+  std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
   for (int i = 0; i < n; ++i) o.x2_m.push_back(gap[i] + (sigma > 0 ? noise(rng) : 0.0));
   o.noise_m = sigma > 0 ? sigma : 20e-6;
   return o;
 }
 
-}  // namespace
+std::vector<double> free_values(const FitParameters& fp, const Activations& a) {
+  std::vector<double> p;
+  for (int k : fp.free_muscles()) p.push_back(a.muscle(k));
+  return p;
+}
 
-TEST_CASE("explore", "[.explore]") {
-  const CoupledSettings st = settings40();
-  const char* env = std::getenv("TRUTH");
-  Activations truth{0.45, 0.45, 0.0, 0.0, 0.7};
-  if (env) std::sscanf(env, "%lf,%lf,%lf,%lf,%lf", &truth.lca, &truth.ia, &truth.pca, &truth.ct, &truth.ta);
-  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 1);
-  FitOptions fo;
-  const FitResult r = fit_activations(st, o, fo, [](const std::string& s) { WARN(s); return true; });
-  WARN(r.message << " evals " << r.evaluations << " jac " << r.sensitivity_evaluations << " s " << r.seconds
-                 << " solve_s " << r.solve_seconds << " sens_s " << r.sensitivity_seconds);
-  for (const FitSolution& s : r.solutions) {
-    WARN("pattern " << to_string(s.pattern));
-    WARN("a = " << s.activations.lca << " " << s.activations.ia << " " << s.activations.pca << " " << s.activations.ct
-                << " " << s.activations.ta << " cost " << s.cost << " rms " << s.rms_m << " starts " << s.starts << " "
-                << s.identifiability.summary);
-    for (int k = 0; k < 5; ++k) WARN(kMuscleNames[k] << " [" << s.intervals[k].lower << ", " << s.intervals[k].upper << "] family [" << s.family[k].lower << ", " << s.family[k].upper << "]");
-    for (auto& d : s.identifiability.directions) WARN(d.combination << " sv " << d.singular_value << " " << d.determination);
+/// RMS of the model's half-gap against the observation at activations a [m].
+double rms_at(const CoupledSettings& st, const GlottisObservation& o, const FitParameters& fp, const Activations& a) {
+  GlottisMisfit m(st, o, fp);
+  Eigen::VectorXd r;
+  const std::vector<double> p = free_values(fp, a);
+  REQUIRE(m.evaluate(p.data(), r, nullptr));
+  return m.rms_m(r);
+}
+
+bool inside(const ActivationInterval& iv, double v) { return iv.lower - 1e-9 <= v && v <= iv.upper + 1e-9; }
+
+/// Central differences of whole point solves against the misfit's Jacobian, column by column.
+void check_sensitivities(const CoupledSettings& st, const GlottisObservation& o, const FitParameters& fp,
+                         const Activations& a, double rel_tol) {
+  GlottisMisfit m(st, o, fp);
+  std::vector<double> p = free_values(fp, a);
+  Eigen::VectorXd r, rp, rm;
+  Eigen::MatrixXd J;
+  REQUIRE(m.evaluate(p.data(), r, &J));
+  for (int j = 0; j < m.parameters(); ++j) {
+    const double h = 1e-6;
+    std::vector<double> q = p;
+    q[static_cast<std::size_t>(j)] += h;
+    REQUIRE(m.evaluate(q.data(), rp, nullptr));
+    q[static_cast<std::size_t>(j)] -= 2 * h;
+    REQUIRE(m.evaluate(q.data(), rm, nullptr));
+    const Eigen::VectorXd fd = (rp - rm) / (2 * h);
+    INFO("column " << j << " (" << kMuscleNames[fp.free_muscles()[static_cast<std::size_t>(j)]] << "): |J| = "
+                   << J.col(j).norm() << ", |fd - J| = " << (fd - J.col(j)).norm());
+    CHECK((fd - J.col(j)).norm() <= rel_tol * J.col(j).norm() + 1e-6);
   }
 }
 
-TEST_CASE("explore fd", "[.explorefd]") {
+}  // namespace
+
+TEST_CASE("the half-gap at given x1 interpolates the profile, and its state gradient matches differences",
+          "[solvers][fit]") {
   const CoupledSettings st = settings40();
-  const char* env = std::getenv("TRUTH");
-  Activations truth{0.3, 0.3, 0.0, 0.2, 0.0};
-  if (env) std::sscanf(env, "%lf,%lf,%lf,%lf,%lf", &truth.lca, &truth.ia, &truth.pca, &truth.ct, &truth.ta);
-  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 1);
+  const Activations a{0.6, 0.6, 0.0, 0.3, 0.1};
+  CoupledModel model(st);
+  const CoupledSolution s = model.solve(a);
+  REQUIRE(succeeded(s.status));
+  CoupledProblem p(st, ActivationPath{a, a});
+  const Eigen::VectorXd x = p.pack(s.posture.q, s.beam.u);
+  // At the nodes' own x1 the half-gap is the node's x2; beyond the fold's end, the posterior gap.
+  std::vector<double> x1;
+  for (Eigen::Index k = 0; k < s.shape.nodes.size(); k += 5) x1.push_back(s.shape.nodes.x1_m[k]);
+  x1.push_back(s.shape.nodes.x1_m[s.shape.nodes.size() - 1] * 1.05);
+  Eigen::VectorXd g;
+  Eigen::MatrixXd G;
+  int beyond = 0;
+  p.half_gaps_at(x, 0.0, x1, g, &G, &beyond);
+  CHECK(beyond == 1);
+  for (std::size_t i = 0; i + 1 < x1.size(); ++i)
+    CHECK(g[static_cast<Eigen::Index>(i)] == Approx(s.shape.nodes.x2_m[static_cast<Eigen::Index>(5 * i)]).margin(1e-12));
+  // Beyond the end: along the end's tangent, of slope tan(θ_G − atan w'(L)).
+  const Eigen::Index last = s.shape.nodes.size() - 1;
+  const double slope = std::tan(s.posture.outputs.theta_g - std::atan(s.shape.nodes.dw[last]));
+  CHECK(g[g.size() - 1] == Approx(s.shape.posterior_gap_m + slope * 0.05 * s.shape.nodes.x1_m[last]).margin(1e-12));
+  // Mid-element positions too, for the gradient.
+  std::vector<double> mid;
+  for (int i = 0; i < 18; ++i) mid.push_back(s.shape.nodes.x1_m[s.shape.nodes.size() - 1] * (0.013 + 0.06 * i));  // the last beyond the end
+  p.half_gaps_at(x, 0.0, mid, g, &G);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n01;
+  Eigen::VectorXd d(x.size());
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = n01(rng) * (i < 5 ? 1e-3 : std::abs(x[i]) + 1e-6);
+  const double h = 1e-4;
+  Eigen::VectorXd gp, gm;
+  p.half_gaps_at(x + h * d, 0.0, mid, gp);
+  p.half_gaps_at(x - h * d, 0.0, mid, gm);
+  const Eigen::VectorXd fd = (gp - gm) / (2 * h), an = G * d;
+  INFO("|G d| = " << an.norm() << ", |fd - G d| = " << (fd - an).norm());
+  CHECK((fd - an).norm() <= 1e-6 * an.norm());
+}
+
+TEST_CASE("the misfit's sensitivities match finite differences of whole point solves", "[solvers][fit]") {
+  const Activations a{0.55, 0.5, 0.1, 0.25, 0.2};
   FitParameters fp;
-  GlottisMisfit m(st, o, fp);
-  double p[5] = {0.62, 0.71, 0.13, 0.15, 0.05};
-  Eigen::VectorXd r, rp, rm;
-  Eigen::MatrixXd J;
-  REQUIRE(m.evaluate(p, r, &J));
-  for (int j = 0; j < 5; ++j) {
-    const double h = 1e-6;
-    double q[5];
-    std::copy(p, p + 5, q);
-    q[j] += h;
-    REQUIRE(m.evaluate(q, rp, nullptr));
-    q[j] -= 2 * h;
-    REQUIRE(m.evaluate(q, rm, nullptr));
-    const Eigen::VectorXd fd = (rp - rm) / (2 * h);
-    WARN(kMuscleNames[j] << " |J| " << J.col(j).norm() << " |fd-J| " << (fd - J.col(j)).norm());
+  fp.priors[1] = ActivationPrior{0.4, 0.1};
+  SECTION("profile, numeric features and priors (Euler-Bernoulli, one-way)") {
+    const CoupledSettings st = settings40();
+    GlottisObservation o = observe(st, a, 0.0, 0.97, 25, 0.0, 1);
+    o.posterior_gap_m = MeasuredValue{3e-4, 5e-5};
+    o.max_gap_m = MeasuredValue{6e-4, 5e-5};
+    o.gap_area_m2 = MeasuredValue{1e-5, 1e-6};
+    o.glottic_angle_deg = MeasuredValue{5.0, 1.0};
+    // The gap-area row agrees to 1e-2 only (the others to 1e-8): 1e-3 of the column.
+    check_sensitivities(st, o, fp, a, 1e-3);
   }
+  SECTION("Timoshenko beam") {
+    CoupledSettings st = settings40();
+    st.beam.theory = BeamTheory::timoshenko;
+    check_sensitivities(st, observe(st, a, 0.0, 0.97, 25, 0.0, 1), fp, a, 1e-5);
+  }
+  SECTION("two-way coupling") {
+    CoupledSettings st = settings40();
+    st.coupling = Coupling::two_way;
+    check_sensitivities(st, observe(st, a, 0.2, 0.9, 25, 0.0, 1), fp, a, 1e-3);  // the joint solve's tolerance
+  }
+  SECTION("a partial observation and some muscles fixed") {
+    const CoupledSettings st = settings40();
+    FitParameters part;
+    part.free = {false, false, true, true, true};
+    part.fixed = a;
+    check_sensitivities(st, observe(st, a, 0.6, 0.97, 9, 0.0, 1), part, a, 1e-5);
+  }
+}
+
+TEST_CASE("the pattern penalties vanish exactly where the classifier gives the pattern", "[solvers][fit]") {
+  // Random half-gap profiles around the closure threshold: every pattern occurs.
+  const PatternOptions po;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 3.0);
+  int agree = 0, total = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::vector<double> s(21), g(21);
+    const double a0 = u(rng), a1 = u(rng), a2 = u(rng);
+    for (int i = 0; i < 21; ++i) {
+      s[i] = i / 20.0;
+      g[i] = po.closure_threshold_m * (a0 * s[i] + a1 * std::sin(M_PI * s[i]) + a2 * std::sin(3 * M_PI * s[i]));
+    }
+    const PatternIndicators ind = pattern_indicators(s, g, po);
+    const Pattern actual = classify_pattern(s, g, po);
+    bool clear = true;  // no indicator within the 1 µm margin
+    for (const IndicatorValue& v : ind.values) clear = clear && std::abs(v.value_m) > 1e-6;
+    for (Pattern target : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open}) {
+      const std::array<double, 5> pen = pattern_penalties(ind, target);
+      bool zero = true;
+      for (double v : pen) {
+        CHECK(v >= 0.0);
+        zero = zero && v == 0.0;
+      }
+      if (zero) CHECK(actual == target);  // zero penalties: the pattern holds
+      if (clear) {
+        ++total;
+        agree += (zero == (actual == target)) ? 1 : 0;
+      }
+    }
+  }
+  CHECK(total > 1000);
+  CHECK(agree == total);  // away from the margin, zero exactly where the pattern holds
+}
+
+TEST_CASE("Halton points fill the box and do not repeat", "[solvers][fit]") {
+  // The first points in base 2 are the van der Corput sequence 1/2, 1/4, 3/4, 1/8, …
+  CHECK(halton_point(0, 1)[0] == 0.5);
+  CHECK(halton_point(1, 1)[0] == 0.25);
+  CHECK(halton_point(2, 1)[0] == 0.75);
+  CHECK(halton_point(0, 2)[1] == Approx(1.0 / 3));
+  // Any axis-aligned half of the unit cube holds about half of 64 points.
+  for (int d = 0; d < 5; ++d) {
+    int low = 0;
+    for (int i = 0; i < 64; ++i) {
+      const double v = halton_point(i, 5)[static_cast<std::size_t>(d)];
+      CHECK(v > 0.0);
+      CHECK(v < 1.0);
+      low += v < 0.5 ? 1 : 0;
+    }
+    CHECK(std::abs(low - 32) <= 4);
+  }
+}
+
+TEST_CASE("identifiability names the determined combinations of a matrix with a known null space",
+          "[solvers][fit]") {
+  // Columns (lca, ia, ta): the data see a_lca + a_ia and a_ta, not a_lca − a_ia.
+  Eigen::MatrixXd S(3, 3);
+  S << 100, 100, 0, 50, 50, 0, 0, 0, 40;
+  const Identifiability id = analyse_identifiability(S, {0, 1, 4});
+  REQUIRE(id.directions.size() == 3);
+  CHECK(id.directions[0].combination == "a_lca + a_ia");
+  CHECK(id.directions[0].singular_value == Approx(std::sqrt(2.0 * 12500)));
+  CHECK(id.directions[1].combination == "a_ta");
+  CHECK(id.directions[2].singular_value == Approx(0.0).margin(1e-12));
+  CHECK(id.directions[2].determination == "not determined");
+  CHECK(id.summary.rfind("only a_lca + a_ia and a_ta are determined", 0) == 0);
+  const Eigen::MatrixXd C = linearised_covariance(S);
+  CHECK(std::isinf(C(0, 0)));
+  CHECK(std::isinf(C(1, 1)));
+  CHECK(C(2, 2) == Approx(1.0 / 1600));
+  // Full rank: the covariance is (SᵀS)⁻¹.
+  Eigen::MatrixXd F(4, 2);
+  F << 1, 2, 3, 4, 5, 6, 7, 9;
+  const Eigen::MatrixXd Cf = linearised_covariance(F), ref = (F.transpose() * F).inverse();
+  CHECK((Cf - ref).norm() <= 1e-12 * ref.norm());
+}
+
+TEST_CASE("the shape determines at most three combinations of the five activations", "[solvers][fit]") {
+  // The beam sees the activations only through ε̄, θ_G and a_ta: two directions are null.
+  const CoupledSettings st = settings40();
+  const Activations a{0.3, 0.4, 0.1, 0.2, 0.1};
+  const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 0.0, 1);
+  GlottisMisfit m(st, o, FitParameters{});
+  const std::vector<double> p = free_values(FitParameters{}, a);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  REQUIRE(m.evaluate(p.data(), r, &J));
+  const Identifiability id = analyse_identifiability(J, m.free_muscles());
+  const std::vector<double> sv = id.singular_values();
+  CHECK(sv[2] > 1e-3 * sv[0]);
+  CHECK(sv[3] <= 1e-9 * sv[0]);
+  CHECK(sv[4] <= 1e-9 * sv[0]);
+  CHECK(id.directions[3].determination == "not determined");
+  CHECK(id.summary.rfind("only ", 0) == 0);
+}
+
+TEST_CASE("round trips: noisy shapes of known activations are fitted at least as well as the truth explains them",
+          "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  std::vector<Activations> truths{{1, 1, 0, 0, 0}, {0, 0, 0, 0, 1}, {0.6, 0.6, 0, 0, 0.3}, {0.45, 0.45, 0, 0, 0.7},
+                                  {0.45, 0.45, 0.6, 0, 0.7}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 3; ++i) truths.push_back({u(rng), u(rng), 0.3 * u(rng), u(rng), 0.5 * u(rng)});
+  // Linearised intervals here (the profile's are checked for coverage below); a muscle in an
+  // undetermined direction gets the whole box.
+  FitOptions fo;
+  fo.starts = 8;
+  fo.profile_intervals = false;
+  int covered = 0, checks = 0;
+  for (std::size_t t = 0; t < truths.size(); ++t) {
+    const Activations& a = truths[t];
+    const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(100 + t));
+    const FitResult r = fit_activations(st, o, fo);
+    INFO("truth " << t << ": (" << a.lca << ", " << a.ia << ", " << a.pca << ", " << a.ct << ", " << a.ta << "): " << r.message);
+    REQUIRE(r.status == SolverStatus::converged);
+    REQUIRE(!r.solutions.empty());
+    const FitSolution& best = r.solutions.front();
+    const double truth_rms = rms_at(st, o, fo.parameters, a);
+    CHECK(best.rms_m <= truth_rms * (1 + 1e-6));
+    CHECK(best.interval_method == "linearised");
+    for (int k = 0; k < 5; ++k) {
+      ++checks;
+      covered += inside(best.intervals[static_cast<std::size_t>(k)], a.muscle(k)) ? 1 : 0;
+    }
+  }
+  INFO(covered << " of " << checks << " true activations inside the best minimum's linearised 95 % intervals");
+  CHECK(covered >= 0.85 * checks);
+}
+
+TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where the problem is identifiable",
+          "[solvers][fit]") {
+  // CT and TA fitted with LCA = IA = 0.3 held (an hourglass): both determined (singular values
+  // 165 and 319, half-widths ≈ 0.01).
+  const CoupledSettings st = settings40();
+  const Activations a{0.3, 0.3, 0.0, 0.3, 0.1};
+  FitOptions fo;
+  fo.parameters.free = {false, false, false, true, true};
+  fo.parameters.fixed = a;
+  fo.starts = 3;
+  constexpr int kDraws = 40;
+  int ct_in = 0, ta_in = 0, lin_in = 0;
+  for (int d = 0; d < kDraws; ++d) {
+    const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(1000 + d));
+    const FitResult r = fit_activations(st, o, fo);
+    REQUIRE(r.status == SolverStatus::converged);
+    const FitSolution& best = r.solutions.front();
+    REQUIRE(best.identifiability.directions.back().half_width < 0.1);
+    ct_in += inside(best.intervals[3], a.ct) ? 1 : 0;
+    ta_in += inside(best.intervals[4], a.ta) ? 1 : 0;
+    lin_in += inside(best.linearised_intervals[3], a.ct) ? 1 : 0;
+  }
+  INFO("coverage over " << kDraws << " draws: ct " << ct_in << ", ta " << ta_in << " (profile), ct " << lin_in << " (linearised)");
+  // 95 % of 40 is 38; 2.5 binomial standard deviations (1.4) below is 34.
+  CHECK(ct_in >= 34);
+  CHECK(ta_in >= 34);
+  CHECK(lin_in >= 34);
+  CHECK(ct_in <= kDraws);
+}
+
+TEST_CASE("partial observations and features fit with wider intervals", "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  const Activations a{0.3, 0.3, 0.0, 0.3, 0.1};
+  FitOptions fo;
+  fo.parameters.free = {false, false, false, true, true};
+  fo.parameters.fixed = a;
+  fo.starts = 4;
+  auto width = [](const FitSolution& s) {
+    return (s.intervals[3].upper - s.intervals[3].lower) + (s.intervals[4].upper - s.intervals[4].lower);
+  };
+  const GlottisObservation all = observe(st, a, 0.0, 1.0, 25, 20e-6, 7);
+  const FitResult full = fit_activations(st, all, fo);
+  REQUIRE(full.status == SolverStatus::converged);
+  const double end = all.x1_m.back();
+  for (auto [from, to] : {std::pair{0.0, 0.5}, std::pair{2.0 / 3.0, 1.0}}) {
+    // The same points (and noise), those of the part only: less information, never more.
+    GlottisObservation o = all;
+    o.x1_m.clear();
+    o.x2_m.clear();
+    for (std::size_t i = 0; i < all.x1_m.size(); ++i)
+      if (all.x1_m[i] >= from * end - 1e-12 && all.x1_m[i] <= to * end + 1e-12) {
+        o.x1_m.push_back(all.x1_m[i]);
+        o.x2_m.push_back(all.x2_m[i]);
+      }
+    const FitResult part = fit_activations(st, o, fo);
+    INFO("x1 over [" << from << ", " << to << "] of the fold");
+    REQUIRE(part.status == SolverStatus::converged);
+    CHECK(inside(part.solutions.front().intervals[3], a.ct));
+    CHECK(inside(part.solutions.front().intervals[4], a.ta));
+    CHECK(width(part.solutions.front()) > width(full.solutions.front()));
+  }
+  // Features alone, from the truth's own values.
+  CoupledModel model(st);
+  const CoupledSolution s = model.solve(a);
+  GlottisObservation feat;
+  feat.posterior_gap_m = MeasuredValue{s.shape.posterior_gap_m, 40e-6};
+  feat.max_gap_m = MeasuredValue{s.shape.max_gap_m, 40e-6};
+  feat.glottic_angle_deg = MeasuredValue{s.posture.outputs.glottic_angle_deg, 0.5};
+  feat.pattern = ObservedPattern{s.shape.pattern, 20e-6};
+  const FitResult fr = fit_activations(st, feat, fo);
+  REQUIRE(fr.status == SolverStatus::converged);
+  const FitSolution& best = fr.solutions.front();
+  CHECK(best.pattern == s.shape.pattern);
+  CHECK(std::isnan(best.rms_m));
+  CHECK(inside(best.intervals[3], a.ct));
+  CHECK(inside(best.intervals[4], a.ta));
+  CHECK(width(best) > width(full.solutions.front()));
+}
+
+TEST_CASE("bad observations and fit options are refused, naming the field", "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  auto field_of = [&](const GlottisObservation& o, const FitOptions& fo) -> std::string {
+    try {
+      fit_activations(st, o, fo);
+    } catch (const InvalidInput& e) {
+      return e.parameter();
+    }
+    return "(accepted)";
+  };
+  GlottisObservation good;
+  good.x1_m = {0.002, 0.008};
+  good.x2_m = {1e-4, 2e-4};
+  const FitOptions fo;
+  GlottisObservation o = good;
+  o.x1_m.clear();
+  o.x2_m.clear();
+  CHECK(field_of(o, fo) == "observation");
+  o = good;
+  o.x1_m.pop_back();
+  o.x2_m.pop_back();
+  CHECK(field_of(o, fo) == "x1_m");
+  o = good;
+  o.x1_m[1] = 0.03;  // beyond 1.5 L0
+  CHECK(field_of(o, fo) == "x1_m[1]");
+  o = good;
+  o.x1_m[0] = -1e-4;
+  CHECK(field_of(o, fo) == "x1_m[0]");
+  o = good;
+  o.x2_m[1] = NAN;
+  CHECK(field_of(o, fo) == "x2_m[1]");
+  o = good;
+  o.x2_m.push_back(0);
+  CHECK(field_of(o, fo) == "x2_m");
+  o = good;
+  o.noise_m = -1e-6;
+  CHECK(field_of(o, fo) == "noise_m");
+  o = good;
+  o.max_gap_m = MeasuredValue{1e-3, 0.0};
+  CHECK(field_of(o, fo) == "max_gap_m.sigma");
+  FitOptions f2;
+  f2.parameters.free = {false, false, false, false, false};
+  CHECK(field_of(good, f2) == "free");
+  f2 = FitOptions{};
+  f2.lower[2] = 0.7;
+  f2.upper[2] = 0.3;
+  CHECK(field_of(good, f2) == "bounds.pca");
+  f2 = FitOptions{};
+  f2.starts = 0;
+  CHECK(field_of(good, f2) == "starts");
+  f2 = FitOptions{};
+  f2.parameters.priors[4] = ActivationPrior{0.5, -1};
+  CHECK(field_of(good, f2) == "priors.ta.sigma");
 }

@@ -69,7 +69,7 @@ public:
   /// The model's half-gap x2 [m] at the glottal-frame positions x1_m [m] (each ≥ 0) at state x
   /// and λ, by interpolation on the fold's profile: the material point with that x1 is found on
   /// the deformed fold, and x2 taken there. Posterior to the fold's end (the vocal process) the
-  /// half-gap is the posterior end's. With `grad` (size m × size()): the gradient of each
+  /// half-gap continues along the end's tangent (C¹ in x1 and in the state). With `grad` (size m × size()): the gradient of each
   /// half-gap with respect to the state at fixed x1, exact (the material point moves with the
   /// state: ∂x2 − (dx2/dx)/(dx1/dx) ∂x1). `beyond_end` (optional) counts the positions
   /// posterior to the fold's end.
@@ -147,6 +147,9 @@ private:
   struct FrameContext;
   FrameContext frame_context(const Eigen::VectorXd& x, double lambda, bool gradients);
   void frame_point_in(const FrameContext& c, const Eigen::VectorXd& x, int e, double xi, FramePoint& p) const;
+  /// The end's tangent slope s = dx2/dx1 = tan(θ_G − atan w'(L)) and (with c.gradients) its
+  /// state gradient.
+  double end_slope_in(const FrameContext& c, const Eigen::VectorXd& x, Eigen::VectorXd* grad) const;
   /// The cached shape of x at λ, post-processed when the state differs from the cached one.
   const BeamSolution& cached_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section);
   void set_beam(const BeamLoad& load, const SectionProperties* section = nullptr);

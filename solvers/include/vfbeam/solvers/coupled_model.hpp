@@ -87,7 +87,10 @@ public:
   /// coupling the one-way solution comes first; from it, Newton on the joint system (posture
   /// and beam with the fold's load, exact Jacobian), and where that fails the homotopy in the
   /// coupling strength s from 0 to 1 by pseudo-arclength continuation, polished by Newton.
-  CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr);
+  /// `posture_guess` (joint state) starts the posture Newton there instead of at rest (the
+  /// safeguarded path from rest follows when it fails).
+  CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr,
+                        const JointState<double>* posture_guess = nullptr);
 
 private:
   CoupledSettings settings_;

@@ -21,16 +21,20 @@ struct FitOptions {
   std::array<double, 5> lower{0, 0, 0, 0, 0};    ///< bounds per muscle [-], within [0, 1]
   std::array<double, 5> upper{1, 1, 1, 1, 1};
   int starts = 16;                 ///< starting points (Halton points in the box), ≥ 1
+  /// Candidates per start screened by one point solve each (a coarse batch): the starts are
+  /// the lowest-cost candidates that lie apart; 1 takes the first `starts` Halton points.
+  int screening = 4;
   int max_iterations = 100;        ///< Ceres iterations per start
   double cluster_tolerance = 0.02; ///< two local minima are one when no activation differs by more [-]
   int threads = 0;                 ///< starts run in parallel on this many threads (0: the machine's cores)
   int band_points = 41;            ///< points of the one-sigma band along the fitted fold, ≥ 2
-  /// Profile-likelihood intervals (true) for every minimum within the 95 % threshold of the
-  /// best, or linearised ones only (false).
+  /// Profile-likelihood intervals (true) for the best minimum, or linearised ones only
+  /// (false); the other minima's are linearised.
   bool profile_intervals = true;
-  int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁸)
+  int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
+                                   ///< then interpolated linearly in the cost)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
-  /// "starts" outside [1, 10000], "max_iterations" outside [1, 10000], "cluster_tolerance"
+  /// "starts" outside [1, 10000], "screening" outside [1, 100], "max_iterations" outside [1, 10000], "cluster_tolerance"
   /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], and those of
   /// parameters.validate().
   void validate() const;
@@ -46,7 +50,7 @@ struct FitSolution {
   double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
   Pattern pattern = Pattern::open;
   /// 95 % intervals per activation (a fixed muscle's is its value): the profile likelihood's
-  /// where interval_method is "profile", {a_k : min over the other activations of the cost ≤
+  /// where interval_method is "profile" (the best minimum), {a_k : min over the other activations of the cost ≤
   /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
   /// else the linearised ones.
   std::array<ActivationInterval, 5> intervals;
@@ -77,6 +81,8 @@ struct FitResult {
   int starts = 0;                ///< starting points run
   int starts_converged = 0;      ///< of which Ceres reported convergence
   int evaluations = 0;           ///< point solves (residual evaluations at new activations)
+  int screening_evaluations = 0; ///< of which for screening the candidate starts
+  int interval_evaluations = 0;  ///< of which for the profile-likelihood intervals (after the starts)
   int sensitivity_evaluations = 0;  ///< Jacobians (one factorisation and one back-solve per free activation)
   double solve_seconds = 0;      ///< in point solves, summed over threads [s]
   double sensitivity_seconds = 0;///< in sensitivities, summed over threads [s]

@@ -58,6 +58,10 @@ public:
   /// Validates the settings, the observation (against the fold's rest length) and the
   /// parameters; throws InvalidInput.
   GlottisMisfit(const CoupledSettings& settings, GlottisObservation observation, FitParameters parameters);
+  /// A misfit of the same problem with its own model and caches (counters from zero), for
+  /// another thread.
+  GlottisMisfit(const GlottisMisfit& other);
+  GlottisMisfit& operator=(const GlottisMisfit&) = delete;
   ~GlottisMisfit();
 
   int parameters() const { return static_cast<int>(free_.size()); }
@@ -84,7 +88,9 @@ public:
   /// Observed points posterior to the fold's end at the last evaluate().
   int points_beyond_end() const { return beyond_end_; }
 
-  int point_solves() const { return solves_; }
+  /// Adds another misfit's counters (solves, sensitivities, seconds) to these.
+  void add_counters(const GlottisMisfit& other);
+  int point_solves() const { return solves_; }  ///< new solves (repeated points are kept)
   int sensitivity_evaluations() const { return jacobians_; }
   double solve_seconds() const { return solve_seconds_; }              ///< in point solves [s]
   double sensitivity_seconds() const { return sensitivity_seconds_; }  ///< in sensitivities [s]
@@ -100,6 +106,10 @@ private:
   CoupledProblem problem_;
   CoupledSolution solution_;
   Eigen::VectorXd x_, warm_u_;
+  JointState<double> warm_q_{};  // the posture of the last solve, when it converged
+  bool have_q_ = false;
+  static constexpr std::size_t kRecent = 8;
+  std::vector<std::pair<std::vector<double>, CoupledSolution>> recent_;  // the last solutions by p
   std::vector<double> last_p_;
   bool have_solution_ = false;
   Eigen::MatrixXd dx_dp_;  // state tangent per free activation, at last_p_ (when dx_valid_)

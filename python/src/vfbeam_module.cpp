@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -18,6 +19,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "vfbeam/cli/fit_input.hpp"
+#include "vfbeam/solvers/fit_summary.hpp"
+#include "vfbeam/solvers/glottis_fit.hpp"
 #include "vfbeam/vfbeam.hpp"
 #include "vfbeam/version.hpp"
 
@@ -351,6 +355,51 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
   return out;
 }
 
+using Column = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::vector<double> column_values(const Column& c, const char* field) {
+  if (c.ndim() != 1) throw InvalidInput(field, "must be a one-dimensional array of positions or half-gaps [m]");
+  return std::vector<double>(c.data(), c.data() + c.size());
+}
+
+/// One prior given to fit: the muscle (0-4), its mean and sigma.
+using PriorItem = std::tuple<int, double, double>;
+
+/// The fit as `vfbeam fit` runs it: the observation (points and the features' JSON text, parsed
+/// by the command line's own reader, with the pattern's sigma defaulting to the noise), the
+/// fit options, validation, the fit and its JSON summary. The Python layer has turned the
+/// keyword arguments into muscle indices and numbers and refused a muscle both free and fixed.
+Summary fit_call(const Column& x1, const Column& x2, double noise, const std::optional<std::string>& features_json,
+                 const std::vector<int>& free, const std::array<double, 5>& fixed, const std::array<double, 5>& lower,
+                 const std::array<double, 5>& upper, const std::vector<PriorItem>& priors, int starts, int threads,
+                 int max_iterations, const CoupledSettings& settings) {
+  GlottisObservation obs;
+  obs.noise_m = noise;
+  if (!(obs.noise_m > 0.0))
+    throw InvalidInput("noise_m", format_value(noise), "(0, 0.015] m (the standard deviation of each observed x2)");
+  obs.x1_m = column_values(x1, "x1_m");
+  obs.x2_m = column_values(x2, "x2_m");
+  if (features_json) cli::parse_features_json("features", *features_json, obs);
+  FitOptions o;
+  o.parameters.free = {false, false, false, false, false};
+  for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;
+  o.parameters.fixed = activations_of(fixed);
+  o.lower = lower;
+  o.upper = upper;
+  for (const auto& [k, mean, sigma] : priors) o.parameters.priors[static_cast<std::size_t>(k)] = ActivationPrior{mean, sigma};
+  o.starts = starts;
+  o.threads = threads;
+  o.max_iterations = max_iterations;
+  obs.validate(settings.beam.L0_m);
+  o.validate();
+  const FitResult r = run_interruptible<FitResult>([&](const std::atomic<bool>& stop) {
+    return fit_activations(settings, obs, o, [&](const std::string&) { return !stop.load(); });
+  });
+  json j = fit_summary_json(settings, obs, o, r);
+  j["warnings"] = json::array();  // the CLI's notes on ineffective options (the Python options have none)
+  return Summary{std::move(j)};
+}
+
 py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,
                     double max_step, const CoupledSettings& settings) {
   SweepOptions o;
@@ -473,6 +522,9 @@ PYBIND11_MODULE(_vfbeam, m) {
   m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"));
   m.def("boundaries", &boundaries_call, py::arg("x_muscles"), py::arg("y_muscles"), py::arg("x_range"),
         py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
+  m.def("fit", &fit_call, py::arg("x1"), py::arg("x2"), py::arg("noise"), py::arg("features_json"), py::arg("free"),
+        py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
+        py::arg("max_iterations"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));

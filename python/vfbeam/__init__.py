@@ -9,7 +9,7 @@ is ``closure_threshold``), SI units and radians throughout, and returns numpy ar
     >>> s.status, s.beam.pattern
     ('converged', 'hourglass')
 
-Functions: beam, posture, shape, sweep, batch, params. Plots: vfbeam.plot (matplotlib).
+Functions: beam, posture, shape, sweep, batch, boundaries, fit, params. Plots: vfbeam.plot (matplotlib).
 Bad input raises ValueError (InvalidInputError) naming the argument; a solve that does not
 converge returns its status, and raises NotConvergedError only with check=True.
 """
@@ -17,6 +17,7 @@ converge returns its status, and raises NotConvergedError only with check=True.
 import json as _json
 import math as _math
 import os as _os
+import re as _re
 import warnings as _warnings
 
 import numpy as _np
@@ -25,9 +26,9 @@ from . import _vfbeam
 from . import plot  # matplotlib itself is imported only when a plot function is called
 
 __version__ = _vfbeam.__version__
-__all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "params", "plot", "BeamResult", "PostureResult", "Shape",
-           "Branch", "BatchResult", "InvalidInputError", "NotConvergedError", "SolverError", "ValidityWarning",
-           "MUSCLES", "max_elements"]
+__all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "fit", "params", "plot", "BeamResult",
+           "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "InvalidInputError", "NotConvergedError",
+           "SolverError", "ValidityWarning", "MUSCLES", "max_elements"]
 
 #: The muscles in the order of every activation vector.
 MUSCLES = ("lca", "ia", "pca", "ct", "ta")
@@ -79,6 +80,39 @@ _ARGUMENT_OF_FIELD = {
 }
 
 
+# The fit's observation features: library field -> key of the features dict.
+_FEATURE_OF_FIELD = {"pattern": "pattern", "posterior_gap_m": "posterior_gap", "max_gap_m": "max_gap",
+                     "gap_area_m2": "gap_area", "glottic_angle_deg": "glottic_angle_deg"}
+
+
+def _fit_argument(field):
+    """The argument of vfbeam.fit behind a library field, and its name in the message:
+    x1_m[3] -> (observed_x1, observed_x1[3]), max_gap_m.sigma -> features.max_gap.sigma, the
+    features reader's 'features max_gap.value' -> features.max_gap.value, fixed.a_lca ->
+    fixed.lca, priors.lca.mean -> prior.lca.mean."""
+    m = _re.fullmatch(r"(x1|x2)_m(\[\d+\])?", field)
+    if m:
+        return f"observed_{m[1]}", f"observed_{m[1]}{m[2] or ''}"
+    if field == "observation":
+        return "observed_x1", "observed_x1"
+    if field == "noise_m":
+        return "noise", "noise"
+    if field == "pattern.sigma_m":
+        return "features.pattern.sigma", "features.pattern.sigma"
+    head, dot, rest = field.partition(".")
+    if head in _FEATURE_OF_FIELD and dot:
+        name = f"features.{_FEATURE_OF_FIELD[head]}.{rest}"
+        return name, name
+    if field.startswith("features "):
+        name = "features." + field[len("features "):]
+        return name, name
+    if head == "fixed" and rest.startswith("a_"):
+        return f"fixed.{rest[2:]}", f"fixed.{rest[2:]}"
+    if head == "priors" and dot:
+        return f"prior.{rest}", f"prior.{rest}"
+    return field, field
+
+
 def _call(function, *args, command=None):
     """Calls the C++ module, turning its InvalidInput into InvalidInputError named by argument."""
     try:
@@ -86,11 +120,14 @@ def _call(function, *args, command=None):
     except _vfbeam.InvalidInput as e:
         field = getattr(e, "field", "")
         argument = _ARGUMENT_OF_FIELD.get(field, field)
+        shown = argument
         if command == "beam" and field == "a_ta":
-            argument = "a_ta"
+            argument = shown = "a_ta"
+        if command == "fit":
+            argument, shown = _fit_argument(field)
         message = str(e)
         if field and message.startswith(field):
-            message = argument + message[len(field):]
+            message = shown + message[len(field):]
         raise InvalidInputError(message, argument) from None
 
 
@@ -113,16 +150,17 @@ def _number(name, value):
 
 # The integer options and their ranges (those of the library, checked here only for values
 # beyond a C int, which the conversion to C++ could not carry).
-_INTEGER_RANGES = {"elements": (1, _vfbeam.max_elements), "max_newton_iterations": (1, 100000), "threads": (0, 1024)}
+_INTEGER_RANGES = {"elements": (1, _vfbeam.max_elements), "max_newton_iterations": (1, 100000), "threads": (0, 1024),
+                   "starts": (1, 10000), "max_iterations": (1, 10000)}
 
 
-def _integer(name, value):
+def _integer(name, value, allowed=None):
     if isinstance(value, bool) or not isinstance(value, (int, _np.integer)):
         if not (isinstance(value, (float, _np.floating)) and _math.isfinite(value) and float(value).is_integer()):
             raise InvalidInputError(f"{name}: must be an integer, got {value!r}", name)
     v = int(value)
     if not -2**31 < v < 2**31:
-        lo, hi = _INTEGER_RANGES.get(name, (-2**31 + 1, 2**31 - 1))
+        lo, hi = allowed or _INTEGER_RANGES.get(name, (-2**31 + 1, 2**31 - 1))
         raise InvalidInputError(f"{name}: value {v} is outside the allowed range [{lo}, {hi}]", name)
     return v
 
@@ -371,6 +409,35 @@ class Branch:
         return f"Branch(status={self.status!r}, points={len(self.points['lambda'])}, events={len(self.events)})"
 
 
+class FitResult(_Summary):
+    """A fit of activations to an observed glottis: the keys of ``vfbeam fit``'s JSON summary
+    as attributes — ``status`` ('converged' when a start converged), ``message``,
+    ``solutions`` (the distinct minima, lowest cost first, each a dict: ``activations``,
+    ``cost``, ``rms_m`` (m), ``pattern``, ``intervals`` {muscle: [lo, hi]} (95 %),
+    ``interval_method``, ``linearised_intervals``, ``family``, ``starts``, ``at_bound``,
+    ``identifiability``, ``band`` {x1_m, x2_m, sigma_m}, ``warnings``, ``posture``, ``beam``
+    (the shape's summaries)), ``identifiability`` (the best solution's), ``free``, ``fixed``,
+    ``bounds``, ``priors``, ``observation``, ``coupling``, ``starts``, ``starts_converged``,
+    ``evaluations``, ``sensitivity_evaluations``, ``solve_seconds``, ``sensitivity_seconds``,
+    ``seconds``, ``warnings``; ``best`` is the first solution (None without one), ``to_dict()``
+    the whole summary. Values that are not finite are None (null in the JSON)."""
+
+    @property
+    def best(self):
+        solutions = self.solutions
+        return solutions[0] if solutions else None
+
+    @property
+    def succeeded(self):
+        return self.status == "converged"
+
+    def __repr__(self):
+        best = self.best
+        fields = (f"status={self.status!r}, solutions={len(self.solutions)}, "
+                  f"best={best['activations'] if best else None!r}, rms_m={best['rms_m'] if best else None!r}")
+        return f"FitResult({fields})"
+
+
 _SETTINGS_CACHE = {}
 
 
@@ -531,6 +598,142 @@ def boundaries(x=("lca", "ia"), y=("ta",), x_range=(0.0, 1.0), y_range=(0.0, 1.0
     raw["grid_y"] = _np.asarray(raw["grid_y"])
     raw["grid_pattern"] = _np.asarray(raw["grid_pattern"], dtype=object).reshape(len(raw["grid_y"]), len(raw["grid_x"]))
     return raw
+
+
+def _observed_column(name, value):
+    try:
+        a = _np.asarray(value)
+    except (ValueError, TypeError) as e:
+        raise InvalidInputError(f"{name}: is not an array of numbers ({e})", name) from None
+    if a.ndim != 1:
+        raise InvalidInputError(f"{name}: must be a one-dimensional array [m], got shape {a.shape}", name)
+    if a.size and a.dtype.kind not in "fiu":
+        raise InvalidInputError(f"{name}: must hold numbers [m], got {a.dtype} values", name)
+    return _np.ascontiguousarray(a, dtype=float)
+
+
+def _observed(x1, x2, features):
+    """The observed points as two float arrays of the same length (empty without points)."""
+    if x1 is None and x2 is None:
+        if features is None:
+            raise InvalidInputError("observed_x1: is required (or features): the observed points' positions x1 [m] "
+                                    "along the medial plane from the anterior commissure, with their half-gaps "
+                                    "observed_x2 [m]", "observed_x1")
+        return _np.zeros(0), _np.zeros(0)
+    if x1 is None:
+        raise InvalidInputError("observed_x1: is required with observed_x2 (the positions of the half-gaps)",
+                                "observed_x1")
+    if x2 is None:
+        raise InvalidInputError("observed_x2: is required with observed_x1 (the half-gaps at the positions)",
+                                "observed_x2")
+    a1, a2 = _observed_column("observed_x1", x1), _observed_column("observed_x2", x2)
+    if len(a1) != len(a2):
+        raise InvalidInputError(f"observed_x2: {len(a2)} values for {len(a1)} positions observed_x1; the two must "
+                                f"have the same length", "observed_x2")
+    return a1, a2
+
+
+def _features_json(value):
+    """The features dict as JSON text for the command line's reader of --features (which
+    refuses unknown keys); numpy scalars as numbers, a value that is not finite refused by key."""
+    if not isinstance(value, dict):
+        raise InvalidInputError(f"features: must be a dict such as {{'pattern': 'bowed', 'max_gap': {{'value': 1e-3, "
+                                f"'sigma': 1e-4}}}}, got {value!r}", "features")
+
+    def plain(v, key):
+        if isinstance(v, dict):
+            return {str(k): plain(x, f"{key}.{k}") for k, x in v.items()}
+        if isinstance(v, (list, tuple)):
+            return [plain(x, key) for x in v]
+        if isinstance(v, _np.ndarray) and v.ndim == 0:
+            v = v.item()
+        if isinstance(v, _np.generic):
+            v = v.item()
+        if isinstance(v, float) and not _math.isfinite(v):
+            raise InvalidInputError(f"{key}: value {v} is not finite", key)
+        if v is None or isinstance(v, (bool, int, float, str)):
+            return v
+        raise InvalidInputError(f"{key}: must be a number or a pattern name, got {v!r}", key)
+    return _json.dumps(plain(value, "features"))
+
+
+def _muscle_items(name, value, example):
+    """(index, muscle, value) of a dict keyed by muscle, each muscle at most once."""
+    if not isinstance(value, dict):
+        raise InvalidInputError(f"{name}: must be a dict such as {example}, got {value!r}", name)
+    items, seen = [], set()
+    for key, v in value.items():
+        m = _muscle_of(key)
+        if m is None:
+            raise InvalidInputError(f"{name}: unknown muscle {key!r} (the muscles are {', '.join(MUSCLES)})", name)
+        if m in seen:
+            raise InvalidInputError(f"{name}: the muscle {m} is given twice", name)
+        seen.add(m)
+        items.append((MUSCLES.index(m), m, v))
+    return items
+
+
+def _fit_fixed(fixed, free):
+    values = _activation_dict("fixed", {} if fixed is None else fixed)
+    for k, m, _ in _muscle_items("fixed", {} if fixed is None else fixed, "{'pca': 0.0}"):
+        if k in free:
+            raise InvalidInputError(f"fixed: sets {m}, which free fits (a muscle is either free or fixed)", "fixed")
+    return values
+
+
+def _fit_bounds(bounds, free):
+    lower, upper = [0.0] * 5, [1.0] * 5
+    for k, m, v in _muscle_items("bounds", {} if bounds is None else bounds, "{'ta': (0.2, 0.8)}"):
+        lower[k], upper[k] = _range(f"bounds.{m}", v)
+        if k not in free and (lower[k], upper[k]) != (0.0, 1.0):
+            raise InvalidInputError(f"bounds: bounds {m}, which free does not fit", "bounds")
+    return lower, upper
+
+
+def _fit_priors(prior, free):
+    priors = []
+    for k, m, v in _muscle_items("prior", {} if prior is None else prior, "{'ct': (0.3, 0.1)}"):
+        if isinstance(v, (str, dict)) or not hasattr(v, "__len__") or len(v) != 2:
+            raise InvalidInputError(f"prior.{m}: must be a pair (mean, sigma), got {v!r}", f"prior.{m}")
+        mean, sigma = _number(f"prior.{m}.mean", v[0]), _number(f"prior.{m}.sigma", v[1])
+        if k not in free:
+            raise InvalidInputError(f"prior: gives a prior for {m}, which free does not fit", "prior")
+        priors.append((k, mean, sigma))
+    return priors
+
+
+def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=("lca", "ia", "pca", "ct", "ta"),
+        fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, check=False, **options):
+    """The inverse problem, as ``vfbeam fit``: the muscle activations that explain an observed
+    glottis, with their uncertainty. ``observed_x1``, ``observed_x2``: array-likes of the same
+    length (>= 2) with points of the left fold's medial edge [m] (x1 along the medial plane from
+    the anterior commissure, x2 the half-gap), any spacing, part of the fold allowed; ``noise``:
+    the standard deviation of each x2 [m]. ``features`` (instead of or with the points): a dict
+    with any of ``pattern`` (a name, or {'value': name, 'sigma': m}; sigma defaults to noise),
+    ``posterior_gap``, ``max_gap`` [m], ``gap_area`` [m²], ``glottic_angle_deg`` [deg], each
+    {'value': v, 'sigma': s} (the JSON of ``--features``; other keys are refused). ``free``: the
+    muscles fitted; ``fixed``: {muscle: value} of the others (omitted: 0); ``bounds``:
+    {muscle: (lo, hi)} of fitted ones (omitted: (0, 1)); ``prior``: {muscle: (mean, sigma)},
+    Gaussian priors on fitted ones; ``starts``: starting points (Halton points in the bounds);
+    ``threads``: threads running them (0: one per core); ``max_iterations``: Ceres iterations
+    per start. Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
+    ``.status``, the JSON summary's keys). Ctrl-C stops it (KeyboardInterrupt)."""
+    settings = _settings(_options("fit", _COUPLED_OPTIONS, options))
+    x1, x2 = _observed(observed_x1, observed_x2, features)
+    features_json = None if features is None else _features_json(features)
+    free_muscles = _muscle_list("free", () if free is None else free)
+    fixed_values = _fit_fixed(fixed, free_muscles)
+    lower, upper = _fit_bounds(bounds, free_muscles)
+    priors = _fit_priors(prior, free_muscles)
+    summary = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
+                    upper, priors, _integer("starts", starts), _integer("threads", threads, (0, 256)),
+                    _integer("max_iterations", max_iterations), settings, command="fit")
+    result = FitResult(summary)
+    if result.best is not None:
+        _warn(result.best["warnings"])
+    if check and not result.succeeded:
+        raise NotConvergedError(f"the fit did not converge: {result.status} ({result.message})", result)
+    return result
 
 
 def _activation_rows(activations):

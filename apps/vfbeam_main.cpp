@@ -580,7 +580,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   obs.noise_m = parse_number("--noise", fa.noise);
   if (!(obs.noise_m > 0.0)) throw InvalidInput("--noise", fa.noise, "(0, 0.015] m (the standard deviation of each observed x2)");
   if (!fa.observed.empty()) parse_observed_csv(fa.observed, read_input_file("--observed", fa.observed), obs);
-  if (!fa.features.empty()) parse_features_json(fa.features, read_input_file("--features", fa.features), obs);
+  if (!fa.features.empty()) read_features_json(fa.features, read_input_file("--features", fa.features), obs);
   FitOptions o;
   const std::vector<int> free = parse_muscle_list("--free", fa.free);
   o.parameters.free = {false, false, false, false, false};

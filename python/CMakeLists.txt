@@ -4,8 +4,7 @@
 set(VFBEAM_PYTHON_DIR "${PROJECT_BINARY_DIR}/python/vfbeam")
 
 pybind11_add_module(vfbeam_python_module MODULE NO_EXTRAS src/vfbeam_module.cpp)
-# vfbeam::cli for the command line's reader of fit's features (vfbeam.fit takes the same JSON).
-target_link_libraries(vfbeam_python_module PRIVATE vfbeam::solvers vfbeam::cli vfbeam_project_options)
+target_link_libraries(vfbeam_python_module PRIVATE vfbeam::solvers vfbeam_project_options)
 set_target_properties(vfbeam_python_module PROPERTIES OUTPUT_NAME _vfbeam LIBRARY_OUTPUT_DIRECTORY "${VFBEAM_PYTHON_DIR}")
 
 # The pure-Python part, copied at build time (edits show up with the next build).

@@ -19,7 +19,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "vfbeam/cli/fit_input.hpp"
 #include "vfbeam/solvers/fit_summary.hpp"
 #include "vfbeam/solvers/glottis_fit.hpp"
 #include "vfbeam/vfbeam.hpp"
@@ -379,7 +378,7 @@ Summary fit_call(const Column& x1, const Column& x2, double noise, const std::op
     throw InvalidInput("noise_m", format_value(noise), "(0, 0.015] m (the standard deviation of each observed x2)");
   obs.x1_m = column_values(x1, "x1_m");
   obs.x2_m = column_values(x2, "x2_m");
-  if (features_json) cli::parse_features_json("features", *features_json, obs);
+  if (features_json) read_features_json("features", *features_json, obs);
   FitOptions o;
   o.parameters.free = {false, false, false, false, false};
   for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;

@@ -484,8 +484,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   }
   const int start_solves = main_misfit.point_solves();
   for (std::size_t c = 0; c < reps.size(); ++c) {
+    // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
     FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options,
-                             local[static_cast<std::size_t>(reps.front())].cost, c == 0);
+                             local[static_cast<std::size_t>(reps.front())].cost, c == 0 && !stop);
     for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
     result.solutions.push_back(std::move(s));

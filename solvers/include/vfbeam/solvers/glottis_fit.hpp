@@ -97,7 +97,7 @@ std::array<double, 5> halton_point(int i, int dimensions);
 inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 
 /// Fit. `progress` receives a line per finished start; returning false stops (status
-/// interrupted, the minima so far kept). Throws InvalidInput for bad settings, observation or
+/// interrupted, the minima so far kept, with linearised intervals). Throws InvalidInput for bad settings, observation or
 /// options.
 FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
                           const FitOptions& options, const std::function<bool(const std::string&)>& progress = {});

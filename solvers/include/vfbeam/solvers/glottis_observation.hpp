@@ -4,6 +4,7 @@
 /// fold's medial edge in the paper's glottal frame, and/or shape features, each with its
 /// uncertainty.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "vfbeam/core/glottal_pattern.hpp"
@@ -48,5 +49,16 @@ struct GlottisObservation {
   /// noise and every sigma finite and > 0; feature values finite and in their range.
   void validate(double rest_length_m) const;
 };
+
+/// A pattern by name (to_string's): complete, hourglass, bowed, posterior-opening, open.
+/// Throws InvalidInput(field, …) for another name.
+Pattern pattern_from_string(const std::string& field, const std::string& name);
+
+/// The features of a JSON object into o: any of "pattern" (a name, or {"value": name,
+/// "sigma": m}; without a sigma, o.noise_m), "posterior_gap", "max_gap" [m], "gap_area" [m²],
+/// "glottic_angle_deg" [deg], each {"value": v, "sigma": s}. Other keys are refused (a
+/// misspelt feature must not be ignored). `source` names the input in messages (a file, or
+/// "features"); throws InvalidInput. Values are checked by GlottisObservation::validate.
+void read_features_json(const std::string& source, const std::string& text, GlottisObservation& o);
 
 }  // namespace vfbeam

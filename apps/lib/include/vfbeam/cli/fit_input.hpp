@@ -1,7 +1,7 @@
 #pragma once
 /// \file fit_input.hpp
-/// The inputs of `vfbeam fit`: the observed points (CSV), the features file (JSON), and the
-/// --free, --fixed, --bounds and --prior lists.
+/// The inputs of `vfbeam fit`: the observed points (CSV) and the --bounds and --prior lists
+/// (the features file is read_features_json's, glottis_observation.hpp).
 #include <array>
 #include <optional>
 #include <string>
@@ -14,14 +14,6 @@ namespace vfbeam::cli {
 /// point, into o.x1_m and o.x2_m. `source` names the input in messages, with its line
 /// ("obs.csv line 4 column x1"). Throws InvalidInput; no data rows is an error.
 void parse_observed_csv(const std::string& source, const std::string& csv, GlottisObservation& o);
-
-/// A JSON object with any of "pattern" (a name, or {"value": name, "sigma": m}),
-/// "posterior_gap", "max_gap" [m], "gap_area" [m²], "glottic_angle_deg" [deg], each
-/// {"value": v, "sigma": s}; other keys are refused (a misspelt feature must not be ignored).
-void parse_features_json(const std::string& source, const std::string& text, GlottisObservation& o);
-
-/// A pattern by name: complete, hourglass, bowed, posterior-opening, open.
-Pattern parse_pattern(const std::string& option, const std::string& name);
 
 /// "lca=0:1,ta=0.2:0.8" into the bounds of the muscles named (the others keep theirs).
 void parse_bounds(const std::string& option, const std::string& text, std::array<double, 5>& lower,

@@ -1,0 +1,115 @@
+// vfbeam fit through the command line: a real run (JSON keys, the truth inside the intervals,
+// the figure), a features file, and bad input (exit 2, the option named, no output).
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/cli_harness.hpp"
+
+using namespace vfbeam::test;
+
+namespace {
+
+/// Every fourth node of `vfbeam shape --format csv` at the given activations (40 elements),
+/// as an observation file with header x1,x2; the first `from` of the fold's nodes left out.
+std::string observation_csv(const std::string& activations, const TempDir& dir, int from = 0) {
+  const CliRun r = run_cli("shape --format csv --elements 40 " + activations, dir);
+  REQUIRE(r.exit_code == 0);
+  std::stringstream in(r.out), out;
+  std::string line;
+  std::getline(in, line);  // x,w,dw,d2w,Mc,q,x1,x2
+  out << "x1,x2\n";
+  for (int k = 0; std::getline(in, line); ++k) {
+    if (k % 4 != 0 || k < from) continue;
+    const auto c = line.rfind(','), b = line.rfind(',', c - 1);
+    out << line.substr(b + 1, c - b - 1) << "," << line.substr(c + 1) << "\n";
+  }
+  return out.str();
+}
+
+void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+}  // namespace
+
+TEST_CASE("vfbeam fit recovers the activations of a computed shape and writes its figure", "[apps][fit]") {
+  TempDir dir;
+  write(dir / "obs.csv", observation_csv("--lca 0.3 --ia 0.3 --ct 0.3 --ta 0.1", dir));
+  const CliRun r = run_cli("fit --observed '" + (dir / "obs.csv").string() +
+                               "' --elements 40 --starts 4 --free ct,ta --fixed lca=0.3,ia=0.3 -o '" +
+                               (dir / "fit.json").string() + "' --figure '" + (dir / "fit.svg").string() + "'",
+                           dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fit.json"));
+  for (const char* k : {"status", "message", "solutions", "identifiability", "evaluations", "seconds", "free", "fixed"})
+    CHECK(j.contains(k));
+  CHECK(j["status"] == "converged");
+  const nlohmann::json& best = j["solutions"][0];
+  for (const char* k : {"activations", "cost", "rms_m", "pattern", "intervals", "posture", "beam", "identifiability"})
+    CHECK(best.contains(k));
+  CHECK(best["rms_m"].get<double>() < 1e-7);  // data without noise (node values to 17 digits)
+  CHECK(best["activations"]["ct"].get<double>() == Approx(0.3).margin(1e-4));
+  CHECK(best["activations"]["ta"].get<double>() == Approx(0.1).margin(1e-4));
+  CHECK(best["intervals"]["lca"][0] == 0.3);  // fixed
+  for (const char* m : {"ct", "ta"}) {
+    CHECK(best["intervals"][m][0].get<double>() <= best["activations"][m].get<double>());
+    CHECK(best["intervals"][m][1].get<double>() >= best["activations"][m].get<double>());
+  }
+  CHECK(j["identifiability"]["singular_values"].size() == 2);
+  CHECK(j["identifiability"]["directions"].size() == 2);
+  const std::string svg = slurp(dir / "fit.svg");
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(svg.find("observed") != std::string::npos);
+}
+
+TEST_CASE("vfbeam fit takes a features file alone and a partial observation", "[apps][fit]") {
+  TempDir dir;
+  write(dir / "features.json",
+        R"({"pattern": "hourglass", "posterior_gap": {"value": 4.3e-4, "sigma": 5e-5},
+            "glottic_angle_deg": {"value": 7.3, "sigma": 1.0}})");
+  CliRun r = run_cli("fit --features '" + (dir / "features.json").string() +
+                         "' --elements 40 --starts 3 --free ct,ta --fixed lca=0.3,ia=0.3",
+                     dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["solutions"][0]["rms_m"].is_null());
+  CHECK(j["observation"]["pattern"]["value"] == "hourglass");
+  // The posterior half of the fold only.
+  write(dir / "post.csv", observation_csv("--lca 0.3 --ia 0.3 --ct 0.3 --ta 0.1", dir, 20));
+  r = run_cli("fit --observed '" + (dir / "post.csv").string() + "' --elements 40 --starts 3 --free ct,ta --fixed lca=0.3,ia=0.3", dir);
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["solutions"][0]["activations"]["ct"].get<double>() == Approx(0.3).margin(1e-3));
+}
+
+TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[apps][fit]") {
+  TempDir dir;
+  write(dir / "empty.csv", "x1,x2\n");
+  write(dir / "one.csv", "x1,x2\n0.005,0.0003\n");
+  write(dir / "far.csv", "x1,x2\n0.005,0.0003\n0.05,0.0004\n");
+  write(dir / "nan.csv", "x1,x2\n0.005,nan\n0.01,0.0004\n");
+  write(dir / "cols.csv", "x,x2\n0.005,0.0003\n0.01,0.0004\n");
+  write(dir / "ok.csv", "x1,x2\n0.005,0.0003\n0.01,0.0004\n");
+  write(dir / "typo.json", R"({"posterior_gapp": {"value": 1e-4, "sigma": 1e-5}})");
+  const std::string ok = "fit --elements 20 --observed '" + (dir / "ok.csv").string() + "'";
+  auto obs = [&](const char* f) { return "fit --elements 20 --observed '" + (dir / f).string() + "'"; };
+  check_rejected({{obs("empty.csv"), "no data rows"},
+                  {obs("one.csv"), "--observed"},
+                  {obs("far.csv"), "--observed point 2 x1"},
+                  {obs("nan.csv"), "column x2"},
+                  {obs("cols.csv"), "unknown column 'x'"},
+                  {obs("missing.csv"), "--observed"},
+                  {"fit --elements 20", "--observed"},
+                  {ok + " --noise -1e-5", "--noise"},
+                  {ok + " --noise 0", "--noise"},
+                  {ok + " --free ''", "--free"},
+                  {ok + " --free lca,xyz", "--free"},
+                  {ok + " --free lca --fixed lca=0.2", "--fixed"},
+                  {ok + " --fixed ct=1.5", "--fixed"},
+                  {ok + " --bounds lca=0.8:0.2", "--bounds lca"},
+                  {ok + " --prior ta=0.5:0", "--prior ta sigma"},
+                  {ok + " --starts 0", "--starts"},
+                  {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"}},
+                 dir / "out.json", dir);
+}

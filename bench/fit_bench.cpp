@@ -1,0 +1,106 @@
+// The inverse problem: a whole fit, and the cost of the sensitivities against the point solve
+// they follow, in the same run.
+//
+//   BM_Fit16/<case>     one fit of all five activations, 16 starts (screened from 64
+//                       candidates), profile intervals, to a 25-point observation with 20 µm
+//                       noise (100 elements). Cases: bowed (LCA = IA = 0.6, CT = 0.3), hourglass
+//                       (LCA = IA = 0.3, CT = 0.3, TA = 0.1), lca_ia_end (LCA = IA = 1: the vocal
+//                       processes in collision, where the posture's Newton often falls back on the
+//                       slower odeint relaxation). Counters: point solves, sensitivities.
+//   BM_ColdSolve/<case>        a cold point solve (posture from rest, beam from zero), as
+//                              `vfbeam shape` makes it
+//   BM_Solve/<case>            a warm point solve (the misfit's residuals) at a new point, as a
+//                              fit makes it
+//   BM_SolveSensitivities/<case>  the same with the sensitivities (one factorisation of the
+//                              coupled Jacobian and five back-solves): the difference to
+//                              BM_Solve is their cost; counter sens_over_solve is the ratio of
+//                              the two parts as the misfit times them.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "vfbeam/solvers/glottis_fit.hpp"
+
+namespace {
+
+using namespace vfbeam;
+
+GlottisObservation observe(const Activations& a) {
+  FitParameters fp;
+  fp.free = {true, false, false, false, false};
+  fp.fixed = a;
+  GlottisObservation probe;
+  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
+  GlottisMisfit m(CoupledSettings{}, probe, fp);
+  Eigen::VectorXd r;
+  const double p = a.lca;
+  m.evaluate(&p, r, nullptr);
+  GlottisObservation o;
+  const double end = m.fold_end_x1_m();
+  for (int i = 0; i < 25; ++i) o.x1_m.push_back(end * i / 24.0);
+  Eigen::VectorXd gap;
+  Eigen::MatrixXd d;
+  m.half_gaps(o.x1_m, gap, d);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 20e-6);
+  for (int i = 0; i < 25; ++i) o.x2_m.push_back(gap[i] + noise(rng));
+  return o;
+}
+
+const Activations kBowed{0.6, 0.6, 0, 0.3, 0}, kHourglass{0.3, 0.3, 0, 0.3, 0.1}, kLcaIaEnd{1, 1, 0, 0, 0};
+
+void BM_Fit16(benchmark::State& state, Activations truth) {
+  const GlottisObservation o = observe(truth);
+  FitResult r;
+  for (auto _ : state) {
+    r = fit_activations(CoupledSettings{}, o, FitOptions{});
+    benchmark::DoNotOptimize(r.solutions.data());
+  }
+  state.counters["solves"] = r.evaluations;
+  state.counters["sensitivities"] = r.sensitivity_evaluations;
+  state.counters["converged_starts"] = r.starts_converged;
+}
+
+/// Points along a small circle around the truth: each a new point solve, warm-started.
+std::vector<double> point(const Activations& a, int i) {
+  const double t = 0.1 * i;
+  return {a.lca + 0.01 * std::cos(t), a.ia + 0.01 * std::sin(t), a.pca + 0.01, a.ct + 0.01 * std::sin(t), a.ta + 0.01};
+}
+
+void solve_loop(benchmark::State& state, Activations truth, bool sensitivities) {
+  GlottisMisfit m(CoupledSettings{}, observe(truth), FitParameters{});
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  int i = 0;
+  for (auto _ : state) {
+    const std::vector<double> p = point(truth, i++);
+    benchmark::DoNotOptimize(m.evaluate(p.data(), r, sensitivities ? &J : nullptr));
+  }
+  if (sensitivities) state.counters["sens_over_solve"] = m.sensitivity_seconds() / m.solve_seconds();
+}
+
+void BM_Solve(benchmark::State& state, Activations truth) { solve_loop(state, truth, false); }
+/// A cold point solve (posture from rest, beam from zero), as `vfbeam shape` makes it.
+void BM_ColdSolve(benchmark::State& state, Activations truth) {
+  CoupledModel model(CoupledSettings{});
+  int i = 0;
+  for (auto _ : state) {
+    const std::vector<double> p = point(truth, i++);
+    benchmark::DoNotOptimize(model.solve(Activations{p[0], p[1], p[2], p[3], p[4]}).shape.max_gap_m);
+  }
+}
+void BM_SolveSensitivities(benchmark::State& state, Activations truth) { solve_loop(state, truth, true); }
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_Fit16, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit16, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Fit16, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_ColdSolve, bowed, kBowed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Solve, bowed, kBowed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveSensitivities, bowed, kBowed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ColdSolve, hourglass, kHourglass)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Solve, hourglass, kHourglass)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SolveSensitivities, hourglass, kHourglass)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

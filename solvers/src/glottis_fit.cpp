@@ -340,13 +340,14 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
     const double var = D.row(i) * C * D.row(i).transpose();
     s.band_sigma_m[static_cast<std::size_t>(i)] = std::isfinite(var) && var >= 0 ? std::sqrt(var) : NAN;
   }
-  if (misfit.points_beyond_end() > 0) {
-    misfit.evaluate(ls.p.data(), r, nullptr);
-    if (misfit.points_beyond_end() > 0)
-      s.warnings.push_back(std::to_string(misfit.points_beyond_end()) +
-                           " observed points lie posterior to the fitted fold's vocal process (x1 = " +
-                           format_value(end) + " m); they are compared with the fold's end tangent, extended");
-  }
+  // Points well past the fitted fold's end (2 % of its length: more than where a fit's end
+  // lands when the observation ends at the vocal process) are compared with its tangent.
+  const auto beyond = std::count_if(misfit.observation().x1_m.begin(), misfit.observation().x1_m.end(),
+                                    [&](double x1) { return x1 > 1.02 * end; });
+  if (beyond > 0)
+    s.warnings.push_back(std::to_string(beyond) + " observed points lie more than 2 % of the fold's length posterior to "
+                         "the fitted fold's vocal process (x1 = " + format_value(end) +
+                         " m); they are compared with the fold's end tangent, extended");
   for (int m : free)
     if (s.at_bound[static_cast<std::size_t>(m)])
       s.warnings.push_back(std::string("a_") + kMuscleNames[m] +

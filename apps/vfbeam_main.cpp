@@ -571,21 +571,27 @@ struct FitArgs {
               bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
               max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure;
   bool allow_unconverged = false;
+  const CLI::App* cmd = nullptr;
 };
 
 int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
-  if (fa.observed.empty() && fa.features.empty())
+  if (!given(fa.cmd, "--observed") && !given(fa.cmd, "--features"))
     throw InvalidInput("--observed", "is required (or --features): the observed points, a CSV with header x1,x2 [m]");
+  const CoupledSettings settings = ca.settings();
   GlottisObservation obs;
   obs.noise_m = parse_number("--noise", fa.noise);
-  if (!(obs.noise_m > 0.0)) throw InvalidInput("--noise", fa.noise, "(0, 0.015] m (the standard deviation of each observed x2)");
-  if (!fa.observed.empty()) parse_observed_csv(fa.observed, read_input_file("--observed", fa.observed), obs);
-  if (!fa.features.empty()) read_features_json(fa.features, read_input_file("--features", fa.features), obs);
+  if (!(obs.noise_m > 0.0) || obs.noise_m > settings.beam.L0_m)
+    throw InvalidInput("--noise", fa.noise,
+                       "(0, " + format_value(settings.beam.L0_m) + "] m (the standard deviation of each observed x2, at most L0)");
+  if (given(fa.cmd, "--observed"))
+    parse_observed_csv("--observed " + fa.observed, read_input_file("--observed", fa.observed), obs);
+  if (given(fa.cmd, "--features"))
+    read_features_json("--features " + fa.features, read_input_file("--features", fa.features), obs);
   FitOptions o;
   const std::vector<int> free = parse_muscle_list("--free", fa.free);
   o.parameters.free = {false, false, false, false, false};
   for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;
-  if (!fa.fixed.empty()) {
+  if (given(fa.cmd, "--fixed")) {
     o.parameters.fixed = parse_activation_list("--fixed", fa.fixed);
     std::stringstream ss(fa.fixed);
     for (std::string item; std::getline(ss, item, ',');) {
@@ -594,13 +600,13 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
         throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which --free fits (a muscle is either free or fixed)");
     }
   }
-  if (!fa.bounds.empty()) {
+  if (given(fa.cmd, "--bounds")) {
     parse_bounds("--bounds", fa.bounds, o.lower, o.upper);
     for (int k = 0; k < 5; ++k)
       if (!o.parameters.free[static_cast<std::size_t>(k)] && (o.lower[static_cast<std::size_t>(k)] != 0.0 || o.upper[static_cast<std::size_t>(k)] != 1.0))
         throw InvalidInput("--bounds", "bounds " + std::string(muscle_key(k)) + ", which --free does not fit");
   }
-  if (!fa.prior.empty()) {
+  if (given(fa.cmd, "--prior")) {
     parse_priors("--prior", fa.prior, o.parameters.priors);
     for (int k = 0; k < 5; ++k)
       if (o.parameters.priors[static_cast<std::size_t>(k)] && !o.parameters.free[static_cast<std::size_t>(k)])
@@ -609,7 +615,6 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   o.starts = parse_int_in("--starts", fa.starts, 1, 10000);
   o.threads = parse_int_in("--threads", fa.threads, 0, 256);
   o.max_iterations = parse_int_in("--max-iterations", fa.max_iterations, 1, 10000);
-  const CoupledSettings settings = ca.settings();
   obs.validate(settings.beam.L0_m);
   o.validate();
   const std::vector<std::string> notes = ca.ineffective("fit");
@@ -761,7 +766,7 @@ int main(int argc, char** argv) {
             "observed features instead of (or with) points: a JSON object with any of pattern (a name or "
             "{\"value\": name, \"sigma\": m}), posterior_gap, max_gap [m], gap_area [m^2], glottic_angle_deg [deg], each "
             "{\"value\": v, \"sigma\": s}");
-  add_value(fit_cmd, "--noise", fit.noise, "SIGMA", "standard deviation of each observed x2 [m], in (0, 0.015]");
+  add_value(fit_cmd, "--noise", fit.noise, "SIGMA", "standard deviation of each observed x2 [m], in (0, L0]");
   add_value(fit_cmd, "--free", fit.free, "MUSCLES", "the activations fitted, e.g. lca,ia,ta");
   add_value(fit_cmd, "--fixed", fit.fixed, "MUSCLE=VALUE,...", "values of the activations not fitted (omitted: 0)");
   add_value(fit_cmd, "--bounds", fit.bounds, "MUSCLE=LO:HI,...",
@@ -777,6 +782,7 @@ int main(int argc, char** argv) {
   fit_cmd->add_flag("--allow-unconverged", fit.allow_unconverged,
                     "write the best points reached when no start converges (exit code stays 1)");
   fit_coupled.add_to(fit_cmd);
+  fit.cmd = fit_cmd;
 
   std::string params_out = "-", params_set = CoupledSettings{}.set;
   CLI::App* params_cmd = app.add_subcommand("params", "Print the full default parameter file (JSON): the paper's beam and a posture set");

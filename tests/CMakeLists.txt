@@ -17,6 +17,8 @@ function(vfbeam_add_test_suite name)
     set(properties PROPERTIES COST ${ARG_COST})
   endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:vfbeam_catch_main>)
+  # Catch2 and Eigen parsed once per suite, not once per source file.
+  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} vfbeam_project_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE

@@ -165,24 +165,29 @@ def _integer(name, value, allowed=None):
     return v
 
 
+def _plain(v, key, kinds):
+    """v as plain JSON values (dicts, lists, numbers, strings), numpy scalars unwrapped; a value
+    that is not finite, or not JSON, is an error naming its key ("a.b"); `kinds` says what a
+    value may be."""
+    if isinstance(v, dict):
+        return {str(k): _plain(x, f"{key}.{k}" if key else str(k), kinds) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(x, key, kinds) for x in v]
+    if isinstance(v, _np.ndarray) and v.ndim == 0:
+        v = v.item()
+    if isinstance(v, _np.generic):
+        v = v.item()
+    if isinstance(v, float) and not _math.isfinite(v):
+        raise InvalidInputError(f"{key}: value {v} is not finite", key)
+    if v is None or isinstance(v, (bool, int, float, str)):
+        return v
+    raise InvalidInputError(f"{key}: must be {kinds}, got {v!r}", key)
+
+
 def _params_json(value, path="params"):
     """A params dict as JSON text: numpy scalars and 0-d arrays as numbers; a value that is
     not finite, or not JSON, is an error naming its key."""
-    def plain(v, key):
-        if isinstance(v, dict):
-            return {str(k): plain(x, f"{key}.{k}" if key else str(k)) for k, x in v.items()}
-        if isinstance(v, (list, tuple)):
-            return [plain(x, key) for x in v]
-        if isinstance(v, _np.ndarray) and v.ndim == 0:
-            v = v.item()
-        if isinstance(v, _np.generic):
-            v = v.item()
-        if isinstance(v, float) and not _math.isfinite(v):
-            raise InvalidInputError(f"{key}: value {v} is not finite", key)
-        if v is None or isinstance(v, (bool, int, float, str)):
-            return v
-        raise InvalidInputError(f"{key}: must be a number (or, for posture.set, a name), got {v!r}", key)
-    return _json.dumps(plain(value, ""))
+    return _json.dumps(_plain(value, "", "a number (or, for posture.set, a name)"))
 
 
 def _text(name, value):
@@ -640,21 +645,7 @@ def _features_json(value):
         raise InvalidInputError(f"features: must be a dict such as {{'pattern': 'bowed', 'max_gap': {{'value': 1e-3, "
                                 f"'sigma': 1e-4}}}}, got {value!r}", "features")
 
-    def plain(v, key):
-        if isinstance(v, dict):
-            return {str(k): plain(x, f"{key}.{k}") for k, x in v.items()}
-        if isinstance(v, (list, tuple)):
-            return [plain(x, key) for x in v]
-        if isinstance(v, _np.ndarray) and v.ndim == 0:
-            v = v.item()
-        if isinstance(v, _np.generic):
-            v = v.item()
-        if isinstance(v, float) and not _math.isfinite(v):
-            raise InvalidInputError(f"{key}: value {v} is not finite", key)
-        if v is None or isinstance(v, (bool, int, float, str)):
-            return v
-        raise InvalidInputError(f"{key}: must be a number or a pattern name, got {v!r}", key)
-    return _json.dumps(plain(value, "features"))
+    return _json.dumps(_plain(value, "features", "a number or a pattern name"))
 
 
 def _muscle_items(name, value, example):

@@ -56,29 +56,37 @@ int thread_count(const FitOptions& o) {
   return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-/// Runs work(misfit) on `threads` threads: one on `main`, the others on copies of it whose
-/// counters are added to main's. An exception in any of them is rethrown once all have joined.
+/// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
+/// fresh copy of `pristine` (a misfit that has solved nothing: no warm start, no cache), so that
+/// a task's result depends on its inputs only, not on which thread ran which tasks before.
+/// The copies' counters are added to `main`'s. An exception in any task is rethrown once all
+/// threads have joined.
 template <class Work>
-void on_threads(GlottisMisfit& main, int threads, Work&& work) {
-  std::vector<std::unique_ptr<GlottisMisfit>> others;
-  for (int t = 1; t < threads; ++t) others.push_back(std::make_unique<GlottisMisfit>(main));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(threads, 1)));
-  auto guarded = [&](GlottisMisfit* m, std::size_t slot) {
-    try {
-      work(*m);
-    } catch (...) {
-      errors[slot] = std::current_exception();
+void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work) {
+  std::atomic<int> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto run = [&] {
+    for (int i = next++; i < tasks; i = next++) {
+      try {
+        GlottisMisfit own(pristine);
+        work(i, own);
+        std::lock_guard<std::mutex> lock(mutex);
+        main.add_counters(own);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        next = tasks;
+      }
     }
   };
   {
     std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < others.size(); ++t) pool.emplace_back(guarded, others[t].get(), t + 1);
-    guarded(&main, 0);
+    for (int t = 1; t < std::min(threads, tasks); ++t) pool.emplace_back(run);
+    run();
     for (std::thread& t : pool) t.join();
   }
-  for (auto& m : others) main.add_counters(*m);
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  if (error) std::rethrow_exception(error);
 }
 
 bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
@@ -268,13 +276,16 @@ double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int 
       c_out = l.cost;
     }
   }
+  // The bound once more, from the nearest point inside (the refit from the best point may have
+  // stopped in a worse local minimum there).
+  if (inside != best.p && profile(bound).cost <= threshold) return bound;
   if (!std::isfinite(c_out) || !(c_out > c_in)) return in;
   return in + (out - in) * std::clamp((threshold - c_in) / (c_out - c_in), 0.0, 1.0);
 }
 
 /// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
-FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts, const FitOptions& o, double best_cost,
-                     bool best) {
+FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
+                     const FitOptions& o, double best_cost, bool best) {
   FitSolution s;
   const std::vector<int>& free = misfit.free_muscles();
   const int k = misfit.parameters();
@@ -283,9 +294,22 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
   s.activations = misfit.activations(ls.p.data());
   s.starts = starts;
   if (!misfit.evaluate(ls.p.data(), r, &J)) {
+    // No sensitivities: the intervals are the bounds, the rest from the point solve if any.
     s.cost = ls.cost;
-    s.warnings.push_back("the sensitivities could not be evaluated at this minimum: no intervals");
     s.rms_m = std::numeric_limits<double>::quiet_NaN();
+    for (int m = 0; m < 5; ++m) {
+      const auto mu = static_cast<std::size_t>(m);
+      const double v = s.activations.muscle(m);
+      s.intervals[mu] = s.linearised_intervals[mu] =
+          misfit_is_free(free, m) ? ActivationInterval{o.lower[mu], o.upper[mu]} : ActivationInterval{v, v};
+    }
+    if (misfit.evaluate(ls.p.data(), r, nullptr)) {
+      s.solution = misfit.solution();
+      s.pattern = s.solution.shape.pattern;
+      s.cost = 0.5 * r.squaredNorm();
+      s.rms_m = misfit.rms_m(r);
+    }
+    s.warnings.push_back("the sensitivities could not be evaluated at this minimum: its intervals are the bounds");
     return s;
   }
   s.solution = misfit.solution();
@@ -316,16 +340,13 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
     at.cost = s.cost;
     // The 2k interval ends are independent: spread over the threads, each with its own misfit.
     std::vector<double> ends(static_cast<std::size_t>(2 * k));
-    std::atomic<int> next{0};
-    on_threads(misfit, std::min(2 * k, thread_count(o)), [&](GlottisMisfit& own) {
-      for (int e = next++; e < 2 * k; e = next++)
-        ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
+    for_each_task(misfit, pristine, thread_count(o), 2 * k, [&](int e, GlottisMisfit& own) {
+      ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
     });
     for (int j = 0; j < k; ++j)
       s.intervals[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = {ends[static_cast<std::size_t>(2 * j)],
                                                                                  ends[static_cast<std::size_t>(2 * j + 1)]};
-    s.interval_method = "profile";
-    misfit.evaluate(ls.p.data(), r, &J);  // back to the minimum for the band
+    s.interval_method = "profile";  // (the profiles ran on copies: misfit is still at the minimum)
   }
   // The band along the fitted fold.
   const double end = misfit.fold_end_x1_m();
@@ -336,8 +357,11 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
   misfit.half_gaps(s.band_x1_m, gap, D);
   s.band_gap_m.assign(gap.data(), gap.data() + gap.size());
   s.band_sigma_m.resize(s.band_x1_m.size());
+  // The predicted half-gap's variance g C⁺ gᵀ: the undetermined directions do not move the
+  // shape (g is orthogonal to them), so the pseudo-inverse's covariance is the one that counts.
+  const Eigen::MatrixXd Cd = determined_covariance(J);
   for (Eigen::Index i = 0; i < gap.size(); ++i) {
-    const double var = D.row(i) * C * D.row(i).transpose();
+    const double var = D.row(i) * Cd * D.row(i).transpose();
     s.band_sigma_m[static_cast<std::size_t>(i)] = std::isfinite(var) && var >= 0 ? std::sqrt(var) : NAN;
   }
   // Points well past the fitted fold's end (2 % of its length: more than where a fit's end
@@ -350,8 +374,8 @@ FitSolution describe(GlottisMisfit& misfit, const LocalSolution& ls, int starts,
                          " m); they are compared with the fold's end tangent, extended");
   for (int m : free)
     if (s.at_bound[static_cast<std::size_t>(m)])
-      s.warnings.push_back(std::string("a_") + kMuscleNames[m] +
-                           " sits on a bound: its interval is the linearised one clipped to the bounds");
+      s.warnings.push_back(std::string("a_") + kMuscleNames[m] + " sits on a bound: its interval ends there (" +
+                           (s.interval_method == "profile" ? "the profile likelihood's" : "the linearised one, clipped") + ")");
   for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
   return s;
 }
@@ -367,6 +391,33 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
   GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
+  const GlottisMisfit pristine(main_misfit);  // has solved nothing: each task starts from it
+  // An observed x1 beyond the longest fold the bounds allow is bad input: the fold's end at the
+  // corners of the box (the strain is monotone in each activation there), with 2 % margin.
+  if (!observation.x1_m.empty()) {
+    const int corners = 1 << static_cast<int>(options.parameters.free_muscles().size());
+    std::vector<double> end(static_cast<std::size_t>(corners), 0.0);
+    const std::vector<int> fm = options.parameters.free_muscles();
+    for_each_task(main_misfit, pristine, thread_count(options), corners, [&](int c, GlottisMisfit& own) {
+      std::vector<double> p;
+      for (std::size_t j = 0; j < fm.size(); ++j) {
+        const auto m = static_cast<std::size_t>(fm[j]);
+        p.push_back((c >> j) & 1 ? options.upper[m] : options.lower[m]);
+      }
+      Eigen::VectorXd r;
+      if (own.evaluate(p.data(), r, nullptr)) end[static_cast<std::size_t>(c)] = own.fold_end_x1_m();
+    });
+    const double longest = *std::max_element(end.begin(), end.end());
+    for (std::size_t i = 0; i < observation.x1_m.size(); ++i)
+      if (longest > 0 && observation.x1_m[i] > 1.02 * longest) {
+        std::string field = "x1_m[";
+        field += std::to_string(i);
+        field += ']';
+        throw InvalidInput(field, format_value(observation.x1_m[i]),
+                           "[0, " + format_value(1.02 * longest) +
+                               "] m (the fold's posterior end at its longest within the bounds, with 2 % margin)");
+      }
+  }
   FitResult result;
   result.free_muscles = main_misfit.free_muscles();
   const std::vector<int>& free = result.free_muscles;
@@ -388,11 +439,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     starts = points;
   } else {
     std::vector<double> cost(points.size(), std::numeric_limits<double>::infinity());
-    std::atomic<int> next_point{0};
-    on_threads(main_misfit, std::min(thread_count(options), candidates), [&](GlottisMisfit& own) {
+    for_each_task(main_misfit, pristine, thread_count(options), candidates, [&](int i, GlottisMisfit& own) {
       Eigen::VectorXd r;
-      for (int i = next_point++; i < candidates; i = next_point++)
-        if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
+      if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
     });
     std::vector<int> by_cost(points.size());
     for (std::size_t i = 0; i < by_cost.size(); ++i) by_cost[i] = static_cast<int>(i);
@@ -420,23 +469,21 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
 
   std::vector<LocalSolution> local(starts.size());
   std::vector<bool> ran(starts.size(), false);
-  std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   std::mutex mutex;
   int done = 0;
-  on_threads(main_misfit, std::min(thread_count(options), options.starts), [&](GlottisMisfit& own) {
-    for (int i = next++; i < options.starts && !stop; i = next++) {
-      LocalSolution s = local_fit(own, starts[static_cast<std::size_t>(i)], options);
-      std::lock_guard<std::mutex> lock(mutex);
-      local[static_cast<std::size_t>(i)] = std::move(s);
-      ran[static_cast<std::size_t>(i)] = true;
-      ++done;
-      if (progress) {
-        const LocalSolution& l = local[static_cast<std::size_t>(i)];
-        const std::string line = "start " + std::to_string(done) + "/" + std::to_string(options.starts) + ": " +
-                                 (l.converged ? "converged" : "not converged") + ", cost " + format_value(l.cost) + " (" + l.message + ")";
-        if (!progress(line)) stop = true;
-      }
+  for_each_task(main_misfit, pristine, thread_count(options), options.starts, [&](int i, GlottisMisfit& own) {
+    if (stop) return;
+    LocalSolution s = local_fit(own, starts[static_cast<std::size_t>(i)], options);
+    std::lock_guard<std::mutex> lock(mutex);
+    local[static_cast<std::size_t>(i)] = std::move(s);
+    ran[static_cast<std::size_t>(i)] = true;
+    ++done;
+    if (progress) {
+      const LocalSolution& l = local[static_cast<std::size_t>(i)];
+      const std::string line = "start " + std::to_string(done) + "/" + std::to_string(options.starts) + ": " +
+                               (l.converged ? "converged" : "not converged") + ", cost " + format_value(l.cost) + " (" + l.message + ")";
+      if (!progress(line)) stop = true;
     }
   });
 
@@ -486,7 +533,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const int start_solves = main_misfit.point_solves();
   for (std::size_t c = 0; c < reps.size(); ++c) {
     // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
-    FitSolution s = describe(main_misfit, local[static_cast<std::size_t>(reps[c])], counts[c], options,
+    FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
                              local[static_cast<std::size_t>(reps.front())].cost, c == 0 && !stop);
     for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];

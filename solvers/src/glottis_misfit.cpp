@@ -183,6 +183,7 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
   }
   if (!J) return true;
   state_tangent();
+  if (!dx_dp_.allFinite()) return false;  // the coupled Jacobian could not be factorised
   const auto t0 = std::chrono::steady_clock::now();
   J->setZero(residuals(), k);
   if (m > 0) J->topRows(m) = G * dx_dp_ / observation_.noise_m;
@@ -190,8 +191,12 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
     constexpr double h = 1e-6;  // [unit activation]
     std::vector<double> fp(static_cast<std::size_t>(feature_rows_)), fm(fp.size());
     for (int j = 0; j < k; ++j) {
-      feature_values(x_ + h * dx_dp_.col(j), fp.data());
-      feature_values(x_ - h * dx_dp_.col(j), fm.data());
+      try {  // a state off the tangent may leave the section's range (a refused strain)
+        feature_values(x_ + h * dx_dp_.col(j), fp.data());
+        feature_values(x_ - h * dx_dp_.col(j), fm.data());
+      } catch (const InvalidInput&) {
+        return false;
+      }
       for (int i = 0; i < feature_rows_; ++i)
         (*J)(m + i, j) = (fp[static_cast<std::size_t>(i)] - fm[static_cast<std::size_t>(i)]) / (2 * h);
     }

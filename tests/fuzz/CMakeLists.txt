@@ -4,7 +4,8 @@ add_library(vfbeam_fuzz_parsers STATIC
   ${CMAKE_SOURCE_DIR}/solvers/src/parameter_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
-  ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp)
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/csv_table.cpp)
 target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/solvers/include)
 target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)

@@ -118,7 +118,9 @@ TEST_CASE("foundation and posterior spring, no contact: the closed form, at four
 
 TEST_CASE("both theories with foundation and posterior spring: the independent reference within 1 um", "[solvers][variants][reference]") {
   int checked = 0;
-  for (const auto& row : read_csv(std::string(VFBEAM_REFERENCE_DIR) + "/variant_cases.csv")) {
+  std::string path = VFBEAM_REFERENCE_DIR;
+  path += "/variant_cases.csv";
+  for (const auto& row : read_csv(path)) {
     BeamParameters p = refined(std::stod(row.at("foundation")), std::stod(row.at("posterior_spring")));
     p.theory = beam_theory_from_string("theory", row.at("theory"));
     const BeamLoad load{std::stod(row.at("strain")), std::stod(row.at("theta_g")), std::stod(row.at("a_ta"))};

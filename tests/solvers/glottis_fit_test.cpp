@@ -269,12 +269,12 @@ TEST_CASE("round trips: noisy shapes of known activations are fitted at least as
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < 3; ++i) truths.push_back({u(rng), u(rng), 0.3 * u(rng), u(rng), 0.5 * u(rng)});
-  // Linearised intervals here (the profile's are checked for coverage below); a muscle in an
-  // undetermined direction gets the whole box.
+  // Linearised intervals here, for speed (the profile intervals' coverage is the next test's):
+  // with all five free, two combinations are undetermined, so the truth is recovered only up to
+  // a shape that explains the points as well.
   FitOptions fo;
   fo.starts = 8;
   fo.profile_intervals = false;
-  int covered = 0, checks = 0;
   for (std::size_t t = 0; t < truths.size(); ++t) {
     const Activations& a = truths[t];
     const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(100 + t));
@@ -286,13 +286,29 @@ TEST_CASE("round trips: noisy shapes of known activations are fitted at least as
     const double truth_rms = rms_at(st, o, fo.parameters, a);
     CHECK(best.rms_m <= truth_rms * (1 + 1e-6));
     CHECK(best.interval_method == "linearised");
-    for (int k = 0; k < 5; ++k) {
-      ++checks;
-      covered += inside(best.intervals[static_cast<std::size_t>(k)], a.muscle(k)) ? 1 : 0;
-    }
+    CHECK(std::isfinite(best.cost));
+    // The band is that of the shape, which the undetermined directions do not move: finite.
+    for (double sd : best.band_sigma_m) CHECK(std::isfinite(sd));
   }
-  INFO(covered << " of " << checks << " true activations inside the best minimum's linearised 95 % intervals");
-  CHECK(covered >= 0.85 * checks);
+}
+
+TEST_CASE("a fit's result does not depend on how the threads share its work", "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, {0.3, 0.3, 0.0, 0.3, 0.1}, 0.0, 1.0, 25, 20e-6, 3);
+  FitOptions fo;
+  fo.starts = 6;
+  fo.threads = 1;
+  const FitResult one = fit_activations(st, o, fo);
+  fo.threads = 2;
+  const FitResult two = fit_activations(st, o, fo);
+  REQUIRE(one.solutions.size() == two.solutions.size());
+  CHECK(one.evaluations == two.evaluations);
+  for (std::size_t i = 0; i < one.solutions.size(); ++i)
+    for (int k = 0; k < 5; ++k) {
+      CHECK(one.solutions[i].activations.muscle(k) == two.solutions[i].activations.muscle(k));
+      CHECK(one.solutions[i].intervals[static_cast<std::size_t>(k)].lower == two.solutions[i].intervals[static_cast<std::size_t>(k)].lower);
+      CHECK(one.solutions[i].intervals[static_cast<std::size_t>(k)].upper == two.solutions[i].intervals[static_cast<std::size_t>(k)].upper);
+    }
 }
 
 TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where the problem is identifiable",
@@ -398,6 +414,9 @@ TEST_CASE("bad observations and fit options are refused, naming the field", "[so
   CHECK(field_of(o, fo) == "x1_m");
   o = good;
   o.x1_m[1] = 0.03;  // beyond 1.5 L0
+  CHECK(field_of(o, fo) == "x1_m[1]");
+  o = good;
+  o.x1_m[1] = 0.021;  // within 1.5 L0, beyond the longest fold the box allows
   CHECK(field_of(o, fo) == "x1_m[1]");
   o = good;
   o.x1_m[0] = -1e-4;

@@ -10,24 +10,6 @@
 namespace vfbeam::cli {
 namespace {
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : text) {
-    if (c == sep) { parts.push_back(cur); cur.clear(); }
-    else cur += c;
-  }
-  parts.push_back(cur);
-  return parts;
-}
-
-/// Strips blanks and double quotes around a CSV field.
-std::string trimmed(const std::string& f) {
-  const auto b = f.find_first_not_of(" \t\"");
-  const auto e = f.find_last_not_of(" \t\"");
-  return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
-}
-
 std::string lower_case(std::string s) {
   for (char& c : s)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
@@ -60,11 +42,11 @@ Activations parse_activation_list(const std::string& option, const std::string& 
   if (text.empty()) throw InvalidInput(option, "empty activation list (expected e.g. lca=0.5,ia=0.5,ta=0.2)");
   Activations a;
   bool seen[5] = {false, false, false, false, false};
-  for (const std::string& item : split(text, ',')) {
+  for (const std::string& item : split_fields(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=value (keys: lca, ia, pca, ct, ta)");
-    const std::string key = trimmed(item.substr(0, eq)), value = trimmed(item.substr(eq + 1));
+    const std::string key = trimmed_field(item.substr(0, eq)), value = trimmed_field(item.substr(eq + 1));
     const int k = muscle_index(key);
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
@@ -77,7 +59,7 @@ Activations parse_activation_list(const std::string& option, const std::string& 
 std::vector<double> parse_lambda_list(const std::string& option, const std::string& text) {
   std::vector<double> out;
   if (text.empty()) return out;
-  for (const std::string& item : split(text, ',')) out.push_back(parse_number_in(option, item, 0.0, 1.0));
+  for (const std::string& item : split_fields(text, ',')) out.push_back(parse_number_in(option, item, 0.0, 1.0));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -93,7 +75,7 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
   std::vector<Axis> axes;
   bool seen[5] = {false, false, false, false, false};
   std::size_t rows = 1;
-  for (const std::string& item : split(text, ',')) {
+  for (const std::string& item : split_fields(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=start:end:count or key=value (keys: lca, ia, pca, ct, ta)");
@@ -103,7 +85,7 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
     seen[k] = true;
     const std::string name = option + " " + key;
-    const std::vector<std::string> range = split(item.substr(eq + 1), ':');
+    const std::vector<std::string> range = split_fields(item.substr(eq + 1), ':');
     Axis axis{k, {}};
     if (range.size() == 1) {
       axis.values.push_back(parse_number_in(name, range[0], 0.0, 1.0));

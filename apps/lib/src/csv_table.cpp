@@ -9,7 +9,9 @@ namespace {
 
 constexpr const char* kUtf8Bom = "\xEF\xBB\xBF";
 
-std::vector<std::string> split(const std::string& text, char sep) {
+}  // namespace
+
+std::vector<std::string> split_fields(const std::string& text, char sep) {
   std::vector<std::string> parts;
   std::string cur;
   for (char c : text) {
@@ -20,14 +22,11 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return parts;
 }
 
-/// Strips blanks and double quotes around a CSV field.
-std::string trimmed(const std::string& f) {
+std::string trimmed_field(const std::string& f) {
   const auto b = f.find_first_not_of(" \t\"");
   const auto e = f.find_last_not_of(" \t\"");
   return b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
 }
-
-}  // namespace
 
 CsvTable read_csv_table(const std::string& source, const std::string& csv, const std::string& expected) {
   CsvTable t;
@@ -47,8 +46,8 @@ CsvTable read_csv_table(const std::string& source, const std::string& csv, const
       throw InvalidInput(where, "the fields are separated by ';', but the table needs ',' (a spreadsheet in a "
                                 "locale with a decimal comma writes ';'; save as CSV with ',' between fields and "
                                 "'.' as the decimal point)");
-    std::vector<std::string> fields = split(line, ',');
-    for (std::string& f : fields) f = trimmed(f);
+    std::vector<std::string> fields = split_fields(line, ',');
+    for (std::string& f : fields) f = trimmed_field(f);
     if (header) {
       t.header = std::move(fields);
       t.header_line = line_no;

@@ -17,8 +17,15 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
     if (field == "noise_m") return "--noise";
     if (field == "free" || field == "starts" || field == "threads") return "--" + field;
     if (field == "max_iterations") return "--max-iterations";
-    for (const char* f : {"pattern", "posterior_gap", "max_gap", "gap_area", "glottic_angle_deg"})
-      if (field.rfind(f, 0) == 0) return "--features " + field;
+    // The features file's own keys: posterior_gap_m.sigma → posterior_gap.sigma, pattern.sigma_m → pattern.sigma.
+    for (const char* lib : {"posterior_gap_m", "max_gap_m", "gap_area_m2", "glottic_angle_deg", "pattern"}) {
+      const std::string l = lib;
+      if (field.rfind(l, 0) != 0) continue;
+      std::string key = l == "glottic_angle_deg" || l == "pattern" ? l : l.substr(0, l.rfind('_'));
+      std::string rest = field.substr(l.size());
+      if (rest == ".sigma_m") rest = ".sigma";
+      return "--features " + key + rest;
+    }
     if (field.rfind("fixed.a_", 0) == 0) return "--fixed " + field.substr(8);
     if (field.rfind("bounds.", 0) == 0) return "--bounds " + field.substr(7);
     if (field.rfind("priors.", 0) == 0) return "--prior " + field.substr(7);

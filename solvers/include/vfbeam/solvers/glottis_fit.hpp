@@ -81,7 +81,7 @@ struct FitResult {
   int starts = 0;                ///< starting points run
   int starts_converged = 0;      ///< of which Ceres reported convergence
   int evaluations = 0;           ///< point solves (residual evaluations at new activations)
-  int screening_evaluations = 0; ///< of which for screening the candidate starts
+  int screening_evaluations = 0; ///< of which for screening the candidate starts (and the box's corners)
   int interval_evaluations = 0;  ///< of which for the profile-likelihood intervals (after the starts)
   int sensitivity_evaluations = 0;  ///< Jacobians (one factorisation and one back-solve per free activation)
   double solve_seconds = 0;      ///< in point solves, summed over threads [s]
@@ -97,7 +97,9 @@ std::array<double, 5> halton_point(int i, int dimensions);
 inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 
 /// Fit. `progress` receives a line per finished start; returning false stops (status
-/// interrupted, the minima so far kept, with linearised intervals). Throws InvalidInput for bad settings, observation or
+/// interrupted, the minima so far kept, with linearised intervals). An observed x1 beyond the
+/// fold's posterior end at its longest within the bounds (point solves at the box's corners,
+/// 2 % margin) is InvalidInput("x1_m[i]", …), as are bad settings, observation or options. Throws InvalidInput for bad settings, observation or
 /// options.
 FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
                           const FitOptions& options, const std::function<bool(const std::string&)>& progress = {});

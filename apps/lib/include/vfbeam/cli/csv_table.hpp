@@ -15,6 +15,11 @@ struct CsvTable {
   std::vector<std::size_t> lines;              ///< the line number (from 1) of each data row
 };
 
+/// `text` split at every `sep` (empty parts kept).
+std::vector<std::string> split_fields(const std::string& text, char sep);
+/// `field` without the blanks and double quotes around it.
+std::string trimmed_field(const std::string& field);
+
 /// Splits `csv` into its header and rows. A leading UTF-8 byte-order mark, blank lines and
 /// Windows line ends (CRLF) are accepted; fields are separated by ',' and trimmed of blanks and
 /// double quotes. Throws InvalidInput naming `source` and the line: a line with ';' (as a

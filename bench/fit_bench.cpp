@@ -6,7 +6,8 @@
 //                       noise (100 elements). Cases: bowed (LCA = IA = 0.6, CT = 0.3), hourglass
 //                       (LCA = IA = 0.3, CT = 0.3, TA = 0.1), lca_ia_end (LCA = IA = 1: the vocal
 //                       processes in collision, where the posture's Newton often falls back on the
-//                       slower odeint relaxation). Counters: point solves, sensitivities.
+//                       slower odeint relaxation). Counters: point solves, sensitivities, and
+//                       the time in sensitivities over the time in point solves, over the fit.
 //   BM_ColdSolve/<case>        a cold point solve (posture from rest, beam from zero), as
 //                              `vfbeam shape` makes it
 //   BM_Solve/<case>            a warm point solve (the misfit's residuals) at a new point, as a
@@ -59,6 +60,7 @@ void BM_Fit16(benchmark::State& state, Activations truth) {
   state.counters["solves"] = r.evaluations;
   state.counters["sensitivities"] = r.sensitivity_evaluations;
   state.counters["converged_starts"] = r.starts_converged;
+  state.counters["sens_over_solve"] = r.sensitivity_seconds / r.solve_seconds;  // over the whole fit
 }
 
 /// Points along a small circle around the truth: each a new point solve, warm-started.

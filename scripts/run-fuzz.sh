@@ -11,10 +11,10 @@ bash "$root/scripts/install-deps.sh" clang libclang-rt-14-dev
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
 CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_FUZZ=ON \
   -DVFBEAM_BUILD_TESTS=OFF -DVFBEAM_BUILD_BENCH=OFF >&2
-cmake --build "$build" -j"$(nproc)" --target fuzz_parameter_file fuzz_activation_path >&2
+cmake --build "$build" -j"$(nproc)" --target fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs >&2
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-for target in parameter_file activation_path; do
+for target in parameter_file activation_path fit_inputs; do
   mkdir -p "$work/$target"
   cp "$root/tests/fuzz/corpus/$target/"* "$work/$target/"
   echo "fuzz_$target: up to $runs inputs or $seconds s" >&2

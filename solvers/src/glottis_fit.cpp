@@ -335,7 +335,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   for (int m = 0; m < 5; ++m)
     if (!misfit_is_free(free, m)) s.intervals[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
   const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
-  if (o.profile_intervals && best) {
+  if (o.profile_intervals && (best || s.cost <= threshold)) {
     LocalSolution at = ls;
     at.cost = s.cost;
     // The 2k interval ends are independent: spread over the threads, each with its own misfit.
@@ -541,6 +541,29 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   }
   std::stable_sort(result.solutions.begin(), result.solutions.end(),
                    [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
+  // The 95 % set {cost ≤ best + 1.92} may hold several minima: the best's intervals are the
+  // union of their profile intervals, and it says so.
+  if (result.solutions.size() > 1 && result.solutions.front().interval_method == "profile") {
+    FitSolution& b = result.solutions.front();
+    int others = 0;
+    std::string which;
+    for (std::size_t i = 1; i < result.solutions.size(); ++i) {
+      const FitSolution& o = result.solutions[i];
+      if (o.interval_method != "profile" || o.cost > b.cost + kProfileThreshold95) continue;
+      ++others;
+      which += (which.empty() ? "" : "; ") + std::string("#") + std::to_string(i + 1) + " (cost " + format_value(o.cost) +
+               ", " + to_string(o.pattern) + ")";
+      for (int m : free) {
+        auto& iv = b.intervals[static_cast<std::size_t>(m)];
+        iv.lower = std::min(iv.lower, o.intervals[static_cast<std::size_t>(m)].lower);
+        iv.upper = std::max(iv.upper, o.intervals[static_cast<std::size_t>(m)].upper);
+      }
+    }
+    if (others > 0)
+      b.warnings.push_back(std::to_string(others) + " other minim" + (others == 1 ? "um lies" : "a lie") +
+                           " within the 95 % threshold (cost + 1.92) of this one: " + which +
+                           "; the intervals are the union of their profiles, and the identifiability is local to each");
+  }
 
   result.evaluations = main_misfit.point_solves();
   result.interval_evaluations = result.evaluations - start_solves;

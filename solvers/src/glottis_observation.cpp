@@ -40,7 +40,8 @@ void GlottisObservation::validate(double L0) const {
     k += ']';
     if (!std::isfinite(x1_m[i]) || x1_m[i] < 0.0 || x1_m[i] > x1_max)
       throw InvalidInput("x1_m" + k, format_value(x1_m[i]),
-                         "[0, " + format_value(x1_max) + "] m (0 to 1.5 times the fold's rest length L0)");
+                         "[0, " + format_value(x1_max) + "] m (0 to 1.5 times the fold's rest length L0)" +
+                             (x1_m[i] > 1.0 ? std::string("; the value looks like millimetres: x1 and x2 are in metres") : ""));
     require_in_closed("x2_m" + k, x2_m[i], -L0, L0);
   }
   if (!std::isfinite(noise_m) || !(noise_m > 0.0) || noise_m > L0)
@@ -78,7 +79,7 @@ void read_features_json(const std::string& source, const std::string& text, Glot
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range
     throw InvalidInput(source, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object() || j.empty())

@@ -71,7 +71,8 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vec
   for (const ActivationDirection& d : id.directions) determined += is_determined(d) ? 1 : 0;
   if (determined == k) {
     id.summary = k == 1 ? "the fitted activation is determined"
-                        : "all " + std::to_string(k) + " fitted activations are determined";
+                 : k == 2 ? "both fitted activations are determined"
+                          : "all " + std::to_string(k) + " fitted activations are determined";
   } else if (determined == 0) {
     id.summary = "no combination of the fitted activations is determined";
   } else {

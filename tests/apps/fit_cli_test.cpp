@@ -92,6 +92,7 @@ TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[
   write(dir / "cols.csv", "x,x2\n0.005,0.0003\n0.01,0.0004\n");
   write(dir / "ok.csv", "x1,x2\n0.005,0.0003\n0.01,0.0004\n");
   write(dir / "typo.json", R"({"posterior_gapp": {"value": 1e-4, "sigma": 1e-5}})");
+  write(dir / "overflow.json", R"({"max_gap": {"value": 7777e77777777, "sigma": 1e-5}})");  // found by fuzzing
   const std::string ok = "fit --elements 20 --observed '" + (dir / "ok.csv").string() + "'";
   auto obs = [&](const char* f) { return "fit --elements 20 --observed '" + (dir / f).string() + "'"; };
   check_rejected({{obs("empty.csv"), "no data rows"},
@@ -110,6 +111,7 @@ TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[
                   {ok + " --bounds lca=0.8:0.2", "--bounds lca"},
                   {ok + " --prior ta=0.5:0", "--prior ta sigma"},
                   {ok + " --starts 0", "--starts"},
-                  {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"}},
+                  {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"},
+                  {ok + " --features '" + (dir / "overflow.json").string() + "'", "not valid JSON"}},
                  dir / "out.json", dir);
 }

@@ -5,12 +5,15 @@ add_library(vfbeam_fuzz_parsers STATIC
   ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp
-  ${CMAKE_SOURCE_DIR}/apps/lib/src/csv_table.cpp)
-target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/solvers/include)
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/csv_table.cpp
+  ${CMAKE_SOURCE_DIR}/apps/lib/src/fit_input.cpp
+  ${CMAKE_SOURCE_DIR}/solvers/src/glottis_observation.cpp)
+target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/solvers/include
+  ${CMAKE_SOURCE_DIR}/continuation/include)
 target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 target_compile_options(vfbeam_fuzz_parsers PRIVATE ${fuzz_flags})
-foreach(name fuzz_parameter_file fuzz_activation_path)
+foreach(name fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE vfbeam_fuzz_parsers)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)

@@ -1,5 +1,6 @@
 #include "vfbeam/cli/fit_input.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 #include "vfbeam/cli/activation_path.hpp"
@@ -16,8 +17,13 @@ void parse_observed_csv(const std::string& source, const std::string& csv, Glott
   for (std::size_t c = 0; c < t.header.size(); ++c) {
     const std::string& name = t.header[c];
     int& slot = name == "x1" ? c1 : name == "x2" ? c2 : c1;
-    if (name != "x1" && name != "x2")
+    if (name != "x1" && name != "x2") {
+      char* end = nullptr;
+      std::strtod(name.c_str(), &end);
+      if (!name.empty() && end && *end == '\0')
+        throw InvalidInput(header_where, "holds numbers; the first line must be the header x1,x2 (in metres)");
       throw InvalidInput(header_where, "unknown column '" + name + "' (the columns are x1,x2, in metres)");
+    }
     if (slot >= 0) throw InvalidInput(header_where, "column '" + name + "' is given twice");
     slot = static_cast<int>(c);
   }

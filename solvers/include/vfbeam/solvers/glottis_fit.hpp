@@ -28,8 +28,9 @@ struct FitOptions {
   double cluster_tolerance = 0.02; ///< two local minima are one when no activation differs by more [-]
   int threads = 0;                 ///< starts run in parallel on this many threads (0: the machine's cores)
   int band_points = 41;            ///< points of the one-sigma band along the fitted fold, ≥ 2
-  /// Profile-likelihood intervals (true) for the best minimum, or linearised ones only
-  /// (false); the other minima's are linearised.
+  /// Profile-likelihood intervals (true) for every minimum within the 95 % threshold of the
+  /// best (the best's being the union of theirs), or linearised ones only (false); the other
+  /// minima's are linearised.
   bool profile_intervals = true;
   int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
                                    ///< then interpolated linearly in the cost)
@@ -50,7 +51,8 @@ struct FitSolution {
   double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
   Pattern pattern = Pattern::open;
   /// 95 % intervals per activation (a fixed muscle's is its value): the profile likelihood's
-  /// where interval_method is "profile" (the best minimum), {a_k : min over the other activations of the cost ≤
+  /// where interval_method is "profile" (minima within the threshold; for the best, the union
+  /// over them), {a_k : min over the other activations of the cost ≤
   /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
   /// else the linearised ones.
   std::array<ActivationInterval, 5> intervals;

@@ -423,6 +423,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const std::vector<int>& free = result.free_muscles;
   const int k = static_cast<int>(free.size());
 
+  std::atomic<bool> stop{false};  // progress returned false
   // Candidates: Halton points in the box; with screening, `screening` per start, of which the
   // starts are the lowest-cost ones that lie apart (∞-distance ≥ 0.1 of the box; the rest by cost).
   const int candidates = options.starts * options.screening;
@@ -439,7 +440,13 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     starts = points;
   } else {
     std::vector<double> cost(points.size(), std::numeric_limits<double>::infinity());
+    std::mutex screen_mutex;
     for_each_task(main_misfit, pristine, thread_count(options), candidates, [&](int i, GlottisMisfit& own) {
+      if (stop) return;
+      if (progress && i % 256 == 0) {  // a line now and then, and the chance to stop
+        std::lock_guard<std::mutex> lock(screen_mutex);
+        if (!progress("screening candidate starts: " + std::to_string(i) + "/" + std::to_string(candidates))) stop = true;
+      }
       Eigen::VectorXd r;
       if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
     });
@@ -469,7 +476,6 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
 
   std::vector<LocalSolution> local(starts.size());
   std::vector<bool> ran(starts.size(), false);
-  std::atomic<bool> stop{false};
   std::mutex mutex;
   int done = 0;
   for_each_task(main_misfit, pristine, thread_count(options), options.starts, [&](int i, GlottisMisfit& own) {

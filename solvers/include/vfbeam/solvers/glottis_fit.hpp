@@ -98,7 +98,8 @@ std::array<double, 5> halton_point(int i, int dimensions);
 /// ½ χ²₁(0.95): the cost above the best's that bounds the 95 % profile-likelihood intervals.
 inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 
-/// Fit. `progress` receives a line per finished start; returning false stops (status
+/// Fit. `progress` receives a line per finished start (and one per 256 screened candidates);
+/// returning false stops (status
 /// interrupted, the minima so far kept, with linearised intervals). An observed x1 beyond the
 /// fold's posterior end at its longest within the bounds (point solves at the box's corners,
 /// 2 % margin) is InvalidInput("x1_m[i]", …), as are bad settings, observation or options. Throws InvalidInput for bad settings, observation or

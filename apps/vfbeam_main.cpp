@@ -538,9 +538,7 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   std::tie(o.y_min, o.y_max) = parse_range("--y-range", ba.y_range);
   if (!ba.fixed.empty()) {
     o.fixed = parse_activation_list("--fixed", ba.fixed);
-    std::stringstream ss(ba.fixed);
-    for (std::string item; std::getline(ss, item, ',');) {
-      const int k = muscle_index(item.substr(0, item.find('=')));
+    for (const int k : named_muscles(ba.fixed)) {
       for (int a : o.x_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --x");
       for (int a : o.y_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --y");
     }
@@ -593,10 +591,8 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;
   if (given(fa.cmd, "--fixed")) {
     o.parameters.fixed = parse_activation_list("--fixed", fa.fixed);
-    std::stringstream ss(fa.fixed);
-    for (std::string item; std::getline(ss, item, ',');) {
-      const int k = muscle_index(item.substr(0, item.find('=')));
-      if (k >= 0 && o.parameters.free[static_cast<std::size_t>(k)])
+    for (const int k : named_muscles(fa.fixed)) {
+      if (o.parameters.free[static_cast<std::size_t>(k)])
         throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which --free fits (a muscle is either free or fixed)");
     }
   }

@@ -75,4 +75,22 @@ Pattern pattern_with(PatternIndicators r, PatternIndicator i, double value) {
   return pattern_of(r);
 }
 
+std::array<double, 5> pattern_penalties(const PatternIndicators& ind, Pattern target) {
+  constexpr double mu = 1e-6;  // [m]
+  const double c = ind[PatternIndicator::closure].value_m, p = ind[PatternIndicator::posterior].value_m,
+               d = ind[PatternIndicator::dip].value_m, b = ind[PatternIndicator::bowing].value_m,
+               a = ind[PatternIndicator::anterior].value_m;
+  auto at_least = [](double v) { return std::max(0.0, mu - v); };  // v ≥ μ
+  auto at_most = [](double v) { return std::max(0.0, v + mu); };   // v ≤ −μ
+  switch (target) {
+    case Pattern::complete: return {at_most(c), 0, 0, 0, 0};
+    case Pattern::hourglass: return {at_least(c), at_least(p), at_least(d), 0, 0};
+    case Pattern::bowed: return {at_least(c), std::min(at_most(p), at_most(d)), at_least(b), 0, 0};
+    case Pattern::posterior_opening: return {at_least(c), at_least(p), at_most(d), at_most(b), at_least(a)};
+    case Pattern::open:
+      return {at_least(c), std::min(at_most(p), at_most(d)), at_most(b), std::min(at_most(a), at_most(p)), 0};
+  }
+  return {0, 0, 0, 0, 0};
+}
+
 }  // namespace vfbeam

@@ -30,23 +30,6 @@ void FitParameters::validate() const {
   }
 }
 
-std::array<double, 5> pattern_penalties(const PatternIndicators& ind, Pattern target) {
-  constexpr double mu = 1e-6;  // [m]
-  const double c = ind[PatternIndicator::closure].value_m, p = ind[PatternIndicator::posterior].value_m,
-               d = ind[PatternIndicator::dip].value_m, b = ind[PatternIndicator::bowing].value_m,
-               a = ind[PatternIndicator::anterior].value_m;
-  auto at_least = [](double v) { return std::max(0.0, mu - v); };  // v ≥ μ
-  auto at_most = [](double v) { return std::max(0.0, v + mu); };   // v ≤ −μ
-  switch (target) {
-    case Pattern::complete: return {at_most(c), 0, 0, 0, 0};
-    case Pattern::hourglass: return {at_least(c), at_least(p), at_least(d), 0, 0};
-    case Pattern::bowed: return {at_least(c), std::min(at_most(p), at_most(d)), at_least(b), 0, 0};
-    case Pattern::posterior_opening: return {at_least(c), at_least(p), at_most(d), at_most(b), at_least(a)};
-    case Pattern::open:
-      return {at_least(c), std::min(at_most(p), at_most(d)), at_most(b), std::min(at_most(a), at_most(p)), 0};
-  }
-  return {0, 0, 0, 0, 0};
-}
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -172,7 +155,7 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
   Eigen::MatrixXd G;  // state gradient of the profile's half-gaps
   Eigen::VectorXd gap;
   if (m > 0) {
-    problem_.half_gaps_at(x_, 0.0, observation_.x1_m, gap, J ? &G : nullptr, &beyond_end_);
+    problem_.half_gaps_at(x_, 0.0, observation_.x1_m, gap, J ? &G : nullptr);
     for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
   }
   if (feature_rows_ > 0) feature_values(x_, r.data() + m);

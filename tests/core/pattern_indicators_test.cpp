@@ -54,3 +54,38 @@ TEST_CASE("pattern_with gives the patterns on the two sides of an indicator's le
   CHECK(ind[PatternIndicator::bowing].sample[0] == 2);
   CHECK(ind[PatternIndicator::bowing].sample[1] == 4);
 }
+
+TEST_CASE("the pattern penalties vanish exactly where the classifier gives the pattern", "[core][pattern]") {
+  // Random half-gap profiles around the closure threshold: every pattern occurs.
+  const PatternOptions po;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 3.0);
+  int agree = 0, total = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::vector<double> s(21), g(21);
+    const double a0 = u(rng), a1 = u(rng), a2 = u(rng);
+    for (int i = 0; i < 21; ++i) {
+      s[i] = i / 20.0;
+      g[i] = po.closure_threshold_m * (a0 * s[i] + a1 * std::sin(M_PI * s[i]) + a2 * std::sin(3 * M_PI * s[i]));
+    }
+    const PatternIndicators ind = pattern_indicators(s, g, po);
+    const Pattern actual = classify_pattern(s, g, po);
+    bool clear = true;  // no indicator within the 1 µm margin
+    for (const IndicatorValue& v : ind.values) clear = clear && std::abs(v.value_m) > 1e-6;
+    for (Pattern target : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open}) {
+      const std::array<double, 5> pen = pattern_penalties(ind, target);
+      bool zero = true;
+      for (double v : pen) {
+        CHECK(v >= 0.0);
+        zero = zero && v == 0.0;
+      }
+      if (zero) CHECK(actual == target);  // zero penalties: the pattern holds
+      if (clear) {
+        ++total;
+        agree += (zero == (actual == target)) ? 1 : 0;
+      }
+    }
+  }
+  CHECK(total > 1000);
+  CHECK(agree == total);  // away from the margin, zero exactly where the pattern holds
+}

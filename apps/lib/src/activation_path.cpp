@@ -27,15 +27,19 @@ int column_muscle(const std::string& name) {
 
 }  // namespace
 
-const char* muscle_key(int k) {
-  static const char* const keys[5] = {"lca", "ia", "pca", "ct", "ta"};
-  return keys[k];
-}
+const char* muscle_key(int k) { return kMuscleNames[static_cast<std::size_t>(k)]; }
 
 int muscle_index(const std::string& key) {
   for (int i = 0; i < 5; ++i)
     if (key == muscle_key(i)) return i;
   return -1;
+}
+
+std::vector<int> named_muscles(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& item : split_fields(text, ','))
+    if (const int k = muscle_index(trimmed_field(item.substr(0, item.find('=')))); k >= 0) out.push_back(k);
+  return out;
 }
 
 Activations parse_activation_list(const std::string& option, const std::string& text) {

@@ -51,4 +51,15 @@ Pattern pattern_of(const PatternIndicators& indicators);
 /// the two sides of i's level set are pattern_with(ind, i, −ε) and pattern_with(ind, i, +ε).
 Pattern pattern_with(PatternIndicators indicators, PatternIndicator i, double value);
 
+/// The pattern rules' penalties for `target` (five rows, zero where a rule holds or is
+/// unused): with the indicators c, p, d, b, a (pattern_indicators.hpp) and a margin
+/// μ = 1 µm that puts the solution strictly inside the pattern,
+///   complete:           c ≤ −μ
+///   hourglass:          c ≥ μ, p ≥ μ, d ≥ μ
+///   bowed:              c ≥ μ, (p ≤ −μ or d ≤ −μ), b ≥ μ
+///   posterior-opening:  c ≥ μ, p ≥ μ, d ≤ −μ, b ≤ −μ, a ≥ μ
+///   open:               c ≥ μ, (p ≤ −μ or d ≤ −μ), b ≤ −μ, (a ≤ −μ or p ≤ −μ);
+/// each row the violation [m] (for "or", the smaller).
+std::array<double, 5> pattern_penalties(const PatternIndicators& indicators, Pattern target);
+
 }  // namespace vfbeam

@@ -42,16 +42,6 @@ struct FitParameters {
   void validate() const;
 };
 
-/// The pattern rules' penalties for `target` (five rows, zero where a rule holds or is
-/// unused): with the indicators c, p, d, b, a (pattern_indicators.hpp) and a margin
-/// μ = 1 µm that puts the solution strictly inside the pattern,
-///   complete:           c ≤ −μ
-///   hourglass:          c ≥ μ, p ≥ μ, d ≥ μ
-///   bowed:              c ≥ μ, (p ≤ −μ or d ≤ −μ), b ≥ μ
-///   posterior-opening:  c ≥ μ, p ≥ μ, d ≤ −μ, b ≤ −μ, a ≥ μ
-///   open:               c ≥ μ, (p ≤ −μ or d ≤ −μ), b ≤ −μ, (a ≤ −μ or p ≤ −μ);
-/// each row the violation [m] (for "or", the smaller).
-std::array<double, 5> pattern_penalties(const PatternIndicators& indicators, Pattern target);
 
 class GlottisMisfit {
 public:
@@ -85,8 +75,6 @@ public:
   void half_gaps(const std::vector<double>& x1_m, Eigen::VectorXd& gap_m, Eigen::MatrixXd& d_gap_dp);
   /// The glottal-frame x1 of the fold's posterior end at the last evaluate() [m].
   double fold_end_x1_m();
-  /// Observed points posterior to the fold's end at the last evaluate().
-  int points_beyond_end() const { return beyond_end_; }
 
   /// Adds another misfit's counters (solves, sensitivities, seconds) to these.
   void add_counters(const GlottisMisfit& other);
@@ -114,7 +102,6 @@ private:
   bool have_solution_ = false;
   Eigen::MatrixXd dx_dp_;  // state tangent per free activation, at last_p_ (when dx_valid_)
   bool dx_valid_ = false;
-  int beyond_end_ = 0;
   int solves_ = 0, jacobians_ = 0;
   double solve_seconds_ = 0, sensitivity_seconds_ = 0;
 

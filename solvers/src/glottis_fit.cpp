@@ -318,9 +318,9 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   s.pattern = s.solution.shape.pattern;
   s.identifiability = analyse_identifiability(J.topRows(misfit.data_residuals()), free);
   const Eigen::MatrixXd C = linearised_covariance(J);
-  for (int m = 0; m < 5; ++m) {
+  for (int m = 0; m < 5; ++m) {  // a fixed muscle's intervals are its value
     const double v = s.activations.muscle(m);
-    s.intervals[static_cast<std::size_t>(m)] = {v, v};
+    s.linearised_intervals[static_cast<std::size_t>(m)] = {v, v};
   }
   for (int j = 0; j < k; ++j) {
     const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
@@ -329,11 +329,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
                                                   : ActivationInterval{o.lower[m], o.upper[m]};
     s.at_bound[m] = v - o.lower[m] < 1e-6 || o.upper[m] - v < 1e-6;
   }
-  for (int m = 0; m < 5; ++m)
-    if (!misfit_is_free(free, m)) s.linearised_intervals[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
   s.intervals = s.linearised_intervals;
-  for (int m = 0; m < 5; ++m)
-    if (!misfit_is_free(free, m)) s.intervals[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
   const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
   if (o.profile_intervals && (best || s.cost <= threshold)) {
     LocalSolution at = ls;
@@ -541,7 +537,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
     FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
                              local[static_cast<std::size_t>(reps.front())].cost, c == 0 && !stop);
-    for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = s.intervals[static_cast<std::size_t>(m)];
+    for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
     result.solutions.push_back(std::move(s));
   }

@@ -8,11 +8,15 @@
 /// shows a pattern change between neighbours. The indicator is a max/min of gap samples: at
 /// each linearisation the samples that attain it are frozen and their gradient used (a
 /// generalised derivative), so Newton is semi-smooth across a change of the attaining sample.
-/// A curve ends where it leaves the box, where it closes on itself, where the indicator's sign
-/// no longer changes the pattern (the boundary met another one), or where continuation fails
-/// (recorded as its end). The patterns on its two sides are those of the solution 1e-5 off the
-/// curve along the level set's normal (predicted to first order from the point's
-/// linearisation); a curve is split where they change.
+/// Starts, and a curve's ends at the box's edge or at a junction with another indicator's level
+/// set, are solved for by Newton on the level set with a second condition (a fixed activation,
+/// or the other indicator's equation); every junction starts a trace of the other indicator. A
+/// curve ends where it leaves the box, where it closes on itself, or 5e-5 short of the junction
+/// where the indicator's sign no longer changes the pattern (the boundary met another one). The
+/// patterns on its two sides are those the indicators' signs give, or, where another indicator
+/// is near zero, those of the solution 1e-5 off the curve along the level set's normal
+/// (predicted to first order from the corrector's factorisation); a curve is split where they
+/// change.
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,7 +56,7 @@ struct BoundaryResult {
   std::vector<int> grid_pattern;       ///< Pattern per coarse cell (−1: not converged), index j·nx + i
   std::vector<BoundaryCurve> curves;
   int point_solves = 0;       ///< coarse-grid point solves
-  int linearizations = 0;     ///< of the traced curves and their side labels (each one factorisation of the coupled system)
+  int linearizations = 0;     ///< of the traced curves and the point solves onto them (each one factorisation of the coupled system)
   int residual_evaluations = 0;
   double seconds = 0;
 };

@@ -203,7 +203,10 @@ bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::
   Eigen::VectorXd F, dx0, d1, d2, gx, hx;
   double g1 = 0, g2 = 0;
   const double scale = PlaneProblem::kIndicatorScale_m;
-  for (int it = 0; it <= 12; ++it) {
+  constexpr int kMaxIterations = 10;
+  double best = INFINITY;
+  int stalled = 0;  // iterations since the residual last fell to 0.9 of its best
+  for (int it = 0; it <= kMaxIterations; ++it) {
     PatternIndicators ind;
     pp.residual(x, m1, m2, F);
     ++residuals;
@@ -218,7 +221,13 @@ bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::
     const double r = std::max({pp.residual_norm(F), std::abs(g) / scale, std::abs(h) / scale});
     if (!std::isfinite(r)) return false;
     if (r <= tol) return true;
-    if (it == 12) break;
+    if (it == kMaxIterations) break;
+    if (r < 0.9 * best) {
+      best = r;
+      stalled = 0;
+    } else if (++stalled >= 3) {
+      return false;  // not converging from this guess
+    }
     ++linearizations;
     if (!pp.linearize(x, m1, m2)) return false;
     pp.solve(-F, dx0);
@@ -328,6 +337,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     bool vertical = false;  // the cells are on a vertical grid line
     Eigen::VectorXd x;      // junction seed: the state there
     double ax = 0, ay = 0;  // and its activations
+    bool past_kink = false; // not a junction: a point on the level set past a kink
   };
   std::vector<Seed> seeds;
   auto positive = [](const IndicatorValue& v) { return v.value_m > 0.0; };
@@ -343,7 +353,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           if (positive(A.indicators[k]) == positive(B.indicators[k])) continue;
           const bool matters = pattern_with(A.indicators, k, -1e-12) != pattern_with(A.indicators, k, 1e-12) ||
                                pattern_with(B.indicators, k, -1e-12) != pattern_with(B.indicators, k, 1e-12);
-          if (matters) seeds.push_back({k, j * n + i, jj * n + ii, vertical, {}, 0, 0});
+          if (matters) seeds.push_back({k, j * n + i, jj * n + ii, vertical, {}, 0, 0, false});
         }
       }
   const std::size_t grid_seeds = seeds.size();
@@ -352,11 +362,18 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
   const double kJunctionRadius = 0.05 * o.resolution;
 
   auto covered = [&](const Seed& s) {
-    if (s.a < 0) {  // a junction: a curve of its indicator through it already
+    if (s.a < 0) {  // a junction or a point past a kink: a curve of its indicator through it already
       for (const BoundaryCurve& c : res.curves)
         if (c.indicator == s.indicator)
-          for (const BoundaryPoint& p : c.points)
+          for (std::size_t k = 0; k < c.points.size(); ++k) {
+            const BoundaryPoint& p = c.points[k];
             if (std::abs(p.a_x - s.ax) < kJunctionRadius && std::abs(p.a_y - s.ay) < kJunctionRadius) return true;
+            if (k == 0) continue;
+            const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = p.a_x - x1, dy = p.a_y - y1,
+                         len2 = dx * dx + dy * dy;
+            const double t = len2 > 0 ? std::clamp(((s.ax - x1) * dx + (s.ay - y1) * dy) / len2, 0.0, 1.0) : 0.0;
+            if (std::hypot(s.ax - x1 - t * dx, s.ay - y1 - t * dy) < kJunctionRadius) return true;
+          }
       return false;
     }
     const double ax = res.grid_x[s.a % n], ay = res.grid_y[s.a / n], bx = res.grid_x[s.b % n], by = res.grid_y[s.b / n];
@@ -465,8 +482,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       // solve (the end's point is within the smallest step of it).
       eo.min_step = 0.05 * o.resolution;
       eo.corrector_tol = corrector_tol;
-      eo.max_corrector_iterations = 15;
-      eo.target_corrector_iterations = 5;
+      eo.max_corrector_iterations = 10;
+      eo.target_corrector_iterations = 6;  // chord iterations: cheap, no factorisation
       eo.chord_newton = true;
       eo.predictor = continuation::Predictor::cubic;
       eo.event_tol = 1e-7;
@@ -494,7 +511,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
         }
         const bool start = pt.kind == continuation::PointKind::start;
         if (start && half == 1) return true;  // the first half has it
-        if (start && !from_grid) {
+        if (start && !from_grid && !seed.past_kink) {
           tr.junction = true;
         } else {
           if (!side_patterns(pp, tr.x, q1, q2, tr.ind, tr.from, tr.to)) {
@@ -588,7 +605,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       return solve_point(second, x, a1, a2, P, 1.5 * std::hypot(q1 - p1, q2 - p2), out);
     };
     auto add_junction_seed = [&](PatternIndicator other, const Traced& J) {
-      seeds.push_back({other, -1, -1, false, J.x, J.point.a_x, J.point.a_y});
+      seeds.push_back({other, -1, -1, false, J.x, J.point.a_x, J.point.a_y, false});
     };
     // The curve's end at a junction J, reached from P: the point of the level set kBack short
     // of J toward P (a point solve at that μ1 or μ2, whichever changes more from J to P), so
@@ -630,13 +647,39 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
             smallest = std::abs(P.ind[j].value_m);
             other = j;
           }
-        if (!(smallest < 1e-5)) continue;
-        const auto [p1, p2] = pp.params(P.point.a_x, P.point.a_y);
-        if (!solve_point({SecondCondition::Kind::indicator, other, 0.0}, P.x, p1, p2, P, 0.5 * o.resolution, J)) continue;
-        add_junction_seed(other, J);
-        ends[half] = "another boundary";
-        Traced E;
-        if (short_of(J, P, E)) halves[half].push_back(E);
+        const Traced last = P;
+        const auto [p1, p2] = pp.params(last.point.a_x, last.point.a_y);
+        bool junction = false;
+        if (smallest < 1e-5 &&
+            solve_point({SecondCondition::Kind::indicator, other, 0.0}, last.x, p1, p2, last, 0.5 * o.resolution, J)) {
+          add_junction_seed(other, J);
+          ends[half] = "another boundary";
+          Traced E;
+          if (short_of(J, last, E)) halves[half].push_back(E);
+          // A junction is one if the other indicator's sign changes the curve's sides.
+          PatternIndicators flipped = last.ind;
+          flipped[other].value_m = last.ind[other].value_m > 0 ? -1e-12 : 1e-12;
+          junction = pattern_with(flipped, seed.indicator, -1e-12) != last.from ||
+                     pattern_with(flipped, seed.indicator, 1e-12) != last.to;
+        }
+        if (junction) continue;
+        // Not a junction: the level set may go on past a kink (where its attaining samples
+        // change). Its points at a fixed μ1 or μ2 a fifth of the resolution away, on either
+        // side, start traces of their own (those on a traced curve are skipped).
+        const double delta = 0.2 * o.resolution;
+        for (int c = 0; c < 4; ++c) {
+          const bool along1 = c < 2;
+          const double sg = c % 2 == 0 ? 1.0 : -1.0, s1 = p1 + (along1 ? sg * delta : 0.0),
+                       s2 = p2 + (along1 ? 0.0 : sg * delta);
+          Traced S;
+          if (!solve_point({along1 ? SecondCondition::Kind::mu1 : SecondCondition::Kind::mu2, seed.indicator,
+                            along1 ? s1 : s2},
+                           last.x, s1, s2, last, 2.0 * delta, S))
+            continue;
+          const auto [q1, q2] = pp.params(S.point.a_x, S.point.a_y);
+          if (!side_patterns(pp, S.x, q1, q2, S.ind, S.from, S.to) || S.from == S.to) continue;
+          seeds.push_back({seed.indicator, -1, -1, false, S.x, S.point.a_x, S.point.a_y, true});
+        }
       }
     }
 

@@ -19,6 +19,36 @@ bool crosses(double p1x, double p1y, double p2x, double p2y, double q1x, double 
   return o(p1x, p1y, p2x, p2y, q1x, q1y) != o(p1x, p1y, p2x, p2y, q2x, q2y) &&
          o(q1x, q1y, q2x, q2y, p1x, p1y) != o(q1x, q1y, q2x, q2y, p2x, p2y);
 }
+/// Pairs of neighbouring cells of a G x G grid of point solves over the box with different
+/// patterns, and how many of them a traced curve's segment crosses.
+std::pair<int, int> grid_coverage(const CoupledSettings& st, const BoundaryOptions& o, const BoundaryResult& r, int G) {
+  std::vector<Activations> acts;
+  for (int j = 0; j < G; ++j)
+    for (int i = 0; i < G; ++i)
+      acts.push_back(plane_activations(o, o.x_min + (o.x_max - o.x_min) * i / (G - 1), o.y_min + (o.y_max - o.y_min) * j / (G - 1)));
+  const BatchResult b = solve_batch(st, acts);
+  auto pattern = [&](int i, int j) {
+    const BatchRow& row = b.rows[static_cast<std::size_t>(j * G + i)];
+    return succeeded(row.status) ? static_cast<int>(row.shape.pattern) : -1;
+  };
+  auto at_x = [&](int i) { return o.x_min + (o.x_max - o.x_min) * i / (G - 1); };
+  auto at_y = [&](int j) { return o.y_min + (o.y_max - o.y_min) * j / (G - 1); };
+  int pairs = 0, covered = 0;
+  for (int j = 0; j < G; ++j)
+    for (int i = 0; i < G; ++i)
+      for (bool vertical : {false, true}) {
+        const int ii = vertical ? i : i + 1, jj = vertical ? j + 1 : j;
+        if (ii >= G || jj >= G || pattern(i, j) < 0 || pattern(ii, jj) < 0 || pattern(i, j) == pattern(ii, jj)) continue;
+        ++pairs;
+        bool found = false;
+        for (const BoundaryCurve& c : r.curves)
+          for (std::size_t k = 1; k < c.points.size() && !found; ++k)
+            found = crosses(c.points[k - 1].a_x, c.points[k - 1].a_y, c.points[k].a_x, c.points[k].a_y, at_x(i), at_y(j),
+                            at_x(ii), at_y(jj));
+        covered += found;
+      }
+  return {pairs, covered};
+}
 }  // namespace
 
 TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid's pattern changes",
@@ -72,33 +102,40 @@ TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid'
   INFO(sides_right << " of " << normals << " normal checks give the curve's two patterns");
   CHECK(normals > 30);
   CHECK(sides_right >= 0.95 * normals);
-  // A 41 x 41 grid of point solves: the neighbouring cells with different patterns.
-  const int G = 41;
-  std::vector<Activations> acts;
-  for (int j = 0; j < G; ++j)
-    for (int i = 0; i < G; ++i) acts.push_back(plane_activations(o, double(i) / (G - 1), double(j) / (G - 1)));
-  const BatchResult b = solve_batch(st, acts);
-  auto pattern = [&](int i, int j) {
-    const BatchRow& row = b.rows[static_cast<std::size_t>(j * G + i)];
-    return succeeded(row.status) ? static_cast<int>(row.shape.pattern) : -1;
-  };
-  int pairs = 0, covered = 0;
-  for (int j = 0; j < G; ++j)
-    for (int i = 0; i < G; ++i)
-      for (bool vertical : {false, true}) {
-        const int ii = vertical ? i : i + 1, jj = vertical ? j + 1 : j;
-        if (ii >= G || jj >= G || pattern(i, j) < 0 || pattern(ii, jj) < 0 || pattern(i, j) == pattern(ii, jj)) continue;
-        ++pairs;
-        const double ax = double(i) / (G - 1), ay = double(j) / (G - 1), bx = double(ii) / (G - 1), by = double(jj) / (G - 1);
-        bool found = false;
-        for (const BoundaryCurve& c : r.curves)
-          for (std::size_t k = 1; k < c.points.size() && !found; ++k)
-            found = crosses(c.points[k - 1].a_x, c.points[k - 1].a_y, c.points[k].a_x, c.points[k].a_y, ax, ay, bx, by);
-        covered += found;
-      }
+  // A curve that ends at the box ends on its edge.
+  for (const BoundaryCurve& c : r.curves) {
+    if (c.end.find("box") == std::string::npos) continue;
+    auto on_edge = [&](const BoundaryPoint& p) {
+      return std::abs(p.a_x - o.x_min) < 1e-9 || std::abs(p.a_x - o.x_max) < 1e-9 || std::abs(p.a_y - o.y_min) < 1e-9 ||
+             std::abs(p.a_y - o.y_max) < 1e-9;
+    };
+    INFO("curve " << to_string(c.indicator) << " " << to_string(c.from) << "|" << to_string(c.to) << " ends " << c.end);
+    CHECK((on_edge(c.points.front()) || on_edge(c.points.back())));
+  }
+  // A 41 x 41 grid of point solves: every pair of neighbouring cells with different patterns
+  // (but for one near a tie) has a traced curve between them.
+  const auto [pairs, covered] = grid_coverage(st, o, r, 41);
   INFO(covered << " of " << pairs << " neighbouring pairs with different patterns have a traced curve between them");
   CHECK(pairs > 50);
-  CHECK(covered >= 0.95 * pairs);
+  CHECK(covered >= pairs - 1);
+}
+
+TEST_CASE("the boundaries of the (a_pca, a_ta) plane: junctions, kinks and a sliver of hourglass found",
+          "[solvers][boundaries]") {
+  CoupledSettings st;
+  st.elements = 40;
+  BoundaryOptions o;
+  o.x_muscles = {2};
+  o.y_muscles = {4};
+  o.fixed.lca = o.fixed.ia = 0.45;
+  const BoundaryResult r = trace_boundaries(st, o);
+  REQUIRE(r.status == SolverStatus::converged);
+  // The coarse grid is 121 solves; the tracing costs less than a 41 x 41 grid's 1681.
+  CHECK(r.point_solves + r.linearizations < 1681);
+  const auto [pairs, covered] = grid_coverage(st, o, r, 41);
+  INFO(covered << " of " << pairs << " neighbouring pairs with different patterns have a traced curve between them");
+  CHECK(pairs > 30);
+  CHECK(covered >= pairs - 1);
 }
 
 TEST_CASE("boundary options: bad values are refused naming the field", "[solvers][boundaries]") {

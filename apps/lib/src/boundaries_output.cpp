@@ -1,6 +1,8 @@
 #include "vfbeam/cli/boundaries_output.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "vfbeam/cli/activation_path.hpp"
@@ -56,14 +58,31 @@ std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o
     if (std::find(o.x_muscles.begin(), o.x_muscles.end(), k) == o.x_muscles.end() &&
         std::find(o.y_muscles.begin(), o.y_muscles.end(), k) == o.y_muscles.end())
       fixed.push_back(k);
-  m.title = "Pattern boundaries (" + set + fixed_activations_text(fixed, o.fixed) + "): traced curves over the coarse grid";
-  for (const BoundaryCurve& c : r.curves) {
+  m.title = "Pattern boundaries (" + set + fixed_activations_text(fixed, o.fixed) + ") over the coarse grid";
+  // Each pair of patterns is labelled once, on its longest curve (short pieces meet at junctions).
+  auto pair_key = [](const BoundaryCurve& c) {
+    const int a = static_cast<int>(c.from), b = static_cast<int>(c.to);
+    return std::min(a, b) * 16 + std::max(a, b);
+  };
+  auto length = [](const BoundaryCurve& c) {
+    double len = 0;
+    for (std::size_t k = 1; k < c.points.size(); ++k)
+      len += std::hypot(c.points[k].a_x - c.points[k - 1].a_x, c.points[k].a_y - c.points[k - 1].a_y);
+    return len;
+  };
+  std::map<int, std::size_t> longest;
+  for (std::size_t i = 0; i < r.curves.size(); ++i) {
+    const auto it = longest.find(pair_key(r.curves[i]));
+    if (it == longest.end() || length(r.curves[i]) > length(r.curves[it->second])) longest[pair_key(r.curves[i])] = i;
+  }
+  for (std::size_t i = 0; i < r.curves.size(); ++i) {
+    const BoundaryCurve& c = r.curves[i];
     CategoryMap::Line line;
     for (const BoundaryPoint& p : c.points) {
       line.x.push_back(p.a_x);
       line.y.push_back(p.a_y);
     }
-    line.label = std::string(to_string(c.from)) + "|" + to_string(c.to);
+    if (longest[pair_key(c)] == i) line.label = std::string(to_string(c.from)) + "|" + to_string(c.to);
     m.lines.push_back(std::move(line));
   }
   return render_svg(m);

@@ -50,11 +50,17 @@ double nice_step(double range, int target) {
 /// Title, ticks (with grid lines when asked), the zero line, the frame and the axis labels of a
 /// plot area [L, L + W] × [T, T + H] showing [x0, x1] × [y0, y1].
 void draw_axes(std::string& svg, const std::string& title, const std::string& xlabel, const std::string& ylabel,
-               double x0, double x1, double y0, double y1, double L, double T, double W, double H, double height_px,
-               bool grid_lines) {
+               double x0, double x1, double y0, double y1, double L, double T, double W, double H, double width_px,
+               double height_px, bool grid_lines) {
   auto X = [&](double v) { return L + (v - x0) / (x1 - x0) * W; };
   auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
-  svg += "<text x=\"" + num(L + W / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escape(title) + "</text>\n";
+  // Centred over the plot, moved right or set smaller where it would not fit (its width
+  // estimated at 0.55 em per character).
+  const double room = width_px - 16, title_px = 0.55 * 14 * static_cast<double>(title.size());
+  const double font = title_px > room ? 14 * room / title_px : 14, shown = std::min(title_px, room);
+  const double centre = std::min(std::max(L + W / 2, shown / 2 + 8), width_px - shown / 2 - 8);
+  svg += "<text x=\"" + num(centre) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"" + num(font) + "\">" +
+         escape(title) + "</text>\n";
   const double sx = nice_step(x1 - x0, 6), sy = nice_step(y1 - y0, 6);
   for (double v = std::ceil(x0 / sx) * sx; v <= x1 + 1e-12 * sx; v += sx) {
     if (grid_lines)
@@ -118,7 +124,7 @@ std::string render_svg(const Plot& p) {
   auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
 
   std::string svg = svg_header(p.width_px, p.height_px);
-  draw_axes(svg, p.title, p.xlabel, p.ylabel, x0, x1, y0, y1, L, T, W, H, p.height_px, true);
+  draw_axes(svg, p.title, p.xlabel, p.ylabel, x0, x1, y0, y1, L, T, W, H, p.width_px, p.height_px, true);
   // Series.
   int legend_row = 0;
   for (const auto& s : p.series) {
@@ -210,7 +216,7 @@ std::string render_svg(const CategoryMap& m) {
              "\" font-size=\"10\">" + escape(line.label) + "</text>\n";
     }
   }
-  draw_axes(svg, m.title, m.xlabel, m.ylabel, x0, x1, y0, y1, L, T, W, H, m.height_px, false);
+  draw_axes(svg, m.title, m.xlabel, m.ylabel, x0, x1, y0, y1, L, T, W, H, m.width_px, m.height_px, false);
   int legend_row = 0;
   auto legend = [&](const std::string& name, const std::string& fill) {
     const double ly = T + 12 + 18 * legend_row++;

@@ -607,21 +607,32 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     auto add_junction_seed = [&](PatternIndicator other, const Traced& J) {
       seeds.push_back({other, -1, -1, false, J.x, J.point.a_x, J.point.a_y, false});
     };
-    // The curve's end at a junction J, reached from P: the point of the level set kBack short
-    // of J toward P (a point solve at that μ1 or μ2, whichever changes more from J to P), so
-    // that the solutions kEta off it along the normal are on the curve's two sides, which
-    // they are not at J itself, where a third pattern meets them.
+    // The curve's end at a junction J, reached from P: the point of the level set 5e-5 short of
+    // J toward P (a point solve at that μ1 or μ2, whichever changes more from J to P), so that
+    // the solutions 1e-5 off it along the normal are on the curve's two sides, which they are
+    // not at J itself, where a third pattern meets them. Where the boundaries meet at so small
+    // an angle that they are not there yet (the offsets' patterns, predicted as side_patterns
+    // does, differ from P's sides), 4 and 16 times farther.
     auto short_of = [&](const Traced& J, const Traced& P, Traced& out) -> bool {
-      constexpr double kBack = 5e-5;
       const auto [j1, j2] = pp.params(J.point.a_x, J.point.a_y);
       const auto [p1, p2] = pp.params(P.point.a_x, P.point.a_y);
       const double len = std::hypot(p1 - j1, p2 - j2);
-      if (!(len > 2 * kBack)) return false;
-      const double tau = kBack / len;
       const bool along1 = std::abs(p1 - j1) >= std::abs(p2 - j2);
-      const SecondCondition at{along1 ? SecondCondition::Kind::mu1 : SecondCondition::Kind::mu2, seed.indicator,
-                               along1 ? j1 + tau * (p1 - j1) : j2 + tau * (p2 - j2)};
-      return solve_point(at, J.x + tau * (P.x - J.x), j1 + tau * (p1 - j1), j2 + tau * (p2 - j2), P, len, out);
+      bool found = false;
+      for (double back : {5e-5, 2e-4, 8e-4}) {
+        if (!(len > 2 * back)) break;
+        const double tau = back / len;
+        const SecondCondition at{along1 ? SecondCondition::Kind::mu1 : SecondCondition::Kind::mu2, seed.indicator,
+                                 along1 ? j1 + tau * (p1 - j1) : j2 + tau * (p2 - j2)};
+        Traced E;
+        if (!solve_point(at, J.x + tau * (P.x - J.x), j1 + tau * (p1 - j1), j2 + tau * (p2 - j2), P, len, E)) break;
+        out = E;
+        found = true;
+        const auto [e1, e2] = pp.params(E.point.a_x, E.point.a_y);
+        Pattern from = E.from, to = E.to;
+        if (side_patterns(pp, E.x, e1, e2, E.ind, from, to) && from == P.from && to == P.to) break;
+      }
+      return found;
     };
     for (int half = 0; half < 2; ++half) {
       if (halves[half].empty()) continue;
@@ -774,7 +785,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
   res.status = SolverStatus::converged;
   res.message = std::to_string(res.curves.size()) + " boundary curves from " + std::to_string(grid_seeds) +
                 " pattern changes between neighbouring cells of the " + std::to_string(n) + " x " + std::to_string(n) +
-                " grid and " + std::to_string(junction_seeds_done.size()) + " junctions";
+                " grid, " + std::to_string(junction_seeds_done.size()) + " junctions and kinks";
   return finish();
 }
 

@@ -388,14 +388,17 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     return false;
   };
 
-  // Whether (a_x, a_y) lies on a traced curve with the same sides (within 1e-3 of its polyline):
-  // 2 when that curve is of `indicator` (the level set is being traced again), 1 when only of
-  // another (two indicators can vanish on the same boundary, as the closure and posterior ones
-  // where the largest gap is the posterior one), 0 when on none.
-  auto on_traced = [&](double px, double py, Pattern from, Pattern to, PatternIndicator indicator) {
+  // Whether a point (a_x, a_y) with indicators `ind` lies on a traced curve with the same sides:
+  // within 1e-3 of its polyline, with that curve's indicator zero there (within 1 µm; two
+  // indicators can vanish on the same boundary, as the closure and posterior ones where the
+  // largest gap is the posterior one). 2 when that curve is of `indicator` (the level set is
+  // being traced again), 1 when only of another, 0 when on none.
+  auto on_traced = [&](double px, double py, Pattern from, Pattern to, const PatternIndicators& ind,
+                       PatternIndicator indicator) {
     int found = 0;
     for (const BoundaryCurve& c : res.curves) {
       if (!((c.from == from && c.to == to) || (c.from == to && c.to == from))) continue;
+      if (!(std::abs(ind[c.indicator].value_m) < 1e-6)) continue;
       for (std::size_t k = 1; k < c.points.size(); ++k) {
         const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = c.points[k].a_x - x1,
                      dy = c.points[k].a_y - y1, len2 = dx * dx + dy * dy;
@@ -451,7 +454,10 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       SecondCondition on_line{SecondCondition::Kind::mu2, seed.indicator, m2};
       if (!point_on_level_set(pp, on_line, x0, m1, m2, corrector_tol, res.linearizations, res.residual_evaluations))
         continue;
-      if (m1 < m1_lo - tol_box || m1 > m1_hi + tol_box) continue;
+      // On the pair's segment of the grid line (not another crossing of the same line).
+      const double s_lo = std::min(swapped ? ay : ax, swapped ? by : bx), s_hi = std::max(swapped ? ay : ax, swapped ? by : bx);
+      const double margin = 0.1 * (s_hi - s_lo);
+      if (m1 < std::max(m1_lo, s_lo - margin) - tol_box || m1 > std::min(m1_hi, s_hi + margin) + tol_box) continue;
     } else {
       bool done = false;
       for (const Seed& d : junction_seeds_done)
@@ -523,7 +529,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
             beyond[half] = std::move(tr);
             return false;
           }
-          const int on = on_traced(px, py, tr.from, tr.to, seed.indicator);
+          const int on = on_traced(px, py, tr.from, tr.to, tr.ind, seed.indicator);
           tr.traced = on > 0;
           overlapping = on == 2 ? overlapping + 1 : 0;
           if (overlapping == 2) {
@@ -573,6 +579,14 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       out.to = P.to;
       return true;
     };
+    // Whether the other indicator's sign changes the curve's sides at P (a junction with its
+    // level set), rather than only vanishing nearby.
+    auto changes_sides = [&](const Traced& P, PatternIndicator other) {
+      PatternIndicators flipped = P.ind;
+      flipped[other].value_m = P.ind[other].value_m > 0 ? -1e-12 : 1e-12;
+      return pattern_with(flipped, seed.indicator, -1e-12) != P.from ||
+             pattern_with(flipped, seed.indicator, 1e-12) != P.to;
+    };
     auto locate_between = [&](const Traced& P, const Traced& Q, bool to_box, Traced& out,
                               PatternIndicator& other) -> bool {
       const auto [p1, p2] = pp.params(P.point.a_x, P.point.a_y);
@@ -589,7 +603,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
         for (PatternIndicator j : kPatternIndicators) {
           if (j == seed.indicator) continue;
           const double vp = P.ind[j].value_m, vq = Q.ind[j].value_m;
-          if (positive(P.ind[j]) == positive(Q.ind[j]) || !(vp != vq)) continue;
+          if (positive(P.ind[j]) == positive(Q.ind[j]) || !(vp != vq) || !changes_sides(P, j)) continue;
           const double t = vp / (vp - vq);
           if (t < best) {
             best = t;
@@ -618,7 +632,6 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       const auto [p1, p2] = pp.params(P.point.a_x, P.point.a_y);
       const double len = std::hypot(p1 - j1, p2 - j2);
       const bool along1 = std::abs(p1 - j1) >= std::abs(p2 - j2);
-      bool found = false;
       for (double back : {5e-5, 2e-4, 8e-4}) {
         if (!(len > 2 * back)) break;
         const double tau = back / len;
@@ -626,13 +639,14 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
                                  along1 ? j1 + tau * (p1 - j1) : j2 + tau * (p2 - j2)};
         Traced E;
         if (!solve_point(at, J.x + tau * (P.x - J.x), j1 + tau * (p1 - j1), j2 + tau * (p2 - j2), P, len, E)) break;
-        out = E;
-        found = true;
         const auto [e1, e2] = pp.params(E.point.a_x, E.point.a_y);
         Pattern from = E.from, to = E.to;
-        if (side_patterns(pp, E.x, e1, e2, E.ind, from, to) && from == P.from && to == P.to) break;
+        if (side_patterns(pp, E.x, e1, e2, E.ind, from, to) && from == P.from && to == P.to) {
+          out = E;
+          return true;
+        }
       }
-      return found;
+      return false;  // no point near J with the curve's sides: the curve ends at P
     };
     for (int half = 0; half < 2; ++half) {
       if (halves[half].empty()) continue;
@@ -660,20 +674,15 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           }
         const Traced last = P;
         const auto [p1, p2] = pp.params(last.point.a_x, last.point.a_y);
-        bool junction = false;
-        if (smallest < 1e-5 &&
+        if (smallest < 1e-5 && changes_sides(last, other) &&
             solve_point({SecondCondition::Kind::indicator, other, 0.0}, last.x, p1, p2, last, 0.5 * o.resolution, J)) {
           add_junction_seed(other, J);
           ends[half] = "another boundary";
           Traced E;
           if (short_of(J, last, E)) halves[half].push_back(E);
-          // A junction is one if the other indicator's sign changes the curve's sides.
-          PatternIndicators flipped = last.ind;
-          flipped[other].value_m = last.ind[other].value_m > 0 ? -1e-12 : 1e-12;
-          junction = pattern_with(flipped, seed.indicator, -1e-12) != last.from ||
-                     pattern_with(flipped, seed.indicator, 1e-12) != last.to;
+          continue;
         }
-        if (junction) continue;
+        if (seed.past_kink) continue;  // one restart per kink: no cascade of them
         // Not a junction: the level set may go on past a kink (where its attaining samples
         // change). Its points at a fixed μ1 or μ2 a fifth of the resolution away, on either
         // side, start traces of their own (those on a traced curve are skipped).
@@ -688,30 +697,42 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
                            last.x, s1, s2, last, 2.0 * delta, S))
             continue;
           const auto [q1, q2] = pp.params(S.point.a_x, S.point.a_y);
-          if (!side_patterns(pp, S.x, q1, q2, S.ind, S.from, S.to) || S.from == S.to) continue;
+          // The same boundary on past the kink (as the V-shaped bottom of a region): the same sides.
+          if (!side_patterns(pp, S.x, q1, q2, S.ind, S.from, S.to) || S.from != last.from || S.to != last.to) continue;
           seeds.push_back({seed.indicator, -1, -1, false, S.x, S.point.a_x, S.point.a_y, true});
         }
       }
     }
 
+    if (closed) ends[0] = ends[1] = "closed";
     std::vector<Traced> pts(halves[1].rbegin(), halves[1].rend());
     pts.insert(pts.end(), halves[0].begin(), halves[0].end());
     if (pts.size() < 2) continue;  // the start did not converge onto the boundary
     if (closed) pts.push_back(pts.front());
     // A junction start is replaced by the points short of it toward its neighbours, which have
     // their sides.
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (!pts[k].junction) continue;
-      std::vector<Traced> near;
-      Traced E;
-      if (k > 0 && short_of(pts[k], pts[k - 1], E)) near.push_back(E);
-      if (k + 1 < pts.size() && short_of(pts[k], pts[k + 1], E)) near.push_back(E);
-      for (Traced& t : near) t.near_junction = true;
-      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(k));
-      pts.insert(pts.begin() + static_cast<std::ptrdiff_t>(k), near.begin(), near.end());
-      k += near.size();
-      if (k > 0) --k;
+    {
+      std::vector<Traced> kept;
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        if (!pts[k].junction) {
+          kept.push_back(pts[k]);
+          continue;
+        }
+        Traced E;
+        if (k > 0 && short_of(pts[k], pts[k - 1], E)) {
+          E.near_junction = true;
+          kept.push_back(E);
+        }
+        if (k + 1 < pts.size() && short_of(pts[k], pts[k + 1], E)) {
+          E.near_junction = true;
+          kept.push_back(E);
+        }
+      }
+      pts = std::move(kept);
     }
+    // The points on a curve traced before (with the same sides): the segments between two
+    // of them are left out below.
+    for (Traced& t : pts) t.traced = on_traced(t.point.a_x, t.point.a_y, t.from, t.to, t.ind, seed.indicator) > 0;
     if (pts.size() < 2) continue;
 
     // One curve per stretch with the same patterns on its two sides. Where they change between
@@ -783,9 +804,14 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       return finish();
   }
   res.status = SolverStatus::converged;
+  const std::string capped =
+      seeds.size() > max_seeds
+          ? "; " + std::to_string(seeds.size() - max_seeds) + " further junctions and kinks not followed (at most " +
+                std::to_string(max_seeds - grid_seeds) + ")"
+          : std::string();
   res.message = std::to_string(res.curves.size()) + " boundary curves from " + std::to_string(grid_seeds) +
                 " pattern changes between neighbouring cells of the " + std::to_string(n) + " x " + std::to_string(n) +
-                " grid, " + std::to_string(junction_seeds_done.size()) + " junctions and kinks";
+                " grid, " + std::to_string(junction_seeds_done.size()) + " junctions and kinks" + capped;
   return finish();
 }
 

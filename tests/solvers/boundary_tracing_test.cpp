@@ -110,7 +110,8 @@ TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid'
              std::abs(p.a_y - o.y_max) < 1e-9;
     };
     INFO("curve " << to_string(c.indicator) << " " << to_string(c.from) << "|" << to_string(c.to) << " ends " << c.end);
-    CHECK((on_edge(c.points.front()) || on_edge(c.points.back())));
+    if (c.end.rfind("box /", 0) == 0) CHECK(on_edge(c.points.front()));
+    if (c.end.size() >= 5 && c.end.compare(c.end.size() - 5, 5, "/ box") == 0) CHECK(on_edge(c.points.back()));
   }
   // A 41 x 41 grid of point solves: every pair of neighbouring cells with different patterns
   // (but for one near a tie) has a traced curve between them.

@@ -56,7 +56,9 @@ void draw_axes(std::string& svg, const std::string& title, const std::string& xl
   auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
   // Centred over the plot, moved right or set smaller where it would not fit (its width
   // estimated at 0.55 em per character).
-  const double room = width_px - 16, title_px = 0.55 * 14 * static_cast<double>(title.size());
+  const double chars = static_cast<double>(
+      std::count_if(title.begin(), title.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  const double room = width_px - 16, title_px = 0.55 * 14 * chars;  // UTF-8: characters, not bytes
   const double font = title_px > room ? 14 * room / title_px : 14, shown = std::min(title_px, room);
   const double centre = std::min(std::max(L + W / 2, shown / 2 + 8), width_px - shown / 2 - 8);
   svg += "<text x=\"" + num(centre) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"" + num(font) + "\">" +

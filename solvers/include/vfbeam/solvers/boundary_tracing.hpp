@@ -9,14 +9,18 @@
 /// each linearisation the samples that attain it are frozen and their gradient used (a
 /// generalised derivative), so Newton is semi-smooth across a change of the attaining sample.
 /// Starts, and a curve's ends at the box's edge or at a junction with another indicator's level
-/// set, are solved for by Newton on the level set with a second condition (a fixed activation,
-/// or the other indicator's equation); every junction starts a trace of the other indicator. A
-/// curve ends where it leaves the box, where it closes on itself, or 5e-5 short of the junction
-/// where the indicator's sign no longer changes the pattern (the boundary met another one). The
-/// patterns on its two sides are those the indicators' signs give, or, where another indicator
-/// is near zero, those of the solution 1e-5 off the curve along the level set's normal
-/// (predicted to first order from the corrector's factorisation); a curve is split where they
-/// change.
+/// set on which the curve's sides change, are solved for by Newton on the level set with a
+/// second condition (a fixed activation, or the other indicator's equation); every junction
+/// starts a trace of the other indicator, and a kink of the level set that is no junction (the
+/// continuation cannot turn it) a trace from the level set's points a fifth of the resolution
+/// past it. A curve ends where it leaves the box, where it closes on itself, or 5e-5 short of
+/// the junction where the indicator's sign no longer changes the pattern (2e-4 or 8e-4 where
+/// the boundaries meet at so small an angle that the solutions 1e-5 off the curve are not yet
+/// on its two sides). The patterns on its two sides are those the indicators' signs give, or,
+/// where another indicator is near zero, those of the solution 1e-5 off the curve along the
+/// level set's normal (predicted to first order from the corrector's factorisation); a curve
+/// is split where they change. Stretches on a curve traced before (another indicator vanishing
+/// on the same boundary) are left out.
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,7 +50,9 @@ struct BoundaryCurve {
   Pattern from = Pattern::open, to = Pattern::open;  ///< negative and positive side of the indicator
   std::vector<BoundaryPoint> points;
   bool closed = false;
-  std::string end;  ///< why each end ended, e.g. "box / box"
+  /// Why each end ended, "<first> / <last>": box, closed, another boundary, a traced curve (the
+  /// same level set traced before), step_too_small (continuation failed), no beam section.
+  std::string end;
 };
 
 struct BoundaryResult {

@@ -89,6 +89,19 @@ struct PatternCoefficients {
     }
     return a * pa + b * pb + c * pc + (s != 0.0 ? s * ph : 0.0);
   }
+  /// All four rows of the bending-shear part of K_e u_e: row() with the patterns' zero terms
+  /// left out (the same sums in the same order, so the same values).
+  std::array<double, 4> rows(const std::array<double, 4>& ue) const {
+    const double d = ue[0] - ue[2], t = ue[1] + ue[3];
+    const double r0 = a * d + b * t;
+    double r1 = b * d + c * (4.0 * ue[1] + 2.0 * ue[3]);
+    double r3 = b * d + c * (2.0 * ue[1] + 4.0 * ue[3]);
+    if (s != 0.0) {
+      r1 += s * (ue[1] - ue[3]);
+      r3 += s * (ue[3] - ue[1]);
+    }
+    return {r0, r1, -r0, r3};
+  }
   double entry(int i, int j) const { return a * kA[i][j] + b * kB[i][j] + c * kC[i][j] + s * kH[i][j]; }
 };
 
@@ -185,6 +198,14 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   phi_e_ = 12.0 * mu_ * s_inv_ / (h_ * h_);
   ke_ = element_matrix(mu_, s_inv_, h_, k_f_);
   kf_ = foundation_matrix(phi_e_, h_, k_f_);
+  // A whole element in contact: its Gauss points and shape values are the same everywhere.
+  for (int q = 0; q < 4; ++q) gauss_shape_[q] = shape(Gauss4::x[q], h_, phi_e_);
+  whole_contact_ke_ = {};
+  for (int q = 0; q < 4; ++q) {
+    const double wq = Gauss4::w[q] * 1.0 * h_ * K_col_;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) whole_contact_ke_[i][j] += wq * gauss_shape_[q][i] * gauss_shape_[q][j];
+  }
 
   k_stale_ = true;  // K's values are written when first needed (update_stiffness)
 
@@ -224,9 +245,13 @@ void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) co
   const PatternCoefficients k(mu_, phi_e_, h_);
   for (int e = 0; e < n_el_; ++e) {
     const std::array<double, 4> ue = element_dofs(u, e);
+    std::array<double, 4> re = k.rows(ue);
+    if (k_f_ != 0.0)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) re[i] += kf_[i][j] * ue[j];
     for (int i = 0; i < 4; ++i) {
       const int gi = free_index(2 * e + i);
-      if (gi >= 0) r[gi] += element_force_row(k, i, ue);
+      if (gi >= 0) r[gi] += re[i];
     }
   }
   if (anterior_ == AnteriorCondition::full) r[0] += K_r_ * u[0];
@@ -289,6 +314,11 @@ void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
   const double b0 = g.c0, b1 = g.c0 + g.c1 / 3.0, b3 = g.c0 + g.c1 + g.c2 + g.c3;
   const double b2 = b3 - (g.c1 + 2.0 * g.c2 + 3.0 * g.c3) / 3.0;
   if (b0 <= 0.0 && b1 <= 0.0 && b2 <= 0.0 && b3 <= 0.0) return;
+  // All > 0 means g > 0 on [0, 1]: one piece, the whole element (what sign_pieces would give).
+  if (b0 > 0.0 && b1 > 0.0 && b2 > 0.0 && b3 > 0.0) {
+    visit(g, 0.0, 1.0);
+    return;
+  }
   const SignPieces p = sign_pieces(g);
   for (int k = 0; k + 1 < p.count; ++k) {
     const double a = p.t[k], b = p.t[k + 1];
@@ -325,23 +355,26 @@ double HermiteBeam::contact_pass(const Eigen::VectorXd& u, Eigen::VectorXd* fc, 
   for (int e = 0; e < n_el_; ++e)
     for_each_contact_piece(element_dofs(u, e), e, [&](const Cubic& g, double a, double b) {
       if (in_contact && last != e) { ++*in_contact; last = e; }
+      // A whole element (the usual piece) takes its shape values and stiffness from set_problem.
+      const bool whole = a == 0.0 && b == 1.0;
       std::array<double, 4> fe{};
-      double ke[4][4] = {};
+      Matrix4<double> ke{};
       double s2 = 0.0;
       for (int q = 0; q < 4; ++q) {
         const double xi = a + (b - a) * Gauss4::x[q];
         const double gv = g(xi);
         s2 += Gauss4::w[q] * gv * gv;
-        if (fc || jval) {
+        if (fc || (jval && !whole)) {
           const double wq = Gauss4::w[q] * (b - a) * h_ * K_col_;
-          const auto N = shape(xi, h_, phi_e_);
+          const std::array<double, 4> N = whole ? gauss_shape_[q] : shape(xi, h_, phi_e_);
           if (fc)
             for (int i = 0; i < 4; ++i) fe[i] += wq * gv * N[i];
-          if (jval)
+          if (jval && !whole)
             for (int i = 0; i < 4; ++i)
               for (int j = 0; j < 4; ++j) ke[i][j] += wq * N[i] * N[j];
         }
       }
+      if (jval && whole) ke = whole_contact_ke_;
       energy += s2 * (b - a) * h_;
       if (fc)
         for (int i = 0; i < 4; ++i) {

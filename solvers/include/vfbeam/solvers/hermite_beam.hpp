@@ -176,6 +176,10 @@ private:
   double S_ = 0, s_inv_ = 0, phi_e_ = 0;  // S [N], 1/S (0 for Euler–Bernoulli), Φ_e
   std::array<std::array<double, 4>, 4> ke_{};  // the element matrix (the same for every element)
   std::array<std::array<double, 4>, 4> kf_{};  // its foundation part
+  // The shape values N_j at the Gauss points Gauss4::x[q] of a whole element ([q][j]) and the
+  // contact stiffness K_col ∫ N Nᵀ dx of a whole element in contact [N/m, N, N·m].
+  std::array<std::array<double, 4>, 4> gauss_shape_{};
+  std::array<std::array<double, 4>, 4> whole_contact_ke_{};
   /// Row i of K_e u_e: the bending-shear patterns applied to u_e, plus the foundation.
   template <class Coefficients>
   double element_force_row(const Coefficients& k, int i, const std::array<double, 4>& ue) const {

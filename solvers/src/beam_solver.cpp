@@ -23,6 +23,21 @@ double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
   return m;
 }
 
+/// The largest row sum of |K| [N/m, N, N·m]: a bound on |xᵀ K x| / ‖x‖² for any x.
+double max_abs_row_sum(const Eigen::SparseMatrix<double>& K) {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(K.rows());
+  for (int j = 0; j < K.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) s[it.row()] += std::abs(it.value());
+  return s.size() > 0 ? s.maxCoeff() : 0.0;
+}
+
+/// An upper bound of the size of Π's terms at x (HermiteBeam::energy's magnitude), from
+/// Π(x) = ½ xᵀKx − Fᵀx + C(x) and the bound ρ = max_abs_row_sum(K): the magnitude
+/// ½|x|ᵀ|K||x| + |F|ᵀ|x| + C is at most ρ‖x‖² + 2|F|ᵀ|x| + Π(x), doubled against round-off [J].
+double energy_magnitude_bound(const HermiteBeam& beam, const Eigen::VectorXd& x, double pi, double rho) {
+  return 2.0 * (rho * x.squaredNorm() + 2.0 * beam.load().cwiseAbs().dot(x.cwiseAbs()) + std::abs(pi));
+}
+
 }  // namespace
 
 void BeamSolverOptions::validate() const {
@@ -112,6 +127,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   bool stagnated = false;
   bool have_jacobian = false;  // J_ already holds J(u)
   int in_contact = 0;
+  double k_row_sum = -1.0;  // max_abs_row_sum(K), when first needed
   res.status = SolverStatus::max_iterations;
   for (int it = 0;; ++it) {
     if (!std::isfinite(rnorm) || !u.allFinite()) { res.status = SolverStatus::non_finite; break; }
@@ -177,12 +193,18 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
         accepted = true;
       } else if (!armijo) {
         // Near the solution Π changes by less than its own round-off; then a step that
-        // lowers the residual is accepted (Π is flat to working precision there).
-        double magnitude = 0.0;
-        beam.energy(trial, &magnitude);
-        pi_noise = 64.0 * eps * magnitude;
-        if (std::abs(pi_trial - pi) <= pi_noise && BeamSolver::scaled_norm(beam, r_trial) < rnorm)
-          accepted = true;
+        // lowers the residual is accepted (Π is flat to working precision there). The exact
+        // size of Π's terms costs a pass: it is computed only when a cheap bound of it does
+        // not already rule the step out.
+        if (BeamSolver::scaled_norm(beam, r_trial) < rnorm) {
+          if (k_row_sum < 0.0) k_row_sum = max_abs_row_sum(beam.stiffness());
+          if (std::abs(pi_trial - pi) <= 64.0 * eps * energy_magnitude_bound(beam, trial, pi_trial, k_row_sum)) {
+            double magnitude = 0.0;
+            beam.energy(trial, &magnitude);
+            pi_noise = 64.0 * eps * magnitude;
+            if (std::abs(pi_trial - pi) <= pi_noise) accepted = true;
+          }
+        }
       }
       if (accepted) break;
       if (ls == 0 && dphi > 0.0) { bracketed = true; fhi = dphi; }

@@ -34,7 +34,9 @@ struct NewtonRecord {
   double residual_norm = 0.0;  ///< scaled ‖R‖ after the step [N·m]
   double energy_J = 0.0;       ///< Π after the step [J]
   double energy_noise_J = 0.0; ///< round-off bound of Π (64 eps × size of its terms) [J];
-                               ///< computed only when the Armijo test failed, else 0
+                               ///< computed only when a trial step failed the Armijo test
+                               ///< but lowered the residual with a change of Π within reach
+                               ///< of its round-off, else 0
   double step_length = 0.0;    ///< accepted line-search factor α
   int elements_in_contact = 0; ///< at the linearisation point of this step
 };

@@ -4,6 +4,7 @@ add_library(vfbeam_solvers
   src/sparse_ldlt.cpp
   src/banded_ldlt.cpp
   src/hermite_beam.cpp
+  src/energy_ray.cpp
   src/beam_solver.cpp
   src/beam_solution.cpp
   src/posture_static_solver.cpp

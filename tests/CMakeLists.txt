@@ -37,7 +37,7 @@ vfbeam_add_test_suite(solvers_tests
   SOURCES solvers/cubic_test.cpp solvers/linear_solvers_test.cpp solvers/hermite_beam_test.cpp
           solvers/beam_solver_test.cpp solvers/beam_reference_test.cpp
           solvers/posture_test.cpp solvers/coupled_test.cpp solvers/coupled_batch_test.cpp
-          solvers/parameter_file_test.cpp solvers/beam_variants_test.cpp solvers/timoshenko_test.cpp solvers/two_way_test.cpp solvers/plane_derivatives_test.cpp solvers/boundary_tracing_test.cpp
+          solvers/parameter_file_test.cpp solvers/beam_variants_test.cpp solvers/timoshenko_test.cpp solvers/energy_ray_test.cpp solvers/two_way_test.cpp solvers/plane_derivatives_test.cpp solvers/boundary_tracing_test.cpp
           solvers/glottis_fit_test.cpp
   LIBS vfbeam::solvers)
 vfbeam_add_test_suite(apps_tests

@@ -170,7 +170,9 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // Line search on Π along du. φ(α) = Π(u + α du) is convex and C¹ with φ'(α) = R·du, so
     // when the full step fails the Armijo test and φ'(1) > 0, the minimiser is bracketed in
     // (0, 1) and located by Illinois regula falsi on φ' (a contact set that the linear step
-    // overshoots is then found in a few residual evaluations); plain halving is the fallback.
+    // overshoots is then found in a few steps); plain halving is the fallback. The regula
+    // falsi runs on the restriction of Π to the ray (EnergyRay: φ and φ' without residual
+    // assemblies) until a step passes the test, and that step is then evaluated in full.
     const double slope = r.dot(du);  // φ'(0) < 0 since J is SPD
     double alpha = 1.0;
     bool accepted = false;
@@ -179,6 +181,19 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     int contact_trial = 0;
     int side = 0;
     bool bracketed = false;
+    // The bracket (lo, hi) after a step to alpha with φ'(alpha) = dphi, and the next step.
+    auto illinois_update = [&](double a, double dphi) {
+      if (dphi > 0.0) { hi = a; fhi = dphi; if (side == 1) flo *= 0.5; side = 1; }
+      else { lo = a; flo = dphi; if (side == -1) fhi *= 0.5; side = -1; }
+    };
+    auto illinois_next = [&] {
+      const double a = lo - flo * (hi - lo) / (fhi - flo);
+      return (a > lo && a < hi) ? a : 0.5 * (lo + hi);
+    };
+    // The test of a step inside the bracket: sufficient decrease and |φ'| down by 10.
+    auto bracketed_step_passes = [&](double a, double phi, double dphi) {
+      return phi <= pi + options_.armijo_c * a * slope && std::abs(dphi) <= 0.1 * std::abs(slope);
+    };
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
@@ -189,7 +204,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       res.assembly_seconds += seconds_since(t);
       const double dphi = r_trial.dot(du);
       const bool armijo = pi_trial <= pi + options_.armijo_c * alpha * slope;
-      if (armijo && (ls == 0 || std::abs(dphi) <= 0.1 * std::abs(slope) || !bracketed)) {
+      if (armijo && (ls == 0 || !bracketed || bracketed_step_passes(alpha, pi_trial, dphi))) {
         accepted = true;
       } else if (!armijo) {
         // Near the solution Π changes by less than its own round-off; then a step that
@@ -209,12 +224,20 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
       if (accepted) break;
       if (ls == 0 && dphi > 0.0) { bracketed = true; fhi = dphi; }
       if (bracketed) {
-        if (ls > 0) {
-          if (dphi > 0.0) { hi = alpha; fhi = dphi; if (side == 1) flo *= 0.5; side = 1; }
-          else { lo = alpha; flo = dphi; if (side == -1) fhi *= 0.5; side = -1; }
+        if (ls > 0) illinois_update(alpha, dphi);
+        alpha = illinois_next();
+        if (ls == 0) {
+          t = Clock::now();
+          ray_.set(beam, u, du, pi, slope);
+          for (int k = 0; k < options_.max_line_search_steps; ++k) {
+            const EnergyRay::Point p = ray_(alpha);
+            ++res.ray_evaluations;
+            if (bracketed_step_passes(alpha, p.phi, p.dphi)) break;
+            illinois_update(alpha, p.dphi);
+            alpha = illinois_next();
+          }
+          res.assembly_seconds += seconds_since(t);
         }
-        alpha = lo - flo * (hi - lo) / (fhi - flo);
-        if (!(alpha > lo && alpha < hi)) alpha = 0.5 * (lo + hi);
       } else {
         alpha *= 0.5;
       }

@@ -28,6 +28,7 @@
 #include "vfbeam/solvers/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/cubic.hpp"
+#include "vfbeam/solvers/energy_ray.hpp"
 #include "vfbeam/solvers/hermite_beam.hpp"
 #include "vfbeam/solvers/parameter_file.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"

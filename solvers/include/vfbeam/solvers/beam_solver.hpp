@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "vfbeam/solvers/energy_ray.hpp"
 #include "vfbeam/solvers/hermite_beam.hpp"
 #include "vfbeam/solvers/solver_status.hpp"
 #include "vfbeam/solvers/sparse_ldlt.hpp"
@@ -46,7 +47,8 @@ struct BeamSolverResult {
   std::string message;
   int newton_iterations = 0;
   int factorizations = 0;
-  int energy_evaluations = 0;
+  int energy_evaluations = 0;      ///< evaluations of Π with its residual R (the merit function)
+  int ray_evaluations = 0;         ///< evaluations of Π on a line-search ray alone (EnergyRay)
   double residual_norm = 0.0;       ///< final scaled ‖R‖ [N·m]
   double residual_reference = 0.0;  ///< the scale the tolerance multiplies [N·m]
   double residual_floor = 0.0;      ///< estimated round-off floor of ‖R‖ [N·m]
@@ -87,6 +89,7 @@ private:
   BeamSolverOptions options_;
   SparseLdlt ldlt_;
   Eigen::SparseMatrix<double> J_, J_trial_;
+  EnergyRay ray_;
   int analysed_unknowns_ = -1;
 };
 

@@ -178,7 +178,9 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     bool accepted = false;
     double pi_trial = pi, pi_noise = 0.0;
     double lo = 0.0, flo = slope, hi = 1.0, fhi = 0.0;
-    int contact_trial = 0;
+    int contact_trial = 0;   // elements in contact after the full step
+    int contact_damped = 0;  // the same after the step from the ray
+    bool trial_jacobian = false;  // J_trial_ holds J(trial)
     int side = 0;
     bool bracketed = false;
     // The bracket (lo, hi) after a step to alpha with φ'(alpha) = dphi, and the next step.
@@ -197,9 +199,13 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
-      // The full step is usually accepted: assemble its Jacobian in the same pass.
+      // The full step is usually accepted, and so is the step the regula falsi found on the
+      // ray: assemble their Jacobians in the same pass.
+      const bool from_ray = ls == 1 && bracketed;
       if (ls == 0) pi_trial = beam.energy_residual_jacobian(trial, r_trial, J_trial_, contact_trial);
+      else if (from_ray) pi_trial = beam.energy_residual_jacobian(trial, r_trial, J_trial_, contact_damped);
       else pi_trial = beam.energy_and_residual(trial, r_trial);
+      trial_jacobian = ls == 0 || from_ray;
       ++res.energy_evaluations;
       res.assembly_seconds += seconds_since(t);
       const double dphi = r_trial.dot(du);
@@ -253,9 +259,9 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     u.swap(trial);
     r.swap(r_trial);
     const int contact_at_linearisation = in_contact;
-    if (alpha == 1.0) {
+    if (trial_jacobian) {
       J_.swap(J_trial_);
-      in_contact = contact_trial;
+      in_contact = alpha == 1.0 ? contact_trial : contact_damped;
       have_jacobian = true;
     }
     pi = pi_trial;

@@ -196,6 +196,7 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   S_ = s.shear_stiffness_N;
   s_inv_ = theory_ == BeamTheory::timoshenko ? 1.0 / S_ : 0.0;
   phi_e_ = 12.0 * mu_ * s_inv_ / (h_ * h_);
+  shear_inv_ = 1.0 / (1.0 + phi_e_);
   ke_ = element_matrix(mu_, s_inv_, h_, k_f_);
   kf_ = foundation_matrix(phi_e_, h_, k_f_);
   // A whole element in contact: its Gauss points and shape values are the same everywhere.
@@ -278,7 +279,7 @@ double HermiteBeam::nodal_slope(const Eigen::VectorXd& u, int node) const {
 
 Cubic HermiteBeam::shear_corrected(Cubic w, const std::array<double, 4>& ue) const {
   // The IIE: (P u + Φ_e Q u)/(1 + Φ_e), Q u = u_a + (u_b − u_a + h (u'_a − u'_b)/2) ξ + h (u'_b − u'_a)/2 ξ².
-  const double h = h_, inv = 1.0 / (1.0 + phi_e_);
+  const double h = h_, inv = shear_inv_;
   w.c0 = (w.c0 + phi_e_ * ue[0]) * inv;
   w.c1 = (w.c1 + phi_e_ * (ue[2] - ue[0] + 0.5 * h * (ue[1] - ue[3]))) * inv;
   w.c2 = (w.c2 + phi_e_ * 0.5 * h * (ue[3] - ue[1])) * inv;

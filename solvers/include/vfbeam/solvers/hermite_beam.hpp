@@ -174,6 +174,7 @@ private:
   double L_ = 0, h_ = 0, mu_ = 0, tan_theta_ = 0, K_col_ = 0, K_r_ = 0, k_f_ = 0, K_p_ = 0;
   BeamTheory theory_ = BeamTheory::euler_bernoulli;
   double S_ = 0, s_inv_ = 0, phi_e_ = 0;  // S [N], 1/S (0 for Euler–Bernoulli), Φ_e
+  double shear_inv_ = 1;                  // 1/(1 + Φ_e) [-]
   std::array<std::array<double, 4>, 4> ke_{};  // the element matrix (the same for every element)
   std::array<std::array<double, 4>, 4> kf_{};  // its foundation part
   // The shape values N_j at the Gauss points Gauss4::x[q] of a whole element ([q][j]) and the

@@ -23,6 +23,21 @@ double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
   return m;
 }
 
+/// The largest row sum of |K| [N/m, N, N·m]: a bound on |xᵀ K x| / ‖x‖² for any x.
+double max_abs_row_sum(const Eigen::SparseMatrix<double>& K) {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(K.rows());
+  for (int j = 0; j < K.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) s[it.row()] += std::abs(it.value());
+  return s.size() > 0 ? s.maxCoeff() : 0.0;
+}
+
+/// An upper bound of the size of Π's terms at x (HermiteBeam::energy's magnitude), from
+/// Π(x) = ½ xᵀKx − Fᵀx + C(x) and the bound ρ = max_abs_row_sum(K): the magnitude
+/// ½|x|ᵀ|K||x| + |F|ᵀ|x| + C is at most ρ‖x‖² + 2|F|ᵀ|x| + Π(x), doubled against round-off [J].
+double energy_magnitude_bound(const HermiteBeam& beam, const Eigen::VectorXd& x, double pi, double rho) {
+  return 2.0 * (rho * x.squaredNorm() + 2.0 * beam.load().cwiseAbs().dot(x.cwiseAbs()) + std::abs(pi));
+}
+
 }  // namespace
 
 void BeamSolverOptions::validate() const {
@@ -112,6 +127,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   bool stagnated = false;
   bool have_jacobian = false;  // J_ already holds J(u)
   int in_contact = 0;
+  double k_row_sum = -1.0;  // max_abs_row_sum(K), when first needed
   res.status = SolverStatus::max_iterations;
   for (int it = 0;; ++it) {
     if (!std::isfinite(rnorm) || !u.allFinite()) { res.status = SolverStatus::non_finite; break; }
@@ -154,45 +170,80 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     // Line search on Π along du. φ(α) = Π(u + α du) is convex and C¹ with φ'(α) = R·du, so
     // when the full step fails the Armijo test and φ'(1) > 0, the minimiser is bracketed in
     // (0, 1) and located by Illinois regula falsi on φ' (a contact set that the linear step
-    // overshoots is then found in a few residual evaluations); plain halving is the fallback.
+    // overshoots is then found in a few steps); plain halving is the fallback. The regula
+    // falsi runs on the restriction of Π to the ray (EnergyRay: φ and φ' without residual
+    // assemblies) until a step passes the test, and that step is then evaluated in full.
     const double slope = r.dot(du);  // φ'(0) < 0 since J is SPD
     double alpha = 1.0;
     bool accepted = false;
     double pi_trial = pi, pi_noise = 0.0;
     double lo = 0.0, flo = slope, hi = 1.0, fhi = 0.0;
-    int contact_trial = 0;
+    int contact_trial = 0;   // elements in contact after the full step
+    int contact_damped = 0;  // the same after the step from the ray
+    bool trial_jacobian = false;  // J_trial_ holds J(trial)
     int side = 0;
     bool bracketed = false;
+    // The bracket (lo, hi) after a step to alpha with φ'(alpha) = dphi, and the next step.
+    auto illinois_update = [&](double a, double dphi) {
+      if (dphi > 0.0) { hi = a; fhi = dphi; if (side == 1) flo *= 0.5; side = 1; }
+      else { lo = a; flo = dphi; if (side == -1) fhi *= 0.5; side = -1; }
+    };
+    auto illinois_next = [&] {
+      const double a = lo - flo * (hi - lo) / (fhi - flo);
+      return (a > lo && a < hi) ? a : 0.5 * (lo + hi);
+    };
+    // The test of a step inside the bracket: sufficient decrease and |φ'| down by 10.
+    auto bracketed_step_passes = [&](double a, double phi, double dphi) {
+      return phi <= pi + options_.armijo_c * a * slope && std::abs(dphi) <= 0.1 * std::abs(slope);
+    };
     for (int ls = 0; ls <= options_.max_line_search_steps; ++ls) {
       trial = u + alpha * du;
       t = Clock::now();
-      // The full step is usually accepted: assemble its Jacobian in the same pass.
+      // The full step is usually accepted, and so is the step the regula falsi found on the
+      // ray: assemble their Jacobians in the same pass.
+      const bool from_ray = ls == 1 && bracketed;
       if (ls == 0) pi_trial = beam.energy_residual_jacobian(trial, r_trial, J_trial_, contact_trial);
+      else if (from_ray) pi_trial = beam.energy_residual_jacobian(trial, r_trial, J_trial_, contact_damped);
       else pi_trial = beam.energy_and_residual(trial, r_trial);
+      trial_jacobian = ls == 0 || from_ray;
       ++res.energy_evaluations;
       res.assembly_seconds += seconds_since(t);
       const double dphi = r_trial.dot(du);
       const bool armijo = pi_trial <= pi + options_.armijo_c * alpha * slope;
-      if (armijo && (ls == 0 || std::abs(dphi) <= 0.1 * std::abs(slope) || !bracketed)) {
+      if (armijo && (ls == 0 || !bracketed || bracketed_step_passes(alpha, pi_trial, dphi))) {
         accepted = true;
       } else if (!armijo) {
         // Near the solution Π changes by less than its own round-off; then a step that
-        // lowers the residual is accepted (Π is flat to working precision there).
-        double magnitude = 0.0;
-        beam.energy(trial, &magnitude);
-        pi_noise = 64.0 * eps * magnitude;
-        if (std::abs(pi_trial - pi) <= pi_noise && BeamSolver::scaled_norm(beam, r_trial) < rnorm)
-          accepted = true;
+        // lowers the residual is accepted (Π is flat to working precision there). The exact
+        // size of Π's terms costs a pass: it is computed only when a cheap bound of it does
+        // not already rule the step out.
+        if (BeamSolver::scaled_norm(beam, r_trial) < rnorm) {
+          if (k_row_sum < 0.0) k_row_sum = max_abs_row_sum(beam.stiffness());
+          if (std::abs(pi_trial - pi) <= 64.0 * eps * energy_magnitude_bound(beam, trial, pi_trial, k_row_sum)) {
+            double magnitude = 0.0;
+            beam.energy(trial, &magnitude);
+            pi_noise = 64.0 * eps * magnitude;
+            if (std::abs(pi_trial - pi) <= pi_noise) accepted = true;
+          }
+        }
       }
       if (accepted) break;
       if (ls == 0 && dphi > 0.0) { bracketed = true; fhi = dphi; }
       if (bracketed) {
-        if (ls > 0) {
-          if (dphi > 0.0) { hi = alpha; fhi = dphi; if (side == 1) flo *= 0.5; side = 1; }
-          else { lo = alpha; flo = dphi; if (side == -1) fhi *= 0.5; side = -1; }
+        if (ls > 0) illinois_update(alpha, dphi);
+        alpha = illinois_next();
+        if (ls == 0) {
+          t = Clock::now();
+          ray_.set(beam, u, du, pi, slope);
+          for (int k = 0; k < options_.max_line_search_steps; ++k) {
+            const EnergyRay::Point p = ray_(alpha);
+            ++res.ray_evaluations;
+            if (bracketed_step_passes(alpha, p.phi, p.dphi)) break;
+            illinois_update(alpha, p.dphi);
+            alpha = illinois_next();
+          }
+          res.assembly_seconds += seconds_since(t);
         }
-        alpha = lo - flo * (hi - lo) / (fhi - flo);
-        if (!(alpha > lo && alpha < hi)) alpha = 0.5 * (lo + hi);
       } else {
         alpha *= 0.5;
       }
@@ -208,9 +259,9 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
     u.swap(trial);
     r.swap(r_trial);
     const int contact_at_linearisation = in_contact;
-    if (alpha == 1.0) {
+    if (trial_jacobian) {
       J_.swap(J_trial_);
-      in_contact = contact_trial;
+      in_contact = alpha == 1.0 ? contact_trial : contact_damped;
       have_jacobian = true;
     }
     pi = pi_trial;

@@ -1,5 +1,6 @@
 #include "vfbeam/solvers/energy_ray.hpp"
 
+#include <array>
 
 namespace vfbeam {
 namespace {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ namespace {
 // Physical bounds of the outputs over all activations in [0, 1]⁵ (documented in the README).
 constexpr double kStrainMin = -0.6, kStrainMax = 0.6, kThetaMin = -0.3, kThetaMax = 0.8;
 
+/// The number of random vectors: 1000, or VFBEAM_ROBUSTNESS_RANDOM (the sanitizer pass of the
+/// test command uses fewer: the same code paths, at about 20 times the cost per solve).
+int random_vectors() {
+  const char* env = std::getenv("VFBEAM_ROBUSTNESS_RANDOM");
+  const int n = env ? std::atoi(env) : 1000;
+  return n > 0 ? n : 1000;
+}
+
 std::vector<Activations> activation_vectors() {
   std::vector<Activations> v;
   const double g[3] = {0.0, 0.5, 1.0};
@@ -31,7 +40,7 @@ std::vector<Activations> activation_vectors() {
   }
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int i = 0; i < 1000; ++i) v.push_back({U(rng), U(rng), U(rng), U(rng), U(rng)});
+  for (int i = 0, n = random_vectors(); i < n; ++i) v.push_back({U(rng), U(rng), U(rng), U(rng), U(rng)});
   return v;
 }
 
@@ -72,7 +81,7 @@ void print(const char* name, const Tally& t) {
 
 }  // namespace
 
-TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + 1000 random vectors per set",
+TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + random vectors per set",
           "[robustness][slow]") {
   const auto vectors = activation_vectors();
   Tally st, dy, sh;

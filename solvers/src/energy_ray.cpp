@@ -1,24 +1,7 @@
 #include "vfbeam/solvers/energy_ray.hpp"
 
-#include <array>
-
 namespace vfbeam {
 namespace {
-
-/// The Bernstein coefficients of a cubic on [0, 1]: its values lie within their range.
-std::array<double, 4> bernstein(const Cubic& c) {
-  const double b0 = c.c0, b1 = c.c0 + c.c1 / 3.0, b3 = c.c0 + c.c1 + c.c2 + c.c3;
-  const double b2 = b3 - (c.c1 + 2.0 * c.c2 + 3.0 * c.c3) / 3.0;
-  return {b0, b1, b2, b3};
-}
-
-bool all_at_most_zero(const std::array<double, 4>& b) {
-  return b[0] <= 0.0 && b[1] <= 0.0 && b[2] <= 0.0 && b[3] <= 0.0;
-}
-
-bool all_positive(const std::array<double, 4>& b) {
-  return b[0] > 0.0 && b[1] > 0.0 && b[2] > 0.0 && b[3] > 0.0;
-}
 
 Cubic plus(const Cubic& g, double alpha, const Cubic& d) {
   return {g.c0 + alpha * d.c0, g.c1 + alpha * d.c1, g.c2 + alpha * d.c2, g.c3 + alpha * d.c3};
@@ -36,7 +19,7 @@ void EnergyRay::set(const HermiteBeam& beam, const Eigen::VectorXd& u, const Eig
     const Cubic d = beam.deflection_cubic(beam.element_dofs(du, e));
     // For α ∈ [0, 1] the overlap's Bernstein coefficients are convex combinations of those at
     // α = 0 and α = 1: all ≤ 0 at both ends means no contact anywhere on the ray.
-    if (all_at_most_zero(bernstein(g)) && all_at_most_zero(bernstein(plus(g, 1.0, d)))) continue;
+    if (bernstein_nonpositive(bernstein(g)) && bernstein_nonpositive(bernstein(plus(g, 1.0, d)))) continue;
     elements_.push_back({g, d});
   }
   pi0_ = pi;
@@ -50,9 +33,7 @@ void EnergyRay::contact(double alpha, double& c, double& dc_half) const {
   c = dc_half = 0.0;
   for (const Element& el : elements_) {
     const Cubic g = plus(el.g, alpha, el.d);
-    const std::array<double, 4> b = bernstein(g);
-    if (all_at_most_zero(b)) continue;
-    auto piece = [&](double pa, double pb) {
+    for_each_positive_piece(g, [&](double pa, double pb) {
       double s0 = 0, s1 = 0;
       for (int q = 0; q < 4; ++q) {
         const double xi = pa + (pb - pa) * Gauss4::x[q];
@@ -63,17 +44,7 @@ void EnergyRay::contact(double alpha, double& c, double& dc_half) const {
       const double len = (pb - pa) * h_;
       c += s0 * len;
       dc_half += s1 * len;
-    };
-    if (all_positive(b)) {
-      piece(0.0, 1.0);
-      continue;
-    }
-    const SignPieces p = sign_pieces(g);
-    for (int k = 0; k + 1 < p.count; ++k) {
-      const double pa = p.t[k], pb = p.t[k + 1];
-      if (pb <= pa || g(0.5 * (pa + pb)) <= 0.0) continue;
-      piece(pa, pb);
-    }
+    });
   }
 }
 

@@ -311,21 +311,7 @@ template <class Visit>
 void HermiteBeam::for_each_contact_piece(const std::array<double, 4>& ue, int e,
                                          Visit&& visit) const {
   const Cubic g = overlap_cubic(deflection_cubic(ue), e);
-  // Bernstein coefficients bound the cubic on [0, 1]: all ≤ 0 means no contact (cheap test).
-  const double b0 = g.c0, b1 = g.c0 + g.c1 / 3.0, b3 = g.c0 + g.c1 + g.c2 + g.c3;
-  const double b2 = b3 - (g.c1 + 2.0 * g.c2 + 3.0 * g.c3) / 3.0;
-  if (b0 <= 0.0 && b1 <= 0.0 && b2 <= 0.0 && b3 <= 0.0) return;
-  // All > 0 means g > 0 on [0, 1]: one piece, the whole element (what sign_pieces would give).
-  if (b0 > 0.0 && b1 > 0.0 && b2 > 0.0 && b3 > 0.0) {
-    visit(g, 0.0, 1.0);
-    return;
-  }
-  const SignPieces p = sign_pieces(g);
-  for (int k = 0; k + 1 < p.count; ++k) {
-    const double a = p.t[k], b = p.t[k + 1];
-    if (b <= a || g(0.5 * (a + b)) <= 0.0) continue;
-    visit(g, a, b);
-  }
+  for_each_positive_piece(g, [&](double a, double b) { visit(g, a, b); });
 }
 
 double HermiteBeam::energy(const Eigen::VectorXd& u, double* magnitude) const {

@@ -22,6 +22,37 @@ struct SignPieces {
 };
 SignPieces sign_pieces(const Cubic& c);
 
+/// The cubic's Bernstein coefficients on [0, 1]: its values there lie within their range, and
+/// those of a convex combination of cubics are the same combination of theirs.
+inline std::array<double, 4> bernstein(const Cubic& c) {
+  const double b0 = c.c0, b1 = c.c0 + c.c1 / 3.0, b3 = c.c0 + c.c1 + c.c2 + c.c3;
+  const double b2 = b3 - (c.c1 + 2.0 * c.c2 + 3.0 * c.c3) / 3.0;
+  return {b0, b1, b2, b3};
+}
+/// Every Bernstein coefficient ≤ 0: the cubic is ≤ 0 on [0, 1] (a cheap, sufficient test).
+inline bool bernstein_nonpositive(const std::array<double, 4>& b) {
+  return b[0] <= 0.0 && b[1] <= 0.0 && b[2] <= 0.0 && b[3] <= 0.0;
+}
+
+/// Calls visit(a, b) for each piece (a, b) of [0, 1] on which the cubic is positive: none when
+/// its Bernstein coefficients are all ≤ 0, the whole interval when all are > 0 (what
+/// sign_pieces would give), otherwise the positive pieces of sign_pieces.
+template <class Visit>
+void for_each_positive_piece(const Cubic& g, Visit&& visit) {
+  const std::array<double, 4> b = bernstein(g);
+  if (bernstein_nonpositive(b)) return;
+  if (b[0] > 0.0 && b[1] > 0.0 && b[2] > 0.0 && b[3] > 0.0) {
+    visit(0.0, 1.0);
+    return;
+  }
+  const SignPieces p = sign_pieces(g);
+  for (int k = 0; k + 1 < p.count; ++k) {
+    const double pa = p.t[k], pb = p.t[k + 1];
+    if (pb <= pa || g(0.5 * (pa + pb)) <= 0.0) continue;
+    visit(pa, pb);
+  }
+}
+
 /// Largest value of the cubic on [0, 1] (at an end point or a critical point).
 double max_on_unit_interval(const Cubic& c);
 

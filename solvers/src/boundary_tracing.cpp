@@ -274,6 +274,23 @@ bool segments_cross(double p1x, double p1y, double p2x, double p2y, double q1x, 
   return o1 != o2 && o3 != o4;
 }
 
+/// The distance from (px, py) to the curve's polyline [-] (infinite for a curve without points).
+double distance_to(const BoundaryCurve& c, double px, double py) {
+  double d = c.points.empty() ? INFINITY : std::hypot(px - c.points[0].a_x, py - c.points[0].a_y);
+  for (std::size_t k = 1; k < c.points.size(); ++k) {
+    const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = c.points[k].a_x - x1,
+                 dy = c.points[k].a_y - y1, len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(((px - x1) * dx + (py - y1) * dy) / len2, 0.0, 1.0) : 0.0;
+    d = std::min(d, std::hypot(px - x1 - t * dx, py - y1 - t * dy));
+  }
+  return d;
+}
+
+/// The curve separates patterns a and b (on either side).
+bool separates(const BoundaryCurve& c, Pattern a, Pattern b) {
+  return (c.from == a && c.to == b) || (c.from == b && c.to == a);
+}
+
 struct Cell {
   bool ok = false;
   Pattern pattern = Pattern::open;
@@ -363,24 +380,19 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
 
   auto covered = [&](const Seed& s) {
     if (s.a < 0) {  // a junction or a point past a kink: a curve of its indicator through it already
+      auto near = [&](const BoundaryPoint& p) {
+        return std::abs(p.a_x - s.ax) < kJunctionRadius && std::abs(p.a_y - s.ay) < kJunctionRadius;
+      };
       for (const BoundaryCurve& c : res.curves)
-        if (c.indicator == s.indicator)
-          for (std::size_t k = 0; k < c.points.size(); ++k) {
-            const BoundaryPoint& p = c.points[k];
-            if (std::abs(p.a_x - s.ax) < kJunctionRadius && std::abs(p.a_y - s.ay) < kJunctionRadius) return true;
-            if (k == 0) continue;
-            const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = p.a_x - x1, dy = p.a_y - y1,
-                         len2 = dx * dx + dy * dy;
-            const double t = len2 > 0 ? std::clamp(((s.ax - x1) * dx + (s.ay - y1) * dy) / len2, 0.0, 1.0) : 0.0;
-            if (std::hypot(s.ax - x1 - t * dx, s.ay - y1 - t * dy) < kJunctionRadius) return true;
-          }
+        if (c.indicator == s.indicator &&
+            (std::any_of(c.points.begin(), c.points.end(), near) || distance_to(c, s.ax, s.ay) < kJunctionRadius))
+          return true;
       return false;
     }
     const double ax = res.grid_x[s.a % n], ay = res.grid_y[s.a / n], bx = res.grid_x[s.b % n], by = res.grid_y[s.b / n];
     const Pattern pa = cells[static_cast<std::size_t>(s.a)].pattern, pb = cells[static_cast<std::size_t>(s.b)].pattern;
     for (const BoundaryCurve& c : res.curves) {
-      const bool same_sides = (c.from == pa && c.to == pb) || (c.from == pb && c.to == pa);
-      if (c.indicator != s.indicator && !same_sides) continue;
+      if (c.indicator != s.indicator && !separates(c, pa, pb)) continue;
       for (std::size_t k = 1; k < c.points.size(); ++k)
         if (segments_cross(c.points[k - 1].a_x, c.points[k - 1].a_y, c.points[k].a_x, c.points[k].a_y, ax, ay, bx, by))
           return true;
@@ -397,18 +409,10 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
                        PatternIndicator indicator) {
     int found = 0;
     for (const BoundaryCurve& c : res.curves) {
-      if (!((c.from == from && c.to == to) || (c.from == to && c.to == from))) continue;
-      if (!(std::abs(ind[c.indicator].value_m) < 1e-6)) continue;
-      for (std::size_t k = 1; k < c.points.size(); ++k) {
-        const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = c.points[k].a_x - x1,
-                     dy = c.points[k].a_y - y1, len2 = dx * dx + dy * dy;
-        const double t = len2 > 0 ? std::clamp(((px - x1) * dx + (py - y1) * dy) / len2, 0.0, 1.0) : 0.0;
-        if (std::hypot(px - x1 - t * dx, py - y1 - t * dy) < 1e-3) {
-          if (c.indicator == indicator) return 2;
-          found = 1;
-          break;
-        }
-      }
+      if (!separates(c, from, to) || !(std::abs(ind[c.indicator].value_m) < 1e-6)) continue;
+      if (distance_to(c, px, py) >= 1e-3) continue;
+      if (c.indicator == indicator) return 2;
+      found = 1;
     }
     return found;
   };

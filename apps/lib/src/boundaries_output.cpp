@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/batch_output.hpp"
@@ -70,10 +71,12 @@ std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o
       len += std::hypot(c.points[k].a_x - c.points[k - 1].a_x, c.points[k].a_y - c.points[k - 1].a_y);
     return len;
   };
+  std::vector<double> lengths;
+  for (const BoundaryCurve& c : r.curves) lengths.push_back(length(c));
   std::map<int, std::size_t> longest;
   for (std::size_t i = 0; i < r.curves.size(); ++i) {
     const auto it = longest.find(pair_key(r.curves[i]));
-    if (it == longest.end() || length(r.curves[i]) > length(r.curves[it->second])) longest[pair_key(r.curves[i])] = i;
+    if (it == longest.end() || lengths[i] > lengths[it->second]) longest[pair_key(r.curves[i])] = i;
   }
   for (std::size_t i = 0; i < r.curves.size(); ++i) {
     const BoundaryCurve& c = r.curves[i];

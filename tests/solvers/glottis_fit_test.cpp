@@ -22,6 +22,16 @@ CoupledSettings settings40() {
   return s;
 }
 
+/// The identifiable hourglass case: CT and TA fitted with LCA = IA = 0.3 held (and PCA = 0).
+constexpr Activations kHourglassTruth{0.3, 0.3, 0.0, 0.3, 0.1};
+FitOptions ct_ta_fit(int starts) {
+  FitOptions fo;
+  fo.parameters.free = {false, false, false, true, true};
+  fo.parameters.fixed = kHourglassTruth;
+  fo.starts = starts;
+  return fo;
+}
+
 /// The model's half-gap at activations a at n points evenly over [from, to] × the fold's x1
 /// extent, plus Gaussian noise σ (seeded; σ = 0: none). The observation's noise_m is σ (or
 /// 20 µm without noise).
@@ -281,11 +291,8 @@ TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where th
   // CT and TA fitted with LCA = IA = 0.3 held (an hourglass): both determined (singular values
   // 165 and 319, half-widths ≈ 0.01).
   const CoupledSettings st = settings40();
-  const Activations a{0.3, 0.3, 0.0, 0.3, 0.1};
-  FitOptions fo;
-  fo.parameters.free = {false, false, false, true, true};
-  fo.parameters.fixed = a;
-  fo.starts = 3;
+  const Activations a = kHourglassTruth;
+  const FitOptions fo = ct_ta_fit(3);
   constexpr int kDraws = 40;
   int ct_in = 0, ta_in = 0, lin_in = 0;
   for (int d = 0; d < kDraws; ++d) {
@@ -308,11 +315,8 @@ TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where th
 
 TEST_CASE("partial observations and features fit with wider intervals", "[solvers][fit]") {
   const CoupledSettings st = settings40();
-  const Activations a{0.3, 0.3, 0.0, 0.3, 0.1};
-  FitOptions fo;
-  fo.parameters.free = {false, false, false, true, true};
-  fo.parameters.fixed = a;
-  fo.starts = 4;
+  const Activations a = kHourglassTruth;
+  const FitOptions fo = ct_ta_fit(4);
   auto width = [](const FitSolution& s) {
     return (s.intervals[3].upper - s.intervals[3].lower) + (s.intervals[4].upper - s.intervals[4].lower);
   };

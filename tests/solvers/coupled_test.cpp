@@ -302,3 +302,56 @@ TEST_CASE("a sweep stops when its progress callback says so, keeping the points 
   REQUIRE(r.points.size() == seen.size() - 1);
   for (std::size_t k = 0; k < r.points.size(); ++k) CHECK(r.points[k].lambda == seen[k]);
 }
+
+TEST_CASE("the coupled residual norm's round-off floor, reused from an earlier residual, stays within 1 % of a fresh one", "[solvers][coupled]") {
+  // CoupledProblem::residual recomputes the beam residual's round-off floor only near the
+  // residual (or every few residuals) and otherwise keeps the last one. A problem that has
+  // seen other states must give the norm of a fresh problem (which computes the floor) within
+  // 1 %, never below it by more, and the fresh value itself within a few evaluations where
+  // the floor decides convergence. Fine mesh: there the converged state's beam residual lies
+  // at its floor, above 1e-9 of the load.
+  for (int elements : {40, 4000}) {
+    CoupledSettings settings;
+    settings.elements = elements;
+    const Activations a{0, 0, 0, 0, 1};
+    const ActivationPath path{a, {0, 0, 0, 0, 0.9}};
+    CoupledModel model(settings);
+    const CoupledSolution s = model.solve(a);
+    REQUIRE(succeeded(s.status));
+    auto fresh = [&](const Eigen::VectorXd& x) {
+      CoupledProblem p(settings, path);
+      Eigen::VectorXd F;
+      p.residual(x, 0.0, F);
+      return p.residual_norm(F);
+    };
+    CoupledProblem problem(settings, path);
+    const Eigen::VectorXd x_star = problem.pack(s.posture.q, s.beam.u);
+    Eigen::VectorXd x_zero = x_star;
+    x_zero.tail(x_star.size() - 5).setZero();  // the beam undeflected: a much smaller floor
+    Eigen::VectorXd F;
+    const double at_star = fresh(x_star);
+    INFO("elements " << elements << ", fresh norm at the solution " << at_star);
+    CHECK(at_star <= 1e-9);  // converged, at the floor on the fine mesh
+    problem.residual(x_zero, 0.0, F);
+    CHECK(problem.residual_norm(F) == Approx(fresh(x_zero)).epsilon(1e-12));
+    bool exact = false;
+    for (int k = 0; k < 9; ++k) {  // the floor follows the state within 8 residuals
+      problem.residual(x_star, 0.0, F);
+      const double v = problem.residual_norm(F);
+      CHECK(v >= 0.99 * at_star);
+      exact = exact || v == Approx(at_star).epsilon(1e-12);
+    }
+    CHECK(exact);
+    // States between: scaled perturbations of the solution, evaluated in turn.
+    const Eigen::VectorXd w = problem.weights();
+    for (int k = 0; k < 40; ++k) {
+      const double size = std::pow(10.0, -2.0 - 0.25 * k);
+      Eigen::VectorXd x = x_star;
+      for (int i = 0; i < x.size(); ++i) x[i] += size * std::sin(1.0 + 3.7 * i + k) / w[i];
+      problem.residual(x, 0.0, F);
+      const double v = problem.residual_norm(F), f = fresh(x);
+      INFO("perturbation " << size);
+      CHECK(std::abs(v - f) <= 0.01 * f + 1e-300);
+    }
+  }
+}

@@ -110,7 +110,9 @@ private:
   HermiteBeam beam_;
   Eigen::Matrix<double, 5, 1> D_;
   double beam_ref_ = 1.0;    // scaled norm of the beam load at the last residual [N·m]
-  double beam_floor_ = 0.0;  // round-off floor of the beam residual there [N·m]
+  double beam_floor_ = 0.0;  // round-off floor of the beam residual there, or an earlier one [N·m]
+  static constexpr int kFloorRefresh = 8;
+  int floor_age_ = kFloorRefresh;  // residuals since beam_floor_ was computed
   // Linearisation.
   Eigen::Matrix<double, 5, 5> Jpp_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu_;

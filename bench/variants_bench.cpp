@@ -6,10 +6,17 @@
 //                                model (issue target: two-way within 2×). Cases: rest and
 //                                LCA = IA = 1 (joint Newton from the one-way solution), TA = 1
 //                                and (0.3, 0.3, 0, 0, 0.3) (the homotopy in the coupling strength).
+//   BM_Branch/<maneuver>/<coupling>  a continuation run on the coupled system, one-way against
+//                                two-way (the same target, per traced point): the paper's
+//                                maneuvers LCA = IA 0 → 1, CT 0 → 1, TA 0 → 1, PCA 0 → 1 and
+//                                the TA rise at LCA = IA = 0.6 (hourglass, over the collision
+//                                switch). Counters: points, time per point, and linearisations
+//                                per point.
 #include <benchmark/benchmark.h>
 
 #include "vfbeam/core/section.hpp"
 #include "vfbeam/solvers/beam_solver.hpp"
+#include "vfbeam/solvers/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/hermite_beam.hpp"
 
@@ -53,6 +60,23 @@ void BM_Point(benchmark::State& state, Activations a, Coupling coupling) {
   state.counters["homotopy_points"] = homotopy;
 }
 
+void BM_Branch(benchmark::State& state, Activations start, Activations end, Coupling coupling) {
+  CoupledSettings s;
+  s.coupling = coupling;
+  SweepOptions o;
+  o.path = {start, end};
+  SweepResult r;
+  for (auto _ : state) {
+    r = run_sweep(s, o);
+    benchmark::DoNotOptimize(r.points.data());
+  }
+  if (r.status != continuation::Status::finished) state.SkipWithError(r.message.c_str());
+  const double points = static_cast<double>(r.points.size());
+  state.counters["points"] = points;
+  state.counters["lin_per_pt"] = r.work.linearizations / points;
+  state.counters["per_point"] = benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {32, 128, 512}) b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
@@ -72,4 +96,16 @@ BENCHMARK_CAPTURE(BM_Point, ta_one_way, kTa, Coupling::one_way)->Unit(benchmark:
 BENCHMARK_CAPTURE(BM_Point, ta_two_way, kTa, Coupling::two_way)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Point, mixed_one_way, kMixed, Coupling::one_way)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Point, mixed_two_way, kMixed, Coupling::two_way)->Unit(benchmark::kMicrosecond);
+
+constexpr Activations kLcaIaHalf{0.6, 0.6, 0, 0, 0}, kHourglassEnd{0.6, 0.6, 0, 0, 0.3}, kCt{0, 0, 0, 1, 0}, kPca{0, 0, 1, 0, 0};
+BENCHMARK_CAPTURE(BM_Branch, lca_ia_one_way, kRest, kLcaIa, Coupling::one_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, lca_ia_two_way, kRest, kLcaIa, Coupling::two_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, ct_one_way, kRest, kCt, Coupling::one_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, ct_two_way, kRest, kCt, Coupling::two_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, ta_one_way, kRest, kTa, Coupling::one_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, ta_two_way, kRest, kTa, Coupling::two_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, pca_one_way, kRest, kPca, Coupling::one_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, pca_two_way, kRest, kPca, Coupling::two_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, hourglass_one_way, kLcaIaHalf, kHourglassEnd, Coupling::one_way)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Branch, hourglass_two_way, kLcaIaHalf, kHourglassEnd, Coupling::two_way)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

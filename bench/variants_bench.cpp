@@ -47,17 +47,19 @@ void BM_Point(benchmark::State& state, Activations a, Coupling coupling) {
   CoupledSettings s;
   s.coupling = coupling;
   CoupledModel model(s);
-  int iterations = 0, homotopy = 0;
+  int iterations = 0, homotopy = 0, beam_solves = 0;
   for (auto _ : state) {
     const CoupledSolution sol = model.solve(a);
     if (sol.two_way) {
       iterations = sol.two_way->newton_iterations;
       homotopy = sol.two_way->homotopy_points;
+      beam_solves = sol.two_way->condensed_beam_solves;
     }
     benchmark::DoNotOptimize(sol.shape.max_gap_m);
   }
   state.counters["joint_newton"] = iterations;
   state.counters["homotopy_points"] = homotopy;
+  state.counters["condensed_beam_solves"] = beam_solves;
 }
 
 void BM_Branch(benchmark::State& state, Activations start, Activations end, Coupling coupling) {

@@ -1,5 +1,6 @@
 #include "vfbeam/solvers/coupled_model.hpp"
 
+#include <functional>
 #include <limits>
 
 #include "vfbeam/core/invalid_input.hpp"
@@ -89,6 +90,42 @@ int plain_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iter
   return max_iterations;
 }
 
+/// Newton on the posture balance with the beam condensed, for two-way solutions far from the
+/// one-way one. From a state whose beam is in equilibrium, the joint Newton step is the Newton
+/// step of the 5 posture equations with the beam eliminated (the posture block of the Schur
+/// complement, CoupledProblem::linearize); after each step `equilibrate` brings the beam back to
+/// equilibrium at the new joints (the beam solver, with its line search and contact). The
+/// posture so always sees the load of an actual fold: plain Newton on the joint system instead
+/// extrapolates the one-way fold's linearisation, which fails once the posture moves by tenths
+/// of a radian (TA = 1: θ_G 0.18 → 0.64 rad). Below a residual norm of 1e-6 the joint Newton of
+/// `plain_newton` finishes (quadratic there, without the beam solves). Returns the joint Newton
+/// iterations (the outer steps and the final ones), or −1 when the residual norm grows beyond
+/// 1e3 times its start, stops being finite, or the beam solve fails.
+int condensed_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_outer, double& rnorm,
+                     const std::function<bool(Eigen::VectorXd&)>& equilibrate) {
+  Eigen::VectorXd F, dx, xt = x;
+  p.residual(xt, 0.0, F);
+  rnorm = p.residual_norm(F);
+  const double start = rnorm;
+  for (int it = 0;; ++it) {
+    if (rnorm <= 1e-6) {
+      const int polish = plain_newton(p, xt, tol, 8, rnorm);
+      if (polish < 0) return -1;
+      x = xt;
+      return it + polish;
+    }
+    if (it == max_outer) return -1;
+    if (!p.linearize(xt, 0.0)) return -1;
+    p.solve(F, dx);
+    if (!dx.allFinite()) return -1;
+    xt -= dx;
+    if (!equilibrate(xt)) return -1;
+    p.residual(xt, 0.0, F);
+    rnorm = p.residual_norm(F);
+    if (!std::isfinite(rnorm) || rnorm > 1e3 * start) return -1;
+  }
+}
+
 /// Damped Newton on the joint system at fixed λ: the step is cut to 1 mm / 0.1 rad in the
 /// arclength weights and halved (at most 8 times) until the residual norm falls. Returns the
 /// iterations, or −1 (then the caller takes the homotopy: from far away Newton crawls).
@@ -162,11 +199,35 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   double rnorm = 0;
   int its = plain_newton(p, x, kTol, 8, rnorm);
   if (its < 0) {
+    // The beam in equilibrium at the joints of x (its own solver, warm from x's beam state).
+    const int nb = beam_.unknowns();
+    auto equilibrate = [&](Eigen::VectorXd& xs) {
+      try {
+        const BeamLoad load = beam_load_from_posture(p.posture_outputs(xs), a.ta);
+        load.validate();
+        beam_.set_problem_with_section(settings_.beam, compute_section(settings_.beam, load), load);
+      } catch (const InvalidInput&) {
+        return false;  // a posture step beyond the model's range
+      }
+      const BeamSolverResult r = beam_solver_.solve(beam_, xs.tail(nb));
+      if (!succeeded(r.status)) return false;
+      xs.tail(nb) = r.u;
+      ++report.condensed_beam_solves;
+      return true;
+    };
     x = x_one;
-    its = joint_newton(p, x, kTol, 20, rnorm);
+    its = settings_.two_way_condensed_newton ? condensed_newton(p, x, kTol, 30, rnorm, equilibrate) : -1;
+    if (its >= 0) {
+      report.method = "condensed_newton";
+    } else {
+      report.condensed_beam_solves = 0;
+      x = x_one;
+      its = joint_newton(p, x, kTol, 20, rnorm);
+    }
   }
   if (its < 0) {
     report.homotopy = true;
+    report.method = "homotopy";
     // Two tries: long steps with up to 10 corrector iterations each (the state moves by
     // millimetres and the arclength counts 1 mm as 1; measured on TA = 1: 16 points, against
     // 186 with the sweep's step control), then the sweep's own careful steps.

@@ -47,6 +47,8 @@ nlohmann::json shape_summary_json(const CoupledSettings& settings, const Activat
     j["two_way"] = {{"status", to_string(s.status)},
                     {"message", s.message},
                     {"newton_iterations", t.newton_iterations},
+                    {"method", t.method},
+                    {"condensed_beam_solves", t.condensed_beam_solves},
                     {"homotopy", t.homotopy},
                     {"homotopy_points", t.homotopy_points},
                     {"residual_norm", t.residual_norm},

@@ -45,11 +45,12 @@ VocalProcessLoad load_from_solution(const CoupledSettings& st, const CoupledSolu
 
 TEST_CASE("two-way solutions satisfy the joint balance with the fold's load, and the dynamics agree",
           "[solvers][two-way]") {
-  // Newton from the one-way solution (rest, LCA = IA = 1) and the homotopy (TA = 1 with contact
-  // in the one-way solution; a posterior spring).
+  // Newton from the one-way solution (rest, LCA = IA = 1) and the condensed Newton (TA = 1 with
+  // contact in the one-way solution; a posterior spring; LCA = TA = 1, where θ_G moves by 0.6 rad
+  // and the homotopy in the coupling strength does not reach full coupling).
   struct Case { Activations a; double K_p; };
   for (const Case& c : {Case{{0, 0, 0, 0, 0}, 0.0}, Case{{1, 1, 0, 0, 0}, 0.0}, Case{{0, 0, 0, 0, 1}, 0.0},
-                        Case{{0.3, 0.3, 0, 0, 0.3}, 0.01}}) {
+                        Case{{0.3, 0.3, 0, 0, 0.3}, 0.01}, Case{{1, 0, 0, 0, 1}, 0.0}}) {
     const CoupledSettings st = two_way(c.K_p);
     CoupledModel model(st);
     const CoupledSolution s = model.solve(c.a);
@@ -80,6 +81,37 @@ TEST_CASE("two-way solutions satisfy the joint balance with the fold's load, and
     const CoupledSolution one = solve_shape([&] { CoupledSettings o = st; o.coupling = Coupling::one_way; return o; }(), c.a);
     CHECK(s.two_way->one_way_posture.xi02 == one.posture.outputs.xi02);
     CHECK(s.two_way->one_way_shape.posterior_gap_m == one.shape.posterior_gap_m);
+  }
+}
+
+TEST_CASE("the condensed Newton and the homotopy in the coupling strength reach the same two-way solution",
+          "[solvers][two-way]") {
+  // Where plain Newton from the one-way solution diverges, the condensed Newton (the default)
+  // and the homotopy (two_way_condensed_newton = false) are independent routes to full
+  // coupling: they must meet at one solution.
+  struct Case { Activations a; double K_p; };
+  for (const Case& c : {Case{{0, 0, 0, 0, 1}, 0.0}, Case{{0.3, 0.3, 0, 0, 0.3}, 0.01}, Case{{0.5, 0.5, 0.3, 0, 1}, 0.0},
+                        Case{{1, 1, 0.3, 0.5, 0.8}, 0.0}}) {
+    INFO("a = (" << c.a.lca << ", " << c.a.ia << ", " << c.a.pca << ", " << c.a.ct << ", " << c.a.ta << ")");
+    CoupledSettings st = two_way(c.K_p);
+    const CoupledSolution condensed = CoupledModel(st).solve(c.a);
+    st.two_way_condensed_newton = false;
+    const CoupledSolution homotopy = CoupledModel(st).solve(c.a);
+    REQUIRE(condensed.status == SolverStatus::converged);
+    REQUIRE(homotopy.status == SolverStatus::converged);
+    CHECK(condensed.two_way->method == "condensed_newton");
+    CHECK(condensed.two_way->condensed_beam_solves > 0);
+    CHECK(homotopy.two_way->method == "homotopy");
+    CHECK(homotopy.two_way->homotopy_points > 0);
+    const JointState<double>& q1 = condensed.posture.q;
+    const JointState<double>& q2 = homotopy.posture.q;
+    CHECK(std::abs(q1.xi_a - q2.xi_a) < 1e-10);    // m
+    CHECK(std::abs(q1.psi_a - q2.psi_a) < 1e-10);  // m
+    CHECK(std::abs(q1.theta_a - q2.theta_a) < 1e-8);
+    CHECK(std::abs(q1.eps_t - q2.eps_t) < 1e-8);
+    CHECK(std::abs(q1.eps_r - q2.eps_r) < 1e-8);
+    for (std::size_t k = 0; k < condensed.shape.profile_gap_m.size(); ++k)
+      CHECK(std::abs(condensed.shape.profile_gap_m[k] - homotopy.shape.profile_gap_m[k]) < 1e-9);
   }
 }
 

@@ -35,6 +35,10 @@ struct CoupledSettings {
   PatternOptions pattern;
   BeamSolverOptions beam_solver;
   Coupling coupling = Coupling::one_way;
+  /// Under two-way coupling, where plain Newton from the one-way solution fails: try Newton on
+  /// the posture balance with the beam condensed before the homotopy in the coupling strength
+  /// (TwoWayReport::method). false leaves the homotopy alone, e.g. to cross-check the two.
+  bool two_way_condensed_newton = true;
   PostureStaticOptions posture_solver;
   void validate() const;               ///< throws InvalidInput
 };
@@ -51,6 +55,12 @@ inline constexpr double kLargeTwoWayChange_rad = 0.1;
 /// How a two-way solution was reached, and the one-way solution it started from.
 struct TwoWayReport {
   int newton_iterations = 0;       ///< joint Newton iterations at full coupling
+  /// How the joint system was solved from the one-way solution: "newton" (plain, then damped,
+  /// Newton on the joint system), "condensed_newton" (Newton on the posture balance with the
+  /// beam in equilibrium after every step: newton_iterations counts its outer and final joint
+  /// iterations) or "homotopy" (the continuation in the coupling strength s).
+  std::string method = "newton";
+  int condensed_beam_solves = 0;   ///< beam solves of the condensed Newton (0 without one)
   bool homotopy = false;           ///< Newton from the one-way solution failed; the homotopy in s was used
   int homotopy_points = 0;         ///< branch points of the homotopy (0 without one)
   double residual_norm = 0;        ///< CoupledProblem::residual_norm at the solution [-]

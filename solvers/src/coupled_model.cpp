@@ -269,8 +269,13 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
       report.load = {nan, nan, nan};
       failed.beam.status = SolverStatus::homotopy_failed;
       failed.beam.message = "the one-way solution: two-way coupling did not converge";
-      failed.message = "two-way coupling: no solution at full coupling connected to the one-way solution (homotopy: " +
-                       std::string(continuation::to_string(r.status)) + ", " + r.message + "); the fields are the one-way solution's";
+      failed.message = "two-way coupling: from the one-way solution, neither Newton (plain, condensed, damped) nor the homotopy in the coupling strength reached a solution at full coupling (homotopy: " +
+                       std::string(continuation::to_string(r.status)) + ", " + r.message + ")" +
+                       (failed.posture.status == SolverStatus::sliding_equilibrium
+                            ? "; the one-way posture is a sliding equilibrium on the collision switch (xi02 = 0), where "
+                              "the joint balance has no root, so no Newton method or homotopy can start from it"
+                            : "") +
+                       "; the fields are the one-way solution's";
       report.residual_norm = rnorm;
       failed.two_way = std::move(report);
       return failed;

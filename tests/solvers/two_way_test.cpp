@@ -115,6 +115,27 @@ TEST_CASE("the condensed Newton and the homotopy in the coupling strength reach 
   }
 }
 
+TEST_CASE("a two-way solve that reaches no solution says so and reports the one-way solution", "[solvers][two-way]") {
+  // Near full TA with the adductors and CT (a random activation vector of the README's batch
+  // check) the one-way posture settles on the collision switch: a sliding equilibrium, no root
+  // of the joint balance, so every route from it fails.
+  const Activations a{0.7027, 0.8057, 0.2612, 0.5464, 0.9694};
+  const CoupledSettings st = two_way();
+  const CoupledSolution s = CoupledModel(st).solve(a);
+  CoupledSettings one_way_settings = st;
+  one_way_settings.coupling = Coupling::one_way;
+  const CoupledSolution one = solve_shape(one_way_settings, a);
+  REQUIRE(one.posture.status == SolverStatus::sliding_equilibrium);
+  CHECK(s.status == SolverStatus::homotopy_failed);
+  CHECK_FALSE(succeeded(s.status));
+  CHECK(s.beam.status == SolverStatus::homotopy_failed);
+  CHECK(s.message.find("sliding equilibrium") != std::string::npos);
+  REQUIRE(s.two_way);
+  CHECK(std::isnan(s.two_way->load.fx_N));
+  CHECK(s.posture.outputs.xi02 == one.posture.outputs.xi02);
+  CHECK(s.shape.posterior_gap_m == one.shape.posterior_gap_m);
+}
+
 TEST_CASE("the two-way Jacobian and the homotopy derivative match finite differences", "[solvers][two-way]") {
   for (double K_p : {0.0, 0.02}) {
     CoupledSettings st = two_way(K_p);

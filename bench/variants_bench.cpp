@@ -5,7 +5,9 @@
 //   BM_Point/<case>/<coupling>   one coupled point solve, one-way against two-way, reusing the
 //                                model (issue target: two-way within 2×). Cases: rest and
 //                                LCA = IA = 1 (joint Newton from the one-way solution), TA = 1
-//                                and (0.3, 0.3, 0, 0, 0.3) (the homotopy in the coupling strength).
+//                                and (0.3, 0.3, 0, 0, 0.3) (the condensed Newton; and, as
+//                                <case>_two_way_homotopy, with it switched off: the homotopy in
+//                                the coupling strength).
 //   BM_Branch/<maneuver>/<coupling>  a continuation run on the coupled system, one-way against
 //                                two-way (the same target, per traced point): the paper's
 //                                maneuvers LCA = IA 0 → 1, CT 0 → 1, TA 0 → 1, PCA 0 → 1 and
@@ -43,9 +45,10 @@ void BM_ContactSolve(benchmark::State& state, BeamTheory theory) {
   state.counters["newton_iterations"] = iterations;
 }
 
-void BM_Point(benchmark::State& state, Activations a, Coupling coupling) {
+void BM_Point(benchmark::State& state, Activations a, Coupling coupling, bool condensed = true) {
   CoupledSettings s;
   s.coupling = coupling;
+  s.two_way_condensed_newton = condensed;
   CoupledModel model(s);
   int iterations = 0, homotopy = 0, beam_solves = 0;
   for (auto _ : state) {
@@ -98,6 +101,8 @@ BENCHMARK_CAPTURE(BM_Point, ta_one_way, kTa, Coupling::one_way)->Unit(benchmark:
 BENCHMARK_CAPTURE(BM_Point, ta_two_way, kTa, Coupling::two_way)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Point, mixed_one_way, kMixed, Coupling::one_way)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Point, mixed_two_way, kMixed, Coupling::two_way)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Point, ta_two_way_homotopy, kTa, Coupling::two_way, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Point, mixed_two_way_homotopy, kMixed, Coupling::two_way, false)->Unit(benchmark::kMicrosecond);
 
 constexpr Activations kLcaIaHalf{0.6, 0.6, 0, 0, 0}, kHourglassEnd{0.6, 0.6, 0, 0, 0.3}, kCt{0, 0, 0, 1, 0}, kPca{0, 0, 1, 0, 0};
 BENCHMARK_CAPTURE(BM_Branch, lca_ia_one_way, kRest, kLcaIa, Coupling::one_way)->Unit(benchmark::kMillisecond);

@@ -113,18 +113,17 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   for (int i = 0; i < 5; ++i) F[i] = rp[i];
   beam_.residual(u_, rb_);
   beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
-  // The round-off floor costs a pass over K and the contact force (a fifth of a sweep's time
-  // when taken at every residual). Where the residual lies far above the last floor computed,
-  // any floor of that size changes residual_norm by less than 1 % of itself, so the last one
-  // stands in. It is recomputed near the residual, and at least every kFloorRefresh-th residual,
-  // so that a floor grown with the state (fine meshes, where it lies above the tolerance) is
-  // seen within a few corrector iterations.
+  // The round-off floor costs a pass over K and the contact force (about a fifth of a sweep's
+  // time if taken at every residual). Where the residual lies more than 100 times above the last
+  // floor computed, that floor stands in: subtracting it lowers residual_norm by under 1 %. The
+  // floor is recomputed where the residual comes near it, at every kFloorRefresh-th residual
+  // and after set_path, so a floor that has grown with the state (fine meshes, where it lies
+  // above the tolerance) is seen within kFloorRefresh − 1 residuals; until then the norm is
+  // overstated, never understated.
   const double raw = BeamSolver::scaled_norm(beam_, rb_);
-  if (floor_age_ >= kFloorRefresh || !(raw > 1e2 * beam_floor_)) {
+  if (++floor_age_ >= kFloorRefresh || !(raw > 1e2 * beam_floor_)) {
     beam_floor_ = BeamSolver::residual_floor(beam_, u_);
     floor_age_ = 0;
-  } else {
-    ++floor_age_;
   }
   F.tail(beam_.unknowns()) = rb_;
 }

@@ -197,6 +197,7 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   Eigen::VectorXd x = x_one;
   p.set_coupling_strength(1.0);
   double rnorm = 0;
+  int condensed_factorizations = 0;  // the beam solver's, in the condensed Newton
   int its = plain_newton(p, x, kTol, 8, rnorm);
   if (its < 0) {
     // The beam in equilibrium at the joints of x (its own solver, warm from x's beam state).
@@ -210,9 +211,10 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
         return false;  // a posture step beyond the model's range
       }
       const BeamSolverResult r = beam_solver_.solve(beam_, xs.tail(nb));
+      ++report.condensed_beam_solves;
+      condensed_factorizations += r.factorizations;
       if (!succeeded(r.status)) return false;
       xs.tail(nb) = r.u;
-      ++report.condensed_beam_solves;
       return true;
     };
     x = x_one;
@@ -220,7 +222,6 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
     if (its >= 0) {
       report.method = "condensed_newton";
     } else {
-      report.condensed_beam_solves = 0;
       x = x_one;
       its = joint_newton(p, x, kTol, 20, rnorm);
     }
@@ -269,11 +270,12 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
       report.load = {nan, nan, nan};
       failed.beam.status = SolverStatus::homotopy_failed;
       failed.beam.message = "the one-way solution: two-way coupling did not converge";
-      failed.message = "two-way coupling: from the one-way solution, neither Newton (plain, condensed, damped) nor the homotopy in the coupling strength reached a solution at full coupling (homotopy: " +
-                       std::string(continuation::to_string(r.status)) + ", " + r.message + ")" +
+      failed.message = std::string("two-way coupling: no solution at full coupling connected to the one-way solution (tried: ") +
+                       (settings_.two_way_condensed_newton ? "plain, condensed and damped Newton" : "plain and damped Newton") +
+                       ", then the homotopy: " + continuation::to_string(r.status) + ", " + r.message + ")" +
                        (failed.posture.status == SolverStatus::sliding_equilibrium
-                            ? "; the one-way posture is a sliding equilibrium on the collision switch (xi02 = 0), where "
-                              "the joint balance has no root, so no Newton method or homotopy can start from it"
+                            ? "; the one-way posture is not a root of the joint balance but a sliding equilibrium on the "
+                              "collision switch (xi02 = 0), so every route starts from a non-solution"
                             : "") +
                        "; the fields are the one-way solution's";
       report.residual_norm = rnorm;
@@ -301,8 +303,9 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   s.beam.u = p.beam_state(x);
   s.beam.status = SolverStatus::converged;
   s.beam.newton_iterations = its;
-  // The one-way solve's counters do not describe the joint solve.
-  s.beam.factorizations = its;
+  // The one-way solve's counters do not describe the joint solve: its joint linearisations, and
+  // the beam solver's factorisations in a condensed Newton.
+  s.beam.factorizations = its + (report.method == "condensed_newton" ? condensed_factorizations : 0);
   s.beam.energy_evaluations = 0;
   s.beam.last_correction_m = 0.0;
   s.beam.accuracy_bound_m = 0.0;

@@ -46,6 +46,11 @@ TEST_CASE("two-way coupling in shape, sweep and batch (--coupling): the joint so
   CHECK_FALSE(j1.contains("two_way"));
   CHECK(j2["coupling"] == "two-way");
   CHECK(j2["two_way"]["status"] == "converged");
+  // TA = 1 moves θ_G by 0.46 rad: plain Newton from the one-way solution diverges, the condensed
+  // Newton (posture Newton with the beam re-equilibrated) converges.
+  CHECK(j2["two_way"]["method"] == "condensed_newton");
+  CHECK(j2["two_way"]["condensed_beam_solves"].get<int>() > 0);
+  CHECK(j2["two_way"]["homotopy"] == false);
   // The one-way solution is reported as it is computed without coupling.
   CHECK(j2["one_way"]["posterior_gap"] == j1["beam"]["posterior_gap"]);
   CHECK(j2["one_way"]["posterior_reaction"] == j1["beam"]["posterior_reaction"]);

@@ -335,13 +335,22 @@ TEST_CASE("the coupled residual norm's round-off floor, reused from an earlier r
     problem.residual(x_zero, 0.0, F);
     CHECK(problem.residual_norm(F) == Approx(fresh(x_zero)).epsilon(1e-12));
     bool exact = false;
-    for (int k = 0; k < 9; ++k) {  // the floor follows the state within 8 residuals
+    for (int k = 0; k < 8; ++k) {  // the floor follows the state within 8 residuals
       problem.residual(x_star, 0.0, F);
       const double v = problem.residual_norm(F);
       CHECK(v >= 0.99 * at_star);
       exact = exact || v == Approx(at_star).epsilon(1e-12);
     }
     CHECK(exact);
+    // A new path starts with a fresh floor (on the fine mesh the undeflected beam's floor would
+    // otherwise stand in at the solution, as above).
+    {
+      CoupledProblem other(settings, path);
+      other.residual(x_zero, 0.0, F);
+      other.set_path(path);
+      other.residual(x_star, 0.0, F);
+      CHECK(other.residual_norm(F) == Approx(at_star).epsilon(1e-12));
+    }
     // States between: scaled perturbations of the solution, evaluated in turn.
     const Eigen::VectorXd w = problem.weights();
     for (int k = 0; k < 40; ++k) {

@@ -48,15 +48,17 @@ TEST_CASE("two-way solutions satisfy the joint balance with the fold's load, and
   // Newton from the one-way solution (rest, LCA = IA = 1) and the condensed Newton (TA = 1 with
   // contact in the one-way solution; a posterior spring; LCA = TA = 1, where θ_G moves by 0.6 rad
   // and the homotopy in the coupling strength does not reach full coupling).
-  struct Case { Activations a; double K_p; };
-  for (const Case& c : {Case{{0, 0, 0, 0, 0}, 0.0}, Case{{1, 1, 0, 0, 0}, 0.0}, Case{{0, 0, 0, 0, 1}, 0.0},
-                        Case{{0.3, 0.3, 0, 0, 0.3}, 0.01}, Case{{1, 0, 0, 0, 1}, 0.0}}) {
+  struct Case { Activations a; double K_p; const char* method; };
+  for (const Case& c : {Case{{0, 0, 0, 0, 0}, 0.0, "newton"}, Case{{1, 1, 0, 0, 0}, 0.0, "newton"},
+                        Case{{0, 0, 0, 0, 1}, 0.0, "condensed_newton"}, Case{{0.3, 0.3, 0, 0, 0.3}, 0.01, "condensed_newton"},
+                        Case{{1, 0, 0, 0, 1}, 0.0, "condensed_newton"}}) {
     const CoupledSettings st = two_way(c.K_p);
     CoupledModel model(st);
     const CoupledSolution s = model.solve(c.a);
     INFO("a = (" << c.a.lca << ", " << c.a.ia << ", " << c.a.pca << ", " << c.a.ct << ", " << c.a.ta << "): " << s.message);
     REQUIRE(s.status == SolverStatus::converged);
     REQUIRE(s.two_way);
+    CHECK(s.two_way->method == c.method);
     double beam_rel = 0;
     const VocalProcessLoad F = load_from_solution(st, s, &beam_rel);
     CHECK(beam_rel < 1e-8);
@@ -107,8 +109,8 @@ TEST_CASE("the condensed Newton and the homotopy in the coupling strength reach 
     const JointState<double>& q2 = homotopy.posture.q;
     CHECK(std::abs(q1.xi_a - q2.xi_a) < 1e-10);    // m
     CHECK(std::abs(q1.psi_a - q2.psi_a) < 1e-10);  // m
-    CHECK(std::abs(q1.theta_a - q2.theta_a) < 1e-8);
-    CHECK(std::abs(q1.eps_t - q2.eps_t) < 1e-8);
+    CHECK(std::abs(q1.theta_a - q2.theta_a) < 1e-8);  // rad
+    CHECK(std::abs(q1.eps_t - q2.eps_t) < 1e-8);      // strain, -
     CHECK(std::abs(q1.eps_r - q2.eps_r) < 1e-8);
     for (std::size_t k = 0; k < condensed.shape.profile_gap_m.size(); ++k)
       CHECK(std::abs(condensed.shape.profile_gap_m[k] - homotopy.shape.profile_gap_m[k]) < 1e-9);

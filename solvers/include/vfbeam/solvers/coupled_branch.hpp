@@ -42,7 +42,8 @@ public:
   /// Follow another straight activation path (the beam's set-up is kept).
   void set_path(const ActivationPath& path) {
     path_ = path;
-    shape_lambda_ = NAN;  // the cached shape belongs to the old path
+    shape_lambda_ = NAN;          // the cached shape belongs to the old path
+    floor_age_ = kFloorRefresh;   // and so does the round-off floor
   }
   /// The load the fold puts on the vocal process at state x and λ, at strength 1 [N, N·m]
   /// (zero in the one-way model's sense only if R_L = 0 and φ(L) = 0).
@@ -79,7 +80,8 @@ public:
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
   /// max(posture ‖D r‖∞ / 0.01 N, beam scaled ‖R‖ above its round-off floor / ‖F_beam‖):
-  /// dimensionless (the floor is the one residual() computed with F).
+  /// dimensionless. The floor is the last one residual() computed: at F's state, or at an
+  /// earlier one where F's residual lies more than 100 times above it (see residual()).
   double residual_norm(const Eigen::VectorXd& F) const override;
   bool linearize(const Eigen::VectorXd& x, double lambda) override;
   void parameter_derivative(Eigen::VectorXd& F_lambda) override;
@@ -112,7 +114,7 @@ private:
   double beam_ref_ = 1.0;    // scaled norm of the beam load at the last residual [N·m]
   double beam_floor_ = 0.0;  // round-off floor of the beam residual there, or an earlier one [N·m]
   static constexpr int kFloorRefresh = 8;
-  int floor_age_ = kFloorRefresh;  // residuals since beam_floor_ was computed
+  int floor_age_ = kFloorRefresh;  // residuals since beam_floor_ was computed (kFloorRefresh: recompute)
   // Linearisation.
   Eigen::Matrix<double, 5, 5> Jpp_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu_;

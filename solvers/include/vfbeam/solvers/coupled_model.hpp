@@ -36,8 +36,9 @@ struct CoupledSettings {
   BeamSolverOptions beam_solver;
   Coupling coupling = Coupling::one_way;
   /// Under two-way coupling, where plain Newton from the one-way solution fails: try Newton on
-  /// the posture balance with the beam condensed before the homotopy in the coupling strength
-  /// (TwoWayReport::method). false leaves the homotopy alone, e.g. to cross-check the two.
+  /// the posture balance with the beam condensed (TwoWayReport::method) before the damped
+  /// Newton and the homotopy in the coupling strength. false leaves those two, e.g. to
+  /// cross-check the homotopy's solution.
   bool two_way_condensed_newton = true;
   PostureStaticOptions posture_solver;
   void validate() const;               ///< throws InvalidInput
@@ -60,7 +61,7 @@ struct TwoWayReport {
   /// beam in equilibrium after every step: newton_iterations counts its outer and final joint
   /// iterations) or "homotopy" (the continuation in the coupling strength s).
   std::string method = "newton";
-  int condensed_beam_solves = 0;   ///< beam solves of the condensed Newton (0 without one)
+  int condensed_beam_solves = 0;   ///< beam solves of the condensed Newton, also when it failed and another route followed
   bool homotopy = false;           ///< Newton from the one-way solution failed; the homotopy in s was used
   int homotopy_points = 0;         ///< branch points of the homotopy (0 without one)
   double residual_norm = 0;        ///< CoupledProblem::residual_norm at the solution [-]
@@ -94,9 +95,11 @@ public:
   const PostureModel& posture_model() const { return posture_; }
 
   /// Point solve. `beam_guess` (free beam unknowns) warm-starts the beam Newton. Under two-way
-  /// coupling the one-way solution comes first; from it, Newton on the joint system (posture
-  /// and beam with the fold's load, exact Jacobian), and where that fails the homotopy in the
-  /// coupling strength s from 0 to 1 by pseudo-arclength continuation, polished by Newton.
+  /// coupling the one-way solution comes first; from it, in turn: plain Newton on the joint
+  /// system (posture and beam with the fold's load, exact Jacobian); the condensed Newton (the
+  /// posture balance with the beam brought back to equilibrium after every step, see
+  /// CoupledSettings::two_way_condensed_newton); damped Newton on the joint system; the homotopy
+  /// in the coupling strength s from 0 to 1 by pseudo-arclength continuation, polished by Newton.
   /// `posture_guess` (joint state) starts the posture Newton there instead of at rest (the
   /// safeguarded path from rest follows when it fails).
   CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr,

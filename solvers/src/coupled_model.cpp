@@ -10,6 +10,15 @@ namespace vfbeam {
 
 const char* to_string(Coupling c) { return c == Coupling::two_way ? "two-way" : "one-way"; }
 
+const char* to_string(TwoWayMethod m) {
+  switch (m) {
+    case TwoWayMethod::condensed_newton: return "condensed_newton";
+    case TwoWayMethod::homotopy: return "homotopy";
+    case TwoWayMethod::newton: break;
+  }
+  return "newton";
+}
+
 void CoupledSettings::validate() const {
   posture_parameters(set, posture_overrides);
   beam.validate();
@@ -220,15 +229,14 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
     x = x_one;
     its = settings_.two_way_condensed_newton ? condensed_newton(p, x, kTol, 30, rnorm, equilibrate) : -1;
     if (its >= 0) {
-      report.method = "condensed_newton";
+      report.method = TwoWayMethod::condensed_newton;
     } else {
       x = x_one;
       its = joint_newton(p, x, kTol, 20, rnorm);
     }
   }
   if (its < 0) {
-    report.homotopy = true;
-    report.method = "homotopy";
+    report.method = TwoWayMethod::homotopy;
     // Two tries: long steps with up to 10 corrector iterations each (the state moves by
     // millimetres and the arclength counts 1 mm as 1; measured on TA = 1: 16 points, against
     // 186 with the sweep's step control), then the sweep's own careful steps.
@@ -305,7 +313,7 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   s.beam.newton_iterations = its;
   // The one-way solve's counters do not describe the joint solve: its joint linearisations, and
   // the beam solver's factorisations in a condensed Newton.
-  s.beam.factorizations = its + (report.method == "condensed_newton" ? condensed_factorizations : 0);
+  s.beam.factorizations = its + (report.method == TwoWayMethod::condensed_newton ? condensed_factorizations : 0);
   s.beam.energy_evaluations = 0;
   s.beam.last_correction_m = 0.0;
   s.beam.accuracy_bound_m = 0.0;
@@ -334,7 +342,7 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   }
   s.status = SolverStatus::converged;
   s.message = std::string("two-way coupling: converged in ") + std::to_string(its) + " joint Newton iterations" +
-              (report.homotopy ? " after a homotopy of " + std::to_string(report.homotopy_points) + " points" : "");
+              (report.homotopy() ? " after a homotopy of " + std::to_string(report.homotopy_points) + " points" : "");
   s.two_way = std::move(report);
   return s;
 }

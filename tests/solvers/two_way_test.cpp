@@ -48,10 +48,11 @@ TEST_CASE("two-way solutions satisfy the joint balance with the fold's load, and
   // Newton from the one-way solution (rest, LCA = IA = 1) and the condensed Newton (TA = 1 with
   // contact in the one-way solution; a posterior spring; LCA = TA = 1, where θ_G moves by 0.6 rad
   // and the homotopy in the coupling strength does not reach full coupling).
-  struct Case { Activations a; double K_p; const char* method; };
-  for (const Case& c : {Case{{0, 0, 0, 0, 0}, 0.0, "newton"}, Case{{1, 1, 0, 0, 0}, 0.0, "newton"},
-                        Case{{0, 0, 0, 0, 1}, 0.0, "condensed_newton"}, Case{{0.3, 0.3, 0, 0, 0.3}, 0.01, "condensed_newton"},
-                        Case{{1, 0, 0, 0, 1}, 0.0, "condensed_newton"}}) {
+  struct Case { Activations a; double K_p; TwoWayMethod method; };
+  for (const Case& c : {Case{{0, 0, 0, 0, 0}, 0.0, TwoWayMethod::newton}, Case{{1, 1, 0, 0, 0}, 0.0, TwoWayMethod::newton},
+                        Case{{0, 0, 0, 0, 1}, 0.0, TwoWayMethod::condensed_newton},
+                        Case{{0.3, 0.3, 0, 0, 0.3}, 0.01, TwoWayMethod::condensed_newton},
+                        Case{{1, 0, 0, 0, 1}, 0.0, TwoWayMethod::condensed_newton}}) {
     const CoupledSettings st = two_way(c.K_p);
     CoupledModel model(st);
     const CoupledSolution s = model.solve(c.a);
@@ -101,9 +102,9 @@ TEST_CASE("the condensed Newton and the homotopy in the coupling strength reach 
     const CoupledSolution homotopy = CoupledModel(st).solve(c.a);
     REQUIRE(condensed.status == SolverStatus::converged);
     REQUIRE(homotopy.status == SolverStatus::converged);
-    CHECK(condensed.two_way->method == "condensed_newton");
+    CHECK(condensed.two_way->method == TwoWayMethod::condensed_newton);
     CHECK(condensed.two_way->condensed_beam_solves > 0);
-    CHECK(homotopy.two_way->method == "homotopy");
+    CHECK(homotopy.two_way->method == TwoWayMethod::homotopy);
     CHECK(homotopy.two_way->homotopy_points > 0);
     const JointState<double>& q1 = condensed.posture.q;
     const JointState<double>& q2 = homotopy.posture.q;

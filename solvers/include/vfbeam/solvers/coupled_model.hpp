@@ -53,16 +53,23 @@ inline BeamLoad beam_load_from_posture(const PostureOutputs& o, double a_ta) {
 /// result carries a warning [rad] (0.1 rad is 11° of glottic angle).
 inline constexpr double kLargeTwoWayChange_rad = 0.1;
 
+/// How the joint system of two-way coupling was solved from the one-way solution.
+enum class TwoWayMethod {
+  newton,            ///< plain, then damped, Newton on the joint system
+  condensed_newton,  ///< Newton on the posture balance with the beam in equilibrium after every step
+  homotopy,          ///< the continuation in the coupling strength s, polished by Newton
+};
+/// "newton", "condensed_newton" or "homotopy".
+const char* to_string(TwoWayMethod m);
+
 /// How a two-way solution was reached, and the one-way solution it started from.
 struct TwoWayReport {
-  int newton_iterations = 0;       ///< joint Newton iterations at full coupling
-  /// How the joint system was solved from the one-way solution: "newton" (plain, then damped,
-  /// Newton on the joint system), "condensed_newton" (Newton on the posture balance with the
-  /// beam in equilibrium after every step: newton_iterations counts its outer and final joint
-  /// iterations) or "homotopy" (the continuation in the coupling strength s).
-  std::string method = "newton";
+  /// Joint Newton iterations at full coupling (condensed Newton: its outer steps and final
+  /// joint iterations; after the homotopy: the polishing ones).
+  int newton_iterations = 0;
+  TwoWayMethod method = TwoWayMethod::newton;
   int condensed_beam_solves = 0;   ///< beam solves of the condensed Newton, also when it failed and another route followed
-  bool homotopy = false;           ///< Newton from the one-way solution failed; the homotopy in s was used
+  bool homotopy() const { return method == TwoWayMethod::homotopy; }
   int homotopy_points = 0;         ///< branch points of the homotopy (0 without one)
   double residual_norm = 0;        ///< CoupledProblem::residual_norm at the solution [-]
   VocalProcessLoad load;           ///< the fold's load on the vocal process at the solution [N, N·m]

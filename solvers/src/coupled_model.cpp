@@ -58,16 +58,21 @@ CoupledSolution CoupledModel::solve(const Activations& a, const Eigen::VectorXd*
     s.message = "posture: " + s.posture.message;
     return s;
   }
-  s.load = beam_load_from_posture(s.posture.outputs, a.ta);
-  s.load.validate();
-  s.section = compute_section(settings_.beam, s.load);
-  beam_.set_problem_with_section(settings_.beam, s.section, s.load);
-  s.beam = beam_solver_.solve(beam_, beam_guess ? *beam_guess : Eigen::VectorXd());
+  s.beam = solve_beam(s.posture.outputs, a.ta, beam_guess ? *beam_guess : Eigen::VectorXd(), s.load, s.section);
   s.shape = postprocess(beam_, s.section, s.beam.u, settings_.pattern);
   s.status = s.beam.status;
   s.message = "beam: " + s.beam.message;
   if (settings_.coupling == Coupling::two_way && succeeded(s.status)) return solve_two_way(a, std::move(s));
   return s;
+}
+
+BeamSolverResult CoupledModel::solve_beam(const PostureOutputs& o, double a_ta, const Eigen::VectorXd& guess,
+                                          BeamLoad& load, SectionProperties& section) {
+  load = beam_load_from_posture(o, a_ta);
+  load.validate();
+  section = compute_section(settings_.beam, load);
+  beam_.set_problem_with_section(settings_.beam, section, load);
+  return beam_solver_.solve(beam_, guess);
 }
 
 namespace {
@@ -212,14 +217,14 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
     // The beam in equilibrium at the joints of x (its own solver, warm from x's beam state).
     const int nb = beam_.unknowns();
     auto equilibrate = [&](Eigen::VectorXd& xs) {
+      BeamSolverResult r;
       try {
-        const BeamLoad load = beam_load_from_posture(p.posture_outputs(xs), a.ta);
-        load.validate();
-        beam_.set_problem_with_section(settings_.beam, compute_section(settings_.beam, load), load);
+        BeamLoad load;
+        SectionProperties section;
+        r = solve_beam(p.posture_outputs(xs), a.ta, xs.tail(nb), load, section);
       } catch (const InvalidInput&) {
         return false;  // a posture step beyond the model's range
       }
-      const BeamSolverResult r = beam_solver_.solve(beam_, xs.tail(nb));
       ++report.condensed_beam_solves;
       condensed_factorizations += r.factorizations;
       if (!succeeded(r.status)) return false;

@@ -119,6 +119,11 @@ private:
   BeamSolver beam_solver_;
   std::unique_ptr<CoupledProblem> problem_;  // the joint system, for two-way coupling
   CoupledSolution solve_two_way(const Activations& a, CoupledSolution one_way);
+  /// The beam's load and section from a posture, beam_ set up for them, and the beam solved
+  /// from `guess` (empty: from zero). Throws InvalidInput where the posture is outside the
+  /// model's range (BeamLoad::validate, compute_section).
+  BeamSolverResult solve_beam(const PostureOutputs& o, double a_ta, const Eigen::VectorXd& guess, BeamLoad& load,
+                              SectionProperties& section);
 };
 
 /// One coupled point solve, in one call: CoupledModel(settings).solve(a). For many solves

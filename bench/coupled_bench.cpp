@@ -13,6 +13,7 @@
 // Branch counters per point: residual evaluations, linearisations (factorisations), solves.
 #include <benchmark/benchmark.h>
 
+#include "branch_counters.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
 
 namespace {
@@ -40,12 +41,7 @@ void BM_Branch(benchmark::State& state, SweepOptions o) {
     r = run_sweep(CoupledSettings{}, o);
     benchmark::DoNotOptimize(r.points.data());
   }
-  const double points = static_cast<double>(r.points.size());
-  state.counters["points"] = points;
-  state.counters["res_per_pt"] = r.work.residual_evaluations / points;
-  state.counters["lin_per_pt"] = r.work.linearizations / points;
-  state.counters["solves_per_pt"] = r.work.linear_solves / points;
-  state.counters["per_point"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  report_branch(state, r);
 }
 
 void BM_ColdPointSolves(benchmark::State& state, SweepOptions o) {

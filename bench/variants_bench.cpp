@@ -12,12 +12,12 @@
 //                                two-way (the same target, per traced point): the paper's
 //                                maneuvers LCA = IA 0 → 1, CT 0 → 1, TA 0 → 1, PCA 0 → 1 and
 //                                the TA rise at LCA = IA = 0.6 (hourglass, over the collision
-//                                switch). Counters: points, time per point, and linearisations
-//                                per point.
+//                                switch). Counters as coupled_bench's (branch_counters.hpp).
 #include <benchmark/benchmark.h>
 
 #include "vfbeam/core/section.hpp"
 #include "vfbeam/solvers/beam_solver.hpp"
+#include "branch_counters.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/hermite_beam.hpp"
@@ -75,11 +75,7 @@ void BM_Branch(benchmark::State& state, Activations start, Activations end, Coup
     r = run_sweep(s, o);
     benchmark::DoNotOptimize(r.points.data());
   }
-  if (r.status != continuation::Status::finished) state.SkipWithError(r.message.c_str());
-  const double points = static_cast<double>(r.points.size());
-  state.counters["points"] = points;
-  state.counters["lin_per_pt"] = r.work.linearizations / points;
-  state.counters["per_point"] = benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  report_branch(state, r);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

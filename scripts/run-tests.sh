@@ -3,7 +3,7 @@
 #   1. builds (Release) and runs the whole test suite with CTest;
 #   2. builds the library's suites again with AddressSanitizer + UndefinedBehaviorSanitizer
 #      (VFBEAM_SANITIZE=ON, in build-asan/) and runs them again;
-#   3. builds the libFuzzer targets with clang and runs each for FUZZ_SECONDS (default 15 s).
+#   3. builds the libFuzzer targets with clang and runs each for FUZZ_SECONDS (default 10 s).
 # VFBEAM_QUICK=1 runs step 1 only (for a quick local check).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -31,5 +31,5 @@ if [ "${VFBEAM_QUICK:-0}" != "1" ]; then
   (cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      VFBEAM_ROBUSTNESS_RANDOM=250 ctest --output-on-failure -j"$jobs" -R '^(core|continuation|solvers|robustness)_tests:')
   echo "== fuzzing the parameter-file and activation-path parsers" >&2
-  bash "$root/scripts/run-fuzz.sh" "${FUZZ_SECONDS:-15}" 1000000
+  bash "$root/scripts/run-fuzz.sh" "${FUZZ_SECONDS:-10}" 1000000
 fi

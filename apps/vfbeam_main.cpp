@@ -49,6 +49,12 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitOutput = 3;
 constexpr int kExitInternal = 4;
 
+/// The largest closure threshold δ a vocal fold allows [m]: a millimetre is already most of a
+/// bowed fold's largest half-gap.
+constexpr double kMaxClosureThreshold_m = 1e-3;
+/// The largest noise of an observed half-gap [m].
+constexpr double kMaxObservationNoise_m = 1e-3;
+
 /// An option taking a value: `meta` names the value's kind and unit in the help (instead of
 /// CLI11's TEXT), `text` says what it is, its unit and its range; the default is the
 /// variable's initial value, shown by the help when not empty.
@@ -153,7 +159,8 @@ struct BeamSetupArgs {
               "anterior moment condition: full (M_c(0) = -K_r (theta_G - w'(0) - theta0), the paper's "
               "simulations) or simplified (M_c(0) = -K_r (theta_G - theta0), its Section 3)");
     add_value(cmd, "--closure-threshold", closure_threshold, "M",
-              "closure threshold delta [m], in [0, 1]: the glottis counts as closed where the half-gap <= delta");
+              "closure threshold delta [m], in [0, " + format_value(kMaxClosureThreshold_m) +
+                  "]: the glottis counts as closed where the half-gap <= delta");
     add_params_option(cmd, params);
     if (for_compare) {
       add_value(cmd, "--foundation", foundation, "K_F",
@@ -199,7 +206,7 @@ struct BeamSetupArgs {
     elements_out = parse_int_in("--elements", elements, 1, kMaxBeamElements);
     anterior_out = parse_choice<AnteriorCondition>(
         "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
-    pattern_out.closure_threshold_m = parse_number_in("--closure-threshold", closure_threshold, 0.0, 1.0);
+    pattern_out.closure_threshold_m = parse_length_in("--closure-threshold", closure_threshold, 0.0, kMaxClosureThreshold_m);
     if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set, overrides);
     if (!foundation.empty()) params_out.foundation_N_per_m2 = parse_number_in("--foundation", foundation, 0.0, kMaxFoundation_N_per_m2);
     if (!posterior_spring.empty())
@@ -577,10 +584,9 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
     throw InvalidInput("--observed", "is required (or --features): the observed points, a CSV with header x1,x2 [m]");
   const CoupledSettings settings = ca.settings();
   GlottisObservation obs;
-  obs.noise_m = parse_number("--noise", fa.noise);
-  if (!(obs.noise_m > 0.0) || obs.noise_m > settings.beam.L0_m)
-    throw InvalidInput("--noise", fa.noise,
-                       "(0, " + format_value(settings.beam.L0_m) + "] m (the standard deviation of each observed x2, at most L0)");
+  obs.noise_m = parse_length_in("--noise", fa.noise, 0.0, kMaxObservationNoise_m);
+  if (!(obs.noise_m > 0.0))
+    throw InvalidInput("--noise", fa.noise, "(0, " + format_value(kMaxObservationNoise_m) + "] m (the unit is metres: 20 um is 2e-5)");
   if (given(fa.cmd, "--observed"))
     parse_observed_csv("--observed " + fa.observed, read_input_file("--observed", fa.observed), obs);
   if (given(fa.cmd, "--features"))
@@ -762,7 +768,7 @@ int main(int argc, char** argv) {
             "observed features instead of (or with) points: a JSON object with any of pattern (a name or "
             "{\"value\": name, \"sigma\": m}), posterior_gap, max_gap [m], gap_area [m^2], glottic_angle_deg [deg], each "
             "{\"value\": v, \"sigma\": s}");
-  add_value(fit_cmd, "--noise", fit.noise, "SIGMA", "standard deviation of each observed x2 [m], in (0, L0]");
+  add_value(fit_cmd, "--noise", fit.noise, "SIGMA", "standard deviation of each observed x2 [m], in (0, " + format_value(kMaxObservationNoise_m) + "]");
   add_value(fit_cmd, "--free", fit.free, "MUSCLES", "the activations fitted, e.g. lca,ia,ta");
   add_value(fit_cmd, "--fixed", fit.fixed, "MUSCLE=VALUE,...", "values of the activations not fitted (omitted: 0)");
   add_value(fit_cmd, "--bounds", fit.bounds, "MUSCLE=LO:HI,...",

@@ -3,6 +3,7 @@ add_library(vfbeam_core
   src/layer_law.cpp
   src/beam_parameters.cpp
   src/section.cpp
+  src/plausible_strain.cpp
   src/glottal_pattern.cpp
   src/pattern_indicators.cpp
   src/posture_parameters.cpp

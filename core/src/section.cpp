@@ -18,6 +18,7 @@ SectionProperties compute_section(const BeamParameters& p, const BeamLoad& load)
   constexpr int muc = 0, lig = 1, ta = 2;
   SectionProperties s;
   const double eps = load.strain;
+  s.strain = eps;
   s.length_m = (1.0 + eps) * p.L0_m;
   for (Layer l : kLayers) {
     const int i = static_cast<int>(l);

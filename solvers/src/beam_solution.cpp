@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/plausible_strain.hpp"
 #include "vfbeam/solvers/cubic.hpp"
 
 namespace vfbeam {
@@ -124,6 +125,7 @@ BeamSolution postprocess(const HermiteBeam& beam, const SectionProperties& s,
                            format_value(kSmallDeflectionSlopeBound) +
                            ": the small-deflection assumption of the model (the paper's assumption 6) does not hold, "
                            "so the shape is outside the model's validity");
+  if (std::string w = implausible_strain_warning(s.strain); !w.empty()) sol.warnings.push_back(std::move(w));
   sol.posterior_gap_m = sol.nodes.x2_m[N];
 
   // Pattern samples: nodes and element midpoints; curvature samples: element ends + midpoint.

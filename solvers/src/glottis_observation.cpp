@@ -1,5 +1,6 @@
 #include "vfbeam/solvers/glottis_observation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -41,8 +42,17 @@ void GlottisObservation::validate(double L0) const {
     if (!std::isfinite(x1_m[i]) || x1_m[i] < 0.0 || x1_m[i] > x1_max)
       throw InvalidInput("x1_m" + k, format_value(x1_m[i]),
                          "[0, " + format_value(x1_max) + "] m (0 to 1.5 times the fold's rest length L0)" +
-                             (x1_m[i] > 1.0 ? std::string("; the value looks like millimetres: x1 and x2 are in metres") : ""));
-    require_in_closed("x2_m" + k, x2_m[i], -L0, L0);
+                             (x1_m[i] > kMaxObservedX1_m
+                                  ? std::string("; no vocal fold is longer than 40 mm: the value looks like millimetres "
+                                                "(x1 and x2 are in metres)")
+                                  : ""));
+    const double gap_max = std::min(L0, kMaxObservedHalfGap_m);
+    if (!std::isfinite(x2_m[i]) || std::abs(x2_m[i]) > gap_max)
+      throw InvalidInput("x2_m" + k, format_value(x2_m[i]),
+                         "[" + format_value(-gap_max) + ", " + format_value(gap_max) +
+                             "] m; no glottal half-gap is wider than 10 mm: the value looks like millimetres (x1 and x2 "
+                             "are in metres), or the columns are swapped (x1 is the position along the fold, x2 the "
+                             "half-gap)");
   }
   if (!std::isfinite(noise_m) || !(noise_m > 0.0) || noise_m > L0)
     throw InvalidInput("noise_m", format_value(noise_m), "(0, " + format_value(L0) + "] m");

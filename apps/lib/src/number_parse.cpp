@@ -24,6 +24,14 @@ double parse_number_in(const std::string& option, const std::string& text, doubl
   return v;
 }
 
+double parse_length_in(const std::string& option, const std::string& text, double lo_m, double hi_m) {
+  const double v = parse_number(option, text);
+  if (!(v >= lo_m && v <= hi_m))
+    throw InvalidInput(option, text,
+                       "[" + format_value(lo_m) + ", " + format_value(hi_m) + "] m (the unit is metres: 0.1 mm is 1e-4)");
+  return v;
+}
+
 int parse_int_in(const std::string& option, const std::string& text, int lo, int hi) {
   long long v = 0;
   const char* b = text.data();

@@ -21,6 +21,7 @@ struct BeamLoad {
 };
 
 struct SectionProperties {
+  double strain = 0.0;                   ///< the nominal strain ε̄ of the load [-]
   double length_m = 0.0;                 ///< deformed length L = (1+ε̄) L0, eq. (VFElongation) [m]
   std::array<double, 3> depth_m{};       ///< d_i = A_i / b [m]
   std::array<double, 3> centre_m{};      ///< r_i, layer centres from the TA base [m]

@@ -28,6 +28,12 @@ struct ObservedPattern {
 /// strains stay well inside ±50 %.
 inline constexpr double kObservedLengthFactor = 1.5;
 
+/// Observed values beyond these cannot be metres on a vocal fold: an x1 beyond 40 mm or a
+/// half-gap |x2| beyond 10 mm is bad input whose message names the likely slip (millimetres,
+/// swapped columns) [m].
+inline constexpr double kMaxObservedX1_m = 40e-3;
+inline constexpr double kMaxObservedHalfGap_m = 10e-3;
+
 struct GlottisObservation {
   /// Points of the medial edge: x1 along the medial plane from the anterior commissure
   /// toward posterior [m], x2 the half-gap [m]; any number ≥ 2 (or none when features are
@@ -45,7 +51,7 @@ struct GlottisObservation {
   int features() const;
   /// Throws InvalidInput naming the field ("x1_m[3]", "noise_m", "max_gap_m.sigma", …) unless:
   /// x1 and x2 have the same size; there are ≥ 2 points, or none and ≥ 1 feature; every x1 in
-  /// [0, kObservedLengthFactor·rest_length_m]; every x2 finite with |x2| ≤ rest_length_m; the
+  /// [0, kObservedLengthFactor·rest_length_m]; every x2 finite with |x2| ≤ min(rest_length_m, kMaxObservedHalfGap_m); the
   /// noise and every sigma finite and > 0; feature values finite and in their range.
   void validate(double rest_length_m) const;
 };

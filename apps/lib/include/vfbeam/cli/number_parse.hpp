@@ -13,6 +13,9 @@ namespace vfbeam::cli {
 double parse_number(const std::string& option, const std::string& text);
 /// Parse and require lo ≤ v ≤ hi.
 double parse_number_in(const std::string& option, const std::string& text, double lo, double hi);
+/// Parse a length in metres and require lo_m ≤ v ≤ hi_m; the message says that the unit is
+/// metres (a value typed in millimetres is the usual slip).
+double parse_length_in(const std::string& option, const std::string& text, double lo_m, double hi_m);
 /// Parse an integer in [lo, hi].
 int parse_int_in(const std::string& option, const std::string& text, int lo, int hi);
 

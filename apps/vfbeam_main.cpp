@@ -48,6 +48,9 @@ constexpr int kExitNotConverged = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitOutput = 3;
 constexpr int kExitInternal = 4;
+/// Standard output closed by its reader: quietly, with the status a shell shows for a process
+/// ended by SIGPIPE (128 + 13).
+constexpr int kExitStdoutClosed = 141;
 
 /// The largest closure threshold δ a vocal fold allows [m]: a millimetre is already most of a
 /// bowed fold's largest half-gap.
@@ -654,7 +657,8 @@ const CLI::App* find_command(const CLI::App& app, const std::string& name) {
 int main(int argc, char** argv) {
   // A file-size limit must fail the write (and leave the old file), not kill the process.
   std::signal(SIGXFSZ, SIG_IGN);
-  // A reader that goes away (a FIFO, a pipe) must fail the write (EPIPE, exit 3), not kill.
+  // A reader that goes away must fail the write (EPIPE), not kill: exit 3 for a named FIFO,
+  // and quietly 141 for standard output (`| head`).
   std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"vfbeam: prephonatory glottal shapes from a composite vocal-fold beam model.\n"
                "Exit codes: 0 success, 1 a solve did not converge, 2 bad input, 3 an output could not be "
@@ -851,6 +855,8 @@ int main(int argc, char** argv) {
     const std::string command = selected.empty() ? std::string() : selected.front()->get_name();
     std::fprintf(stderr, "vfbeam: error: %s\n", message_with_flag(command, e).c_str());
     return kExitBadInput;
+  } catch (const StandardOutputClosed&) {
+    return kExitStdoutClosed;  // `| head`: the reader has what it wanted
   } catch (const OutputFailure& e) {
     std::fprintf(stderr, "vfbeam: error: %s\n", e.what());
     return kExitOutput;

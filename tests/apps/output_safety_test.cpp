@@ -337,3 +337,19 @@ TEST_CASE("output to /dev/stdout goes to standard output, never replaces the fil
   const std::string text = slurp(log);
   CHECK(text.rfind("PRECIOUS\n{", 0) == 0);  // appended, as the shell's >> asked
 }
+
+TEST_CASE("a standard output closed by its reader ends the program quietly with status 141", "[apps]") {
+  TempDir dir;
+  // 2000 elements: about 200 kB of CSV, more than a pipe holds, so the write meets the closed pipe.
+  const std::string cmd = std::string("bash -c \"'") + VFBEAM_EXECUTABLE +
+                          "' beam --strain 0 --theta-g 0.1 --a-ta 0.2 --elements 2000 --format csv 2> '" +
+                          (dir / "err").string() + "' | head -2 > '" + (dir / "head").string() +
+                          "'; exit \\${PIPESTATUS[0]}\"";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 141);
+  const std::string err = vfbeam::test::slurp(dir / "err");  // warnings only: no "Broken pipe", no error
+  CHECK(err.find("error") == std::string::npos);
+  CHECK(err.find("Broken pipe") == std::string::npos);
+  CHECK(vfbeam::test::slurp(dir / "head").rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
+}

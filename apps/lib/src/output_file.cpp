@@ -253,8 +253,12 @@ void write_output(const std::string& option, const std::string& path, const std:
     write_file(path, content);
     return;
   }
+  errno = 0;
   const bool ok = std::fwrite(content.data(), 1, content.size(), stdout) == content.size();
-  if (std::fflush(stdout) != 0 || !ok) throw write_error("standard output", errno);
+  if (std::fflush(stdout) != 0 || !ok) {
+    if (errno == EPIPE) throw StandardOutputClosed();
+    throw write_error("standard output", errno);
+  }
 }
 
 void write_file(const std::string& path, const std::string& content) {

@@ -16,11 +16,21 @@
 /// message that names the path.
 #include <string>
 
+#include "vfbeam/core/errors.hpp"
+
 namespace vfbeam::cli {
+
+/// Standard output was closed by its reader (EPIPE: `vfbeam … | head`). Not a failure of the
+/// program: the front end ends quietly with the status of a SIGPIPE death (141).
+class StandardOutputClosed : public OutputFailure {
+public:
+  StandardOutputClosed() : OutputFailure("standard output was closed by its reader") {}
+};
 
 /// Writes `content` to the output `path` given to `option` (e.g. "-o"): "-" is standard
 /// output (so are /dev/stdout, /dev/fd/1 and /proc/self/fd/1), "" is InvalidInput(option, …),
-/// anything else goes to write_file.
+/// anything else goes to write_file. Standard output closed by its reader throws
+/// StandardOutputClosed.
 void write_output(const std::string& option, const std::string& path, const std::string& content);
 
 /// Writes `content` to the file `path` by its kind, as above.

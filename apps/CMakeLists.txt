@@ -4,6 +4,8 @@ add_library(vfbeam_cli
   lib/src/activation_path.cpp
   lib/src/svg_plot.cpp
   lib/src/sweep_output.cpp
+  lib/src/output_folder.cpp
+  lib/src/interrupt.cpp
   lib/src/batch_output.cpp
   lib/src/input_file.cpp
   lib/src/branch_figures.cpp

@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success; 1 a solve did not converge or could not give a result; 2 bad input
 // or usage; 3 an output could not be written; 4 an internal error (a bug: please report it).
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -20,8 +21,10 @@
 #include "vfbeam/solvers/beam_run.hpp"
 #include "vfbeam/cli/field_flags.hpp"
 #include "vfbeam/cli/input_file.hpp"
+#include "vfbeam/cli/interrupt.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/cli/output_folder.hpp"
 #include "vfbeam/solvers/parameter_file.hpp"
 #include "vfbeam/solvers/posture_run.hpp"
 #include "vfbeam/solvers/result_table.hpp"
@@ -383,7 +386,8 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
 }
 
 struct SweepArgs {
-  std::string start, end, at, max_step = format_value(SweepOptions{}.max_step), output = "sweep-output";
+  std::string start, end, at, max_step = format_value(SweepOptions{}.max_step),
+              max_points = std::to_string(SweepOptions{}.engine.max_points), output = "sweep-output";
   bool figures = false;
 };
 
@@ -393,9 +397,11 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.path.end = parse_activation_list("--end", sa.end);
   o.at = parse_lambda_list("--at", sa.at);
   o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
+  o.engine.max_points = parse_int_in("--max-points", sa.max_points, 1, 100000000);
   const CoupledSettings settings = ca.settings();
   const std::vector<std::string> notes = ca.ineffective("sweep");
   check_output_folder("-o", sa.output);  // before the branch is traced, not after
+  catch_interrupts();
   int last_pct = -1;
   const SweepResult r = run_sweep(settings, o, [&](double l) {
     const int pct = static_cast<int>(100 * l);
@@ -403,20 +409,31 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
       std::fprintf(stderr, "vfbeam sweep: lambda = %.3f\n", l);
       last_pct = pct;
     }
-    return true;
+    return !interrupt_requested();
   });
-  if (r.status != continuation::Status::finished) {
+  // The branch traced so far is kept when the point limit or Ctrl-C ended it.
+  const bool partial = r.status == continuation::Status::max_points || r.status == continuation::Status::stopped_by_callback;
+  if (r.status != continuation::Status::finished && !partial) {
     std::fprintf(stderr, "vfbeam sweep: the branch was not traced to lambda = 1: %s (%s); nothing written\n",
                  continuation::to_string(r.status), r.message.c_str());
     return kExitNotConverged;
   }
   const auto files = sweep_files(o, r, sa.figures);
-  write_files(sa.output, files);
+  write_files(sa.output, files, "vfbeam sweep");
   print_warnings("sweep", r.warnings);
   nlohmann::json summary = sweep_summary_json(o, r, files, sa.output, notes);
   summary["coupling"] = to_string(settings.coupling);
   emit("-", summary.dump(2) + "\n");
-  return 0;
+  if (!partial) return 0;
+  const double reached = r.points.empty() ? 0.0 : r.points.back().lambda;
+  if (r.status == continuation::Status::max_points) {
+    std::fprintf(stderr, "vfbeam sweep: the branch reached the point limit (--max-points %d) at lambda = %.6g; the %zu points "
+                 "traced so far were written to %s\n", o.engine.max_points, reached, r.points.size(), sa.output.c_str());
+    return kExitNotConverged;
+  }
+  std::fprintf(stderr, "vfbeam sweep: interrupted at lambda = %.6g; the %zu points traced so far were written to %s\n",
+               reached, r.points.size(), sa.output.c_str());
+  return kExitInterrupted;
 }
 
 struct BatchArgs {
@@ -452,8 +469,9 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
       std::fprintf(stderr, "vfbeam batch: %zu of %zu rows\n", done, total);
       last_tenth = tenth;
     }
-    return true;
+    return !interrupt_requested();
   };
+  catch_interrupts();
   const BatchResult r = solve_batch(settings, rows, o);
   if (axes) write_output("--map", ba.map, pattern_map_svg(r, *axes, settings.set));
   emit(ba.output, batch_csv(r));
@@ -462,6 +480,14 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
     nlohmann::json summary = batch_summary_json(r, ba.output);
     summary["coupling"] = to_string(settings.coupling);
     emit("-", summary.dump(2) + "\n");
+  }
+  if (r.interrupted) {
+    const auto unsolved = static_cast<std::size_t>(std::count_if(
+        r.rows.begin(), r.rows.end(), [](const BatchRow& row) { return row.status == SolverStatus::interrupted; }));
+    std::fprintf(stderr, "vfbeam batch: interrupted: the %zu rows solved were written to %s, the other %zu with status "
+                 "interrupted\n", r.rows.size() - unsolved, ba.output == "-" ? "standard output" : ba.output.c_str(),
+                 unsolved);
+    return kExitInterrupted;
   }
   if (failed > 0) {
     std::fprintf(stderr, "vfbeam batch: %zu of %zu rows did not converge (see their status column)\n", failed,
@@ -476,7 +502,7 @@ int run_paper_command(const std::string& dir, const CoupledArgs& ca) {
   ca.ineffective("paper");
   check_output_folder("-o", dir);
   const PaperResult r = run_paper(settings, [](const std::string& line) { std::fprintf(stderr, "vfbeam paper: %s\n", line.c_str()); });
-  write_files(dir, r.files);
+  write_files(dir, r.files, "vfbeam paper");
   const std::vector<Maneuver> maneuvers = paper_maneuvers();
   for (std::size_t k = 0; k < r.sweeps.size() && k < maneuvers.size(); ++k)
     for (const std::string& w : r.sweeps[k].warnings) print_warnings("paper", {maneuvers[k].id + ": " + w});
@@ -497,8 +523,11 @@ int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
   if (!(k_f > 0.0)) throw InvalidInput("--foundation", format_value(k_f), "(0, " + format_value(kMaxFoundation_N_per_m2) + "] (compare needs a foundation to compare)");
   if (!(K_p > 0.0)) throw InvalidInput("--posterior-spring", format_value(K_p), "(0, " + format_value(kMaxPosteriorSpring_N_m_per_rad) + "] (compare needs a spring to compare)");
   check_output_folder("-o", dir);
-  const CompareResult r = run_compare(base, k_f, K_p, [](const std::string& line) { std::fprintf(stderr, "vfbeam compare: %s\n", line.c_str()); });
-  write_files(dir, r.files);
+  catch_interrupts();
+  const CompareResult r = run_compare(
+      base, k_f, K_p, [](const std::string& line) { std::fprintf(stderr, "vfbeam compare: %s\n", line.c_str()); },
+      [] { return interrupt_requested(); });
+  write_files(dir, r.files, "vfbeam compare");
   nlohmann::json j;
   j["status"] = r.unfinished.empty() ? "finished" : "unfinished";
   j["directory"] = dir;
@@ -528,6 +557,11 @@ int run_compare_command(const std::string& dir, const CoupledArgs& ca) {
   j["files"] = names;
   emit("-", j.dump(2) + "\n");
   std::fprintf(stderr, "vfbeam compare: %zu files written to %s\n", r.files.size(), dir.c_str());
+  if (r.interrupted) {
+    std::fprintf(stderr, "vfbeam compare: interrupted: the branches traced so far were written, %zu sweeps are unfinished\n",
+                 r.unfinished.size());
+    return kExitInterrupted;
+  }
   return r.unfinished.empty() ? 0 : kExitNotConverged;
 }
 
@@ -558,19 +592,25 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   const CoupledSettings settings = ca.settings();
   ca.ineffective("boundaries");
   check_output_folder("-o", ba.output);
+  catch_interrupts();
   const BoundaryResult r = trace_boundaries(settings, o, [](const std::string& line) {
     std::fprintf(stderr, "vfbeam boundaries: %s\n", line.c_str());
-    return true;
+    return !interrupt_requested();
   });
   std::map<std::string, std::string> files;
   files["boundaries.csv"] = boundaries_csv(r);
   files["map.svg"] = boundaries_map_svg(r, o, settings.set);
-  write_files(ba.output, files);
+  write_files(ba.output, files, "vfbeam boundaries");
   nlohmann::json j = boundaries_summary_json(r, o);
   j["directory"] = ba.output;
   j["files"] = {"boundaries.csv", "map.svg"};
   j["coupling"] = to_string(settings.coupling);
   emit("-", j.dump(2) + "\n");
+  if (r.status == SolverStatus::interrupted) {
+    std::fprintf(stderr, "vfbeam boundaries: interrupted: the %zu curves traced so far were written to %s\n", r.curves.size(),
+                 ba.output.c_str());
+    return kExitInterrupted;
+  }
   return 0;
 }
 
@@ -625,14 +665,23 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   const std::vector<std::string> notes = ca.ineffective("fit");
   check_output_file("-o", fa.output);
   if (!fa.figure.empty()) check_output_file("--figure", fa.figure);
+  catch_interrupts();
   const FitResult r = fit_activations(settings, obs, o, [](const std::string& line) {
     std::fprintf(stderr, "vfbeam fit: %s\n", line.c_str());
-    return true;
+    return !interrupt_requested();
   });
   nlohmann::json j = fit_summary_json(settings, obs, o, r);
   j["warnings"] = notes;
   for (std::size_t i = 0; i < r.solutions.size() && i < 1; ++i) print_warnings("fit", r.solutions[i].warnings);
   const bool ok = r.status == SolverStatus::converged;
+  if (r.status == SolverStatus::interrupted) {
+    // Ctrl-C: the minima found so far (their intervals linearised), whatever --allow-unconverged says.
+    if (!fa.figure.empty() && !r.solutions.empty()) write_output("--figure", fa.figure, fit_figure_svg(obs, r));
+    emit(fa.output, j.dump(2) + "\n");
+    std::fprintf(stderr, "vfbeam fit: interrupted (%s): the %zu minima found so far were written to %s\n", r.message.c_str(),
+                 r.solutions.size(), fa.output == "-" ? "standard output" : fa.output.c_str());
+    return kExitInterrupted;
+  }
   if (!ok) {
     std::fprintf(stderr, "vfbeam fit: the fit did not converge: %s (%s)\n", to_string(r.status), r.message.c_str());
     if (!fa.allow_unconverged) {
@@ -716,6 +765,9 @@ int main(int argc, char** argv) {
   add_value(sweep_cmd, "--end", sweep.end, "LIST", "end activations, e.g. lca=1,ia=1 (values in [0, 1]; omitted muscles are 0)")->required();
   add_value(sweep_cmd, "--at", sweep.at, "LAMBDAS", "lambda values in [0, 1] with an exact point and a profile file, e.g. 0,0.5,1");
   add_value(sweep_cmd, "--max-step", sweep.max_step, "H", "largest arclength step [-], in [1e-6, 1]");
+  add_value(sweep_cmd, "--max-points", sweep.max_points, "N",
+            "largest number of branch points, in [1, 100000000]; reaching it writes the branch traced so far with "
+            "status max_points (exit code 1)");
   add_value(sweep_cmd, "-o,--output", sweep.output, "DIR", "output folder");
   sweep_cmd->add_flag("--figures", sweep.figures, "also write shapes.svg (glottal shapes at the --at values, or at lambda = 0 and 1) and moments.svg (induced moments along lambda)");
   sweep_coupled.add_to(sweep_cmd);

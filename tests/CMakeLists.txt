@@ -44,7 +44,7 @@ vfbeam_add_test_suite(apps_tests
   SOURCES apps/cli_test.cpp apps/posture_cli_test.cpp apps/coupled_cli_test.cpp apps/output_safety_test.cpp apps/batch_cli_test.cpp
           apps/cli_messages_test.cpp apps/paper_events_test.cpp apps/field_flags_test.cpp
           apps/svg_plot_test.cpp apps/compare_test.cpp apps/boundaries_test.cpp apps/fit_cli_test.cpp
-          apps/units_test.cpp
+          apps/units_test.cpp apps/interrupt_test.cpp
   LIBS vfbeam::cli)
 add_dependencies(apps_tests vfbeam)
 vfbeam_add_test_suite(continuation_tests

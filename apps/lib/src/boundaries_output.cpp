@@ -54,6 +54,7 @@ std::string boundaries_csv(const BoundaryResult& r) {
 std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o, const std::string& set) {
   CategoryMap m = pattern_category_map(r.grid_x, r.grid_y, o.x_muscles, o.y_muscles);
   m.cell = r.grid_pattern;
+  m.cell.resize(r.grid_x.size() * r.grid_y.size(), -1);  // an interrupted grid: the cells not solved are blank
   std::vector<int> fixed;
   for (int k = 0; k < 5; ++k)
     if (std::find(o.x_muscles.begin(), o.x_muscles.end(), k) == o.x_muscles.end() &&

@@ -50,7 +50,7 @@ std::vector<Maneuver> compare_maneuvers() {
 }
 
 CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
-                          const std::function<void(const std::string&)>& progress) {
+                          const std::function<void(const std::string&)>& progress, const std::function<bool()>& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   CompareResult out;
   out.models = compare_models(base, k_f, K_p);
@@ -61,9 +61,17 @@ CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
   for (std::size_t i = 0; i < out.models.size(); ++i) {
     const ModelVariant& model = out.models[i];
     for (const Maneuver& m : maneuvers) {
-      if (progress) progress(model.id + ": maneuver " + m.id);
       const SweepOptions o = paper_sweep_options(m);
-      SweepResult r = run_sweep(model.settings, o);
+      SweepResult r;
+      if (stop && stop()) {
+        out.interrupted = true;
+        r.status = continuation::Status::stopped_by_callback;
+        r.message = "interrupted before it started";
+      } else {
+        if (progress) progress(model.id + ": maneuver " + m.id);
+        r = run_sweep(model.settings, o, [&](double) { return !(stop && stop()); });
+        if (r.status == continuation::Status::stopped_by_callback) out.interrupted = true;
+      }
       if (r.status != continuation::Status::finished)
         out.unfinished.push_back(model.id + "/" + m.id + ": " + continuation::to_string(r.status) + " (" + r.message + ")");
       for (const auto& [name, content] : sweep_files(o, r)) out.files[model.id + "/" + m.id + "/" + name] = content;

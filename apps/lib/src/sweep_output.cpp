@@ -105,17 +105,4 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   return j;
 }
 
-void write_files(const std::string& dir, const std::map<std::string, std::string>& files) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec))
-    throw OutputFailure("cannot write '" + dir + "': not a writable folder" + (ec ? " (" + ec.message() + ")" : ""));
-  for (const auto& [name, content] : files) {
-    const fs::path path = fs::path(dir) / name;
-    fs::create_directories(path.parent_path(), ec);
-    write_file_in_folder(path.string(), content);
-  }
-}
-
 }  // namespace vfbeam::cli

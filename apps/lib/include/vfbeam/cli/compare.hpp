@@ -55,11 +55,15 @@ struct CompareResult {
   std::vector<CtAlone> ct;                      ///< per model
   /// Sweeps that did not finish, as "model/maneuver: status".
   std::vector<std::string> unfinished;
+  bool interrupted = false;  ///< `stop` ended the run early
   double seconds = 0;
 };
 
 /// Run everything in memory (nothing is written); `progress` receives one line per sweep.
+/// `stop`, when given and true, stops the sweep being traced at its next point and skips the
+/// rest: those are listed in `unfinished` as interrupted, and the files hold what was traced.
 CompareResult run_compare(const CoupledSettings& base, double foundation_N_per_m2, double posterior_spring_N_m_per_rad,
-                          const std::function<void(const std::string&)>& progress = {});
+                          const std::function<void(const std::string&)>& progress = {},
+                          const std::function<bool()>& stop = {});
 
 }  // namespace vfbeam::cli

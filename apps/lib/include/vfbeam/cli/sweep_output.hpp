@@ -26,8 +26,5 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
 nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
                                   const std::map<std::string, std::string>& files, const std::string& dir,
                                   const std::vector<std::string>& extra_warnings = {});
-/// Write every file of `files` into `dir` (created if missing), each with write_file (whole or
-/// not at all). Throws OutputFailure naming the path.
-void write_files(const std::string& dir, const std::map<std::string, std::string>& files);
 
 }  // namespace vfbeam::cli

@@ -55,6 +55,10 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
     js["activations"] = activations_json(s.activations);
     js["cost"] = number(s.cost);
     js["rms_m"] = number(s.rms_m);
+    js["chi2"] = number(s.chi2);
+    js["degrees_of_freedom"] = s.degrees_of_freedom;
+    js["chi2_per_dof"] = number(s.chi2_per_dof);
+    js["fit_probability"] = number(s.fit_probability);
     js["pattern"] = to_string(s.pattern);
     json iv, lin, fam;
     json at_bound = json::array();

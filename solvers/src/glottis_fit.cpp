@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include <boost/math/special_functions/gamma.hpp>
 #include <ceres/ceres.h>
 
 #include "vfbeam/core/invalid_input.hpp"
@@ -231,10 +232,14 @@ LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitO
   LocalSolution s = first;
   if (std::isfinite(first.cost)) {
     LocalSolution polished = run_ceres(misfit, first.p, o, held, false);
-    if (polished.cost <= first.cost) {
-      polished.converged = polished.converged || first.converged;
+    // The polished point is the answer when it is better and as certain: a polishing run that
+    // hit its iteration cap does not replace a first run that converged. What is reported
+    // (the flag, the message) is the kept run's own.
+    if (polished.cost <= first.cost && (polished.converged || !first.converged)) {
       polished.iterations += first.iterations;
       s = std::move(polished);
+    } else {
+      s.iterations += polished.iterations;
     }
   }
   if (s.converged && held < 0) {
@@ -283,6 +288,32 @@ double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int 
   return in + (out - in) * std::clamp((threshold - c_in) / (c_out - c_in), 0.0, 1.0);
 }
 
+/// χ², its degrees of freedom and probability from the data residuals `rd` and the singular
+/// values of their sensitivities (s.identifiability); a warning when the misfit is too large
+/// for the stated noise.
+void set_goodness_of_fit(FitSolution& s, const Eigen::VectorXd& rd, double noise_m) {
+  const std::vector<double> sv = s.identifiability.singular_values();
+  const double largest = sv.empty() ? 0.0 : *std::max_element(sv.begin(), sv.end());
+  const auto rank = std::count_if(sv.begin(), sv.end(), [&](double v) { return v > kSensitivityRankTolerance * largest; });
+  s.chi2 = rd.squaredNorm();
+  s.degrees_of_freedom = static_cast<int>(rd.size() - rank);
+  if (s.degrees_of_freedom <= 0 || !std::isfinite(s.chi2)) {
+    s.chi2_per_dof = s.fit_probability = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const double nu = s.degrees_of_freedom;
+  s.chi2_per_dof = s.chi2 / nu;
+  s.fit_probability = boost::math::gamma_q(0.5 * nu, 0.5 * s.chi2);
+  if (s.fit_probability < kFitProbabilityWarning)
+    s.warnings.push_back("the misfit is too large for the stated noise: chi2 per degree of freedom " +
+                         format_value(s.chi2_per_dof) + " (" + std::to_string(s.degrees_of_freedom) +
+                         " degrees of freedom), a probability of " + format_value(s.fit_probability) +
+                         " were the noise " + format_value(noise_m) +
+                         " m; the usual causes: values in another unit than metres, the columns swapped (x1 is the "
+                         "position along the fold, x2 the half-gap), the full width between the folds given for the "
+                         "half-gap, or a noise larger than stated");
+}
+
 /// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
 FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
                      const FitOptions& o, double best_cost, bool best) {
@@ -317,6 +348,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   s.rms_m = misfit.rms_m(r);
   s.pattern = s.solution.shape.pattern;
   s.identifiability = analyse_identifiability(J.topRows(misfit.data_residuals()), free);
+  set_goodness_of_fit(s, r.head(misfit.data_residuals()), misfit.observation().noise_m);
   const Eigen::MatrixXd C = linearised_covariance(J);
   for (int m = 0; m < 5; ++m) {  // a fixed muscle's intervals are its value
     const double v = s.activations.muscle(m);

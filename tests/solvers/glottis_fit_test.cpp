@@ -416,3 +416,67 @@ TEST_CASE("bad observations and fit options are refused, naming the field", "[so
   f2.parameters.priors[4] = ActivationPrior{0.5, -1};
   CHECK(field_of(good, f2) == "priors.ta.sigma");
 }
+
+TEST_CASE("a start that hits the iteration cap is reported as not converged, and no line says both", "[solvers]") {
+  // The README's hourglass with all five muscles free and 20 µm of noise: many starts run to
+  // the cap, and a first run that converged must not lend its flag to a polishing run that did not.
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, Activations{0.6, 0.6, 0.0, 0.0, 0.1}, 0.0, 1.0, 25, 20e-6, 3);
+  FitOptions fo;
+  fo.profile_intervals = false;
+  std::vector<std::string> lines;
+  const FitResult r = fit_activations(st, o, fo, [&](const std::string& line) {
+    lines.push_back(line);
+    return true;
+  });
+  int said_converged = 0, capped = 0;
+  for (const std::string& l : lines) {
+    if (l.rfind("start ", 0) != 0) continue;
+    INFO(l);
+    const bool says_converged = l.find(": converged") != std::string::npos;
+    const bool hit_cap = l.find("Maximum number of iterations") != std::string::npos;
+    CHECK_FALSE((says_converged && hit_cap));
+    said_converged += says_converged ? 1 : 0;
+    capped += hit_cap ? 1 : 0;
+  }
+  CHECK(r.starts == fo.starts);
+  CHECK(r.starts_converged == said_converged);
+  CHECK(said_converged + capped <= fo.starts);
+}
+
+TEST_CASE("the goodness of fit: chi2 per degree of freedom near 1 for the stated noise, a warning for a full width", "[solvers]") {
+  const CoupledSettings st = settings40();
+  FitOptions fo = ct_ta_fit(4);
+  fo.profile_intervals = false;
+  constexpr double sigma = 20e-6;
+  // Ten noise draws: χ²/ν of the best fit is a χ² variable over its ν = 25 − 2 degrees of
+  // freedom; its mean over the draws is within 0.3 of 1 (its standard error is √(2/23/10) = 0.09),
+  // and no draw is below the warning's probability.
+  double sum = 0;
+  constexpr int kDraws = 10;
+  for (int d = 0; d < kDraws; ++d) {
+    const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 25, sigma, 100u + static_cast<unsigned>(d));
+    const FitResult r = fit_activations(st, o, fo);
+    REQUIRE_FALSE(r.solutions.empty());
+    const FitSolution& b = r.solutions.front();
+    CHECK(b.degrees_of_freedom == 23);
+    CHECK(b.chi2 == Approx(2.0 * b.cost).epsilon(1e-12));  // no priors: the cost is ½ χ²
+    CHECK(b.chi2_per_dof == Approx(b.chi2 / 23.0));
+    CHECK(b.fit_probability > kFitProbabilityWarning);
+    sum += b.chi2_per_dof;
+  }
+  CHECK(std::abs(sum / kDraws - 1.0) < 0.3);
+  // The full width between the folds given for the half-gap: twice the observed x2.
+  GlottisObservation wide = observe(st, kHourglassTruth, 0.0, 1.0, 25, sigma, 7);
+  for (double& x2 : wide.x2_m) x2 *= 2.0;
+  const FitResult w = fit_activations(st, wide, fo);
+  REQUIRE_FALSE(w.solutions.empty());
+  CHECK(w.solutions.front().fit_probability < kFitProbabilityWarning);
+  int warned = 0;
+  for (const std::string& s : w.solutions.front().warnings)
+    warned += s.find("the misfit is too large for the stated noise") != std::string::npos &&
+                      s.find("the full width between the folds") != std::string::npos
+                  ? 1
+                  : 0;
+  CHECK(warned == 1);
+}

@@ -49,6 +49,15 @@ struct FitSolution {
   Activations activations;
   double cost = 0;       ///< ½ Σ r² over every residual, priors included [-]
   double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
+  /// Goodness of fit: χ² = Σ r² over the data residuals (points and features, priors
+  /// excluded), with ν = data residuals − rank of their sensitivities (singular values above
+  /// kSensitivityRankTolerance of the largest) degrees of freedom.
+  double chi2 = 0;               ///< [-]
+  int degrees_of_freedom = 0;    ///< ν (≤ 0: as many determined combinations as data, no test)
+  double chi2_per_dof = 0;       ///< χ²/ν [-] (NaN when ν ≤ 0)
+  /// P(χ²_ν ≥ χ²): the probability of a misfit at least this large were the model right and
+  /// the noise as stated (NaN when ν ≤ 0). Below kFitProbabilityWarning the solution warns.
+  double fit_probability = 0;
   Pattern pattern = Pattern::open;
   /// 95 % intervals per activation (a fixed muscle's is its value): the profile likelihood's
   /// where interval_method is "profile" (minima within the threshold; for the best, the union
@@ -94,6 +103,12 @@ struct FitResult {
 /// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),
 /// skipping the sequence's origin: coordinates in (0, 1).
 std::array<double, 5> halton_point(int i, int dimensions);
+
+/// Singular values of the sensitivities below this fraction of the largest do not count toward
+/// their rank (the degrees of freedom of the goodness of fit).
+inline constexpr double kSensitivityRankTolerance = 1e-6;
+/// A fit probability below this is a misfit too large for the stated noise: a warning.
+inline constexpr double kFitProbabilityWarning = 1e-3;
 
 /// ½ χ²₁(0.95): the cost above the best's that bounds the 95 % profile-likelihood intervals.
 inline constexpr double kProfileThreshold95 = 1.9207294103470313;

@@ -3,7 +3,7 @@
 //   BM_PostureStatic/<case>       static equilibrium by Newton (AD Jacobian) from rest
 //   BM_PostureRelaxation/<case>   odeint Dormand–Prince relaxation to the steady state
 //   BM_OriginalScheme/<case>      baseline: the original explicit scheme, 1.5 s at 8820 Hz
-//                                 (13230 steps, the spec's recommended steady-state run)
+//                                 (13230 steps, the recommended steady-state run of docs/posture.md §8.4)
 //   BM_StaticResidual/<case>      baseline unit: one evaluation of the static residual
 #include <benchmark/benchmark.h>
 

@@ -55,15 +55,15 @@ void PostureModel::dynamics(const PostureState& y, const Activations& a, Posture
   for (int m = 0; m < kTissues; ++m) {
     const TissueParameters& t = p.tissue[m];
     const double sy = y[10 + m], si = y[17 + m];
-    // Kelvin model (spec §3.3, Titze 2006 eqs. 2.64–2.65) with zero strain rate.
+    // Kelvin model (docs/posture.md §3.3, Titze 2006 eqs. 2.64–2.65) with zero strain rate.
     dydt[10 + m] = (-sy + si + posture::passive_stress(t, e[m])) / t.tau_s_s;
     dydt[17 + m] = (-si + posture::active_stress(t, act[m], e[m])) / t.tau_i_s;
     F[m] = t.area_m2 * sy;
   }
   auto r = posture::joint_balance(p, q, F, options_);
-  posture::add_vocal_process_load(p, q, load_, r);  // model-variants.md §2
+  posture::add_vocal_process_load(p, q, load_, r);  // docs/variants.md §2
   const double xi02 = posture::xi02_at(p, q.xi_a, q.theta_a);
-  const double tau_ar = xi02 > 0.0 ? p.tau_ar0_s : 10.0 * p.tau_ar0_s;  // spec §7.3
+  const double tau_ar = xi02 > 0.0 ? p.tau_ar0_s : 10.0 * p.tau_ar0_s;  // docs/posture.md §7.3
   dydt[0] = y[1];
   dydt[1] = (r[0] - 80.0 * p.tau_ax_s * y[1]) / p.M_a_kg;
   dydt[2] = y[3];
@@ -92,7 +92,7 @@ PostureOutputs PostureModel::outputs(const JointState<double>& q) const {
   o.length = p.Lg0_m * (1.0 + o.strain);
   o.theta_g = posture::glottal_half_angle(p, q);
   o.glottic_angle_deg = 2.0 * o.theta_g * 180.0 / M_PI;
-  // PGO trapezoid (spec §9.4), including its documented quirk: the product of two negative
+  // PGO trapezoid (docs/posture.md §9.4), including its documented quirk: the product of two negative
   // factors gives a spurious positive area.
   const double xi_c = p.T_pgo_m * std::tan(1e-4);
   const double width = p.xi_pgo_m + q.xi_a;

@@ -22,7 +22,7 @@ const std::vector<std::string>& posture_set_names() {
 
 namespace {
 
-struct Fixed {  // spec §3.4: L0 [mm], A [mm²], ε_m, b, ε̇max, τ_i, τ_p, τ_s, α, β, γ [mm]
+struct Fixed {  // docs/posture.md §3.4: L0 [mm], A [mm²], ε_m, b, ε̇max, τ_i, τ_p, τ_s, α, β, γ [mm]
   double L0, A, eps_m, b, epsdot, ti, tp, ts, alpha, beta, gamma;
 };
 constexpr Fixed kFixed[kTissues] = {
@@ -35,7 +35,7 @@ constexpr Fixed kFixed[kTissues] = {
     {17.3, 5.0, 1.0, 1.0, 1.0, 0.010, 0.100, 0.060, 0, 0, 0},                  // MUC
 };
 
-struct Passive {  // spec §3.5: σ0 [kPa], σ2 [kPa], ε1, ε2, B, σ_m [kPa]
+struct Passive {  // docs/posture.md §3.5: σ0 [kPa], σ2 [kPa], ε1, ε2, B, σ_m [kPa]
   double s0, s2, e1, e2, B, sm;
 };
 constexpr Passive kAlzamendi2020[kTissues] = {

@@ -61,7 +61,7 @@ SectionProperties compute_section(const BeamParameters& p, const BeamLoad& load)
   s.M_ta_N_m = -(d[ta] + d[lig]) / 2.0 * s.force0_N[ta];    // eq. (TildeMta)
   s.M_muc_N_m = (d[muc] + d[lig]) / 2.0 * s.force0_N[muc];  // eq. (TildeMmuc)
   s.M_r_N_m = p.K_r_N_m_per_rad * (p.theta0_rad - load.theta_g_rad);  // eq. (TildeMr)
-  // model-variants.md §1.1: S = κ (1 + ε̄) Σ E_i A_i / (2 (1 + ν)).
+  // docs/variants.md §1.1: S = κ (1 + ε̄) Σ E_i A_i / (2 (1 + ν)).
   s.shear_stiffness_N = p.shear_correction * (1.0 + eps) * sumEA / (2.0 * (1.0 + p.poisson));
   s.shear_parameter = 12.0 * s.mu_c_N_m2 / (s.shear_stiffness_N * s.length_m * s.length_m);
   return s;

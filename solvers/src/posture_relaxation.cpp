@@ -32,7 +32,7 @@ namespace {
 bool is_steady(const PostureModel& m, const PostureState& y, const PostureState& dy,
                const PostureRelaxationOptions& o) {
   const PostureParameters& p = m.params();
-  // dε_a/dt from the joint velocities (spec §4).
+  // dε_a/dt from the joint velocities (docs/posture.md §4).
   const double th = y[4];
   const double deps_a = -(1.0 / p.Lg0_m) *
                         (p.y_caj_m * std::sin(th) * dy[4] - (p.x_caj_m - p.x02_rest_m) * std::cos(th) * dy[4] + dy[2]);
@@ -87,7 +87,7 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
     ++rhs;
     if (t >= o.t_min_s && is_steady(model, y, dy, o)) { res.status = SolverStatus::converged; break; }
     // On the collision switch the right side jumps and the state chatters: steady there means
-    // the joints no longer move over a window of 0.1 s (spec §8.4's displacement test).
+    // the joints no longer move over a window of 0.1 s (the displacement test of docs/posture.md §8.4).
     if (t >= window_start + 0.1 - 1e-12) {
       const JointState<double> q = PostureModel::joints_of(y);
       const PostureOutputs now = model.outputs(q);

@@ -19,7 +19,7 @@ struct LayerParameters {
   LayerLaw law;          ///< constitutive law σ̄_i
 };
 
-/// The largest foundation k_f accepted [N/m²]: model-variants.md gives 1e3–1e5 as the
+/// The largest foundation k_f accepted [N/m²]: docs/variants.md §1.2 gives 1e3–1e5 as the
 /// sensible range; at 1e7 the foundation dominates the bending stiffness (k_f L⁴/μ_c ≈ 1e4)
 /// and the solves still converge.
 inline constexpr double kMaxFoundation_N_per_m2 = 1e7;
@@ -27,7 +27,7 @@ inline constexpr double kMaxFoundation_N_per_m2 = 1e7;
 /// clamps the posterior end.
 inline constexpr double kMaxPosteriorSpring_N_m_per_rad = 1.0;
 
-/// The beam theory (model-variants.md §1.1): Euler–Bernoulli (the paper; no shear
+/// The beam theory (docs/variants.md §1.1): Euler–Bernoulli (the paper; no shear
 /// deformation, the section rotation is w') or Timoshenko (shear stiffness S, rotation φ ≠ w').
 enum class BeamTheory { euler_bernoulli, timoshenko };
 /// "euler-bernoulli" or "timoshenko" (the CLI's and the parameter file's spelling).
@@ -42,16 +42,16 @@ struct BeamParameters {
   double theta0_rad = 0.2540;       ///< rest glottal half-angle θ0 [rad]
   double K_col_N_per_m2 = 2e8;      ///< contact penalty stiffness K_col [N/m²]
   double K_r_N_m_per_rad = 0.05;    ///< anterior rotational stiffness K_r [N·m/rad]
-  /// Winkler foundation k_f [N/m²] (model-variants.md §1.2): the connective tissue lateral to
+  /// Winkler foundation k_f [N/m²] (docs/variants.md §1.2): the connective tissue lateral to
   /// the TA layer resists the deflection w with the load k_f w; 0 (the paper) by default.
   double foundation_N_per_m2 = 0.0;
-  /// Posterior rotational spring K_p [N·m/rad] (model-variants.md §1.3): M(L) = −K_p w'(L);
+  /// Posterior rotational spring K_p [N·m/rad] (docs/variants.md §1.3): M(L) = −K_p w'(L);
   /// 0 is the paper's free posterior moment M(L) = 0.
   double K_p_N_m_per_rad = 0.0;
   /// The beam theory; Euler–Bernoulli (the paper) by default.
   BeamTheory theory = BeamTheory::euler_bernoulli;
   /// Poisson's ratio ν of every layer [-], in [0, 0.5): G_i = E_i / (2 (1 + ν)) in the shear
-  /// stiffness (model-variants.md §1.1); 0.49, nearly incompressible tissue.
+  /// stiffness (docs/variants.md §1.1); 0.49, nearly incompressible tissue.
   double poisson = 0.49;
   /// Shear correction factor κ [-], in (0, 1]: S = κ (1 + ε̄) Σ G_i A_i; 5/6 (rectangle).
   double shear_correction = 5.0 / 6.0;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file posture_equations.hpp
-/// The equations of the posture model (spec posture-model.md §3–§9), templated on the scalar
+/// The equations of the posture model (docs/posture.md §3–§9), templated on the scalar
 /// type so that the solvers can differentiate them exactly (forward-mode automatic
 /// differentiation). Everything here is physics; no solver code.
 ///
@@ -27,7 +27,7 @@ struct Activations {
   void validate() const;
 };
 
-/// How the collision angle θ_col of the arytenoid reaction is found (spec §7.4).
+/// How the collision angle θ_col of the arytenoid reaction is found (docs/posture.md §7.4).
 enum class CollisionSearch {
   original,     ///< the original capped fixed-step gradient descent (101 updates, μ = 100)
   closed_form,  ///< the converged angle: ξ02(θ_col) = 1 µm exactly
@@ -38,7 +38,7 @@ enum class CollisionSearch {
 enum class CollisionBranch { switched, active, inactive };
 
 struct PostureModelOptions {
-  bool collision = true;  ///< LimitCollision switch (spec §7.1)
+  bool collision = true;  ///< LimitCollision switch (docs/posture.md §7.1)
   CollisionSearch search = CollisionSearch::original;
   CollisionBranch branch = CollisionBranch::switched;
 };
@@ -55,7 +55,7 @@ using std::exp;
 using std::sin;
 using std::abs;
 
-/// Passive stress σ_p(ε), spec §3.1 [Pa].
+/// Passive stress σ_p(ε), docs/posture.md §3.1 [Pa].
 template <class S>
 S passive_stress(const TissueParameters& t, const S& eps) {
   if (eps < t.eps1) return S(0.0);
@@ -67,7 +67,7 @@ S passive_stress(const TissueParameters& t, const S& eps) {
   return s;
 }
 
-/// Active stress at zero strain rate, σ_a = a σ_m max(0, 1 − b (ε − ε_m)²) (spec §3.2, g ≡ 1) [Pa].
+/// Active stress at zero strain rate, σ_a = a σ_m max(0, 1 − b (ε − ε_m)²) (docs/posture.md §3.2, g ≡ 1) [Pa].
 template <class S>
 S active_stress(const TissueParameters& t, double a, const S& eps) {
   const S f = 1.0 - t.b * (eps - t.eps_m) * (eps - t.eps_m);
@@ -75,7 +75,7 @@ S active_stress(const TissueParameters& t, double a, const S& eps) {
   return a * t.sigma_m_Pa * f;
 }
 
-/// Adductory strain ε_a (spec §4, Titze 2006 eq. 3.74).
+/// Adductory strain ε_a (docs/posture.md §4, Titze 2006 eq. 3.74).
 template <class S>
 S adductory_strain(const PostureParameters& p, const JointState<S>& q) {
   return -(1.0 / p.Lg0_m) *
@@ -88,7 +88,7 @@ S vf_strain(const PostureParameters& p, const JointState<S>& q) {
   return q.eps_r + q.eps_t + adductory_strain(p, q);
 }
 
-/// Strain of each tissue (spec §4).
+/// Strain of each tissue (docs/posture.md §4).
 template <class S>
 std::array<S, kTissues> tissue_strains(const PostureParameters& p, const JointState<S>& q) {
   std::array<S, kTissues> e;
@@ -109,21 +109,21 @@ S xi02_at(const PostureParameters& p, const S& xi_a, const S& theta) {
 }
 
 /// Glottal half-angle θ_G = atan(ξ02 / L_g) with the glottal length L_g = Lg0 (1 + ε_VF) [rad]
-/// (spec §9.3; L_g > 0 for every admissible strain, so atan2 is the same angle).
+/// (docs/posture.md §9.3; L_g > 0 for every admissible strain, so atan2 is the same angle).
 template <class S>
 S glottal_half_angle(const PostureParameters& p, const JointState<S>& q) {
   using std::atan2;
   return atan2(xi02_at(p, q.xi_a, q.theta_a), p.Lg0_m * (1.0 + vf_strain(p, q)));
 }
 
-/// Vocal-process y coordinate ψ02 [m] (spec §9.2).
+/// Vocal-process y coordinate ψ02 [m] (docs/posture.md §9.2).
 template <class S>
 S psi02(const PostureParameters& p, const JointState<S>& q) {
   return p.y_caj_m * (1.0 - cos(q.theta_a)) - (p.x_caj_m - p.x02_rest_m) * sin(q.theta_a) + q.psi_a -
          p.Lg0_m * (q.eps_r + q.eps_t);
 }
 
-/// Joint stiffness laws (spec §5).
+/// Joint stiffness laws (docs/posture.md §5).
 template <class S>
 S k_x(const S& xi) {
   S k = 1.0 + 2e5 * xi * xi;
@@ -157,7 +157,7 @@ S k_r(const PostureParameters& p, const S& eps_t, const S& eps_r) {
   return 0.05 * (1.0 + 1500.0 * abs(dt)) * k2;
 }
 
-/// Collision angle θ_col (spec §7.4).
+/// Collision angle θ_col (docs/posture.md §7.4).
 template <class S>
 S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, CollisionSearch search) {
   constexpr double target = 1e-6;
@@ -196,7 +196,7 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
   }
 }
 
-/// The arytenoid collision reaction (F_x [N·m as coded], F_y, τ [N·m]), spec §7.2. Zero unless
+/// The arytenoid collision reaction (F_x [N·m as coded], F_y, τ [N·m]), docs/posture.md §7.2. Zero unless
 /// the collision switch is on and ξ02 ≤ 0.
 template <class S>
 std::array<S, 3> collision_reaction(const PostureParameters& p, const JointState<S>& q,
@@ -211,13 +211,13 @@ std::array<S, 3> collision_reaction(const PostureParameters& p, const JointState
   const S T0 = -k_col * (d + 500.0 * d * d * d);
   const S rx = -(p.x_caj_m - p.x02_rest_m) * cos(q.theta_a) + p.y_caj_m * sin(q.theta_a);
   const S ry = -p.y_caj_m * cos(q.theta_a) - (p.x_caj_m - p.x02_rest_m) * sin(q.theta_a);
-  r[0] = T0 * rx;  // units as in the original code (spec §7.2, reproduce as is)
+  r[0] = T0 * rx;  // units as in the original code (docs/posture.md §7.2, reproduce as is)
   r[1] = T0 * ry;
   r[2] = T0 * R;
   return r;
 }
 
-/// Static force and moment balance of the joints for tissue forces F [N] (spec §6 without the
+/// Static force and moment balance of the joints for tissue forces F [N] (docs/posture.md §6 without the
 /// inertia and damping terms): (CAJ x [N], CAJ y [N], CAJ rotation [N·m], CTJ rotation [N·m],
 /// CTJ translation [N]).
 template <class S>

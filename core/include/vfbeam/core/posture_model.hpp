@@ -1,7 +1,7 @@
 #pragma once
 /// \file posture_model.hpp
 /// The posture model as one object: parameters and options, the static residual, the
-/// continuous-time dynamics and the outputs of spec §9.
+/// continuous-time dynamics and the outputs of docs/posture.md §9.
 #include <array>
 #include <string>
 
@@ -13,19 +13,19 @@
 
 namespace vfbeam {
 
-/// Outputs of one posture state (spec §9), SI units and radians.
+/// Outputs of one posture state (docs/posture.md §9), SI units and radians.
 struct PostureOutputs {
   double strain = 0, strain_t = 0, strain_r = 0, strain_a = 0;  ///< ε_VF and its parts [-]
   double theta_g = 0;            ///< θ_G = atan(ξ02 / (Lg0 (1 + ε_VF))), the beam's half-angle [rad]
   double xi02 = 0, psi02 = 0;    ///< vocal-process coordinates [m]
   double theta_a = 0, xi_a = 0, psi_a = 0;  ///< arytenoid rotation [rad] and CAJ translation [m]
   double glottic_angle_deg = 0;  ///< full glottic angle 2 atan(ξ02/Lg) [deg]
-  double pgo_area = 0;           ///< posterior glottal opening area [m²] (spec §9.4)
+  double pgo_area = 0;           ///< posterior glottal opening area [m²] (docs/posture.md §9.4)
   double length = 0;             ///< fold length Lg0 (1 + ε_VF) [m]
   double strain_ct = 0;          ///< CT strain [-]
 };
 
-/// Continuous-time state of the dynamics (spec §1.2 without the stored accelerations):
+/// Continuous-time state of the dynamics (docs/posture.md §1.2 without the stored accelerations):
 /// [ξ_a, ξ̇_a, ψ_a, ψ̇_a, θ_a, θ̇_a, ε_t, ε̇_t, ε_r, ε̇_r, σ_y,1..7, σ_i,1..7].
 inline constexpr int kPostureStateSize = 24;
 using PostureState = Eigen::Matrix<double, kPostureStateSize, 1>;
@@ -49,14 +49,14 @@ public:
   const PostureParameters& params() const { return params_; }
   const PostureModelOptions& options() const { return options_; }
 
-  /// The external load on the vocal process (model-variants.md §2), zero unless set. Its
+  /// The external load on the vocal process (docs/variants.md §2), zero unless set. Its
   /// generalised forces Q (vocal_process_load.hpp) enter the ξ_a, ψ_a and θ_a rows of
   /// static_residual and of dynamics, and so every solver built on them. Throws InvalidInput
   /// ("vocal_process_load.fx_N", …) for a non-finite component.
   void set_vocal_process_load(const VocalProcessLoad& load);
   const VocalProcessLoad& vocal_process_load() const { return load_; }
 
-  /// Static residual of the joint balance at q with steady Kelvin stresses (spec §6 at rest),
+  /// Static residual of the joint balance at q with steady Kelvin stresses (docs/posture.md §6 at rest),
   /// plus the vocal-process load. S = double, or a forward-mode AD scalar for the solvers'
   /// exact Jacobian (the load is constant in q; its Q depends on θ_a).
   template <class S>
@@ -66,10 +66,10 @@ public:
     return r;
   }
   /// Right side of the ODE: dy/dt for state y and activations a. The Kelvin stresses relax with
-  /// zero strain rate (spec §3.2), the joints are driven by F_m = A_m σ_y,m and the vocal-process
+  /// zero strain rate (docs/posture.md §3.2), the joints are driven by F_m = A_m σ_y,m and the vocal-process
   /// load, with constant damping and the rotational damping switch of §7.3.
   void dynamics(const PostureState& y, const Activations& a, PostureState& dydt) const;
-  /// Outputs of spec §9 at joint state q.
+  /// Outputs of docs/posture.md §9 at joint state q.
   PostureOutputs outputs(const JointState<double>& q) const;
 
   static JointState<double> joints_of(const PostureState& y);

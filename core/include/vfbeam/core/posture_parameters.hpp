@@ -1,7 +1,7 @@
 #pragma once
 /// \file posture_parameters.hpp
 /// Parameters of the Titze–Hunter posture model as implemented by Alzamendi et al.
-/// (spec posture-model.md §2–§3): seven tissues with the modified Kelvin law, the
+/// (docs/posture.md §2–§3): seven tissues with the modified Kelvin law, the
 /// cricoarytenoid (CAJ) and cricothyroid (CTJ) joints, and the three parameter sets.
 #include <array>
 #include <map>
@@ -11,7 +11,7 @@
 
 namespace vfbeam {
 
-/// Tissue order of the posture model (spec §1.2).
+/// Tissue order of the posture model (docs/posture.md §1.2).
 enum class Tissue : int { lca = 0, ia = 1, pca = 2, ct = 3, ta = 4, lig = 5, muc = 6 };
 inline constexpr int kTissues = 7;
 const char* tissue_name(Tissue t);
@@ -39,7 +39,7 @@ struct TissueParameters {
 struct PostureParameters {
   std::string set_name;
   std::array<TissueParameters, kTissues> tissue{};
-  // Global constants (spec §2), SI units.
+  // Global constants (docs/posture.md §2), SI units.
   double M_a_kg = 1.37e-3;        ///< arytenoid mass
   double I_a_kg_m2 = 1.6e-6;      ///< arytenoid moment of inertia
   double tau_ax_s = 0.02, tau_ay_s = 0.02, tau_ar0_s = 0.02;  ///< CAJ damping times

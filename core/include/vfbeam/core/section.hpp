@@ -37,7 +37,7 @@ struct SectionProperties {
   double M_muc_N_m = 0.0;                ///< M̃_muc, eq. (TildeMmuc) [N·m]
   double M_r_N_m = 0.0;                  ///< M̃_r = K_r (θ0 − θ_G), eq. (TildeMr) [N·m]
   /// Shear stiffness S = κ (1 + ε̄) Σ G_i A_i with G_i = E_i / (2 (1 + ν)), the tangent moduli
-  /// at ε̄ (model-variants.md §1.1) [N]. Computed for both theories; only Timoshenko uses it.
+  /// at ε̄ (docs/variants.md §1.1) [N]. Computed for both theories; only Timoshenko uses it.
   double shear_stiffness_N = 0.0;
   /// Φ = 12 μ_c / (S L²) [-], the size of the shear effect (0 would be Euler–Bernoulli).
   double shear_parameter = 0.0;

@@ -1,9 +1,9 @@
 #pragma once
 /// \file vocal_process_load.hpp
 /// An external load on the vocal process — the fold pushing back on the arytenoid under
-/// two-way coupling (spec model-variants.md §2) — and the generalised forces by which it enters
-/// the CAJ balance (posture-model.md §6.1): Q = Jᵀ F with J = ∂(ξ02, ψ02)/∂(ξ_a, ψ_a, θ_a) from
-/// the vocal-process coordinates of posture-model.md §9.2. Templated on the scalar type, like
+/// two-way coupling (docs/variants.md §2) — and the generalised forces by which it enters
+/// the CAJ balance (docs/posture.md §6.1): Q = Jᵀ F with J = ∂(ξ02, ψ02)/∂(ξ_a, ψ_a, θ_a) from
+/// the vocal-process coordinates of docs/posture.md §9.2. Templated on the scalar type, like
 /// posture_equations.hpp, so that the solvers differentiate it exactly.
 #include <array>
 #include <cmath>
@@ -16,7 +16,7 @@ namespace vfbeam {
 
 /// The load on the vocal process, constant with respect to the joint state.
 struct VocalProcessLoad {
-  double fx_N = 0, fy_N = 0;  ///< force on the vocal process in the posture frame (x lateral, y anterior, posture-model.md §1.1) [N]
+  double fx_N = 0, fy_N = 0;  ///< force on the vocal process in the posture frame (x lateral, y anterior, docs/posture.md §1.1) [N]
   double moment_N_m = 0;      ///< moment on the arytenoid in the θ_a sense (adductory), added to the θ_a equation as is [N·m]
 
   /// True when every component is zero (the load then adds nothing, not even a rounding).
@@ -27,8 +27,8 @@ struct VocalProcessLoad {
 
 namespace posture {
 
-/// J = ∂(ξ02, ψ02)/∂(ξ_a, ψ_a, θ_a) at arytenoid angle θ_a (model-variants.md §2, from
-/// posture-model.md §9.2): row 0 is ∂ξ02 [1, 0, m/rad], row 1 is ∂ψ02 [0, 1, m/rad].
+/// J = ∂(ξ02, ψ02)/∂(ξ_a, ψ_a, θ_a) at arytenoid angle θ_a (docs/variants.md §2, from
+/// docs/posture.md §9.2): row 0 is ∂ξ02 [1, 0, m/rad], row 1 is ∂ψ02 [0, 1, m/rad].
 template <class S>
 std::array<std::array<S, 3>, 2> vocal_process_jacobian(const PostureParameters& p, const S& theta_a) {
   using std::cos;

@@ -24,7 +24,7 @@ struct ActivationPath {
   Activations at(double lambda) const;
 };
 
-/// Under two-way coupling (CoupledSettings::coupling, model-variants.md §2) the posture rows
+/// Under two-way coupling (CoupledSettings::coupling, docs/coupling.md §5, docs/variants.md §2) the posture rows
 /// carry the fold's load on the vocal process, scaled by the coupling strength s ∈ [0, 1]
 /// (s = 1 is the model; intermediate s are the homotopy from the one-way solution):
 ///   F = s R_L (cos θ_G, sin θ_G) and the moment s M(L) = −s K_p φ(L) on θ_a,

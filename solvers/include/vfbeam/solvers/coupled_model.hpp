@@ -17,7 +17,7 @@
 
 namespace vfbeam {
 
-/// How posture and beam are coupled (model-variants.md §2).
+/// How posture and beam are coupled (docs/coupling.md §1, §5).
 enum class Coupling {
   one_way,  ///< the paper (assumption 7): posture → (ε̄, θ_G) → beam
   two_way,  ///< the beam's posterior reaction also acts on the arytenoid; solved jointly

@@ -7,10 +7,10 @@
 /// Unknowns: nodal deflection w_k [m] and section rotation φ_k [-] at nodes k = 0..N
 /// (φ = w' for Euler–Bernoulli); w_0 = w_N = 0 are eliminated, leaving 2N free unknowns
 /// ordered (φ_0, w_1, φ_1, …, w_{N−1}, φ_{N−1}, φ_N).
-/// The discrete problem is the minimiser of the convex energy of model-variants.md §1
+/// The discrete problem is the minimiser of the convex energy of docs/variants.md §1
 ///   Π(u) = ½ uᵀ K u − Fᵀ u + ½ K_col ∫ (w_h − x tan θ_G)₊² dx,
 /// where K holds the bending stiffness, the anterior spring K_r, and the refinements of
-/// model-variants.md §1.1–1.3: shear ½ ∫ S (w' − φ)² dx (Timoshenko), the Winkler
+/// docs/variants.md §1.1–1.3: shear ½ ∫ S (w' − φ)² dx (Timoshenko), the Winkler
 /// foundation ½ k_f ∫ w_h² dx and the posterior spring ½ K_p φ(L)² (all absent in the
 /// paper's model). Euler–Bernoulli elements are the cubic Hermite elements; Timoshenko
 /// elements are the interdependent interpolation elements (IIE) of Friedman & Kosmatka (1993):
@@ -129,7 +129,7 @@ public:
   ContactMeasures contact_measures(const Eigen::VectorXd& u) const;
   /// The support reactions R_0, R_L [N]: the residuals ∂Π/∂w_0 and ∂Π/∂w_L of the eliminated
   /// end deflections, the forces the supports exert on the beam in the +w direction to hold
-  /// w(0) = w(L) = 0 (model-variants.md §2; at equilibrium R_0 + R_L = ∫ (k_f w + q) dx).
+  /// w(0) = w(L) = 0 (docs/variants.md §2; at equilibrium R_0 + R_L = ∫ (k_f w + q) dx).
   struct SupportReactions {
     double anterior_N = 0, posterior_N = 0;
   };

@@ -51,7 +51,7 @@ void posture_residual_jacobian(const PostureModel& model, const JointState<doubl
                                const Activations& a, Eigen::Matrix<double, 5, 1>& r,
                                Eigen::Matrix<double, 5, 5>& J);
 
-/// Gradients in q of what drives the beam: ε̄ = ε_VF and θ_G (spec §9.1, §9.3), exact (by
+/// Gradients in q of what drives the beam: ε̄ = ε_VF and θ_G (docs/posture.md §9.1, §9.3), exact (by
 /// automatic differentiation of the same templates the outputs use).
 void posture_drive_gradients(const PostureModel& model, const JointState<double>& q,
                              Eigen::Matrix<double, 1, 5>& d_strain, Eigen::Matrix<double, 1, 5>& d_theta_g);

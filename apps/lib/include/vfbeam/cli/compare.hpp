@@ -1,7 +1,7 @@
 #pragma once
 /// \file compare.hpp
 /// `vfbeam compare`: the paper's five maneuvers and CT alone under the paper's model and
-/// under each refinement of model-variants.md (Timoshenko shear, connective-tissue
+/// under each refinement of docs/variants.md (Timoshenko shear, connective-tissue
 /// foundation, posterior spring, two-way coupling) and their combination: which of the
 /// paper's claims hold under which model, what CT alone gives, overlay figures of the shapes
 /// (one curve per model) and summary.md.
@@ -15,7 +15,7 @@
 namespace vfbeam::cli {
 
 /// The foundation k_f of the comparison unless given [N/m²]: the geometric middle of the
-/// range 1e3–1e5 N/m² that model-variants.md §1.2 calls sensible (an assumption: no
+/// range 1e3–1e5 N/m² that docs/variants.md §1.2 calls sensible (an assumption: no
 /// measurement of the lateral connective tissue's stiffness is known to us).
 inline constexpr double kCompareFoundation_N_per_m2 = 1e4;
 /// The posterior spring K_p of the comparison unless given [N·m/rad]: the paper's anterior

@@ -1,6 +1,6 @@
 #pragma once
 /// \file paper.hpp
-/// The main job: the five maneuvers of the paper's Section 4 (beam-model.md §6), each traced
+/// The main job: the five maneuvers of the paper's Section 4 (docs/coupling.md §2), each traced
 /// by continuation, with figures of glottal shapes and induced moments, CSV data, and a
 /// summary.md table of patterns per level with the paper's claims checked.
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// Reads the CSV files of tests/reference (header row, comma separated; copied from shared/spec/reference).
+// Reads the CSV files of tests/reference (header row, comma separated; copied from the project's specification; provenance in tests/reference/README.md).
 #include <fstream>
 #include <map>
 #include <sstream>

@@ -67,7 +67,7 @@ TEST_CASE("beam --theta0 posture uses the rest half-angle of the posture set", "
 
 TEST_CASE("vfbeam posture --method fixed-step reproduces the original transient at 1 s", "[apps]") {
   TempDir dir;
-  // Spec §12.1 case 2 at step 8820 (1 s at 8820 Hz), the original code under Octave.
+  // docs/posture.md §12.1, case 2 at step 8820 (1 s at 8820 Hz), the original code under Octave.
   const auto r = run_cli("posture --lca 0.7 --ia 0.7 --ct 0.5 --ta 0.5 --method fixed-step --duration 1", dir);
   CHECK(r.exit_code == 1);  // the run ends before the steady-state test is met, and says so
   const auto j = nlohmann::json::parse(r.out);

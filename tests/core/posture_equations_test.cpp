@@ -33,9 +33,9 @@ TEST_CASE("geometry: rest vocal process, R_CAJ and the fold length identity", "[
   CHECK(m.params().R_caj_m() == Approx(0.011799153).epsilon(1e-7));
   const JointState<double> q{-1e-3, 2e-4, 0.08, 0.02, 0.05};
   const PostureOutputs oq = m.outputs(q);
-  // Lg0 − ψ02 = Lg0 (1 + ε_VF) (spec §9.2).
+  // Lg0 − ψ02 = Lg0 (1 + ε_VF) (docs/posture.md §9.2).
   CHECK(m.params().Lg0_m - oq.psi02 == Approx(oq.length).epsilon(1e-12));
-  // The LCA/IA/PCA strains are −0.7 γ/L0 θ_a (spec §4 numbers).
+  // The LCA/IA/PCA strains are −0.7 γ/L0 θ_a (docs/posture.md §4 numbers).
   const auto e = posture::tissue_strains(m.params(), q);
   CHECK(e[0] == Approx(-0.190313 * 0.08).epsilon(1e-5));
   CHECK(e[1] == Approx(0.248387 * 0.08).epsilon(1e-5));
@@ -49,7 +49,7 @@ TEST_CASE("PGO area: trapezoid and the documented negative-product quirk", "[cor
   CHECK(open.pgo_area > 0);
   CHECK(open.pgo_area == Approx((open.xi02 + 3e-3) * (open.psi02 + 2e-3)).epsilon(1e-3));
   // Width negative and ψ02 behind the posterior wall: the original's max(0, ·) of a positive
-  // product of two negative factors (spec §9.4 edge case, reproduced).
+  // product of two negative factors (docs/posture.md §9.4 edge case, reproduced).
   const PostureOutputs quirk = m.outputs({-8e-3, -5e-3, 0.0, 0.0, 0.0});
   CHECK(quirk.xi02 + 3e-3 + quirk.xi_a < 0);
   CHECK(quirk.psi02 < -2e-3);
@@ -62,7 +62,7 @@ TEST_CASE("collision search: the original loop stops on its cap, the closed form
   const double th_orig = posture::collision_angle(p, xi_a, theta_a, CollisionSearch::original);
   const double th_exact = posture::collision_angle(p, xi_a, theta_a, CollisionSearch::closed_form);
   CHECK(posture::xi02_at(p, xi_a, th_exact) == Approx(1e-6).epsilon(1e-9));
-  CHECK(th_exact == Approx(0.068).margin(2e-3));  // spec §7.4
+  CHECK(th_exact == Approx(0.068).margin(2e-3));  // docs/posture.md §7.4
   // The capped descent moves toward the root but does not reach it.
   CHECK(std::abs(th_orig - th_exact) < std::abs(theta_a - th_exact));
   CHECK(std::abs(th_orig - th_exact) > 1e-6);

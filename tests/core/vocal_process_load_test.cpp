@@ -1,4 +1,4 @@
-// The vocal-process load of two-way coupling (spec model-variants.md §2): its generalised
+// The vocal-process load of two-way coupling (docs/variants.md §2): its generalised
 // forces against the virtual work of the force on the vocal process, its validation, and how it
 // enters the static balance and the dynamics of the posture model.
 #include <catch2/catch.hpp>
@@ -32,7 +32,7 @@ double* coordinate(JointState<double>& q, int j) {
   return v[j];
 }
 
-/// Q written out from the spec's formulas (model-variants.md §2), independently of the header.
+/// Q written out from the formulas of docs/variants.md §2, independently of the header.
 std::array<double, 3> spec_Q(const PostureParameters& p, double theta, const VocalProcessLoad& F) {
   const double c = p.x_caj_m - p.x02_rest_m, y = p.y_caj_m;
   const double dxi_dth = c * std::sin(theta) + y * std::cos(theta);
@@ -90,7 +90,7 @@ TEST_CASE("vocal-process load: Q . dq is the virtual work F . d(xi02, psi02)", "
       INFO("theta_a = " << q.theta_a << ", direction " << k);
       CHECK(Qdq == Approx(work).epsilon(1e-7).margin(1e-11));
     }
-    // The moment enters the third entry as is; the CTJ strains do no work in Q (spec §2 uses
+    // The moment enters the third entry as is; the CTJ strains do no work in Q (docs/variants.md §2 uses
     // ∂/∂(ξ_a, ψ_a, θ_a) only).
     const auto QM = posture::vocal_process_generalized_forces(p, q, VocalProcessLoad{F.fx_N, F.fy_N, 2e-4});
     CHECK(QM[0] == Q[0]);

@@ -1,4 +1,4 @@
-// The refinements of model-variants.md §1.2–1.3 for the Euler–Bernoulli beam: the Winkler
+// The refinements of docs/variants.md §1.2–1.3 for the Euler–Bernoulli beam: the Winkler
 // foundation k_f and the posterior rotational spring K_p. Checked against a closed-form
 // contact-free solution (with its convergence order), the independent reference of
 // tests/reference/variant_cases.csv, and finite differences of every new term.
@@ -29,7 +29,7 @@ BeamParameters refined(double k_f, double K_p) {
 
 /// The contact-free solution of μ w'''' + k_f w = 0 on [0, L] with w(0) = w(L) = 0,
 /// μ w''(0) + M_c,0 = M̃_r + K_r w'(0) and μ w''(L) + M_c,0 = −K_p w'(L) (the natural
-/// conditions of the energy, model-variants.md §1): w = Σ c_i f_i(βx) with β = (k_f/4μ)^¼ and
+/// conditions of the energy, docs/variants.md §1): w = Σ c_i f_i(βx) with β = (k_f/4μ)^¼ and
 /// f = (cosh cos, cosh sin, sinh cos, sinh sin).
 struct FoundationClosedForm {
   double beta;
@@ -221,7 +221,7 @@ TEST_CASE("the support reactions balance the distributed loads: forces and momen
 
 TEST_CASE("the posterior reaction has the magnitudes of the specification's reference discretisation",
           "[solvers][variants][reference]") {
-  // model-variants.md §2 (one-way coupling): contact force 5.4 N and posterior end shear about
+  // docs/variants.md §2 (one-way coupling): contact force 5.4 N and posterior end shear about
   // 2.6 N for TA = 1; 13.9 N and about 13.8 N for (0.45, 0.45, 0, 0, 0.7); about 0.23 N without
   // contact in the hourglass case (0.6, 0.6, 0, 0, 0.1), from the moments alone.
   struct Case {

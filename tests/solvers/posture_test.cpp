@@ -63,12 +63,12 @@ TEST_CASE("rest state of Alzamendi2020: theta_G = 0.247890 rad", "[solvers]") {
   const auto s = solve_posture_static(model, Activations{});
   REQUIRE(s.status == SolverStatus::converged);
   CHECK(s.outputs.theta_g == Approx(0.247890).margin(5e-7));
-  // The half-angle, not the full glottic angle: the two differ by a factor 2 (spec §13).
+  // The half-angle, not the full glottic angle: the two differ by a factor 2 (docs/posture.md §13).
   CHECK(s.outputs.glottic_angle_deg == Approx(2 * s.outputs.theta_g * 180 / M_PI));
 }
 
 TEST_CASE("the fixed-step scheme reproduces the original transients (spec 12.1)", "[solvers][reference]") {
-  // Spec §12.1 (Octave run of the original code, fs = 8820 Hz): n, ε_VF, ξ02 [m], θ_a, σ_y,TA, σ_y,LCA.
+  // docs/posture.md §12.1 (Octave run of the original code, fs = 8820 Hz): n, ε_VF, ξ02 [m], θ_a, σ_y,TA, σ_y,LCA.
   struct Row { int n; double eps, xi02, theta, s_ta, s_lca; };
   struct Case { Activations a; std::vector<Row> rows; };
   const std::vector<Case> cases{
@@ -232,7 +232,7 @@ TEST_CASE("a steady state on the collision switch whose residual is small but no
   CHECK(posture_residual_norm(model, s.q, a) == s.residual_norm_N);
 }
 
-// ---- The vocal-process load of two-way coupling (spec model-variants.md §2) ----
+// ---- The vocal-process load of two-way coupling (docs/variants.md §2) ----
 
 namespace {
 
@@ -240,7 +240,7 @@ namespace {
 /// anterior, the direction of the fold's push at a glottal half-angle of 0.1 rad).
 VocalProcessLoad test_load(double R_N = 0.5) { return {R_N * std::cos(0.1), R_N * std::sin(0.1), 0.0}; }
 
-/// Q of the spec written out (model-variants.md §2), independently of vocal_process_load.hpp.
+/// Q of docs/variants.md §2 written out, independently of vocal_process_load.hpp.
 std::array<double, 3> spec_Q(const PostureParameters& p, double theta, const VocalProcessLoad& F) {
   const double c = p.x_caj_m - p.x02_rest_m, y = p.y_caj_m;
   return {F.fx_N, F.fy_N,
@@ -283,7 +283,7 @@ TEST_CASE("the static Jacobian with a vocal-process load matches finite differen
         }
       }
       // The load changes the Jacobian by ∂Q/∂θ_a alone, in the θ_a row: the second derivative
-      // of the vocal-process position, d/dθ of the spec's ∂(ξ02, ψ02)/∂θ_a.
+      // of the vocal-process position, d/dθ of the ∂(ξ02, ψ02)/∂θ_a of docs/variants.md §2.
       const double c = params.x_caj_m - params.x02_rest_m, y = params.y_caj_m, th = q.theta_a;
       const double dQth = F.fx_N * (c * std::cos(th) - y * std::sin(th)) + F.fy_N * (y * std::cos(th) + c * std::sin(th));
       const Eigen::Matrix<double, 5, 5> dJ = J - J0;

@@ -1,4 +1,4 @@
-// The Timoshenko beam of model-variants.md §1.1 (interdependent interpolation elements):
+// The Timoshenko beam of docs/variants.md §1.1 (interdependent interpolation elements):
 // a closed-form contact-free solution, the Euler–Bernoulli limit S → ∞, the convergence order
 // with contact, and finite differences of the residual, the Jacobian, every sensitivity and the
 // posterior reaction (the independent reference of tests/reference/variant_cases.csv is checked
@@ -39,7 +39,7 @@ test::SolvedBeam solve_scaled_shear(const BeamLoad& load, int elements, const Be
 }
 
 /// The contact-free Timoshenko beam without foundation, derived from the equations of
-/// model-variants.md §1: the shear force V = S (w' − φ) is constant and the moment
+/// docs/variants.md §1: the shear force V = S (w' − φ) is constant and the moment
 /// M = μ φ' + M_c,0 linear, M(x) = M_0 + (M_L − M_0) x/L with V = (M_0 − M_L)/L. Integrating,
 ///   φ(x) = φ_0 + [(M_0 − M_c,0) x + (M_L − M_0) x²/(2L)]/μ,
 ///   w(x) = φ_0 x + [(M_0 − M_c,0) x²/2 + (M_L − M_0) x³/(6L)]/μ + V x/S,
@@ -86,7 +86,7 @@ double profile_difference(const test::SolvedBeam& a, const test::SolvedBeam& b) 
 }  // namespace
 
 TEST_CASE("the shear stiffness and Phi have the paper's magnitude", "[solvers][timoshenko]") {
-  // model-variants.md: with the paper's numbers Φ = 12 μ_c/(S L²) ≈ 2–4.
+  // docs/variants.md §1.1: with the paper's numbers Φ = 12 μ_c/(S L²) ≈ 2–4.
   for (const BeamLoad& load : {test::kBowedLoad, test::kTaLoad, test::kHourglassLoad}) {
     const SectionProperties s = compute_section(timoshenko(), load);
     INFO("strain " << load.strain << ": S = " << s.shear_stiffness_N << " N, Phi = " << s.shear_parameter);

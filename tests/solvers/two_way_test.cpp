@@ -1,4 +1,4 @@
-// Two-way coupling (model-variants.md §2): the fold's posterior reaction acts on the arytenoid
+// Two-way coupling (docs/variants.md §2, docs/coupling.md §5): the fold's posterior reaction acts on the arytenoid
 // and posture and beam are solved together. Checked by the balances at the solution (computed
 // independently of the joint solver), the dynamics with the same load, finite differences of
 // the joint Jacobian and of the homotopy derivative, the sign of the posterior moment, and the
@@ -211,7 +211,7 @@ TEST_CASE("the two-way Jacobian and the homotopy derivative match finite differe
 TEST_CASE("the posterior moment's sign: +w is the fold's tangent turned clockwise, the arytenoid's theta_a counterclockwise",
           "[solvers][two-way]") {
   // The fold runs from the commissure (0, Lg0) to the vocal process (ξ02, ψ02): its tangent is
-  // t = (sin θ_G, −cos θ_G) and +w is n = (−cos θ_G, −sin θ_G) (model-variants.md §2).
+  // t = (sin θ_G, −cos θ_G) and +w is n = (−cos θ_G, −sin θ_G) (docs/variants.md §2).
   for (double th : {0.05, 0.3}) {
     const Eigen::Vector2d t(std::sin(th), -std::cos(th)), n(-std::cos(th), -std::sin(th));
     // A small rotation φ of the tangent toward +w is clockwise: its cross product with t is < 0.

@@ -153,7 +153,7 @@ CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
   md += "Posture set " + base.set + ", " + std::to_string(base.elements) + " elements, closure threshold " +
         fmt("%.3g", 1e3 * delta) + " mm. Each maneuver is traced by continuation under each model. Nothing is tuned: "
         "k_f = " + fmt("%g", k_f) + " N/m^2 " +
-        (k_f == kCompareFoundation_N_per_m2 ? "(the middle of the 1e3-1e5 range of model-variants.md, an assumption)"
+        (k_f == kCompareFoundation_N_per_m2 ? "(the middle of the 1e3-1e5 range of docs/variants.md §1.2, an assumption)"
                                             : "(given)") +
         " and K_p = " + fmt("%g", K_p) + " N m/rad " +
         (K_p == kComparePosteriorSpring_N_m_per_rad ? "(equal to the paper's anterior K_r, an assumption)" : "(given)") +

@@ -444,10 +444,12 @@ struct BatchArgs {
 int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   if (ba.input.empty() == ba.grid.empty())
     throw InvalidInput("--input/--grid", "give exactly one of --input FILE.csv and --grid SPEC");
+  std::vector<std::string> input_warnings;
   const std::vector<Activations> rows = ba.grid.empty()
                                             ? parse_activation_table(ba.input == "-" ? "stdin" : ba.input,
-                                                                     read_input_file("--input", ba.input))
+                                                                     read_input_file("--input", ba.input), &input_warnings)
                                             : parse_activation_grid("--grid", ba.grid);
+  print_warnings("batch", input_warnings);
   BatchOptions o;
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
   const CoupledSettings settings = ca.settings();
@@ -630,8 +632,9 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   obs.noise_m = parse_length_in("--noise", fa.noise, 0.0, kMaxObservationNoise_m);
   if (!(obs.noise_m > 0.0))
     throw InvalidInput("--noise", fa.noise, "(0, " + format_value(kMaxObservationNoise_m) + "] m (the unit is metres: 20 um is 2e-5)");
+  std::vector<std::string> input_warnings;
   if (given(fa.cmd, "--observed"))
-    parse_observed_csv("--observed " + fa.observed, read_input_file("--observed", fa.observed), obs);
+    parse_observed_csv("--observed " + fa.observed, read_input_file("--observed", fa.observed), obs, &input_warnings);
   if (given(fa.cmd, "--features"))
     read_features_json("--features " + fa.features, read_input_file("--features", fa.features), obs);
   FitOptions o;
@@ -662,7 +665,8 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   o.max_iterations = parse_int_in("--max-iterations", fa.max_iterations, 1, 10000);
   obs.validate(settings.beam.L0_m);
   o.validate();
-  const std::vector<std::string> notes = ca.ineffective("fit");
+  const std::vector<std::string> notes = joined(input_warnings, ca.ineffective("fit"));
+  print_warnings("fit", input_warnings);
   check_output_file("-o", fa.output);
   if (!fa.figure.empty()) check_output_file("--figure", fa.figure);
   catch_interrupts();

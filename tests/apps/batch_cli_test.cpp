@@ -94,7 +94,7 @@ TEST_CASE("activation tables: any column order, branch.csv names, CRLF, blank li
   const std::vector<std::pair<std::string, std::string>> bad{
       {"", "no header"},
       {"lca,ia\n", "no data rows"},
-      {"lca,jaw\n0,0\n", "unknown column 'jaw'"},
+      {"jaw\n0\n", "no column names a muscle (unknown column 'jaw'"},
       {"lca,a_lca\n0,0\n", "given twice"},
       {"lca,ia\n0.1,0.2\n0.3\n", "line 3"},
       {"lca,ia\n0.1,0.2\n0.3,1.2\n", "line 3 column ia"},
@@ -105,6 +105,13 @@ TEST_CASE("activation tables: any column order, branch.csv names, CRLF, blank li
     INFO(text);
     CHECK_THROWS_WITH(parse_activation_table("t.csv", text), Catch::Contains(what));
   }
+  // A column that names no muscle is ignored, with a warning naming it.
+  std::vector<std::string> warnings;
+  const auto extra = parse_activation_table("t.csv", "lca,jaw,Strain\n0.5,7,0.1\n", &warnings);
+  REQUIRE(extra.size() == 1);
+  CHECK(extra[0].lca == 0.5);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "t.csv: columns 'jaw', 'Strain' name no muscle and are ignored");
   // The messages read as sentences.
   CHECK_THROWS_WITH(parse_activation_table("t.csv", "lca,ia,ta\n0,0,0\n0,0.5\n"),
                     "t.csv line 3: the row has 2 fields, but the header has 3 columns (one field per column)");
@@ -112,7 +119,7 @@ TEST_CASE("activation tables: any column order, branch.csv names, CRLF, blank li
                     "--grid: the grid would have at least 1030301 rows; at most 1000000 are allowed");
 }
 
-TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter case, a semicolon separator explained", "[apps][batch]") {
+TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter case, semicolons or tabs with decimal commas, units", "[apps][batch]") {
   const auto t = parse_activation_table("s.csv", "\xEF\xBB\xBFLCA,A_Ta,Ia\r\n0.5,0.25,1\r\n");
   REQUIRE(t.size() == 1);
   CHECK(t[0].lca == 0.5);
@@ -122,13 +129,19 @@ TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter ca
   CHECK_THROWS_WITH(parse_activation_table("s.csv", "lca,LCA\n0,0\n"), Catch::Contains("given twice"));
   // A byte-order mark only counts at the very start.
   CHECK_THROWS_WITH(parse_activation_table("s.csv", "\n\xEF\xBB\xBFta\n0.5\n"), Catch::Contains("unknown column"));
-  // A locale with a decimal comma: ';' between fields, in the header or (after a one-column
-  // header) in the rows.
-  for (const char* text : {"lca;ta\n0,5;0,2\n", "\xEF\xBB\xBFLCA;TA\r\n0,5;0,2\r\n", "ta\n0;1\n"}) {
+  // A locale with a decimal comma: ';' or a tab between fields, ',' as the decimal point.
+  for (const char* text : {"lca;ta\n0,5;0,2\n", "\xEF\xBB\xBFLCA;TA\r\n0,5;0,2\r\n", "lca\tta\n0,5\t0.2\n",
+                           "LCA [-];TA [%]\n0.5;20\n"}) {
     INFO(text);
-    CHECK_THROWS_WITH(parse_activation_table("s.csv", text),
-                      Catch::Contains("separated by ';', but the table needs ','") && Catch::Contains("s.csv line"));
+    const auto rows = parse_activation_table("s.csv", text);
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0].lca == 0.5);
+    CHECK(rows[0].ta == Approx(0.2).epsilon(1e-15));
   }
+  // A ';' in a row of a ',' table is said.
+  CHECK_THROWS_WITH(parse_activation_table("s.csv", "lca,ta\n0;1\n"),
+                    Catch::Contains("s.csv line 2") && Catch::Contains("';' between fields where the header has ','"));
+  CHECK_THROWS_WITH(parse_activation_table("s.csv", "lca [mm]\n0.5\n"), Catch::Contains("an activation is a fraction"));
   // The same through the command line.
   TempDir dir;
   std::ofstream(dir / "excel.csv") << "\xEF\xBB\xBFLCA,IA,TA\r\n0.5,0.5,0.2\r\n";
@@ -137,10 +150,13 @@ TEST_CASE("activation tables from spreadsheets: a byte-order mark, any letter ca
   CHECK(ok.exit_code == 0);
   const auto same = run_cli("batch --grid lca=0.5,ia=0.5,ta=0.2", dir);
   CHECK(ok.out == same.out);
-  const auto bad = run_cli("batch --input '" + (dir / "excel_de.csv").string() + "'", dir);
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("excel_de.csv line 1: the fields are separated by ';'") != std::string::npos);
-  CHECK(bad.out.empty());
+  const auto de = run_cli("batch --input '" + (dir / "excel_de.csv").string() + "'", dir);
+  CHECK(de.exit_code == 0);
+  CHECK(de.out == same.out);
+  // --grid with spaces and upper case.
+  const auto spaced = run_cli("batch --grid 'LCA = 0.5, IA=0.5 , Ta = 0.2:0.2:1'", dir);
+  CHECK(spaced.exit_code == 0);
+  CHECK(spaced.out == same.out);
 }
 
 TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam shape, any thread count", "[apps][batch]") {

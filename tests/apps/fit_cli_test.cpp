@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_harness.hpp"
+#include "vfbeam/cli/fit_input.hpp"
 
 using namespace vfbeam::test;
 
@@ -114,4 +115,36 @@ TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[
                   {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"},
                   {ok + " --features '" + (dir / "overflow.json").string() + "'", "not valid JSON"}},
                  dir / "out.json", dir);
+}
+
+TEST_CASE("observed tables: units in the header, any letter case, semicolons or tabs, other columns ignored, shape piped in", "[apps]") {
+  using vfbeam::cli::parse_observed_csv;
+  for (const char* text : {"x1,x2\n0.001,0.0002\n0.002,0.0003\n", "X1 [mm],x2 [um]\n1,200\n2,300\n",
+                           "x1_mm;X2_mm\n1;0,2\n2;0,3\n", "x2 (m)\tx1\n0.0002\t0.001\n0.0003\t0.002\n"}) {
+    INFO(text);
+    vfbeam::GlottisObservation o;
+    parse_observed_csv("o.csv", text, o);
+    REQUIRE(o.x1_m.size() == 2);
+    CHECK(o.x1_m[0] == Approx(0.001).epsilon(1e-14));
+    CHECK(o.x2_m[1] == Approx(0.0003).epsilon(1e-14));
+  }
+  vfbeam::GlottisObservation o;
+  std::vector<std::string> warnings;
+  parse_observed_csv("o.csv", "x,w,x1,x2\n0,0,0.001,0.0002\n1,1,0.002,0.0003\n", o, &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "o.csv: columns 'x', 'w' are not x1 or x2 and ignored");
+  CHECK_THROWS_WITH(parse_observed_csv("o.csv", "x1 [furlong],x2\n1,2\n", o), Catch::Contains("has the unit 'furlong'"));
+  // The shape's CSV profile piped into the fit.
+  TempDir dir;
+  const std::string cmd = std::string("'") + VFBEAM_EXECUTABLE + "' shape --lca 0.6 --ia 0.6 --ta 0.1 --elements 40 --format csv | '" +
+                          VFBEAM_EXECUTABLE + "' fit --observed - --elements 40 --free lca,ta --fixed ia=0.6 --starts 4 -o '" +
+                          (dir / "fit.json").string() + "' 2> '" + (dir / "err").string() + "'";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  const auto j = nlohmann::json::parse(vfbeam::test::slurp(dir / "fit.json"));
+  CHECK(j["solutions"][0]["activations"]["lca"].get<double>() == Approx(0.6).margin(1e-4));
+  CHECK(j["solutions"][0]["activations"]["ta"].get<double>() == Approx(0.1).margin(1e-4));
+  CHECK(vfbeam::test::slurp(dir / "err").find("columns 'x', 'w', 'dw', 'd2w', 'Mc', 'q' are not x1 or x2 and ignored") !=
+        std::string::npos);
 }

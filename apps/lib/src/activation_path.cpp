@@ -38,7 +38,7 @@ int muscle_index(const std::string& key) {
 std::vector<int> named_muscles(const std::string& text) {
   std::vector<int> out;
   for (const std::string& item : split_fields(text, ','))
-    if (const int k = muscle_index(trimmed_field(item.substr(0, item.find('=')))); k >= 0) out.push_back(k);
+    if (const int k = column_muscle(trimmed_field(item.substr(0, item.find('=')))); k >= 0) out.push_back(k);
   return out;
 }
 
@@ -51,11 +51,11 @@ Activations parse_activation_list(const std::string& option, const std::string& 
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=value (keys: lca, ia, pca, ct, ta)");
     const std::string key = trimmed_field(item.substr(0, eq)), value = trimmed_field(item.substr(eq + 1));
-    const int k = muscle_index(key);
+    const int k = column_muscle(key);
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
     seen[k] = true;
-    a.muscle(k) = parse_number_in(option + " " + key, value, 0.0, 1.0);
+    a.muscle(k) = parse_number_in(option + " " + muscle_key(k), value, 0.0, 1.0);
   }
   return a;
 }
@@ -63,7 +63,7 @@ Activations parse_activation_list(const std::string& option, const std::string& 
 std::vector<double> parse_lambda_list(const std::string& option, const std::string& text) {
   std::vector<double> out;
   if (text.empty()) return out;
-  for (const std::string& item : split_fields(text, ',')) out.push_back(parse_number_in(option, item, 0.0, 1.0));
+  for (const std::string& item : split_fields(text, ',')) out.push_back(parse_number_in(option, trimmed_field(item), 0.0, 1.0));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -83,13 +83,14 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=start:end:count or key=value (keys: lca, ia, pca, ct, ta)");
-    const std::string key = item.substr(0, eq);
-    const int k = muscle_index(key);
+    const std::string key = trimmed_field(item.substr(0, eq));
+    const int k = column_muscle(key);
     if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
     if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
     seen[k] = true;
-    const std::string name = option + " " + key;
-    const std::vector<std::string> range = split_fields(item.substr(eq + 1), ':');
+    const std::string name = option + " " + muscle_key(k);
+    std::vector<std::string> range = split_fields(item.substr(eq + 1), ':');
+    for (std::string& part : range) part = trimmed_field(part);
     Axis axis{k, {}};
     if (range.size() == 1) {
       axis.values.push_back(parse_number_in(name, range[0], 0.0, 1.0));
@@ -129,25 +130,51 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
   return out;
 }
 
-std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv) {
+std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv,
+                                                std::vector<std::string>* warnings) {
   const CsvTable t = read_csv_table(source, csv, "e.g. lca,ia,pca,ct,ta");
-  std::vector<int> columns;  // muscle index per column
+  std::vector<int> columns;         // muscle index per column (−1: ignored)
+  std::vector<double> scale;        // activation per unit of the column's values
+  std::vector<std::string> ignored;
   const std::string header_where = source + " line " + std::to_string(t.header_line);
   bool seen[5] = {false, false, false, false, false};
-  for (const std::string& name : t.header) {
-    const int k = column_muscle(name);
-    if (k < 0)
-      throw InvalidInput(header_where, "unknown column '" + name + "' (columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
-    if (seen[k]) throw InvalidInput(header_where, "column '" + name + "' is given twice");
+  for (const std::string& field : t.header) {
+    const ColumnHeader h = parse_column_header(field, {});
+    const int k = column_muscle(h.name);
+    if (k < 0) {
+      ignored.push_back(field);
+      columns.push_back(-1);
+      scale.push_back(0.0);
+      continue;
+    }
+    if (!h.unit.empty() && h.unit != "-" && h.unit != "%")
+      throw InvalidInput(header_where, "column '" + field + "' has the unit '" + h.unit +
+                                           "'; an activation is a fraction in [0, 1] ('-', or '%' for percent)");
+    if (seen[k]) throw InvalidInput(header_where, "column '" + field + "' is given twice");
     seen[k] = true;
     columns.push_back(k);
+    scale.push_back(h.unit == "%" ? 0.01 : 1.0);
+  }
+  if (ignored.size() == t.header.size())
+    throw InvalidInput(header_where, "no column names a muscle (unknown column '" + ignored.front() +
+                                         "'; columns: lca, ia, pca, ct, ta, or a_lca, …, a_ta)");
+  if (!ignored.empty() && warnings) {
+    std::string names;
+    for (const std::string& n : ignored) names += (names.empty() ? "'" : ", '") + n + "'";
+    warnings->push_back(source + ": column" + (ignored.size() == 1 ? " " : "s ") + names +
+                        (ignored.size() == 1 ? " names" : " name") + " no muscle and " +
+                        (ignored.size() == 1 ? "is" : "are") + " ignored");
   }
   std::vector<Activations> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string where = source + " line " + std::to_string(t.lines[r]);
     Activations a;
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      a.muscle(columns[c]) = parse_number_in(where + " column " + muscle_key(columns[c]), t.rows[r][c], 0.0, 1.0);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (columns[c] < 0) continue;
+      const double v = parse_number(where + " column " + muscle_key(columns[c]), t.rows[r][c]) * scale[c];
+      require_in_closed(where + " column " + muscle_key(columns[c]), v, 0.0, 1.0);
+      a.muscle(columns[c]) = v;
+    }
     out.push_back(a);
   }
   if (out.empty()) throw InvalidInput(source, "no data rows after the header");

@@ -10,31 +10,49 @@
 
 namespace vfbeam::cli {
 
-void parse_observed_csv(const std::string& source, const std::string& csv, GlottisObservation& o) {
+void parse_observed_csv(const std::string& source, const std::string& csv, GlottisObservation& o,
+                        std::vector<std::string>* warnings) {
   const CsvTable t = read_csv_table(source, csv, "x1,x2");
   const std::string header_where = source + " line " + std::to_string(t.header_line);
   int c1 = -1, c2 = -1;
+  double s1 = 1.0, s2 = 1.0;  // metres per unit of each column
+  std::vector<std::string> ignored;
   for (std::size_t c = 0; c < t.header.size(); ++c) {
-    const std::string& name = t.header[c];
-    int& slot = name == "x1" ? c1 : name == "x2" ? c2 : c1;
-    if (name != "x1" && name != "x2") {
+    const std::string& field = t.header[c];
+    const ColumnHeader h = parse_column_header(field, length_units());
+    if (h.name != "x1" && h.name != "x2") {
       char* end = nullptr;
-      std::strtod(name.c_str(), &end);
-      if (!name.empty() && end && *end == '\0')
+      std::strtod(field.c_str(), &end);
+      if (!field.empty() && end && *end == '\0')
         throw InvalidInput(header_where, "holds numbers; the first line must be the header x1,x2 (in metres)");
-      throw InvalidInput(header_where, "unknown column '" + name + "' (the columns are x1,x2, in metres)");
+      ignored.push_back(field);
+      continue;
     }
-    if (slot >= 0) throw InvalidInput(header_where, "column '" + name + "' is given twice");
+    const double scale = metres_per(h.unit);
+    if (!(scale > 0.0))
+      throw InvalidInput(header_where, "column '" + field + "' has the unit '" + h.unit +
+                                           "'; a length in m, cm, mm or um (none: metres)");
+    int& slot = h.name == "x1" ? c1 : c2;
+    if (slot >= 0) throw InvalidInput(header_where, "column '" + h.name + "' is given twice");
     slot = static_cast<int>(c);
+    (h.name == "x1" ? s1 : s2) = scale;
   }
-  if (c1 < 0 || c2 < 0) throw InvalidInput(header_where, "the header must name the columns x1 and x2");
+  if (c1 < 0 || c2 < 0)
+    throw InvalidInput(header_where, "the header must name the columns x1 and x2" +
+                                         (ignored.empty() ? std::string() : " (unknown column '" + ignored.front() + "')"));
+  if (!ignored.empty() && warnings) {
+    std::string names;
+    for (const std::string& n : ignored) names += (names.empty() ? "'" : ", '") + n + "'";
+    warnings->push_back(source + ": column" + (ignored.size() == 1 ? " " : "s ") + names + (ignored.size() == 1 ? " is" : " are") +
+                        " not x1 or x2 and ignored");
+  }
   if (t.rows.empty()) throw InvalidInput(source, "no data rows after the header");
   o.x1_m.clear();
   o.x2_m.clear();
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string where = source + " line " + std::to_string(t.lines[r]);
-    o.x1_m.push_back(parse_number(where + " column x1", t.rows[r][static_cast<std::size_t>(c1)]));
-    o.x2_m.push_back(parse_number(where + " column x2", t.rows[r][static_cast<std::size_t>(c2)]));
+    o.x1_m.push_back(s1 * parse_number(where + " column x1", t.rows[r][static_cast<std::size_t>(c1)]));
+    o.x2_m.push_back(s2 * parse_number(where + " column x2", t.rows[r][static_cast<std::size_t>(c2)]));
   }
 }
 

@@ -32,11 +32,13 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
 
 /// A table of activation vectors in CSV: a header row naming columns among lca, ia, pca, ct,
 /// ta (or a_lca, a_ia, a_pca, a_ct, a_ta, as branch.csv writes them), in any letter case, each
-/// at most once and in any order; then one row per vector with a number in [0, 1] in every
-/// column. Omitted muscles are 0. A leading UTF-8 byte-order mark, blank lines and Windows
-/// line ends (CRLF) are accepted; fields are separated by ',' (a line with ';' is rejected
-/// with a message that says so). `source` names the input in messages, which give its line and
-/// column ("combos.csv line 7 column ta").
-std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv);
+/// at most once and in any order, optionally with a unit ("lca [-]", or "lca [%]" for percent);
+/// then one row per vector with a number in [0, 1] in every column. Omitted muscles are 0; other
+/// columns are ignored, and `warnings` (when given) receives a sentence naming them. The table
+/// is read by read_csv_table (csv_table.hpp: ',', ';' or tab between fields, a byte-order mark,
+/// CRLF). `source` names the input in messages, which give its line and column ("combos.csv
+/// line 7 column ta").
+std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv,
+                                                std::vector<std::string>* warnings = nullptr);
 
 }  // namespace vfbeam::cli

@@ -16,6 +16,7 @@ add_library(vfbeam_cli
   lib/src/csv_table.cpp
   lib/src/fit_input.cpp
   lib/src/fit_figure.cpp
+  lib/src/fit_profile.cpp
 )
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)

@@ -35,6 +35,7 @@
 #include "vfbeam/cli/compare.hpp"
 #include "vfbeam/cli/fit_figure.hpp"
 #include "vfbeam/cli/fit_input.hpp"
+#include "vfbeam/cli/fit_profile.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/warnings.hpp"
@@ -619,7 +620,7 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
 struct FitArgs {
   std::string observed, features, noise = format_value(GlottisObservation{}.noise_m), free = "lca,ia,pca,ct,ta", fixed,
               bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
-              max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure;
+              max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure, profile;
   bool allow_unconverged = false;
   const CLI::App* cmd = nullptr;
 };
@@ -669,6 +670,10 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   print_warnings("fit", input_warnings);
   check_output_file("-o", fa.output);
   if (!fa.figure.empty()) check_output_file("--figure", fa.figure);
+  if (!fa.profile.empty()) check_output_file("--profile", fa.profile);
+  for (const auto& [flag, path] : {std::pair<const char*, const std::string&>{"--figure", fa.figure}, {"--profile", fa.profile}})
+    if (path == "-" && fa.output == "-")
+      throw InvalidInput(flag, std::string("- would mix it with the JSON on standard output; give -o FILE.json for the JSON"));
   catch_interrupts();
   const FitResult r = fit_activations(settings, obs, o, [](const std::string& line) {
     std::fprintf(stderr, "vfbeam fit: %s\n", line.c_str());
@@ -681,6 +686,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   if (r.status == SolverStatus::interrupted) {
     // Ctrl-C: the minima found so far (their intervals linearised), whatever --allow-unconverged says.
     if (!fa.figure.empty() && !r.solutions.empty()) write_output("--figure", fa.figure, fit_figure_svg(obs, r));
+    if (!fa.profile.empty()) write_output("--profile", fa.profile, fit_profile_csv(r));
     emit(fa.output, j.dump(2) + "\n");
     std::fprintf(stderr, "vfbeam fit: interrupted (%s): the %zu minima found so far were written to %s\n", r.message.c_str(),
                  r.solutions.size(), fa.output == "-" ? "standard output" : fa.output.c_str());
@@ -694,6 +700,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
     }
   }
   if (!fa.figure.empty()) write_output("--figure", fa.figure, fit_figure_svg(obs, r));
+  if (!fa.profile.empty()) write_output("--profile", fa.profile, fit_profile_csv(r));
   emit(fa.output, j.dump(2) + "\n");
   return ok ? 0 : kExitNotConverged;
 }
@@ -841,6 +848,9 @@ int main(int argc, char** argv) {
   add_value(fit_cmd, "-o,--output", fit.output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
   add_value(fit_cmd, "--figure", fit.figure, "FILE.svg",
             "write the observed points, the fitted shapes of the distinct minima and the best one's one-sigma band");
+  add_value(fit_cmd, "--profile", fit.profile, "FILE.csv",
+            "write the fitted half-gap of every minimum with its one-sigma band: columns "
+            "solution,x1_m,x2_m,band_lo_m,band_hi_m");
   fit_cmd->add_flag("--allow-unconverged", fit.allow_unconverged,
                     "write the best points reached when no start converges (exit code stays 1)");
   fit_coupled.add_to(fit_cmd);

@@ -148,3 +148,43 @@ TEST_CASE("observed tables: units in the header, any letter case, semicolons or 
   CHECK(vfbeam::test::slurp(dir / "err").find("columns 'x', 'w', 'dw', 'd2w', 'Mc', 'q' are not x1 or x2 and ignored") !=
         std::string::npos);
 }
+
+TEST_CASE("vfbeam fit --profile writes every minimum's half-gap with its one-sigma band", "[apps][fit]") {
+  TempDir dir;
+  write(dir / "obs.csv", observation_csv("--lca 0.3 --ia 0.3 --ct 0.3 --ta 0.1", dir));
+  const CliRun r = run_cli("fit --observed '" + (dir / "obs.csv").string() +
+                               "' --elements 40 --starts 4 --free ct,ta --fixed lca=0.3,ia=0.3 -o '" +
+                               (dir / "fit.json").string() + "' --profile '" + (dir / "profile.csv").string() + "'",
+                           dir);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fit.json"));
+  const std::string csv = slurp(dir / "profile.csv");
+  REQUIRE(csv.rfind("solution,x1_m,x2_m,band_lo_m,band_hi_m\n", 0) == 0);
+  // One row per band point of each solution, the values of the JSON's band.
+  std::size_t rows = 0, first = 0;
+  for (std::size_t b = csv.find('\n') + 1, e; b < csv.size(); b = e + 1) {
+    e = csv.find('\n', b);
+    const std::string line = csv.substr(b, e - b);
+    ++rows;
+    if (line.rfind("1,", 0) != 0) continue;
+    std::vector<double> v;
+    for (std::size_t c = 0, d; c <= line.size(); c = d + 1) {
+      d = line.find(',', c);
+      if (d == std::string::npos) d = line.size();
+      v.push_back(std::stod(line.substr(c, d - c)));
+    }
+    const auto& band = j["solutions"][0]["band"];
+    CHECK(v[1] == Approx(band["x1_m"][first].get<double>()).epsilon(1e-15));
+    CHECK(v[2] == Approx(band["x2_m"][first].get<double>()).epsilon(1e-15));
+    const double sigma = band["sigma_m"][first].get<double>();
+    CHECK(v[3] == Approx(v[2] - sigma).margin(1e-18));
+    CHECK(v[4] == Approx(v[2] + sigma).margin(1e-18));
+    ++first;
+  }
+  CHECK(first == 41);
+  CHECK(rows == 41 * j["solutions"].size());
+  // - for both outputs would mix them.
+  const CliRun mixed = run_cli("fit --observed '" + (dir / "obs.csv").string() + "' --profile -", dir);
+  CHECK(mixed.exit_code == 2);
+  CHECK(mixed.err.find("--profile") != std::string::npos);
+}

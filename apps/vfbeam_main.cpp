@@ -618,6 +618,7 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
 }
 
 struct FitArgs {
+  std::string extent = to_string(ObservationExtent::partial);
   std::string observed, features, noise = format_value(GlottisObservation{}.noise_m), free = "lca,ia,pca,ct,ta", fixed,
               bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
               max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure, profile;
@@ -636,6 +637,8 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   std::vector<std::string> input_warnings;
   if (given(fa.cmd, "--observed"))
     parse_observed_csv("--observed " + fa.observed, read_input_file("--observed", fa.observed), obs, &input_warnings);
+  obs.extent = parse_choice<ObservationExtent>("--extent", fa.extent,
+                                               {{"partial", ObservationExtent::partial}, {"whole", ObservationExtent::whole}});
   if (given(fa.cmd, "--features"))
     read_features_json("--features " + fa.features, read_input_file("--features", fa.features), obs);
   FitOptions o;
@@ -848,6 +851,9 @@ int main(int argc, char** argv) {
   add_value(fit_cmd, "-o,--output", fit.output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
   add_value(fit_cmd, "--figure", fit.figure, "FILE.svg",
             "write the observed points, the fitted shapes of the distinct minima and the best one's one-sigma band");
+  add_value(fit_cmd, "--extent", fit.extent, "partial|whole",
+            "what the observed points cover: partial (any part of the fold) or whole (from the anterior "
+            "commissure to the vocal process, so that the fold's end is observed at the largest x1)");
   add_value(fit_cmd, "--profile", fit.profile, "FILE.csv",
             "write the fitted half-gap of every minimum with its one-sigma band: columns "
             "solution,x1_m,x2_m,band_lo_m,band_hi_m");

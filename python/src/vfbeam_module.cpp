@@ -371,9 +371,11 @@ using PriorItem = std::tuple<int, double, double>;
 Summary fit_call(const Column& x1, const Column& x2, double noise, const std::optional<std::string>& features_json,
                  const std::vector<int>& free, const std::array<double, 5>& fixed, const std::array<double, 5>& lower,
                  const std::array<double, 5>& upper, const std::vector<PriorItem>& priors, int starts, int threads,
-                 int max_iterations, const CoupledSettings& settings) {
+                 int max_iterations, const std::string& extent, const CoupledSettings& settings) {
   GlottisObservation obs;
   obs.noise_m = noise;
+  if (extent == "whole") obs.extent = ObservationExtent::whole;
+  else if (extent != "partial") throw InvalidInput("extent", "'" + extent + "'", "{partial, whole}");
   if (!(obs.noise_m > 0.0))
     throw InvalidInput("noise_m", format_value(noise), "(0, 0.015] m (the standard deviation of each observed x2)");
   obs.x1_m = column_values(x1, "x1_m");
@@ -523,7 +525,7 @@ PYBIND11_MODULE(_vfbeam, m) {
         py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
   m.def("fit", &fit_call, py::arg("x1"), py::arg("x2"), py::arg("noise"), py::arg("features_json"), py::arg("free"),
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
-        py::arg("max_iterations"), py::arg("settings"));
+        py::arg("max_iterations"), py::arg("extent"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));

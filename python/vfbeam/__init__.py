@@ -82,7 +82,8 @@ _ARGUMENT_OF_FIELD = {
 
 # The fit's observation features: library field -> key of the features dict.
 _FEATURE_OF_FIELD = {"pattern": "pattern", "posterior_gap_m": "posterior_gap", "max_gap_m": "max_gap",
-                     "gap_area_m2": "gap_area", "glottic_angle_deg": "glottic_angle_deg"}
+                     "gap_area_m2": "gap_area", "glottic_angle_deg": "glottic_angle_deg",
+                     "fold_length_m": "fold_length"}
 
 
 def _fit_argument(field):
@@ -694,20 +695,24 @@ def _fit_priors(prior, free):
 
 
 def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=("lca", "ia", "pca", "ct", "ta"),
-        fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, check=False, **options):
+        fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, extent="partial", check=False,
+        **options):
     """The inverse problem, as ``vfbeam fit``: the muscle activations that explain an observed
     glottis, with their uncertainty. ``observed_x1``, ``observed_x2``: array-likes of the same
     length (>= 2) with points of the left fold's medial edge [m] (x1 along the medial plane from
     the anterior commissure, x2 the half-gap), any spacing, part of the fold allowed; ``noise``:
     the standard deviation of each x2 [m]. ``features`` (instead of or with the points): a dict
     with any of ``pattern`` (a name, or {'value': name, 'sigma': m}; sigma defaults to noise),
-    ``posterior_gap``, ``max_gap`` [m], ``gap_area`` [m²], ``glottic_angle_deg`` [deg], each
+    ``posterior_gap``, ``max_gap`` [m], ``gap_area`` [m²], ``glottic_angle_deg`` [deg],
+    ``fold_length`` [m] (the beam's deformed length), each
     {'value': v, 'sigma': s} (the JSON of ``--features``; other keys are refused). ``free``: the
     muscles fitted; ``fixed``: {muscle: value} of the others (omitted: 0); ``bounds``:
     {muscle: (lo, hi)} of fitted ones (omitted: (0, 1)); ``prior``: {muscle: (mean, sigma)},
     Gaussian priors on fitted ones; ``starts``: starting points (Halton points in the bounds);
     ``threads``: threads running them (0: one per core); ``max_iterations``: Ceres iterations
-    per start. Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
+    per start. ``extent``: 'partial' (the points cover any part of the fold) or 'whole' (from the
+    anterior commissure to the vocal process: the fold's end is fitted to the largest x1).
+    Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
     ``.status``, the JSON summary's keys). Ctrl-C stops it (KeyboardInterrupt)."""
     settings = _settings(_options("fit", _COUPLED_OPTIONS, options))
     x1, x2 = _observed(observed_x1, observed_x2, features)
@@ -718,7 +723,7 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     priors = _fit_priors(prior, free_muscles)
     summary = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
                     upper, priors, _integer("starts", starts), _integer("threads", threads, (0, 256)),
-                    _integer("max_iterations", max_iterations), settings, command="fit")
+                    _integer("max_iterations", max_iterations), str(extent), settings, command="fit")
     result = FitResult(summary)
     if result.best is not None:
         _warn(result.best["warnings"])

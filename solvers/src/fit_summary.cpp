@@ -112,7 +112,9 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
                       {"posterior_gap", measured(o.posterior_gap_m)},
                       {"max_gap", measured(o.max_gap_m)},
                       {"gap_area", measured(o.gap_area_m2)},
-                      {"glottic_angle_deg", measured(o.glottic_angle_deg)}};
+                      {"glottic_angle_deg", measured(o.glottic_angle_deg)},
+                      {"fold_length", measured(o.fold_length_m)},
+                      {"extent", to_string(o.extent)}};
   j["coupling"] = to_string(settings.coupling);
   j["starts"] = r.starts;
   j["starts_converged"] = r.starts_converged;

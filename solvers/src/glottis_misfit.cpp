@@ -48,7 +48,10 @@ GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation
     if (parameters_.priors[static_cast<std::size_t>(k)]) prior_rows_.push_back(k);
   const GlottisObservation& o = observation_;
   feature_rows_ = (o.posterior_gap_m ? 1 : 0) + (o.max_gap_m ? 1 : 0) + (o.gap_area_m2 ? 1 : 0) +
-                  (o.glottic_angle_deg ? 1 : 0) + (o.pattern ? 5 : 0);
+                  (o.glottic_angle_deg ? 1 : 0) + (o.fold_length_m ? 1 : 0) +
+                  (o.extent == ObservationExtent::whole ? 1 : 0) + (o.pattern ? 5 : 0);
+  if (o.extent == ObservationExtent::whole)
+    observed_end_x1_m_ = *std::max_element(o.x1_m.begin(), o.x1_m.end());
 }
 
 GlottisMisfit::GlottisMisfit(const GlottisMisfit& other)
@@ -139,6 +142,13 @@ void GlottisMisfit::feature_values(const Eigen::VectorXd& x, double* out) {
   if (o.gap_area_m2) out[i++] = (shape.gap_area_m2 - o.gap_area_m2->value) / o.gap_area_m2->sigma;
   if (o.glottic_angle_deg)
     out[i++] = (problem_.posture_outputs(x).glottic_angle_deg - o.glottic_angle_deg->value) / o.glottic_angle_deg->sigma;
+  if (o.fold_length_m)
+    out[i++] = ((1.0 + problem_.posture_outputs(x).strain) * settings_.beam.L0_m - o.fold_length_m->value) / o.fold_length_m->sigma;
+  if (o.extent == ObservationExtent::whole) {  // the last observed point is the vocal process
+    CoupledProblem::FramePoint end;
+    problem_.frame_point(x, 0.0, settings_.elements - 1, 1.0, end, false);
+    out[i++] = (end.x1_m - observed_end_x1_m_) / o.noise_m;
+  }
   if (o.pattern) {
     const std::array<double, 5> pen =
         pattern_penalties(pattern_indicators(shape.pattern_s, shape.pattern_gap_m, settings_.pattern), o.pattern->pattern);

@@ -10,9 +10,11 @@
 
 namespace vfbeam {
 
+const char* to_string(ObservationExtent e) { return e == ObservationExtent::whole ? "whole" : "partial"; }
+
 int GlottisObservation::features() const {
   return (pattern ? 1 : 0) + (posterior_gap_m ? 1 : 0) + (max_gap_m ? 1 : 0) + (gap_area_m2 ? 1 : 0) +
-         (glottic_angle_deg ? 1 : 0);
+         (glottic_angle_deg ? 1 : 0) + (fold_length_m ? 1 : 0);
 }
 
 namespace {
@@ -62,6 +64,9 @@ void GlottisObservation::validate(double L0) const {
   check_feature("max_gap_m", max_gap_m, -L0, L0, L0);
   check_feature("gap_area_m2", gap_area_m2, 0.0, L0 * L0, L0 * L0);
   check_feature("glottic_angle_deg", glottic_angle_deg, -180.0, 180.0, 360.0);
+  check_feature("fold_length_m", fold_length_m, 0.0, kObservedLengthFactor * L0, L0);
+  if (extent == ObservationExtent::whole && x1_m.size() < 2)
+    throw InvalidInput("extent", "whole", "partial without observed points (the whole fold's end is their last x1)");
 }
 
 Pattern pattern_from_string(const std::string& field, const std::string& name) {
@@ -93,7 +98,7 @@ void read_features_json(const std::string& source, const std::string& text, Glot
     throw InvalidInput(source, std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object() || j.empty())
-    throw InvalidInput(source, "must be a JSON object with any of pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg");
+    throw InvalidInput(source, "must be a JSON object with any of pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg, fold_length");
   for (const auto& [key, value] : j.items()) {
     const std::string where = source + " " + key;
     if (key == "pattern") {
@@ -117,9 +122,12 @@ void read_features_json(const std::string& source, const std::string& text, Glot
       o.gap_area_m2 = measured(where, value);
     } else if (key == "glottic_angle_deg") {
       o.glottic_angle_deg = measured(where, value);
+    } else if (key == "fold_length") {
+      o.fold_length_m = measured(where, value);
     } else {
       throw InvalidInput(where, "unknown feature '" + key +
-                                    "' (the features are pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg)");
+                                    "' (the features are pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg, "
+                                    "fold_length)");
     }
   }
 }

@@ -155,6 +155,14 @@ TEST_CASE("the misfit's sensitivities match finite differences of whole point so
     // The gap-area row agrees to 1e-2 only (the others to 1e-8): 1e-3 of the column.
     check_sensitivities(st, o, fp, a, 1e-3);
   }
+  SECTION("the whole fold observed and its length given") {
+    const CoupledSettings st = settings40();
+    GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 0.0, 1);
+    o.extent = ObservationExtent::whole;
+    o.fold_length_m = MeasuredValue{0.0145, 2e-4};
+    // The end's row is differenced along the state tangent, as the numeric features are.
+    check_sensitivities(st, o, fp, a, 1e-3);
+  }
   SECTION("Timoshenko beam") {
     CoupledSettings st = settings40();
     st.beam.theory = BeamTheory::timoshenko;
@@ -479,4 +487,43 @@ TEST_CASE("the goodness of fit: chi2 per degree of freedom near 1 for the stated
                   ? 1
                   : 0;
   CHECK(warned == 1);
+}
+
+TEST_CASE("the whole fold observed: its end and length are fitted where a partial observation extrapolates", "[solvers][fit]") {
+  // The README's hourglass, all five muscles free, 25 points with 20 µm of noise from the
+  // anterior commissure to the vocal process.
+  const CoupledSettings st = settings40();
+  const Activations truth{0.6, 0.6, 0.0, 0.0, 0.1};
+  GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 5);
+  FitParameters probe;
+  probe.free = {true, false, false, false, false};
+  probe.fixed = truth;
+  GlottisMisfit m(st, o, probe);
+  Eigen::VectorXd r;
+  const double p = truth.lca;
+  REQUIRE(m.evaluate(&p, r, nullptr));
+  const double true_length = m.solution().section.length_m, true_end = m.fold_end_x1_m();
+  const double true_gap = m.solution().shape.posterior_gap_m;
+  o.extent = ObservationExtent::whole;
+  FitOptions fo;
+  fo.profile_intervals = false;
+  const FitResult w = fit_activations(st, o, fo);
+  REQUIRE_FALSE(w.solutions.empty());
+  const FitSolution& b = w.solutions.front();
+  // The end is matched to the last point within a few noise widths, and so is the length.
+  const double fitted_end = b.solution.shape.nodes.x1_m[b.solution.shape.nodes.x1_m.size() - 1];
+  CHECK(std::abs(fitted_end - true_end) < 5 * o.noise_m);
+  CHECK(std::abs(b.solution.section.length_m - true_length) < 0.02 * true_length);
+  CHECK(std::abs(b.solution.shape.posterior_gap_m - true_gap) < 1e-4);
+  // The fold's length as a feature alone (a partial observation of the anterior half).
+  GlottisObservation half = observe(st, truth, 0.0, 0.5, 13, 20e-6, 6);
+  half.fold_length_m = MeasuredValue{true_length, 1e-4};
+  const FitResult h = fit_activations(st, half, fo);
+  REQUIRE_FALSE(h.solutions.empty());
+  CHECK(std::abs(h.solutions.front().solution.section.length_m - true_length) < 3e-4);
+  // Whole without points is refused.
+  GlottisObservation none;
+  none.posterior_gap_m = MeasuredValue{3e-4, 5e-5};
+  none.extent = ObservationExtent::whole;
+  CHECK_THROWS_AS(none.validate(st.beam.L0_m), InvalidInput);
 }

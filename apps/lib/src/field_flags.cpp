@@ -15,10 +15,10 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
     if (field.rfind("x2_m[", 0) == 0) return point("x2");
     if (field == "x1_m" || field == "x2_m" || field == "observation") return "--observed";
     if (field == "noise_m") return "--noise";
-    if (field == "free" || field == "starts" || field == "threads") return "--" + field;
+    if (field == "free" || field == "starts" || field == "threads" || field == "extent") return "--" + field;
     if (field == "max_iterations") return "--max-iterations";
     // The features file's own keys: posterior_gap_m.sigma → posterior_gap.sigma, pattern.sigma_m → pattern.sigma.
-    for (const char* lib : {"posterior_gap_m", "max_gap_m", "gap_area_m2", "glottic_angle_deg", "pattern"}) {
+    for (const char* lib : {"posterior_gap_m", "max_gap_m", "gap_area_m2", "glottic_angle_deg", "fold_length_m", "pattern"}) {
       const std::string l = lib;
       if (field.rfind(l, 0) != 0) continue;
       std::string key = l == "glottic_angle_deg" || l == "pattern" ? l : l.substr(0, l.rfind('_'));

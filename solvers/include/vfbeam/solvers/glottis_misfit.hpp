@@ -4,7 +4,8 @@
 /// (the others fixed), the weighted residuals are
 ///   profile   r_i = (x2_model(x1_i) − x2_i) / noise      (CoupledProblem::half_gaps_at),
 ///   features  r   = (model − observed) / sigma           (posterior_gap, max_gap, gap_area,
-///                                                         glottic_angle_deg),
+///                                                         glottic_angle_deg, fold_length),
+///   whole     r   = (x1 of the fold's end − largest observed x1) / noise (ObservationExtent::whole),
 ///   pattern   r   = max(0, violation of each rule) / sigma (five rows; see pattern_penalties),
 ///   priors    r   = (a_k − mean_k) / sigma_k.
 /// Sensitivities by the implicit-function theorem: the coupled state x solves F(x, a) = 0, so
@@ -90,6 +91,7 @@ private:
   std::vector<int> free_;
   std::vector<int> prior_rows_;  // muscles with a prior, in row order
   int feature_rows_ = 0;
+  double observed_end_x1_m_ = 0;  // the largest observed x1, with ObservationExtent::whole [m]
   CoupledModel model_;
   CoupledProblem problem_;
   CoupledSolution solution_;

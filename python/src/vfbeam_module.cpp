@@ -224,6 +224,34 @@ R run_interruptible(const std::function<R(const std::atomic<bool>& stop)>& job) 
   return result.get();
 }
 
+/// As run_interruptible, but a Ctrl-C does not discard the work: `job` stops at its next
+/// checkpoint and its result is returned with `interrupted` set (the pending KeyboardInterrupt
+/// cleared: the Python side raises its own, carrying the result).
+template <class R>
+R run_keeping_on_interrupt(const std::function<R(const std::atomic<bool>& stop)>& job, bool& interrupted) {
+  std::atomic<bool> stop{false};
+  std::packaged_task<R()> task([&] { return job(stop); });
+  std::future<R> result = task.get_future();
+  interrupted = false;
+  {
+    py::gil_scoped_release release;
+    std::thread worker(std::move(task));
+    while (result.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        PyErr_Clear();
+        interrupted = true;
+        stop = true;
+        py::gil_scoped_release again;
+        result.wait();
+        break;
+      }
+    }
+    worker.join();
+  }
+  return result.get();
+}
+
 // ---- the calls ---------------------------------------------------------------------------
 
 py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& d) {
@@ -368,7 +396,7 @@ using PriorItem = std::tuple<int, double, double>;
 /// by the command line's own reader, with the pattern's sigma defaulting to the noise), the
 /// fit options, validation, the fit and its JSON summary. The Python layer has turned the
 /// keyword arguments into muscle indices and numbers and refused a muscle both free and fixed.
-Summary fit_call(const Column& x1, const Column& x2, double noise, const std::optional<std::string>& features_json,
+py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::optional<std::string>& features_json,
                  const std::vector<int>& free, const std::array<double, 5>& fixed, const std::array<double, 5>& lower,
                  const std::array<double, 5>& upper, const std::vector<PriorItem>& priors, int starts, int threads,
                  int max_iterations, const std::string& extent, const CoupledSettings& settings) {
@@ -393,12 +421,16 @@ Summary fit_call(const Column& x1, const Column& x2, double noise, const std::op
   o.max_iterations = max_iterations;
   obs.validate(settings.beam.L0_m);
   o.validate();
-  const FitResult r = run_interruptible<FitResult>([&](const std::atomic<bool>& stop) {
-    return fit_activations(settings, obs, o, [&](const std::string&) { return !stop.load(); });
-  });
+  bool interrupted = false;
+  const FitResult r = run_keeping_on_interrupt<FitResult>(
+      [&](const std::atomic<bool>& stop) {
+        o.should_stop = [&stop] { return stop.load(); };  // at the next point solve
+        return fit_activations(settings, obs, o, [&](const std::string&) { return !stop.load(); });
+      },
+      interrupted);
   json j = fit_summary_json(settings, obs, o, r);
   j["warnings"] = json::array();  // the CLI's notes on ineffective options (the Python options have none)
-  return Summary{std::move(j)};
+  return py::make_tuple(Summary{std::move(j)}, interrupted);
 }
 
 py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,

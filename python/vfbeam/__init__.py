@@ -27,7 +27,7 @@ from . import plot  # matplotlib itself is imported only when a plot function is
 
 __version__ = _vfbeam.__version__
 __all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "fit", "params", "plot", "BeamResult",
-           "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "InvalidInputError", "NotConvergedError",
+           "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "InvalidInputError", "NotConvergedError", "FitInterrupted",
            "SolverError", "ValidityWarning", "MUSCLES", "max_elements"]
 
 #: The muscles in the order of every activation vector.
@@ -45,6 +45,16 @@ class InvalidInputError(ValueError):
     def __init__(self, message, argument):
         super().__init__(message)
         self.argument = argument
+
+
+class FitInterrupted(KeyboardInterrupt):
+    """Ctrl-C during ``vfbeam.fit``: the fit stopped at its next point solve; ``result`` is the
+    FitResult of what it had (status 'interrupted', the minima found so far with linearised
+    intervals). A KeyboardInterrupt, so a script that does not look for it still stops."""
+
+    def __init__(self, result):
+        super().__init__(f"the fit was interrupted: {result.message}")
+        self.result = result
 
 
 class NotConvergedError(RuntimeError):
@@ -721,10 +731,12 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     fixed_values = _fit_fixed(fixed, free_muscles)
     lower, upper = _fit_bounds(bounds, free_muscles)
     priors = _fit_priors(prior, free_muscles)
-    summary = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
+    summary, interrupted = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
                     upper, priors, _integer("starts", starts), _integer("threads", threads, (0, 256)),
                     _integer("max_iterations", max_iterations), str(extent), settings, command="fit")
     result = FitResult(summary)
+    if interrupted:
+        raise FitInterrupted(result)
     if result.best is not None:
         _warn(result.best["warnings"])
     if check and not result.succeeded:

@@ -122,6 +122,7 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
   j["screening_evaluations"] = r.screening_evaluations;
   j["interval_evaluations"] = r.interval_evaluations;
   j["sensitivity_evaluations"] = r.sensitivity_evaluations;
+  j["evaluations_after_stop"] = r.evaluations_after_stop;
   j["solve_seconds"] = r.solve_seconds;
   j["sensitivity_seconds"] = r.sensitivity_seconds;
   j["seconds"] = r.seconds;

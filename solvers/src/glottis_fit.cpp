@@ -316,7 +316,7 @@ void set_goodness_of_fit(FitSolution& s, const Eigen::VectorXd& rd, double noise
 
 /// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
 FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
-                     const FitOptions& o, double best_cost, bool best) {
+                     const FitOptions& o, double best_cost, bool best, bool profiles) {
   FitSolution s;
   const std::vector<int>& free = misfit.free_muscles();
   const int k = misfit.parameters();
@@ -363,7 +363,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   }
   s.intervals = s.linearised_intervals;
   const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
-  if (o.profile_intervals && (best || s.cost <= threshold)) {
+  if (o.profile_intervals && profiles && (best || s.cost <= threshold)) {
     LocalSolution at = ls;
     at.cost = s.cost;
     // The 2k interval ends are independent: spread over the threads, each with its own misfit.
@@ -419,7 +419,18 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
   GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
-  const GlottisMisfit pristine(main_misfit);  // has solved nothing: each task starts from it
+  // The stop: asked for by the progress callback (its false) or by options.should_stop. The
+  // copies that run the starts, the screening and the profiles refuse new solves once it is;
+  // the main misfit, which describes the minima found, does not.
+  auto stopped = std::make_shared<std::atomic<bool>>(false);
+  std::function<bool()> user_stop = options.should_stop;
+  auto stop_requested = [stopped, user_stop] {
+    if (stopped->load()) return true;
+    if (user_stop && user_stop()) stopped->store(true);
+    return stopped->load();
+  };
+  GlottisMisfit pristine(main_misfit);  // has solved nothing: each task starts from it
+  pristine.set_stop(stop_requested);
   // An observed x1 beyond the longest fold the bounds allow is bad input: the fold's end at the
   // corners of the box (the strain is monotone in each activation there), with 2 % margin.
   if (!observation.x1_m.empty()) {
@@ -451,7 +462,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   const std::vector<int>& free = result.free_muscles;
   const int k = static_cast<int>(free.size());
 
-  std::atomic<bool> stop{false};  // progress returned false
+  std::atomic<bool>& stop = *stopped;  // progress returned false, or should_stop true
   // Candidates: Halton points in the box; with screening, `screening` per start, of which the
   // starts are the lowest-cost ones that lie apart (∞-distance ≥ 0.1 of the box; the rest by cost).
   const int candidates = options.starts * options.screening;
@@ -568,7 +579,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   for (std::size_t c = 0; c < reps.size(); ++c) {
     // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
     FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
-                             local[static_cast<std::size_t>(reps.front())].cost, c == 0 && !stop);
+                             local[static_cast<std::size_t>(reps.front())].cost, c == 0, !stop);
     for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
     for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
     result.solutions.push_back(std::move(s));
@@ -604,6 +615,8 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   result.sensitivity_evaluations = main_misfit.sensitivity_evaluations();
   result.solve_seconds = main_misfit.solve_seconds();
   result.sensitivity_seconds = main_misfit.sensitivity_seconds();
+  // Once stopped, the solves of the running tasks and those describing the minima found.
+  result.evaluations_after_stop = main_misfit.solves_after_stop() + (stop ? result.interval_evaluations : 0);
   if (stop) {
     result.status = SolverStatus::interrupted;
     result.message = "stopped after " + std::to_string(result.starts) + " of " + std::to_string(options.starts) + " starts";

@@ -56,6 +56,7 @@ GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation
 
 GlottisMisfit::GlottisMisfit(const GlottisMisfit& other)
     : GlottisMisfit(other.settings_, other.observation_, other.parameters_) {
+  stop_ = other.stop_;
   warm_u_ = other.warm_u_;
   warm_q_ = other.warm_q_;
   have_q_ = other.have_q_;
@@ -66,6 +67,7 @@ GlottisMisfit::~GlottisMisfit() = default;
 
 void GlottisMisfit::add_counters(const GlottisMisfit& other) {
   solves_ += other.solves_;
+  solves_after_stop_ += other.solves_after_stop_;
   jacobians_ += other.jacobians_;
   solve_seconds_ += other.solve_seconds_;
   sensitivity_seconds_ += other.sensitivity_seconds_;
@@ -90,9 +92,11 @@ bool GlottisMisfit::solve_at(const double* p) {
   if (hit != recent_.end()) {
     solution_ = hit->second;
   } else {
+    if (stop_ && stop_()) return false;
     ++solves_;
     CoupledSolution s = model_.solve(a, warm_u_.size() > 0 ? &warm_u_ : nullptr, have_q_ ? &warm_q_ : nullptr);
     solve_seconds_ += seconds_since(t0);
+    if (stop_ && stop_()) ++solves_after_stop_;
     if (!succeeded(s.status)) return false;
     solution_ = std::move(s);
     if (recent_.size() == kRecent) recent_.erase(recent_.begin());

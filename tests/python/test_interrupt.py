@@ -1,4 +1,4 @@
-"""Ctrl-C (SIGINT) stops a long sweep or batch within a second, and a fit, as KeyboardInterrupt."""
+"""Ctrl-C (SIGINT) stops a long sweep, batch or fit as KeyboardInterrupt; the fit keeps what it had."""
 import os
 import subprocess
 import sys
@@ -22,8 +22,13 @@ SCRIPT = textwrap.dedent("""
             rng = np.random.default_rng(1)
             vfbeam.batch(rng.uniform(0, 1, (200000, 5)), threads=2, elements=200)
         elif kind == "fit":
-            x1 = np.linspace(0.0, 0.016, 25)
-            vfbeam.fit(x1, 4e-4 * x1 / 0.016, starts=10000, threads=2, elements=30)
+            x1 = np.linspace(0.0, 0.012, 25)
+            try:
+                vfbeam.fit(x1, 4e-4 * x1 / 0.012, starts=10000, threads=2, elements=30)
+            except vfbeam.FitInterrupted as e:
+                r = e.result
+                print("fit-interrupted", r.status, len(r.solutions), r.evaluations_after_stop)
+                raise
         else:
             vfbeam.sweep(start={"ta": 0}, end={"lca": 1, "ia": 1, "ta": 1}, max_step=1e-5, elements=1000)
         print("finished", time.monotonic() - t0)
@@ -33,21 +38,24 @@ SCRIPT = textwrap.dedent("""
 
 
 @pytest.mark.parametrize("kind", ["batch", "sweep"])
-def test_ctrl_c_stops_within_a_second(kind):
+def test_ctrl_c_stops_a_sweep_or_batch(kind):
+    # Either would run for minutes: a KeyboardInterrupt raised is the stop. (How soon, in
+    # solves, is the library's to count: tests/apps/interrupt_test.cpp and the fit below.)
     p = subprocess.run([sys.executable, "-c", SCRIPT, kind], capture_output=True, text=True, timeout=120,
                        env=dict(os.environ))
     assert p.returncode == 0, p.stderr
-    word, seconds = p.stdout.split()
-    assert word == "interrupted", p.stdout
-    assert float(seconds) < 1.0
+    assert p.stdout.split()[0] == "interrupted", p.stdout
 
 
-def test_ctrl_c_stops_a_fit():
-    # The library checks the stop between starts and then still describes the minima found so
-    # far (their profile-likelihood intervals): a fit stops within a few seconds, not one.
+def test_ctrl_c_stops_a_fit_at_the_next_solve_with_what_it_has():
+    # vfbeam.FitInterrupted (a KeyboardInterrupt) carries the result: the minima found so far,
+    # and the point solves made after the signal were only those running (one per thread) and
+    # one per minimum reported, to describe it. Counted in solves, not seconds.
     p = subprocess.run([sys.executable, "-c", SCRIPT, "fit"], capture_output=True, text=True, timeout=120,
                        env=dict(os.environ))
     assert p.returncode == 0, p.stderr
-    word, seconds = p.stdout.split()
-    assert word == "interrupted", p.stdout
-    assert float(seconds) < 10.0
+    lines = p.stdout.split("\n")
+    word, status, solutions, after = lines[0].split()
+    assert word == "fit-interrupted" and status == "interrupted", p.stdout
+    assert lines[1].split()[0] == "interrupted", p.stdout
+    assert int(after) <= int(solutions) + 2

@@ -527,3 +527,22 @@ TEST_CASE("the whole fold observed: its end and length are fitted where a partia
   none.extent = ObservationExtent::whole;
   CHECK_THROWS_AS(none.validate(st.beam.L0_m), InvalidInput);
 }
+
+TEST_CASE("should_stop stops a fit at its next point solve, keeping the minima found so far", "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 15, 20e-6, 2);
+  FitOptions fo = ct_ta_fit(12);
+  fo.threads = 1;
+  // The predicate is asked before every new solve and again when it ends: from its 301st call
+  // on it says stop, so at most 150 solves are made before it.
+  int calls = 0;
+  fo.should_stop = [&] { return ++calls > 300; };
+  const FitResult r = fit_activations(st, o, fo);
+  CHECK(r.status == SolverStatus::interrupted);
+  REQUIRE_FALSE(r.solutions.empty());  // the starts that finished
+  CHECK(r.starts < fo.starts);
+  const int described = static_cast<int>(r.solutions.size());
+  CHECK(r.evaluations <= 150 + described);
+  CHECK(r.evaluations_after_stop <= 1 + described);  // the solve running, and one per minimum
+  for (const FitSolution& s : r.solutions) CHECK(s.interval_method == "linearised");
+}

@@ -32,6 +32,11 @@ struct FitOptions {
   /// best (the best's being the union of theirs), or linearised ones only (false); the other
   /// minima's are linearised.
   bool profile_intervals = true;
+  /// Asked before every new point solve of the starts, the screening and the profiles (from
+  /// any thread: it must be thread-safe); true stops the fit there, as a progress callback's
+  /// false does: status interrupted, the minima found so far described with linearised
+  /// intervals (one solve each). Empty: never.
+  std::function<bool()> should_stop;
   int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
                                    ///< then interpolated linearly in the cost)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
@@ -95,6 +100,9 @@ struct FitResult {
   int screening_evaluations = 0; ///< of which for screening the candidate starts (and the box's corners)
   int interval_evaluations = 0;  ///< of which for the profile-likelihood intervals (after the starts)
   int sensitivity_evaluations = 0;  ///< Jacobians (one factorisation and one back-solve per free activation)
+  /// Point solves after the stop was asked for (should_stop or the progress callback): those
+  /// already running and one per reported minimum, to describe it.
+  int evaluations_after_stop = 0;
   double solve_seconds = 0;      ///< in point solves, summed over threads [s]
   double sensitivity_seconds = 0;///< in sensitivities, summed over threads [s]
   double seconds = 0;            ///< wall clock [s]

@@ -15,6 +15,7 @@
 /// the gap area, the pattern rules) are differenced centrally along the exact state tangent,
 /// x ± h dx/da_k with h = 1e-6, which post-processes twice per activation and solves nothing.
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -77,9 +78,15 @@ public:
   /// The glottal-frame x1 of the fold's posterior end at the last evaluate() [m].
   double fold_end_x1_m();
 
+  /// Asked before every new point solve: true refuses it (evaluate() returns false). Copies
+  /// keep it.
+  void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
+
   /// Adds another misfit's counters (solves, sensitivities, seconds) to these.
   void add_counters(const GlottisMisfit& other);
   int point_solves() const { return solves_; }  ///< new solves (repeated points are kept)
+  /// Of which those that ended after the stop (set_stop) was asked for: they were running then.
+  int solves_after_stop() const { return solves_after_stop_; }
   int sensitivity_evaluations() const { return jacobians_; }
   double solve_seconds() const { return solve_seconds_; }              ///< in point solves [s]
   double sensitivity_seconds() const { return sensitivity_seconds_; }  ///< in sensitivities [s]
@@ -104,7 +111,8 @@ private:
   bool have_solution_ = false;
   Eigen::MatrixXd dx_dp_;  // state tangent per free activation, at last_p_ (when dx_valid_)
   bool dx_valid_ = false;
-  int solves_ = 0, jacobians_ = 0;
+  std::function<bool()> stop_;
+  int solves_ = 0, solves_after_stop_ = 0, jacobians_ = 0;
   double solve_seconds_ = 0, sensitivity_seconds_ = 0;
 
   bool solve_at(const double* p);

@@ -305,7 +305,7 @@ int report(const char* command, SolverStatus status, const std::string& message,
 }
 
 struct BeamArgs {
-  std::string strain, theta_g, a_ta, format = "json", output = "-",
+  std::string strain, theta_g, a_ta, format = "json", output = "-", accuracy,
               max_newton = std::to_string(BeamSolverOptions{}.max_newton_iterations),
               tolerance = format_value(BeamSolverOptions{}.relative_residual_tol), set = CoupledSettings{}.set;
   BeamSetupArgs setup;
@@ -326,6 +326,11 @@ int run_beam_command(const BeamArgs& a) {
   in.load.a_ta = parse_number_in("--a-ta", a.a_ta, 0.0, 1.0);
   in.solver.max_newton_iterations = parse_int_in("--max-newton-iterations", a.max_newton, 1, 100000);
   in.solver.relative_residual_tol = parse_number_in("--tolerance", a.tolerance, 1e-16, 1e-2);
+  if (given(a.cmd, "--accuracy")) {
+    if (given(a.cmd, "--elements"))
+      throw InvalidInput("--accuracy", "cannot be given with --elements: it chooses the mesh itself");
+    in.accuracy_m = parse_length_in("--accuracy", a.accuracy, kMinAccuracy_m, kMaxAccuracy_m);
+  }
   const bool json = is_json(a.format);
   check_output_file("-o", a.output);
   std::vector<std::string> notes;
@@ -370,14 +375,19 @@ struct CoupledArgs {
 };
 
 int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std::string& format,
-                      const std::string& output, bool allow_unconverged) {
+                      const std::string& output, bool allow_unconverged, const std::string& accuracy) {
   const Activations a = aa.parse();
-  const CoupledSettings settings = ca.settings();
+  CoupledSettings settings = ca.settings();
   const bool json = is_json(format);
+  double accuracy_m = 0;
+  if (!accuracy.empty()) {
+    if (given(ca.cmd, "--elements"))
+      throw InvalidInput("--accuracy", "cannot be given with --elements: it chooses the mesh itself");
+    accuracy_m = parse_length_in("--accuracy", accuracy, kMinAccuracy_m, kMaxAccuracy_m);
+  }
   check_output_file("-o", output);
   const std::vector<std::string> notes = ca.ineffective("shape");
-  CoupledModel model(settings);
-  const CoupledSolution s = model.solve(a);
+  CoupledSolution s = solve_with_accuracy(settings, a, accuracy_m, settings.elements);
   if (s.posture.status == SolverStatus::sliding_equilibrium)
     std::fprintf(stderr, "vfbeam shape: note: %s\n", s.posture.message.c_str());
   print_warnings("shape", s.warnings());
@@ -740,6 +750,9 @@ int main(int argc, char** argv) {
   add_value(beam_cmd, "-o,--output", beam.output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
   add_value(beam_cmd, "--max-newton-iterations", beam.max_newton, "K", "Newton iteration cap, in [1, 100000]");
   add_value(beam_cmd, "--tolerance", beam.tolerance, "T", "relative residual tolerance [-], in [1e-16, 1e-2]");
+  add_value(beam_cmd, "--accuracy", beam.accuracy, "M",
+            "choose the mesh from 100 elements up so that the discretisation error's estimate is at most M [m], "
+            "in [1e-9, 1e-4] (not with --elements)");
   beam_cmd->add_flag("--allow-unconverged", beam.allow_unconverged, "print the best iterate when the solve does not converge (exit code stays 1)");
   add_value(beam_cmd, "--set", beam.set, "NAME", "posture parameter set whose rest angle --theta0 posture uses");
   beam.cmd = beam_cmd;
@@ -765,11 +778,15 @@ int main(int argc, char** argv) {
   CoupledArgs shape_coupled;
   std::string shape_format = "json", shape_output = "-";
   bool shape_allow = false;
+  std::string shape_accuracy;
   CLI::App* shape_cmd = app.add_subcommand("shape", "Coupled model: muscle activations to the glottal shape");
   shape_activations.add_to(shape_cmd, ", shared by the beam");
   shape_coupled.add_to(shape_cmd);
   add_value(shape_cmd, "--format", shape_format, "json|csv", "a JSON summary, or the beam's CSV profile");
   add_value(shape_cmd, "-o,--output", shape_output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
+  add_value(shape_cmd, "--accuracy", shape_accuracy, "M",
+            "choose the mesh from --elements' default up so that the discretisation error's estimate is at most M [m], "
+            "in [1e-9, 1e-4] (not with --elements)");
   shape_cmd->add_flag("--allow-unconverged", shape_allow, "print the best iterate when a solve does not converge (exit code stays 1)");
 
   SweepArgs sweep;
@@ -909,7 +926,8 @@ int main(int argc, char** argv) {
     }
     if (*beam_cmd) return run_beam_command(beam);
     if (*posture_cmd) return run_posture_command(posture);
-    if (*shape_cmd) return run_shape_command(shape_activations, shape_coupled, shape_format, shape_output, shape_allow);
+    if (*shape_cmd)
+      return run_shape_command(shape_activations, shape_coupled, shape_format, shape_output, shape_allow, shape_accuracy);
     if (*sweep_cmd) return run_sweep_command(sweep, sweep_coupled);
     if (*batch_cmd) return run_batch_command(batch, batch_coupled);
     if (*paper_cmd) return run_paper_command(paper_dir, paper_coupled);

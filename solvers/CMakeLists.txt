@@ -7,6 +7,7 @@ add_library(vfbeam_solvers
   src/energy_ray.cpp
   src/beam_solver.cpp
   src/beam_solution.cpp
+  src/discretisation_error.cpp
   src/posture_static_solver.cpp
   src/posture_relaxation.cpp
   src/posture_fixed_step.cpp

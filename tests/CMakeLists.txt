@@ -38,7 +38,7 @@ vfbeam_add_test_suite(solvers_tests
           solvers/beam_solver_test.cpp solvers/beam_reference_test.cpp
           solvers/posture_test.cpp solvers/coupled_test.cpp solvers/coupled_batch_test.cpp
           solvers/parameter_file_test.cpp solvers/beam_variants_test.cpp solvers/timoshenko_test.cpp solvers/energy_ray_test.cpp solvers/two_way_test.cpp solvers/plane_derivatives_test.cpp solvers/boundary_tracing_test.cpp
-          solvers/glottis_fit_test.cpp
+          solvers/glottis_fit_test.cpp solvers/discretisation_error_test.cpp
   LIBS vfbeam::solvers)
 vfbeam_add_test_suite(apps_tests
   SOURCES apps/cli_test.cpp apps/posture_cli_test.cpp apps/coupled_cli_test.cpp apps/output_safety_test.cpp apps/batch_cli_test.cpp

@@ -308,6 +308,7 @@ py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& sett
     py::gil_scoped_release release;
     CoupledModel model(settings);
     s = model.solve(act);
+    model.estimate_discretisation_error(s);
   }
   py::object fields = succeeded(s.posture.status) ? py::object(nodal_columns(s.shape.nodes)) : py::object(py::none());
   return py::make_tuple(Summary{shape_summary_json(settings, act, s)}, fields);

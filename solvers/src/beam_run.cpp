@@ -2,6 +2,9 @@
 
 #include "vfbeam/solvers/result_table.hpp"
 
+#include <cmath>
+
+#include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/warnings.hpp"
 
 namespace vfbeam {
@@ -11,13 +14,30 @@ BeamRunOutput run_beam(const BeamRunInput& in) {
   in.load.validate();
   in.pattern.validate();
   in.solver.validate();
+  require_in_closed("elements", in.elements, 1, kMaxBeamElements);
+  if (in.accuracy_m != 0) require_in_closed("accuracy_m", in.accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
   BeamRunOutput out;
-  HermiteBeam beam(in.elements, in.anterior);
-  beam.set_problem(in.params, in.load);
-  out.section = beam.section();
-  BeamSolver solver(in.solver);
-  out.result = solver.solve(beam);
-  out.solution = postprocess(beam, out.section, out.result.u, in.pattern);
+  int elements = in.elements;
+  for (;;) {
+    HermiteBeam beam(elements, in.anterior);
+    beam.set_problem(in.params, in.load);
+    out.section = beam.section();
+    BeamSolver solver(in.solver);
+    out.result = solver.solve(beam);
+    out.solution = postprocess(beam, out.section, out.result.u, in.pattern);
+    out.elements = elements;
+    if (!succeeded(out.result.status)) break;
+    out.discretisation = estimate_discretisation_error(in.params, in.load, in.anterior, elements, out.result.u, in.solver);
+    out.solution.discretisation_error_m = out.discretisation.error_m;
+    if (in.accuracy_m == 0) break;
+    const int next = elements_for_accuracy(in.accuracy_m, elements, out.discretisation);
+    if (next == elements) break;  // met, not estimable, or at the finest mesh
+    elements = next;
+  }
+  if (in.accuracy_m != 0 && !(out.discretisation.error_m <= in.accuracy_m))
+    out.solution.warnings.push_back("the discretisation error's estimate " + format_value(out.discretisation.error_m) +
+                                    " m is above the accuracy asked for, " + format_value(in.accuracy_m) + " m, on " +
+                                    std::to_string(elements) + " elements");
   return out;
 }
 
@@ -34,7 +54,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["residual_reference"] = r.residual_reference;
   j["last_correction"] = r.last_correction_m;
   j["accuracy_bound"] = r.accuracy_bound_m;
-  j["elements"] = in.elements;
+  j["elements"] = out.elements > 0 ? out.elements : in.elements;
   j["anterior"] = to_string(in.anterior);
   j["strain"] = in.load.strain;
   j["theta_g"] = in.load.theta_g_rad;
@@ -66,6 +86,8 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   j["curvature"] = to_string(sol.curvature);
   j["pattern"] = to_string(sol.pattern);
   j["gap_profile"] = {{"s", sol.profile_s}, {"gap", sol.profile_gap_m}};
+  j["discretisation_error_m"] = std::isfinite(sol.discretisation_error_m) ? nlohmann::json(sol.discretisation_error_m)
+                                                                          : nlohmann::json(nullptr);
   j["warnings"] = joined(sol.warnings, extra_warnings);
   return j;
 }

@@ -52,7 +52,9 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
     try {
       CoupledModel model(settings);
       for (std::size_t i = next++; i < total; i = next++) {
-        res.rows[i] = row_of(activations[i], model.solve(activations[i]));
+        CoupledSolution s = model.solve(activations[i]);
+        model.estimate_discretisation_error(s);
+        res.rows[i] = row_of(activations[i], s);
         std::lock_guard<std::mutex> lock(progress_mutex);
         ++done;
         if (options.progress && !options.progress(done, total) && !res.interrupted) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "vfbeam/solvers/discretisation_error.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 namespace vfbeam {
@@ -520,6 +521,13 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     const auto it = std::find_if(res.points.begin(), res.points.end(), [&](const BranchPoint& p) { return p.lambda > l; });
     res.points.insert(it, std::move(bp));
   }
+  // The discretisation error of every reported point: one coarse solve each, after the trace.
+  for (BranchPoint& p : res.points)
+    if (p.u.size() > 0)
+      p.shape.discretisation_error_m =
+          estimate_discretisation_error(settings.beam, BeamLoad{p.posture.strain, p.posture.theta_g, p.activations.ta},
+                                        settings.anterior, settings.elements, p.u, settings.beam_solver)
+              .error_m;
   res.warnings = branch_warnings(res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

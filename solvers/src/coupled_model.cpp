@@ -5,6 +5,7 @@
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/discretisation_error.hpp"
 
 namespace vfbeam {
 
@@ -26,6 +27,37 @@ void CoupledSettings::validate() const {
   pattern.validate();
   beam_solver.validate();
   posture_solver.validate();
+}
+
+CoupledSolution solve_with_accuracy(CoupledSettings settings, const Activations& a, double accuracy_m, int& elements) {
+  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, 1e-9, 1e-4);
+  for (;;) {
+    CoupledModel model(settings);
+    CoupledSolution s = model.solve(a);
+    model.estimate_discretisation_error(s);
+    elements = settings.elements;
+    if (accuracy_m == 0 || !succeeded(s.status)) return s;
+    DiscretisationEstimate e;
+    e.error_m = s.shape.discretisation_error_m;
+    e.order = discretisation_order(settings.beam.theory);
+    const int next = elements_for_accuracy(accuracy_m, settings.elements, e);
+    if (next == settings.elements) {
+      if (!(e.error_m <= accuracy_m))
+        s.shape.warnings.push_back("the discretisation error's estimate " + format_value(e.error_m) +
+                                   " m is above the accuracy asked for, " + format_value(accuracy_m) + " m, on " +
+                                   std::to_string(settings.elements) + " elements");
+      return s;
+    }
+    settings.elements = next;
+  }
+}
+
+void CoupledModel::estimate_discretisation_error(CoupledSolution& s) const {
+  if (!succeeded(s.status) || s.beam.u.size() == 0) return;
+  s.shape.discretisation_error_m =
+      vfbeam::estimate_discretisation_error(settings_.beam, s.load, settings_.anterior, settings_.elements, s.beam.u,
+                                            settings_.beam_solver)
+          .error_m;
 }
 
 std::vector<std::string> CoupledSolution::warnings() const {

@@ -136,6 +136,7 @@ ResultTable branch_table(const SweepResult& r) {
     activation_columns(b, p.activations);
     result_columns(b, p.posture, p.section, p.shape, true);
     b.text("kind", continuation::to_string(p.kind));
+    b.number("discretisation_error_m", p.shape.discretisation_error_m);
   });
 }
 
@@ -159,6 +160,7 @@ ResultTable batch_table(const BatchResult& r) {
     b.number("max_abs_slope", usable ? row.shape.max_abs_slope : NAN);
     b.text("status", to_string(row.status));
     b.text("posture_status", to_string(row.posture_status));
+    b.number("discretisation_error_m", usable ? row.shape.discretisation_error_m : NAN);
   });
 }
 

@@ -10,6 +10,7 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/section.hpp"
 #include "vfbeam/solvers/beam_solution.hpp"
+#include "vfbeam/solvers/discretisation_error.hpp"
 #include "vfbeam/solvers/beam_solver.hpp"
 
 namespace vfbeam {
@@ -21,12 +22,20 @@ struct BeamRunInput {
   AnteriorCondition anterior = AnteriorCondition::full;
   PatternOptions pattern;
   BeamSolverOptions solver;
+  /// > 0: refine the mesh from `elements` until the discretisation error's estimate is at most
+  /// this [m], in [kMinAccuracy_m, kMaxAccuracy_m]; 0: the mesh of `elements`.
+  double accuracy_m = 0;
 };
+
+inline constexpr double kMinAccuracy_m = 1e-9;  ///< the smallest accuracy a mesh is chosen for [m]
+inline constexpr double kMaxAccuracy_m = 1e-4;  ///< the largest [m]
 
 struct BeamRunOutput {
   SectionProperties section;
   BeamSolverResult result;
   BeamSolution solution;
+  int elements = 0;                     ///< the mesh solved (chosen by accuracy_m when given)
+  DiscretisationEstimate discretisation;  ///< also in solution.discretisation_error_m
 };
 
 /// Validate, set up, solve, post-process. Throws InvalidInput for bad input.

@@ -2,6 +2,7 @@
 /// \file beam_solution.hpp
 /// Post-processing of a beam solution: nodal fields, contact measures, the glottal profile in
 /// the paper's (x1, x2) frame, the glottal gap area and the two shape labels.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct BeamSolution {
   /// Sentences on what limits the solution's validity (e.g. a slope beyond
   /// kSmallDeflectionSlopeBound); empty when none.
   std::vector<std::string> warnings;
+  /// The estimated largest error of x2 from the discretisation (discretisation_error.hpp) [m],
+  /// set by the front ends that report the solution; NaN when not estimated.
+  double discretisation_error_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Point values at x ∈ [0, L] (Hermite interpolation of u).

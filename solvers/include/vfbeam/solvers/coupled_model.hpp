@@ -93,6 +93,13 @@ struct CoupledSolution {
 
 class CoupledProblem;
 
+/// The point solve at `a` with its discretisation error estimated, on the mesh of
+/// settings.elements or, with accuracy_m > 0 (in [1e-9, 1e-4] m), on the first mesh from
+/// settings.elements up whose estimate is at most accuracy_m (discretisation_error.hpp's
+/// elements_for_accuracy; a warning when kMaxBeamElements does not reach it). `elements`
+/// receives the mesh solved. Throws InvalidInput ("accuracy_m").
+CoupledSolution solve_with_accuracy(CoupledSettings settings, const Activations& a, double accuracy_m, int& elements);
+
 class CoupledModel {
 public:
   explicit CoupledModel(CoupledSettings settings);
@@ -111,6 +118,11 @@ public:
   /// safeguarded path from rest follows when it fails).
   CoupledSolution solve(const Activations& a, const Eigen::VectorXd* beam_guess = nullptr,
                         const JointState<double>* posture_guess = nullptr);
+
+  /// Sets s.shape.discretisation_error_m for a solution that succeeded: one solve of the beam on
+  /// half the mesh at the same load (discretisation_error.hpp). For the results a front end
+  /// reports, never inside iterations.
+  void estimate_discretisation_error(CoupledSolution& s) const;
 
 private:
   CoupledSettings settings_;

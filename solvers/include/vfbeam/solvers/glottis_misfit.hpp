@@ -62,6 +62,7 @@ public:
   int data_residuals() const { return observation_.points() + feature_rows_; }
   const std::vector<int>& free_muscles() const { return free_; }
   const GlottisObservation& observation() const { return observation_; }
+  const CoupledSettings& settings() const { return settings_; }
   Activations activations(const double* p) const;
 
   /// Residuals r at p (free activations in free_muscles()' order) and, with J, dr/dp

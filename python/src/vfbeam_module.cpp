@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <future>
+#include <mutex>
 #include <map>
 #include <optional>
 #include <string>
@@ -300,6 +301,31 @@ py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
   return py::make_tuple(Summary{posture_summary_json(in, out)}, trajectory);
 }
 
+/// A coupled model set up once (its beam's sparsity pattern and symbolic factorisation) and
+/// solved many times, as CoupledModel is in C++. One solve at a time (a mutex), with the GIL
+/// released; every solve is cold, so a result does not depend on the solves before it.
+class ModelHandle {
+public:
+  explicit ModelHandle(const CoupledSettings& settings) : settings_(settings), model_(settings) {}
+  py::tuple shape(const std::array<double, 5>& a) {
+    const Activations act = activations_of(a);
+    act.validate();
+    CoupledSolution s;
+    {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(mutex_);
+      s = model_.solve(act);
+      model_.estimate_discretisation_error(s);
+    }
+    py::object fields = succeeded(s.posture.status) ? py::object(nodal_columns(s.shape.nodes)) : py::object(py::none());
+    return py::make_tuple(Summary{shape_summary_json(settings_, act, s)}, fields);
+  }
+private:
+  CoupledSettings settings_;
+  CoupledModel model_;
+  std::mutex mutex_;
+};
+
 py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& settings) {
   const Activations act = activations_of(a);
   act.validate();
@@ -550,6 +576,9 @@ PYBIND11_MODULE(_vfbeam, m) {
       .def_property_readonly("set", [](const CoupledSettings& c) { return c.set; })
       .def_property_readonly("elements", [](const CoupledSettings& c) { return c.elements; });
   m.def("coupled_settings", &coupled_settings, py::arg("options"));
+  py::class_<ModelHandle>(m, "Model")
+      .def(py::init<const CoupledSettings&>(), py::arg("settings"))
+      .def("shape", &ModelHandle::shape, py::arg("activations"));
   m.def("beam", &beam_call, py::arg("strain"), py::arg("theta_g"), py::arg("a_ta"), py::arg("options"));
   m.def("posture", &posture_call, py::arg("activations"), py::arg("options"));
   m.def("shape", &shape_call, py::arg("activations"), py::arg("settings"));

@@ -27,7 +27,7 @@ from . import plot  # matplotlib itself is imported only when a plot function is
 
 __version__ = _vfbeam.__version__
 __all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "fit", "params", "plot", "BeamResult",
-           "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "InvalidInputError", "NotConvergedError", "FitInterrupted",
+           "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "Boundaries", "Model", "InvalidInputError", "NotConvergedError", "FitInterrupted",
            "SolverError", "ValidityWarning", "MUSCLES", "max_elements"]
 
 #: The muscles in the order of every activation vector.
@@ -150,7 +150,7 @@ _BEAM_OPTIONS = ("elements", "anterior", "closure_threshold", "params", "theta0"
                  "shear_correction")
 _COUPLED_OPTIONS = ("set", "collision", "collision_search", "params", "elements", "anterior",
                     "closure_threshold", "theta0", "foundation", "posterior_spring", "beam_theory", "poisson",
-                    "shear_correction", "coupling")
+                    "shear_correction", "coupling", "max_newton_iterations", "tolerance")
 
 
 def _number(name, value):
@@ -317,6 +317,9 @@ class BeamResult(_Summary):
         if name in _FIELDS:
             return self.__dict__["_fields"][_FIELDS.index(name)]
         return super().__getattr__(name)
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(_FIELDS))
 
     @property
     def gap_profile(self):
@@ -516,7 +519,8 @@ def shape(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False, **options):
     """The coupled model: activations -> posture -> glottal shape, as ``vfbeam shape``.
     Options: those of posture (set, collision, collision_search) and of beam (elements,
     anterior, closure_threshold, params, theta0, beam_theory, poisson, shear_correction,
-    foundation, posterior_spring), and coupling ('one-way'|'two-way'). Under two-way coupling
+    foundation, posterior_spring, and the solver's max_newton_iterations and tolerance), and
+    coupling ('one-way'|'two-way'). Under two-way coupling
     the summary's ``two_way`` and ``one_way`` entries report how the joint solution was
     reached and the paper's one-way solution at the same activations."""
     settings = _settings(_options("shape", _COUPLED_OPTIONS, options) if options else {})
@@ -592,8 +596,34 @@ def _range(name, value):
     return (a, b)
 
 
+class Boundaries(dict):
+    """Traced pattern boundaries (``vfbeam.boundaries``): a dict whose keys are also
+    attributes — ``curves``, ``grid_x``, ``grid_y``, ``grid_pattern``, ``point_solves``,
+    ``linearizations``, ``residual_evaluations``, ``seconds``, ``status``, ``message`` —
+    with ``succeeded`` and ``to_dict()``."""
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"Boundaries has no attribute {name!r}") from None
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self.keys()))
+
+    @property
+    def succeeded(self):
+        return self["status"] in _SUCCEEDED
+
+    def to_dict(self):
+        return dict(self)
+
+    def __repr__(self):
+        return f"Boundaries(status={self['status']!r}, curves={len(self['curves'])})"
+
+
 def boundaries(x=("lca", "ia"), y=("ta",), x_range=(0.0, 1.0), y_range=(0.0, 1.0), fixed=None, resolution=0.02,
-               coarse=11, **options):
+               coarse=11, *, check=False, **options):
     """Trace the boundaries between glottal patterns in the plane of two activations by
     continuation, as ``vfbeam boundaries``: ``x`` and ``y`` name the muscles tied to each axis
     (``x=('lca', 'ia')`` is a_lca = a_ia = x), ``fixed`` the activations of the others (a dict,
@@ -601,8 +631,9 @@ def boundaries(x=("lca", "ia"), y=("ta",), x_range=(0.0, 1.0), y_range=(0.0, 1.0
     ``a_y`` and ``indicator_value`` (m), and ``indicator``, ``from``, ``to`` (the patterns on the
     indicator's negative and positive side), ``closed``, ``ends``), the coarse grid
     (``grid_x``, ``grid_y``, ``grid_pattern`` as a (ny, nx) array of str), ``point_solves``,
-    ``linearizations``, ``residual_evaluations``, ``seconds``, ``status`` and ``message``.
-    Options as for shape. Ctrl-C stops it (KeyboardInterrupt)."""
+    ``linearizations``, ``residual_evaluations``, ``seconds``, ``status`` and ``message``, as a
+    Boundaries (a dict whose keys are attributes too). ``check=True`` raises NotConvergedError
+    unless the tracing converged. Options as for shape. Ctrl-C stops it (KeyboardInterrupt)."""
     settings = _settings(_options("boundaries", _COUPLED_OPTIONS, options))
     xs, ys = _muscle_list("x", x), _muscle_list("y", y)
     f = _activation_dict("fixed", {} if fixed is None else fixed)
@@ -613,7 +644,10 @@ def boundaries(x=("lca", "ia"), y=("ta",), x_range=(0.0, 1.0), y_range=(0.0, 1.0
     raw["grid_x"] = _np.asarray(raw["grid_x"])
     raw["grid_y"] = _np.asarray(raw["grid_y"])
     raw["grid_pattern"] = _np.asarray(raw["grid_pattern"], dtype=object).reshape(len(raw["grid_y"]), len(raw["grid_x"]))
-    return raw
+    result = Boundaries(raw)
+    if check and not result.succeeded:
+        raise NotConvergedError(f"the boundary tracing did not converge: {result.status} ({result.message})", result)
+    return result
 
 
 def _observed_column(name, value):
@@ -823,6 +857,51 @@ def batch(activations, threads=0, *, check=False, **options):
             raise NotConvergedError(f"{len(failed)} of {len(rows)} rows did not converge (first: row {failed[0] + 1})",
                                     columns)
     return columns
+
+
+class Model:
+    """A coupled model set up once with its options and solved many times, as CoupledModel is in
+    C++: ``m = vfbeam.Model(elements=200, coupling='two-way'); m.shape(lca=0.6, ia=0.6)``. The
+    options are those of ``shape`` (validated here, once); ``shape`` reuses the model's beam
+    set-up (sparsity pattern, symbolic factorisation), and ``batch``, ``sweep``, ``boundaries``
+    and ``fit`` take the model's options. Every solve starts cold, so a result does not depend
+    on the solves before it. One solve at a time per Model (a lock); use one per thread."""
+
+    def __init__(self, **options):
+        self.options = dict(options)
+        self._settings = _settings(_options("Model", _COUPLED_OPTIONS, self.options) if self.options else {})
+        self._model = _vfbeam.Model(self._settings)
+
+    @property
+    def elements(self):
+        return self._settings.elements
+
+    def shape(self, lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False):
+        """As ``vfbeam.shape`` with the model's options."""
+        a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "shape")
+        summary, fields = _call(self._model.shape, a, command="shape")
+        if summary["warnings"]:
+            _warn(summary["warnings"])
+        return _checked(Shape(summary, fields), check, "the shape solve")
+
+    def batch(self, activations, threads=0, *, check=False):
+        """As ``vfbeam.batch`` with the model's options."""
+        return batch(activations, threads, check=check, **self.options)
+
+    def sweep(self, start=None, end=None, at=None, max_step=0.05, *, check=False):
+        """As ``vfbeam.sweep`` with the model's options."""
+        return sweep(start, end, at, max_step, check=check, **self.options)
+
+    def boundaries(self, **arguments):
+        """As ``vfbeam.boundaries`` with the model's options."""
+        return boundaries(**arguments, **self.options)
+
+    def fit(self, observed_x1=None, observed_x2=None, **arguments):
+        """As ``vfbeam.fit`` with the model's options."""
+        return fit(observed_x1, observed_x2, **arguments, **self.options)
+
+    def __repr__(self):
+        return f"Model({', '.join(f'{k}={v!r}' for k, v in self.options.items())})"
 
 
 def params(set="Alzamendi2020"):

@@ -65,8 +65,9 @@ def test_bad_input_raises_value_error_naming_the_argument(call, argument):
 
 
 def test_unknown_keyword_is_a_type_error():
-    with pytest.raises(TypeError, match="tolerance"):
-        vfbeam.shape(tolerance=1e-9)
+    # (shape takes the beam solver's tolerance; the posture's sampling rate is not its option)
+    with pytest.raises(TypeError, match="fs"):
+        vfbeam.shape(fs=44100)
 
 
 @pytest.mark.parametrize("set_name", ["Alzamendi2020", "Titze2006"])

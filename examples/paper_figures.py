@@ -52,17 +52,17 @@ def _activations(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0):
 
 #: The five maneuvers of the paper's Section 4, as in paper_maneuvers() (apps/lib/src/paper.cpp).
 MANEUVERS = (
-    Maneuver("1_lca_ia", "LCA and IA rising together, other muscles inactive (Fig. Vary_LCA_IA)", "a_lca = a_ia",
+    Maneuver("1_lca_ia", "LCA and IA rising together, other muscles inactive (the paper's Fig. 4)", "a_lca = a_ia",
              _activations(), _activations(lca=1, ia=1), 0.0, 1.0, (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)),
-    Maneuver("2_ta", "TA rising, other muscles inactive (Fig. Vary_TA)", "a_ta",
+    Maneuver("2_ta", "TA rising, other muscles inactive (the paper's Fig. 5)", "a_ta",
              _activations(), _activations(ta=1), 0.0, 1.0, (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)),
-    Maneuver("3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (Fig. Vary_TA_Hour_Glass)", "a_ta",
+    Maneuver("3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (the paper's Fig. 6)", "a_ta",
              _activations(lca=0.6, ia=0.6), _activations(lca=0.6, ia=0.6, ta=0.3), 0.0, 0.3,
              (0.0, 0.05, 0.1, 0.15, 0.2)),
-    Maneuver("4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_Add)",
+    Maneuver("4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (the paper's Fig. 7)",
              "s (adductors = s * (0.45, 0.45, 0.7))", _activations(), _activations(lca=0.45, ia=0.45, ta=0.7),
              0.0, 1.0, (0.0, 0.25, 0.5, 0.75, 1.0)),
-    Maneuver("5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_PCA)", "a_pca",
+    Maneuver("5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (the paper's Fig. 8)", "a_pca",
              _activations(lca=0.45, ia=0.45, ta=0.7), _activations(lca=0.45, ia=0.45, pca=0.6, ta=0.7), 0.0, 0.6,
              (0.0, 0.1, 0.2, 0.3, 0.4, 0.6)),
 )

@@ -46,17 +46,51 @@ def _beam_of(result):
     raise TypeError(f"plot.shapes: expected a BeamResult, a Shape or a Branch, got {type(result).__name__}")
 
 
+_MUSCLES = ("lca", "ia", "pca", "ct", "ta")
+
+
+def _activations_text(activations, muscles=_MUSCLES):
+    """'a_lca = a_ia = 0.6, a_ta = 0.1': the muscles given, those of equal value named together
+    ('rest' when all are 0)."""
+    groups = []
+    for m in muscles:
+        v = float(activations.get(m, 0.0))
+        if muscles is _MUSCLES and v == 0.0:
+            continue
+        for g in groups:
+            if g[1] == v:
+                g[0].append(m)
+                break
+        else:
+            groups.append(([m], v))
+    if not groups:
+        return "rest"
+    return ", ".join(" = ".join(f"a_{m}" for m in names) + f" = {v:.4g}" for names, v in groups)
+
+
 def _default_label(result, beam, index):
-    lam = getattr(beam, "lambda", None)
     pattern = getattr(beam, "pattern", None)
-    head = f"λ = {lam:.4g}" if isinstance(lam, _numbers.Real) else f"#{index + 1}"
+    activations = getattr(result, "activations", None)
+    if isinstance(activations, dict):
+        head = _activations_text(activations)
+    else:
+        lam = getattr(beam, "lambda", None)
+        head = f"λ = {lam:.4g}" if isinstance(lam, _numbers.Real) else f"#{index + 1}"
     return f"{head} ({pattern})" if pattern else head
 
 
 def _entries(results, labels):
     """(label, result) pairs from a result, a sequence, a dict {label: result} or a Branch."""
     if hasattr(results, "profiles") and hasattr(results, "points"):  # a Branch: its profiles by λ
-        results = [results.profiles[lam] for lam in sorted(results.profiles)]
+        branch = results
+        varying = [m for m in _MUSCLES if branch.start.get(m, 0.0) != branch.end.get(m, 0.0)]
+
+        def at(lam):
+            return {m: branch.start.get(m, 0.0) + lam * (branch.end.get(m, 0.0) - branch.start.get(m, 0.0))
+                    for m in _MUSCLES}
+
+        results = {f"{_activations_text(at(lam), varying)} ({branch.profiles[lam].pattern})": branch.profiles[lam]
+                   for lam in sorted(branch.profiles)}
     if isinstance(results, dict):
         pairs = [(str(k), v) for k, v in results.items()]
     else:

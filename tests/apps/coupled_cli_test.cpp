@@ -135,14 +135,18 @@ TEST_CASE("vfbeam sweep --figures adds the shapes at the requested lambda and th
   CHECK(std::count(files.begin(), files.end(), "moments.svg") == 1);
   const std::string shapes = vfbeam::test::slurp(out / "shapes.svg");
   CHECK(shapes.rfind("<svg", 0) == 0);
-  // One legend entry per requested lambda, with the pattern reported for it.
+  // One legend entry per requested lambda, named by the activations that vary along the path
+  // (a_ta from 0 to 0.2), with the pattern reported for it; in both panels.
   for (const auto& q : j["requested"]) {
-    char lambda[32];
-    std::snprintf(lambda, sizeof lambda, "%g", q["lambda"].get<double>());
-    const std::string entry = "lambda = " + std::string(lambda) + " (" + q["pattern"].get<std::string>() + ")";
+    char ta[32];
+    std::snprintf(ta, sizeof ta, "%.4g", 0.2 * q["lambda"].get<double>());
+    const std::string entry = "a_ta = " + std::string(ta) + " (" + q["pattern"].get<std::string>() + ")";
     INFO(entry);
-    CHECK(shapes.find(entry) != std::string::npos);
+    std::size_t count = 0;
+    for (std::size_t p = shapes.find(">" + entry + "<"); p != std::string::npos; p = shapes.find(">" + entry + "<", p + 1)) ++count;
+    CHECK(count == 2);
   }
+  CHECK(shapes.find("half-gap x2 [\u00b5m]") != std::string::npos);
   const std::string moments = vfbeam::test::slurp(out / "moments.svg");
   for (const char* s : {">M_ta<", ">M_muc<", ">M_r<", ">lambda<"}) CHECK(moments.find(s) != std::string::npos);
 }

@@ -29,23 +29,68 @@ const BranchPoint* branch_point_at(const SweepResult& r, double lambda) {
   return nullptr;
 }
 
+std::string activations_label(const ActivationPath& path, double lambda, Pattern pattern) {
+  const Activations a = path.at(lambda);
+  // Muscles with the same value all along the path are the maneuver's setting, not its label;
+  // muscles that vary alike are named together (a_lca = a_ia = 0.75).
+  std::string label;
+  std::vector<bool> done(5, false);
+  for (int k = 0; k < 5; ++k) {
+    if (done[static_cast<std::size_t>(k)] || path.start.muscle(k) == path.end.muscle(k)) continue;
+    std::string names = std::string("a_") + kMuscleNames[k];
+    for (int j = k + 1; j < 5; ++j)
+      if (!done[static_cast<std::size_t>(j)] && path.start.muscle(j) == path.start.muscle(k) &&
+          path.end.muscle(j) == path.end.muscle(k)) {
+        names += std::string(" = a_") + kMuscleNames[j];
+        done[static_cast<std::size_t>(j)] = true;
+      }
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", a.muscle(k));
+    label += (label.empty() ? "" : ", ") + names + " = " + value;
+  }
+  return label + " (" + to_string(pattern) + ")";
+}
+
+void add_half_gap(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color, bool dashed) {
+  PlotSeries s;
+  s.name = name;
+  s.color = color;
+  s.dashed = dashed;
+  const NodalFields& n = shape.nodes;
+  for (Eigen::Index i = 0; i < n.size(); ++i) {
+    s.x.push_back(1e3 * n.x1_m[i]);
+    s.y.push_back(1e6 * n.x2_m[i]);
+  }
+  plot.series.push_back(std::move(s));
+}
+
 std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
-  Plot plot;
-  plot.title = m.title;
-  plot.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
-  plot.ylabel = "x2 [mm] (both folds)";
-  plot.equal_aspect = true;
-  plot.height_px = 460;
-  plot.width_px = 900;
+  Plot folds, gap;
+  folds.title = m.title;
+  folds.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
+  folds.ylabel = "x2 [mm] (both folds)";
+  folds.equal_aspect = true;
+  folds.height_px = 420;
+  folds.width_px = 900;
+  gap.title = "Half-gap of the left fold, on its own scale (below 0: overlap the contact penalty allows)";
+  gap.xlabel = folds.xlabel;
+  gap.ylabel = "half-gap x2 [\u00b5m]";
+  gap.height_px = 360;
+  gap.width_px = 900;
   int k = 0;
   for (double level : m.levels) {
     const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
     if (!p) continue;
-    char label[32];
-    std::snprintf(label, sizeof label, "%g", level);
-    add_folds(plot, p->shape, m.varying + " = " + label + " (" + to_string(p->shape.pattern) + ")", palette(k++));
+    const std::string label = activations_label(m.path, p->lambda, p->shape.pattern);
+    const char* color = palette(k++);
+    add_folds(folds, p->shape, label, color);
+    add_half_gap(gap, p->shape, label, color);
   }
-  return render_svg(plot);
+  if (!gap.series.empty()) {  // the midline
+    const PlotSeries& any = gap.series.front();
+    gap.series.push_back(PlotSeries{"", {any.x.front(), any.x.back()}, {0.0, 0.0}, "#999999", true});
+  }
+  return render_svg(Figure{{folds, gap}});
 }
 
 std::string moments_svg(const Maneuver& m, const SweepResult& r) {

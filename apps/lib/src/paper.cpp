@@ -11,16 +11,16 @@ namespace vfbeam::cli {
 
 std::vector<Maneuver> paper_maneuvers() {
   std::vector<Maneuver> m;
-  m.push_back({"1_lca_ia", "LCA and IA rising together, other muscles inactive (Fig. Vary_LCA_IA)", "a_lca = a_ia",
+  m.push_back({"1_lca_ia", "LCA and IA rising together, other muscles inactive (the paper's Fig. 4)", "a_lca = a_ia",
                {{0, 0, 0, 0, 0}, {1, 1, 0, 0, 0}}, 0.0, 1.0, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
-  m.push_back({"2_ta", "TA rising, other muscles inactive (Fig. Vary_TA)", "a_ta",
+  m.push_back({"2_ta", "TA rising, other muscles inactive (the paper's Fig. 5)", "a_ta",
                {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}}, 0.0, 1.0, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}});
-  m.push_back({"3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (Fig. Vary_TA_Hour_Glass)", "a_ta",
+  m.push_back({"3_ta_hourglass", "TA rising slightly at a_lca = a_ia = 0.6 (the paper's Fig. 6)", "a_ta",
                {{0.6, 0.6, 0, 0, 0}, {0.6, 0.6, 0, 0, 0.3}}, 0.0, 0.3, {0.0, 0.05, 0.1, 0.15, 0.2}});
-  m.push_back({"4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_Add)",
+  m.push_back({"4_adductors", "All adductors rising to (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (the paper's Fig. 7)",
                "s (adductors = s * (0.45, 0.45, 0.7))", {{0, 0, 0, 0, 0}, {0.45, 0.45, 0, 0, 0.7}}, 0.0, 1.0,
                {0.0, 0.25, 0.5, 0.75, 1.0}});
-  m.push_back({"5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (Fig. Vary_PCA)", "a_pca",
+  m.push_back({"5_pca", "PCA rising at (a_lca, a_ia, a_ta) = (0.45, 0.45, 0.7) (the paper's Fig. 8)", "a_pca",
                {{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0.6, 0, 0.7}}, 0.0, 0.6, {0.0, 0.1, 0.2, 0.3, 0.4, 0.6}});
   return m;
 }

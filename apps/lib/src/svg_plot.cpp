@@ -9,6 +9,16 @@
 namespace vfbeam::cli {
 namespace {
 
+/// Characters of a UTF-8 text (not bytes).
+std::size_t utf8_length(const std::string& text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+/// A boundary label's box: 0.6 em per character of the 10-px font, and its line height [px].
+constexpr double kMapLabelCharWidth_px = 6.0;
+constexpr double kMapLabelHeight_px = 12.0;
+
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
@@ -56,8 +66,7 @@ void draw_axes(std::string& svg, const std::string& title, const std::string& xl
   auto Y = [&](double v) { return T + (y1 - v) / (y1 - y0) * H; };
   // Centred over the plot, moved right or set smaller where it would not fit (its width
   // estimated at 0.55 em per character).
-  const double chars = static_cast<double>(
-      std::count_if(title.begin(), title.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  const double chars = static_cast<double>(utf8_length(title));
   const double room = width_px - 16, title_px = 0.55 * 14 * chars;  // UTF-8: characters, not bytes
   const double font = title_px > room ? 14 * room / title_px : 14, shown = std::min(title_px, room);
   const double centre = std::min(std::max(L + W / 2, shown / 2 + 8), width_px - shown / 2 - 8);
@@ -98,6 +107,25 @@ const char* palette(int i) {
   static const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
   return colors[((i % 10) + 10) % 10];
+}
+
+std::string render_svg(const Figure& f) {
+  double width = 0, height = 0;
+  for (const Plot& p : f.panels) {
+    width = std::max(width, p.width_px);
+    height += p.height_px;
+  }
+  std::string svg = svg_header(width, height);
+  double y = 0;
+  const std::string outer = "<svg xmlns=\"http://www.w3.org/2000/svg\" ";
+  for (const Plot& p : f.panels) {
+    std::string panel = render_svg(p);
+    // The panel's own root element becomes a viewport placed at its offset.
+    panel.replace(0, outer.size(), "<svg x=\"0\" y=\"" + num(y) + "\" ");
+    svg += panel;
+    y += p.height_px;
+  }
+  return svg + "</svg>\n";
 }
 
 std::string render_svg(const Plot& p) {
@@ -212,11 +240,43 @@ std::string render_svg(const CategoryMap& m) {
       pts += num(Y(line.y[k]));
     }
     svg += "<polyline class=\"boundary\" points=\"" + pts + "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1.6\"/>\n";
-    if (!line.label.empty()) {
-      const std::size_t mid = line.x.size() / 2;
-      svg += "<text class=\"boundary-label\" x=\"" + num(X(line.x[mid]) + 3) + "\" y=\"" + num(Y(line.y[mid]) - 3) +
-             "\" font-size=\"10\">" + escape(line.label) + "</text>\n";
+  }
+  // The labels, after every line: each at the first point along its curve (from the middle
+  // outwards) where its box stays inside the plot and clear of the labels placed before it,
+  // else where it overlaps them least; on a white ground so that the lines do not cross it.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> placed;
+  auto overlap = [](const Box& a, const Box& b) {
+    const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+    return w > 0 && h > 0 ? w * h : 0.0;
+  };
+  for (const CategoryMap::Line& line : m.lines) {
+    if (line.label.empty() || line.x.size() < 2) continue;
+    const double width = kMapLabelCharWidth_px * static_cast<double>(utf8_length(line.label)) + 4;
+    Box best{};
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9, 0.05, 0.95}) {
+      const auto k = static_cast<std::size_t>(std::lround(f * static_cast<double>(line.x.size() - 1)));
+      const double bx = X(line.x[k]) + 3, by = Y(line.y[k]) - 3;
+      Box b{bx - 2, by - kMapLabelHeight_px + 2, bx - 2 + width, by + 2};
+      double cost = 0;
+      for (const Box& q : placed) cost += overlap(b, q);
+      // Outside the plot costs as much as covering a label of its own size.
+      if (b.x0 < L || b.x1 > L + W || b.y0 < T || b.y1 > T + H) cost += (b.x1 - b.x0) * (b.y1 - b.y0);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = b;
+      }
+      if (cost == 0) break;
     }
+    placed.push_back(best);
+    svg += "<rect class=\"boundary-label-ground\" x=\"" + num(best.x0) + "\" y=\"" + num(best.y0) + "\" width=\"" +
+           num(best.x1 - best.x0) + "\" height=\"" + num(best.y1 - best.y0) +
+           "\" rx=\"2\" fill=\"#ffffff\" fill-opacity=\"0.8\"/>\n";
+    svg += "<text class=\"boundary-label\" x=\"" + num(best.x0 + 2) + "\" y=\"" + num(best.y1 - 2) +
+           "\" font-size=\"10\">" + escape(line.label) + "</text>\n";
   }
   draw_axes(svg, m.title, m.xlabel, m.ylabel, x0, x1, y0, y1, L, T, W, H, m.width_px, m.height_px, false);
   int legend_row = 0;

@@ -31,8 +31,18 @@ void add_folds(Plot& plot, const BeamSolution& shape, const std::string& name, c
 /// The branch point at λ (within 1e-9), or null.
 const BranchPoint* branch_point_at(const SweepResult& r, double lambda);
 
+/// The label of a curve at λ on the path: the activations that vary along it at λ and the
+/// pattern, e.g. "a_lca = a_ia = 0.75 (bowed)".
+std::string activations_label(const ActivationPath& path, double lambda, Pattern pattern);
+
+/// The half-gap x2 of the left fold against x1 [mm and µm] as a series of `plot`.
+void add_half_gap(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color,
+                  bool dashed = false);
+
 /// Figure of the glottal shapes at the maneuver's levels: both folds mirrored in the paper's
-/// (x1, x2) frame [mm], one curve per level, labelled with its pattern (SVG).
+/// (x1, x2) frame [mm] at equal aspect, and below it the half-gap on its own scale [µm] (an
+/// hourglass or a near closure is read there), one curve per level, labelled with its
+/// activations and pattern (SVG).
 std::string shapes_svg(const Maneuver& m, const SweepResult& r);
 /// Figure of the induced moments M̃_ta, M̃_muc, M̃_r and their sum [N·mm] against the varying
 /// activation along the branch (SVG).

@@ -26,6 +26,13 @@ struct Plot {
 /// Deterministic SVG text of the plot.
 std::string render_svg(const Plot& plot);
 
+/// Plots stacked top to bottom in one figure, each on its own scales (e.g. the glottal shape at
+/// equal aspect above the half-gap on a scale of its own), as nested SVG viewports.
+struct Figure {
+  std::vector<Plot> panels;
+};
+std::string render_svg(const Figure& figure);
+
 /// Categories on a regular 2-D grid (e.g. the glottal pattern over two activations): one
 /// coloured cell per grid point, with a legend.
 struct CategoryMap {

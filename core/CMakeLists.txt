@@ -8,6 +8,17 @@ add_library(vfbeam_core
   src/posture_parameters.cpp
   src/posture_model.cpp
   src/vocal_process_load.cpp
+  # Phonation (phonation model; namespace vfbeam::phonation): the triangular body-cover model,
+  # the glottal flow, the aspiration noise and the wave-reflection tracts.
+  src/phonation/body_cover_parameters.cpp
+  src/phonation/tbcm_geometry.cpp
+  src/phonation/driving_pressures.cpp
+  src/phonation/tbcm_forces.cpp
+  src/phonation/glottal_flow.cpp
+  src/phonation/aspiration_noise.cpp
+  src/phonation/wave_reflection_tract.cpp
+  src/phonation/tract_area_function.cpp
+  src/phonation/tract_area_data.cpp
 )
 add_library(vfbeam::core ALIAS vfbeam_core)
 target_include_directories(vfbeam_core PUBLIC

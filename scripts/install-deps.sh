@@ -4,7 +4,7 @@
 # Python package).
 # Usage: scripts/install-deps.sh [extra-package ...]
 set -euo pipefail
-packages=(g++ cmake make libeigen3-dev libsuitesparse-dev libboost-dev catch2
+packages=(g++ cmake make libeigen3-dev libsuitesparse-dev libboost-dev catch2 zlib1g-dev
           nlohmann-json3-dev libcli11-dev libbenchmark-dev libceres-dev
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pip python3-setuptools "$@")
 missing=()

@@ -29,6 +29,8 @@ add_library(vfbeam_solvers
   src/phonation/phonation_step.cpp
   src/phonation/phonation_signals.cpp
   src/phonation/replay.cpp
+  src/phonation/phonation_measures.cpp
+  src/phonation/phonation_run.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC

@@ -49,8 +49,8 @@ add_dependencies(apps_tests vfbeam)
 # Phonation (phonation model): the reference trace is stored gzipped and read with zlib.
 find_package(ZLIB REQUIRED)
 vfbeam_add_test_suite(phonation_tests
-  SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp
-          solvers/phonation/replay_test.cpp
+  SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp core/phonation/body_cover_parameters_test.cpp
+          solvers/phonation/replay_test.cpp solvers/phonation/phonation_run_test.cpp
   LIBS vfbeam::solvers ZLIB::ZLIB)
 vfbeam_add_test_suite(continuation_tests
   SOURCES continuation/engine_test.cpp continuation/level_set_test.cpp

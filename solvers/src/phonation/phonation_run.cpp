@@ -1,0 +1,138 @@
+#include "vfbeam/solvers/phonation/phonation_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/solvers/phonation/phonation_step.hpp"
+#include "vfbeam/solvers/posture_fixed_step.hpp"
+#include "vfbeam/solvers/posture_run.hpp"
+
+namespace vfbeam::phonation {
+
+const char* to_string(GlottisModel g) { return g == GlottisModel::beam ? "beam" : "triangular"; }
+const char* to_string(PostureMode p) { return p == PostureMode::transient ? "transient" : "static"; }
+const char* to_string(PhonationStatus s) {
+  switch (s) {
+    case PhonationStatus::converged: return "converged";
+    case PhonationStatus::unstable: return "unstable";
+    case PhonationStatus::failed: return "failed";
+  }
+  return "failed";
+}
+
+void PhonationOptions::validate() const {
+  activations.validate();
+  require_in_closed("lung_pressure_Pa", lung_pressure_Pa, 0.0, 20000.0);
+  require_in_closed("ramp_s", ramp_s, 0.0, 10.0);
+  if (!std::isfinite(duration_s) || !(duration_s > 0) || duration_s > 60.0)
+    throw InvalidInput("duration_s", format_value(duration_s), "(0, 60]");
+  if (!std::isfinite(analysis_s) || !(analysis_s > 0) || analysis_s > duration_s)
+    throw InvalidInput("analysis_s", format_value(analysis_s), "(0, duration_s = " + format_value(duration_s) + "]");
+  if (analysis_s * 44100.0 < 16) throw InvalidInput("analysis_s", format_value(analysis_s), "[16/44100, duration_s]");
+  if (posture_interval_samples < 1 || posture_interval_samples > 1000)
+    throw InvalidInput("posture_interval_samples", std::to_string(posture_interval_samples), "[1, 1000]");
+  vocal_tract.validate("vocal_tract");
+  subglottal.validate("subglottal_tract");
+  require_in_closed("distance_m", distance_m, 0.0, 100.0);
+  (void)posture_parameters(posture_set, posture_overrides);
+}
+
+std::string PhonationResult::brief_report() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "phonation %s: %ld samples, %ld posture updates, %s, f0 %s Hz, %.3f s",
+                to_string(status), counters.samples, counters.posture_updates,
+                measures.oscillates ? "oscillates" : "no oscillation",
+                measures.f0_hz ? std::to_string(*measures.f0_hz).c_str() : "-", seconds);
+  return buf;
+}
+
+PhonationResult run_phonation(const PhonationOptions& o) {
+  o.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  PhonationResult res;
+  if (o.glottis == GlottisModel::beam) {
+    res.status = PhonationStatus::failed;
+    res.message = "the beam glottis model is not implemented yet; use glottis triangular";
+    return res;
+  }
+  const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides));
+  const Activations& a = o.activations;
+  PostureState y = PostureState::Zero();
+  if (o.posture == PostureMode::static_equilibrium) {
+    PostureRunInput in;
+    in.activations = a;
+    in.set = o.posture_set;
+    in.overrides = o.posture_overrides;
+    in.method = PostureMethod::static_solve;
+    const PostureRunOutput po = run_posture(in);
+    if (!succeeded(po.status)) {
+      res.status = PhonationStatus::failed;
+      res.message = "the static posture did not converge: " + po.message;
+      return res;
+    }
+    y = model.steady_state_of(po.q, a);
+    for (const auto& w : po.warnings) res.warnings.push_back("posture: " + w);
+  }
+  // The reference computes the parameters before the posture's InitModel: the rest state (§2).
+  BodyCoverParameters p = body_cover_parameters(model, y, a.ta);
+
+  PhonationSystem sys(o.vocal_tract, o.subglottal, TbcmVariant{o.reference_compatible}, o.noise, o.seed);
+  sys.init(p);
+  const double fs = sys.fs_hz();
+  const long N = std::lround(o.duration_s * fs);
+  // The ramp's length in samples. The reference writes it ceil(0.1·T_pre·fs) with T_pre = 0.4 s,
+  // which binary floating point evaluates to 1765, one sample more than ceil(0.04·fs) = 1764
+  // (§2 step 1 says 1764): reference_compatible evaluates the reference's own expression.
+  const long N_ramp = o.reference_compatible ? static_cast<long>(std::ceil(0.1 * (10.0 * o.ramp_s) * fs))
+                                             : static_cast<long>(std::ceil(o.ramp_s * fs));
+  const double Ts_posture = o.posture_interval_samples / fs;
+  PhonationSignals sig;
+  sig.fs_hz = fs;
+  // The measures need the analysed tail even when the signals are not kept.
+  const long keep_from = o.record_signals ? 0 : N - std::lround(o.analysis_s * fs);
+  sig.samples.reserve(static_cast<std::size_t>(N - keep_from));
+  res.status = PhonationStatus::converged;
+  for (long n = 1; n <= N; ++n) {
+    // 1. The lung-pressure ramp, a quarter sine over N_ramp samples.
+    const double P_L = n < N_ramp ? o.lung_pressure_Pa * std::sin(std::numbers::pi * static_cast<double>(n) /
+                                                                   (2.0 * static_cast<double>(N_ramp)))
+                                  : o.lung_pressure_Pa;
+    // 2. The posture every posture_interval_samples samples (transient only).
+    if (o.posture == PostureMode::transient && n % o.posture_interval_samples == 0) {
+      posture_fixed_step(model, a, Ts_posture, y);
+      p = body_cover_parameters(model, y, a.ta);
+      ++res.counters.posture_updates;
+    }
+    // 3.–9. The phonation step.
+    const PhonationSample s = sys.step(p, P_L);
+    ++res.counters.samples;
+    if (n > keep_from) sig.samples.push_back(s);
+    const TbcmState& x = s.state;
+    if (!std::isfinite(x.x_u_m + x.x_l_m + x.x_b_m + x.v_u_m_s + x.v_l_m_s + x.v_b_m_s + s.U_g_m3s) ||
+        std::abs(x.x_u_m) > 0.05 || std::abs(x.x_l_m) > 0.05 || std::abs(x.x_b_m) > 0.05) {
+      res.status = PhonationStatus::unstable;
+      res.message = "the fold state left the physical range at t = " + format_value(n / fs) + " s";
+      break;
+    }
+  }
+  res.parameters = p;
+  res.posture = model.outputs(PostureModel::joints_of(y));
+  if (res.status == PhonationStatus::converged) {
+    res.message = "the run completed";
+    MeasureOptions mo;
+    mo.analysis_s = o.analysis_s;
+    mo.distance_m = o.distance_m;
+    mo.lips_area_m2 = o.vocal_tract.area_m2.back();
+    res.measures = phonation_measures(sig, mo);
+    if (!res.measures.oscillates) res.warnings.push_back("the folds do not oscillate: the measures of a cycle are null");
+  }
+  if (o.record_signals) res.signals = std::move(sig);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace vfbeam::phonation

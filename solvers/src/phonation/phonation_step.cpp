@@ -58,7 +58,7 @@ PhonationSample PhonationSystem::step(const BodyCoverParameters& p, double P_L) 
   if (g.contact_area_m2 > 0.0) {
     double F_u = 0, F_l = 0;
     tbcm_collision_forces(p, state_, g, k_.fold, variant_, F_u, F_l);
-    out.contact_pressure_Pa = -(F_u + F_l) / g.contact_area_m2;
+    out.contact_pressure_Pa = (F_u + F_l) / g.contact_area_m2;
   }
   return out;
 }

@@ -9,7 +9,7 @@ namespace vfbeam::phonation {
 
 struct TbcmForces {
   double acc_u_m_s2 = 0, acc_l_m_s2 = 0, acc_b_m_s2 = 0;  ///< accelerations (§5.3)
-  double F_u_col_N = 0, F_l_col_N = 0;                    ///< collision forces (§5.4), ≤ 0
+  double F_u_col_N = 0, F_l_col_N = 0;                    ///< collision forces (§5.4), ≥ 0 (lateral)
 };
 
 /// The spring rest positions (§5.1): r_u = ½·max(−0.1 mm, ξ02), r_l = ½Δ_l under

@@ -19,7 +19,7 @@ struct PhonationSample {
   double P_s_plus_Pa = 0, P_e_minus_Pa = 0;    ///< incident waves used by the flow [Pa]
   TbcmState state;                             ///< the fold after the sample
   double alpha_u = 0, alpha_l = 0;             ///< contact fractions after the sample [-]
-  double contact_pressure_Pa = 0;  ///< −(F_u,col + F_l,col)/a_cont after the sample, 0 without contact [Pa]
+  double contact_pressure_Pa = 0;  ///< (F_u,col + F_l,col)/a_cont after the sample (≥ 0), 0 without contact [Pa]
   double radiated_power_W = 0;     ///< net acoustic power into the lip radiation load [W]
 };
 

@@ -51,7 +51,9 @@ find_package(ZLIB REQUIRED)
 vfbeam_add_test_suite(phonation_tests
   SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp core/phonation/body_cover_parameters_test.cpp
           solvers/phonation/replay_test.cpp solvers/phonation/phonation_run_test.cpp
-  LIBS vfbeam::solvers ZLIB::ZLIB)
+          apps/phonate_cli_test.cpp
+  LIBS vfbeam::solvers ZLIB::ZLIB nlohmann_json::nlohmann_json)
+add_dependencies(phonation_tests vfbeam)
 vfbeam_add_test_suite(continuation_tests
   SOURCES continuation/engine_test.cpp continuation/level_set_test.cpp
   LIBS vfbeam::continuation)

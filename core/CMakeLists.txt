@@ -14,6 +14,7 @@ add_library(vfbeam_core
   src/phonation/tbcm_geometry.cpp
   src/phonation/driving_pressures.cpp
   src/phonation/tbcm_forces.cpp
+  src/phonation/profile_glottis.cpp
   src/phonation/glottal_flow.cpp
   src/phonation/aspiration_noise.cpp
   src/phonation/wave_reflection_tract.cpp

@@ -24,9 +24,17 @@ void tbcm_collision_forces(const BodyCoverParameters& p, const TbcmState& s, con
 
 TbcmForces tbcm_forces(const BodyCoverParameters& p, const TbcmState& s, const TbcmGeometry& g,
                        const DrivingPressures& d, const TbcmConstants& k, const TbcmVariant& v) {
+  double F_u_col = 0, F_l_col = 0;
+  tbcm_collision_forces(p, s, g, k, v, F_u_col, F_l_col);
+  return tbcm_forces(p, s, g, d, k, tbcm_spring_rest_upper(p, k, v), tbcm_spring_rest_lower(p), F_u_col, F_l_col);
+}
+
+TbcmForces tbcm_forces(const BodyCoverParameters& p, const TbcmState& s, const TbcmGeometry& g,
+                       const DrivingPressures& d, const TbcmConstants& k, double rest_u, double rest_l,
+                       double F_u_col, double F_l_col) {
   // Elastic (§5.1).
-  const double s_u = s.x_u_m - tbcm_spring_rest_upper(p, k, v);
-  const double s_l = s.x_l_m - tbcm_spring_rest_lower(p);
+  const double s_u = s.x_u_m - rest_u;
+  const double s_l = s.x_l_m - rest_l;
   const double s_b = s.x_b_m - k.x_b0_m;
   const double du = s_u - s_b, dl = s_l - s_b;
   const double F_ku = -p.k_u_N_m * (du + k.eta_m2 * du * du * du);
@@ -44,7 +52,8 @@ TbcmForces tbcm_forces(const BodyCoverParameters& p, const TbcmState& s, const T
   const double F_db = -d_b * s.v_b_m_s;
   // Collision (§5.4) and aerodynamic forces (§5.5).
   TbcmForces f;
-  tbcm_collision_forces(p, s, g, k, v, f.F_u_col_N, f.F_l_col_N);
+  f.F_u_col_N = F_u_col;
+  f.F_l_col_N = F_l_col;
   const double F_eu = (1.0 - g.alpha_u) * p.L_g_m * p.T_u_m * d.P_u_Pa;
   const double F_el = (1.0 - g.alpha_l) * p.L_g_m * p.T_l_m * d.P_l_Pa;
   // Equations of motion (§5.3).

@@ -29,4 +29,10 @@ void tbcm_collision_forces(const BodyCoverParameters& p, const TbcmState& s, con
 TbcmForces tbcm_forces(const BodyCoverParameters& p, const TbcmState& s, const TbcmGeometry& g,
                        const DrivingPressures& d, const TbcmConstants& k, const TbcmVariant& v);
 
+/// The same equations of motion with the spring rests r_u, r_l [m] and the collision forces
+/// F_u,col, F_l,col [N] given (the profile glottis of §16: rests at the profiles' means).
+TbcmForces tbcm_forces(const BodyCoverParameters& p, const TbcmState& s, const TbcmGeometry& g,
+                       const DrivingPressures& d, const TbcmConstants& k, double rest_u_m, double rest_l_m,
+                       double F_u_col_N, double F_l_col_N);
+
 }  // namespace vfbeam::phonation

@@ -3,9 +3,11 @@
 /// One sample of the coupled system — folds, flow, noise, both tracts — in the order of
 /// phonation model §2 (steps 3–9), for the whole runs and the replay alike.
 #include <cstdint>
+#include <optional>
 
 #include "vfbeam/core/phonation/aspiration_noise.hpp"
 #include "vfbeam/core/phonation/glottal_flow.hpp"
+#include "vfbeam/core/phonation/profile_glottis.hpp"
 #include "vfbeam/core/phonation/tbcm_forces.hpp"
 #include "vfbeam/core/phonation/wave_reflection_tract.hpp"
 
@@ -36,8 +38,13 @@ public:
   PhonationSystem(const TractAreaFunction& vocal_tract, const TractAreaFunction& subglottal, TbcmVariant variant,
                   bool noise, std::uint64_t seed, const PhonationStepConstants& k = {});
 
-  /// The reference's InitModel (§2 set-up step 3): x_u = ξ02/2, x_l = ξ01/2, x_b = x_b0, at rest;
-  /// tracts and noise zeroed.
+  /// Replaces the triangular glottis by a rest profile (phonation model §16): the spring rests
+  /// are the profiles' means and every glottal quantity is the profile's exact integral.
+  void set_profile(ProfileGlottis profile) { profile_ = std::move(profile); }
+  const std::optional<ProfileGlottis>& profile() const { return profile_; }
+
+  /// The reference's InitModel (§2 set-up step 3): x_u = ξ02/2, x_l = ξ01/2 (with a profile:
+  /// its means ḡ_u, ḡ_l), x_b = x_b0, at rest; tracts and noise zeroed.
   void init(const BodyCoverParameters& p);
   /// One sample n with the parameters p of this sample and lung pressure P_L(n) [Pa].
   PhonationSample step(const BodyCoverParameters& p, double lung_pressure_Pa);
@@ -56,6 +63,7 @@ private:
   std::uint64_t seed_;
   AspirationNoise noise_;
   TbcmState state_;
+  std::optional<ProfileGlottis> profile_;
 };
 
 }  // namespace vfbeam::phonation

@@ -31,7 +31,7 @@ using nlohmann::json;
 
 struct PhonateArgs {
   std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0";
-  std::string lung_pressure = "800", glottis = "triangular", posture = "static", duration = "0.5",
+  std::string lung_pressure = "800", glottis = "beam", posture = "static", duration = "0.5",
               analysis = "0.2", vowel = "A", tract, set = "Alzamendi2020", noise = "on", seed = "1",
               distance = "0";
   bool reference_compatible = false;
@@ -69,21 +69,13 @@ json measures_json(const PhonationMeasures& m) {
               {"cpp_db", opt(m.cpp_db)}};
 }
 
-/// The triangular rest glottis: the upper mass's rest profile max(0, ξ02)·z/L on 21 points.
-json rest_glottis_json(const BodyCoverParameters& p, const char* model) {
-  std::vector<double> x1, x2, s;
-  for (int k = 0; k <= 20; ++k) {
-    s.push_back(k / 20.0);
-    x1.push_back(p.L_g_m * k / 20.0);
-    x2.push_back(std::max(0.0, p.xi02_m) * k / 20.0);
-  }
-  const Pattern pattern = classify_pattern(s, x2, PatternOptions{});
-  return json{{"model", model},
-              {"length_m", p.L_g_m},
-              {"xi02_m", p.xi02_m},
-              {"pgo_area_m2", p.pgo_area_m2},
-              {"pattern", to_string(pattern)},
-              {"profile", {{"x1_m", x1}, {"x2_m", x2}}}};
+json rest_glottis_json(const RestGlottis& r) {
+  return json{{"model", to_string(r.model)},
+              {"length_m", r.length_m},
+              {"xi02_m", r.xi02_m},
+              {"pgo_area_m2", r.pgo_area_m2},
+              {"pattern", to_string(r.pattern)},
+              {"profile", {{"x1_m", r.x1_m}, {"x2_m", r.x2_m}}}};
 }
 
 std::string signals_csv(const PhonationSignals& s, bool velocities) {
@@ -193,7 +185,11 @@ std::string figure_svg(const PhonationResult& r, double analysis_s) {
     spec.series.push_back(marks);
   }
   Plot prof{"rest glottis (one fold)", "x1 along the fold [mm]", "half-gap x2 [mm]", {}, false, 640, 300};
-  PlotSeries g{"rest profile", {0.0, r.parameters.L_g_m * 1e3}, {0.0, std::max(0.0, r.parameters.xi02_m) * 1e3}, palette(0)};
+  PlotSeries g{"rest profile", {}, {}, palette(0)};
+  for (std::size_t k = 0; k < r.rest_glottis.x1_m.size(); ++k) {
+    g.x.push_back(r.rest_glottis.x1_m[k] * 1e3);
+    g.y.push_back(r.rest_glottis.x2_m[k] * 1e3);
+  }
   prof.series = {g};
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"900\">\n";
   out += nested(render_svg(wave), 0, 0) + nested(render_svg(spec), 0, 300) + nested(render_svg(prof), 0, 600);
@@ -260,6 +256,7 @@ int run(const PhonateArgs& a) {
     ro.vocal_tract = o.vocal_tract;
     r.signals = replay_phonation(trace, ro);
     r.parameters = trace.back().params;
+    r.rest_glottis = triangular_rest_glottis(r.parameters);
     r.counters.samples = static_cast<long>(trace.size());
     const double seconds = static_cast<double>(trace.size()) / r.signals.fs_hz;
     if (o.analysis_s > seconds)
@@ -288,7 +285,7 @@ int run(const PhonateArgs& a) {
   j["message"] = r.message;
   j["oscillates"] = r.measures.oscillates;
   j["measures"] = measures_json(r.measures);
-  j["rest_glottis"] = rest_glottis_json(r.parameters, to_string(o.glottis));
+  j["rest_glottis"] = rest_glottis_json(r.rest_glottis);
   if (a.replay.empty()) {
     json p;
     const auto v = posture_output_values(r.posture);
@@ -336,7 +333,8 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   add_value(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
   add_value(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
   add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
-  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: triangular (the TBCM); beam is not available yet");
+  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; needs --posture static) or "
+            "triangular (the TBCM's straight edge)");
   add_value(c, "--posture", a->posture, "static|transient",
             "static (the prephonatory equilibrium, held) or transient (the reference protocol: from rest, updated every 5 samples)");
   add_value(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");

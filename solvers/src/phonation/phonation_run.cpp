@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/phonation/phonation_step.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"
 #include "vfbeam/solvers/posture_run.hpp"
@@ -50,19 +52,68 @@ std::string PhonationResult::brief_report() const {
   return buf;
 }
 
+RestGlottis triangular_rest_glottis(const BodyCoverParameters& p) {
+  RestGlottis r;
+  r.model = GlottisModel::triangular;
+  r.length_m = p.L_g_m;
+  r.xi02_m = p.xi02_m;
+  r.pgo_area_m2 = p.pgo_area_m2;
+  std::vector<double> s;
+  for (int k = 0; k <= 20; ++k) {
+    s.push_back(k / 20.0);
+    r.x1_m.push_back(p.L_g_m * k / 20.0);
+    r.x2_m.push_back(std::max(0.0, p.xi02_m) * k / 20.0);
+  }
+  r.pattern = classify_pattern(s, r.x2_m, PatternOptions{});
+  return r;
+}
+
 PhonationResult run_phonation(const PhonationOptions& o) {
   o.validate();
   const auto t0 = std::chrono::steady_clock::now();
   PhonationResult res;
-  if (o.glottis == GlottisModel::beam) {
+  if (o.glottis == GlottisModel::beam && o.posture == PostureMode::transient) {
     res.status = PhonationStatus::failed;
-    res.message = "the beam glottis model is not implemented yet; use glottis triangular";
+    res.message = "the beam glottis with the transient posture (the beam re-solved every 5 samples) is not implemented; "
+                  "use posture static or glottis triangular";
     return res;
   }
   const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides));
   const Activations& a = o.activations;
   PostureState y = PostureState::Zero();
-  if (o.posture == PostureMode::static_equilibrium) {
+  std::optional<ProfileGlottis> profile;
+  RestGlottis beam_rest;
+  BodyCoverDimensions dims;
+  if (o.glottis == GlottisModel::beam) {
+    // The coupled beam at the same activations: its rest half-gap is the cover's medial
+    // surface (§16), and its length the fold's (choice 7: the body-cover rules use the beam's L0).
+    CoupledSettings cs;
+    cs.set = o.posture_set;
+    cs.posture_overrides = o.posture_overrides;
+    CoupledModel cm(cs);
+    const CoupledSolution sol = cm.solve(a);
+    if (!succeeded(sol.status)) {
+      res.status = PhonationStatus::failed;
+      res.message = "the coupled beam did not converge: " + sol.message;
+      return res;
+    }
+    y = model.steady_state_of(sol.posture.q, a);
+    dims.length_m = cs.beam.L0_m;
+    const BodyCoverParameters p0 = body_cover_parameters(model, y, a.ta, dims);
+    std::vector<double> z(sol.shape.pattern_s.size());
+    for (std::size_t k = 0; k < z.size(); ++k) z[k] = sol.shape.pattern_s[k] * p0.L_g_m;
+    profile.emplace(z, sol.shape.pattern_gap_m, p0.xi01_m - p0.xi02_m);
+    beam_rest.model = GlottisModel::beam;
+    beam_rest.length_m = p0.L_g_m;
+    beam_rest.xi02_m = p0.xi02_m;
+    beam_rest.pgo_area_m2 = p0.pgo_area_m2;
+    beam_rest.pattern = sol.shape.pattern;
+    for (Eigen::Index k = 0; k < sol.shape.nodes.size(); ++k) {
+      beam_rest.x1_m.push_back(sol.shape.nodes.x1_m[k]);
+      beam_rest.x2_m.push_back(sol.shape.nodes.x2_m[k]);
+    }
+    for (const auto& w : sol.warnings()) res.warnings.push_back("beam: " + w);
+  } else if (o.posture == PostureMode::static_equilibrium) {
     PostureRunInput in;
     in.activations = a;
     in.set = o.posture_set;
@@ -78,9 +129,10 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     for (const auto& w : po.warnings) res.warnings.push_back("posture: " + w);
   }
   // The reference computes the parameters before the posture's InitModel: the rest state (§2).
-  BodyCoverParameters p = body_cover_parameters(model, y, a.ta);
+  BodyCoverParameters p = body_cover_parameters(model, y, a.ta, dims);
 
   PhonationSystem sys(o.vocal_tract, o.subglottal, TbcmVariant{o.reference_compatible}, o.noise, o.seed);
+  if (profile) sys.set_profile(*profile);
   sys.init(p);
   const double fs = sys.fs_hz();
   const long N = std::lround(o.duration_s * fs);
@@ -121,6 +173,7 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   }
   res.parameters = p;
   res.posture = model.outputs(PostureModel::joints_of(y));
+  res.rest_glottis = profile ? beam_rest : triangular_rest_glottis(p);
   if (res.status == PhonationStatus::converged) {
     res.message = "the run completed";
     MeasureOptions mo;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vfbeam/core/phonation/body_cover_parameters.hpp"
+#include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/phonation/tract_area_function.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
 #include "vfbeam/solvers/phonation/phonation_measures.hpp"
@@ -29,7 +30,9 @@ struct PhonationOptions {
   double ramp_s = 0.04;              ///< quarter-sine ramp of P_L [s] (the reference's 40 ms)
   double duration_s = 0.5;           ///< simulated time [s], in (0, 60]
   double analysis_s = 0.2;           ///< analysed tail [s], in (0, duration_s]
-  GlottisModel glottis = GlottisModel::triangular;
+  /// `beam` needs the static posture (the beam re-solved every 5 samples under `transient` is
+  /// not implemented: status failed).
+  GlottisModel glottis = GlottisModel::beam;
   PostureMode posture = PostureMode::static_equilibrium;
   std::string posture_set = "Alzamendi2020";
   PostureOverrides posture_overrides;
@@ -58,6 +61,19 @@ struct PhonationCounters {
   long posture_updates = 0;  ///< posture steps and body-cover recomputations
 };
 
+/// The rest glottis a run phonates from (the JSON's `rest_glottis`).
+struct RestGlottis {
+  GlottisModel model = GlottisModel::triangular;
+  double length_m = 0;       ///< fold length L_g [m]
+  double xi02_m = 0;         ///< vocal-process half-width ξ02 [m]
+  double pgo_area_m2 = 0;    ///< posterior glottal opening (TBCM wall, phonation model §3) [m²]
+  Pattern pattern = Pattern::open;  ///< closure pattern of the rest half-gap (glottal_pattern.hpp)
+  std::vector<double> x1_m, x2_m;   ///< the rest profile: position along the fold, half-gap [m]
+};
+
+/// The triangular rest glottis of parameters p: half-gap max(0, ξ02)·z/L on 21 points.
+RestGlottis triangular_rest_glottis(const BodyCoverParameters& p);
+
 struct PhonationResult {
   PhonationStatus status = PhonationStatus::failed;
   std::string message;
@@ -66,6 +82,7 @@ struct PhonationResult {
   PhonationMeasures measures;    ///< on the last analysis_s seconds (status converged)
   BodyCoverParameters parameters;  ///< the body-cover parameters at the end of the run
   PostureOutputs posture;          ///< the posture at the end of the run
+  RestGlottis rest_glottis;        ///< the rest glottis (at the end of the run for transient)
   std::vector<std::string> warnings;
   double seconds = 0.0;          ///< wall-clock time of the run [s]
   std::string brief_report() const;

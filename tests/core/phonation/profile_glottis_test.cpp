@@ -1,0 +1,123 @@
+// The profile glottis (phonation model §16): exact per-segment integrals against quadrature of
+// the piecewise-linear profile, and the TBCM closed forms for a straight profile.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "vfbeam/core/phonation/profile_glottis.hpp"
+#include "vfbeam/core/phonation/tbcm_forces.hpp"
+
+using namespace vfbeam::phonation;
+
+namespace {
+
+BodyCoverParameters params(double xi02) {
+  BodyCoverParameters p;
+  p.L_g_m = 14e-3;
+  p.T_g_m = 3e-3;
+  p.T_u_m = 1.8e-3;
+  p.T_l_m = 1.2e-3;
+  p.xi02_m = xi02;
+  p.xi01_m = xi02 + p.T_g_m * std::tan(1e-4);
+  p.k_u_N_m = 50;
+  p.k_l_N_m = 40;
+  return p;
+}
+
+/// An hourglass-like profile: closed in the middle third, open anteriorly and posteriorly.
+ProfileGlottis wavy(double L, AreaRule rule) {
+  std::vector<double> z, g;
+  for (int k = 0; k <= 30; ++k) {
+    const double s = k / 30.0;
+    z.push_back(L * s);
+    g.push_back(0.25e-3 * s + 0.12e-3 * std::cos(2 * std::numbers::pi * s) - 0.02e-3);
+  }
+  return ProfileGlottis(z, g, 3e-7, rule);
+}
+
+/// The piecewise-linear profile at z.
+double interp(const ProfileGlottis& pg, double z) {
+  const auto& Z = pg.z_m();
+  const auto& G = pg.g_m();
+  std::size_t k = 0;
+  while (k + 2 < Z.size() && z > Z[k + 1]) ++k;
+  const double t = (z - Z[k]) / (Z[k + 1] - Z[k]);
+  return G[k] + t * (G[k + 1] - G[k]);
+}
+
+}  // namespace
+
+TEST_CASE("profile glottis: exact integrals equal quadrature of the profile", "[core][phonation]") {
+  const BodyCoverParameters p = params(0.25e-3);
+  const ProfileGlottis pg = wavy(p.L_g_m, AreaRule::pointwise_minimum);
+  const double L = pg.length_m(), eta = 5e6, c = 3e-7 / L;
+  for (double shift : {0.2e-3, 0.05e-3, 0.0, -0.06e-3, -0.3e-3}) {
+    const double x_u = pg.mean_upper_m() + shift, x_l = pg.mean_lower_m() + shift - 0.03e-3;
+    const ProfileGeometry r = pg.evaluate(p, x_u, x_l, eta);
+    const int n = 300000;
+    double au = 0, al = 0, am = 0, cu = 0, cl = 0, su = 0, sl = 0;
+    for (int j = 0; j < n; ++j) {
+      const double z = (j + 0.5) * L / n;
+      const double g = interp(pg, z);
+      const double wu = x_u - pg.mean_upper_m() + g, wl = x_l - pg.mean_lower_m() + g + c * z;
+      au += std::max(0.0, wu);
+      al += std::max(0.0, wl);
+      am += std::max(0.0, std::min(wu, wl));
+      if (wu < 0) { cu += 1; su += wu + eta * wu * wu * wu; }
+      if (wl < 0) { cl += 1; sl += wl + eta * wl * wl * wl; }
+    }
+    const double dz = L / n;
+    INFO("shift " << shift);
+    CHECK(r.geometry.a_u_m2 == Approx(2 * au * dz).epsilon(1e-6).margin(1e-14));
+    CHECK(r.geometry.a_l_m2 == Approx(2 * al * dz).epsilon(1e-6).margin(1e-14));
+    CHECK(r.geometry.a_m_m2 == Approx(2 * am * dz).epsilon(1e-6).margin(1e-14));
+    CHECK(r.geometry.alpha_u == Approx(cu / n).margin(1e-5));
+    CHECK(r.geometry.alpha_l == Approx(cl / n).margin(1e-5));
+    CHECK(r.collision_u_m == Approx(su * dz / L).epsilon(1e-5).margin(1e-13));
+    CHECK(r.collision_l_m == Approx(sl * dz / L).epsilon(1e-5).margin(1e-13));
+  }
+}
+
+TEST_CASE("profile glottis: a straight profile gives the TBCM closed forms", "[core][phonation]") {
+  const BodyCoverParameters p = params(0.3e-3);
+  const ProfileGlottis pg = straight_profile(p, 21, AreaRule::minimum_of_integrals);
+  const TbcmVariant mended{false};
+  const TbcmConstants k;
+  CHECK(pg.mean_upper_m() == Approx(tbcm_spring_rest_upper(p, k, mended)).epsilon(1e-14));
+  CHECK(pg.mean_lower_m() == Approx(tbcm_spring_rest_lower(p)).epsilon(1e-12));
+  for (double x_u : {0.4e-3, 0.15e-3, 0.05e-3, -0.05e-3, -0.2e-3}) {
+    TbcmState s;
+    s.x_u_m = x_u;
+    s.x_l_m = x_u - 0.02e-3;
+    const TbcmGeometry t = tbcm_geometry(p, s.x_u_m, s.x_l_m, mended);
+    const ProfileGeometry r = pg.evaluate(p, s.x_u_m, s.x_l_m, k.eta_col_m2);
+    double F_u = 0, F_l = 0;
+    tbcm_collision_forces(p, s, t, k, mended, F_u, F_l);
+    INFO("x_u " << x_u);
+    CHECK(r.geometry.a_u_m2 == Approx(t.a_u_m2).epsilon(1e-12).margin(1e-20));
+    CHECK(r.geometry.a_l_m2 == Approx(t.a_l_m2).epsilon(1e-12).margin(1e-20));
+    CHECK(r.geometry.a_m_m2 == Approx(t.a_m_m2).epsilon(1e-12).margin(1e-20));
+    CHECK(r.geometry.alpha_u == Approx(t.alpha_u).margin(1e-12));
+    CHECK(r.geometry.alpha_l == Approx(t.alpha_l).margin(1e-12));
+    CHECK(-3 * p.k_u_N_m * r.collision_u_m == Approx(F_u).epsilon(1e-10).margin(1e-16));
+    CHECK(-3 * p.k_l_N_m * r.collision_l_m == Approx(F_l).epsilon(1e-10).margin(1e-16));
+  }
+}
+
+TEST_CASE("profile glottis: an hourglass at rest has two open regions", "[core][phonation]") {
+  const BodyCoverParameters p = params(0.25e-3);
+  const ProfileGlottis pg = wavy(p.L_g_m, AreaRule::pointwise_minimum);
+  const ProfileGeometry r = pg.evaluate(p, pg.mean_upper_m(), pg.mean_lower_m(), 5e6);
+  // Contact in the middle, open at both ends: some contact, positive open area.
+  CHECK(r.geometry.alpha_u > 0.05);
+  CHECK(r.geometry.alpha_u < 0.9);
+  CHECK(r.geometry.a_m_m2 > 0);
+  int regions = 0;
+  bool open = false;
+  for (double g : pg.g_m()) {
+    if (g > 0 && !open) ++regions;
+    open = g > 0;
+  }
+  CHECK(regions == 2);
+}

@@ -53,10 +53,70 @@ inline double positive_part(double w0, double w1, double h) {
   return w0 > 0 ? 0.5 * w0 * t * h : 0.5 * w1 * (1 - t) * h;
 }
 
+/// Chebyshev points of the second kind on [−1, 1] and their barycentric weights.
+constexpr std::array<double, 5> kNodes{-1.0, -0.70710678118654752, 0.0, 0.70710678118654752, 1.0};
+constexpr std::array<double, 5> kWeights{0.5, -1.0, 1.0, -1.0, 0.5};
+
+/// The three integrals of one mass at shift s by the sweep over the segments.
+void sweep(const std::vector<double>& z, const std::vector<double>& g, double s, double eta, double& pos,
+           double& con, double& spr) {
+  pos = con = spr = 0;
+  for (std::size_t k = 0; k + 1 < z.size(); ++k) {
+    const SegmentIntegrals r = segment(s + g[k], s + g[k + 1], z[k + 1] - z[k], eta);
+    pos += r.positive;
+    con += r.contact;
+    spr += r.spring;
+  }
+}
+
 }  // namespace
 
-ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, double xi_c, AreaRule rule)
-    : z_(std::move(z)), g_(std::move(g)), xi_c_(xi_c), rule_(rule) {
+ProfileGlottis::ShiftTable::ShiftTable(const std::vector<double>& z, const std::vector<double>& g, double eta) {
+  breaks_.reserve(g.size());
+  for (double v : g) breaks_.push_back(-v);
+  std::sort(breaks_.begin(), breaks_.end());
+  breaks_.erase(std::unique(breaks_.begin(), breaks_.end()), breaks_.end());
+  const double span = std::max(1e-3, breaks_.back() - breaks_.front());
+  intervals_.resize(breaks_.size() + 1);
+  for (std::size_t j = 0; j < intervals_.size(); ++j) {
+    // The unbounded ends: the topology (all closed, all open) holds to ±∞, so any interval
+    // there represents the polynomial; it is taken one profile span wide.
+    const double lo = j == 0 ? breaks_.front() - span : breaks_[j - 1];
+    const double hi = j == breaks_.size() ? breaks_.back() + span : breaks_[j];
+    Interval& iv = intervals_[j];
+    iv.mid = 0.5 * (lo + hi);
+    iv.half = 0.5 * (hi - lo);
+    for (std::size_t n = 0; n < 5; ++n)
+      sweep(z, g, iv.mid + iv.half * kNodes[n], eta, iv.positive[n], iv.contact[n], iv.spring[n]);
+  }
+}
+
+void ProfileGlottis::ShiftTable::evaluate(double s, double& pos, double& con, double& spr) const {
+  const auto j = static_cast<std::size_t>(std::upper_bound(breaks_.begin(), breaks_.end(), s) - breaks_.begin());
+  const Interval& iv = intervals_[j];
+  const double t = (s - iv.mid) / iv.half;
+  double num_p = 0, num_c = 0, num_s = 0, den = 0;
+  for (std::size_t n = 0; n < 5; ++n) {
+    const double d = t - kNodes[n];
+    if (d == 0.0) {
+      pos = iv.positive[n];
+      con = iv.contact[n];
+      spr = iv.spring[n];
+      return;
+    }
+    const double w = kWeights[n] / d;
+    num_p += w * iv.positive[n];
+    num_c += w * iv.contact[n];
+    num_s += w * iv.spring[n];
+    den += w;
+  }
+  pos = num_p / den;
+  con = num_c / den;
+  spr = num_s / den;
+}
+
+ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, double xi_c, AreaRule rule, double eta)
+    : z_(std::move(z)), g_(std::move(g)), xi_c_(xi_c), rule_(rule), eta_(eta) {
   if (z_.size() < 2 || z_.size() != g_.size())
     throw InvalidInput("profile", "needs at least 2 points and as many half-gaps as grid points");
   if (z_.front() != 0.0) throw InvalidInput("profile", "the grid must start at z = 0 (the anterior commissure)");
@@ -69,9 +129,58 @@ ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, dou
   for (std::size_t k = 0; k + 1 < z_.size(); ++k) s += 0.5 * (g_[k] + g_[k + 1]) * (z_[k + 1] - z_[k]);
   mean_u_ = s / length_m();
   mean_l_ = mean_u_ + 0.5 * xi_c_;
+  if (!std::isfinite(eta_) || eta_ < 0) throw InvalidInput("profile", "eta_col must be finite and >= 0");
+  std::vector<double> g_l(g_.size());
+  for (std::size_t k = 0; k < g_.size(); ++k) g_l[k] = g_[k] + xi_c_ * z_[k] / length_m();
+  upper_ = ShiftTable(z_, g_, eta_);
+  lower_ = ShiftTable(z_, g_l, eta_);
+}
+
+double ProfileGlottis::pointwise_min_area(double s_u, double s_l) const {
+  const double c = xi_c_ / length_m();
+  double pos_min = 0;
+  for (std::size_t k = 0; k + 1 < z_.size(); ++k) {
+    const double h = z_[k + 1] - z_[k];
+    const double u0 = s_u + g_[k], u1 = s_u + g_[k + 1];
+    const double l0 = s_l + g_[k] + c * z_[k], l1 = s_l + g_[k + 1] + c * z_[k + 1];
+    const double d0 = u0 - l0, d1 = u1 - l1;
+    if ((d0 <= 0) == (d1 <= 0) || d0 == d1) {
+      pos_min += positive_part(std::min(u0, l0), std::min(u1, l1), h);
+    } else {
+      const double t = d0 / (d0 - d1);
+      const double wm = u0 + t * (u1 - u0);
+      pos_min += positive_part(std::min(u0, l0), wm, t * h) + positive_part(wm, std::min(u1, l1), (1 - t) * h);
+    }
+  }
+  return 2.0 * pos_min;
 }
 
 ProfileGeometry ProfileGlottis::evaluate(const BodyCoverParameters& p, double x_u, double x_l, double eta) const {
+  if (eta != eta_) return evaluate_exact(p, x_u, x_l, eta);
+  const double L = length_m();
+  const double s_u = x_u - mean_u_, s_l = x_l - mean_l_;
+  double pos_u, con_u, spr_u, pos_l, con_l, spr_l;
+  upper_.evaluate(s_u, pos_u, con_u, spr_u);
+  lower_.evaluate(s_l, pos_l, con_l, spr_l);
+  ProfileGeometry r;
+  TbcmGeometry& g = r.geometry;
+  g.delta_u_m = g_.back() - g_.front();
+  g.delta_l_m = g.delta_u_m + xi_c_;
+  g.alpha_u = std::clamp(con_u / L, 0.0, 1.0);
+  g.alpha_l = std::clamp(con_l / L, 0.0, 1.0);
+  g.a_u_m2 = std::max(0.0, 2.0 * pos_u);
+  g.a_l_m2 = std::max(0.0, 2.0 * pos_l);
+  if (rule_ == AreaRule::minimum_of_integrals || s_u - s_l <= 0.0 || s_u - s_l >= xi_c_)
+    g.a_m_m2 = std::max(0.0, std::min(g.a_u_m2, g.a_l_m2));  // one profile inside the other
+  else
+    g.a_m_m2 = pointwise_min_area(s_u, s_l);
+  g.contact_area_m2 = p.L_g_m * (p.T_u_m * g.alpha_u + p.T_l_m * g.alpha_l);
+  r.collision_u_m = std::min(0.0, spr_u / L);
+  r.collision_l_m = std::min(0.0, spr_l / L);
+  return r;
+}
+
+ProfileGeometry ProfileGlottis::evaluate_exact(const BodyCoverParameters& p, double x_u, double x_l, double eta) const {
   const double L = length_m();
   const double s_u = x_u - mean_u_, s_l = x_l - mean_l_;
   const double c = xi_c_ / L;  // slope of the lower profile's extra convergence

@@ -121,3 +121,28 @@ TEST_CASE("profile glottis: an hourglass at rest has two open regions", "[core][
   }
   CHECK(regions == 2);
 }
+
+TEST_CASE("profile glottis: the shift tables reproduce the exact sweep", "[core][phonation]") {
+  const BodyCoverParameters p = params(0.25e-3);
+  for (AreaRule rule : {AreaRule::pointwise_minimum, AreaRule::minimum_of_integrals}) {
+    const ProfileGlottis pg = wavy(p.L_g_m, rule);
+    double worst = 0;
+    for (int j = 0; j <= 4000; ++j) {
+      // shifts from −0.6 mm to +0.6 mm, the lower mass sometimes crossing the upper one
+      const double s = -0.6e-3 + 1.2e-3 * j / 4000.0;
+      const double x_u = pg.mean_upper_m() + s;
+      const double x_l = pg.mean_lower_m() + s + (j % 3 == 0 ? 1e-7 : -0.02e-3);
+      const ProfileGeometry a = pg.evaluate(p, x_u, x_l, 5e6), b = pg.evaluate_exact(p, x_u, x_l, 5e6);
+      auto d = [&](double u, double v, double scale) { worst = std::max(worst, std::abs(u - v) / scale); };
+      d(a.geometry.a_u_m2, b.geometry.a_u_m2, 1e-5);
+      d(a.geometry.a_l_m2, b.geometry.a_l_m2, 1e-5);
+      d(a.geometry.a_m_m2, b.geometry.a_m_m2, 1e-5);
+      d(a.geometry.alpha_u, b.geometry.alpha_u, 1.0);
+      d(a.geometry.alpha_l, b.geometry.alpha_l, 1.0);
+      d(a.collision_u_m, b.collision_u_m, 1e-4);
+      d(a.collision_l_m, b.collision_l_m, 1e-4);
+    }
+    // Relative to the quantities' scales (10 mm², 1, 0.1 mm): rounding only.
+    CHECK(worst < 1e-10);
+  }
+}

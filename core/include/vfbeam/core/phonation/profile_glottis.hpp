@@ -12,6 +12,16 @@
 /// so that F_i,col = −h_i·C_i, and a_m = 2∫max(0, min(w_u, w_l)) dz (the pointwise minimum,
 /// choice 3), or the TBCM's max(0, min(a_u, a_l)) on request. For a straight g these are the
 /// TBCM's closed forms of §3 and §5.4.
+///
+/// Cost (§16, note on cost): with the profile fixed, a_i, α_i and C_i depend on the one shift
+/// s_i: on each interval between the sorted nodal values −g_k they are polynomials in s of
+/// degree 2, 1 and 4 (which segments are open, closed or crossing does not change inside it).
+/// The constructor tabulates them: per interval, the exact values at 5 Chebyshev points, so
+/// that barycentric interpolation reproduces the polynomials to rounding; a sample is then a
+/// binary search and an O(1) evaluation per mass. The pointwise-minimum area needs the O(N)
+/// sweep only while the two profiles cross inside the fold (0 < s_u − s_l < ξ_c, a band of
+/// ξ_c ≈ 0.3 µm); elsewhere one profile lies inside the other and a_m = min(a_u, a_l) exactly.
+#include <array>
 #include <vector>
 
 #include "vfbeam/core/phonation/tbcm_geometry.hpp"
@@ -37,7 +47,8 @@ public:
   /// \param xi_c_m the lower mass's extra posterior opening ξ_c [m]
   /// Throws InvalidInput("profile", …) for a grid that is not increasing from 0, sizes that
   /// differ, or non-finite values.
-  ProfileGlottis(std::vector<double> z_m, std::vector<double> g_m, double xi_c_m, AreaRule rule = AreaRule::pointwise_minimum);
+  ProfileGlottis(std::vector<double> z_m, std::vector<double> g_m, double xi_c_m,
+                 AreaRule rule = AreaRule::pointwise_minimum, double eta_col_m2 = 5e6);
 
   double length_m() const { return z_.back(); }
   double mean_upper_m() const { return mean_u_; }  ///< ḡ_u [m]
@@ -48,13 +59,40 @@ public:
 
   /// The glottal quantities at cover positions x_u, x_l [m]; T_u, T_l and L_g of p give the
   /// contact area L_g(T_u α_u + T_l α_l); eta_col [1/m²] the collision cubic.
+  /// Tabulated (O(log N)) when eta_col_m2 is the one the tables were built for (the
+  /// constructor's), the exact O(N) sweep otherwise.
   ProfileGeometry evaluate(const BodyCoverParameters& p, double x_u_m, double x_l_m, double eta_col_m2) const;
+  /// The same by the O(N) sweep over all segments (the reference for the tables).
+  ProfileGeometry evaluate_exact(const BodyCoverParameters& p, double x_u_m, double x_l_m, double eta_col_m2) const;
+
+  /// The tables' collision nonlinearity (the TBCM's η_col = 5e6 1/m² unless given) [1/m²].
+  double table_eta_col_m2() const { return eta_; }
+
+  /// One mass's integrals of the shift s as a piecewise polynomial (see the file comment).
+  class ShiftTable {
+  public:
+    ShiftTable() = default;
+    ShiftTable(const std::vector<double>& z, const std::vector<double>& g, double eta);
+    /// ∫max(0, s + g) dz [m²], ∫H(−(s + g)) dz [m], ∫_{s+g<0}(w + ηw³) dz [m²].
+    void evaluate(double s, double& positive, double& contact, double& spring) const;
+
+  private:
+    struct Interval {
+      double mid = 0, half = 1;                           ///< s = mid + half·t, t ∈ [−1, 1]
+      std::array<double, 5> positive{}, contact{}, spring{};  ///< values at the Chebyshev points
+    };
+    std::vector<double> breaks_;       ///< sorted distinct −g_k
+    std::vector<Interval> intervals_;  ///< breaks_.size() + 1 (two unbounded ends)
+  };
 
 private:
   std::vector<double> z_, g_;
   double xi_c_;
   AreaRule rule_;
   double mean_u_ = 0, mean_l_ = 0;
+  double eta_ = 5e6;
+  ShiftTable upper_, lower_;
+  double pointwise_min_area(double s_u, double s_l) const;
 };
 
 /// A straight profile g(z) = max(0, ξ02)·z/L on n points: the TBCM's upper mass (for checks).

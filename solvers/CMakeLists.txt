@@ -31,6 +31,7 @@ add_library(vfbeam_solvers
   src/phonation/replay.cpp
   src/phonation/phonation_measures.cpp
   src/phonation/phonation_run.cpp
+  src/phonation/phonation_threshold.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC

@@ -19,6 +19,7 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
+#include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
 #include "vfbeam/solvers/posture_run.hpp"
 
@@ -34,7 +35,7 @@ struct PhonateArgs {
   std::string lung_pressure = "800", glottis = "beam", posture = "static", duration = "0.5",
               analysis = "0.2", vowel = "A", tract, set = "Alzamendi2020", noise = "on", seed = "1",
               distance = "0";
-  bool reference_compatible = false;
+  bool reference_compatible = false, threshold = false;
   std::string signals, wav, figure, replay, output = "-";
   CLI::App* cmd = nullptr;
 };
@@ -242,9 +243,30 @@ int run(const PhonateArgs& a) {
                 {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", a.set},
                 {"noise", a.noise}, {"seed", o.seed}, {"distance_m", o.distance_m},
                 {"reference_compatible", o.reference_compatible}, {"ramp_s", o.ramp_s},
-                {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}};
+                {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}, {"threshold", false}};
   json j;
   std::vector<std::string> warnings;
+  if (a.threshold) {
+    if (!a.replay.empty()) throw InvalidInput("--threshold", "cannot be combined with --replay");
+    for (const char* ignored : {"--lung-pressure", "--duration", "--analysis", "--signals", "--wav", "--figure"})
+      if (given(a.cmd, ignored)) warnings.push_back(std::string(ignored) + " has no effect with --threshold");
+    o.analysis_s = std::min(o.analysis_s, o.duration_s);
+    const ThresholdResult t = phonation_threshold(o);
+    warnings.insert(warnings.end(), t.warnings.begin(), t.warnings.end());
+    j["status"] = to_string(t.status);
+    j["message"] = t.message;
+    j["threshold_pressure_pa"] = opt(t.threshold_pressure_Pa);
+    j["onset_f0_hz"] = opt(t.onset_f0_hz);
+    j["bracket_pa"] = {t.bracket_low_Pa, t.bracket_high_Pa};
+    j["trials"] = t.trials;
+    settings["threshold"] = true;
+    j["settings"] = settings;
+    j["warnings"] = warnings;
+    j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& w : warnings) std::fprintf(stderr, "vfbeam phonate: warning: %s\n", w.c_str());
+    write_output("-o", a.output, j.dump(2) + "\n");
+    return t.status == PhonationStatus::converged ? 0 : 1;
+  }
   PhonationResult r;
   if (!a.replay.empty()) {
     // The replay: no posture, noise off; the trace gives the duration.
@@ -349,6 +371,9 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   add_value(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
   c->add_flag("--reference-compatible", a->reference_compatible,
               "reproduce every detail of the reference implementation (phonation model section 17), its bugs included");
+  c->add_flag("--threshold", a->threshold,
+              "find the phonation threshold pressure instead: bisection between 50 and 3000 Pa to 1 Pa, each trial 0.3 s "
+              "after the ramp, the oscillation test on its last 0.1 s");
   add_value(c, "--signals", a->signals, "FILE.csv", "write every sample's signals (t_s, areas, flows, pressures, positions, contact fractions)");
   add_value(c, "--wav", a->wav, "FILE.wav",
             "write the radiated pressure as 16-bit PCM at 44.1 kHz (50 Hz high-pass, 10 ms fades, peak 0.9)");

@@ -8,7 +8,7 @@ add_library(vfbeam_core
   src/posture_parameters.cpp
   src/posture_model.cpp
   src/vocal_process_load.cpp
-  # Phonation (phonation model; namespace vfbeam::phonation): the triangular body-cover model,
+  # Phonation (docs/phonation.md; namespace vfbeam::phonation): the triangular body-cover model,
   # the glottal flow, the aspiration noise and the wave-reflection tracts.
   src/phonation/body_cover_parameters.cpp
   src/phonation/tbcm_geometry.cpp

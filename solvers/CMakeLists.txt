@@ -25,7 +25,7 @@ add_library(vfbeam_solvers
   src/parameter_file.cpp
   src/result_table.cpp
   src/shape_summary.cpp
-  # Phonation (phonation model): the sample loop, the replay driver, whole runs and measures.
+  # Phonation (docs/phonation.md): the sample loop, the replay driver, whole runs and measures.
   src/phonation/phonation_step.cpp
   src/phonation/phonation_signals.cpp
   src/phonation/replay.cpp

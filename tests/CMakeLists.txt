@@ -46,7 +46,7 @@ vfbeam_add_test_suite(apps_tests
           apps/svg_plot_test.cpp apps/compare_test.cpp apps/boundaries_test.cpp apps/fit_cli_test.cpp
   LIBS vfbeam::cli)
 add_dependencies(apps_tests vfbeam)
-# Phonation (phonation model): the reference trace is stored gzipped and read with zlib.
+# Phonation (docs/phonation.md): the reference trace is stored gzipped and read with zlib.
 find_package(ZLIB REQUIRED)
 vfbeam_add_test_suite(phonation_tests
   SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp core/phonation/body_cover_parameters_test.cpp

@@ -370,7 +370,7 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   add_value(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
   add_value(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
   c->add_flag("--reference-compatible", a->reference_compatible,
-              "reproduce every detail of the reference implementation (phonation model section 17), its bugs included");
+              "reproduce every detail of the reference implementation (docs/phonation.md section 17), its bugs included");
   c->add_flag("--threshold", a->threshold,
               "find the phonation threshold pressure instead: bisection between 50 and 3000 Pa to 1 Pa, each trial 0.3 s "
               "after the ramp, the oscillation test on its last 0.1 s");

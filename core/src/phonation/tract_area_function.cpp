@@ -11,7 +11,7 @@ namespace vfbeam::phonation {
 
 namespace {
 
-/// The half-sample section length c/(2 fs) at c = 350 m/s, fs = 44.1 kHz [m] (phonation model §8.1).
+/// The half-sample section length c/(2 fs) at c = 350 m/s, fs = 44.1 kHz [m] (docs/phonation.md §8.1).
 constexpr double kHalfSampleLength_m = 350.0 / (2.0 * 44100.0);
 
 TractAreaFunction from_record(const std::string& record_name, const std::string& name) {

@@ -1,4 +1,4 @@
-// The profile glottis (phonation model §16): exact per-segment integrals against quadrature of
+// The profile glottis (docs/phonation.md §16): exact per-segment integrals against quadrature of
 // the piecewise-linear profile, and the TBCM closed forms for a straight profile.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The TBCM folds, flow and noise (phonation model §3–§7) against closed forms, quadrature and
+// The TBCM folds, flow and noise (docs/phonation.md §3–§7) against closed forms, quadrature and
 // published test vectors.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The tract area data and the wave-reflection tracts (phonation model §8): the compiled table
+// The tract area data and the wave-reflection tracts (docs/phonation.md §8): the compiled table
 // against its source file, and analytic truths of the lossless tracts.
 #include <catch2/catch.hpp>
 

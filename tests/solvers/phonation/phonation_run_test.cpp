@@ -1,6 +1,6 @@
 // Whole runs of cases A and D with the reference protocol (transient posture from rest,
 // updated every 5 samples, triangular glottis, noise off, reference-compatible), against the
-// table of phonation model §12 (the original MATLAB code under Octave).
+// table of the specification's phonation-model.md §12 (the original MATLAB code under Octave).
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The sample loop with the profile glottis (phonation model §16): a straight profile reproduces
+// The sample loop with the profile glottis (docs/phonation.md §16): a straight profile reproduces
 // the triangular model, a bowed one never closes, and the glottal flow is continuous.
 #include <catch2/catch.hpp>
 
@@ -12,7 +12,7 @@ using namespace vfbeam::phonation;
 
 namespace {
 
-/// Case A's parameters at the end of the reference run (phonation model §4 table, full digits
+/// Case A's parameters at the end of the reference run (the specification's phonation-model.md §4 table, full digits
 /// from the reference trace's last row).
 BodyCoverParameters case_a() {
   BodyCoverParameters p;
@@ -104,7 +104,7 @@ TEST_CASE("the glottal flow is continuous: what leaves the trachea enters the vo
     const PhonationSample s = sys.step(p, 800.0);
     // Volume velocity injected into the first section of each tract, (A/ρc)(wave up − wave
     // down), with the incident wave attenuated by the section's wall loss as the reference
-    // injects it (phonation model §7: A_att(1)·B(1) rather than B(1)).
+    // injects it (docs/phonation.md §7: A_att(1)·B(1) rather than B(1)).
     const double a_sub = sys.subglottal().line().attenuation(0), a_vt = sys.vocal_tract().line().attenuation(0);
     const double U_sub = sys.subglottal().first_area_m2() / rho_c * (a_sub * b_sub - sys.subglottal().line().out[0]);
     const double U_vt = sys.vocal_tract().first_area_m2() / rho_c * (sys.vocal_tract().line().out[0] - a_vt * b_vt);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file aspiration_noise.hpp
-/// Aspiration noise (phonation model §7.3) from a portable, seeded generator: the same stream
+/// Aspiration noise (docs/phonation.md §7.3) from a portable, seeded generator: the same stream
 /// on every platform and compiler.
 ///
 /// Generator: xoshiro256** (Blackman & Vigna 2018) seeded by four outputs of splitmix64 from

@@ -1,8 +1,8 @@
 #pragma once
 /// \file body_cover_parameters.hpp
 /// The body-cover parameters of the triangular body-cover model (TBCM) from a posture: the
-/// Titze & Story (2002) rules as updated by Alzamendi (posture-model.md §10; phonation model §4),
-/// and the TBCM repository's posterior glottal opening (phonation model §3).
+/// Titze & Story (2002) rules as updated by Alzamendi (posture-model.md §10; docs/phonation.md §4),
+/// and the TBCM repository's posterior glottal opening (docs/phonation.md §3).
 #include "vfbeam/core/posture_model.hpp"
 
 namespace vfbeam::phonation {
@@ -18,7 +18,7 @@ struct BodyCoverDimensions {
   static BodyCoverDimensions female() { return {10e-3, 2e-3, 1.5e-3, 1.5e-3, 3e-3}; }
 };
 
-/// The parameters of one fold of the TBCM that the posture sets (phonation model §4). These
+/// The parameters of one fold of the TBCM that the posture sets (docs/phonation.md §4). These
 /// are the columns of the reference trace (`Lg, Tg, Tu, Tl, xi_01, xi_02, ku, kl, kc, kb, mu,
 /// ml, mb, a_PGO`).
 struct BodyCoverParameters {
@@ -35,7 +35,7 @@ struct BodyCoverParameters {
   double sigma_body_Pa = 0, sigma_cover_Pa = 0;  ///< layer stresses σ_b, σ_c [Pa]
 };
 
-/// The TBCM repository's posterior wall (phonation model §3): Ξ = 3.2 mm, Ψ = −2.5 mm, and the
+/// The TBCM repository's posterior wall (docs/phonation.md §3): Ξ = 3.2 mm, Ψ = −2.5 mm, and the
 /// clamp Ξ' = max(0, Ξ + ξ_a). (The posture model's own getter uses 3.0 mm, −2.0 mm and no clamp,
 /// posture-model.md §9.4.)
 struct PgoWall {
@@ -43,7 +43,7 @@ struct PgoWall {
   double psi_m = -2.5e-3;
 };
 
-/// A_PGO = max(0, (ξ02 + Ξ')·(ψ02 − Ψ)), Ξ' = max(0, Ξ + ξ_a) (phonation model §3) [m²].
+/// A_PGO = max(0, (ξ02 + Ξ')·(ψ02 − Ψ)), Ξ' = max(0, Ξ + ξ_a) (docs/phonation.md §3) [m²].
 double tbcm_pgo_area(const PostureOutputs& o, const PgoWall& wall = {});
 
 /// The rules of posture-model.md §10 at posture state y (whose Kelvin stresses σ_y of the TA,

@@ -1,9 +1,9 @@
 #pragma once
 /// \file profile_glottis.hpp
-/// A rest glottis of any shape (phonation model §16): the cover masses translate rigidly and
+/// A rest glottis of any shape (docs/phonation.md §16): the cover masses translate rigidly and
 /// their medial surfaces keep a given rest half-gap profile g(z), piecewise linear on a grid
 /// from the anterior commissure (z = 0) to the vocal process (z = L). The lower mass's profile
-/// is the upper one plus the TBCM's tiny convergence ξ_c·z/L (phonation model choice 2).
+/// is the upper one plus the TBCM's tiny convergence ξ_c·z/L (docs/phonation.md §1 choice 2).
 ///
 /// With shifts s_i = x_i − ḡ_i (ḡ_i the profile's mean, the spring rest), the medial surfaces
 /// are w_u = s_u + g(z) and w_l = s_l + g(z) + ξ_c z/L, and every glottal quantity is an exact
@@ -30,7 +30,7 @@ namespace vfbeam::phonation {
 
 /// The glottal area rule of the profile model.
 enum class AreaRule {
-  pointwise_minimum,    ///< a_m = 2∫ max(0, min(w_u, w_l)) dz (phonation model choice 3)
+  pointwise_minimum,    ///< a_m = 2∫ max(0, min(w_u, w_l)) dz (docs/phonation.md §1 choice 3)
   minimum_of_integrals  ///< a_m = max(0, min(a_u, a_l)), the TBCM's rule (for comparison)
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file tbcm_forces.hpp
-/// The forces on the three masses of one fold and their accelerations (phonation model §5):
+/// The forces on the three masses of one fold and their accelerations (docs/phonation.md §5):
 /// cubic springs, contact-dependent damping, the length-averaged cubic collision spring and
 /// the aerodynamic forces. Positive = lateral; forces in N, accelerations in m/s².
 #include "vfbeam/core/phonation/driving_pressures.hpp"

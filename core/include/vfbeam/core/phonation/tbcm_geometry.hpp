@@ -1,6 +1,6 @@
 #pragma once
 /// \file tbcm_geometry.hpp
-/// The triangular glottis of the TBCM (phonation model §3): straight medial profiles
+/// The triangular glottis of the TBCM (docs/phonation.md §3): straight medial profiles
 /// w_i(z) = x_i − Δ_i/2 + Δ_i·z/L_g from the anterior commissure (z = 0) to the vocal process,
 /// their contact fractions, open areas (two symmetric folds) and the contact area.
 #include "vfbeam/core/phonation/body_cover_parameters.hpp"
@@ -16,7 +16,7 @@ struct TbcmGeometry {
   double contact_area_m2 = 0;           ///< one side's contact area L_g(T_u α_u + T_l α_l) [m²]
 };
 
-/// Δ_u = max(0, ξ02), Δ_l = max(ξ01 − ξ02, ξ01) (phonation model §3).
+/// Δ_u = max(0, ξ02), Δ_l = max(ξ01 − ξ02, ξ01) (docs/phonation.md §3).
 double tbcm_delta_upper(const BodyCoverParameters& p);
 double tbcm_delta_lower(const BodyCoverParameters& p);
 

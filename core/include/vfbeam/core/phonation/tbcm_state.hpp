@@ -1,7 +1,7 @@
 #pragma once
 /// \file tbcm_state.hpp
 /// The state and the fixed constants of one fold of the triangular body-cover model
-/// (phonation model §3, §5). x is the medial–lateral coordinate from the glottal midline,
+/// (docs/phonation.md §3, §5). x is the medial–lateral coordinate from the glottal midline,
 /// positive = lateral = open; the cover positions are the means of their medial profiles.
 
 namespace vfbeam::phonation {
@@ -11,7 +11,7 @@ struct TbcmState {
   double v_u_m_s = 0, v_l_m_s = 0, v_b_m_s = 0;  ///< their velocities [m/s]
 };
 
-/// The model's fixed constants (phonation model §5; the reference's values).
+/// The model's fixed constants (docs/phonation.md §5; the reference's values).
 struct TbcmConstants {
   double x_b0_m = 3e-3;             ///< body rest position [m]
   double eta_m2 = 1e6;              ///< spring nonlinearity η = η_u = η_l = η_b [1/m²]
@@ -23,7 +23,7 @@ struct TbcmConstants {
   double min_spring_rest_m = -1e-4; ///< reference only: r_u = ½·max(this, ξ02) [m] (§5.1)
 };
 
-/// Which details of the reference are reproduced (phonation model §17). `reference_compatible`
+/// Which details of the reference are reproduced (docs/phonation.md §17). `reference_compatible`
 /// restores items 1–3 (the lower collision cubic with the upper depth range, the mismatched
 /// rest offsets, the 0/0 detachment height read as 0); otherwise they are mended.
 struct TbcmVariant {

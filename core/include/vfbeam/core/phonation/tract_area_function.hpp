@@ -1,6 +1,6 @@
 #pragma once
 /// \file tract_area_function.hpp
-/// Area functions of the acoustic tracts (phonation model §8): the eleven Story (2008) male
+/// Area functions of the acoustic tracts (docs/phonation.md §8): the eleven Story (2008) male
 /// vowels, a uniform tube, Story's smoothed subglottal tract, or a user's own.
 #include <string>
 #include <vector>
@@ -9,7 +9,7 @@ namespace vfbeam::phonation {
 
 /// An area function, section 1 at the glottis. The wave-reflection tract delays each section
 /// by half a sample whatever its length; `section_length_m` enters the wall losses only
-/// (phonation model §8.1, §17 item 6).
+/// (docs/phonation.md §8.1, §17 item 6).
 struct TractAreaFunction {
   std::string name;
   std::vector<double> area_m2;   ///< cross-sectional areas from the glottis outwards [m²]
@@ -29,7 +29,7 @@ const std::vector<std::string>& vowel_names();
 TractAreaFunction vowel_tract(const std::string& name);
 
 /// Story's smoothed subglottal tract ('Story_smooth', 38 sections of 3.977 mm, 0.31 cm² below
-/// the glottis to 8 cm² at the bronchi; phonation model §8.2).
+/// the glottis to 8 cm² at the bronchi; docs/phonation.md §8.2).
 TractAreaFunction subglottal_tract();
 
 /// Reads a user's area function: a CSV file with a header row holding a column `area_m2`

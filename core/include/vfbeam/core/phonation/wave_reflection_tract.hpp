@@ -1,7 +1,7 @@
 #pragma once
 /// \file wave_reflection_tract.hpp
 /// The half-sample wave-reflection analogue of the supraglottal tract (with lip radiation) and
-/// of the subglottal tract (with the lung end), phonation model §8 (Story 1995; Titze 2006 §6.4).
+/// of the subglottal tract (with the lung end), docs/phonation.md §8 (Story 1995; Titze 2006 §6.4).
 ///
 /// Section k (k = 0 at the glottis) carries a wave travelling away from the glottis and one
 /// travelling towards it; its pressure is their sum. Every section delays by half a sample, so
@@ -14,7 +14,7 @@
 
 namespace vfbeam::phonation {
 
-/// Physical constants of the tracts and the flow (phonation model §2, §8).
+/// Physical constants of the tracts and the flow (docs/phonation.md §2, §8).
 struct AcousticConstants {
   double rho_kg_m3 = 1.146;   ///< air density ρ [kg/m³]
   double c_m_s = 350.0;       ///< speed of sound c [m/s]
@@ -25,7 +25,7 @@ struct AcousticConstants {
 class WaveReflectionLine {
 public:
   /// \param loss_coefficient per-section wall-loss factor: attenuation
-  ///        A_k = 1 − loss_coefficient·Δz/√area_k (phonation model §8.1; 0 = lossless)
+  ///        A_k = 1 − loss_coefficient·Δz/√area_k (docs/phonation.md §8.1; 0 = lossless)
   WaveReflectionLine(const TractAreaFunction& tract, double loss_coefficient);
 
   std::size_t sections() const { return area_.size(); }
@@ -35,7 +35,7 @@ public:
 
   /// The junctions between sections (k, k+1) for k = first, first+2, … < N−1 (0-based):
   ///   out_{k+1} = (1 + r_k)A_k·out_k − r_k·A_{k+1}·in_{k+1},
-  ///   in_k      = r_k·A_k·out_k + (1 − r_k)·A_{k+1}·in_{k+1}  (phonation model §8.1).
+  ///   in_k      = r_k·A_k·out_k + (1 − r_k)·A_{k+1}·in_{k+1}  (docs/phonation.md §8.1).
   void scatter(std::size_t first);
 
   std::vector<double> out;  ///< waves travelling away from the glottis [Pa]
@@ -45,7 +45,7 @@ private:
   std::vector<double> area_, att_, refl_;
 };
 
-/// Supraglottal tract with a piston-in-baffle lip radiation load (phonation model §8.1).
+/// Supraglottal tract with a piston-in-baffle lip radiation load (docs/phonation.md §8.1).
 class SupraglottalTract {
 public:
   /// loss_coefficient 8e-3 is the reference's (the a-TBCM uses 7.6e-3; §10).
@@ -75,7 +75,7 @@ private:
   double p_out_ = 0, lip_power_ = 0;
 };
 
-/// Subglottal tract from the glottis down to the lungs (phonation model §8.2).
+/// Subglottal tract from the glottis down to the lungs (docs/phonation.md §8.2).
 class SubglottalTract {
 public:
   /// loss_coefficient 11.2e-3 and r_end = −0.8 are the reference's.

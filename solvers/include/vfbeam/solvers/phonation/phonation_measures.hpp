@@ -1,7 +1,7 @@
 #pragma once
 /// \file phonation_measures.hpp
 /// Voice measures of a phonation run on its last `analysis_s` seconds, by vfbeam's own
-/// definitions (phonation model choice 8; docs/phonation.md §9 lists them). A measure that does
+/// definitions (docs/phonation.md §1 choice 8; docs/phonation.md §9 lists them). A measure that does
 /// not exist (no oscillation, no contact) is empty, never NaN.
 ///
 /// Definitions (U = total glottal flow U_t, the window = the last N = round(analysis_s·fs) samples):

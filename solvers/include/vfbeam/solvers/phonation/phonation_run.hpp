@@ -2,7 +2,7 @@
 /// \file phonation_run.hpp
 /// A whole phonation run from five muscle activations: the posture (held at its static
 /// equilibrium, or integrated from rest by the original fixed-step scheme and updated every
-/// 5 samples, phonation model §2 and choice 5), the body-cover rules, the sample loop and the
+/// 5 samples, docs/phonation.md §2 and choice 5), the body-cover rules, the sample loop and the
 /// measures.
 #include <cstdint>
 #include <string>
@@ -17,9 +17,9 @@
 
 namespace vfbeam::phonation {
 
-/// The rest glottis of the folds (phonation model choice 1).
+/// The rest glottis of the folds (docs/phonation.md §1 choice 1).
 enum class GlottisModel { triangular, beam };
-/// How the posture enters (phonation model choice 5).
+/// How the posture enters (docs/phonation.md §1 choice 5).
 enum class PostureMode { static_equilibrium, transient };
 const char* to_string(GlottisModel g);  ///< "triangular", "beam"
 const char* to_string(PostureMode p);   ///< "static", "transient"
@@ -66,7 +66,7 @@ struct RestGlottis {
   GlottisModel model = GlottisModel::triangular;
   double length_m = 0;       ///< fold length L_g [m]
   double xi02_m = 0;         ///< vocal-process half-width ξ02 [m]
-  double pgo_area_m2 = 0;    ///< posterior glottal opening (TBCM wall, phonation model §3) [m²]
+  double pgo_area_m2 = 0;    ///< posterior glottal opening (TBCM wall, docs/phonation.md §3) [m²]
   Pattern pattern = Pattern::open;  ///< closure pattern of the rest half-gap (glottal_pattern.hpp)
   std::vector<double> x1_m, x2_m;   ///< the rest profile: position along the fold, half-gap [m]
 };

@@ -1,7 +1,7 @@
 #pragma once
 /// \file phonation_step.hpp
 /// One sample of the coupled system — folds, flow, noise, both tracts — in the order of
-/// phonation model §2 (steps 3–9), for the whole runs and the replay alike.
+/// docs/phonation.md §2 (steps 3–9), for the whole runs and the replay alike.
 #include <cstdint>
 #include <optional>
 
@@ -38,7 +38,7 @@ public:
   PhonationSystem(const TractAreaFunction& vocal_tract, const TractAreaFunction& subglottal, TbcmVariant variant,
                   bool noise, std::uint64_t seed, const PhonationStepConstants& k = {});
 
-  /// Replaces the triangular glottis by a rest profile (phonation model §16): the spring rests
+  /// Replaces the triangular glottis by a rest profile (docs/phonation.md §16): the spring rests
   /// are the profiles' means and every glottal quantity is the profile's exact integral.
   void set_profile(ProfileGlottis profile) { profile_ = std::move(profile); }
   const std::optional<ProfileGlottis>& profile() const { return profile_; }

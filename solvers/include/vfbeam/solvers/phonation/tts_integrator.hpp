@@ -1,6 +1,6 @@
 #pragma once
 /// \file tts_integrator.hpp
-/// The reference's explicit truncated Taylor series step (phonation model §6):
+/// The reference's explicit truncated Taylor series step (docs/phonation.md §6):
 /// x ← x + Ts·v + ½Ts²·a, v ← v + Ts·a, with a from the forces at the old state. First order in
 /// velocity, no sub-stepping; contact switches inside a step are seen at the next step.
 #include "vfbeam/core/phonation/tbcm_forces.hpp"

@@ -32,6 +32,7 @@ add_library(vfbeam_solvers
   src/phonation/phonation_measures.cpp
   src/phonation/phonation_run.cpp
   src/phonation/phonation_threshold.cpp
+  src/phonation/phonation_batch.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC

@@ -52,7 +52,7 @@ vfbeam_add_test_suite(phonation_tests
   SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp core/phonation/body_cover_parameters_test.cpp
           core/phonation/profile_glottis_test.cpp
           solvers/phonation/replay_test.cpp solvers/phonation/phonation_run_test.cpp solvers/phonation/phonation_step_test.cpp
-          solvers/phonation/phonation_threshold_test.cpp
+          solvers/phonation/phonation_threshold_test.cpp solvers/phonation/phonation_batch_test.cpp
           apps/phonate_cli_test.cpp
   LIBS vfbeam::solvers ZLIB::ZLIB nlohmann_json::nlohmann_json)
 add_dependencies(phonation_tests vfbeam)

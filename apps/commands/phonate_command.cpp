@@ -243,7 +243,10 @@ int run(const PhonateArgs& a) {
                 {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", a.set},
                 {"noise", a.noise}, {"seed", o.seed}, {"distance_m", o.distance_m},
                 {"reference_compatible", o.reference_compatible}, {"ramp_s", o.ramp_s},
-                {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}, {"threshold", false}};
+                {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}, {"threshold", false},
+                {"signals", a.signals.empty() ? json(nullptr) : json(a.signals)},
+                {"wav", a.wav.empty() ? json(nullptr) : json(a.wav)},
+                {"figure", a.figure.empty() ? json(nullptr) : json(a.figure)}, {"output", a.output}};
   json j;
   std::vector<std::string> warnings;
   if (a.threshold) {

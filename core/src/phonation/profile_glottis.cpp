@@ -130,10 +130,10 @@ ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, dou
   mean_u_ = s / length_m();
   mean_l_ = mean_u_ + 0.5 * xi_c_;
   if (!std::isfinite(eta_) || eta_ < 0) throw InvalidInput("profile", "eta_col must be finite and >= 0");
-  std::vector<double> g_l(g_.size());
-  for (std::size_t k = 0; k < g_.size(); ++k) g_l[k] = g_[k] + xi_c_ * z_[k] / length_m();
+  g_lower_.resize(g_.size());
+  for (std::size_t k = 0; k < g_.size(); ++k) g_lower_[k] = g_[k] + xi_c_ * z_[k] / length_m();
   upper_ = ShiftTable(z_, g_, eta_);
-  lower_ = ShiftTable(z_, g_l, eta_);
+  lower_ = ShiftTable(z_, g_lower_, eta_);
 }
 
 double ProfileGlottis::pointwise_min_area(double s_u, double s_l) const {
@@ -157,69 +157,40 @@ double ProfileGlottis::pointwise_min_area(double s_u, double s_l) const {
 
 ProfileGeometry ProfileGlottis::evaluate(const BodyCoverParameters& p, double x_u, double x_l, double eta) const {
   if (eta != eta_) return evaluate_exact(p, x_u, x_l, eta);
-  const double L = length_m();
   const double s_u = x_u - mean_u_, s_l = x_l - mean_l_;
-  double pos_u, con_u, spr_u, pos_l, con_l, spr_l;
-  upper_.evaluate(s_u, pos_u, con_u, spr_u);
-  lower_.evaluate(s_l, pos_l, con_l, spr_l);
-  ProfileGeometry r;
-  TbcmGeometry& g = r.geometry;
-  g.delta_u_m = g_.back() - g_.front();
-  g.delta_l_m = g.delta_u_m + xi_c_;
-  g.alpha_u = std::clamp(con_u / L, 0.0, 1.0);
-  g.alpha_l = std::clamp(con_l / L, 0.0, 1.0);
-  g.a_u_m2 = std::max(0.0, 2.0 * pos_u);
-  g.a_l_m2 = std::max(0.0, 2.0 * pos_l);
-  if (rule_ == AreaRule::minimum_of_integrals || s_u - s_l <= 0.0 || s_u - s_l >= xi_c_)
-    g.a_m_m2 = std::max(0.0, std::min(g.a_u_m2, g.a_l_m2));  // one profile inside the other
-  else
-    g.a_m_m2 = pointwise_min_area(s_u, s_l);
-  g.contact_area_m2 = p.L_g_m * (p.T_u_m * g.alpha_u + p.T_l_m * g.alpha_l);
-  r.collision_u_m = std::min(0.0, spr_u / L);
-  r.collision_l_m = std::min(0.0, spr_l / L);
-  return r;
+  MassIntegrals u, l;
+  upper_.evaluate(s_u, u.positive, u.contact, u.spring);
+  lower_.evaluate(s_l, l.positive, l.contact, l.spring);
+  // Outside the band 0 < s_u − s_l < ξ_c one profile lies inside the other: a_m = min(a_u, a_l).
+  return assemble(p, s_u, s_l, u, l, s_u - s_l > 0.0 && s_u - s_l < xi_c_);
 }
 
 ProfileGeometry ProfileGlottis::evaluate_exact(const BodyCoverParameters& p, double x_u, double x_l, double eta) const {
-  const double L = length_m();
   const double s_u = x_u - mean_u_, s_l = x_l - mean_l_;
-  const double c = xi_c_ / L;  // slope of the lower profile's extra convergence
-  double pos_u = 0, pos_l = 0, con_u = 0, con_l = 0, spr_u = 0, spr_l = 0, pos_min = 0;
-  for (std::size_t k = 0; k + 1 < z_.size(); ++k) {
-    const double h = z_[k + 1] - z_[k];
-    const double u0 = s_u + g_[k], u1 = s_u + g_[k + 1];
-    const double l0 = s_l + g_[k] + c * z_[k], l1 = s_l + g_[k + 1] + c * z_[k + 1];
-    const SegmentIntegrals iu = segment(u0, u1, h, eta), il = segment(l0, l1, h, eta);
-    pos_u += iu.positive;
-    pos_l += il.positive;
-    con_u += iu.contact;
-    con_l += il.contact;
-    spr_u += iu.spring;
-    spr_l += il.spring;
-    if (rule_ == AreaRule::pointwise_minimum) {
-      // min(w_u, w_l) is linear on each side of the point where the two profiles cross.
-      const double d0 = u0 - l0, d1 = u1 - l1;
-      if ((d0 <= 0) == (d1 <= 0) || d0 == d1) {
-        pos_min += positive_part(std::min(u0, l0), std::min(u1, l1), h);
-      } else {
-        const double t = d0 / (d0 - d1);
-        const double wm = u0 + t * (u1 - u0);  // both profiles meet there
-        pos_min += positive_part(std::min(u0, l0), wm, t * h) + positive_part(wm, std::min(u1, l1), (1 - t) * h);
-      }
-    }
-  }
+  MassIntegrals u, l;
+  sweep(z_, g_, s_u, eta, u.positive, u.contact, u.spring);
+  sweep(z_, g_lower_, s_l, eta, l.positive, l.contact, l.spring);
+  return assemble(p, s_u, s_l, u, l, true);
+}
+
+ProfileGeometry ProfileGlottis::assemble(const BodyCoverParameters& p, double s_u, double s_l, const MassIntegrals& u,
+                                         const MassIntegrals& l, bool sweep_minimum) const {
+  const double L = length_m();
   ProfileGeometry r;
   TbcmGeometry& g = r.geometry;
   g.delta_u_m = g_.back() - g_.front();
   g.delta_l_m = g.delta_u_m + xi_c_;
-  g.alpha_u = std::clamp(con_u / L, 0.0, 1.0);
-  g.alpha_l = std::clamp(con_l / L, 0.0, 1.0);
-  g.a_u_m2 = 2.0 * pos_u;
-  g.a_l_m2 = 2.0 * pos_l;
-  g.a_m_m2 = rule_ == AreaRule::pointwise_minimum ? 2.0 * pos_min : std::max(0.0, std::min(g.a_u_m2, g.a_l_m2));
+  g.alpha_u = std::clamp(u.contact / L, 0.0, 1.0);
+  g.alpha_l = std::clamp(l.contact / L, 0.0, 1.0);
+  g.a_u_m2 = std::max(0.0, 2.0 * u.positive);
+  g.a_l_m2 = std::max(0.0, 2.0 * l.positive);
+  if (rule_ == AreaRule::pointwise_minimum && sweep_minimum)
+    g.a_m_m2 = pointwise_min_area(s_u, s_l);
+  else
+    g.a_m_m2 = std::max(0.0, std::min(g.a_u_m2, g.a_l_m2));
   g.contact_area_m2 = p.L_g_m * (p.T_u_m * g.alpha_u + p.T_l_m * g.alpha_l);
-  r.collision_u_m = spr_u / L;
-  r.collision_l_m = spr_l / L;
+  r.collision_u_m = std::min(0.0, u.spring / L);
+  r.collision_l_m = std::min(0.0, l.spring / L);
   return r;
 }
 

@@ -2,6 +2,8 @@
 // the piecewise-linear profile, and the TBCM closed forms for a straight profile.
 #include <catch2/catch.hpp>
 
+#include "core/phonation/tbcm_fixtures.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -12,18 +14,7 @@ using namespace vfbeam::phonation;
 
 namespace {
 
-BodyCoverParameters params(double xi02) {
-  BodyCoverParameters p;
-  p.L_g_m = 14e-3;
-  p.T_g_m = 3e-3;
-  p.T_u_m = 1.8e-3;
-  p.T_l_m = 1.2e-3;
-  p.xi02_m = xi02;
-  p.xi01_m = xi02 + p.T_g_m * std::tan(1e-4);
-  p.k_u_N_m = 50;
-  p.k_l_N_m = 40;
-  return p;
-}
+BodyCoverParameters params(double xi02) { return vfbeam::test::straight_fold(xi02); }
 
 /// An hourglass-like profile: closed in the middle third, open anteriorly and posteriorly.
 ProfileGlottis wavy(double L, AreaRule rule) {

@@ -2,6 +2,8 @@
 // published test vectors.
 #include <catch2/catch.hpp>
 
+#include "core/phonation/tbcm_fixtures.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -13,23 +15,7 @@ using namespace vfbeam::phonation;
 
 namespace {
 
-BodyCoverParameters straight(double xi02) {
-  BodyCoverParameters p;
-  p.L_g_m = 14e-3;
-  p.T_g_m = 3e-3;
-  p.T_u_m = 1.8e-3;
-  p.T_l_m = 1.2e-3;
-  p.xi02_m = xi02;
-  p.xi01_m = xi02 + p.T_g_m * std::tan(1e-4);
-  p.k_u_N_m = 50;
-  p.k_l_N_m = 40;
-  p.k_c_N_m = 3;
-  p.k_b_N_m = 300;
-  p.m_u_kg = 9e-5;
-  p.m_l_kg = 6e-5;
-  p.m_b_kg = 1e-4;
-  return p;
-}
+BodyCoverParameters straight(double xi02) { return vfbeam::test::straight_fold(xi02); }
 
 /// Midpoint quadrature of ∫₀^L f(w(z)) dz for w = x − Δ/2 + Δz/L.
 template <class F>
@@ -149,15 +135,16 @@ TEST_CASE("noise generator: published splitmix64 vector, seeded and reproducible
   CHECK(splitmix64(s) == 9817491932198370423ULL);
   NormalGenerator a(7), b(7), c(8);
   double sum = 0, sum2 = 0;
-  bool differ = false;
+  bool differ = false, same = true;
   const int n = 200000;
   for (int j = 0; j < n; ++j) {
     const double x = a.normal();
-    CHECK(x == b.normal());
+    same = same && x == b.normal();
     differ = differ || x != c.normal();
     sum += x;
     sum2 += x * x;
   }
+  CHECK(same);
   CHECK(differ);
   CHECK(sum / n == Approx(0).margin(5.0 / std::sqrt(n)));
   CHECK(sum2 / n == Approx(1).epsilon(0.02));

@@ -20,6 +20,19 @@ struct Expected {
   double f0_hz, flow_mean_ml_s, area_max_mm2, closed, spl_db, xi02_mm, L_g_mm, pgo_mm2;
 };
 
+constexpr Expected kCaseA{124.7, 197.7, 19.63, 0.184, 117.9, 0.214, 14.41, 1.49};
+constexpr Expected kCaseD{205.9, 30.8, 4.29, 0.298, 108.6, -0.144, 16.71, 0.0};
+
+/// The issue's tolerances: f0 within 1 %, mean flow and maximum area within 3 %, closed
+/// fraction within 0.03, SPL within 1 dB.
+void check_measures(const PhonationMeasures& m, const Expected& e) {
+  CHECK(*m.f0_hz == Approx(e.f0_hz).epsilon(0.01));
+  CHECK(*m.flow_mean_m3s * 1e6 == Approx(e.flow_mean_ml_s).epsilon(0.03));
+  CHECK(*m.area_max_m2 * 1e6 == Approx(e.area_max_mm2).epsilon(0.03));
+  CHECK(*m.closed_fraction == Approx(e.closed).margin(0.03));
+  CHECK(*m.spl_lips_db == Approx(e.spl_db).margin(1.0));
+}
+
 PhonationResult reference_run(const Activations& a) {
   PhonationOptions o;
   o.activations = a;
@@ -89,11 +102,7 @@ void check_against(const PhonationResult& r, const Expected& e, const char* name
               name, *m.f0_hz, e.f0_hz, *m.flow_mean_m3s * 1e6, e.flow_mean_ml_s, *m.area_max_m2 * 1e6, e.area_max_mm2,
               *m.closed_fraction, e.closed, *m.spl_lips_db, e.spl_db, r.parameters.xi02_m * 1e3,
               r.parameters.L_g_m * 1e3, r.parameters.pgo_area_m2 * 1e6);
-  CHECK(*m.f0_hz == Approx(e.f0_hz).epsilon(0.01));
-  CHECK(*m.flow_mean_m3s * 1e6 == Approx(e.flow_mean_ml_s).epsilon(0.03));
-  CHECK(*m.area_max_m2 * 1e6 == Approx(e.area_max_mm2).epsilon(0.03));
-  CHECK(*m.closed_fraction == Approx(e.closed).margin(0.03));
-  CHECK(*m.spl_lips_db == Approx(e.spl_db).margin(1.0));
+  check_measures(m, e);
   // The posture at t = 0.7 s (table of §12, printed to 3-4 digits).
   CHECK(r.parameters.xi02_m * 1e3 == Approx(e.xi02_mm).margin(0.0006));
   CHECK(r.parameters.L_g_m * 1e3 == Approx(e.L_g_mm).margin(0.006));
@@ -106,15 +115,10 @@ TEST_CASE("case A, reference protocol, matches the reference table", "[solvers][
   // §12 table, "A, noise off": f0 zc 124.7 Hz, mean flow 197.7 ml/s, a_g max 19.63 mm²,
   // closed 0.184, SPL 117.9 dB, ξ02 0.214 mm, L_g 14.41 mm, PGO 1.49 mm².
   const PhonationResult r = reference_run(Activations{0.5, 0.5, 0.0, 0.1, 0.25});
-  check_against(r, Expected{124.7, 197.7, 19.63, 0.184, 117.9, 0.214, 14.41, 1.49}, "case A");
+  check_against(r, kCaseA, "case A");
   check_tail(r, "caseA_nonoise_last100ms.csv.gz");
   // The issue's protocol (--analysis 0.1) is within the issue's tolerances of the table too.
-  const PhonationMeasures& m = r.measures;
-  CHECK(*m.f0_hz == Approx(124.7).epsilon(0.01));
-  CHECK(*m.flow_mean_m3s * 1e6 == Approx(197.7).epsilon(0.03));
-  CHECK(*m.area_max_m2 * 1e6 == Approx(19.63).epsilon(0.03));
-  CHECK(*m.closed_fraction == Approx(0.184).margin(0.03));
-  CHECK(*m.spl_lips_db == Approx(117.9).margin(1.0));
+  check_measures(r.measures, kCaseA);
 }
 
 TEST_CASE("case D (pressed), reference protocol, matches the reference table", "[solvers][phonation]") {
@@ -122,14 +126,9 @@ TEST_CASE("case D (pressed), reference protocol, matches the reference table", "
   // SPL 108.6 dB, ξ02 −0.144 mm, L_g 16.71 mm, PGO 0 (the table's run has noise on; noise
   // changes f0 by < 0.1 % and SPL by 0.2 dB in case A).
   const PhonationResult r = reference_run(Activations{0.7, 0.7, 0.0, 0.5, 0.5});
-  check_against(r, Expected{205.9, 30.8, 4.29, 0.298, 108.6, -0.144, 16.71, 0.0}, "case D");
+  check_against(r, kCaseD, "case D");
   // The delivered case-D run has noise on, but its flow never exceeds the noise threshold
   // (Ut = Ug in the file), so it is noise-free and comparable sample by sample.
   check_tail(r, "caseD_last100ms.csv.gz");
-  const PhonationMeasures& m = r.measures;
-  CHECK(*m.f0_hz == Approx(205.9).epsilon(0.01));
-  CHECK(*m.flow_mean_m3s * 1e6 == Approx(30.8).epsilon(0.03));
-  CHECK(*m.area_max_m2 * 1e6 == Approx(4.29).epsilon(0.03));
-  CHECK(*m.closed_fraction == Approx(0.298).margin(0.03));
-  CHECK(*m.spl_lips_db == Approx(108.6).margin(1.0));
+  check_measures(r.measures, kCaseD);
 }

@@ -86,7 +86,13 @@ public:
   };
 
 private:
-  std::vector<double> z_, g_;
+  struct MassIntegrals {
+    double positive = 0, contact = 0, spring = 0;  ///< ∫max(0, w) [m²], ∫H(−w) [m], ∫_{w<0}(w + ηw³) [m²]
+  };
+  ProfileGeometry assemble(const BodyCoverParameters& p, double s_u, double s_l, const MassIntegrals& u,
+                           const MassIntegrals& l, bool sweep_minimum) const;
+
+  std::vector<double> z_, g_, g_lower_;
   double xi_c_;
   AreaRule rule_;
   double mean_u_ = 0, mean_l_ = 0;

@@ -324,7 +324,10 @@ int run(const PhonateArgs& a) {
                      {"k_u_N_m", r.parameters.k_u_N_m}, {"k_l_N_m", r.parameters.k_l_N_m},
                      {"k_c_N_m", r.parameters.k_c_N_m}, {"k_b_N_m", r.parameters.k_b_N_m},
                      {"m_u_kg", r.parameters.m_u_kg}, {"m_l_kg", r.parameters.m_l_kg}, {"m_b_kg", r.parameters.m_b_kg}};
-  j["counters"] = {{"samples", r.counters.samples}, {"posture_updates", r.counters.posture_updates}};
+  j["counters"] = {{"samples", r.counters.samples},
+                   {"posture_updates", r.counters.posture_updates},
+                   {"beam_solves", r.counters.beam_solves},
+                   {"beam_seconds", r.counters.beam_seconds}};
   j["settings"] = settings;
   j["warnings"] = warnings;
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -358,8 +361,8 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   add_value(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
   add_value(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
   add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
-  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; needs --posture static) or "
-            "triangular (the TBCM's straight edge)");
+  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; under --posture transient "
+            "the beam is re-solved at every posture update) or triangular (the TBCM's straight edge)");
   add_value(c, "--posture", a->posture, "static|transient",
             "static (the prephonatory equilibrium, held) or transient (the reference protocol: from rest, updated every 5 samples)");
   add_value(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");

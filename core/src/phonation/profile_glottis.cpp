@@ -115,8 +115,9 @@ void ProfileGlottis::ShiftTable::evaluate(double s, double& pos, double& con, do
   spr = num_s / den;
 }
 
-ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, double xi_c, AreaRule rule, double eta)
-    : z_(std::move(z)), g_(std::move(g)), xi_c_(xi_c), rule_(rule), eta_(eta) {
+ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, double xi_c, AreaRule rule, double eta,
+                               bool tabulate)
+    : z_(std::move(z)), g_(std::move(g)), xi_c_(xi_c), rule_(rule), eta_(eta), tabulated_(tabulate) {
   if (z_.size() < 2 || z_.size() != g_.size())
     throw InvalidInput("profile", "needs at least 2 points and as many half-gaps as grid points");
   if (z_.front() != 0.0) throw InvalidInput("profile", "the grid must start at z = 0 (the anterior commissure)");
@@ -132,8 +133,10 @@ ProfileGlottis::ProfileGlottis(std::vector<double> z, std::vector<double> g, dou
   if (!std::isfinite(eta_) || eta_ < 0) throw InvalidInput("profile", "eta_col must be finite and >= 0");
   g_lower_.resize(g_.size());
   for (std::size_t k = 0; k < g_.size(); ++k) g_lower_[k] = g_[k] + xi_c_ * z_[k] / length_m();
-  upper_ = ShiftTable(z_, g_, eta_);
-  lower_ = ShiftTable(z_, g_lower_, eta_);
+  if (tabulated_) {
+    upper_ = ShiftTable(z_, g_, eta_);
+    lower_ = ShiftTable(z_, g_lower_, eta_);
+  }
 }
 
 double ProfileGlottis::pointwise_min_area(double s_u, double s_l) const {
@@ -156,7 +159,7 @@ double ProfileGlottis::pointwise_min_area(double s_u, double s_l) const {
 }
 
 ProfileGeometry ProfileGlottis::evaluate(const BodyCoverParameters& p, double x_u, double x_l, double eta) const {
-  if (eta != eta_) return evaluate_exact(p, x_u, x_l, eta);
+  if (!tabulated_ || eta != eta_) return evaluate_exact(p, x_u, x_l, eta);
   const double s_u = x_u - mean_u_, s_l = x_l - mean_l_;
   MassIntegrals u, l;
   upper_.evaluate(s_u, u.positive, u.contact, u.spring);

@@ -8,7 +8,11 @@
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/core/section.hpp"
+#include "vfbeam/solvers/beam_solution.hpp"
+#include "vfbeam/solvers/beam_solver.hpp"
 #include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/hermite_beam.hpp"
 #include "vfbeam/solvers/phonation/phonation_step.hpp"
 #include "vfbeam/solvers/posture_fixed_step.hpp"
 #include "vfbeam/solvers/posture_run.hpp"
@@ -52,6 +56,66 @@ std::string PhonationResult::brief_report() const {
   return buf;
 }
 
+namespace {
+
+/// The beam glottis under the transient posture: the beam re-solved from the posture at each
+/// update, warm-started from the previous solution (§16, choice 5).
+struct BeamTracker {
+  CoupledSettings settings;
+  HermiteBeam beam{settings.elements, settings.anterior};
+  BeamSolver solver{settings.beam_solver};
+  Eigen::VectorXd u;
+  long solves = 0;
+  double seconds = 0;
+  std::string message;
+  /// The beam's rest profile for posture outputs o, or empty when the solve fails.
+  std::optional<BeamSolution> solve(const PostureOutputs& o, double a_ta) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BeamLoad load = beam_load_from_posture(o, a_ta);
+    std::optional<BeamSolution> out;
+    try {
+      load.validate();
+      const SectionProperties section = compute_section(settings.beam, load);
+      beam.set_problem_with_section(settings.beam, section, load);
+      const BeamSolverResult r = solver.solve(beam, u);
+      ++solves;
+      if (succeeded(r.status)) {
+        u = r.u;
+        out = postprocess(beam, section, u, settings.pattern);
+      } else {
+        message = "the beam did not converge: " + r.message;
+      }
+    } catch (const InvalidInput& e) {
+      message = std::string("the posture left the beam's range: ") + e.what();
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+};
+
+/// The cover profile of a beam solution for parameters p (z = s·L_g, §16).
+ProfileGlottis beam_profile(const BeamSolution& shape, const BodyCoverParameters& p, bool tabulate) {
+  std::vector<double> z(shape.pattern_s.size());
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = shape.pattern_s[k] * p.L_g_m;
+  return ProfileGlottis(z, shape.pattern_gap_m, p.xi01_m - p.xi02_m, AreaRule::pointwise_minimum, 5e6, tabulate);
+}
+
+RestGlottis beam_rest_glottis(const BeamSolution& shape, const BodyCoverParameters& p) {
+  RestGlottis r;
+  r.model = GlottisModel::beam;
+  r.length_m = p.L_g_m;
+  r.xi02_m = p.xi02_m;
+  r.pgo_area_m2 = p.pgo_area_m2;
+  r.pattern = shape.pattern;
+  for (Eigen::Index k = 0; k < shape.nodes.size(); ++k) {
+    r.x1_m.push_back(shape.nodes.x1_m[k]);
+    r.x2_m.push_back(shape.nodes.x2_m[k]);
+  }
+  return r;
+}
+
+}  // namespace
+
 RestGlottis triangular_rest_glottis(const BodyCoverParameters& p) {
   RestGlottis r;
   r.model = GlottisModel::triangular;
@@ -72,46 +136,34 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   o.validate();
   const auto t0 = std::chrono::steady_clock::now();
   PhonationResult res;
-  if (o.glottis == GlottisModel::beam && o.posture == PostureMode::transient) {
-    res.status = PhonationStatus::failed;
-    res.message = "the beam glottis with the transient posture (the beam re-solved every 5 samples) is not implemented; "
-                  "use posture static or glottis triangular";
-    return res;
-  }
   const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides));
   const Activations& a = o.activations;
   PostureState y = PostureState::Zero();
   std::optional<ProfileGlottis> profile;
   RestGlottis beam_rest;
   BodyCoverDimensions dims;
-  if (o.glottis == GlottisModel::beam) {
+  BeamTracker tracker;
+  tracker.settings.set = o.posture_set;
+  tracker.settings.posture_overrides = o.posture_overrides;
+  const bool beam = o.glottis == GlottisModel::beam;
+  if (beam) dims.length_m = tracker.settings.beam.L0_m;  // choice 7: the beam's length
+  if (beam && o.posture == PostureMode::static_equilibrium) {
     // The coupled beam at the same activations: its rest half-gap is the cover's medial
     // surface (§16), and its length the fold's (choice 7: the body-cover rules use the beam's L0).
-    CoupledSettings cs;
-    cs.set = o.posture_set;
-    cs.posture_overrides = o.posture_overrides;
-    CoupledModel cm(cs);
+    const auto t_beam = std::chrono::steady_clock::now();
+    CoupledModel cm(tracker.settings);
     const CoupledSolution sol = cm.solve(a);
+    res.counters.beam_solves = 1;
+    res.counters.beam_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_beam).count();
     if (!succeeded(sol.status)) {
       res.status = PhonationStatus::failed;
       res.message = "the coupled beam did not converge: " + sol.message;
       return res;
     }
     y = model.steady_state_of(sol.posture.q, a);
-    dims.length_m = cs.beam.L0_m;
     const BodyCoverParameters p0 = body_cover_parameters(model, y, a.ta, dims);
-    std::vector<double> z(sol.shape.pattern_s.size());
-    for (std::size_t k = 0; k < z.size(); ++k) z[k] = sol.shape.pattern_s[k] * p0.L_g_m;
-    profile.emplace(z, sol.shape.pattern_gap_m, p0.xi01_m - p0.xi02_m);
-    beam_rest.model = GlottisModel::beam;
-    beam_rest.length_m = p0.L_g_m;
-    beam_rest.xi02_m = p0.xi02_m;
-    beam_rest.pgo_area_m2 = p0.pgo_area_m2;
-    beam_rest.pattern = sol.shape.pattern;
-    for (Eigen::Index k = 0; k < sol.shape.nodes.size(); ++k) {
-      beam_rest.x1_m.push_back(sol.shape.nodes.x1_m[k]);
-      beam_rest.x2_m.push_back(sol.shape.nodes.x2_m[k]);
-    }
+    profile.emplace(beam_profile(sol.shape, p0, true));
+    beam_rest = beam_rest_glottis(sol.shape, p0);
     for (const auto& w : sol.warnings()) res.warnings.push_back("beam: " + w);
   } else if (o.posture == PostureMode::static_equilibrium) {
     PostureRunInput in;
@@ -130,6 +182,19 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   }
   // The reference computes the parameters before the posture's InitModel: the rest state (§2).
   BodyCoverParameters p = body_cover_parameters(model, y, a.ta, dims);
+  // The transient beam glottis: the beam of the rest posture first, re-solved at each update.
+  std::optional<BeamSolution> shape;
+  auto track_beam = [&]() {
+    shape = tracker.solve(model.outputs(PostureModel::joints_of(y)), a.ta);
+    if (!shape) return false;
+    profile.emplace(beam_profile(*shape, p, false));
+    return true;
+  };
+  if (beam && o.posture == PostureMode::transient && !track_beam()) {
+    res.status = PhonationStatus::failed;
+    res.message = tracker.message;
+    return res;
+  }
 
   PhonationSystem sys(o.vocal_tract, o.subglottal, TbcmVariant{o.reference_compatible}, o.noise, o.seed);
   if (profile) sys.set_profile(*profile);
@@ -156,8 +221,16 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     // 2. The posture every posture_interval_samples samples (transient only).
     if (o.posture == PostureMode::transient && n % o.posture_interval_samples == 0) {
       posture_fixed_step(model, a, Ts_posture, y);
-      p = body_cover_parameters(model, y, a.ta);
+      p = body_cover_parameters(model, y, a.ta, dims);
       ++res.counters.posture_updates;
+      if (beam) {
+        if (!track_beam()) {
+          res.status = PhonationStatus::failed;
+          res.message = tracker.message + " (t = " + format_value(n / fs) + " s)";
+          break;
+        }
+        sys.set_profile(*profile);
+      }
     }
     // 3.–9. The phonation step.
     const PhonationSample s = sys.step(p, P_L);
@@ -173,7 +246,15 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   }
   res.parameters = p;
   res.posture = model.outputs(PostureModel::joints_of(y));
-  res.rest_glottis = profile ? beam_rest : triangular_rest_glottis(p);
+  if (beam && o.posture == PostureMode::transient) {
+    res.counters.beam_solves = tracker.solves;
+    res.counters.beam_seconds = tracker.seconds;
+    if (shape) {
+      beam_rest = beam_rest_glottis(*shape, p);
+      for (const auto& w : shape->warnings) res.warnings.push_back("beam (end of run): " + w);
+    }
+  }
+  res.rest_glottis = beam ? beam_rest : triangular_rest_glottis(p);
   if (res.status == PhonationStatus::converged) {
     res.message = "the run completed";
     MeasureOptions mo;

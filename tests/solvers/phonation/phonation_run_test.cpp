@@ -132,3 +132,28 @@ TEST_CASE("case D (pressed), reference protocol, matches the reference table", "
   check_tail(r, "caseD_last100ms.csv.gz");
   check_measures(r.measures, kCaseD);
 }
+
+TEST_CASE("beam glottis: the transient posture settles on the static one's phonation", "[solvers][phonation]") {
+  PhonationOptions o;
+  o.activations = Activations{0.5, 0.5, 0.0, 0.1, 0.25};
+  o.glottis = GlottisModel::beam;
+  o.noise = false;
+  o.duration_s = 0.7;
+  o.analysis_s = 0.1;
+  o.record_signals = false;
+  const PhonationResult held = run_phonation(o);
+  o.posture = PostureMode::transient;
+  const PhonationResult moving = run_phonation(o);
+  REQUIRE(held.status == PhonationStatus::converged);
+  REQUIRE(moving.status == PhonationStatus::converged);
+  CHECK(held.counters.beam_solves == 1);
+  CHECK(moving.counters.beam_solves == moving.counters.posture_updates + 1);
+  REQUIRE(held.measures.oscillates);
+  REQUIRE(moving.measures.oscillates);
+  // After 0.7 s the posture is within ~1e-4 of its equilibrium (posture-model.md §8.4), so the
+  // two runs phonate alike; the beam's rest lengths agree to the posture's settling.
+  CHECK(*moving.measures.f0_hz == Approx(*held.measures.f0_hz).epsilon(0.01));
+  CHECK(*moving.measures.flow_mean_m3s == Approx(*held.measures.flow_mean_m3s).epsilon(0.05));
+  CHECK(moving.rest_glottis.length_m == Approx(held.rest_glottis.length_m).epsilon(1e-4));
+  CHECK(moving.rest_glottis.pattern == held.rest_glottis.pattern);
+}

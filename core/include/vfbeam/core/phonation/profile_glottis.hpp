@@ -47,8 +47,10 @@ public:
   /// \param xi_c_m the lower mass's extra posterior opening ξ_c [m]
   /// Throws InvalidInput("profile", …) for a grid that is not increasing from 0, sizes that
   /// differ, or non-finite values.
+  /// `tabulate` false skips the shift tables (every evaluation is the O(N) sweep): for a
+  /// profile that changes every few samples, where building the tables would cost more.
   ProfileGlottis(std::vector<double> z_m, std::vector<double> g_m, double xi_c_m,
-                 AreaRule rule = AreaRule::pointwise_minimum, double eta_col_m2 = 5e6);
+                 AreaRule rule = AreaRule::pointwise_minimum, double eta_col_m2 = 5e6, bool tabulate = true);
 
   double length_m() const { return z_.back(); }
   double mean_upper_m() const { return mean_u_; }  ///< ḡ_u [m]
@@ -59,8 +61,8 @@ public:
 
   /// The glottal quantities at cover positions x_u, x_l [m]; T_u, T_l and L_g of p give the
   /// contact area L_g(T_u α_u + T_l α_l); eta_col [1/m²] the collision cubic.
-  /// Tabulated (O(log N)) when eta_col_m2 is the one the tables were built for (the
-  /// constructor's), the exact O(N) sweep otherwise.
+  /// Tabulated (O(log N)) when the tables exist and eta_col_m2 is the one they were built for
+  /// (the constructor's), the exact O(N) sweep otherwise.
   ProfileGeometry evaluate(const BodyCoverParameters& p, double x_u_m, double x_l_m, double eta_col_m2) const;
   /// The same by the O(N) sweep over all segments (the reference for the tables).
   ProfileGeometry evaluate_exact(const BodyCoverParameters& p, double x_u_m, double x_l_m, double eta_col_m2) const;
@@ -97,6 +99,7 @@ private:
   AreaRule rule_;
   double mean_u_ = 0, mean_l_ = 0;
   double eta_ = 5e6;
+  bool tabulated_ = true;
   ShiftTable upper_, lower_;
   double pointwise_min_area(double s_u, double s_l) const;
 };

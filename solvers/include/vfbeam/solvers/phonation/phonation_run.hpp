@@ -30,8 +30,7 @@ struct PhonationOptions {
   double ramp_s = 0.04;              ///< quarter-sine ramp of P_L [s] (the reference's 40 ms)
   double duration_s = 0.5;           ///< simulated time [s], in (0, 60]
   double analysis_s = 0.2;           ///< analysed tail [s], in (0, duration_s]
-  /// `beam` needs the static posture (the beam re-solved every 5 samples under `transient` is
-  /// not implemented: status failed).
+  /// `beam` under `transient` re-solves the beam (warm-started) at every posture update.
   GlottisModel glottis = GlottisModel::beam;
   PostureMode posture = PostureMode::static_equilibrium;
   std::string posture_set = "Alzamendi2020";
@@ -59,6 +58,8 @@ const char* to_string(PhonationStatus s);
 struct PhonationCounters {
   long samples = 0;          ///< samples simulated
   long posture_updates = 0;  ///< posture steps and body-cover recomputations
+  long beam_solves = 0;      ///< beam glottis: coupled-beam solves (1 under static)
+  double beam_seconds = 0;   ///< wall-clock time of those solves [s]
 };
 
 /// The rest glottis a run phonates from (the JSON's `rest_glottis`).

@@ -33,6 +33,7 @@ add_library(vfbeam_solvers
   src/phonation/phonation_run.cpp
   src/phonation/phonation_threshold.cpp
   src/phonation/phonation_batch.cpp
+  src/phonation/phonation_summary.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC

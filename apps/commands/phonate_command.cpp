@@ -19,6 +19,7 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
+#include "vfbeam/solvers/phonation/phonation_summary.hpp"
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
 #include "vfbeam/solvers/posture_run.hpp"
@@ -43,41 +44,6 @@ struct PhonateArgs {
 bool given(const CLI::App* cmd, const std::string& flag) { return cmd->get_option(flag)->count() > 0; }
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json measures_json(const PhonationMeasures& m) {
-  return json{{"f0_hz", opt(m.f0_hz)},
-              {"jitter", opt(m.jitter)},
-              {"area_max_m2", opt(m.area_max_m2)},
-              {"area_min_m2", opt(m.area_min_m2)},
-              {"membranous_area_min_m2", opt(m.membranous_area_min_m2)},
-              {"closed_fraction", opt(m.closed_fraction)},
-              {"flow_mean_m3s", opt(m.flow_mean_m3s)},
-              {"flow_min_m3s", opt(m.flow_min_m3s)},
-              {"flow_max_m3s", opt(m.flow_max_m3s)},
-              {"flow_ac_m3s", opt(m.flow_ac_m3s)},
-              {"mfdr_m3s2", opt(m.mfdr_m3s2)},
-              {"h1_h2_db", opt(m.h1_h2_db)},
-              {"open_quotient", opt(m.open_quotient)},
-              {"speed_quotient", opt(m.speed_quotient)},
-              {"closing_quotient", opt(m.closing_quotient)},
-              {"naq", opt(m.naq)},
-              {"shimmer", opt(m.shimmer)},
-              {"subglottal_pressure_pa", opt(m.subglottal_pressure_pa)},
-              {"collision_pressure_max_pa", opt(m.collision_pressure_max_pa)},
-              {"vocal_efficiency", opt(m.vocal_efficiency)},
-              {"spl_db", opt(m.spl_db)},
-              {"spl_lips_db", opt(m.spl_lips_db)},
-              {"cpp_db", opt(m.cpp_db)}};
-}
-
-json rest_glottis_json(const RestGlottis& r) {
-  return json{{"model", to_string(r.model)},
-              {"length_m", r.length_m},
-              {"xi02_m", r.xi02_m},
-              {"pgo_area_m2", r.pgo_area_m2},
-              {"pattern", to_string(r.pattern)},
-              {"profile", {{"x1_m", r.x1_m}, {"x2_m", r.x2_m}}}};
-}
 
 std::string signals_csv(const PhonationSignals& s, bool velocities) {
   std::ostringstream out;
@@ -301,6 +267,9 @@ int run(const PhonateArgs& a) {
       if (!r.measures.oscillates) warnings.push_back("the folds do not oscillate: the measures of a cycle are null");
     }
     settings["noise"] = "off";
+    settings["glottis"] = "triangular";  // the trace's parameters are the TBCM's
+    if (given(a.cmd, "--glottis") && o.glottis == GlottisModel::beam)
+      warnings.push_back("--glottis beam has no effect with --replay: the trace drives the triangular model");
   } else {
     o.record_signals = !a.signals.empty() || !a.wav.empty() || !a.figure.empty();
     r = run_phonation(o);
@@ -309,7 +278,7 @@ int run(const PhonateArgs& a) {
   j["status"] = to_string(r.status);
   j["message"] = r.message;
   j["oscillates"] = r.measures.oscillates;
-  j["measures"] = measures_json(r.measures);
+  j["measures"] = phonation_measures_json(r.measures);
   j["rest_glottis"] = rest_glottis_json(r.rest_glottis);
   if (a.replay.empty()) {
     json p;
@@ -319,15 +288,8 @@ int run(const PhonateArgs& a) {
   } else {
     j["posture"] = nullptr;
   }
-  j["body_cover"] = {{"length_m", r.parameters.L_g_m}, {"thickness_m", r.parameters.T_g_m},
-                     {"T_u_m", r.parameters.T_u_m}, {"T_l_m", r.parameters.T_l_m},
-                     {"k_u_N_m", r.parameters.k_u_N_m}, {"k_l_N_m", r.parameters.k_l_N_m},
-                     {"k_c_N_m", r.parameters.k_c_N_m}, {"k_b_N_m", r.parameters.k_b_N_m},
-                     {"m_u_kg", r.parameters.m_u_kg}, {"m_l_kg", r.parameters.m_l_kg}, {"m_b_kg", r.parameters.m_b_kg}};
-  j["counters"] = {{"samples", r.counters.samples},
-                   {"posture_updates", r.counters.posture_updates},
-                   {"beam_solves", r.counters.beam_solves},
-                   {"beam_seconds", r.counters.beam_seconds}};
+  j["body_cover"] = body_cover_json(r.parameters);
+  j["counters"] = phonation_counters_json(r.counters);
   j["settings"] = settings;
   j["warnings"] = warnings;
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <future>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -451,6 +452,123 @@ py::dict batch_call(const Rows& rows, int threads,
   return out;
 }
 
+// ---- phonation ---------------------------------------------------------------------------
+
+/// The phonation options of a call (keys: the Python keyword arguments, checked for type by
+/// the package); validated by the library, which names the field.
+phonation::PhonationOptions phonation_options(const std::array<double, 5>& a, const py::dict& d) {
+  using namespace vfbeam::phonation;
+  const CallOptions o{d};
+  PhonationOptions p;
+  p.activations = activations_of(a);
+  if (o.has("lung_pressure")) p.lung_pressure_Pa = o.number("lung_pressure");
+  if (o.has("glottis"))
+    p.glottis = choice<GlottisModel>("glottis", o.text("glottis"), {{"beam", GlottisModel::beam}, {"triangular", GlottisModel::triangular}});
+  if (o.has("posture"))
+    p.posture = choice<PostureMode>("posture", o.text("posture"),
+                                    {{"static", PostureMode::static_equilibrium}, {"transient", PostureMode::transient}});
+  if (o.has("duration")) p.duration_s = o.number("duration");
+  if (o.has("analysis")) p.analysis_s = o.number("analysis");
+  if (o.has("vowel") && o.has("tract")) throw InvalidInput("tract", "give vowel or tract, not both");
+  if (o.has("vowel")) p.vocal_tract = vowel_tract(o.text("vowel"));
+  if (o.has("tract")) p.vocal_tract = read_tract_csv(o.text("tract"), "tract");
+  if (o.has("set")) p.posture_set = o.text("set");
+  if (o.has("noise")) p.noise = choice<bool>("noise", o.text("noise"), {{"on", true}, {"off", false}});
+  if (o.has("seed")) p.seed = d["seed"].cast<std::uint64_t>();
+  if (o.has("distance")) p.distance_m = o.number("distance");
+  if (o.has("reference_compatible")) p.reference_compatible = d["reference_compatible"].cast<bool>();
+  p.validate();
+  return p;
+}
+
+/// The signals of a run as one (14, n) float64 array in the order of phonation_signal_names.
+py::array_t<double> signal_rows(const phonation::PhonationSignals& s) {
+  const auto n = static_cast<py::ssize_t>(s.samples.size());
+  py::array_t<double> a({py::ssize_t{14}, n});
+  double* out = a.mutable_data();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const phonation::PhonationSample& x = s.samples[static_cast<std::size_t>(k)];
+    const double v[14] = {static_cast<double>(k + 1) / s.fs_hz, x.a_g_m2, x.a_m_m2, x.a_pgo_m2, x.U_g_m3s, x.U_t_m3s,
+                          x.P_sub_Pa, x.P_sup_Pa, x.P_out_Pa, x.state.x_u_m, x.state.x_l_m, x.state.x_b_m,
+                          x.alpha_u, x.alpha_l};
+    for (int r = 0; r < 14; ++r) out[r * n + k] = v[r];
+  }
+  return a;
+}
+
+py::tuple phonate_call(const std::array<double, 5>& a, const py::dict& d, bool signals) {
+  using namespace vfbeam::phonation;
+  PhonationOptions p = phonation_options(a, d);
+  p.record_signals = signals;
+  const PhonationResult r = run_interruptible<PhonationResult>([&](const std::atomic<bool>&) { return run_phonation(p); });
+  json j;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["oscillates"] = r.measures.oscillates;
+  j["measures"] = phonation_measures_json(r.measures);
+  j["rest_glottis"] = rest_glottis_json(r.rest_glottis);
+  j["body_cover"] = body_cover_json(r.parameters);
+  j["counters"] = phonation_counters_json(r.counters);
+  j["warnings"] = r.warnings;
+  j["seconds"] = r.seconds;
+  return py::make_tuple(py::cast(Summary{j}), signal_rows(r.signals));
+}
+
+py::dict phonate_batch_call(const Rows& rows, const py::array_t<double, py::array::c_style | py::array::forcecast>& pressures,
+                            int threads, const py::dict& d) {
+  using namespace vfbeam::phonation;
+  const std::vector<Activations> acts = activation_rows(rows);
+  if (pressures.ndim() != 1 || static_cast<std::size_t>(pressures.shape(0)) != acts.size())
+    throw InvalidInput("lung_pressure", "must be a number or one value per row");
+  PhonationBatchOptions bo;
+  bo.threads = threads;
+  bo.validate();
+  std::vector<PhonationOptions> opts;
+  const PhonationOptions base = phonation_options({0, 0, 0, 0, 0}, d);
+  const auto P = pressures.unchecked<1>();
+  for (std::size_t k = 0; k < acts.size(); ++k) {
+    PhonationOptions o = base;
+    o.activations = acts[k];
+    o.lung_pressure_Pa = P(static_cast<py::ssize_t>(k));
+    opts.push_back(o);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<PhonationResult> res =
+      run_interruptible<std::vector<PhonationResult>>([&](const std::atomic<bool>&) { return phonate_batch(opts, bo); });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto n = static_cast<py::ssize_t>(res.size());
+  py::dict out;
+  const char* muscles[] = {"a_lca", "a_ia", "a_pca", "a_ct", "a_ta"};
+  for (int m = 0; m < 5; ++m) {
+    py::array_t<double> c(n);
+    for (py::ssize_t k = 0; k < n; ++k) c.mutable_at(k) = acts[static_cast<std::size_t>(k)].muscle(m);
+    out[muscles[m]] = c;
+  }
+  out["lung_pressure_pa"] = py::array_t<double>(n, pressures.data());
+  py::list status;
+  py::array_t<bool> osc(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    status.append(py::str(to_string(res[static_cast<std::size_t>(k)].status)));
+    osc.mutable_at(k) = res[static_cast<std::size_t>(k)].measures.oscillates;
+  }
+  out["status"] = py::module_::import("numpy").attr("array")(status, py::arg("dtype") = "O");
+  out["oscillates"] = osc;
+  // One float column per measure, NaN where a row's measure does not exist.
+  const json keys = phonation_measures_json(PhonationMeasures{});
+  for (auto it = keys.begin(); it != keys.end(); ++it) {
+    py::array_t<double> c(n);
+    for (py::ssize_t k = 0; k < n; ++k) {
+      const json v = phonation_measures_json(res[static_cast<std::size_t>(k)].measures)[it.key()];
+      c.mutable_at(k) = v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+    }
+    out[py::str(it.key())] = c;
+  }
+  py::dict result;
+  result["columns"] = out;
+  result["seconds"] = seconds;
+  return result;
+}
+
 /// Seconds of `repeat` C++ point solves, as a C++ program calls them (a model, a solve, the
 /// summary): the baseline of the Python overhead benchmark.
 double time_shape(const std::array<double, 5>& a, int repeat) {
@@ -525,6 +643,9 @@ PYBIND11_MODULE(_vfbeam, m) {
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
         py::arg("max_iterations"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
+  m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"));
+  m.def("phonate_batch", &phonate_batch_call, py::arg("activations"), py::arg("lung_pressure"), py::arg("threads"),
+        py::arg("options"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));
   m.def("time_batch", &time_batch, py::arg("activations"), py::arg("threads"));

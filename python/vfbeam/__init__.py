@@ -9,7 +9,8 @@ is ``closure_threshold``), SI units and radians throughout, and returns numpy ar
     >>> s.status, s.beam.pattern
     ('converged', 'hourglass')
 
-Functions: beam, posture, shape, sweep, batch, boundaries, fit, params. Plots: vfbeam.plot (matplotlib).
+Functions: beam, posture, shape, sweep, batch, boundaries, fit, params, phonate, phonate_batch.
+Plots: vfbeam.plot (matplotlib).
 Bad input raises ValueError (InvalidInputError) naming the argument; a solve that does not
 converge returns its status, and raises NotConvergedError only with check=True.
 """
@@ -26,7 +27,8 @@ from . import _vfbeam
 from . import plot  # matplotlib itself is imported only when a plot function is called
 
 __version__ = _vfbeam.__version__
-__all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "fit", "params", "plot", "BeamResult",
+__all__ = ["beam", "posture", "shape", "sweep", "batch", "boundaries", "fit", "params", "phonate", "phonate_batch",
+           "PhonationResult", "plot", "BeamResult",
            "PostureResult", "Shape", "Branch", "BatchResult", "FitResult", "InvalidInputError", "NotConvergedError",
            "SolverError", "ValidityWarning", "MUSCLES", "max_elements"]
 
@@ -75,6 +77,8 @@ _ARGUMENT_OF_FIELD = {
     "theta_g": "theta_g", "max_step": "max_step",
     "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
     "theory": "beam_theory",
+    "lung_pressure_Pa": "lung_pressure", "analysis_s": "analysis", "distance_m": "distance",
+    "vocal_tract": "tract",
     "x_muscles": "x", "y_muscles": "y", "x_min": "x_range", "x_max": "x_range", "y_min": "y_range",
     "y_max": "y_range",
 }
@@ -806,6 +810,91 @@ def batch(activations, threads=0, *, check=False, **options):
             raise NotConvergedError(f"{len(failed)} of {len(rows)} rows did not converge (first: row {failed[0] + 1})",
                                     columns)
     return columns
+
+
+# ---- phonation -------------------------------------------------------------------------
+
+_PHONATE_OPTIONS = {"glottis": "text", "posture": "text", "duration": "number", "analysis": "number",
+                    "vowel": "text", "tract": "path", "set": "text", "noise": "switch", "seed": "integer",
+                    "distance": "number", "reference_compatible": "bool"}
+
+#: The signals of a phonation run, in the order of ``vfbeam phonate --signals``.
+PHONATION_SIGNALS = ("t_s", "a_g_m2", "a_m_m2", "a_PGO_m2", "Ug_m3s", "Ut_m3s", "Psub_Pa", "Psup_Pa", "Pout_Pa",
+                     "xu_m", "xl_m", "xb_m", "alpha_u", "alpha_l")
+
+
+def _phonate_options(function, given):
+    unknown = sorted(set(given) - set(_PHONATE_OPTIONS))
+    if unknown:
+        raise TypeError(f"{function}() got unexpected keyword argument(s) {', '.join(unknown)}; "
+                        f"its options are {', '.join(sorted(_PHONATE_OPTIONS))}")
+    o = {}
+    for key, value in given.items():
+        if value is None:
+            continue
+        kind = _PHONATE_OPTIONS[key]
+        if kind == "number":
+            o[key] = _number(key, value)
+        elif kind == "integer":
+            v = _integer(key, value)
+            if v < 0:
+                raise InvalidInputError(f"{key}: value {v} is outside the allowed range [0, 2^63)", key)
+            o[key] = v
+        elif kind == "bool":
+            if not isinstance(value, (bool, _np.bool_)):
+                raise InvalidInputError(f"{key}: must be True or False, got {value!r}", key)
+            o[key] = bool(value)
+        elif kind == "switch":
+            o[key] = ("on" if value else "off") if isinstance(value, (bool, _np.bool_)) else _text(key, value)
+        elif kind == "path":
+            if not isinstance(value, (str, _os.PathLike)):
+                raise InvalidInputError(f"{key}: must be a file path, got {value!r}", key)
+            o[key] = _os.fspath(value)
+        else:
+            o[key] = _text(key, value)
+    return o
+
+
+class PhonationResult(_Summary):
+    """A phonation run: the attributes of ``vfbeam phonate``'s JSON (status, message,
+    oscillates, measures, rest_glottis, body_cover, counters, warnings, seconds) and
+    ``signals``, a dict of numpy arrays named as the --signals columns (empty with
+    signals=False)."""
+
+    _repr_keys = ("status", "oscillates", "measures")
+
+    def __init__(self, summary, rows, keep):
+        super().__init__(summary)
+        self.signals = {name: rows[k] for k, name in enumerate(PHONATION_SIGNALS)} if keep else {}
+
+
+def phonate(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, lung_pressure=800.0, signals=True, check=False, **options):
+    """A phonation run from five activations, as ``vfbeam phonate``. lung_pressure [Pa];
+    options: glottis ('beam'|'triangular'), posture ('static'|'transient'), duration [s],
+    analysis [s], vowel (i, I, e, E, AE, V, A, O, o, U, u, uniform) or tract (a CSV path with a
+    column area_m2), set, noise (True/False or 'on'/'off'), seed, distance [m],
+    reference_compatible. Measures that do not exist (no oscillation) are None."""
+    o = _phonate_options("phonate", options)
+    o["lung_pressure"] = _number("lung_pressure", lung_pressure)
+    a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "phonate")
+    summary, rows = _call(_vfbeam.phonate, a, o, bool(signals))
+    _warn(summary["warnings"])
+    return _checked(PhonationResult(summary, rows, signals), check, "the phonation run")
+
+
+def phonate_batch(activations, lung_pressure=800.0, threads=0, **options):
+    """Phonation runs for many activation vectors (as batch: an (N, 5) array or a dict/DataFrame
+    of columns) on ``threads`` C++ threads (0: one per core), the GIL released. lung_pressure: a
+    number or one value per row [Pa]. Returns a dict of numpy columns: a_lca … a_ta,
+    lung_pressure_pa, status, oscillates and one column per measure (NaN where it does not
+    exist), so that ``pandas.DataFrame(result)`` works; ``seconds`` is the wall-clock time."""
+    o = _phonate_options("phonate_batch", options)
+    rows = _activation_rows(activations)
+    p = _np.broadcast_to(_np.asarray(lung_pressure, dtype=float), (len(rows),)).copy() \
+        if _np.ndim(lung_pressure) == 0 else _np.asarray(lung_pressure, dtype=float)
+    raw = _call(_vfbeam.phonate_batch, rows, p, _integer("threads", threads), o)
+    result = BatchResult(raw["columns"], raw["seconds"], threads, int(sum(s == "converged" for s in raw["columns"]["status"])))
+    return result
 
 
 def params(set="Alzamendi2020"):

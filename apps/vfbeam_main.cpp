@@ -39,6 +39,7 @@
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/version.hpp"
 #include "commands/phonate_command.hpp"
+#include "commands/voice_command.hpp"
 
 namespace {
 
@@ -787,6 +788,7 @@ int main(int argc, char** argv) {
   add_value(params_cmd, "--set", params_set, "NAME", "the posture parameter set to print: Alzamendi2020 | Titze2006 | Palaparthi2019");
 
   const auto run_phonate_command = add_phonate_command(app);
+  const auto run_voice_command = add_voice_command(app);
 
   CLI::App* help_cmd = app.add_subcommand("help", "Print this help, or a command's: vfbeam help COMMAND");
   std::string help_topic;
@@ -838,6 +840,7 @@ int main(int argc, char** argv) {
     if (*boundaries_cmd) return run_boundaries_command(boundaries, boundaries_coupled);
     if (*fit_cmd) return run_fit_command(fit, fit_coupled);
     if (app.got_subcommand("phonate")) return run_phonate_command();
+    if (app.got_subcommand("voice")) return run_voice_command();
     if (*params_cmd) {
       check_output_file("-o", params_out);
       const std::string text = to_json(BeamParameters{}, params_set).dump(2) + "\n";

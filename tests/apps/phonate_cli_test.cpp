@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <map>
+
 #include "apps/cli_harness.hpp"
 #include "solvers/phonation/phonation_reference.hpp"
 
@@ -92,4 +95,27 @@ TEST_CASE("phonate: a steady leak is not an error: oscillates false, measures nu
   CHECK(j["measures"]["h1_h2_db"].is_null());
   CHECK(j["measures"]["flow_mean_m3s"].is_number());
   CHECK(!j["warnings"].empty());
+}
+
+TEST_CASE("voice: the four rest glottises under both models, files and summary", "[apps][phonation]") {
+  TempDir dir;
+  const auto out = dir / "voice";
+  const auto r = run_cli("voice --duration 0.3 --analysis 0.1 --noise off -o '" + out.string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "finished");
+  REQUIRE(j["cases"].size() == 4);
+  for (const char* f : {"measures.csv", "summary.md", "waveforms.svg", "spectra.svg"}) CHECK(std::filesystem::exists(out / f));
+  const std::string md = vfbeam::test::slurp(out / "summary.md");
+  for (const char* c : {"## bowed", "## posterior opening", "## hourglass", "## complete closure"}) CHECK(md.find(c) != std::string::npos);
+  // Each case's beam rest glottis has the pattern it is named after (the paper's maneuvers).
+  const std::map<std::string, std::string> pattern{
+      {"bowed", "bowed"}, {"posterior_opening", "posterior-opening"}, {"hourglass", "hourglass"}, {"complete", "complete"}};
+  for (const auto& c : j["cases"]) CHECK(c["beam"]["pattern"] == pattern.at(c["case"].get<std::string>()));
+  // Both models of a case share the fold length and the vocal-process gap (choice 7).
+  const auto csv = vfbeam::test::slurp(out / "measures.csv");
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 9);
+  const auto bad = run_cli("voice --lung-pressure -1 -o '" + (dir / "v2").string() + "'", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--lung-pressure") != std::string::npos);
 }

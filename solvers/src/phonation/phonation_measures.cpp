@@ -14,6 +14,9 @@ namespace {
 
 using cd = std::complex<double>;
 
+/// Contact pressures below this are the rounding of a contact integral, not contact [Pa].
+constexpr double kContactPressureFloor_Pa = 1e-3;
+
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -131,7 +134,7 @@ PhonationMeasures phonation_measures(const PhonationSignals& s, const MeasureOpt
     const PhonationSample& x = s.samples[first + k];
     psub += x.P_sub_Pa;
     power += x.radiated_power_W;
-    if (x.contact_pressure_Pa > 0) pc_max = std::max(pc_max, x.contact_pressure_Pa);
+    if (x.contact_pressure_Pa > kContactPressureFloor_Pa) pc_max = std::max(pc_max, x.contact_pressure_Pa);
   }
   const double Pm = mean_of(P);
   for (double v : P) p2 += (v - Pm) * (v - Pm);

@@ -44,6 +44,7 @@ void PhonationOptions::validate() const {
   vocal_tract.validate("vocal_tract");
   subglottal.validate("subglottal_tract");
   require_in_closed("distance_m", distance_m, 0.0, 100.0);
+  if (fold_rest_length_m) require_in_closed("fold_rest_length_m", *fold_rest_length_m, 1e-3, 50e-3);
   (void)posture_parameters(posture_set, posture_overrides);
 }
 
@@ -147,6 +148,7 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   tracker.settings.posture_overrides = o.posture_overrides;
   const bool beam = o.glottis == GlottisModel::beam;
   if (beam) dims.length_m = tracker.settings.beam.L0_m;  // choice 7: the beam's length
+  if (o.fold_rest_length_m) dims.length_m = *o.fold_rest_length_m;
   if (beam && o.posture == PostureMode::static_equilibrium) {
     // The coupled beam at the same activations: its rest half-gap is the cover's medial
     // surface (§16), and its length the fold's (choice 7: the body-cover rules use the beam's L0).

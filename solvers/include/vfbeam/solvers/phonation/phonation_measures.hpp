@@ -21,7 +21,8 @@
 ///   period; averaged over cycles. NAQ = AC·f0/MFDR.
 /// - H1−H2: the Hann-windowed spectrum of U − mean, peaks searched within ±5 % of f0 and 2f0.
 /// - closed fraction: the fraction of samples with membranous area a_m ≤ 0.
-/// - collision pressure: the largest contact force over contact area, (F_u,col + F_l,col)/a_cont.
+/// - collision pressure: the largest contact force over contact area, (F_u,col + F_l,col)/a_cont
+///   (pressures below 1 mPa, the rounding of a contact integral, do not count).
 /// - vocal efficiency: mean net acoustic power into the lip radiation load over the
 ///   aerodynamic power mean(P_sub)·mean(U).
 /// - SPL at the lips: 20 log10(rms(P_out)/20 µPa) over the window. At distance r > 0 the

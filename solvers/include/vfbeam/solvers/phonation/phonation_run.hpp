@@ -5,6 +5,7 @@
 /// 5 samples, docs/phonation.md §2 and choice 5), the body-cover rules, the sample loop and the
 /// measures.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct PhonationOptions {
   bool reference_compatible = false;
   double distance_m = 0.0;           ///< microphone distance for spl_db [m], in [0, 100]
   bool record_signals = true;        ///< keep every sample in the result
+  /// The body-cover rest length L0 [m] in [1 mm, 50 mm]; empty: the model's (triangular: the
+  /// TBCM's 16 mm; beam: the beam's L0, choice 7). The `voice` study gives the triangular
+  /// model the beam's, so that the two folds have the same length.
+  std::optional<double> fold_rest_length_m;
   /// Throws InvalidInput naming the field ("lung_pressure_Pa", "duration_s", "analysis_s",
   /// "a_lca"…, "vocal_tract", "glottis", …).
   void validate() const;

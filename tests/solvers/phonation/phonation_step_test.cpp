@@ -56,7 +56,7 @@ double rel(const std::vector<PhonationSample>& a, const std::vector<PhonationSam
 
 }  // namespace
 
-TEST_CASE("a straight profile reproduces the triangular model; the pointwise minimum changes little", "[solvers][phonation]") {
+TEST_CASE("a straight profile reproduces the triangular model, and the pointwise minimum changes little", "[solvers][phonation]") {
   const BodyCoverParameters p = case_a();
   const int n = 13230;  // 0.3 s
   const auto tri = run(p, std::nullopt, n);

@@ -16,6 +16,8 @@ using cd = std::complex<double>;
 
 /// Contact pressures below this are the rounding of a contact integral, not contact [Pa].
 constexpr double kContactPressureFloor_Pa = 1e-3;
+/// The reference pressure of SPL; a quieter radiated pressure (a steady leak's rounding) has no level [Pa].
+constexpr double kHearingThreshold_Pa = 20e-6;
 
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
@@ -144,7 +146,7 @@ PhonationMeasures phonation_measures(const PhonationSignals& s, const MeasureOpt
   if (pc_max > 0) m.collision_pressure_max_pa = pc_max;
   if (psub * Umean > 0) m.vocal_efficiency = power / (psub * Umean);
   const double rms = std::sqrt(p2 / static_cast<double>(N));
-  if (rms > 0) {
+  if (rms >= kHearingThreshold_Pa) {
     m.spl_lips_db = 20.0 * std::log10(rms / 20e-6);
     double ratio = 1.0;
     if (o.distance_m > 0 && o.lips_area_m2 > 0) {
@@ -231,7 +233,7 @@ PhonationMeasures phonation_measures(const PhonationSignals& s, const MeasureOpt
   const double h1 = spectral_peak(wx, fs, 0.95 * f0, 1.05 * f0);
   const double h2 = spectral_peak(wx, fs, 1.95 * f0, 2.05 * f0);
   if (h1 > 0 && h2 > 0) m.h1_h2_db = 20.0 * std::log10(h1 / h2);
-  if (rms > 0) m.cpp_db = cepstral_peak_prominence(P, fs);
+  if (rms >= kHearingThreshold_Pa) m.cpp_db = cepstral_peak_prominence(P, fs);
   return m;
 }
 

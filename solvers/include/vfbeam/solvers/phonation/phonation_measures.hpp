@@ -25,7 +25,8 @@
 ///   (pressures below 1 mPa, the rounding of a contact integral, do not count).
 /// - vocal efficiency: mean net acoustic power into the lip radiation load over the
 ///   aerodynamic power mean(P_sub)·mean(U).
-/// - SPL at the lips: 20 log10(rms(P_out)/20 µPa) over the window. At distance r > 0 the
+/// - SPL at the lips: 20 log10(rms(P_out)/20 µPa) over the window, empty below 0 dB (the
+///   rounding residue of a steady leak without noise). At distance r > 0 the
 ///   low-frequency baffled-piston ratio p(r)/p_lips = 3πa/(16r) (a = √(A_lips/π); the far field
 ///   jωρU/(2πr) over the lip-load pressure jωρU·8/(3π²a)), capped at 1.
 /// - CPP of P_out: the real cepstrum of the Hann-windowed dB power spectrum; the peak for

@@ -35,7 +35,7 @@ struct PhonateArgs {
   std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0";
   std::string lung_pressure = "800", glottis = "beam", posture = "static", duration = "0.5",
               analysis = "0.2", vowel = "A", tract, set = "Alzamendi2020", noise = "on", seed = "1",
-              distance = "0";
+              distance = "0", collision = "on", collision_search = "original", elements = "100";
   bool reference_compatible = false, threshold = false;
   std::string signals, wav, figure, replay, output = "-";
   CLI::App* cmd = nullptr;
@@ -193,6 +193,11 @@ int run(const PhonateArgs& a) {
     throw InvalidInput("--set", std::string(e.what()).substr(e.parameter().size() + 2));
   }
   o.posture_set = a.set;
+  o.posture_model.collision = parse_choice<bool>("--collision", a.collision, {{"on", true}, {"off", false}});
+  o.posture_model.search = parse_choice<CollisionSearch>(
+      "--collision-search", a.collision_search,
+      {{"original", CollisionSearch::original}, {"closed-form", CollisionSearch::closed_form}});
+  o.beam_elements = parse_int_in("--elements", a.elements, 10, 2000);
   o.noise = parse_choice<bool>("--noise", a.noise, {{"on", true}, {"off", false}});
   o.seed = static_cast<std::uint64_t>(parse_number_in("--seed", a.seed, 0, 9007199254740992.0));
   if (std::floor(parse_number("--seed", a.seed)) != parse_number("--seed", a.seed))
@@ -207,7 +212,8 @@ int run(const PhonateArgs& a) {
                 {"glottis", to_string(o.glottis)}, {"posture", to_string(o.posture)}, {"duration_s", o.duration_s},
                 {"analysis_s", o.analysis_s}, {"vowel", given(a.cmd, "--tract") ? json(nullptr) : json(a.vowel)},
                 {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", a.set},
-                {"noise", a.noise}, {"seed", o.seed}, {"distance_m", o.distance_m},
+                {"noise", a.noise}, {"seed", o.seed}, {"collision", a.collision},
+                {"collision_search", a.collision_search}, {"elements", o.beam_elements}, {"distance_m", o.distance_m},
                 {"reference_compatible", o.reference_compatible}, {"ramp_s", o.ramp_s},
                 {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}, {"threshold", false},
                 {"signals", a.signals.empty() ? json(nullptr) : json(a.signals)},
@@ -334,6 +340,10 @@ std::function<int()> add_phonate_command(CLI::App& app) {
             "own vocal tract: a CSV with a column area_m2 per section from the glottis (each section delays half a "
             "sample; an optional section_length_m enters the losses only)");
   add_value(c, "--set", a->set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+  add_value(c, "--collision", a->collision, "on|off", "arytenoid (vocal-process) collision reaction of the posture model");
+  add_value(c, "--collision-search", a->collision_search, "original|closed-form",
+            "collision angle: the original capped gradient descent, or the converged closed form");
+  add_value(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
   add_value(c, "--noise", a->noise, "on|off", "aspiration noise");
   add_value(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
   add_value(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");

@@ -44,6 +44,8 @@ void PhonationOptions::validate() const {
   vocal_tract.validate("vocal_tract");
   subglottal.validate("subglottal_tract");
   require_in_closed("distance_m", distance_m, 0.0, 100.0);
+  if (beam_elements < 10 || beam_elements > 2000)
+    throw InvalidInput("elements", std::to_string(beam_elements), "[10, 2000]");
   if (fold_rest_length_m) require_in_closed("fold_rest_length_m", *fold_rest_length_m, 1e-3, 50e-3);
   (void)posture_parameters(posture_set, posture_overrides);
 }
@@ -62,9 +64,11 @@ namespace {
 /// The beam glottis under the transient posture: the beam re-solved from the posture at each
 /// update, warm-started from the previous solution (§16, choice 5).
 struct BeamTracker {
+  explicit BeamTracker(CoupledSettings s)
+      : settings(std::move(s)), beam(settings.elements, settings.anterior), solver(settings.beam_solver) {}
   CoupledSettings settings;
-  HermiteBeam beam{settings.elements, settings.anterior};
-  BeamSolver solver{settings.beam_solver};
+  HermiteBeam beam;
+  BeamSolver solver;
   Eigen::VectorXd u;
   long solves = 0;
   double seconds = 0;
@@ -137,15 +141,18 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   o.validate();
   const auto t0 = std::chrono::steady_clock::now();
   PhonationResult res;
-  const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides));
+  const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides), o.posture_model);
   const Activations& a = o.activations;
   PostureState y = PostureState::Zero();
   std::optional<ProfileGlottis> profile;
   RestGlottis beam_rest;
   BodyCoverDimensions dims;
-  BeamTracker tracker;
-  tracker.settings.set = o.posture_set;
-  tracker.settings.posture_overrides = o.posture_overrides;
+  CoupledSettings cs;
+  cs.set = o.posture_set;
+  cs.posture_overrides = o.posture_overrides;
+  cs.posture = o.posture_model;
+  cs.elements = o.beam_elements;
+  BeamTracker tracker(cs);
   const bool beam = o.glottis == GlottisModel::beam;
   if (beam) dims.length_m = tracker.settings.beam.L0_m;  // choice 7: the beam's length
   if (o.fold_rest_length_m) dims.length_m = *o.fold_rest_length_m;
@@ -173,6 +180,7 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     in.set = o.posture_set;
     in.overrides = o.posture_overrides;
     in.method = PostureMethod::static_solve;
+    in.model = o.posture_model;
     const PostureRunOutput po = run_posture(in);
     if (!succeeded(po.status)) {
       res.status = PhonationStatus::failed;

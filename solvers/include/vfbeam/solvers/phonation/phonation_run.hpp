@@ -12,6 +12,7 @@
 #include "vfbeam/core/phonation/body_cover_parameters.hpp"
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/phonation/tract_area_function.hpp"
+#include "vfbeam/core/posture_equations.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
 #include "vfbeam/solvers/phonation/phonation_measures.hpp"
 #include "vfbeam/solvers/phonation/phonation_signals.hpp"
@@ -36,6 +37,8 @@ struct PhonationOptions {
   PostureMode posture = PostureMode::static_equilibrium;
   std::string posture_set = "Alzamendi2020";
   PostureOverrides posture_overrides;
+  PostureModelOptions posture_model;  ///< the arytenoid collision switch and search (posture-model.md §7)
+  int beam_elements = 100;            ///< beam glottis: elements of the coupled beam, in [10, 2000]
   int posture_interval_samples = 5;  ///< transient: posture step every this many samples
   TractAreaFunction vocal_tract = vowel_tract("A");
   TractAreaFunction subglottal = subglottal_tract();

@@ -21,5 +21,6 @@ target_link_libraries(vfbeam_cli
   PUBLIC vfbeam::core vfbeam::solvers nlohmann_json::nlohmann_json
   PRIVATE vfbeam_project_options)
 
-add_executable(vfbeam vfbeam_main.cpp commands/phonate_command.cpp commands/voice_command.cpp)
+add_executable(vfbeam vfbeam_main.cpp commands/phonate_command.cpp commands/voice_command.cpp
+  commands/phonation_figures.cpp)
 target_link_libraries(vfbeam PRIVATE vfbeam::cli CLI11::CLI11 vfbeam_project_options)

@@ -1,5 +1,7 @@
 #include "phonate_command.hpp"
 
+#include "phonation_figures.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -91,17 +93,6 @@ std::string wav_bytes(const PhonationSignals& s) {
   return b;
 }
 
-/// Strips the XML declaration of a rendered plot so that it nests in another SVG.
-std::string nested(const std::string& svg, double x, double y) {
-  std::string body = svg;
-  if (body.rfind("<?xml", 0) == 0) body = body.substr(body.find("?>") + 2);
-  const std::size_t at = body.find("<svg");
-  if (at == std::string::npos) return body;
-  char pos[64];
-  std::snprintf(pos, sizeof pos, "<svg x=\"%g\" y=\"%g\"", x, y);
-  return body.substr(0, at) + pos + body.substr(at + 4);
-}
-
 /// The last cycles of area and flow, the flow spectrum with H1 and H2 marked, the rest profile.
 std::string figure_svg(const PhonationResult& r, double analysis_s) {
   const auto& smp = r.signals.samples;
@@ -118,27 +109,9 @@ std::string figure_svg(const PhonationResult& r, double analysis_s) {
   wave.series = {area, flow};
   // Spectrum of the analysed flow (Hann window), in dB re its maximum, up to 10 f0.
   const std::size_t N = std::min(smp.size(), static_cast<std::size_t>(std::lround(analysis_s * fs)));
-  std::vector<double> u(N);
-  double mean = 0;
-  for (std::size_t k = 0; k < N; ++k) mean += (u[k] = smp[smp.size() - N + k].U_t_m3s);
-  mean /= static_cast<double>(N);
   Plot spec{"flow spectrum (Hann window), H1 and H2 marked", "f [Hz]", "level [dB re max]", {}, false, 640, 300};
-  PlotSeries line{"", {}, {}, palette(1)};
-  const double fmax = std::min(fs / 2, 10 * f0), df = fs / static_cast<double>(N) / 4;
-  double top = 0;
-  std::vector<double> mag;
-  for (double f = df; f <= fmax; f += df) {
-    double re = 0, im = 0;
-    for (std::size_t k = 0; k < N; ++k) {
-      const double w = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(N - 1));
-      re += w * (u[k] - mean) * std::cos(2 * std::numbers::pi * f * static_cast<double>(k) / fs);
-      im -= w * (u[k] - mean) * std::sin(2 * std::numbers::pi * f * static_cast<double>(k) / fs);
-    }
-    line.x.push_back(f);
-    mag.push_back(std::hypot(re, im));
-    top = std::max(top, mag.back());
-  }
-  for (double m : mag) line.y.push_back(20 * std::log10(std::max(m, 1e-12 * top) / top));
+  const PlotSeries line = flow_spectrum_series(r.signals, analysis_s, std::min(fs / 2, 10 * f0),
+                                               fs / static_cast<double>(std::max<std::size_t>(N, 1)) / 4, "", palette(1));
   spec.series = {line};
   if (r.measures.f0_hz) {
     PlotSeries marks{"H1, H2", {}, {}, palette(3), false, true, false};
@@ -158,10 +131,7 @@ std::string figure_svg(const PhonationResult& r, double analysis_s) {
     g.y.push_back(r.rest_glottis.x2_m[k] * 1e3);
   }
   prof.series = {g};
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"900\">\n";
-  out += nested(render_svg(wave), 0, 0) + nested(render_svg(spec), 0, 300) + nested(render_svg(prof), 0, 600);
-  out += "</svg>\n";
-  return out;
+  return stacked_svg({wave, spec, prof});
 }
 
 int run(const PhonateArgs& a) {
@@ -310,56 +280,49 @@ int run(const PhonateArgs& a) {
   return r.status == PhonationStatus::converged ? 0 : 1;
 }
 
-CLI::Option* add_value(CLI::App* cmd, const std::string& flags, std::string& var, const std::string& meta,
-                       const std::string& text) {
-  CLI::Option* o = cmd->add_option(flags, var, text)->type_name(meta);
-  if (!var.empty()) o->capture_default_str();
-  return o;
-}
-
 }  // namespace
 
 std::function<int()> add_phonate_command(CLI::App& app) {
   auto a = std::make_shared<PhonateArgs>();
   CLI::App* c = app.add_subcommand(
       "phonate", "Phonation: the triangular body-cover model driven by the posture of five muscle activations");
-  add_value(c, "--lca", a->lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
-  add_value(c, "--ia", a->ia, "A", "interarytenoid activation [-], in [0, 1]");
-  add_value(c, "--pca", a->pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
-  add_value(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
-  add_value(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
-  add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
-  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; under --posture transient "
+  add_phonation_option(c, "--lca", a->lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
+  add_phonation_option(c, "--ia", a->ia, "A", "interarytenoid activation [-], in [0, 1]");
+  add_phonation_option(c, "--pca", a->pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
+  add_phonation_option(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
+  add_phonation_option(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
+  add_phonation_option(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
+  add_phonation_option(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; under --posture transient "
             "the beam is re-solved at every posture update) or triangular (the TBCM's straight edge)");
-  add_value(c, "--posture", a->posture, "static|transient",
+  add_phonation_option(c, "--posture", a->posture, "static|transient",
             "static (the prephonatory equilibrium, held) or transient (the reference protocol: from rest, updated every 5 samples)");
-  add_value(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");
-  add_value(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
-  add_value(c, "--vowel", a->vowel, "NAME", "vocal tract: i, I, e, E, AE, V, A, O, o, U, u (Story 2008) or uniform (44 x 3 cm^2)");
-  add_value(c, "--tract", a->tract, "FILE.csv",
+  add_phonation_option(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");
+  add_phonation_option(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
+  add_phonation_option(c, "--vowel", a->vowel, "NAME", "vocal tract: i, I, e, E, AE, V, A, O, o, U, u (Story 2008) or uniform (44 x 3 cm^2)");
+  add_phonation_option(c, "--tract", a->tract, "FILE.csv",
             "own vocal tract: a CSV with a column area_m2 per section from the glottis (each section delays half a "
             "sample; an optional section_length_m enters the losses only)");
-  add_value(c, "--set", a->set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
-  add_value(c, "--collision", a->collision, "on|off", "arytenoid (vocal-process) collision reaction of the posture model");
-  add_value(c, "--collision-search", a->collision_search, "original|closed-form",
+  add_phonation_option(c, "--set", a->set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+  add_phonation_option(c, "--collision", a->collision, "on|off", "arytenoid (vocal-process) collision reaction of the posture model");
+  add_phonation_option(c, "--collision-search", a->collision_search, "original|closed-form",
             "collision angle: the original capped gradient descent, or the converged closed form");
-  add_value(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
-  add_value(c, "--noise", a->noise, "on|off", "aspiration noise");
-  add_value(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
-  add_value(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
+  add_phonation_option(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
+  add_phonation_option(c, "--noise", a->noise, "on|off", "aspiration noise");
+  add_phonation_option(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
+  add_phonation_option(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
   c->add_flag("--reference-compatible", a->reference_compatible,
               "reproduce every detail of the reference implementation (docs/phonation.md section 17), its bugs included");
   c->add_flag("--threshold", a->threshold,
               "find the phonation threshold pressure instead: bisection between 50 and 3000 Pa to 1 Pa, each trial 0.3 s "
               "after the ramp, the oscillation test on its last 0.1 s");
-  add_value(c, "--signals", a->signals, "FILE.csv", "write every sample's signals (t_s, areas, flows, pressures, positions, contact fractions)");
-  add_value(c, "--wav", a->wav, "FILE.wav",
+  add_phonation_option(c, "--signals", a->signals, "FILE.csv", "write every sample's signals (t_s, areas, flows, pressures, positions, contact fractions)");
+  add_phonation_option(c, "--wav", a->wav, "FILE.wav",
             "write the radiated pressure as 16-bit PCM at 44.1 kHz (50 Hz high-pass, 10 ms fades, peak 0.9)");
-  add_value(c, "--figure", a->figure, "FILE.svg", "write the last cycles of area and flow, the flow spectrum (H1, H2) and the rest profile");
-  add_value(c, "--replay", a->replay, "TRACE.csv",
+  add_phonation_option(c, "--figure", a->figure, "FILE.svg", "write the last cycles of area and flow, the flow spectrum (H1, H2) and the rest profile");
+  add_phonation_option(c, "--replay", a->replay, "TRACE.csv",
             "drive the phonation step with a per-sample parameter trace (columns PL_sim,Lg,Tg,Tu,Tl,xi_01,xi_02,ku,kl,kc,"
             "kb,mu,ml,mb,a_PGO), no posture, noise off; --signals then adds vu_ms,vl_ms,vb_ms");
-  add_value(c, "-o,--output", a->output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
+  add_phonation_option(c, "-o,--output", a->output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
   a->cmd = c;
   return [a]() { return run(*a); };
 }

@@ -1,5 +1,7 @@
 #include "voice_command.hpp"
 
+#include "phonation_figures.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -72,50 +74,6 @@ PlotSeries flow_series(const PhonationResult& r, const std::string& name, const 
     s.y.push_back(x[k].U_t_m3s * 1e6);
   }
   return s;
-}
-
-/// The Hann-windowed spectrum of the flow's analysed tail up to 3 kHz [Hz, dB re its maximum].
-PlotSeries spectrum_series(const PhonationResult& r, double analysis_s, const std::string& name, const char* color,
-                           bool dashed) {
-  PlotSeries s{name, {}, {}, color, dashed};
-  const auto& x = r.signals.samples;
-  const double fs = r.signals.fs_hz;
-  const std::size_t N = std::min(x.size(), static_cast<std::size_t>(std::lround(analysis_s * fs)));
-  std::vector<double> u(N);
-  double mean = 0;
-  for (std::size_t k = 0; k < N; ++k) mean += (u[k] = x[x.size() - N + k].U_t_m3s);
-  mean /= static_cast<double>(N);
-  for (std::size_t k = 0; k < N; ++k)
-    u[k] = (u[k] - mean) * (0.5 - 0.5 * std::cos(2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(N - 1)));
-  std::vector<double> mag;
-  double top = 0;
-  for (double f = 10.0; f <= 3000.0; f += 10.0) {
-    double re = 0, im = 0;
-    const double w = 2 * std::numbers::pi * f / fs;
-    for (std::size_t k = 0; k < N; ++k) {
-      re += u[k] * std::cos(w * static_cast<double>(k));
-      im -= u[k] * std::sin(w * static_cast<double>(k));
-    }
-    s.x.push_back(f);
-    mag.push_back(std::hypot(re, im));
-    top = std::max(top, mag.back());
-  }
-  for (double m : mag) s.y.push_back(top > 0 ? 20 * std::log10(std::max(m, 1e-9 * top) / top) : 0.0);
-  return s;
-}
-
-std::string stacked_svg(const std::vector<Plot>& plots) {
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"" +
-                    num(300.0 * static_cast<double>(plots.size()), "%.0f") + "\">\n";
-  for (std::size_t k = 0; k < plots.size(); ++k) {
-    std::string body = render_svg(plots[k]);
-    if (body.rfind("<?xml", 0) == 0) body = body.substr(body.find("?>") + 2);
-    const std::size_t at = body.find("<svg");
-    if (at != std::string::npos)
-      body = body.substr(0, at) + "<svg x=\"0\" y=\"" + num(300.0 * static_cast<double>(k), "%.0f") + "\"" + body.substr(at + 4);
-    out += body;
-  }
-  return out + "</svg>\n";
 }
 
 /// A sentence comparing one measure between the beam and the triangular glottis; `decibels`
@@ -222,8 +180,8 @@ int run(const VoiceArgs& a) {
       waves.push_back(Plot{std::string(c.title) + ": flow, last 3 cycles", "t [ms]", "U [ml/s]",
                            {flow_series(b, "beam", palette(0), false), flow_series(t, "triangular", palette(1), true)}, false, 640, 300});
       spectra.push_back(Plot{std::string(c.title) + ": flow spectrum", "f [Hz]", "level [dB re max]",
-                             {spectrum_series(b, base.analysis_s, "beam", palette(0), false),
-                              spectrum_series(t, base.analysis_s, "triangular", palette(1), true)}, false, 640, 300});
+                             {flow_spectrum_series(b.signals, base.analysis_s, 3000, 10, "beam", palette(0), false),
+                              flow_spectrum_series(t.signals, base.analysis_s, 3000, 10, "triangular", palette(1), true)}, false, 640, 300});
     }
     nlohmann::json cj{{"case", c.id}, {"title", c.title}};
     for (const auto& [model, o] : out)
@@ -253,13 +211,6 @@ int run(const VoiceArgs& a) {
   return failed == 0 ? 0 : 1;
 }
 
-CLI::Option* add_value(CLI::App* cmd, const std::string& flags, std::string& var, const std::string& meta,
-                       const std::string& text) {
-  CLI::Option* o = cmd->add_option(flags, var, text)->type_name(meta);
-  if (!var.empty()) o->capture_default_str();
-  return o;
-}
-
 }  // namespace
 
 std::function<int()> add_voice_command(CLI::App& app) {
@@ -267,12 +218,12 @@ std::function<int()> add_voice_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "voice", "The voice of a bowed, a posterior-opening, an hourglass and a closed rest glottis, curved vs straight: "
                "measures, thresholds, figures, summary.md");
-  add_value(c, "-o,--output", a->output, "DIR", "output folder");
-  add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]");
-  add_value(c, "--duration", a->duration, "S", "simulated time of each run [s], in [0.05, 60]");
-  add_value(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
-  add_value(c, "--noise", a->noise, "on|off", "aspiration noise");
-  add_value(c, "--seed", a->seed, "N", "seed of the noise generator, in [0, 2^53]");
+  add_phonation_option(c, "-o,--output", a->output, "DIR", "output folder");
+  add_phonation_option(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]");
+  add_phonation_option(c, "--duration", a->duration, "S", "simulated time of each run [s], in [0.05, 60]");
+  add_phonation_option(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
+  add_phonation_option(c, "--noise", a->noise, "on|off", "aspiration noise");
+  add_phonation_option(c, "--seed", a->seed, "N", "seed of the noise generator, in [0, 2^53]");
   return [a]() { return run(*a); };
 }
 

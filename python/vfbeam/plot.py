@@ -15,7 +15,7 @@ import warnings as _warnings
 
 import numpy as _np
 
-__all__ = ["shapes", "moments", "MOMENTS"]
+__all__ = ["shapes", "moments", "waveform", "spectrum", "MOMENTS"]
 
 #: The induced moment columns of a branch (N·m) and their legend labels.
 MOMENTS = (("M_ta", "M_ta (TA)"), ("M_muc", "M_muc (mucosa)"), ("M_r", "M_r (rotation)"))
@@ -172,4 +172,61 @@ def moments(branch, ax=None, against=None, *, total=False, title=None, legend=Tr
         ax.set_title(title)
     if legend:
         ax.legend(fontsize="small", loc="best")
+    return ax
+
+
+def _phonation_signals(result):
+    signals = getattr(result, "signals", None)
+    if not signals:
+        raise ValueError("the result holds no signals: run vfbeam.phonate(..., signals=True)")
+    return signals
+
+
+def waveform(result, ax=None, *, cycles=4, title=None, legend=True):
+    """The last ``cycles`` cycles of a vfbeam.phonate result: glottal area a_g (mm²) and total
+    flow U (ml/s, right axis) against time (ms)."""
+    s = _phonation_signals(result)
+    ax = _axes(ax, (7, 3.5))
+    f0 = result.measures.get("f0_hz") or 100.0
+    t = s["t_s"]
+    keep = t >= t[-1] - cycles / f0
+    ax.plot(1e3 * t[keep], 1e6 * s["a_g_m2"][keep], color="C0", label="area a_g")
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("glottal area [mm²]")
+    right = ax.twinx()
+    right.plot(1e3 * t[keep], 1e6 * s["Ut_m3s"][keep], color="C1", label="flow U")
+    right.set_ylabel("flow [ml/s]")
+    if legend:
+        lines = ax.get_lines() + right.get_lines()
+        ax.legend(lines, [line.get_label() for line in lines], loc="upper right")
+    ax.set_title(title if title is not None else "glottal area and flow")
+    return ax
+
+
+def spectrum(result, ax=None, *, analysis=0.2, fmax=3000.0, title=None):
+    """The Hann-windowed spectrum of the flow over the last ``analysis`` seconds of a
+    vfbeam.phonate result (dB re its maximum), up to ``fmax`` Hz, with H1 and H2 marked."""
+    s = _phonation_signals(result)
+    ax = _axes(ax, (7, 3.5))
+    fs = 1.0 / (s["t_s"][1] - s["t_s"][0])
+    n = min(len(s["t_s"]), int(round(analysis * fs)))
+    u = s["Ut_m3s"][-n:]
+    u = (u - u.mean()) * _np.hanning(len(u))
+    nfft = 1 << int(_np.ceil(_np.log2(4 * len(u))))
+    spec = _np.abs(_np.fft.rfft(u, nfft))
+    f = _np.fft.rfftfreq(nfft, 1.0 / fs)
+    level = 20 * _np.log10(_np.maximum(spec, 1e-12 * spec.max()) / spec.max())
+    keep = f <= fmax
+    ax.plot(f[keep], level[keep], color="C1")
+    f0 = result.measures.get("f0_hz")
+    if f0:
+        for h in (1, 2):
+            band = (f > (h - 0.05) * f0) & (f < (h + 0.05) * f0)
+            if band.any():
+                k = _np.flatnonzero(band)[_np.argmax(level[band])]
+                ax.plot(f[k], level[k], "o", color="C3")
+                ax.annotate(f"H{h}", (f[k], level[k]), textcoords="offset points", xytext=(4, 4))
+    ax.set_xlabel("f [Hz]")
+    ax.set_ylabel("level [dB re max]")
+    ax.set_title(title if title is not None else "flow spectrum")
     return ax

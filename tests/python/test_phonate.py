@@ -64,3 +64,14 @@ def test_errors_name_the_argument():
     assert e.value.argument == "analysis"
     with pytest.raises(TypeError):
         vfbeam.phonate(tempo=3)
+
+
+def test_plots_of_a_phonation_run():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import vfbeam.plot
+    r = vfbeam.phonate(**CASE_A, glottis="triangular", noise=False)
+    ax = vfbeam.plot.waveform(r)
+    assert len(ax.get_lines()) == 1
+    ax = vfbeam.plot.spectrum(r, analysis=0.2)
+    assert len(ax.get_lines()) == 3  # the spectrum, H1 and H2

@@ -54,22 +54,39 @@ std::vector<double> hann(std::size_t n) {
   return w;
 }
 
-/// |Σ w x e^{−i2πfn/fs}| maximised over f in [lo, hi] on 41 points.
-double spectral_peak(const std::vector<double>& wx, double fs, double lo, double hi) {
-  double best = 0;
-  for (int j = 0; j <= 40; ++j) {
-    const double f = lo + (hi - lo) * j / 40.0;
-    const double dphi = 2.0 * std::numbers::pi * f / fs;
-    const cd step(std::cos(dphi), -std::sin(dphi));
-    cd ph(1.0), acc(0.0);
-    for (std::size_t n = 0; n < wx.size(); ++n) {
-      acc += wx[n] * ph;
-      ph *= step;
-      if ((n & 1023) == 1023) ph /= std::abs(ph);
-    }
-    best = std::max(best, std::abs(acc));
+/// |Σ w x e^{−i2πfn/fs}| at frequency f [Hz].
+double dtft_magnitude(const std::vector<double>& wx, double fs, double f) {
+  const double dphi = 2.0 * std::numbers::pi * f / fs;
+  const cd step(std::cos(dphi), -std::sin(dphi));
+  cd ph(1.0), acc(0.0);
+  for (std::size_t n = 0; n < wx.size(); ++n) {
+    acc += wx[n] * ph;
+    ph *= step;
+    if ((n & 1023) == 1023) ph /= std::abs(ph);
   }
-  return best;
+  return std::abs(acc);
+}
+
+/// The largest |X(f)| for f in [lo, hi]: golden-section search, the band lying inside the
+/// Hann main lobe of the harmonic (±2 fs/N), where the magnitude is unimodal; to 1e-4 of the
+/// band, about 20 evaluations.
+double spectral_peak(const std::vector<double>& wx, double fs, double lo, double hi) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = lo, b = hi;
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = dtft_magnitude(wx, fs, c), fd = dtft_magnitude(wx, fs, d);
+  while (b - a > 1e-4 * (hi - lo)) {
+    if (fc > fd) {
+      b = d; d = c; fd = fc;
+      c = b - g * (b - a);
+      fc = dtft_magnitude(wx, fs, c);
+    } else {
+      a = c; c = d; fc = fd;
+      d = a + g * (b - a);
+      fd = dtft_magnitude(wx, fs, d);
+    }
+  }
+  return std::max({fc, fd, dtft_magnitude(wx, fs, lo), dtft_magnitude(wx, fs, hi)});
 }
 
 double cepstral_peak_prominence(const std::vector<double>& p, double fs) {

@@ -19,7 +19,8 @@
 ///   "open" above min + 10 % of the cycle's peak-to-peak (instants interpolated);
 ///   OQ = open time / period, SQ = (peak − opening) / (closing − peak), CQ = (closing − peak) /
 ///   period; averaged over cycles. NAQ = AC·f0/MFDR.
-/// - H1−H2: the Hann-windowed spectrum of U − mean, peaks searched within ±5 % of f0 and 2f0.
+/// - H1−H2: the Hann-windowed spectrum of U − mean, peaks searched within ±5 % of f0 and 2f0
+///   (golden-section search of the DTFT magnitude).
 /// - closed fraction: the fraction of samples with membranous area a_m ≤ 0.
 /// - collision pressure: the largest contact force over contact area, (F_u,col + F_l,col)/a_cont
 ///   (pressures below 1 mPa, the rounding of a contact integral, do not count).

@@ -53,9 +53,14 @@ inline double positive_part(double w0, double w1, double h) {
   return w0 > 0 ? 0.5 * w0 * t * h : 0.5 * w1 * (1 - t) * h;
 }
 
-/// Chebyshev points of the second kind on [−1, 1] and their barycentric weights.
-constexpr std::array<double, 5> kNodes{-1.0, -0.70710678118654752, 0.0, 0.70710678118654752, 1.0};
-constexpr std::array<double, 5> kWeights{0.5, -1.0, 1.0, -1.0, 0.5};
+/// Chebyshev points of the first kind on (−1, 1), cos((2j + 1)π/10), and their barycentric
+/// weights (−1)^j sin((2j + 1)π/10). They are interior: a flat segment (g equal at both ends)
+/// makes the contact length jump at the interval's end s = −g, where a sample would be wrong
+/// for the whole interval.
+constexpr std::array<double, 5> kNodes{0.95105651629515357, 0.58778525229247313, 0.0, -0.58778525229247313,
+                                       -0.95105651629515357};
+constexpr std::array<double, 5> kWeights{0.30901699437494742, -0.80901699437494742, 1.0, -0.80901699437494742,
+                                         0.30901699437494742};
 
 /// The three integrals of one mass at shift s by the sweep over the segments.
 void sweep(const std::vector<double>& z, const std::vector<double>& g, double s, double eta, double& pos,

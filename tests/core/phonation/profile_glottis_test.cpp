@@ -113,10 +113,21 @@ TEST_CASE("profile glottis: an hourglass at rest has two open regions", "[core][
   CHECK(regions == 2);
 }
 
+/// A profile closed (g = 0, flat segments) on the anterior 40 %, then opening.
+ProfileGlottis flat_then_open(double L, AreaRule rule) {
+  std::vector<double> z, g;
+  for (int k = 0; k <= 25; ++k) {
+    const double s = k / 25.0;
+    z.push_back(L * s);
+    g.push_back(std::max(0.0, 0.5e-3 * (s - 0.4)));
+  }
+  return ProfileGlottis(z, g, 3e-7, rule);
+}
+
 TEST_CASE("profile glottis: the shift tables reproduce the exact sweep", "[core][phonation]") {
   const BodyCoverParameters p = params(0.25e-3);
-  for (AreaRule rule : {AreaRule::pointwise_minimum, AreaRule::minimum_of_integrals}) {
-    const ProfileGlottis pg = wavy(p.L_g_m, rule);
+  for (AreaRule rule : {AreaRule::pointwise_minimum, AreaRule::minimum_of_integrals})
+  for (const ProfileGlottis& pg : {wavy(p.L_g_m, rule), flat_then_open(p.L_g_m, rule)}) {
     double worst = 0;
     for (int j = 0; j <= 4000; ++j) {
       // shifts from −0.6 mm to +0.6 mm, the lower mass sometimes crossing the upper one
@@ -135,5 +146,9 @@ TEST_CASE("profile glottis: the shift tables reproduce the exact sweep", "[core]
     }
     // Relative to the quantities' scales (10 mm², 1, 0.1 mm): rounding only.
     CHECK(worst < 1e-10);
+    // Just inside a flat segment's contact: the tables see the jump at s = −g.
+    const ProfileGeometry a = pg.evaluate(p, pg.mean_upper_m() - 1e-9, pg.mean_lower_m() + 1e-3, 5e6);
+    const ProfileGeometry b = pg.evaluate_exact(p, pg.mean_upper_m() - 1e-9, pg.mean_lower_m() + 1e-3, 5e6);
+    CHECK(a.geometry.alpha_u == Approx(b.geometry.alpha_u).margin(1e-12));
   }
 }

@@ -112,3 +112,35 @@ TEST_CASE("the glottal flow is continuous: what leaves the trachea enters the vo
     CHECK(U_vt == Approx(s.U_t_m3s).margin(1e-15));
   }
 }
+
+TEST_CASE("a posterior-opening rest glottis is in contact longer and leaks less than the straight one", "[solvers][phonation]") {
+  // The same vocal-process gap ξ02, but the anterior half closed at rest: half the rest area.
+  const BodyCoverParameters p = case_a();
+  std::vector<double> z, g;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = k / 40.0;
+    z.push_back(p.L_g_m * s);
+    g.push_back(std::max(0.0, 2.0 * p.xi02_m * (s - 0.5)));
+  }
+  const ProfileGlottis posterior(z, g, p.xi01_m - p.xi02_m);
+  // At rest the anterior half touches (pressed by 1 nm: α = 1/2 to within 1 nm/(2ξ02)) and the
+  // open area is half the straight one's.
+  const ProfileGeometry pressed = posterior.evaluate(p, posterior.mean_upper_m() - 1e-9, posterior.mean_lower_m(), 5e6);
+  CHECK(pressed.geometry.alpha_u == Approx(0.5).margin(1e-5));
+  const ProfileGeometry rest = posterior.evaluate(p, posterior.mean_upper_m(), posterior.mean_lower_m(), 5e6);
+  CHECK(rest.geometry.a_u_m2 == Approx(0.5 * p.xi02_m * p.L_g_m).epsilon(1e-12));
+  const int n = 13230;
+  const auto po = run(p, posterior, n), straight = run(p, straight_profile(p, 21), n);
+  double alpha_po = 0, alpha_s = 0, mean_po = 0, mean_s = 0;
+  for (int k = n - 4410; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    alpha_po += po[i].alpha_u / 4410;
+    alpha_s += straight[i].alpha_u / 4410;
+    mean_po += po[i].U_g_m3s / 4410;
+    mean_s += straight[i].U_g_m3s / 4410;
+  }
+  std::printf("posterior-opening vs straight rest glottis: mean contact fraction %.3f vs %.3f, mean flow %.1f vs %.1f ml/s\n",
+              alpha_po, alpha_s, mean_po * 1e6, mean_s * 1e6);
+  CHECK(alpha_po > alpha_s);
+  CHECK(mean_po < mean_s);
+}

@@ -16,7 +16,8 @@
 /// Cost (§16, note on cost): with the profile fixed, a_i, α_i and C_i depend on the one shift
 /// s_i: on each interval between the sorted nodal values −g_k they are polynomials in s of
 /// degree 2, 1 and 4 (which segments are open, closed or crossing does not change inside it).
-/// The constructor tabulates them: per interval, the exact values at 5 Chebyshev points, so
+/// The constructor tabulates them: per interval, the exact values at 5 interior Chebyshev
+/// points (first kind: at an interval's end a flat segment makes the contact length jump), so
 /// that barycentric interpolation reproduces the polynomials to rounding; a sample is then a
 /// binary search and an O(1) evaluation per mass. The pointwise-minimum area needs the O(N)
 /// sweep only while the two profiles cross inside the fold (0 < s_u − s_l < ξ_c, a band of

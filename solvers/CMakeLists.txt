@@ -26,6 +26,15 @@ add_library(vfbeam_solvers
   src/parameter_file.cpp
   src/result_table.cpp
   src/shape_summary.cpp
+  # Phonation (docs/phonation.md): the sample loop, the replay driver, whole runs and measures.
+  src/phonation/phonation_step.cpp
+  src/phonation/phonation_signals.cpp
+  src/phonation/replay.cpp
+  src/phonation/phonation_measures.cpp
+  src/phonation/phonation_run.cpp
+  src/phonation/phonation_threshold.cpp
+  src/phonation/phonation_batch.cpp
+  src/phonation/phonation_summary.cpp
 )
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 target_include_directories(vfbeam_solvers PUBLIC

@@ -15,6 +15,7 @@
 
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/output_file.hpp"
+#include "vfbeam/cli/output_folder.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/beam_parameters.hpp"
@@ -198,7 +199,7 @@ int run(const VoiceArgs& a) {
   files["summary.md"] = md;
   files["waveforms.svg"] = stacked_svg(waves);
   files["spectra.svg"] = stacked_svg(spectra);
-  write_files(a.output, files);
+  write_files(a.output, files, "vfbeam voice");
   nlohmann::json j;
   j["status"] = failed == 0 ? "finished" : "unfinished";
   j["directory"] = a.output;

@@ -5,8 +5,10 @@
 
 namespace vfbeam::phonation {
 
-double tbcm_spring_rest_upper(const BodyCoverParameters& p, const TbcmConstants& k, const TbcmVariant& v) {
-  return v.reference_compatible ? 0.5 * std::max(k.min_spring_rest_m, p.xi02_m) : 0.5 * tbcm_delta_upper(p);
+double tbcm_spring_rest_upper(const BodyCoverParameters& p, const TbcmConstants& k, const TbcmVariant&) {
+  // Both variants: the medial compression of crossed vocal processes (ξ02 < 0, to 0.05 mm) is
+  // the model's pressed fold, kept (docs/phonation.md §17).
+  return 0.5 * std::max(k.min_spring_rest_m, p.xi02_m);
 }
 
 double tbcm_spring_rest_lower(const BodyCoverParameters& p) { return 0.5 * tbcm_delta_lower(p); }

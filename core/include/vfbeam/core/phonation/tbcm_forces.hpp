@@ -12,8 +12,9 @@ struct TbcmForces {
   double F_u_col_N = 0, F_l_col_N = 0;                    ///< collision forces (§5.4), ≥ 0 (lateral)
 };
 
-/// The spring rest positions (§5.1): r_u = ½·max(−0.1 mm, ξ02), r_l = ½Δ_l under
-/// reference_compatible (§17 item 2); r_u = ½Δ_u, r_l = ½Δ_l (the area offsets) otherwise.
+/// The spring rest positions (§5.1): r_u = ½·max(−0.1 mm, ξ02), r_l = ½Δ_l, in both variants:
+/// where the vocal processes cross (ξ02 < 0) the upper mass rests pressed past the midline by
+/// up to 0.05 mm, the model's medial compression (§17 item 2: the area offsets stay ½Δ_u).
 double tbcm_spring_rest_upper(const BodyCoverParameters& p, const TbcmConstants& k, const TbcmVariant& v);
 double tbcm_spring_rest_lower(const BodyCoverParameters& p);
 

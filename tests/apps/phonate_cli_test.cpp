@@ -23,7 +23,7 @@ TEST_CASE("phonate: case A by the reference protocol, JSON and signals", "[apps]
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "converged");
   CHECK(j["oscillates"] == true);
-  // The specification's phonation-model.md §12 table: f0 124.7 Hz, ξ02 0.214 mm, L_g 14.41 mm, PGO 1.49 mm².
+  // The reference table of docs/phonation.md §12: f0 124.7 Hz, ξ02 0.214 mm, L_g 14.41 mm, PGO 1.49 mm².
   CHECK(j["measures"]["f0_hz"].get<double>() == Approx(124.7).epsilon(0.01));
   CHECK(j["rest_glottis"]["xi02_m"].get<double>() == Approx(0.214e-3).epsilon(0.003));
   CHECK(j["rest_glottis"]["length_m"].get<double>() == Approx(14.41e-3).epsilon(0.001));

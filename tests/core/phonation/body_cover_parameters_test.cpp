@@ -1,4 +1,4 @@
-// The body-cover rules (posture-model.md §10) against the golden values of its §12.5: the
+// The body-cover rules (docs/posture.md §10) against the golden values of its §12.5: the
 // posture integrated 1 s from rest by the original fixed-step scheme at 8820 Hz (Alzamendi2020).
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Whole runs of cases A and D with the reference protocol (transient posture from rest,
 // updated every 5 samples, triangular glottis, noise off, reference-compatible), against the
-// table of the specification's phonation-model.md §12 (the original MATLAB code under Octave).
+// table of docs/phonation.md §12 (the original MATLAB code under Octave).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -150,7 +150,7 @@ TEST_CASE("beam glottis: the transient posture settles on the static one's phona
   CHECK(moving.counters.beam_solves == moving.counters.posture_updates + 1);
   REQUIRE(held.measures.oscillates);
   REQUIRE(moving.measures.oscillates);
-  // After 0.7 s the posture is within ~1e-4 of its equilibrium (posture-model.md §8.4), so the
+  // After 0.7 s the posture is within ~1e-4 of its equilibrium (docs/posture.md §8.4), so the
   // two runs phonate alike; the beam's rest lengths agree to the posture's settling.
   CHECK(*moving.measures.f0_hz == Approx(*held.measures.f0_hz).epsilon(0.01));
   CHECK(*moving.measures.flow_mean_m3s == Approx(*held.measures.flow_mean_m3s).epsilon(0.05));

@@ -12,7 +12,7 @@ using namespace vfbeam::phonation;
 
 namespace {
 
-/// Case A's parameters at the end of the reference run (the specification's phonation-model.md §4 table, full digits
+/// Case A's parameters at the end of the reference run (docs/phonation.md §4 table, full digits
 /// from the reference trace's last row).
 BodyCoverParameters case_a() {
   BodyCoverParameters p;

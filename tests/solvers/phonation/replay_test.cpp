@@ -1,4 +1,4 @@
-// The replay of the reference trace (the specification's phonation-model.md §12): the TBCM run of case A by the
+// The replay of the reference trace (docs/phonation.md §12): the TBCM run of case A by the
 // original MATLAB code, all 30 870 samples at 12 digits, replayed through our phonation step.
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
 #pragma once
 /// \file body_cover_parameters.hpp
 /// The body-cover parameters of the triangular body-cover model (TBCM) from a posture: the
-/// Titze & Story (2002) rules as updated by Alzamendi (posture-model.md §10; docs/phonation.md §4),
+/// Titze & Story (2002) rules as updated by Alzamendi (docs/posture.md §10; docs/phonation.md §4),
 /// and the TBCM repository's posterior glottal opening (docs/phonation.md §3).
 #include "vfbeam/core/posture_model.hpp"
 
 namespace vfbeam::phonation {
 
-/// The rest dimensions of the body-cover fold (posture-model.md §10 table).
+/// The rest dimensions of the body-cover fold (docs/posture.md §10 table).
 struct BodyCoverDimensions {
   double length_m = 16e-3;      ///< L0 of the body-cover model (not the posture's 17.3 mm)
   double thickness_m = 3e-3;    ///< T0
@@ -37,7 +37,7 @@ struct BodyCoverParameters {
 
 /// The TBCM repository's posterior wall (docs/phonation.md §3): Ξ = 3.2 mm, Ψ = −2.5 mm, and the
 /// clamp Ξ' = max(0, Ξ + ξ_a). (The posture model's own getter uses 3.0 mm, −2.0 mm and no clamp,
-/// posture-model.md §9.4.)
+/// docs/posture.md §9.4.)
 struct PgoWall {
   double xi_m = 3.2e-3;
   double psi_m = -2.5e-3;
@@ -46,7 +46,7 @@ struct PgoWall {
 /// A_PGO = max(0, (ξ02 + Ξ')·(ψ02 − Ψ)), Ξ' = max(0, Ξ + ξ_a) (docs/phonation.md §3) [m²].
 double tbcm_pgo_area(const PostureOutputs& o, const PgoWall& wall = {});
 
-/// The rules of posture-model.md §10 at posture state y (whose Kelvin stresses σ_y of the TA,
+/// The rules of docs/posture.md §10 at posture state y (whose Kelvin stresses σ_y of the TA,
 /// ligament and mucosa enter the layer stresses) with TA activation a_ta ∈ [0, 1], and the
 /// TBCM PGO. Throws InvalidInput("a_ta", …) outside [0, 1].
 BodyCoverParameters body_cover_parameters(const PostureModel& model, const PostureState& y, double a_ta,

@@ -37,7 +37,7 @@ struct PhonationOptions {
   PostureMode posture = PostureMode::static_equilibrium;
   std::string posture_set = "Alzamendi2020";
   PostureOverrides posture_overrides;
-  PostureModelOptions posture_model;  ///< the arytenoid collision switch and search (posture-model.md §7)
+  PostureModelOptions posture_model;  ///< the arytenoid collision switch and search (docs/posture.md §7)
   int beam_elements = 100;            ///< beam glottis: elements of the coupled beam, in [10, 2000]
   int posture_interval_samples = 5;  ///< transient: posture step every this many samples
   TractAreaFunction vocal_tract = vowel_tract("A");

@@ -1,7 +1,7 @@
 #pragma once
 /// \file replay.hpp
 /// The replay driver: the phonation step driven by a per-sample parameter trace instead of a
-/// posture (the specification's phonation-model.md §12), noise off. This is how a port is checked against the
+/// posture (docs/phonation.md §12), noise off. This is how a port is checked against the
 /// reference trace sample by sample.
 #include <istream>
 #include <string>

@@ -20,16 +20,16 @@ if [ "${VFBEAM_QUICK:-0}" != "1" ]; then
   # Line tables only (-g1): sanitizer reports keep file and line, the build stays quick.
   cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     -DVFBEAM_SANITIZE=ON -DVFBEAM_BUILD_BENCH=OFF >&2
-  # The library's suites (physics, numerics, continuation, robustness sweeps): the command line
+  # The library's suites (physics, numerics, continuation, phonation, robustness sweeps): the command line
   # and the Python module only parse, call and print, and their tests ran in step 1; the
   # parsers are fuzzed in step 3. (The whole tree under the sanitizers would take CI past its
   # 20 minutes on 2 cores.)
-  suites=(core_tests continuation_tests solvers_tests robustness_tests)
+  suites=(core_tests continuation_tests solvers_tests phonation_tests robustness_tests)
   cmake --build "$asan" -j"$jobs" --target "${suites[@]}" >&2
   # The robustness sweep takes 250 of its 1000 random activation vectors here (the same code
   # paths; under the sanitizers the whole sweep alone took 111 s of the 20 minutes).
   (cd "$asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     VFBEAM_ROBUSTNESS_RANDOM=250 ctest --output-on-failure -j"$jobs" -R '^(core|continuation|solvers|robustness)_tests:')
+     VFBEAM_ROBUSTNESS_RANDOM=250 ctest --output-on-failure -j"$jobs" -R '^(core|continuation|solvers|phonation|robustness)_tests:')
   echo "== fuzzing the parameter-file and activation-path parsers" >&2
   bash "$root/scripts/run-fuzz.sh" "${FUZZ_SECONDS:-10}" 1000000
 fi

@@ -40,23 +40,23 @@ vfbeam_add_test_suite(solvers_tests
           solvers/parameter_file_test.cpp solvers/beam_variants_test.cpp solvers/timoshenko_test.cpp solvers/energy_ray_test.cpp solvers/two_way_test.cpp solvers/plane_derivatives_test.cpp solvers/boundary_tracing_test.cpp
           solvers/glottis_fit_test.cpp solvers/discretisation_error_test.cpp
   LIBS vfbeam::solvers)
+# The phonation reference traces are stored gzipped and read with zlib.
+find_package(ZLIB REQUIRED)
 vfbeam_add_test_suite(apps_tests
   SOURCES apps/cli_test.cpp apps/posture_cli_test.cpp apps/coupled_cli_test.cpp apps/output_safety_test.cpp apps/batch_cli_test.cpp
           apps/cli_messages_test.cpp apps/paper_events_test.cpp apps/field_flags_test.cpp
           apps/svg_plot_test.cpp apps/compare_test.cpp apps/boundaries_test.cpp apps/fit_cli_test.cpp
-          apps/units_test.cpp apps/interrupt_test.cpp
-  LIBS vfbeam::cli)
+          apps/units_test.cpp apps/interrupt_test.cpp apps/phonate_cli_test.cpp
+  LIBS vfbeam::cli ZLIB::ZLIB)
 add_dependencies(apps_tests vfbeam)
-# Phonation (docs/phonation.md): the reference trace is stored gzipped and read with zlib.
-find_package(ZLIB REQUIRED)
+# Phonation (docs/phonation.md): its library suite (also under the sanitizers); the command's
+# tests are in apps_tests.
 vfbeam_add_test_suite(phonation_tests
   SOURCES core/phonation/tract_test.cpp core/phonation/tbcm_test.cpp core/phonation/body_cover_parameters_test.cpp
           core/phonation/profile_glottis_test.cpp
           solvers/phonation/replay_test.cpp solvers/phonation/phonation_run_test.cpp solvers/phonation/phonation_step_test.cpp
           solvers/phonation/phonation_threshold_test.cpp solvers/phonation/phonation_batch_test.cpp
-          apps/phonate_cli_test.cpp
   LIBS vfbeam::solvers ZLIB::ZLIB nlohmann_json::nlohmann_json)
-add_dependencies(phonation_tests vfbeam)
 vfbeam_add_test_suite(continuation_tests
   SOURCES continuation/engine_test.cpp continuation/level_set_test.cpp
   LIBS vfbeam::continuation)

@@ -199,36 +199,9 @@ py::dict table_columns(const ResultTable& t) {
 }
 
 /// Runs `job` on another thread while this one, without the GIL, checks every 20 ms for a
-/// signal (Ctrl-C): then `stop` is set, the job (whose progress callback reads it) ends, and
-/// the Python exception of the signal is raised.
-template <class R>
-R run_interruptible(const std::function<R(const std::atomic<bool>& stop)>& job) {
-  std::atomic<bool> stop{false};
-  std::packaged_task<R()> task([&] { return job(stop); });
-  std::future<R> result = task.get_future();
-  bool signalled = false;
-  {
-    py::gil_scoped_release release;
-    std::thread worker(std::move(task));
-    while (result.wait_for(std::chrono::milliseconds(20)) != std::future_status::ready) {
-      py::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() != 0) {
-        signalled = true;
-        stop = true;
-        py::gil_scoped_release again;
-        result.wait();
-        break;
-      }
-    }
-    worker.join();
-  }
-  if (signalled) throw py::error_already_set();
-  return result.get();
-}
-
-/// As run_interruptible, but a Ctrl-C does not discard the work: `job` stops at its next
-/// checkpoint and its result is returned with `interrupted` set (the pending KeyboardInterrupt
-/// cleared: the Python side raises its own, carrying the result).
+/// signal (Ctrl-C): then `stop` is set, and the job (whose progress callback reads it) stops at
+/// its next checkpoint; its result is returned with `interrupted` set (the pending
+/// KeyboardInterrupt cleared: the caller raises one, with or without the result).
 template <class R>
 R run_keeping_on_interrupt(const std::function<R(const std::atomic<bool>& stop)>& job, bool& interrupted) {
   std::atomic<bool> stop{false};
@@ -252,6 +225,20 @@ R run_keeping_on_interrupt(const std::function<R(const std::atomic<bool>& stop)>
     worker.join();
   }
   return result.get();
+}
+
+/// Runs `job` on a worker thread with the GIL released; a Ctrl-C meanwhile sets `stop` (which
+/// the job passes on as its progress callback's answer), waits for the job to end, and raises
+/// KeyboardInterrupt instead of returning its result.
+template <class R>
+R run_interruptible(const std::function<R(const std::atomic<bool>& stop)>& job) {
+  bool interrupted = false;
+  R r = run_keeping_on_interrupt<R>(job, interrupted);
+  if (interrupted) {
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  return r;
 }
 
 // ---- the calls ---------------------------------------------------------------------------

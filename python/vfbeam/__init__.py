@@ -212,12 +212,17 @@ def _text(name, value):
     return value
 
 
-def _options(function, allowed, given):
-    """The C++ module's options dict from keyword arguments (TypeError for unknown ones)."""
+def _refuse_unknown(function, allowed, given):
+    """TypeError naming the keyword arguments of ``given`` that ``function`` does not take."""
     unknown = sorted(set(given) - set(allowed))
     if unknown:
         raise TypeError(f"{function}() got unexpected keyword argument(s) {', '.join(unknown)}; "
                         f"its options are {', '.join(sorted(allowed))}")
+
+
+def _options(function, allowed, given):
+    """The C++ module's options dict from keyword arguments (TypeError for unknown ones)."""
+    _refuse_unknown(function, allowed, given)
     o = {}
     for key, value in given.items():
         if value is None:
@@ -921,10 +926,7 @@ PHONATION_SIGNALS = ("t_s", "a_g_m2", "a_m_m2", "a_PGO_m2", "Ug_m3s", "Ut_m3s", 
 
 
 def _phonate_options(function, given):
-    unknown = sorted(set(given) - set(_PHONATE_OPTIONS))
-    if unknown:
-        raise TypeError(f"{function}() got unexpected keyword argument(s) {', '.join(unknown)}; "
-                        f"its options are {', '.join(sorted(_PHONATE_OPTIONS))}")
+    _refuse_unknown(function, _PHONATE_OPTIONS, given)
     o = {}
     for key, value in given.items():
         if value is None:

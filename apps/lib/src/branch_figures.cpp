@@ -64,9 +64,8 @@ void add_half_gap(Plot& plot, const BeamSolution& shape, const std::string& name
   plot.series.push_back(std::move(s));
 }
 
-std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
-  Plot folds, gap;
-  folds.title = m.title;
+ShapePanels::ShapePanels(const std::string& title) {
+  folds.title = title;
   folds.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
   folds.ylabel = "x2 [mm] (both folds)";
   folds.equal_aspect = true;
@@ -77,20 +76,31 @@ std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
   gap.ylabel = "half-gap x2 [\u00b5m]";
   gap.height_px = 360;
   gap.width_px = 900;
+}
+
+void ShapePanels::add(const BeamSolution& shape, const std::string& name, const std::string& color, bool dashed) {
+  add_folds(folds, shape, name, color, dashed);
+  add_half_gap(gap, shape, name, color, dashed);
+}
+
+std::string ShapePanels::svg() const {
+  Figure f{{folds, gap}};
+  if (!gap.series.empty()) {  // the midline
+    const PlotSeries& any = gap.series.front();
+    f.panels[1].series.push_back(PlotSeries{"", {any.x.front(), any.x.back()}, {0.0, 0.0}, "#999999", true});
+  }
+  return render_svg(f);
+}
+
+std::string shapes_svg(const Maneuver& m, const SweepResult& r) {
+  ShapePanels panels(m.title);
   int k = 0;
   for (double level : m.levels) {
     const BranchPoint* p = branch_point_at(r, m.lambda_of(level));
     if (!p) continue;
-    const std::string label = activations_label(m.path, p->lambda, p->shape.pattern);
-    const char* color = palette(k++);
-    add_folds(folds, p->shape, label, color);
-    add_half_gap(gap, p->shape, label, color);
+    panels.add(p->shape, activations_label(m.path, p->lambda, p->shape.pattern), palette(k++));
   }
-  if (!gap.series.empty()) {  // the midline
-    const PlotSeries& any = gap.series.front();
-    gap.series.push_back(PlotSeries{"", {any.x.front(), any.x.back()}, {0.0, 0.0}, "#999999", true});
-  }
-  return render_svg(Figure{{folds, gap}});
+  return panels.svg();
 }
 
 std::string moments_svg(const Maneuver& m, const SweepResult& r) {

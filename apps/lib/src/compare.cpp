@@ -101,30 +101,13 @@ CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
   for (std::size_t k = 0; k < maneuvers.size(); ++k) {
     const Maneuver& m = maneuvers[k];
     const double level = m.id == "3_ta_hourglass" ? 0.1 : m.levels.back();
-    Plot plot, gap;
-    plot.title = m.title + ": " + m.varying + " = " + level_text(level) + ", one curve per model";
-    plot.xlabel = "x1 along the medial plane, anterior to posterior [mm]";
-    plot.ylabel = "x2 [mm] (both folds)";
-    plot.equal_aspect = true;
-    plot.width_px = 900;
-    plot.height_px = 420;
-    gap.title = "Half-gap of the left fold, on its own scale";
-    gap.xlabel = plot.xlabel;
-    gap.ylabel = "half-gap x2 [\u00b5m]";
-    gap.width_px = 900;
-    gap.height_px = 360;
+    ShapePanels panels(m.title + ": " + m.varying + " = " + level_text(level) + ", one curve per model");
     for (std::size_t i = 0; i < out.models.size(); ++i) {
       const BranchPoint* p = branch_point_at(sweeps[i][k], m.lambda_of(level));
       if (!p) continue;
-      const std::string label = out.models[i].id + " (" + to_string(p->shape.pattern) + ")";
-      add_folds(plot, p->shape, label, palette(static_cast<int>(i)), i == 0);
-      add_half_gap(gap, p->shape, label, palette(static_cast<int>(i)), i == 0);
+      panels.add(p->shape, out.models[i].id + " (" + to_string(p->shape.pattern) + ")", palette(static_cast<int>(i)), i == 0);
     }
-    if (!gap.series.empty()) {
-      const PlotSeries& any = gap.series.front();
-      gap.series.push_back(PlotSeries{"", {any.x.front(), any.x.back()}, {0.0, 0.0}, "#999999", true});
-    }
-    out.files[m.id + "_overlay.svg"] = render_svg(Figure{{plot, gap}});
+    out.files[m.id + "_overlay.svg"] = panels.svg();
   }
 
   // claims.csv, ct_alone.csv, ends.csv.

@@ -35,6 +35,17 @@ const BranchPoint* branch_point_at(const SweepResult& r, double lambda);
 /// pattern, e.g. "a_lca = a_ia = 0.75 (bowed)".
 std::string activations_label(const ActivationPath& path, double lambda, Pattern pattern);
 
+/// The two panels of a shapes figure, empty: both folds at equal aspect [mm] titled `title`,
+/// and the left fold's half-gap on its own scale [µm] below it.
+struct ShapePanels {
+  Plot folds, gap;
+  explicit ShapePanels(const std::string& title);
+  /// One curve in both panels.
+  void add(const BeamSolution& shape, const std::string& name, const std::string& color, bool dashed = false);
+  /// The figure, with the midline in the half-gap panel.
+  std::string svg() const;
+};
+
 /// The half-gap x2 of the left fold against x1 [mm and µm] as a series of `plot`.
 void add_half_gap(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color,
                   bool dashed = false);

@@ -14,3 +14,6 @@ add_executable(fit_bench fit_bench.cpp)
 target_link_libraries(fit_bench PRIVATE vfbeam::solvers benchmark::benchmark vfbeam_project_options)
 add_executable(phonation_bench phonation_bench.cpp)
 target_link_libraries(phonation_bench PRIVATE vfbeam::solvers benchmark::benchmark vfbeam_project_options)
+# The fit's statistical study (not a timed benchmark): ./bench/fit_study [--draws N]
+add_executable(fit_study fit_study.cpp)
+target_link_libraries(fit_study PRIVATE vfbeam::solvers vfbeam_project_options)

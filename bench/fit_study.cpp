@@ -1,0 +1,120 @@
+// The fit's statistical study (issue: a fit that finds the global answer): for the README's
+// hourglass and bowed examples and the end points of the paper's five maneuvers, `draws` seeded
+// noise draws each (25 points evenly over the fold, 20 µm Gaussian noise, all five activations
+// free, default FitOptions, 100 elements unless --elements): is the reported best minimum's
+// cost at most the truth's (the global minimum is found), and does every activation's 95 %
+// interval hold the truth? Not a timed benchmark: a table on stdout (CSV, one row per draw,
+// then one summary row per case), progress on stderr.
+//
+//   ./bench/fit_study [--draws N (20)] [--elements N (100)] [--threads N (0)] [--case NAME]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vfbeam/solvers/glottis_fit.hpp"
+
+namespace {
+
+using namespace vfbeam;
+
+struct Case {
+  const char* name;
+  Activations truth;
+};
+
+/// 25 points of the model's half-gap at `a` evenly over the fold's x1 extent, plus noise.
+GlottisObservation observe(const CoupledSettings& st, const Activations& a, double sigma, unsigned seed) {
+  FitParameters fp;
+  fp.free = {true, false, false, false, false};
+  fp.fixed = a;
+  GlottisObservation probe;
+  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
+  GlottisMisfit m(st, probe, fp);
+  Eigen::VectorXd r;
+  const double p = a.lca;
+  if (!m.evaluate(&p, r, nullptr)) return {};
+  GlottisObservation o;
+  const double end = m.fold_end_x1_m();
+  for (int i = 0; i < 25; ++i) o.x1_m.push_back(end * i / 24.0);
+  Eigen::VectorXd gap;
+  Eigen::MatrixXd d;
+  m.half_gaps(o.x1_m, gap, d);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (int i = 0; i < 25; ++i) o.x2_m.push_back(gap[i] + noise(rng));
+  o.noise_m = sigma;
+  return o;
+}
+
+double truth_cost(const CoupledSettings& st, const GlottisObservation& o, const Activations& a) {
+  GlottisMisfit m(st, o, FitParameters{});
+  const std::vector<double> p{a.lca, a.ia, a.pca, a.ct, a.ta};
+  Eigen::VectorXd r;
+  return m.evaluate(p.data(), r, nullptr) ? 0.5 * r.squaredNorm() : NAN;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int draws = 20, elements = 100, threads = 0;
+  std::string only;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--draws")) draws = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--elements")) elements = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--case")) only = argv[i + 1];
+  }
+  const Case cases[] = {{"hourglass", {0.6, 0.6, 0, 0, 0.1}},    {"bowed", {0.6, 0.6, 0, 0.3, 0}},
+                        {"1_lca_ia_end", {1, 1, 0, 0, 0}},       {"2_ta_end", {0, 0, 0, 0, 1}},
+                        {"3_ta_hourglass_end", {0.6, 0.6, 0, 0, 0.3}}, {"4_adductors_end", {0.45, 0.45, 0, 0, 0.7}},
+                        {"5_pca_end", {0.45, 0.45, 0.6, 0, 0.7}}};
+  CoupledSettings st;
+  st.elements = elements;
+  FitOptions fo;
+  fo.threads = threads;
+  std::printf("case,draw,status,best_cost,truth_cost,global_found,in_lca,in_ia,in_pca,in_ct,in_ta,solves,seconds\n");
+  std::vector<std::string> summaries;
+  for (std::size_t c = 0; c < std::size(cases); ++c) {
+    const Case& k = cases[c];
+    if (!only.empty() && only != k.name) continue;
+    int found = 0, usable = 0;
+    std::array<int, 5> covered{};
+    double seconds = 0;
+    for (int d = 0; d < draws; ++d) {
+      const GlottisObservation o = observe(st, k.truth, 20e-6, static_cast<unsigned>(1000 * c + d + 1));
+      const auto t0 = std::chrono::steady_clock::now();
+      const FitResult r = fit_activations(st, o, fo);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds += s;
+      const double truth = truth_cost(st, o, k.truth);
+      const bool any = !r.solutions.empty();
+      const double best = any ? r.solutions.front().cost : NAN;
+      const bool global = any && best <= truth + 1e-9 * std::max(1.0, truth);
+      usable += any ? 1 : 0;
+      found += global ? 1 : 0;
+      std::printf("%s,%d,%s,%.9g,%.9g,%d", k.name, d + 1, to_string(r.status), best, truth, global ? 1 : 0);
+      for (int m = 0; m < 5; ++m) {
+        const ActivationInterval iv = any ? r.solutions.front().intervals[static_cast<std::size_t>(m)] : ActivationInterval{};
+        const bool in = any && iv.lower - 1e-9 <= k.truth.muscle(m) && k.truth.muscle(m) <= iv.upper + 1e-9;
+        covered[static_cast<std::size_t>(m)] += in ? 1 : 0;
+        std::printf(",%d", in ? 1 : 0);
+      }
+      std::printf(",%d,%.3f\n", r.evaluations, s);
+      std::fflush(stdout);
+      std::fprintf(stderr, "fit_study: %s draw %d/%d: best %.4g, truth %.4g, %.2f s\n", k.name, d + 1, draws, best,
+                   truth, s);
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "# %s: global minimum found in %d of %d draws (%d with a result); truth in the "
+                  "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; mean %.2f s per fit",
+                  k.name, found, draws, usable, covered[0], covered[1], covered[2], covered[3], covered[4], draws,
+                  seconds / draws);
+    summaries.push_back(line);
+  }
+  for (const std::string& s : summaries) std::printf("%s\n", s.c_str());
+  return 0;
+}

@@ -7,10 +7,14 @@
 // then one summary row per case), progress on stderr.
 //
 //   ./bench/fit_study [--draws N (20)] [--elements N (100)] [--threads N (0)] [--case NAME]
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>

@@ -36,6 +36,7 @@
 #include "vfbeam/cli/fit_figure.hpp"
 #include "vfbeam/cli/fit_input.hpp"
 #include "vfbeam/cli/fit_profile.hpp"
+#include "commands/command_options.hpp"
 #include "vfbeam/cli/paper.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/warnings.hpp"
@@ -58,24 +59,8 @@ constexpr int kExitInternal = 4;
 /// ended by SIGPIPE (128 + 13).
 constexpr int kExitStdoutClosed = 141;
 
-/// The largest closure threshold δ a vocal fold allows [m]: a millimetre is already most of a
-/// bowed fold's largest half-gap.
-constexpr double kMaxClosureThreshold_m = 1e-3;
 /// The largest noise of an observed half-gap [m].
 constexpr double kMaxObservationNoise_m = 1e-3;
-
-/// An option taking a value: `meta` names the value's kind and unit in the help (instead of
-/// CLI11's TEXT), `text` says what it is, its unit and its range; the default is the
-/// variable's initial value, shown by the help when not empty.
-CLI::Option* add_value(CLI::App* cmd, const std::string& flags, std::string& var, const std::string& meta,
-                       const std::string& text) {
-  CLI::Option* o = cmd->add_option(flags, var, text)->type_name(meta);
-  if (!var.empty()) o->capture_default_str();
-  return o;
-}
-
-/// True when the user gave option `flag` of `cmd`.
-bool given(const CLI::App* cmd, const std::string& flag) { return cmd->get_option(flag)->count() > 0; }
 
 /// Print each warning on stderr.
 void print_warnings(const char* command, const std::vector<std::string>& warnings) {
@@ -88,27 +73,6 @@ void emit(const std::string& out_path, const std::string& text) { write_output("
 /// --format json|csv.
 bool is_json(const std::string& format) {
   return parse_choice<bool>("--format", format, {{"json", true}, {"csv", false}});
-}
-
-/// --theta0 VALUE|posture: a number [rad], or the rest half-angle of the posture set.
-double parse_theta0(const std::string& text, const std::string& set, const PostureOverrides& overrides) {
-  if (text == "posture") return posture_rest_theta_g(set, overrides);
-  try {
-    return parse_number_in("--theta0", text, -1.5, 1.5);
-  } catch (const InvalidInput&) {  // the option takes a word too: say both
-    throw InvalidInput("--theta0", "'" + text + "' is neither a half-angle in radians, in [-1.5, 1.5], nor the word posture");
-  }
-}
-
-/// --params FILE.json (or - for standard input).
-void add_params_option(CLI::App* cmd, std::string& var) {
-  add_value(cmd, "--params", var, "FILE.json",
-            "JSON parameter file with beam and posture values (see `vfbeam params`; - reads standard input); "
-            "default: the paper's tables and the posture set of --set");
-}
-
-ParameterFile read_parameter_file(const std::string& path) {
-  return parse_parameter_file(read_input_file("--params", path));
 }
 
 /// The five activation options, shared by posture and shape (omitted activations are 0).
@@ -152,80 +116,6 @@ struct PostureModelArgs {
                                              {{"original", CollisionSearch::original},
                                               {"closed-form", CollisionSearch::closed_form}});
     return o;
-  }
-};
-
-/// The beam options shared by beam, shape, sweep, batch and paper.
-struct BeamSetupArgs {
-  std::string elements = std::to_string(CoupledSettings{}.elements), anterior = to_string(CoupledSettings{}.anterior),
-              closure_threshold = format_value(PatternOptions{}.closure_threshold_m), params, theta0, foundation,
-              posterior_spring, theory, poisson, shear_correction;
-  /// `for_compare`: compare sets the theory itself and gives the refinements other defaults.
-  void add_to(CLI::App* cmd, bool for_compare = false) {
-    add_value(cmd, "--elements", elements, "N", "cubic Hermite elements on the uniform mesh, in [1, " +
-                                                    std::to_string(kMaxBeamElements) + "]");
-    add_value(cmd, "--anterior", anterior, "full|simplified",
-              "anterior moment condition: full (M_c(0) = -K_r (theta_G - w'(0) - theta0), the paper's "
-              "simulations) or simplified (M_c(0) = -K_r (theta_G - theta0), its Section 3)");
-    add_value(cmd, "--closure-threshold", closure_threshold, "M",
-              "closure threshold delta [m], in [0, " + format_value(kMaxClosureThreshold_m) +
-                  "]: the glottis counts as closed where the half-gap <= delta");
-    add_params_option(cmd, params);
-    if (for_compare) {
-      add_value(cmd, "--foundation", foundation, "K_F",
-                "the foundation model's k_f [N/m^2], in (0, " + format_value(kMaxFoundation_N_per_m2) +
-                    "]; default: the parameter file's when > 0, else " + format_value(kCompareFoundation_N_per_m2));
-      add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
-                "the posterior-spring model's K_p [N*m/rad], in (0, " + format_value(kMaxPosteriorSpring_N_m_per_rad) +
-                    "]; default: the parameter file's when > 0, else " + format_value(kComparePosteriorSpring_N_m_per_rad));
-    } else {
-      add_value(cmd, "--foundation", foundation, "K_F",
-                "Winkler foundation k_f of the connective tissue [N/m^2], in [0, " + format_value(kMaxFoundation_N_per_m2) +
-                    "]; default: the parameter file's "
-                "(0, the paper's model, without one)");
-      add_value(cmd, "--posterior-spring", posterior_spring, "K_P",
-                "posterior rotational spring K_p, M(L) = -K_p phi(L) (phi = w' for Euler-Bernoulli) [N*m/rad], in [0, " +
-                    format_value(kMaxPosteriorSpring_N_m_per_rad) + "]; default: the parameter "
-                "file's (0, the paper's free end, without one)");
-      add_value(cmd, "--beam-theory", theory, "euler-bernoulli|timoshenko",
-                "beam theory: euler-bernoulli (the paper) or timoshenko (shear deformation with the shear "
-                "stiffness S = kappa (1 + strain) sum E_i A_i / (2 (1 + nu))); default: the parameter file's "
-                "(euler-bernoulli without one)");
-    }
-    add_value(cmd, "--poisson", poisson, "NU",
-              "Poisson's ratio nu of the layers in S (Timoshenko), in [0, 0.4999]; default: the parameter file's (" +
-                  format_value(BeamParameters{}.poisson) + " without one)");
-    add_value(cmd, "--shear-correction", shear_correction, "KAPPA",
-              "shear correction factor kappa in S (Timoshenko), in [0.001, 1]; default: the parameter file's (5/6 "
-              "without one)");
-    add_value(cmd, "--theta0", theta0, "RAD|posture",
-              "rest half-angle theta0 [rad], in [-1.5, 1.5], or 'posture' for the rest angle of --set; "
-              "default: the parameter file's (" + format_value(BeamParameters{}.theta0_rad) + " without one)");
-  }
-  /// Fills the beam parameters, mesh size, anterior condition and closure threshold; with
-  /// --params also the posture set (`set`, chosen by --set when `set_given`) and its overrides.
-  void apply(std::string& set, bool set_given, PostureOverrides& overrides, BeamParameters& params_out,
-             int& elements_out, AnteriorCondition& anterior_out, PatternOptions& pattern_out) const {
-    if (!params.empty()) {
-      const ParameterFile file = read_parameter_file(params);
-      params_out = file.beam;
-      overrides = file.posture;
-      set = posture_set_with_file(file, set, set_given);
-    }
-    elements_out = parse_int_in("--elements", elements, 1, kMaxBeamElements);
-    anterior_out = parse_choice<AnteriorCondition>(
-        "--anterior", anterior, {{"full", AnteriorCondition::full}, {"simplified", AnteriorCondition::simplified}});
-    pattern_out.closure_threshold_m = parse_length_in("--closure-threshold", closure_threshold, 0.0, kMaxClosureThreshold_m);
-    if (!theta0.empty()) params_out.theta0_rad = parse_theta0(theta0, set, overrides);
-    if (!foundation.empty()) params_out.foundation_N_per_m2 = parse_number_in("--foundation", foundation, 0.0, kMaxFoundation_N_per_m2);
-    if (!posterior_spring.empty())
-      params_out.K_p_N_m_per_rad = parse_number_in("--posterior-spring", posterior_spring, 0.0, kMaxPosteriorSpring_N_m_per_rad);
-    if (!theory.empty())
-      params_out.theory = parse_choice<BeamTheory>(
-          "--beam-theory", theory, {{"euler-bernoulli", BeamTheory::euler_bernoulli}, {"timoshenko", BeamTheory::timoshenko}});
-    if (!poisson.empty()) params_out.poisson = parse_number_in("--poisson", poisson, 0.0, 0.4999);
-    if (!shear_correction.empty())
-      params_out.shear_correction = parse_number_in("--shear-correction", shear_correction, 1e-3, 1.0);
   }
 };
 

@@ -1,5 +1,6 @@
 #include "phonate_command.hpp"
 
+#include "command_options.hpp"
 #include "phonation_figures.hpp"
 
 #include <algorithm>
@@ -40,10 +41,9 @@ struct PhonateArgs {
               distance = "0", collision = "on", collision_search = "original", elements = "100";
   bool reference_compatible = false, threshold = false;
   std::string signals, wav, figure, replay, output = "-";
+  BeamSetupArgs setup;  ///< the beam glottis's beam options, as for shape
   CLI::App* cmd = nullptr;
 };
-
-bool given(const CLI::App* cmd, const std::string& flag) { return cmd->get_option(flag)->count() > 0; }
 
 json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -163,6 +163,11 @@ int run(const PhonateArgs& a) {
     throw InvalidInput("--set", std::string(e.what()).substr(e.parameter().size() + 2));
   }
   o.posture_set = a.set;
+  {
+    int unused_elements = 0;  // phonate's --elements has its own range
+    a.setup.apply(o.posture_set, given(a.cmd, "--set"), o.posture_overrides, o.beam, unused_elements, o.anterior,
+                  o.pattern);
+  }
   o.posture_model.collision = parse_choice<bool>("--collision", a.collision, {{"on", true}, {"off", false}});
   o.posture_model.search = parse_choice<CollisionSearch>(
       "--collision-search", a.collision_search,
@@ -181,7 +186,12 @@ int run(const PhonateArgs& a) {
                 {"ct", o.activations.ct}, {"ta", o.activations.ta}, {"lung_pressure_pa", o.lung_pressure_Pa},
                 {"glottis", to_string(o.glottis)}, {"posture", to_string(o.posture)}, {"duration_s", o.duration_s},
                 {"analysis_s", o.analysis_s}, {"vowel", given(a.cmd, "--tract") ? json(nullptr) : json(a.vowel)},
-                {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", a.set},
+                {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", o.posture_set},
+                {"params", a.setup.params.empty() ? json(nullptr) : json(a.setup.params)},
+                {"anterior", to_string(o.anterior)}, {"closure_threshold", o.pattern.closure_threshold_m},
+                {"theta0", o.beam.theta0_rad}, {"foundation", o.beam.foundation_N_per_m2},
+                {"posterior_spring", o.beam.K_p_N_m_per_rad}, {"beam_theory", to_string(o.beam.theory)},
+                {"poisson", o.beam.poisson}, {"shear_correction", o.beam.shear_correction},
                 {"noise", a.noise}, {"seed", o.seed}, {"collision", a.collision},
                 {"collision_search", a.collision_search}, {"elements", o.beam_elements}, {"distance_m", o.distance_m},
                 {"reference_compatible", o.reference_compatible}, {"ramp_s", o.ramp_s},
@@ -307,6 +317,7 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   add_phonation_option(c, "--collision-search", a->collision_search, "original|closed-form",
             "collision angle: the original capped gradient descent, or the converged closed form");
   add_phonation_option(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
+  a->setup.add_to(c, false, false);
   add_phonation_option(c, "--noise", a->noise, "on|off", "aspiration noise");
   add_phonation_option(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
   add_phonation_option(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");

@@ -119,3 +119,24 @@ TEST_CASE("voice: the four rest glottises under both models, files and summary",
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--lung-pressure") != std::string::npos);
 }
+
+TEST_CASE("vfbeam phonate takes the beam options of shape for the beam glottis", "[apps][phonation]") {
+  TempDir dir;
+  const std::string base = "phonate --lca 0.6 --ia 0.6 --ta 0.1 --duration 0.1 --analysis 0.05 --noise off";
+  const auto plain = run_cli(base, dir), stiff = run_cli(base + " --foundation 1e5 --beam-theory timoshenko", dir);
+  REQUIRE(plain.exit_code == 0);
+  REQUIRE(stiff.exit_code == 0);
+  const auto p = nlohmann::json::parse(plain.out), s = nlohmann::json::parse(stiff.out);
+  CHECK(s["settings"]["foundation"] == 1e5);
+  CHECK(s["settings"]["beam_theory"] == "timoshenko");
+  CHECK(p["settings"]["beam_theory"] == "euler-bernoulli");
+  // The rest glottis is the coupled beam's under those options: the shape's own profile.
+  const auto shape = run_cli("shape --lca 0.6 --ia 0.6 --ta 0.1 --foundation 1e5 --beam-theory timoshenko", dir);
+  REQUIRE(shape.exit_code == 0);
+  const auto sj = nlohmann::json::parse(shape.out);
+  CHECK(s["rest_glottis"]["pattern"] == sj["beam"]["pattern"]);
+  CHECK(s["rest_glottis"]["profile"]["x2_m"] != p["rest_glottis"]["profile"]["x2_m"]);
+  const auto bad = run_cli(base + " --closure-threshold 0.1", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--closure-threshold") != std::string::npos);
+}

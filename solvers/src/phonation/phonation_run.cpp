@@ -152,6 +152,9 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   cs.posture_overrides = o.posture_overrides;
   cs.posture = o.posture_model;
   cs.elements = o.beam_elements;
+  cs.beam = o.beam;
+  cs.anterior = o.anterior;
+  cs.pattern = o.pattern;
   BeamTracker tracker(cs);
   const bool beam = o.glottis == GlottisModel::beam;
   if (beam) dims.length_m = tracker.settings.beam.L0_m;  // choice 7: the beam's length

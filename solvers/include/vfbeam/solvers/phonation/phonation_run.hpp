@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/phonation/body_cover_parameters.hpp"
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/phonation/tract_area_function.hpp"
 #include "vfbeam/core/posture_equations.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
+#include "vfbeam/solvers/hermite_beam.hpp"
 #include "vfbeam/solvers/phonation/phonation_measures.hpp"
 #include "vfbeam/solvers/phonation/phonation_signals.hpp"
 
@@ -39,6 +41,12 @@ struct PhonationOptions {
   PostureOverrides posture_overrides;
   PostureModelOptions posture_model;  ///< the arytenoid collision switch and search (docs/posture.md §7)
   int beam_elements = 100;            ///< beam glottis: elements of the coupled beam, in [10, 2000]
+  /// Beam glottis: the coupled beam's parameters (a parameter file's, the refinements, θ0),
+  /// its anterior condition and the closure threshold of its pattern; the body-cover rules use
+  /// its L0 (choice 7).
+  BeamParameters beam;
+  AnteriorCondition anterior = AnteriorCondition::full;
+  PatternOptions pattern;
   int posture_interval_samples = 5;  ///< transient: posture step every this many samples
   TractAreaFunction vocal_tract = vowel_tract("A");
   TractAreaFunction subglottal = subglottal_tract();

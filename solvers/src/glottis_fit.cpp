@@ -394,7 +394,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   s.band_sigma_m.resize(s.band_x1_m.size());
   // The predicted half-gap's variance g C⁺ gᵀ: the undetermined directions do not move the
   // shape (g is orthogonal to them), so the pseudo-inverse's covariance is the one that counts.
-  const Eigen::MatrixXd Cd = determined_covariance(J);
+  const Eigen::MatrixXd Cd = determined_covariance(J, kSensitivityRankTolerance);
   for (Eigen::Index i = 0; i < gap.size(); ++i) {
     const double var = D.row(i) * Cd * D.row(i).transpose();
     s.band_sigma_m[static_cast<std::size_t>(i)] = std::isfinite(var) && var >= 0 ? std::sqrt(var) : NAN;

@@ -112,11 +112,11 @@ Eigen::MatrixXd linearised_covariance(const Eigen::MatrixXd& S) {
   return C;
 }
 
-Eigen::MatrixXd determined_covariance(const Eigen::MatrixXd& S) {
+Eigen::MatrixXd determined_covariance(const Eigen::MatrixXd& S, double relative_cutoff) {
   const Eigen::Index k = S.cols();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(S, Eigen::ComputeFullV);
   const Eigen::VectorXd& sv = svd.singularValues();
-  const double cutoff = 1e-12 * (sv.size() > 0 ? sv[0] : 0.0);
+  const double cutoff = relative_cutoff * (sv.size() > 0 ? sv[0] : 0.0);
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(k, k);
   for (Eigen::Index i = 0; i < sv.size(); ++i)
     if (sv[i] > cutoff && sv[i] > 0) C += svd.matrixV().col(i) * svd.matrixV().col(i).transpose() / (sv[i] * sv[i]);

@@ -303,6 +303,7 @@ TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where th
   const FitOptions fo = ct_ta_fit(3);
   constexpr int kDraws = 40;
   int ct_in = 0, ta_in = 0, lin_in = 0;
+  double ct_width = 0, ta_width = 0;  // summed over the draws
   for (int d = 0; d < kDraws; ++d) {
     const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(1000 + d));
     const FitResult r = fit_activations(st, o, fo);
@@ -312,13 +313,18 @@ TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where th
     ct_in += inside(best.intervals[3], a.ct) ? 1 : 0;
     ta_in += inside(best.intervals[4], a.ta) ? 1 : 0;
     lin_in += inside(best.linearised_intervals[3], a.ct) ? 1 : 0;
+    ct_width += best.intervals[3].upper - best.intervals[3].lower;
+    ta_width += best.intervals[4].upper - best.intervals[4].lower;
   }
   INFO("coverage over " << kDraws << " draws: ct " << ct_in << ", ta " << ta_in << " (profile), ct " << lin_in << " (linearised)");
   // 95 % of 40 is 38; 2.5 binomial standard deviations (1.4) below is 34.
   CHECK(ct_in >= 34);
   CHECK(ta_in >= 34);
   CHECK(lin_in >= 34);
-  CHECK(ct_in <= kDraws);
+  // Coverage by intervals that are no wider than the data make them (half-widths ≈ 0.01): a
+  // whole-box interval would cover the truth too.
+  CHECK(ct_width / kDraws < 0.1);
+  CHECK(ta_width / kDraws < 0.1);
 }
 
 TEST_CASE("partial observations and features fit with wider intervals", "[solvers][fit]") {
@@ -515,6 +521,9 @@ TEST_CASE("the whole fold observed: its end and length are fitted where a partia
   CHECK(std::abs(fitted_end - true_end) < 5 * o.noise_m);
   CHECK(std::abs(b.solution.section.length_m - true_length) < 0.02 * true_length);
   CHECK(std::abs(b.solution.shape.posterior_gap_m - true_gap) < 1e-4);
+  // The band stays defined: the end's row, differenced along the state tangent, does not lend
+  // an undetermined direction a rounding-sized singular value.
+  for (double sd : b.band_sigma_m) CHECK(std::isfinite(sd));
   // The fold's length as a feature alone (a partial observation of the anterior half).
   GlottisObservation half = observe(st, truth, 0.0, 0.5, 13, 20e-6, 6);
   half.fold_length_m = MeasuredValue{true_length, 1e-4};

@@ -40,9 +40,11 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vec
 /// diagonal (and NaN off it) for a muscle that enters a direction with σ ≤ 1e-12 σ_max.
 Eigen::MatrixXd linearised_covariance(const Eigen::MatrixXd& S);
 
-/// The covariance on the determined directions only, (SᵀS)⁺ = Σ_{σ > 1e-12 σ_max} v vᵀ/σ²: the
-/// right one for a quantity the undetermined directions do not change (its gradient is
-/// orthogonal to them, as the fitted half-gap's is).
-Eigen::MatrixXd determined_covariance(const Eigen::MatrixXd& S);
+/// The covariance on the determined directions only, (SᵀS)⁺ = Σ_{σ > c σ_max} v vᵀ/σ² with c the
+/// relative cutoff: the right one for a quantity the undetermined directions do not change (its
+/// gradient is orthogonal to them, as the fitted half-gap's is). A cutoff above the rounding
+/// of S (rows differenced along the state tangent carry ~1e-8 of it) keeps a direction that is
+/// undetermined but for that rounding out.
+Eigen::MatrixXd determined_covariance(const Eigen::MatrixXd& S, double relative_cutoff = 1e-12);
 
 }  // namespace vfbeam

@@ -40,7 +40,8 @@ struct VoiceCase {
 const std::vector<VoiceCase>& voice_cases() {
   static const std::vector<VoiceCase> cases{
       {"bowed", "bowed (LCA = IA = 1, CT = 0.3)", {1.0, 1.0, 0.0, 0.3, 0.0}},
-      {"posterior_opening", "posterior opening (LCA = IA = 0.45, PCA = 0.1, TA = 0.7)", {0.45, 0.45, 0.1, 0.0, 0.7}},
+      // CT 0.2 for phonation: without it neither glottis oscillates at 800 Pa (a steady leak of 0.5 l/s).
+      {"posterior_opening", "posterior opening (LCA = IA = 0.45, PCA = 0.1, CT = 0.2, TA = 0.7)", {0.45, 0.45, 0.1, 0.2, 0.7}},
       {"hourglass", "hourglass (LCA = IA = 0.6, TA = 0.1)", {0.6, 0.6, 0.0, 0.0, 0.1}},
       {"complete", "complete closure (LCA = IA = 0.45, TA = 0.7)", {0.45, 0.45, 0.0, 0.0, 0.7}},
   };

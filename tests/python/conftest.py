@@ -18,7 +18,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 def executable():
     exe = os.environ.get("VFBEAM_EXECUTABLE") or str(ROOT / "build" / "apps" / "vfbeam")
     if not os.path.exists(exe):
-        pytest.skip(f"the vfbeam executable is not at {exe} (set VFBEAM_EXECUTABLE)")
+        # A failure, not a skip: the tests that compare with the command line must run.
+        pytest.fail(f"the vfbeam executable is not at {exe} (build it, or set VFBEAM_EXECUTABLE)")
     return exe
 
 

@@ -142,9 +142,11 @@ TEST_CASE("robustness: posture (static and dynamic) and shape over 243 grid + ra
   print("posture static", st);
   print("posture dynamic", dy);
   print("shape", sh);
-  // Nearly everything converges; what does not is reported (never NaN, never a crash).
-  CHECK(st.converged + st.sliding >= st.tried - 10);
-  CHECK(sh.converged + sh.sliding >= sh.tried - 10);
+  // Everything converges (or is the relaxation's steady state on the collision switch), by
+  // both posture methods and through the coupled shape: a failure here is a regression.
+  CHECK(st.converged + st.sliding == st.tried);
+  CHECK(dy.converged + dy.sliding == dy.tried);
+  CHECK(sh.converged + sh.sliding == sh.tried);
 }
 
 TEST_CASE("robustness: beam extremes converge or report, never NaN, never an unbounded loop", "[robustness]") {

@@ -92,7 +92,7 @@ PostureParameters posture_parameter_set(const std::string& name) {
 
 namespace {
 
-enum class Range { positive, non_negative, negative, cosine, finite };
+enum class Range { positive, non_negative, negative, cosine, divisor_cosine, finite };
 
 struct GlobalKey {
   const char* name;
@@ -108,7 +108,7 @@ constexpr GlobalKey kGlobalKeys[] = {
     {"x_caj_m", &PostureParameters::x_caj_m, Range::finite},
     {"y_caj_m", &PostureParameters::y_caj_m, Range::finite},
     {"x02_rest_m", &PostureParameters::x02_rest_m, Range::finite},
-    {"cos_phi", &PostureParameters::cos_phi, Range::cosine},
+    {"cos_phi", &PostureParameters::cos_phi, Range::divisor_cosine},  // the CT strain divides by it
     {"h_ta_m", &PostureParameters::h_ta_m, Range::positive},
     {"w_ct_m", &PostureParameters::w_ct_m, Range::positive},
     {"I_r_kg_m2", &PostureParameters::I_r_kg_m2, Range::positive},
@@ -156,6 +156,9 @@ void check_range(const std::string& key, double v, Range r) {
       if (!(std::isfinite(v) && v < 0.0)) throw InvalidInput(path, format_value(v), "(-inf, 0)");
       return;
     case Range::cosine: require_in_closed(path, v, -1.0, 1.0); return;
+    case Range::divisor_cosine:
+      if (!(std::isfinite(v) && v > 0.0 && v <= 1.0)) throw InvalidInput(path, format_value(v), "(0, 1]");
+      return;
     case Range::finite:
       if (!std::isfinite(v)) throw InvalidInput(path, format_value(v), "(-inf, inf)");
       return;

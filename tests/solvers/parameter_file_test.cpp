@@ -107,6 +107,11 @@ TEST_CASE("parameter file: the posture section replaces values of a set, by key"
   CHECK_THROWS_WITH(parse_parameter_file(R"({"posture": {"LCA": {"eps1": 0.5}}})"), Catch::Contains("posture.LCA.eps1"));
   CHECK_THROWS_WITH(parse_parameter_file(R"({"posture": {"set": "Nobody"}})"), Catch::Contains("posture.set"));
   CHECK_THROWS_WITH(posture_parameters("Alzamendi2020", {{"TA.alpha", 2.0}}), Catch::Contains("posture.TA.alpha"));
+  // cos_phi divides the CT strain: 0 (and a negative pull) is refused, naming (0, 1].
+  for (double bad : {0.0, -0.5, 1.5})
+    CHECK_THROWS_WITH(posture_parameters("Alzamendi2020", {{"cos_phi", bad}}),
+                      Catch::Contains("posture.cos_phi") && Catch::Contains("(0, 1]"));
+  CHECK(posture_parameters("Alzamendi2020", {{"cos_phi", 1.0}}).cos_phi == 1.0);
 
   // The file's set against a caller's choice.
   ParameterFile named;

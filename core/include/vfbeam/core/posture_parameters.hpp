@@ -80,7 +80,7 @@ std::vector<std::pair<std::string, double>> posture_parameter_values(const Postu
 /// The named set with `overrides` applied (Lg0_m follows TA.L0_m unless it is given itself).
 /// Throws InvalidInput naming "posture.KEY" for an unknown key or a value outside its range:
 /// lengths, areas, masses, inertias, time constants, rates, σ0, σ2, B and the PGO thickness
-/// must be > 0 (σ_m, ε_m, b ≥ 0), ε1 < 0, the direction cosines and cos_phi in [-1, 1], and
+/// must be > 0 (σ_m, ε_m, b ≥ 0), ε1 < 0, the direction cosines in [-1, 1], cos_phi in (0, 1] (the CT strain divides by it, docs/posture.md §4), and
 /// every value finite.
 PostureParameters posture_parameters(const std::string& set, const PostureOverrides& overrides);
 

@@ -8,6 +8,7 @@
 
 #include "vfbeam/solvers/discretisation_error.hpp"
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/warnings.hpp"
 
 namespace vfbeam {
 
@@ -499,7 +500,9 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   res.corrector_failures = cr.corrector_failures;
   res.work = cr.work;
   // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
-  // posture falls back to the relaxed steady state on the collision switch.
+  // posture falls back to the relaxed steady state on the collision switch; one that fails is
+  // said in the warnings, not dropped silently.
+  std::vector<std::string> missing;
   for (double l : options.at) {
     const bool present = std::any_of(res.points.begin(), res.points.end(), [&](const BranchPoint& p) {
       return std::abs(p.lambda - l) <= 1e-12 && (p.requested || p.kind == continuation::PointKind::start ||
@@ -507,7 +510,12 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     });
     if (present || res.status != continuation::Status::finished) continue;
     const CoupledSolution ps = model.solve(options.path.at(l));
-    if (!succeeded(ps.status)) continue;
+    if (!succeeded(ps.status)) {
+      missing.push_back("the requested lambda = " + format_value(l) +
+                        " lies inside a jump of the branch and its point solve did not converge (" +
+                        to_string(ps.status) + ": " + ps.message + "): no point and no profile there");
+      continue;
+    }
     BranchPoint bp;
     bp.lambda = l;
     bp.activations = options.path.at(l);
@@ -528,7 +536,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
           estimate_discretisation_error(settings.beam, BeamLoad{p.posture.strain, p.posture.theta_g, p.activations.ta},
                                         settings.anterior, settings.elements, p.u, settings.beam_solver)
               .error_m;
-  res.warnings = branch_warnings(res);
+  res.warnings = joined(branch_warnings(res), missing);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -217,7 +217,7 @@ struct SweepResult {
   int corrector_failures = 0;
   continuation::WorkCounters work;  ///< the continuation engine's
   double seconds = 0;
-  std::vector<std::string> warnings;  ///< branch_warnings of this result
+  std::vector<std::string> warnings;  ///< branch_warnings of this result, then a sentence per requested λ inside a jump whose point solve failed
 };
 
 /// Sentences on what limits a traced branch's validity: branch points whose slope exceeds

@@ -1,5 +1,7 @@
 #include "vfbeam/solvers/beam_solver.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -91,13 +93,25 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   const auto t_start = Clock::now();
   BeamSolverResult res;
   const int n = beam.unknowns();
-  Eigen::VectorXd u = (u0.size() == n) ? u0 : Eigen::VectorXd::Zero(n);
+  if (u0.size() != 0 && u0.size() != n)
+    throw InvalidInput("u0", std::to_string(u0.size()) + " values",
+                       "empty or " + std::to_string(n) + " (the beam's free unknowns)");
+  Eigen::VectorXd u = u0.size() == n ? u0 : Eigen::VectorXd::Zero(n);
   if (!u.allFinite()) u.setZero();
 
-  if (analysed_unknowns_ != n) {
-    J_ = beam.stiffness();
+  const Eigen::SparseMatrix<double>& K = beam.stiffness();
+  const auto* outer = K.outerIndexPtr();
+  const auto* inner = K.innerIndexPtr();
+  const bool same_pattern =
+      static_cast<Eigen::Index>(analysed_outer_.size()) == K.outerSize() + 1 &&
+      static_cast<Eigen::Index>(analysed_inner_.size()) == K.nonZeros() &&
+      std::equal(analysed_outer_.begin(), analysed_outer_.end(), outer) &&
+      std::equal(analysed_inner_.begin(), analysed_inner_.end(), inner);
+  if (!same_pattern) {
+    J_ = K;
     ldlt_.analyze(J_);
-    analysed_unknowns_ = n;
+    analysed_outer_.assign(outer, outer + K.outerSize() + 1);
+    analysed_inner_.assign(inner, inner + K.nonZeros());
   }
 
   Eigen::VectorXd r(n), du(n), trial(n), r_trial(n);

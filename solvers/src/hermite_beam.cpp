@@ -208,7 +208,7 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
       for (int j = 0; j < 4; ++j) whole_contact_ke_[i][j] += wq * gauss_shape_[q][i] * gauss_shape_[q][j];
   }
 
-  k_stale_ = true;  // K's values are written when first needed (update_stiffness)
+  update_stiffness();  // here, not when first asked for: stiffness() const writes nothing
 
   // Right side [M_c,0 − K_r (θ0 − θ_G)] v'(0) − M_c,0 v'(L).
   F_.setZero();
@@ -216,7 +216,7 @@ void HermiteBeam::set_problem_with_section(const BeamParameters& params, const S
   F_[unknowns() - 1] = -s.Mc0_N_m;
 }
 
-void HermiteBeam::update_stiffness() const {
+void HermiteBeam::update_stiffness() {
   // K = Σ_e K_e (+ K_r, + K_p), every element having the same K_e (uniform mesh).
   const PatternCoefficients k(mu_, phi_e_, h_);
   Matrix4<double> ke{};
@@ -232,13 +232,9 @@ void HermiteBeam::update_stiffness() const {
       }
   if (anterior_ == AnteriorCondition::full) val[slope0_value_index_] += K_r_;
   val[slope_last_value_index_] += K_p_;
-  k_stale_ = false;
 }
 
-const Eigen::SparseMatrix<double>& HermiteBeam::stiffness() const {
-  if (k_stale_) update_stiffness();
-  return K_;
-}
+const Eigen::SparseMatrix<double>& HermiteBeam::stiffness() const { return K_; }
 
 void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const {
   // K u element by element, without K's values.

@@ -233,3 +233,24 @@ TEST_CASE("scaled residual norm: force rows times h, moment rows as they are", "
     CHECK(BeamSolver::scaled_norm(beam, r) == Approx(std::sqrt(s)).epsilon(1e-14));
   }
 }
+
+TEST_CASE("one solver for many beams: the same answers as fresh solvers, and a warm start of the wrong size refused",
+          "[solvers]") {
+  const BeamParameters p;
+  auto beam_of = [&](int n, AnteriorCondition a, const BeamLoad& load) {
+    HermiteBeam b(n, a);
+    b.set_problem(p, load);
+    return b;
+  };
+  const HermiteBeam a20 = beam_of(20, AnteriorCondition::full, test::kHourglassLoad);
+  const HermiteBeam b40 = beam_of(40, AnteriorCondition::full, test::kBowedLoad);
+  const HermiteBeam c20 = beam_of(20, AnteriorCondition::simplified, test::kBowedLoad);
+  BeamSolver shared;
+  for (const HermiteBeam* b : {&a20, &b40, &c20, &a20}) {
+    const BeamSolverResult mine = shared.solve(*b);
+    const BeamSolverResult fresh = BeamSolver().solve(*b);
+    REQUIRE(succeeded(mine.status));
+    CHECK(mine.u == fresh.u);  // the symbolic analysis redone where the pattern differs
+  }
+  CHECK_THROWS_WITH(shared.solve(a20, Eigen::VectorXd::Zero(7)), Catch::Contains("u0") && Catch::Contains("40"));
+}

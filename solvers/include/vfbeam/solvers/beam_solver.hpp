@@ -74,8 +74,10 @@ public:
   explicit BeamSolver(BeamSolverOptions options = {});
 
   /// Solve the beam whose data was set with HermiteBeam::set_problem, starting from u0
-  /// (zero when empty). The residual norm scales the force rows by the element size h so
-  /// every row is a moment [N·m].
+  /// (zero when empty; any other size than beam.unknowns() is InvalidInput("u0")). The
+  /// symbolic analysis of the Jacobian is redone whenever the beam's sparsity pattern differs
+  /// from the one analysed (another mesh or another beam), and reused otherwise. The residual
+  /// norm scales the force rows by the element size h so every row is a moment [N·m].
   BeamSolverResult solve(const HermiteBeam& beam, const Eigen::VectorXd& u0 = {});
 
   /// Scaled residual norm used by the stopping test.
@@ -90,7 +92,8 @@ private:
   SparseLdlt ldlt_;
   Eigen::SparseMatrix<double> J_, J_trial_;
   EnergyRay ray_;
-  int analysed_unknowns_ = -1;
+  /// The sparsity pattern the symbolic analysis is of (outer and inner indices of K).
+  std::vector<int> analysed_outer_, analysed_inner_;
 };
 
 }  // namespace vfbeam

@@ -189,8 +189,7 @@ private:
       for (int j = 0; j < 4; ++j) r += kf_[i][j] * ue[j];
     return r;
   }
-  mutable Eigen::SparseMatrix<double> K_;
-  mutable bool k_stale_ = true;
+  Eigen::SparseMatrix<double> K_;
   Eigen::VectorXd F_;
   // value_index_[16 e + 4 a + b] = position in K_.valuePtr() of entry (dof a, dof b) of
   // element e, or −1 when a row or column is eliminated.
@@ -201,7 +200,7 @@ private:
   /// The Hermite cubic w of deflection_cubic turned into the IIE's (Φ_e ≠ 0).
   Cubic shear_corrected(Cubic w, const std::array<double, 4>& ue) const;
   void build_pattern();
-  void update_stiffness() const;
+  void update_stiffness();
   /// r = K u, element by element from μ and h (no use of K's values).
   void elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) const;
   /// One pass over the contact pieces: returns ∫ (w − x tan θ_G)₊² dx, adds f_c to *fc and the

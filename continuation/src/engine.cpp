@@ -350,7 +350,7 @@ Result Engine::finish(RunState& st, Status status, std::string message) const {
 }
 
 bool Engine::is_requested(double lambda) const {
-  return std::any_of(o_.output_at.begin(), o_.output_at.end(), [&](double l) { return std::abs(l - lambda) <= 1e-14; });
+  return std::any_of(o_.output_at.begin(), o_.output_at.end(), [&](double l) { return same_parameter(l, lambda); });
 }
 
 bool Engine::emit(RunState& st, Point pt) const {

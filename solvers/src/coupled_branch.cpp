@@ -505,7 +505,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   std::vector<std::string> missing;
   for (double l : options.at) {
     const bool present = std::any_of(res.points.begin(), res.points.end(), [&](const BranchPoint& p) {
-      return std::abs(p.lambda - l) <= 1e-12 && (p.requested || p.kind == continuation::PointKind::start ||
+      return continuation::same_parameter(p.lambda, l) && (p.requested || p.kind == continuation::PointKind::start ||
                                                  p.kind == continuation::PointKind::end);
     });
     if (present || res.status != continuation::Status::finished) continue;

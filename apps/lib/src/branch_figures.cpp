@@ -25,7 +25,7 @@ void add_folds(Plot& plot, const BeamSolution& shape, const std::string& name, c
 
 const BranchPoint* branch_point_at(const SweepResult& r, double lambda) {
   for (const BranchPoint& p : r.points)
-    if (std::abs(p.lambda - lambda) <= 1e-9) return &p;
+    if (continuation::same_parameter(p.lambda, lambda)) return &p;
   return nullptr;
 }
 

@@ -50,7 +50,7 @@ std::map<std::string, std::string> sweep_files(const SweepOptions& o, const Swee
   files["events.csv"] = events_csv(r);
   for (double l : o.at)
     for (const BranchPoint& p : r.points)
-      if (std::abs(p.lambda - l) <= 1e-12) {
+      if (continuation::same_parameter(p.lambda, l)) {
         files[profile_file_name(l, o.at)] = beam_profile_csv(p.shape);
         break;
       }
@@ -89,7 +89,7 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   nlohmann::json at = nlohmann::json::array();
   for (double l : o.at)
     for (const BranchPoint& p : r.points)
-      if (std::abs(p.lambda - l) <= 1e-12) {
+      if (continuation::same_parameter(p.lambda, l)) {
         at.push_back({{"lambda", l}, {"activations", act(p.activations)}, {"pattern", to_string(p.shape.pattern)},
                       {"curvature", to_string(p.shape.curvature)}, {"strain", p.posture.strain},
                       {"theta_g", p.posture.theta_g}, {"gap_area", p.shape.gap_area_m2},

@@ -9,6 +9,7 @@
 /// corrections at fixed λ between the jump's ends), output exactly at requested λ values, stop
 /// rules and a record of every point. One Engine may run several problems at once: run() keeps
 /// all of a run's state in the run.
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -18,6 +19,12 @@
 #include "vfbeam/continuation/problem.hpp"
 
 namespace vfbeam::continuation {
+
+/// Two parameter values closer than this are the same point of a branch (a requested λ and
+/// the point placed there; a branch point looked up by its λ).
+inline constexpr double kSameParameter = 1e-12;
+/// Whether a and b are the same point of a branch by kSameParameter.
+inline bool same_parameter(double a, double b) { return std::abs(a - b) <= kSameParameter; }
 
 /// How the next point is predicted from the current one (x_n, t_n) and the previous one.
 enum class Predictor {

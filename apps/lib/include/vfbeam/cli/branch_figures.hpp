@@ -28,7 +28,7 @@ struct Maneuver {
 void add_folds(Plot& plot, const BeamSolution& shape, const std::string& name, const std::string& color,
                bool dashed = false);
 
-/// The branch point at λ (within 1e-9), or null.
+/// The branch point at λ (continuation::same_parameter), or null.
 const BranchPoint* branch_point_at(const SweepResult& r, double lambda);
 
 /// The label of a curve at λ on the path: the activations that vary along it at λ and the

@@ -131,7 +131,7 @@ std::string figure_svg(const PhonationResult& r, double analysis_s) {
     g.y.push_back(r.rest_glottis.x2_m[k] * 1e3);
   }
   prof.series = {g};
-  return stacked_svg({wave, spec, prof});
+  return render_svg(Figure{{wave, spec, prof}});
 }
 
 int run(const PhonateArgs& a) {
@@ -162,17 +162,17 @@ int run(const PhonateArgs& a) {
   } catch (const InvalidInput& e) {
     throw InvalidInput("--set", std::string(e.what()).substr(e.parameter().size() + 2));
   }
-  o.posture_set = a.set;
+  CoupledSettings& c = o.coupled;
+  c.set = a.set;
   {
     int unused_elements = 0;  // phonate's --elements has its own range
-    a.setup.apply(o.posture_set, given(a.cmd, "--set"), o.posture_overrides, o.beam, unused_elements, o.anterior,
-                  o.pattern);
+    a.setup.apply(c.set, given(a.cmd, "--set"), c.posture_overrides, c.beam, unused_elements, c.anterior, c.pattern);
   }
-  o.posture_model.collision = parse_choice<bool>("--collision", a.collision, {{"on", true}, {"off", false}});
-  o.posture_model.search = parse_choice<CollisionSearch>(
+  c.posture.collision = parse_choice<bool>("--collision", a.collision, {{"on", true}, {"off", false}});
+  c.posture.search = parse_choice<CollisionSearch>(
       "--collision-search", a.collision_search,
       {{"original", CollisionSearch::original}, {"closed-form", CollisionSearch::closed_form}});
-  o.beam_elements = parse_int_in("--elements", a.elements, 10, 2000);
+  c.elements = parse_int_in("--elements", a.elements, 10, 2000);
   o.noise = parse_choice<bool>("--noise", a.noise, {{"on", true}, {"off", false}});
   o.seed = static_cast<std::uint64_t>(parse_number_in("--seed", a.seed, 0, 9007199254740992.0));
   if (std::floor(parse_number("--seed", a.seed)) != parse_number("--seed", a.seed))
@@ -186,14 +186,14 @@ int run(const PhonateArgs& a) {
                 {"ct", o.activations.ct}, {"ta", o.activations.ta}, {"lung_pressure_pa", o.lung_pressure_Pa},
                 {"glottis", to_string(o.glottis)}, {"posture", to_string(o.posture)}, {"duration_s", o.duration_s},
                 {"analysis_s", o.analysis_s}, {"vowel", given(a.cmd, "--tract") ? json(nullptr) : json(a.vowel)},
-                {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", o.posture_set},
+                {"tract", given(a.cmd, "--tract") ? json(a.tract) : json(nullptr)}, {"set", c.set},
                 {"params", a.setup.params.empty() ? json(nullptr) : json(a.setup.params)},
-                {"anterior", to_string(o.anterior)}, {"closure_threshold", o.pattern.closure_threshold_m},
-                {"theta0", o.beam.theta0_rad}, {"foundation", o.beam.foundation_N_per_m2},
-                {"posterior_spring", o.beam.K_p_N_m_per_rad}, {"beam_theory", to_string(o.beam.theory)},
-                {"poisson", o.beam.poisson}, {"shear_correction", o.beam.shear_correction},
+                {"anterior", to_string(c.anterior)}, {"closure_threshold", c.pattern.closure_threshold_m},
+                {"theta0", c.beam.theta0_rad}, {"foundation", c.beam.foundation_N_per_m2},
+                {"posterior_spring", c.beam.K_p_N_m_per_rad}, {"beam_theory", to_string(c.beam.theory)},
+                {"poisson", c.beam.poisson}, {"shear_correction", c.beam.shear_correction},
                 {"noise", a.noise}, {"seed", o.seed}, {"collision", a.collision},
-                {"collision_search", a.collision_search}, {"elements", o.beam_elements}, {"distance_m", o.distance_m},
+                {"collision_search", a.collision_search}, {"elements", c.elements}, {"distance_m", o.distance_m},
                 {"reference_compatible", o.reference_compatible}, {"ramp_s", o.ramp_s},
                 {"replay", a.replay.empty() ? json(nullptr) : json(a.replay)}, {"threshold", false},
                 {"signals", a.signals.empty() ? json(nullptr) : json(a.signals)},
@@ -296,44 +296,44 @@ std::function<int()> add_phonate_command(CLI::App& app) {
   auto a = std::make_shared<PhonateArgs>();
   CLI::App* c = app.add_subcommand(
       "phonate", "Phonation: the triangular body-cover model driven by the posture of five muscle activations");
-  add_phonation_option(c, "--lca", a->lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
-  add_phonation_option(c, "--ia", a->ia, "A", "interarytenoid activation [-], in [0, 1]");
-  add_phonation_option(c, "--pca", a->pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
-  add_phonation_option(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
-  add_phonation_option(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
-  add_phonation_option(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
-  add_phonation_option(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; under --posture transient "
+  add_value(c, "--lca", a->lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
+  add_value(c, "--ia", a->ia, "A", "interarytenoid activation [-], in [0, 1]");
+  add_value(c, "--pca", a->pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
+  add_value(c, "--ct", a->ct, "A", "cricothyroid activation [-], in [0, 1]");
+  add_value(c, "--ta", a->ta, "A", "thyroarytenoid activation [-], in [0, 1]");
+  add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]; ramped in over 40 ms (a quarter sine)");
+  add_value(c, "--glottis", a->glottis, "beam|triangular", "rest glottis: beam (the coupled beam's rest half-gap, rigidly translated; under --posture transient "
             "the beam is re-solved at every posture update) or triangular (the TBCM's straight edge)");
-  add_phonation_option(c, "--posture", a->posture, "static|transient",
+  add_value(c, "--posture", a->posture, "static|transient",
             "static (the prephonatory equilibrium, held) or transient (the reference protocol: from rest, updated every 5 samples)");
-  add_phonation_option(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");
-  add_phonation_option(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
-  add_phonation_option(c, "--vowel", a->vowel, "NAME", "vocal tract: i, I, e, E, AE, V, A, O, o, U, u (Story 2008) or uniform (44 x 3 cm^2)");
-  add_phonation_option(c, "--tract", a->tract, "FILE.csv",
+  add_value(c, "--duration", a->duration, "S", "simulated time [s], in [0.001, 60]");
+  add_value(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
+  add_value(c, "--vowel", a->vowel, "NAME", "vocal tract: i, I, e, E, AE, V, A, O, o, U, u (Story 2008) or uniform (44 x 3 cm^2)");
+  add_value(c, "--tract", a->tract, "FILE.csv",
             "own vocal tract: a CSV with a column area_m2 per section from the glottis (each section delays half a "
             "sample; an optional section_length_m enters the losses only)");
-  add_phonation_option(c, "--set", a->set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
-  add_phonation_option(c, "--collision", a->collision, "on|off", "arytenoid (vocal-process) collision reaction of the posture model");
-  add_phonation_option(c, "--collision-search", a->collision_search, "original|closed-form",
+  add_value(c, "--set", a->set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+  add_value(c, "--collision", a->collision, "on|off", "arytenoid (vocal-process) collision reaction of the posture model");
+  add_value(c, "--collision-search", a->collision_search, "original|closed-form",
             "collision angle: the original capped gradient descent, or the converged closed form");
-  add_phonation_option(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
+  add_value(c, "--elements", a->elements, "N", "beam glottis: elements of the coupled beam, in [10, 2000]");
   a->setup.add_to(c, false, false);
-  add_phonation_option(c, "--noise", a->noise, "on|off", "aspiration noise");
-  add_phonation_option(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
-  add_phonation_option(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
+  add_value(c, "--noise", a->noise, "on|off", "aspiration noise");
+  add_value(c, "--seed", a->seed, "N", "seed of the noise generator (xoshiro256** seeded by splitmix64), in [0, 2^53]");
+  add_value(c, "--distance", a->distance, "M", "microphone distance for spl_db [m], in [0, 100]; 0: at the lips");
   c->add_flag("--reference-compatible", a->reference_compatible,
               "reproduce every detail of the reference implementation (docs/phonation.md section 17), its bugs included");
   c->add_flag("--threshold", a->threshold,
               "find the phonation threshold pressure instead: bisection between 50 and 3000 Pa to 1 Pa, each trial 0.3 s "
               "after the ramp, the oscillation test on its last 0.1 s");
-  add_phonation_option(c, "--signals", a->signals, "FILE.csv", "write every sample's signals (t_s, areas, flows, pressures, positions, contact fractions)");
-  add_phonation_option(c, "--wav", a->wav, "FILE.wav",
+  add_value(c, "--signals", a->signals, "FILE.csv", "write every sample's signals (t_s, areas, flows, pressures, positions, contact fractions)");
+  add_value(c, "--wav", a->wav, "FILE.wav",
             "write the radiated pressure as 16-bit PCM at 44.1 kHz (50 Hz high-pass, 10 ms fades, peak 0.9)");
-  add_phonation_option(c, "--figure", a->figure, "FILE.svg", "write the last cycles of area and flow, the flow spectrum (H1, H2) and the rest profile");
-  add_phonation_option(c, "--replay", a->replay, "TRACE.csv",
+  add_value(c, "--figure", a->figure, "FILE.svg", "write the last cycles of area and flow, the flow spectrum (H1, H2) and the rest profile");
+  add_value(c, "--replay", a->replay, "TRACE.csv",
             "drive the phonation step with a per-sample parameter trace (columns PL_sim,Lg,Tg,Tu,Tl,xi_01,xi_02,ku,kl,kc,"
             "kb,mu,ml,mb,a_PGO), no posture, noise off; --signals then adds vu_ms,vl_ms,vb_ms");
-  add_phonation_option(c, "-o,--output", a->output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
+  add_value(c, "-o,--output", a->output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
   a->cmd = c;
   return [a]() { return run(*a); };
 }

@@ -520,7 +520,7 @@ phonation::PhonationOptions phonation_options(const std::array<double, 5>& a, co
   if (o.has("vowel") && o.has("tract")) throw InvalidInput("tract", "give vowel or tract, not both");
   if (o.has("vowel")) p.vocal_tract = vowel_tract(o.text("vowel"));
   if (o.has("tract")) p.vocal_tract = read_tract_csv(o.text("tract"), "tract");
-  if (o.has("set")) p.posture_set = o.text("set");
+  if (o.has("set")) p.coupled.set = o.text("set");
   if (o.has("noise")) p.noise = choice<bool>("noise", o.text("noise"), {{"on", true}, {"off", false}});
   if (o.has("seed")) p.seed = d["seed"].cast<std::uint64_t>();
   if (o.has("distance")) p.distance_m = o.number("distance");

@@ -44,10 +44,10 @@ void PhonationOptions::validate() const {
   vocal_tract.validate("vocal_tract");
   subglottal.validate("subglottal_tract");
   require_in_closed("distance_m", distance_m, 0.0, 100.0);
-  if (beam_elements < 10 || beam_elements > 2000)
-    throw InvalidInput("elements", std::to_string(beam_elements), "[10, 2000]");
+  if (coupled.elements < 10 || coupled.elements > 2000)
+    throw InvalidInput("elements", std::to_string(coupled.elements), "[10, 2000]");
   if (fold_rest_length_m) require_in_closed("fold_rest_length_m", *fold_rest_length_m, 1e-3, 50e-3);
-  (void)posture_parameters(posture_set, posture_overrides);
+  coupled.validate();
 }
 
 std::string PhonationResult::brief_report() const {
@@ -141,21 +141,13 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   o.validate();
   const auto t0 = std::chrono::steady_clock::now();
   PhonationResult res;
-  const PostureModel model(posture_parameters(o.posture_set, o.posture_overrides), o.posture_model);
+  const PostureModel model(posture_parameters(o.coupled.set, o.coupled.posture_overrides), o.coupled.posture);
   const Activations& a = o.activations;
   PostureState y = PostureState::Zero();
   std::optional<ProfileGlottis> profile;
   RestGlottis beam_rest;
   BodyCoverDimensions dims;
-  CoupledSettings cs;
-  cs.set = o.posture_set;
-  cs.posture_overrides = o.posture_overrides;
-  cs.posture = o.posture_model;
-  cs.elements = o.beam_elements;
-  cs.beam = o.beam;
-  cs.anterior = o.anterior;
-  cs.pattern = o.pattern;
-  BeamTracker tracker(cs);
+  BeamTracker tracker(o.coupled);
   const bool beam = o.glottis == GlottisModel::beam;
   if (beam) dims.length_m = tracker.settings.beam.L0_m;  // choice 7: the beam's length
   if (o.fold_rest_length_m) dims.length_m = *o.fold_rest_length_m;
@@ -180,10 +172,10 @@ PhonationResult run_phonation(const PhonationOptions& o) {
   } else if (o.posture == PostureMode::static_equilibrium) {
     PostureRunInput in;
     in.activations = a;
-    in.set = o.posture_set;
-    in.overrides = o.posture_overrides;
+    in.set = o.coupled.set;
+    in.overrides = o.coupled.posture_overrides;
     in.method = PostureMethod::static_solve;
-    in.model = o.posture_model;
+    in.model = o.coupled.posture;
     const PostureRunOutput po = run_posture(in);
     if (!succeeded(po.status)) {
       res.status = PhonationStatus::failed;

@@ -15,7 +15,7 @@
 #include "vfbeam/core/phonation/tract_area_function.hpp"
 #include "vfbeam/core/posture_equations.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
-#include "vfbeam/solvers/hermite_beam.hpp"
+#include "vfbeam/solvers/coupled_model.hpp"
 #include "vfbeam/solvers/phonation/phonation_measures.hpp"
 #include "vfbeam/solvers/phonation/phonation_signals.hpp"
 
@@ -37,16 +37,10 @@ struct PhonationOptions {
   /// `beam` under `transient` re-solves the beam (warm-started) at every posture update.
   GlottisModel glottis = GlottisModel::beam;
   PostureMode posture = PostureMode::static_equilibrium;
-  std::string posture_set = "Alzamendi2020";
-  PostureOverrides posture_overrides;
-  PostureModelOptions posture_model;  ///< the arytenoid collision switch and search (docs/posture.md §7)
-  int beam_elements = 100;            ///< beam glottis: elements of the coupled beam, in [10, 2000]
-  /// Beam glottis: the coupled beam's parameters (a parameter file's, the refinements, θ0),
-  /// its anterior condition and the closure threshold of its pattern; the body-cover rules use
-  /// its L0 (choice 7).
-  BeamParameters beam;
-  AnteriorCondition anterior = AnteriorCondition::full;
-  PatternOptions pattern;
+  /// The posture model (set, overrides, the arytenoid collision switch and search) and, for the
+  /// beam glottis, the coupled beam (its parameters, mesh of `elements` in [10, 2000], anterior
+  /// condition, closure threshold); the body-cover rules use the beam's L0 (choice 7).
+  CoupledSettings coupled;
   int posture_interval_samples = 5;  ///< transient: posture step every this many samples
   TractAreaFunction vocal_tract = vowel_tract("A");
   TractAreaFunction subglottal = subglottal_tract();

@@ -7,13 +7,6 @@
 
 namespace vfbeam::cli {
 
-CLI::Option* add_phonation_option(CLI::App* cmd, const std::string& flags, std::string& var, const std::string& meta,
-                                  const std::string& text) {
-  CLI::Option* o = cmd->add_option(flags, var, text)->type_name(meta);
-  if (!var.empty()) o->capture_default_str();
-  return o;
-}
-
 PlotSeries flow_spectrum_series(const phonation::PhonationSignals& s, double analysis_s, double fmax, double df,
                                 const std::string& name, const char* color, bool dashed) {
   PlotSeries out{name, {}, {}, color, dashed};
@@ -43,23 +36,5 @@ PlotSeries flow_spectrum_series(const phonation::PhonationSignals& s, double ana
   return out;
 }
 
-std::string stacked_svg(const std::vector<Plot>& plots, double height) {
-  char head[160];
-  std::snprintf(head, sizeof head, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"%.0f\">\n",
-                height * static_cast<double>(plots.size()));
-  std::string out = std::string("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n") + head;
-  for (std::size_t k = 0; k < plots.size(); ++k) {
-    std::string body = render_svg(plots[k]);
-    if (body.rfind("<?xml", 0) == 0) body = body.substr(body.find("?>") + 2);
-    const std::size_t at = body.find("<svg");
-    if (at != std::string::npos) {
-      char pos[64];
-      std::snprintf(pos, sizeof pos, "<svg x=\"0\" y=\"%.0f\"", height * static_cast<double>(k));
-      body = body.substr(0, at) + pos + body.substr(at + 4);
-    }
-    out += body;
-  }
-  return out + "</svg>\n";
-}
 
 }  // namespace vfbeam::cli

@@ -1,5 +1,6 @@
 #include "voice_command.hpp"
 
+#include "command_options.hpp"
 #include "phonation_figures.hpp"
 
 #include <chrono>
@@ -198,8 +199,8 @@ int run(const VoiceArgs& a) {
         "waveforms.svg and spectra.svg the flows.\n";
   files["measures.csv"] = csv;
   files["summary.md"] = md;
-  files["waveforms.svg"] = stacked_svg(waves);
-  files["spectra.svg"] = stacked_svg(spectra);
+  files["waveforms.svg"] = render_svg(Figure{waves});
+  files["spectra.svg"] = render_svg(Figure{spectra});
   write_files(a.output, files, "vfbeam voice");
   nlohmann::json j;
   j["status"] = failed == 0 ? "finished" : "unfinished";
@@ -220,12 +221,12 @@ std::function<int()> add_voice_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "voice", "The voice of a bowed, a posterior-opening, an hourglass and a closed rest glottis, curved vs straight: "
                "measures, thresholds, figures, summary.md");
-  add_phonation_option(c, "-o,--output", a->output, "DIR", "output folder");
-  add_phonation_option(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]");
-  add_phonation_option(c, "--duration", a->duration, "S", "simulated time of each run [s], in [0.05, 60]");
-  add_phonation_option(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
-  add_phonation_option(c, "--noise", a->noise, "on|off", "aspiration noise");
-  add_phonation_option(c, "--seed", a->seed, "N", "seed of the noise generator, in [0, 2^53]");
+  add_value(c, "-o,--output", a->output, "DIR", "output folder");
+  add_value(c, "--lung-pressure", a->lung_pressure, "PA", "lung pressure [Pa], in [0, 20000]");
+  add_value(c, "--duration", a->duration, "S", "simulated time of each run [s], in [0.05, 60]");
+  add_value(c, "--analysis", a->analysis, "S", "the analysed tail [s], in (0, --duration]");
+  add_value(c, "--noise", a->noise, "on|off", "aspiration noise");
+  add_value(c, "--seed", a->seed, "N", "seed of the noise generator, in [0, 2^53]");
   return [a]() { return run(*a); };
 }
 

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 
-#include "vfbeam/solvers/discretisation_error.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/warnings.hpp"
 
@@ -532,10 +531,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   // The discretisation error of every reported point: one coarse solve each, after the trace.
   for (BranchPoint& p : res.points)
     if (p.u.size() > 0)
-      p.shape.discretisation_error_m =
-          estimate_discretisation_error(settings.beam, BeamLoad{p.posture.strain, p.posture.theta_g, p.activations.ta},
-                                        settings.anterior, settings.elements, p.u, settings.beam_solver)
-              .error_m;
+      p.shape.discretisation_error_m = discretisation_error_m(settings, beam_load_from_posture(p.posture, p.activations.ta), p.u);
   res.warnings = joined(branch_warnings(res), missing);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

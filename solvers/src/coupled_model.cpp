@@ -52,12 +52,14 @@ CoupledSolution solve_with_accuracy(CoupledSettings settings, const Activations&
   }
 }
 
+double discretisation_error_m(const CoupledSettings& settings, const BeamLoad& load, const Eigen::VectorXd& u) {
+  return estimate_discretisation_error(settings.beam, load, settings.anterior, settings.elements, u, settings.beam_solver)
+      .error_m;
+}
+
 void CoupledModel::estimate_discretisation_error(CoupledSolution& s) const {
   if (!succeeded(s.status) || s.beam.u.size() == 0) return;
-  s.shape.discretisation_error_m =
-      vfbeam::estimate_discretisation_error(settings_.beam, s.load, settings_.anterior, settings_.elements, s.beam.u,
-                                            settings_.beam_solver)
-          .error_m;
+  s.shape.discretisation_error_m = discretisation_error_m(settings_, s.load, s.beam.u);
 }
 
 std::vector<std::string> CoupledSolution::warnings() const {

@@ -15,7 +15,6 @@
 #include <ceres/ceres.h>
 
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/discretisation_error.hpp"
 
 namespace vfbeam {
 
@@ -345,12 +344,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     return s;
   }
   s.solution = misfit.solution();
-  {
-    const CoupledSettings& st = misfit.settings();  // the reported minimum's discretisation error
-    s.solution.shape.discretisation_error_m =
-        estimate_discretisation_error(st.beam, s.solution.load, st.anterior, st.elements, s.solution.beam.u, st.beam_solver)
-            .error_m;
-  }
+  s.solution.shape.discretisation_error_m = discretisation_error_m(misfit.settings(), s.solution.load, s.solution.beam.u);
   s.cost = 0.5 * r.squaredNorm();
   s.rms_m = misfit.rms_m(r);
   s.pattern = s.solution.shape.pattern;

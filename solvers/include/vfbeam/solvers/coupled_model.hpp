@@ -93,6 +93,11 @@ struct CoupledSolution {
 
 class CoupledProblem;
 
+/// The discretisation error's estimate (discretisation_error.hpp) [m] of the beam solution u
+/// under `load` with the mesh, anterior condition, beam and solver of `settings`; NaN when it
+/// cannot be estimated.
+double discretisation_error_m(const CoupledSettings& settings, const BeamLoad& load, const Eigen::VectorXd& u);
+
 /// The point solve at `a` with its discretisation error estimated, on the mesh of
 /// settings.elements or, with accuracy_m > 0 (in [1e-9, 1e-4] m), on the first mesh from
 /// settings.elements up whose estimate is at most accuracy_m (discretisation_error.hpp's

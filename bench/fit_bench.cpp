@@ -27,24 +27,10 @@ namespace {
 using namespace vfbeam;
 
 GlottisObservation observe(const Activations& a) {
-  FitParameters fp;
-  fp.free = {true, false, false, false, false};
-  fp.fixed = a;
-  GlottisObservation probe;
-  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
-  GlottisMisfit m(CoupledSettings{}, probe, fp);
-  Eigen::VectorXd r;
-  const double p = a.lca;
-  m.evaluate(&p, r, nullptr);
-  GlottisObservation o;
-  const double end = m.fold_end_x1_m();
-  for (int i = 0; i < 25; ++i) o.x1_m.push_back(end * i / 24.0);
-  Eigen::VectorXd gap;
-  Eigen::MatrixXd d;
-  m.half_gaps(o.x1_m, gap, d);
+  GlottisObservation o = observe_model(CoupledSettings{}, a, 0.0, 1.0, 25);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 20e-6);
-  for (int i = 0; i < 25; ++i) o.x2_m.push_back(gap[i] + noise(rng));
+  for (double& x2 : o.x2_m) x2 += noise(rng);
   return o;
 }
 

@@ -32,25 +32,10 @@ struct Case {
 
 /// 25 points of the model's half-gap at `a` evenly over the fold's x1 extent, plus noise.
 GlottisObservation observe(const CoupledSettings& st, const Activations& a, double sigma, unsigned seed) {
-  FitParameters fp;
-  fp.free = {true, false, false, false, false};
-  fp.fixed = a;
-  GlottisObservation probe;
-  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
-  GlottisMisfit m(st, probe, fp);
-  Eigen::VectorXd r;
-  const double p = a.lca;
-  if (!m.evaluate(&p, r, nullptr)) return {};
-  GlottisObservation o;
-  const double end = m.fold_end_x1_m();
-  for (int i = 0; i < 25; ++i) o.x1_m.push_back(end * i / 24.0);
-  Eigen::VectorXd gap;
-  Eigen::MatrixXd d;
-  m.half_gaps(o.x1_m, gap, d);
+  GlottisObservation o = observe_model(st, a, 0.0, 1.0, 25, sigma);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, sigma);
-  for (int i = 0; i < 25; ++i) o.x2_m.push_back(gap[i] + noise(rng));
-  o.noise_m = sigma;
+  for (double& x2 : o.x2_m) x2 += noise(rng);
   return o;
 }
 

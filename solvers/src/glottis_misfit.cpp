@@ -220,6 +220,31 @@ void GlottisMisfit::half_gaps(const std::vector<double>& x1_m, Eigen::VectorXd& 
   d_gap_dp = G * dx_dp_;
 }
 
+GlottisObservation observe_model(const CoupledSettings& settings, const Activations& a, double from, double to,
+                                 int points, double noise_m) {
+  if (!(from >= 0.0 && from < to && to <= 1.0))
+    throw InvalidInput("from:to", format_value(from) + ":" + format_value(to), "0 <= from < to <= 1");
+  require_in_closed("points", points, 2, 100000);
+  FitParameters one;  // any free muscle: the solve is at `a`
+  one.free = {true, false, false, false, false};
+  one.fixed = a;
+  GlottisObservation probe;
+  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
+  GlottisMisfit m(settings, probe, one);
+  Eigen::VectorXd r;
+  const double p = a.lca;
+  if (!m.evaluate(&p, r, nullptr)) throw SolverFailure("observe_model: the point solve at the activations did not succeed");
+  const double end = m.fold_end_x1_m();
+  GlottisObservation o;
+  for (int i = 0; i < points; ++i) o.x1_m.push_back(end * (from + (to - from) * i / (points - 1)));
+  Eigen::VectorXd gap;
+  Eigen::MatrixXd d;
+  m.half_gaps(o.x1_m, gap, d);
+  o.x2_m.assign(gap.data(), gap.data() + gap.size());
+  o.noise_m = noise_m;
+  return o;
+}
+
 double GlottisMisfit::fold_end_x1_m() {
   CoupledProblem::FramePoint p;
   problem_.frame_point(x_, 0.0, settings_.elements - 1, 1.0, p, false);

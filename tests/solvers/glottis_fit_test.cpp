@@ -37,25 +37,10 @@ FitOptions ct_ta_fit(int starts) {
 /// 20 µm without noise).
 GlottisObservation observe(const CoupledSettings& st, const Activations& a, double from, double to, int n,
                            double sigma, unsigned seed) {
-  FitParameters fp;
-  fp.free = {true, false, false, false, false};
-  fp.fixed = a;
-  GlottisObservation probe;
-  probe.posterior_gap_m = MeasuredValue{0, 1e-3};
-  GlottisMisfit m(st, probe, fp);
-  Eigen::VectorXd r;
-  const double p = a.lca;
-  REQUIRE(m.evaluate(&p, r, nullptr));
-  const double end = m.fold_end_x1_m();
-  GlottisObservation o;
-  for (int i = 0; i < n; ++i) o.x1_m.push_back(end * (from + (to - from) * i / (n - 1)));
-  Eigen::VectorXd gap;
-  Eigen::MatrixXd d;
-  m.half_gaps(o.x1_m, gap, d);
+  GlottisObservation o = observe_model(st, a, from, to, n, sigma > 0 ? sigma : 20e-6);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
-  for (int i = 0; i < n; ++i) o.x2_m.push_back(gap[i] + (sigma > 0 ? noise(rng) : 0.0));
-  o.noise_m = sigma > 0 ? sigma : 20e-6;
+  for (double& x2 : o.x2_m) x2 += sigma > 0 ? noise(rng) : 0.0;
   return o;
 }
 

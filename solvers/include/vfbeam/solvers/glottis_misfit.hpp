@@ -121,4 +121,12 @@ private:
   void feature_values(const Eigen::VectorXd& x, double* out);
 };
 
+/// A noise-free observation of the model at activations `a`: `points` ≥ 2 values of x1 evenly
+/// from `from` to `to` (fractions of the fold's x1 extent, 0 ≤ from < to ≤ 1) with the model's
+/// half-gap x2 there, noise_m = `noise_m` (the standard deviation a caller's added noise will
+/// have) — for simulation studies and round trips. Throws InvalidInput, or SolverFailure when the
+/// point solve at `a` does not succeed.
+GlottisObservation observe_model(const CoupledSettings& settings, const Activations& a, double from, double to,
+                                 int points, double noise_m = 20e-6);
+
 }  // namespace vfbeam

@@ -35,20 +35,24 @@ class CMakeBuild(build_ext):
         package = build / "python" / "vfbeam"
         target = pathlib.Path(self.get_ext_fullpath(ext.name)).parent
         target.mkdir(parents=True, exist_ok=True)
-        for f in package.iterdir():
-            if f.is_file():
-                shutil.copy2(f, target / f.name)
+        for f in package.rglob("*"):
+            if f.is_file() and "__pycache__" not in f.parts:
+                (target / f.relative_to(package)).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(f, target / f.relative_to(package))
 
 
 setup(
     name="vfbeam",
     version=version(),
     description="Prephonatory glottal shapes from a composite vocal-fold beam model",
-    packages=["vfbeam"],
-    package_dir={"vfbeam": "python/vfbeam"},
+    packages=["vfbeam", "vfbeam.atlas"],
+    package_dir={"vfbeam": "python/vfbeam", "vfbeam.atlas": "python/vfbeam/atlas"},
     ext_modules=[Extension("vfbeam._vfbeam", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     python_requires=">=3.9",
     install_requires=["numpy"],
+    # vfbeam.atlas needs Dask's distributed scheduler, Zarr, xarray and SciPy (Debian's python3-distributed,
+    # python3-zarr, python3-xarray, python3-scipy).
+    extras_require={"atlas": ["distributed", "zarr", "xarray", "scipy"]},
     zip_safe=False,
 )

@@ -8,10 +8,11 @@ target_link_libraries(vfbeam_python_module PRIVATE vfbeam::solvers vfbeam_projec
 set_target_properties(vfbeam_python_module PROPERTIES OUTPUT_NAME _vfbeam LIBRARY_OUTPUT_DIRECTORY "${VFBEAM_PYTHON_DIR}")
 
 # The pure-Python part, copied at build time (edits show up with the next build).
-file(GLOB VFBEAM_PYTHON_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vfbeam/*.py")
+file(GLOB_RECURSE VFBEAM_PYTHON_SOURCES CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/vfbeam"
+     "${CMAKE_CURRENT_SOURCE_DIR}/vfbeam/*.py")
 set(copied "")
-foreach(src IN LISTS VFBEAM_PYTHON_SOURCES)
-  get_filename_component(name "${src}" NAME)
+foreach(name IN LISTS VFBEAM_PYTHON_SOURCES)
+  set(src "${CMAKE_CURRENT_SOURCE_DIR}/vfbeam/${name}")
   add_custom_command(OUTPUT "${VFBEAM_PYTHON_DIR}/${name}"
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different "${src}" "${VFBEAM_PYTHON_DIR}/${name}"
                      DEPENDS "${src}" COMMENT "python/vfbeam/${name}")

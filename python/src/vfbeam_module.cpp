@@ -504,10 +504,12 @@ py::dict batch_call(const Rows& rows, int threads,
 
 /// The phonation options of a call (keys: the Python keyword arguments, checked for type by
 /// the package); validated by the library, which names the field.
-phonation::PhonationOptions phonation_options(const std::array<double, 5>& a, const py::dict& d) {
+phonation::PhonationOptions phonation_options(const std::array<double, 5>& a, const py::dict& d,
+                                              const CoupledSettings& coupled) {
   using namespace vfbeam::phonation;
   const CallOptions o{d};
   PhonationOptions p;
+  p.coupled = coupled;
   p.activations = activations_of(a);
   if (o.has("lung_pressure")) p.lung_pressure_Pa = o.number("lung_pressure");
   if (o.has("glottis"))
@@ -520,7 +522,6 @@ phonation::PhonationOptions phonation_options(const std::array<double, 5>& a, co
   if (o.has("vowel") && o.has("tract")) throw InvalidInput("tract", "give vowel or tract, not both");
   if (o.has("vowel")) p.vocal_tract = vowel_tract(o.text("vowel"));
   if (o.has("tract")) p.vocal_tract = read_tract_csv(o.text("tract"), "tract");
-  if (o.has("set")) p.coupled.set = o.text("set");
   if (o.has("noise")) p.noise = choice<bool>("noise", o.text("noise"), {{"on", true}, {"off", false}});
   if (o.has("seed")) p.seed = d["seed"].cast<std::uint64_t>();
   if (o.has("distance")) p.distance_m = o.number("distance");
@@ -544,9 +545,9 @@ py::array_t<double> signal_rows(const phonation::PhonationSignals& s) {
   return a;
 }
 
-py::tuple phonate_call(const std::array<double, 5>& a, const py::dict& d, bool signals) {
+py::tuple phonate_call(const std::array<double, 5>& a, const py::dict& d, bool signals, const CoupledSettings& coupled) {
   using namespace vfbeam::phonation;
-  PhonationOptions p = phonation_options(a, d);
+  PhonationOptions p = phonation_options(a, d, coupled);
   p.record_signals = signals;
   const PhonationResult r = run_interruptible<PhonationResult>([&](const std::atomic<bool>&) { return run_phonation(p); });
   json j;
@@ -563,7 +564,7 @@ py::tuple phonate_call(const std::array<double, 5>& a, const py::dict& d, bool s
 }
 
 py::dict phonate_batch_call(const Rows& rows, const py::array_t<double, py::array::c_style | py::array::forcecast>& pressures,
-                            int threads, const py::dict& d) {
+                            int threads, const py::dict& d, const CoupledSettings& coupled) {
   using namespace vfbeam::phonation;
   const std::vector<Activations> acts = activation_rows(rows);
   if (pressures.ndim() != 1 || static_cast<std::size_t>(pressures.shape(0)) != acts.size())
@@ -572,7 +573,7 @@ py::dict phonate_batch_call(const Rows& rows, const py::array_t<double, py::arra
   bo.threads = threads;
   bo.validate();
   std::vector<PhonationOptions> opts;
-  const PhonationOptions base = phonation_options({0, 0, 0, 0, 0}, d);
+  const PhonationOptions base = phonation_options({0, 0, 0, 0, 0}, d, coupled);
   const auto P = pressures.unchecked<1>();
   for (std::size_t k = 0; k < acts.size(); ++k) {
     PhonationOptions o = base;
@@ -694,9 +695,9 @@ PYBIND11_MODULE(_vfbeam, m) {
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
         py::arg("max_iterations"), py::arg("extent"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
-  m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"));
+  m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"), py::arg("settings"));
   m.def("phonate_batch", &phonate_batch_call, py::arg("activations"), py::arg("lung_pressure"), py::arg("threads"),
-        py::arg("options"));
+        py::arg("options"), py::arg("settings"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));
   m.def("time_batch", &time_batch, py::arg("activations"), py::arg("threads"));

@@ -10,7 +10,7 @@ is ``closure_threshold``), SI units and radians throughout, and returns numpy ar
     ('converged', 'hourglass')
 
 Functions: beam, posture, shape, sweep, batch, boundaries, fit, params, phonate, phonate_batch.
-Plots: vfbeam.plot (matplotlib).
+Plots: vfbeam.plot (matplotlib). Atlases over the activation space on Dask: vfbeam.atlas.
 Bad input raises ValueError (InvalidInputError) naming the argument; a solve that does not
 converge returns its status, and raises NotConvergedError only with check=True.
 """
@@ -910,15 +910,40 @@ class Model:
         """As ``vfbeam.fit`` with the model's options."""
         return fit(observed_x1, observed_x2, **arguments, **self.options)
 
+    def _phonation_model_options(self):
+        o = {k: v for k, v in self.options.items() if k != "coupling"}
+        if self.options.get("coupling", "one-way") != "one-way":
+            raise InvalidInputError("coupling: phonation runs use one-way coupling", "coupling")
+        return o
+
+    def phonate(self, lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, **arguments):
+        """As ``vfbeam.phonate`` with the model's options (one-way coupling)."""
+        return phonate(lca, ia, pca, ct, ta, **arguments, **self._phonation_model_options())
+
+    def phonate_batch(self, activations, lung_pressure=800.0, threads=0, **arguments):
+        """As ``vfbeam.phonate_batch`` with the model's options (one-way coupling)."""
+        return phonate_batch(activations, lung_pressure, threads, **arguments, **self._phonation_model_options())
+
+    def __reduce__(self):
+        # Pickles as its options (a Dask worker, another process, rebuilds the C++ model).
+        return (_model_of, (self.options,))
+
     def __repr__(self):
         return f"Model({', '.join(f'{k}={v!r}' for k, v in self.options.items())})"
+
+
+def _model_of(options):
+    return Model(**options)
 
 
 # ---- phonation -------------------------------------------------------------------------
 
 _PHONATE_OPTIONS = {"glottis": "text", "posture": "text", "duration": "number", "analysis": "number",
-                    "vowel": "text", "tract": "path", "set": "text", "noise": "switch", "seed": "integer",
+                    "vowel": "text", "tract": "path", "noise": "switch", "seed": "integer",
                     "distance": "number", "reference_compatible": "bool"}
+#: The coupled model's options a phonation run takes (those of shape, one-way coupling): the
+#: posture set and parameters, and the beam whose glottis the beam glottis uses.
+_PHONATE_MODEL_OPTIONS = tuple(k for k in _COUPLED_OPTIONS if k != "coupling")
 
 #: The signals of a phonation run, in the order of ``vfbeam phonate --signals``.
 PHONATION_SIGNALS = ("t_s", "a_g_m2", "a_m_m2", "a_PGO_m2", "Ug_m3s", "Ut_m3s", "Psub_Pa", "Psup_Pa", "Pout_Pa",
@@ -926,10 +951,13 @@ PHONATION_SIGNALS = ("t_s", "a_g_m2", "a_m_m2", "a_PGO_m2", "Ug_m3s", "Ut_m3s", 
 
 
 def _phonate_options(function, given):
-    _refuse_unknown(function, _PHONATE_OPTIONS, given)
+    """(phonation options, coupled settings) of a phonation call's keyword arguments."""
+    _refuse_unknown(function, tuple(_PHONATE_OPTIONS) + _PHONATE_MODEL_OPTIONS, given)
+    model = {k: v for k, v in given.items() if k in _PHONATE_MODEL_OPTIONS}
+    settings = _settings(_options(function, _PHONATE_MODEL_OPTIONS, model))
     o = {}
     for key, value in given.items():
-        if value is None:
+        if value is None or key in _PHONATE_MODEL_OPTIONS:
             continue
         kind = _PHONATE_OPTIONS[key]
         if kind == "number":
@@ -951,7 +979,7 @@ def _phonate_options(function, given):
             o[key] = _os.fspath(value)
         else:
             o[key] = _text(key, value)
-    return o
+    return o, settings
 
 
 class PhonationResult(_Summary):
@@ -972,11 +1000,13 @@ def phonate(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, lung_pressure=800.0, si
     options: glottis ('beam'|'triangular'), posture ('static'|'transient'), duration [s],
     analysis [s], vowel (i, I, e, E, AE, V, A, O, o, U, u, uniform) or tract (a CSV path with a
     column area_m2), set, noise (True/False or 'on'/'off'), seed, distance [m],
-    reference_compatible. Measures that do not exist (no oscillation) are None."""
-    o = _phonate_options("phonate", options)
+    reference_compatible, and the model options of shape (set, params, elements, anterior,
+    closure_threshold, theta0, the refinements, …; one-way coupling) for the posture and the
+    beam glottis. Measures that do not exist (no oscillation) are None."""
+    o, settings = _phonate_options("phonate", options)
     o["lung_pressure"] = _number("lung_pressure", lung_pressure)
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "phonate")
-    summary, rows = _call(_vfbeam.phonate, a, o, bool(signals))
+    summary, rows = _call(_vfbeam.phonate, a, o, bool(signals), settings)
     _warn(summary["warnings"])
     return _checked(PhonationResult(summary, rows, signals), check, "the phonation run")
 
@@ -986,12 +1016,13 @@ def phonate_batch(activations, lung_pressure=800.0, threads=0, **options):
     of columns) on ``threads`` C++ threads (0: one per core), the GIL released. lung_pressure: a
     number or one value per row [Pa]. Returns a dict of numpy columns: a_lca … a_ta,
     lung_pressure_pa, status, oscillates and one column per measure (NaN where it does not
-    exist), so that ``pandas.DataFrame(result)`` works; ``seconds`` is the wall-clock time."""
-    o = _phonate_options("phonate_batch", options)
+    exist), so that ``pandas.DataFrame(result)`` works; ``seconds`` is the wall-clock time.
+    Options as for phonate."""
+    o, settings = _phonate_options("phonate_batch", options)
     rows = _activation_rows(activations)
     p = _np.broadcast_to(_np.asarray(lung_pressure, dtype=float), (len(rows),)).copy() \
         if _np.ndim(lung_pressure) == 0 else _np.asarray(lung_pressure, dtype=float)
-    raw = _call(_vfbeam.phonate_batch, rows, p, _integer("threads", threads), o)
+    raw = _call(_vfbeam.phonate_batch, rows, p, _integer("threads", threads), o, settings)
     result = BatchResult(raw["columns"], raw["seconds"], threads, int(sum(s == "converged" for s in raw["columns"]["status"])))
     return result
 

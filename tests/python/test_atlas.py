@@ -183,43 +183,34 @@ def external_cluster():
                 p.kill()
 
 
-def _children(pid):
-    out = []
-    for d in Path("/proc").iterdir():
-        if d.name.isdigit():
-            try:
-                fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == pid:
-                out.append(int(d.name))
-    return out
-
-
 def test_external_scheduler_equals_batch_calls_and_survives_a_killed_worker(tmp_path, reference, external_cluster):
     address, procs = external_cluster
     ds = _run(tmp_path, "ext.zarr", scheduler=address)
     assert ds.attrs["last_run_workers"] == 2
     _assert_equal_to_reference(ds, reference)
 
-    # Again, killing one worker process (the nanny's child) after the first finished chunk:
-    # its nanny starts a new one, the scheduler recomputes the lost chunks, the atlas is the same.
+    # Again, killing one worker process (SIGKILL, after the first finished chunk): its nanny
+    # starts a new one, the scheduler recomputes the lost chunks, the atlas is the same.
+    from distributed import Client
+    with Client(address, timeout="30s") as c:
+        before = set(c.run(os.getpid).values())
+    assert len(before) == 2
     killed = []
 
     def kill_once(done, total):
         if not killed:
-            nanny = procs[1].pid
-            workers = [c for p in [nanny] + _children(nanny) for c in _children(p)] or _children(nanny)
-            victim = max(workers)
+            victim = min(before)
             os.kill(victim, signal.SIGKILL)
             killed.append(victim)
 
     ds2 = _run(tmp_path, "ext-killed.zarr", scheduler=address, chunk=1, progress=kill_once)
     assert killed
-    with pytest.raises(ProcessLookupError):
-        os.kill(killed[0], 0)
     assert ds2.attrs["complete"] == 1
     _assert_equal_to_reference(ds2, reference)
+    with Client(address, timeout="30s") as c:
+        c.wait_for_workers(2, timeout=60)
+        after = set(c.run(os.getpid).values())
+    assert killed[0] not in after and len(after) == 2  # the killed worker was replaced
 
 
 def _cli(*args, **kw):

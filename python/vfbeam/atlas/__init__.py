@@ -117,6 +117,9 @@ def _progress_printer(enabled, total_points):
     state = {"last": 0.0, "t0": _time.monotonic()}
 
     def show(done_points, computed_points, final=False):
+        if callable(enabled):
+            enabled(done_points, total_points)
+            return
         if not enabled:
             return
         now = _time.monotonic()
@@ -127,9 +130,6 @@ def _progress_printer(enabled, total_points):
         rate = computed_points / elapsed if elapsed > 0 else 0.0
         left = (total_points - done_points) / rate if rate > 0 else float("nan")
         eta = "" if not _math.isfinite(left) else f", about {_duration(left)} left"
-        if callable(enabled):
-            enabled(done_points, total_points)
-            return
         print(f"atlas: {done_points} of {total_points} points ({100.0 * done_points / max(total_points, 1):.1f} %), "
               f"{rate:.1f} points/s{eta if not final else ''}", file=_sys.stderr, flush=True)
 
@@ -254,6 +254,15 @@ def run(grid, *, tie=None, sample=None, seed=None, measures="shape,voice", glott
             raise InvalidInputError("resume: the store was made with other settings: " + "; ".join(diff), "resume")
 
     client, cluster = _connect(scheduler, timeout, workers)
+    try:
+        # Every worker imports the package before the clock starts (and fails here, naming
+        # the worker, when it cannot).
+        client.run(_measures.ready)
+    except Exception:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+        raise
     show = _progress_printer(progress, design.points)
     t0 = _time.monotonic()
     computed_chunks = computed_points = 0

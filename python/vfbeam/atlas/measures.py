@@ -60,6 +60,11 @@ def variables(measures, voice_names):
     return out
 
 
+def ready():
+    """True on a worker that can import the package (its version)."""
+    return _vfbeam.__version__
+
+
 def _codes(values, table):
     other = table["other"]
     return _np.array([table.get(str(v), other) for v in values], dtype="i1")

@@ -337,3 +337,18 @@ def test_slice_plots_a_measure_and_the_pattern_with_boundaries(tmp_path):
     with pytest.raises(vfbeam.InvalidInputError):
         atlas.plot.slice(ds, x="lca", y="ct", measure="pattern")
     plt.close("all")
+
+
+def test_the_voice_atlas_example_writes_its_store_and_figure(tmp_path):
+    example = Path(__file__).resolve().parents[2] / "examples" / "voice_atlas.py"
+    env = dict(os.environ, MPLBACKEND="Agg")
+    r = subprocess.run([sys.executable, str(example), str(tmp_path / "va"), "--levels", "3", "--elements",
+                        str(ELEMENTS), "--workers", "1", "--resolution", "0.05"], env=env, capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    store, figure = r.stdout.split()
+    assert Path(figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    ds = atlas.open(store)
+    assert ds.sizes["lca"] == 3 and ds.sizes["ta"] == 3
+    for k in ("f0_hz", "spl_db", "flow_mean_m3s", "pattern"):
+        assert k in ds

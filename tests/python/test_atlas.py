@@ -126,6 +126,15 @@ def test_sobol_sample_equals_batch_calls(tmp_path):
     r = vfbeam.batch(acts, threads=2, elements=ELEMENTS)
     assert np.array_equal(ds["max_gap_m"].values, r["max_gap"], equal_nan=True)
     assert np.array_equal(ds["theta_g"].values, r["theta_g"], equal_nan=True)
+    # Without a seed, one is drawn and recorded: a resumed sample draws the same points.
+    unseeded = atlas.run(grid="lca=0:1,ta=0:1", sample="sobol:4", measures="shape", elements=ELEMENTS,
+                         output=tmp_path / "u.zarr", workers=1, progress=False)
+    seed = json.loads(unseeded.attrs["vfbeam_atlas"])["design"]["seed"]
+    assert isinstance(seed, int) and unseeded.attrs["sample"] == f"sobol:4 seed {seed}"
+    resumed = atlas.run(grid="lca=0:1,ta=0:1", sample="sobol:4", measures="shape", elements=ELEMENTS,
+                        output=tmp_path / "u.zarr", workers=1, progress=False, resume=True)
+    assert resumed.attrs["last_run_chunks_computed"] == 0
+    assert np.array_equal(resumed["lca"].values, unseeded["lca"].values)
 
 
 def _free_port():

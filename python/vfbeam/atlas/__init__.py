@@ -224,6 +224,9 @@ def run(grid, *, tie=None, sample=None, seed=None, measures="shape,voice", glott
     stored = _store.settings_of(output) if resume else None
     if resume and chunk is None:
         chunk = stored["design"]["chunk"]
+    if sample is not None and seed is None:
+        # A sample is drawn from a recorded seed, so that --resume draws the same points.
+        seed = stored["design"]["seed"] if resume else int.from_bytes(_os.urandom(4), "little")
 
     design = Design(grid, tie=tie, sample=sample, seed=seed, chunk=chunk)
     model_options = _model_options(model, {k: v for k, v in options.items() if k in MODEL_OPTIONS})
@@ -256,8 +259,18 @@ def run(grid, *, tie=None, sample=None, seed=None, measures="shape,voice", glott
     client, cluster = _connect(scheduler, timeout, workers)
     try:
         # Every worker imports the package before the clock starts (and fails here, naming
-        # the worker, when it cannot).
-        client.run(_measures.ready)
+        # the worker, when it cannot); all must run this version.
+        if scheduler is not None:
+            try:
+                client.wait_for_workers(1, timeout=timeout)
+            except TimeoutError:
+                raise InvalidInputError(f"scheduler: the cluster at {scheduler} has no worker after {timeout:g} s",
+                                        "scheduler") from None
+        versions = client.run(_measures.ready)
+        other = {w: v for w, v in versions.items() if v != _vfbeam.__version__}
+        if other:
+            raise InvalidInputError(f"scheduler: workers run another vfbeam version ({other}; this is "
+                                    f"{_vfbeam.__version__})", "scheduler")
     except Exception:
         client.close()
         if cluster is not None:

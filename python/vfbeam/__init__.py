@@ -548,21 +548,31 @@ def _muscle_of(key):
     return k if k in MUSCLES else None
 
 
-def _activation_dict(name, value):
+def _muscle_items(name, value, example):
+    """(index, muscle, value) of a dict keyed by muscle, each muscle at most once."""
     if not isinstance(value, dict):
-        raise InvalidInputError(f"{name}: must be a dict such as {{'lca': 0.6, 'ia': 0.6}}, got {value!r}", name)
-    a = {}
+        raise InvalidInputError(f"{name}: must be a dict such as {example}, got {value!r}", name)
+    items, seen = [], set()
     for key, v in value.items():
         m = _muscle_of(key)
         if m is None:
             raise InvalidInputError(f"{name}: unknown muscle {key!r} (the muscles are {', '.join(MUSCLES)})", name)
-        if m in a:
+        if m in seen:
             raise InvalidInputError(f"{name}: the muscle {m} is given twice", name)
+        seen.add(m)
+        items.append((MUSCLES.index(m), m, v))
+    return items
+
+
+def _activation_dict(name, value):
+    """The activation vector of a dict keyed by muscle (omitted muscles 0), each in [0, 1]."""
+    a = [0.0] * 5
+    for k, m, v in _muscle_items(name, value, "{'lca': 0.6, 'ia': 0.6}"):
         x = _number(f"{name}.{m}", v)
         if not 0.0 <= x <= 1.0:
             raise InvalidInputError(f"{name}.{m}: value {x} is outside the allowed range [0, 1]", f"{name}.{m}")
-        a[m] = x
-    return tuple(a.get(m, 0.0) for m in MUSCLES)
+        a[k] = x
+    return tuple(a)
 
 
 def sweep(start=None, end=None, at=None, max_step=0.05, *, check=False, **options):
@@ -701,22 +711,6 @@ def _features_json(value):
                                 f"'sigma': 1e-4}}}}, got {value!r}", "features")
 
     return _json.dumps(_plain(value, "features", "a number or a pattern name"))
-
-
-def _muscle_items(name, value, example):
-    """(index, muscle, value) of a dict keyed by muscle, each muscle at most once."""
-    if not isinstance(value, dict):
-        raise InvalidInputError(f"{name}: must be a dict such as {example}, got {value!r}", name)
-    items, seen = [], set()
-    for key, v in value.items():
-        m = _muscle_of(key)
-        if m is None:
-            raise InvalidInputError(f"{name}: unknown muscle {key!r} (the muscles are {', '.join(MUSCLES)})", name)
-        if m in seen:
-            raise InvalidInputError(f"{name}: the muscle {m} is given twice", name)
-        seen.add(m)
-        items.append((MUSCLES.index(m), m, v))
-    return items
 
 
 def _fit_fixed(fixed, free):

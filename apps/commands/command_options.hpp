@@ -13,10 +13,10 @@
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
-#include "vfbeam/solvers/hermite_beam.hpp"
-#include "vfbeam/solvers/parameter_file.hpp"
-#include "vfbeam/solvers/posture_run.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/beam/hermite_beam.hpp"
+#include "vfbeam/io/parameter_file.hpp"
+#include "vfbeam/solvers/posture/posture_run.hpp"
 
 namespace vfbeam::cli {
 

@@ -25,7 +25,7 @@
 #include "vfbeam/solvers/phonation/phonation_summary.hpp"
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
-#include "vfbeam/solvers/posture_run.hpp"
+#include "vfbeam/solvers/posture/posture_run.hpp"
 
 namespace vfbeam::cli {
 

@@ -21,8 +21,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "vfbeam/solvers/fit_summary.hpp"
-#include "vfbeam/solvers/glottis_fit.hpp"
+#include "vfbeam/io/fit_summary.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 #include "vfbeam/vfbeam.hpp"
 #include "vfbeam/version.hpp"
 

@@ -8,9 +8,9 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/posture_model.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
-#include "vfbeam/solvers/coupled_batch.hpp"
-#include "vfbeam/solvers/coupled_branch.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_batch.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
 
 using namespace vfbeam;
 

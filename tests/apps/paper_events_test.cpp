@@ -4,7 +4,7 @@
 #include <string>
 
 #include "vfbeam/cli/paper.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
 
 using namespace vfbeam;
 

@@ -1,15 +1,16 @@
 # libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON, or run
 # scripts/run-fuzz.sh, which does that in build-fuzz/.
 add_library(vfbeam_fuzz_parsers STATIC
-  ${CMAKE_SOURCE_DIR}/solvers/src/parameter_file.cpp
+  ${CMAKE_SOURCE_DIR}/io/src/parameter_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/number_parse.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/csv_table.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/fit_input.cpp
-  ${CMAKE_SOURCE_DIR}/solvers/src/glottis_observation.cpp)
-target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/solvers/include
-  ${CMAKE_SOURCE_DIR}/continuation/include)
+  ${CMAKE_SOURCE_DIR}/solvers/inverse/src/glottis_observation.cpp)
+target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/io/include
+  ${CMAKE_SOURCE_DIR}/solvers/base/include ${CMAKE_SOURCE_DIR}/solvers/beam/include ${CMAKE_SOURCE_DIR}/solvers/posture/include
+  ${CMAKE_SOURCE_DIR}/solvers/coupled/include ${CMAKE_SOURCE_DIR}/solvers/inverse/include ${CMAKE_SOURCE_DIR}/continuation/include)
 target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 target_compile_options(vfbeam_fuzz_parsers PRIVATE ${fuzz_flags})

@@ -11,7 +11,7 @@
 
 #include "vfbeam/cli/fit_input.hpp"
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/glottis_observation.hpp"
+#include "vfbeam/solvers/inverse/glottis_observation.hpp"
 
 namespace {
 

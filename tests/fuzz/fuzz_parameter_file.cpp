@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vfbeam/solvers/parameter_file.hpp"
+#include "vfbeam/io/parameter_file.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/beam_solution.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
-#include "vfbeam/solvers/posture_relaxation.hpp"
-#include "vfbeam/solvers/posture_static_solver.hpp"
+#include "vfbeam/solvers/beam/beam_solution.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/posture/posture_relaxation.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
 
 using namespace vfbeam;
 

@@ -5,8 +5,8 @@
 #include <map>
 
 #include "vfbeam/cli/activation_path.hpp"
-#include "vfbeam/solvers/beam_run.hpp"
-#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/io/result_table.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 #include "vfbeam/core/invalid_input.hpp"

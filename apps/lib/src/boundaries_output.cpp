@@ -11,7 +11,7 @@
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/core/invalid_input.hpp"
-#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/io/result_table.hpp"
 
 namespace vfbeam::cli {
 

@@ -6,7 +6,7 @@
 
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
-#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/io/result_table.hpp"
 
 namespace vfbeam::cli {
 namespace {

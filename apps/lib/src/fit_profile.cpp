@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/io/result_table.hpp"
 
 namespace vfbeam::cli {
 

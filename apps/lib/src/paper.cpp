@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "vfbeam/solvers/beam_run.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
 
 namespace vfbeam::cli {

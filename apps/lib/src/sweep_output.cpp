@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <system_error>
 
-#include "vfbeam/solvers/beam_run.hpp"
-#include "vfbeam/solvers/result_table.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/io/result_table.hpp"
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/branch_figures.hpp"
-#include "vfbeam/solvers/posture_run.hpp"
+#include "vfbeam/solvers/posture/posture_run.hpp"
 #include "vfbeam/core/warnings.hpp"
 #include "vfbeam/core/errors.hpp"
 

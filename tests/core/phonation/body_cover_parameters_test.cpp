@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "vfbeam/core/phonation/body_cover_parameters.hpp"
-#include "vfbeam/solvers/posture_fixed_step.hpp"
+#include "vfbeam/solvers/posture/posture_fixed_step.hpp"
 
 using namespace vfbeam;
 using namespace vfbeam::phonation;

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vfbeam/cli/svg_plot.hpp"
-#include "vfbeam/solvers/coupled_batch.hpp"
+#include "vfbeam/solvers/coupled/coupled_batch.hpp"
 
 namespace vfbeam::cli {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vfbeam/solvers/boundary_tracing.hpp"
+#include "vfbeam/solvers/maps/boundary_tracing.hpp"
 
 namespace vfbeam::cli {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vfbeam/cli/svg_plot.hpp"
-#include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
 
 namespace vfbeam::cli {
 

@@ -4,7 +4,7 @@
 /// distinct solution (at most five, best first) and the best one's one-sigma band.
 #include <string>
 
-#include "vfbeam/solvers/glottis_fit.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::cli {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "vfbeam/solvers/glottis_misfit.hpp"
+#include "vfbeam/solvers/inverse/glottis_misfit.hpp"
 
 namespace vfbeam::cli {
 

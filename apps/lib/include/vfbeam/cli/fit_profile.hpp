@@ -4,7 +4,7 @@
 /// fold with the one-sigma band, for plotting in other tools.
 #include <string>
 
-#include "vfbeam/solvers/glottis_fit.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::cli {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "vfbeam/cli/branch_figures.hpp"
-#include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
 
 namespace vfbeam::cli {
 

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vfbeam/solvers/coupled_branch.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
 
 namespace vfbeam::cli {
 

@@ -1,0 +1,540 @@
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/warnings.hpp"
+
+namespace vfbeam {
+
+Activations ActivationPath::at(double l) const {
+  auto mix = [l](double a, double b) { return a + l * (b - a); };
+  return {mix(start.lca, end.lca), mix(start.ia, end.ia), mix(start.pca, end.pca), mix(start.ct, end.ct),
+          mix(start.ta, end.ta)};
+}
+
+CoupledProblem::CoupledProblem(const CoupledSettings& settings, ActivationPath path)
+    : settings_(settings),
+      path_(path),
+      posture_(posture_parameters(settings.set, settings.posture_overrides), settings.posture),
+      beam_(settings.elements, settings.anterior),
+      D_(posture_residual_scale(posture_.params())) {
+  Jbq_.resize(beam_.unknowns(), 5);
+  strength_ = settings.coupling == Coupling::two_way ? 1.0 : 0.0;
+}
+
+VocalProcessLoad CoupledProblem::load_on_vocal_process(const Eigen::VectorXd& u) const {
+  const double R = beam_.support_reactions(u).posterior_N;
+  const double th = std::atan(beam_.tan_theta_g());
+  return {R * std::cos(th), R * std::sin(th), -settings_.beam.K_p_N_m_per_rad * u[beam_.unknowns() - 1]};
+}
+
+VocalProcessLoad CoupledProblem::fold_load(const Eigen::VectorXd& x, double lambda) {
+  set_beam(load_of(posture_.outputs(joints(x)), lambda));
+  return load_on_vocal_process(x.tail(beam_.unknowns()));
+}
+
+void CoupledProblem::activation_derivative(const Activations& d, Eigen::VectorXd& F_a) const {
+  F_a.resize(size());
+  const auto p1 = posture_.static_residual(lin_q_, d);
+  const auto p0 = posture_.static_residual(lin_q_, Activations{});
+  for (int i = 0; i < 5; ++i) F_a[i] = p1[i] - p0[i];  // the posture residual is affine in a
+  F_a.tail(beam_.unknowns()) = sens_.d_Mc0 * (dMc0_da_ta_ * d.ta);
+}
+
+void CoupledProblem::sample_gap_gradient(const Eigen::VectorXd& x, double lambda, int k, Eigen::VectorXd& grad) {
+  const int N = settings_.elements;
+  FramePoint p;
+  frame_point(x, lambda, std::min(k / 2, N - 1), k >= 2 * N ? 1.0 : 0.5 * (k % 2), p, true);
+  grad = std::move(p.grad_x2);
+}
+
+void CoupledProblem::coupling_derivative(Eigen::VectorXd& F_s) const {
+  F_s.setZero(size());
+  F_s.head(5) = Qs_;
+}
+
+BeamLoad CoupledProblem::load_of(const PostureOutputs& o, double lambda) const {
+  return beam_load_from_posture(o, path_.at(lambda).ta);
+}
+
+void CoupledProblem::set_beam(const BeamLoad& load, const SectionProperties* section) {
+  // The beam's data depend on the load alone: skip the set-up when it is unchanged.
+  if (beam_set_ && load.strain == beam_load_.strain && load.theta_g_rad == beam_load_.theta_g_rad &&
+      load.a_ta == beam_load_.a_ta)
+    return;
+  // Predicted states may lie just outside the activation range (λ slightly beyond 1), where
+  // the section is still defined: no range check here. A refused section leaves the beam as
+  // it was but no longer set up for beam_load_.
+  beam_set_ = false;
+  beam_.set_problem_with_section(settings_.beam, section ? *section : compute_section(settings_.beam, load), load);
+  beam_load_ = load;
+  beam_set_ = true;
+}
+
+Eigen::VectorXd CoupledProblem::pack(const JointState<double>& q, const Eigen::VectorXd& u) const {
+  Eigen::VectorXd x(5 + u.size());
+  x << q.xi_a, q.psi_a, q.theta_a, q.eps_t, q.eps_r, u;
+  return x;
+}
+
+void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) {
+  const JointState<double> q = joints(x);
+  F.resize(size());
+  u_ = x.tail(beam_.unknowns());
+  if (!x.allFinite()) {
+    F.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  try {
+    set_beam(load_of(posture_.outputs(q), lambda));
+  } catch (const InvalidInput&) {
+    // A trial state far from any solution (a wild Newton step) can give a section without
+    // bending stiffness: no residual there, which Newton and the engine treat as a failed step.
+    F.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  VocalProcessLoad load;
+  if (strength_ != 0.0) {
+    load = load_on_vocal_process(u_);
+    load.fx_N *= strength_;
+    load.fy_N *= strength_;
+    load.moment_N_m *= strength_;
+    if (!std::isfinite(load.fx_N) || !std::isfinite(load.fy_N) || !std::isfinite(load.moment_N_m)) {
+      F.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+  }
+  posture_.set_vocal_process_load(load);
+  const auto rp = posture_.static_residual(q, path_.at(lambda));
+  for (int i = 0; i < 5; ++i) F[i] = rp[i];
+  beam_.residual(u_, rb_);
+  beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
+  // The round-off floor costs a pass over K and the contact force (about a fifth of a sweep's
+  // time if taken at every residual). Where the residual lies more than 100 times above the last
+  // floor computed, that floor stands in: subtracting it lowers residual_norm by under 1 %. The
+  // floor is recomputed where the residual comes near it, at every kFloorRefresh-th residual
+  // and after set_path, so a floor that has grown with the state (fine meshes, where it lies
+  // above the tolerance) is seen within kFloorRefresh − 1 residuals; until then the norm is
+  // overstated, never understated.
+  const double raw = BeamSolver::scaled_norm(beam_, rb_);
+  if (++floor_age_ >= kFloorRefresh || !(raw > 1e2 * beam_floor_)) {
+    beam_floor_ = BeamSolver::residual_floor(beam_, u_);
+    floor_age_ = 0;
+  }
+  F.tail(beam_.unknowns()) = rb_;
+}
+
+double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
+  const double rp = (D_.array() * F.head(5).array()).abs().maxCoeff() / 0.01;
+  // The part of the beam residual above its round-off floor: on fine meshes the floor lies
+  // above any relative tolerance, and a residual at the floor is as converged as it can be.
+  const double rb = std::max(0.0, BeamSolver::scaled_norm(beam_, F.tail(beam_.unknowns())) - beam_floor_) / beam_ref_;
+  return std::max(rp, rb);
+}
+
+bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {
+  const JointState<double> q = joints(x);
+  const Activations a = path_.at(lambda);
+  lin_ok_ = false;
+  lin_strength_ = strength_;
+  if (!x.allFinite()) return false;
+
+  // dε̄/dq and dθ_G/dq.
+  const PostureOutputs o = posture_.outputs(q);
+  Eigen::Matrix<double, 1, 5> de, dth;
+  posture_drive_gradients(posture_, q, de, dth);
+
+  // Beam: R_b depends on the load through L, μ_c, M_c,0 (ε̄, a_ta), M̃_r and tan θ_G (θ_G);
+  // chain rule with the exact section and residual sensitivities.
+  const BeamLoad load = load_of(o, lambda);
+  u_ = x.tail(beam_.unknowns());
+  const Eigen::VectorXd& u = u_;
+  const SectionProperties sec = compute_section(settings_.beam, load);
+  try {
+    set_beam(load, &sec);
+  } catch (const InvalidInput&) {
+    return false;  // as in residual(): no beam at this state
+  }
+  // The fold's load is computed under two-way coupling only (also at strength 0: the
+  // homotopy's derivative ∂F/∂s needs it); the one-way model has none.
+  const bool two_way = settings_.coupling == Coupling::two_way || strength_ != 0.0;
+  VocalProcessLoad fold;
+  if (two_way) {
+    fold = load_on_vocal_process(u);  // at strength 1
+    if (!std::isfinite(fold.fx_N) || !std::isfinite(fold.fy_N) || !std::isfinite(fold.moment_N_m)) return false;
+  }
+  posture_.set_vocal_process_load(strength_ != 0.0 ? VocalProcessLoad{strength_ * fold.fx_N, strength_ * fold.fy_N,
+                                                                        strength_ * fold.moment_N_m}
+                                                   : VocalProcessLoad{});
+  Eigen::Matrix<double, 5, 1> rp;
+  posture_residual_jacobian(posture_, q, a, rp, Jpp_);  // with ∂Q/∂θ_a at the fixed load
+  const SectionLoadDerivatives sd = section_load_derivatives(settings_.beam, load, sec);
+  lin_q_ = q;
+  dMc0_da_ta_ = sd.dMc0_da_ta_N_m;
+  beam_.residual_sensitivity(u, sens_);
+  const double sec2 = 1.0 + beam_.tan_theta_g() * beam_.tan_theta_g();  // d tan θ / dθ
+  dRde_ = sens_.d_length * sd.dL_dstrain_m + sens_.d_mu * sd.dmu_dstrain_N_m2 + sens_.d_Mc0 * sd.dMc0_dstrain_N_m;
+  if (beam_.theory() == BeamTheory::timoshenko) dRde_ += sens_.d_shear * sd.dS_dstrain_N;
+  dRdt_ = sens_.d_tan_theta * sec2 + sens_.d_Mr * sd.dMr_dtheta_N_m_per_rad;
+  Jbq_.noalias() = dRde_ * de;
+  Jbq_.noalias() += dRdt_ * dth;
+
+  // Two-way: F = s R_L (cos θ_G, sin θ_G) depends on q through R_L's section and θ_G, and on u
+  // through R_L; the moment −s K_p φ(L) on u alone.
+  Qs_.setZero();
+  P_.setZero();
+  if (two_way) {
+    const auto Jv = posture::vocal_process_jacobian(posture_.params(), q.theta_a);
+    const double th = std::atan(beam_.tan_theta_g()), c = std::cos(th), sn = std::sin(th);
+    const double R = beam_.support_reactions(u).posterior_N;
+    const ResidualSensitivity::Reaction& r = sens_.reaction;
+    double dR_de = r.d_length * sd.dL_dstrain_m + r.d_mu * sd.dmu_dstrain_N_m2;
+    if (beam_.theory() == BeamTheory::timoshenko) dR_de += r.d_shear * sd.dS_dstrain_N;
+    const Eigen::Matrix<double, 1, 5> dR_dq = dR_de * de + r.d_tan_theta * sec2 * dth;
+    // ∂F/∂q (2 × 5) at strength 1, and Jᵀ (3 × 2).
+    Eigen::Matrix<double, 2, 5> dF;
+    dF.row(0) = c * dR_dq - R * sn * dth;
+    dF.row(1) = sn * dR_dq + R * c * dth;
+    Eigen::Matrix<double, 3, 2> Jt;
+    for (int i = 0; i < 3; ++i) {
+      Jt(i, 0) = Jv[0][static_cast<std::size_t>(i)];
+      Jt(i, 1) = Jv[1][static_cast<std::size_t>(i)];
+    }
+    Qs_.head(3) = Jt * Eigen::Vector2d(fold.fx_N, fold.fy_N);
+    Qs_[2] += fold.moment_N_m;
+    P_.block<3, 1>(0, 0) = Jt * Eigen::Vector2d(c, sn);
+    P_(2, 1) = 1.0;
+    if (strength_ != 0.0) Jpp_.topRows(3).noalias() += strength_ * (Jt * dF);
+  }
+  const double dta = path_.end.ta - path_.start.ta;
+
+  Fl_.resize(size());
+  const Activations delta{path_.end.lca - path_.start.lca, path_.end.ia - path_.start.ia,
+                          path_.end.pca - path_.start.pca, path_.end.ct - path_.start.ct, dta};
+  const auto p1 = posture_.static_residual(q, delta);
+  const auto p0 = posture_.static_residual(q, Activations{});
+  for (int i = 0; i < 5; ++i) Fl_[i] = p1[i] - p0[i];  // the posture residual is affine in a
+  Fl_.tail(beam_.unknowns()) = sens_.d_Mc0 * (sd.dMc0_da_ta_N_m * dta);  // R_b is affine in a_ta
+
+  if (Jbb_.nonZeros() != beam_.stiffness().nonZeros()) {
+    Jbb_ = beam_.stiffness();
+    ldlt_.analyze(Jbb_);
+  }
+  beam_.jacobian(u, Jbb_);
+  const bool beam_ok = ldlt_.factorize(Jbb_);
+  Eigen::Matrix<double, 5, 5> A = Jpp_;
+  if (strength_ != 0.0) {
+    // The posture-beam block s P Wᵀ, and the posture block of the Schur complement
+    // Jpp − s P (Zᵀ Jbq), Z = Jbb⁻¹ W.
+    const int nb = beam_.unknowns();
+    W_.setZero(nb, 2);
+    Eigen::VectorXd g;
+    beam_.posterior_reaction_gradient(u, g);
+    W_.col(0) = g;
+    W_(nb - 1, 1) = -settings_.beam.K_p_N_m_per_rad;
+    if (beam_ok) {
+      ldlt_.solve(W_, Z_);
+      A.noalias() -= strength_ * P_ * (Z_.transpose() * Jbq_);
+    }
+  }
+  lin_ok_ = true;  // every block is assembled (jacobian() works even if a factorisation failed)
+  lu_.compute(A);
+  const bool posture_ok = lu_.rcond() > 1e-14;
+  return posture_ok && beam_ok;
+}
+
+void CoupledProblem::parameter_derivative(Eigen::VectorXd& F_lambda) { F_lambda = Fl_; }
+
+void CoupledProblem::solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) {
+  b1_ = b;  // a block of one column
+  solve(b1_, y1_);
+  y = y1_.col(0);
+}
+
+void CoupledProblem::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& Y) {
+  // Block elimination: the posture block first (it does not see the beam), then the beam
+  // block with the coupling moved to the right side.
+  const int nb = beam_.unknowns();
+  Y.resize(size(), B.cols());
+  Eigen::Matrix<double, 5, Eigen::Dynamic> bp = B.topRows(5);
+  if (lin_strength_ != 0.0) bp.noalias() -= lin_strength_ * P_ * (Z_.transpose() * B.bottomRows(nb));
+  const Eigen::Matrix<double, 5, Eigen::Dynamic> yp = lu_.solve(bp);
+  Y.topRows(5) = yp;
+  rhs2_ = B.bottomRows(nb);
+  for (Eigen::Index j = 0; j < B.cols(); ++j)  // (a GEMM call costs more than it saves here)
+    for (int k = 0; k < 5; ++k) rhs2_.col(j) -= yp(k, j) * Jbq_.col(k);
+  ldlt_.solve(rhs2_, yb2_);
+  Y.bottomRows(nb) = yb2_;
+}
+
+bool CoupledProblem::jacobian(Eigen::SparseMatrix<double>& J) {
+  if (!lin_ok_) return false;
+  const int n = size(), nb = beam_.unknowns();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(25 + 5 * nb + Jbb_.nonZeros());
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) t.emplace_back(i, j, Jpp_(i, j));
+  for (int i = 0; i < nb; ++i)
+    for (int j = 0; j < 5; ++j)
+      if (Jbq_(i, j) != 0.0) t.emplace_back(5 + i, j, Jbq_(i, j));
+  for (int k = 0; k < Jbb_.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Jbb_, k); it; ++it)
+      t.emplace_back(5 + it.row(), 5 + it.col(), it.value());
+  if (lin_strength_ != 0.0) {  // s P Wᵀ: nonzero in the last element's columns only
+    const int m = std::min(6, nb);
+    const Eigen::MatrixXd PW = lin_strength_ * P_ * W_.bottomRows(m).transpose();
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < m; ++j)
+        if (PW(i, j) != 0.0) t.emplace_back(i, 5 + nb - m + j, PW(i, j));
+  }
+  J.resize(n, n);
+  J.setFromTriplets(t.begin(), t.end());
+  return true;
+}
+
+Eigen::VectorXd CoupledProblem::weights() const {
+  Eigen::VectorXd w(size());
+  w.head(5) << 1e3, 1e3, 10.0, 10.0, 10.0;  // 1 mm, 1 mm, 0.1 rad, 0.1, 0.1 count as 1
+  const double sn = std::sqrt(static_cast<double>(beam_.elements()));
+  for (int i = 0; i < beam_.unknowns(); ++i) {
+    // The whole fold counts as one unit: 1 mm of deflection, 0.1 of slope.
+    w[5 + i] = beam_.is_deflection_unknown(i) ? 1.0 / (1e-3 * sn) : 1.0 / (0.1 * sn);
+  }
+  return w;
+}
+
+const BeamSolution& CoupledProblem::cached_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  if (!(lambda == shape_lambda_ && shape_x_.size() == x.size() && shape_x_ == x)) {
+    const BeamLoad load = load_of(posture_.outputs(joints(x)), lambda);
+    shape_section_ = compute_section(settings_.beam, load);
+    set_beam(load, &shape_section_);
+    shape_cache_ = postprocess(beam_, shape_section_, x.tail(beam_.unknowns()), settings_.pattern);
+    shape_x_ = x;
+    shape_lambda_ = lambda;
+  }
+  if (section) *section = shape_section_;
+  return shape_cache_;
+}
+
+BeamSolution CoupledProblem::shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  return cached_shape(x, lambda, section);
+}
+
+Pattern CoupledProblem::pattern(const Eigen::VectorXd& x, double lambda) { return cached_shape(x, lambda, nullptr).pattern; }
+
+double CoupledProblem::contact_length_m(const Eigen::VectorXd& x, double lambda) {
+  return cached_shape(x, lambda, nullptr).contact.contact_length_m;
+}
+
+BeamSolution CoupledProblem::take_shape(const Eigen::VectorXd& x, double lambda, SectionProperties* section) {
+  cached_shape(x, lambda, section);
+  shape_lambda_ = NAN;  // the cache is moved out
+  return std::move(shape_cache_);
+}
+
+continuation::Options default_sweep_engine_options() {
+  continuation::Options o;
+  o.lambda_min = 0.0;
+  o.lambda_max = 1.0;
+  o.max_step = 0.05;
+  o.initial_step = 0.02;
+  o.min_step = 1e-6;
+  o.max_jump = 0.1;
+  o.event_tol = 1e-6;
+  o.corrector_tol = 1e-9;
+  o.max_corrector_iterations = 15;
+  o.target_corrector_iterations = 5;
+  o.chord_newton = true;
+  o.predictor = continuation::Predictor::cubic;
+  return o;
+}
+
+void SweepOptions::validate() const {
+  path.start.validate();
+  path.end.validate();
+  const Activations& a = path.start;
+  const Activations& b = path.end;
+  if (a.lca == b.lca && a.ia == b.ia && a.pca == b.pca && a.ct == b.ct && a.ta == b.ta)
+    throw InvalidInput("end", "the end activations equal the start activations, so the path has no length");
+  for (double l : at) require_in_closed("at", l, 0.0, 1.0);
+  require_in_closed("max_step", max_step, 1e-6, 1.0);
+  // The options the sweep owns.
+  const continuation::Options d = default_sweep_engine_options();
+  if (engine.lambda_min != d.lambda_min) throw InvalidInput("engine.lambda_min", format_value(engine.lambda_min), "{0} (the sweep runs over lambda in [0, 1])");
+  if (engine.lambda_max != d.lambda_max) throw InvalidInput("engine.lambda_max", format_value(engine.lambda_max), "{1} (the sweep runs over lambda in [0, 1])");
+  if (!engine.output_at.empty()) throw InvalidInput("engine.output_at", "must be empty: the sweep's requested lambda values are `at`");
+  if (engine.max_step != d.max_step && engine.max_step != max_step)
+    throw InvalidInput("engine.max_step", format_value(engine.max_step), "{" + format_value(max_step) + "} (the sweep's step is max_step)");
+  if (engine.direction != 1) throw InvalidInput("engine.direction", std::to_string(engine.direction), "{1} (the sweep runs from lambda = 0 to 1)");
+  // The rest.
+  require_in_closed("engine.min_step", engine.min_step, 1e-12, max_step);
+  require_in_closed("engine.initial_step", engine.initial_step, engine.min_step, 1.0);
+  require_in_closed("engine.max_points", engine.max_points, 1, 100000000);
+  require_greater("engine.max_arclength", engine.max_arclength, 0.0);
+  require_in_closed("engine.max_corrector_iterations", engine.max_corrector_iterations, 1, 1000);
+  require_in_closed("engine.max_stalled_iterations", engine.max_stalled_iterations, 1, 1000);
+  require_in_closed("engine.target_corrector_iterations", engine.target_corrector_iterations, 1,
+                    engine.max_corrector_iterations);
+  require_in_closed("engine.corrector_tol", engine.corrector_tol, 1e-15, 1e-3);
+  require_greater("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0);
+  require_in_closed("engine.max_tangent_angle_rad", engine.max_tangent_angle_rad, 0.0, M_PI);
+  require_in_closed("engine.event_tol", engine.event_tol, 1e-12, 1e-2);
+  require_in_closed("engine.max_jump", engine.max_jump, 0.0, 1.0);
+}
+
+std::vector<std::string> branch_warnings(const SweepResult& r) {
+  std::vector<std::string> w;
+  std::size_t beyond = 0;
+  double largest = 0.0, at = 0.0, first = 0.0, last = 0.0;
+  for (const BranchPoint& p : r.points) {
+    if (p.shape.max_abs_slope <= kSmallDeflectionSlopeBound) continue;
+    if (beyond++ == 0) first = p.lambda;
+    last = p.lambda;
+    if (p.shape.max_abs_slope > largest) { largest = p.shape.max_abs_slope; at = p.lambda; }
+  }
+  if (beyond > 0)
+    w.push_back("the largest slope |w'| exceeds " + format_value(kSmallDeflectionSlopeBound) + " at " +
+                std::to_string(beyond) + " of " + std::to_string(r.points.size()) + " branch points (lambda " +
+                format_value(first) + " to " + format_value(last) + ", up to " + format_value(largest) +
+                " at lambda = " + format_value(at) +
+                "): there the small-deflection assumption of the model (the paper's assumption 6) does not hold");
+  if (r.work.fallback_solves > 0)
+    w.push_back(std::to_string(r.work.fallback_solves) +
+                " bordered solves took the slower path, a sparse LU of the whole system (block elimination was "
+                "ill-conditioned there)");
+  return w;
+}
+
+SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
+                      const std::function<bool(double)>& progress) {
+  options.validate();
+  settings.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult res;
+  CoupledModel model(settings);
+  const CoupledSolution start = model.solve(options.path.at(0.0));
+  if (!succeeded(start.status)) {
+    res.status = continuation::Status::start_failed;
+    res.message = "the start point did not converge: " + start.message;
+    return res;
+  }
+  CoupledProblem problem(settings, options.path);
+  const Eigen::VectorXd x0 = problem.pack(start.posture.q, start.beam.u);
+
+  continuation::Options co = options.engine;
+  co.max_step = options.max_step;
+  co.initial_step = std::min(co.initial_step, options.max_step);
+  co.output_at = options.at;
+
+  // The detectors, in the engine's order: the labels (pattern, contact), then the continuous
+  // events (ξ02).
+  enum Detector : std::size_t { pattern_label, contact_label, vocal_process_sign };
+  continuation::Engine engine(co);
+  engine.add_event(continuation::LabelEvent{
+      "pattern", [&](const Eigen::VectorXd& x, double l) { return static_cast<int>(problem.pattern(x, l)); }});
+  engine.add_event(continuation::LabelEvent{"contact", [&](const Eigen::VectorXd& x, double l) {
+                                              return problem.contact_length_m(x, l) > 0.0 ? 1 : 0;
+                                            }});
+  engine.add_event(continuation::ContinuousEvent{
+      "vocal_process", [&](const Eigen::VectorXd& x, double) { return problem.posture_outputs(x).xi02; }});
+
+  auto names = [](int pattern) { return std::string(to_string(static_cast<Pattern>(pattern))); };
+  auto branch_event = [&](const continuation::Event& e) {
+    BranchEvent ev;
+    ev.lambda = e.lambda;
+    ev.lambda_before = e.lambda_before;
+    ev.in_jump = e.in_jump;
+    ev.activations = options.path.at(e.lambda);
+    switch (e.kind) {
+      case continuation::EventKind::fold: ev.kind = "fold"; break;
+      case continuation::EventKind::jump: {
+        ev.kind = "discontinuity";
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "jump from lambda = %.9g (the posture balance jumps at the collision switch xi02 = 0)",
+                      e.jump_from_lambda);
+        ev.detail = buf;
+        break;
+      }
+      case continuation::EventKind::label_change:
+        if (e.detector == pattern_label) {
+          ev.kind = "pattern_change";
+          ev.detail = names(e.from) + "->" + names(e.to);
+        } else {
+          ev.kind = e.to == 1 ? "contact_onset" : "contact_loss";
+        }
+        break;
+      case continuation::EventKind::sign_change:
+        ev.kind = e.to < 0 ? "vocal_process_closure" : "vocal_process_opening";
+        break;
+    }
+    return ev;
+  };
+  // Each accepted point is post-processed once, in the callback (the label events have just
+  // evaluated the same state, so the shape comes from the problem's cache).
+  const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
+    if (progress && !progress(p.lambda)) return false;
+    BranchPoint bp;
+    bp.lambda = p.lambda;
+    bp.activations = options.path.at(p.lambda);
+    bp.kind = p.kind;
+    bp.event = p.event;
+    bp.requested = p.requested;
+    bp.posture = problem.posture_outputs(p.x);
+    bp.shape = problem.take_shape(p.x, p.lambda, &bp.section);  // the labels were evaluated already
+    bp.u = problem.beam_state(p.x);
+    if (p.event) res.events.push_back(branch_event(*p.event));
+    res.points.push_back(std::move(bp));
+    return true;
+  });
+  // The last point may have become the end after its callback.
+  if (!cr.points.empty() && !res.points.empty() && res.points.back().lambda == cr.points.back().lambda)
+    res.points.back().kind = cr.points.back().kind;
+  res.status = cr.status;
+  res.message = cr.message;
+  res.corrector_failures = cr.corrector_failures;
+  res.work = cr.work;
+  // Requested λ values inside a jump (no root of the balance there) get a point solve, whose
+  // posture falls back to the relaxed steady state on the collision switch; one that fails is
+  // said in the warnings, not dropped silently.
+  std::vector<std::string> missing;
+  for (double l : options.at) {
+    const bool present = std::any_of(res.points.begin(), res.points.end(), [&](const BranchPoint& p) {
+      return continuation::same_parameter(p.lambda, l) && (p.requested || p.kind == continuation::PointKind::start ||
+                                                 p.kind == continuation::PointKind::end);
+    });
+    if (present || res.status != continuation::Status::finished) continue;
+    const CoupledSolution ps = model.solve(options.path.at(l));
+    if (!succeeded(ps.status)) {
+      missing.push_back("the requested lambda = " + format_value(l) +
+                        " lies inside a jump of the branch and its point solve did not converge (" +
+                        to_string(ps.status) + ": " + ps.message + "): no point and no profile there");
+      continue;
+    }
+    BranchPoint bp;
+    bp.lambda = l;
+    bp.activations = options.path.at(l);
+    bp.kind = continuation::PointKind::requested;
+    bp.requested = true;
+    bp.note = std::string("point solve: ") + to_string(ps.posture.status);
+    bp.posture = ps.posture.outputs;
+    bp.section = ps.section;
+    bp.shape = ps.shape;
+    bp.u = ps.beam.u;
+    const auto it = std::find_if(res.points.begin(), res.points.end(), [&](const BranchPoint& p) { return p.lambda > l; });
+    res.points.insert(it, std::move(bp));
+  }
+  // The discretisation error of every reported point: one coarse solve each, after the trace.
+  for (BranchPoint& p : res.points)
+    if (p.u.size() > 0)
+      p.shape.discretisation_error_m = discretisation_error_m(settings, beam_load_from_posture(p.posture, p.activations.ta), p.u);
+  res.warnings = joined(branch_warnings(res), missing);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace vfbeam

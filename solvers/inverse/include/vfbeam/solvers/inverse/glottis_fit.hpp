@@ -1,0 +1,133 @@
+#pragma once
+/// \file glottis_fit.hpp
+/// The inverse problem: which muscle activations explain an observed glottis. Bounded
+/// nonlinear least squares on GlottisMisfit's residuals with Ceres Solver (trust region,
+/// Levenberg–Marquardt, exact sensitivities), from several starting points spread over the
+/// box by a Halton sequence; the local solutions are clustered and every distinct minimum is
+/// reported, best first, with its identifiability (identifiability.hpp), linearised 95 %
+/// intervals per activation and the one-sigma band of the fitted half-gap.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vfbeam/solvers/inverse/glottis_misfit.hpp"
+#include "vfbeam/solvers/inverse/identifiability.hpp"
+
+namespace vfbeam {
+
+struct FitOptions {
+  FitParameters parameters;                      ///< free muscles, fixed values, priors
+  std::array<double, 5> lower{0, 0, 0, 0, 0};    ///< bounds per muscle [-], within [0, 1]
+  std::array<double, 5> upper{1, 1, 1, 1, 1};
+  int starts = 16;                 ///< starting points (Halton points in the box), ≥ 1
+  /// Candidates per start screened by one point solve each (a coarse batch): the starts are
+  /// the lowest-cost candidates that lie apart; 1 takes the first `starts` Halton points.
+  int screening = 4;
+  int max_iterations = 100;        ///< Ceres iterations per start
+  double cluster_tolerance = 0.02; ///< two local minima are one when no activation differs by more [-]
+  int threads = 0;                 ///< starts run in parallel on this many threads (0: the machine's cores)
+  int band_points = 41;            ///< points of the one-sigma band along the fitted fold, ≥ 2
+  /// Profile-likelihood intervals (true) for every minimum within the 95 % threshold of the
+  /// best (the best's being the union of theirs), or linearised ones only (false); the other
+  /// minima's are linearised.
+  bool profile_intervals = true;
+  /// Asked before every new point solve of the starts, the screening and the profiles (from
+  /// any thread: it must be thread-safe); true stops the fit there, as a progress callback's
+  /// false does: status interrupted, the minima found so far described with linearised
+  /// intervals (one solve each). Empty: never.
+  std::function<bool()> should_stop;
+  int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
+                                   ///< then interpolated linearly in the cost)
+  /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
+  /// "starts" outside [1, 10000], "screening" outside [1, 100], "max_iterations" outside [1, 10000], "cluster_tolerance"
+  /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], and those of
+  /// parameters.validate().
+  void validate() const;
+};
+
+struct ActivationInterval {
+  double lower = 0, upper = 0;  ///< [-], clipped to the bounds
+};
+
+struct FitSolution {
+  Activations activations;
+  double cost = 0;       ///< ½ Σ r² over every residual, priors included [-]
+  double rms_m = 0;      ///< RMS of model minus observed half-gap over the observed points [m] (NaN without points)
+  /// Goodness of fit: χ² = Σ r² over the data residuals (points and features, priors
+  /// excluded), with ν = data residuals − rank of their sensitivities (singular values above
+  /// kSensitivityRankTolerance of the largest) degrees of freedom.
+  double chi2 = 0;               ///< [-]
+  int degrees_of_freedom = 0;    ///< ν (≤ 0: as many determined combinations as data, no test)
+  double chi2_per_dof = 0;       ///< χ²/ν [-] (NaN when ν ≤ 0)
+  /// P(χ²_ν ≥ χ²): the probability of a misfit at least this large were the model right and
+  /// the noise as stated (NaN when ν ≤ 0). Below kFitProbabilityWarning the solution warns.
+  double fit_probability = 0;
+  Pattern pattern = Pattern::open;
+  /// 95 % intervals per activation (a fixed muscle's is its value): the profile likelihood's
+  /// where interval_method is "profile" (minima within the threshold; for the best, the union
+  /// over them), {a_k : min over the other activations of the cost ≤
+  /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
+  /// else the linearised ones.
+  std::array<ActivationInterval, 5> intervals;
+  std::string interval_method = "linearised";   ///< "profile" or "linearised"
+  /// a ± 1.96 √C_kk with C = (SᵀS)⁻¹ (priors included), clipped to the bounds; the whole box
+  /// for a muscle in an undetermined direction.
+  std::array<ActivationInterval, 5> linearised_intervals;
+  std::array<bool, 5> at_bound{};               ///< the activation sits on a bound (within 1e-6)
+  Identifiability identifiability;              ///< of the data rows (priors excluded)
+  int starts = 0;                               ///< starting points that ended in this minimum
+  /// The range of each activation over the starts merged into this minimum [-]: those within
+  /// cluster_tolerance of it and those whose fitted residuals agree with its own (RMS
+  /// difference ≤ 0.01): other activations that explain the observation as well, along the
+  /// undetermined directions. A fixed muscle's is its value.
+  std::array<ActivationInterval, 5> family;
+  CoupledSolution solution;                     ///< the point solve at the activations
+  /// The fitted half-gap along the fold with its one-sigma band from the activations'
+  /// linearised covariance: x1 [m], x2 [m], σ [m] (NaN where a direction is undetermined).
+  std::vector<double> band_x1_m, band_gap_m, band_sigma_m;
+  std::vector<std::string> warnings;
+};
+
+struct FitResult {
+  SolverStatus status = SolverStatus::max_iterations;  ///< converged when at least one start converged
+  std::string message;
+  std::vector<FitSolution> solutions;  ///< distinct minima, lowest cost first
+  std::vector<int> free_muscles;
+  int starts = 0;                ///< starting points run
+  int starts_converged = 0;      ///< of which Ceres reported convergence
+  int evaluations = 0;           ///< point solves (residual evaluations at new activations)
+  int screening_evaluations = 0; ///< of which for screening the candidate starts (and the box's corners)
+  int interval_evaluations = 0;  ///< of which for the profile-likelihood intervals (after the starts)
+  int sensitivity_evaluations = 0;  ///< Jacobians (one factorisation and one back-solve per free activation)
+  /// Point solves after the stop was asked for (should_stop or the progress callback): those
+  /// already running and one per reported minimum, to describe it.
+  int evaluations_after_stop = 0;
+  double solve_seconds = 0;      ///< in point solves, summed over threads [s]
+  double sensitivity_seconds = 0;///< in sensitivities, summed over threads [s]
+  double seconds = 0;            ///< wall clock [s]
+};
+
+/// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),
+/// skipping the sequence's origin: coordinates in (0, 1).
+std::array<double, 5> halton_point(int i, int dimensions);
+
+/// Singular values of the sensitivities below this fraction of the largest do not count toward
+/// their rank (the degrees of freedom of the goodness of fit).
+inline constexpr double kSensitivityRankTolerance = 1e-6;
+/// A fit probability below this is a misfit too large for the stated noise: a warning.
+inline constexpr double kFitProbabilityWarning = 1e-3;
+
+/// ½ χ²₁(0.95): the cost above the best's that bounds the 95 % profile-likelihood intervals.
+inline constexpr double kProfileThreshold95 = 1.9207294103470313;
+
+/// Fit. `progress` receives a line per finished start (and one per 256 screened candidates);
+/// returning false stops (status
+/// interrupted, the minima so far kept, with linearised intervals). An observed x1 beyond the
+/// fold's posterior end at its longest within the bounds (point solves at the box's corners,
+/// 2 % margin) is InvalidInput("x1_m[i]", …), as are bad settings, observation or options. Throws InvalidInput for bad settings, observation or
+/// options.
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const std::function<bool(const std::string&)>& progress = {});
+
+}  // namespace vfbeam

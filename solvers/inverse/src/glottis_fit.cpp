@@ -1,0 +1,639 @@
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <boost/math/special_functions/gamma.hpp>
+#include <ceres/ceres.h>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+void FitOptions::validate() const {
+  parameters.validate();
+  for (int k : parameters.free_muscles()) {
+    const double lo = lower[static_cast<std::size_t>(k)], hi = upper[static_cast<std::size_t>(k)];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo < 0.0 || hi > 1.0 || !(lo < hi))
+      throw InvalidInput(std::string("bounds.") + kMuscleNames[k], format_value(lo) + ":" + format_value(hi),
+                         "lower:upper with 0 <= lower < upper <= 1");
+  }
+  require_in_closed("starts", starts, 1, 10000);
+  require_in_closed("screening", screening, 1, 100);
+  require_in_closed("max_iterations", max_iterations, 1, 10000);
+  if (!std::isfinite(cluster_tolerance) || !(cluster_tolerance > 0.0) || cluster_tolerance > 1.0)
+    throw InvalidInput("cluster_tolerance", format_value(cluster_tolerance), "(0, 1]");
+  require_in_closed("threads", threads, 0, 256);
+  require_in_closed("band_points", band_points, 2, 10000);
+  require_in_closed("profile_bisections", profile_bisections, 1, 50);
+}
+
+std::array<double, 5> halton_point(int i, int dimensions) {
+  static constexpr std::array<int, 5> bases{2, 3, 5, 7, 11};
+  std::array<double, 5> p{};
+  for (int d = 0; d < std::min(dimensions, 5); ++d) {
+    const int b = bases[static_cast<std::size_t>(d)];
+    double f = 1.0, v = 0.0;
+    for (long n = i + 1; n > 0; n /= b) {
+      f /= b;
+      v += f * static_cast<double>(n % b);
+    }
+    p[static_cast<std::size_t>(d)] = v;
+  }
+  return p;
+}
+
+namespace {
+
+int thread_count(const FitOptions& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
+/// fresh copy of `pristine` (a misfit that has solved nothing: no warm start, no cache), so that
+/// a task's result depends on its inputs only, not on which thread ran which tasks before.
+/// The copies' counters are added to `main`'s. An exception in any task is rethrown once all
+/// threads have joined.
+template <class Work>
+void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work) {
+  std::atomic<int> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto run = [&] {
+    for (int i = next++; i < tasks; i = next++) {
+      try {
+        GlottisMisfit own(pristine);
+        work(i, own);
+        std::lock_guard<std::mutex> lock(mutex);
+        main.add_counters(own);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        next = tasks;
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min(threads, tasks); ++t) pool.emplace_back(run);
+    run();
+    for (std::thread& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
+
+/// GlottisMisfit as a Ceres cost function of one parameter block t, with the bounds built in:
+/// a_j = lo_j + (hi_j − lo_j) sin² t_j, so that every t is feasible. (With Ceres' own bounds,
+/// SetParameterLower/UpperBound, its projected steps stalled on an active bound: starts ended
+/// "converged" with gradients of 10²–10³ in the interior activations.)
+class MisfitCost final : public ceres::CostFunction {
+public:
+  /// `held` ≥ 0: that column stays at `held_value` whatever its t.
+  /// `transformed` false: t is a itself (for a run with Ceres' own bounds).
+  MisfitCost(GlottisMisfit& m, std::vector<double> lo, std::vector<double> hi, bool transformed, int held = -1,
+             double held_value = 0)
+      : m_(m), lo_(std::move(lo)), hi_(std::move(hi)), transformed_(transformed), held_(held), held_value_(held_value) {
+    set_num_residuals(m.residuals());
+    mutable_parameter_block_sizes()->push_back(m.parameters());
+  }
+  /// The activations of t, and back (t ∈ [0, π/2]).
+  void to_activations(const double* t, std::vector<double>& a) const {
+    a.resize(lo_.size());
+    for (std::size_t j = 0; j < lo_.size(); ++j) {
+      if (!transformed_) {
+        a[j] = t[j];
+        continue;
+      }
+      const double sn = std::sin(t[j]);
+      a[j] = std::clamp(lo_[j] + (hi_[j] - lo_[j]) * sn * sn, lo_[j], hi_[j]);
+    }
+    if (held_ >= 0) a[static_cast<std::size_t>(held_)] = held_value_;
+  }
+  std::vector<double> to_parameters(const std::vector<double>& a) const {
+    if (!transformed_) return a;
+    std::vector<double> t(a.size());
+    for (std::size_t j = 0; j < a.size(); ++j)
+      t[j] = std::asin(std::sqrt(std::clamp((a[j] - lo_[j]) / (hi_[j] - lo_[j]), 0.0, 1.0)));
+    return t;
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
+    to_activations(parameters[0], a_);
+    if (!m_.evaluate(a_.data(), r_, want_j ? &J_ : nullptr)) return false;
+    std::copy(r_.data(), r_.data() + r_.size(), residuals);
+    if (want_j) {
+      const int k = m_.parameters();
+      for (int j = 0; j < k; ++j) {
+        const auto ju = static_cast<std::size_t>(j);
+        const double da_dt = transformed_ ? (hi_[ju] - lo_[ju]) * std::sin(2.0 * parameters[0][j]) : 1.0;
+        for (Eigen::Index i = 0; i < J_.rows(); ++i) jacobians[0][i * k + j] = J_(i, j) * da_dt;  // row-major
+      }
+    }
+    return true;
+  }
+
+private:
+  GlottisMisfit& m_;
+  std::vector<double> lo_, hi_;
+  bool transformed_;
+  int held_;
+  double held_value_;
+  mutable std::vector<double> a_;
+  mutable Eigen::VectorXd r_;
+  mutable Eigen::MatrixXd J_;
+};
+
+struct LocalSolution {
+  std::vector<double> p;
+  double cost = std::numeric_limits<double>::infinity();
+  bool converged = false;
+  int iterations = 0;
+  std::string message;
+  Eigen::VectorXd r;  // the data residuals at p
+};
+
+/// One Ceres run from p: in t with the bounds built in (`transformed`), or in a with Ceres'
+/// own bounds; with `held` ≥ 0 that column stays at its value in p.
+LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, const FitOptions& o, int held,
+                        bool transformed) {
+  const std::vector<int>& free = misfit.free_muscles();
+  std::vector<double> lo, hi;
+  for (int m : free) {
+    lo.push_back(o.lower[static_cast<std::size_t>(m)]);
+    hi.push_back(o.upper[static_cast<std::size_t>(m)]);
+  }
+  MisfitCost cost(misfit, lo, hi, transformed, held, held >= 0 ? p[static_cast<std::size_t>(held)] : 0.0);
+  std::vector<double> t = cost.to_parameters(p);
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(&cost, nullptr, t.data());
+  std::optional<ceres::SubsetManifold> hold;
+  if (held >= 0) {
+    hold.emplace(static_cast<int>(free.size()), std::vector<int>{held});
+    problem.SetManifold(t.data(), &*hold);
+  }
+  if (!transformed)
+    for (std::size_t j = 0; j < free.size(); ++j) {
+      if (static_cast<int>(j) == held) continue;
+      problem.SetParameterLowerBound(t.data(), static_cast<int>(j), lo[j]);
+      problem.SetParameterUpperBound(t.data(), static_cast<int>(j), hi[j]);
+    }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  // Unscaled damping keeps the steps in the row space of the Jacobian: no motion along the
+  // undetermined directions, where the curved valley of equal cost would refuse them.
+  so.jacobi_scaling = false;
+  so.max_num_iterations = o.max_iterations;
+  // A profile point needs its cost to ~1e-6 of the threshold only.
+  so.function_tolerance = held >= 0 ? 1e-8 : 1e-10;
+  so.gradient_tolerance = 1e-12;
+  so.parameter_tolerance = 1e-14;  // the valleys of unidentified combinations are long: stop on the cost
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  LocalSolution s;
+  cost.to_activations(t.data(), s.p);
+  s.cost = summary.IsSolutionUsable() ? summary.final_cost : std::numeric_limits<double>::infinity();
+  s.converged = summary.termination_type == ceres::CONVERGENCE && summary.IsSolutionUsable();
+  s.message = summary.message;
+  s.iterations = static_cast<int>(summary.iterations.size());
+  return s;
+}
+
+/// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile). First in
+/// t (bounds built in), which moves freely along active bounds but approaches a minimum on a
+/// bound only linearly (da/dt vanishes there); then polished with Ceres' own bounds from there.
+LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held = -1) {
+  const std::vector<int>& free = misfit.free_muscles();
+  if (held >= 0 && free.size() == 1) {  // nothing left to fit
+    LocalSolution s;
+    s.p = p;
+    Eigen::VectorXd r;
+    s.converged = misfit.evaluate(p.data(), r, nullptr);
+    s.cost = s.converged ? 0.5 * r.squaredNorm() : std::numeric_limits<double>::infinity();
+    return s;
+  }
+  LocalSolution first = run_ceres(misfit, p, o, held, true);
+  LocalSolution s = first;
+  if (std::isfinite(first.cost)) {
+    LocalSolution polished = run_ceres(misfit, first.p, o, held, false);
+    // The polished point is the answer when it is better and as certain: a polishing run that
+    // hit its iteration cap does not replace a first run that converged. What is reported
+    // (the flag, the message) is the kept run's own.
+    if (polished.cost <= first.cost && (polished.converged || !first.converged)) {
+      polished.iterations += first.iterations;
+      s = std::move(polished);
+    } else {
+      s.iterations += polished.iterations;
+    }
+  }
+  if (s.converged && held < 0) {
+    Eigen::VectorXd r;
+    if (misfit.evaluate(s.p.data(), r, nullptr)) s.r = r.head(misfit.data_residuals());
+  }
+  return s;
+}
+
+/// The 95 % profile-likelihood interval's end of column j on one side (+1 upper, −1 lower):
+/// the farthest value of p_j toward its bound at which the least cost over the other
+/// activations stays within `threshold` (cost_best + ½ χ²₁(0.95)), by bisection on the profile
+/// (each point a local fit with p_j held, warm-started from the nearest point inside).
+double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int side, double threshold,
+                   const FitOptions& o, int bisections) {
+  const auto m = static_cast<std::size_t>(misfit.free_muscles()[static_cast<std::size_t>(j)]);
+  const double bound = side > 0 ? o.upper[m] : o.lower[m];
+  const auto ju = static_cast<std::size_t>(j);
+  double in = best.p[ju], out = bound, c_in = best.cost, c_out = 0;
+  if (std::abs(bound - in) < 1e-9) return bound;
+  std::vector<double> inside = best.p;
+  auto profile = [&](double v) {
+    std::vector<double> start = inside;
+    start[ju] = v;
+    return local_fit(misfit, start, o, j);
+  };
+  const LocalSolution at_bound = profile(bound);
+  if (at_bound.cost <= threshold) return bound;
+  c_out = at_bound.cost;
+  for (int it = 0; it < bisections; ++it) {
+    const double mid = 0.5 * (in + out);
+    const LocalSolution l = profile(mid);
+    if (l.cost <= threshold) {
+      in = mid;
+      c_in = l.cost;
+      inside = l.p;
+    } else {
+      out = mid;
+      c_out = l.cost;
+    }
+  }
+  // The bound once more, from the nearest point inside (the refit from the best point may have
+  // stopped in a worse local minimum there).
+  if (inside != best.p && profile(bound).cost <= threshold) return bound;
+  if (!std::isfinite(c_out) || !(c_out > c_in)) return in;
+  return in + (out - in) * std::clamp((threshold - c_in) / (c_out - c_in), 0.0, 1.0);
+}
+
+/// χ², its degrees of freedom and probability from the data residuals `rd` and the singular
+/// values of their sensitivities (s.identifiability); a warning when the misfit is too large
+/// for the stated noise.
+void set_goodness_of_fit(FitSolution& s, const Eigen::VectorXd& rd, double noise_m) {
+  const std::vector<double> sv = s.identifiability.singular_values();
+  const double largest = sv.empty() ? 0.0 : *std::max_element(sv.begin(), sv.end());
+  const auto rank = std::count_if(sv.begin(), sv.end(), [&](double v) { return v > kSensitivityRankTolerance * largest; });
+  s.chi2 = rd.squaredNorm();
+  s.degrees_of_freedom = static_cast<int>(rd.size() - rank);
+  if (s.degrees_of_freedom <= 0 || !std::isfinite(s.chi2)) {
+    s.chi2_per_dof = s.fit_probability = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  const double nu = s.degrees_of_freedom;
+  s.chi2_per_dof = s.chi2 / nu;
+  s.fit_probability = boost::math::gamma_q(0.5 * nu, 0.5 * s.chi2);
+  if (s.fit_probability < kFitProbabilityWarning)
+    s.warnings.push_back("the misfit is too large for the stated noise: chi2 per degree of freedom " +
+                         format_value(s.chi2_per_dof) + " (" + std::to_string(s.degrees_of_freedom) +
+                         " degrees of freedom), a probability of " + format_value(s.fit_probability) +
+                         " were the noise " + format_value(noise_m) +
+                         " m; the usual causes: values in another unit than metres, the columns swapped (x1 is the "
+                         "position along the fold, x2 the half-gap), the full width between the folds given for the "
+                         "half-gap, or a noise larger than stated");
+}
+
+/// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
+FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
+                     const FitOptions& o, double best_cost, bool best, bool profiles) {
+  FitSolution s;
+  const std::vector<int>& free = misfit.free_muscles();
+  const int k = misfit.parameters();
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  s.activations = misfit.activations(ls.p.data());
+  s.starts = starts;
+  if (!misfit.evaluate(ls.p.data(), r, &J)) {
+    // No sensitivities: the intervals are the bounds, the rest from the point solve if any.
+    s.cost = ls.cost;
+    s.rms_m = std::numeric_limits<double>::quiet_NaN();
+    for (int m = 0; m < 5; ++m) {
+      const auto mu = static_cast<std::size_t>(m);
+      const double v = s.activations.muscle(m);
+      s.intervals[mu] = s.linearised_intervals[mu] =
+          misfit_is_free(free, m) ? ActivationInterval{o.lower[mu], o.upper[mu]} : ActivationInterval{v, v};
+    }
+    if (misfit.evaluate(ls.p.data(), r, nullptr)) {
+      s.solution = misfit.solution();
+      s.pattern = s.solution.shape.pattern;
+      s.cost = 0.5 * r.squaredNorm();
+      s.rms_m = misfit.rms_m(r);
+    }
+    s.warnings.push_back("the sensitivities could not be evaluated at this minimum: its intervals are the bounds");
+    return s;
+  }
+  s.solution = misfit.solution();
+  s.solution.shape.discretisation_error_m = discretisation_error_m(misfit.settings(), s.solution.load, s.solution.beam.u);
+  s.cost = 0.5 * r.squaredNorm();
+  s.rms_m = misfit.rms_m(r);
+  s.pattern = s.solution.shape.pattern;
+  s.identifiability = analyse_identifiability(J.topRows(misfit.data_residuals()), free);
+  set_goodness_of_fit(s, r.head(misfit.data_residuals()), misfit.observation().noise_m);
+  const Eigen::MatrixXd C = linearised_covariance(J);
+  for (int m = 0; m < 5; ++m) {  // a fixed muscle's intervals are its value
+    const double v = s.activations.muscle(m);
+    s.linearised_intervals[static_cast<std::size_t>(m)] = {v, v};
+  }
+  for (int j = 0; j < k; ++j) {
+    const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+    const double v = ls.p[static_cast<std::size_t>(j)], hw = kNormalQuantile95 * std::sqrt(C(j, j));
+    s.linearised_intervals[m] = std::isfinite(hw) ? ActivationInterval{std::max(o.lower[m], v - hw), std::min(o.upper[m], v + hw)}
+                                                  : ActivationInterval{o.lower[m], o.upper[m]};
+    s.at_bound[m] = v - o.lower[m] < 1e-6 || o.upper[m] - v < 1e-6;
+  }
+  s.intervals = s.linearised_intervals;
+  const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
+  if (o.profile_intervals && profiles && (best || s.cost <= threshold)) {
+    LocalSolution at = ls;
+    at.cost = s.cost;
+    // The 2k interval ends are independent: spread over the threads, each with its own misfit.
+    std::vector<double> ends(static_cast<std::size_t>(2 * k));
+    for_each_task(misfit, pristine, thread_count(o), 2 * k, [&](int e, GlottisMisfit& own) {
+      ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
+    });
+    for (int j = 0; j < k; ++j)
+      s.intervals[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = {ends[static_cast<std::size_t>(2 * j)],
+                                                                                 ends[static_cast<std::size_t>(2 * j + 1)]};
+    s.interval_method = "profile";  // (the profiles ran on copies: misfit is still at the minimum)
+  }
+  // The band along the fitted fold.
+  const double end = misfit.fold_end_x1_m();
+  s.band_x1_m.resize(static_cast<std::size_t>(o.band_points));
+  for (int i = 0; i < o.band_points; ++i) s.band_x1_m[static_cast<std::size_t>(i)] = end * i / (o.band_points - 1);
+  Eigen::VectorXd gap;
+  Eigen::MatrixXd D;
+  misfit.half_gaps(s.band_x1_m, gap, D);
+  s.band_gap_m.assign(gap.data(), gap.data() + gap.size());
+  s.band_sigma_m.resize(s.band_x1_m.size());
+  // The predicted half-gap's variance g C⁺ gᵀ: the undetermined directions do not move the
+  // shape (g is orthogonal to them), so the pseudo-inverse's covariance is the one that counts.
+  const Eigen::MatrixXd Cd = determined_covariance(J, kSensitivityRankTolerance);
+  for (Eigen::Index i = 0; i < gap.size(); ++i) {
+    const double var = D.row(i) * Cd * D.row(i).transpose();
+    s.band_sigma_m[static_cast<std::size_t>(i)] = std::isfinite(var) && var >= 0 ? std::sqrt(var) : NAN;
+  }
+  // Points well past the fitted fold's end (2 % of its length: more than where a fit's end
+  // lands when the observation ends at the vocal process) are compared with its tangent.
+  const auto beyond = std::count_if(misfit.observation().x1_m.begin(), misfit.observation().x1_m.end(),
+                                    [&](double x1) { return x1 > 1.02 * end; });
+  if (beyond > 0)
+    s.warnings.push_back(std::to_string(beyond) + " observed points lie more than 2 % of the fold's length posterior to "
+                         "the fitted fold's vocal process (x1 = " + format_value(end) +
+                         " m); they are compared with the fold's end tangent, extended");
+  for (int m : free)
+    if (s.at_bound[static_cast<std::size_t>(m)])
+      s.warnings.push_back(std::string("a_") + kMuscleNames[m] + " sits on a bound: its interval ends there (" +
+                           (s.interval_method == "profile" ? "the profile likelihood's" : "the linearised one, clipped") + ")");
+  for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
+  // The stop: asked for by the progress callback (its false) or by options.should_stop. The
+  // copies that run the starts, the screening and the profiles refuse new solves once it is;
+  // the main misfit, which describes the minima found, does not.
+  auto stopped = std::make_shared<std::atomic<bool>>(false);
+  std::function<bool()> user_stop = options.should_stop;
+  auto stop_requested = [stopped, user_stop] {
+    if (stopped->load()) return true;
+    if (user_stop && user_stop()) stopped->store(true);
+    return stopped->load();
+  };
+  GlottisMisfit pristine(main_misfit);  // has solved nothing: each task starts from it
+  pristine.set_stop(stop_requested);
+  // An observed x1 beyond the longest fold the bounds allow is bad input: the fold's end at the
+  // corners of the box (the strain is monotone in each activation there), with 2 % margin.
+  if (!observation.x1_m.empty()) {
+    const int corners = 1 << static_cast<int>(options.parameters.free_muscles().size());
+    std::vector<double> end(static_cast<std::size_t>(corners), 0.0);
+    const std::vector<int> fm = options.parameters.free_muscles();
+    for_each_task(main_misfit, pristine, thread_count(options), corners, [&](int c, GlottisMisfit& own) {
+      std::vector<double> p;
+      for (std::size_t j = 0; j < fm.size(); ++j) {
+        const auto m = static_cast<std::size_t>(fm[j]);
+        p.push_back((c >> j) & 1 ? options.upper[m] : options.lower[m]);
+      }
+      Eigen::VectorXd r;
+      if (own.evaluate(p.data(), r, nullptr)) end[static_cast<std::size_t>(c)] = own.fold_end_x1_m();
+    });
+    const double longest = *std::max_element(end.begin(), end.end());
+    for (std::size_t i = 0; i < observation.x1_m.size(); ++i)
+      if (longest > 0 && observation.x1_m[i] > 1.02 * longest) {
+        std::string field = "x1_m[";
+        field += std::to_string(i);
+        field += ']';
+        throw InvalidInput(field, format_value(observation.x1_m[i]),
+                           "[0, " + format_value(1.02 * longest) +
+                               "] m (the fold's posterior end at its longest within the bounds, with 2 % margin)");
+      }
+  }
+  FitResult result;
+  result.free_muscles = main_misfit.free_muscles();
+  const std::vector<int>& free = result.free_muscles;
+  const int k = static_cast<int>(free.size());
+
+  std::atomic<bool>& stop = *stopped;  // progress returned false, or should_stop true
+  // Candidates: Halton points in the box; with screening, `screening` per start, of which the
+  // starts are the lowest-cost ones that lie apart (∞-distance ≥ 0.1 of the box; the rest by cost).
+  const int candidates = options.starts * options.screening;
+  std::vector<std::vector<double>> points(static_cast<std::size_t>(candidates));
+  for (int i = 0; i < candidates; ++i) {
+    const std::array<double, 5> h = halton_point(i, k);
+    for (int j = 0; j < k; ++j) {
+      const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+      points[static_cast<std::size_t>(i)].push_back(options.lower[m] + h[static_cast<std::size_t>(j)] * (options.upper[m] - options.lower[m]));
+    }
+  }
+  std::vector<std::vector<double>> starts;
+  if (options.screening == 1 || options.starts >= candidates) {
+    starts = points;
+  } else {
+    std::vector<double> cost(points.size(), std::numeric_limits<double>::infinity());
+    std::mutex screen_mutex;
+    for_each_task(main_misfit, pristine, thread_count(options), candidates, [&](int i, GlottisMisfit& own) {
+      if (stop) return;
+      if (progress && i % 256 == 0) {  // a line now and then, and the chance to stop
+        std::lock_guard<std::mutex> lock(screen_mutex);
+        if (!progress("screening candidate starts: " + std::to_string(i) + "/" + std::to_string(candidates))) stop = true;
+      }
+      Eigen::VectorXd r;
+      if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
+    });
+    std::vector<int> by_cost(points.size());
+    for (std::size_t i = 0; i < by_cost.size(); ++i) by_cost[i] = static_cast<int>(i);
+    std::stable_sort(by_cost.begin(), by_cost.end(), [&](int a, int b) { return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)]; });
+    std::vector<bool> taken(points.size(), false);
+    for (int i : by_cost) {
+      if (static_cast<int>(starts.size()) == options.starts) break;
+      const std::vector<double>& c = points[static_cast<std::size_t>(i)];
+      auto distance = [&](const std::vector<double>& q) {  // ∞-norm in units of the box
+        double d = 0;
+        for (int j = 0; j < k; ++j) {
+          const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+          d = std::max(d, std::abs(q[static_cast<std::size_t>(j)] - c[static_cast<std::size_t>(j)]) / (options.upper[m] - options.lower[m]));
+        }
+        return d;
+      };
+      if (std::any_of(starts.begin(), starts.end(), [&](const std::vector<double>& q) { return distance(q) < 0.1; })) continue;
+      starts.push_back(points[static_cast<std::size_t>(i)]);
+      taken[static_cast<std::size_t>(i)] = true;
+    }
+    for (int i : by_cost)
+      if (static_cast<int>(starts.size()) < options.starts && !taken[static_cast<std::size_t>(i)]) starts.push_back(points[static_cast<std::size_t>(i)]);
+  }
+  result.screening_evaluations = main_misfit.point_solves();
+
+  std::vector<LocalSolution> local(starts.size());
+  std::vector<bool> ran(starts.size(), false);
+  std::mutex mutex;
+  int done = 0;
+  for_each_task(main_misfit, pristine, thread_count(options), options.starts, [&](int i, GlottisMisfit& own) {
+    if (stop) return;
+    LocalSolution s = local_fit(own, starts[static_cast<std::size_t>(i)], options);
+    std::lock_guard<std::mutex> lock(mutex);
+    local[static_cast<std::size_t>(i)] = std::move(s);
+    ran[static_cast<std::size_t>(i)] = true;
+    ++done;
+    if (progress) {
+      const LocalSolution& l = local[static_cast<std::size_t>(i)];
+      const std::string line = "start " + std::to_string(done) + "/" + std::to_string(options.starts) + ": " +
+                               (l.converged ? "converged" : "not converged") + ", cost " + format_value(l.cost) + " (" + l.message + ")";
+      if (!progress(line)) stop = true;
+    }
+  });
+
+  // Cluster the local solutions, lowest cost first.
+  std::vector<int> order;
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    if (!ran[i]) continue;
+    ++result.starts;
+    if (local[i].converged) ++result.starts_converged;
+    if (std::isfinite(local[i].cost)) order.push_back(static_cast<int>(i));
+  }
+  const bool any_converged = result.starts_converged > 0;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return local[static_cast<std::size_t>(a)].cost < local[static_cast<std::size_t>(b)].cost; });
+  constexpr double kSameFit = 0.01;  // RMS difference of the data residuals [σ]
+  std::vector<int> reps, counts;
+  std::vector<std::vector<ActivationInterval>> families;
+  for (int i : order) {
+    const LocalSolution& l = local[static_cast<std::size_t>(i)];
+    if (any_converged && !l.converged) continue;
+    bool merged = false;
+    for (std::size_t c = 0; c < reps.size() && !merged; ++c) {
+      const LocalSolution& r = local[static_cast<std::size_t>(reps[c])];
+      double d = 0;
+      for (int j = 0; j < k; ++j) d = std::max(d, std::abs(l.p[static_cast<std::size_t>(j)] - r.p[static_cast<std::size_t>(j)]));
+      // The same minimum, or one that explains the observation alike (the same fitted
+      // residuals: a valley of undetermined combinations).
+      const bool same_fit = l.r.size() > 0 && l.r.size() == r.r.size() &&
+                            (l.r - r.r).norm() <= kSameFit * std::sqrt(static_cast<double>(l.r.size()));
+      if (d <= options.cluster_tolerance || same_fit) {
+        for (int j = 0; j < k; ++j) {
+          auto& f = families[c][static_cast<std::size_t>(j)];
+          f.lower = std::min(f.lower, l.p[static_cast<std::size_t>(j)]);
+          f.upper = std::max(f.upper, l.p[static_cast<std::size_t>(j)]);
+        }
+        ++counts[c];
+        merged = true;
+      }
+    }
+    if (!merged) {
+      reps.push_back(i);
+      counts.push_back(1);
+      std::vector<ActivationInterval> f;
+      for (int j = 0; j < k; ++j) f.push_back({l.p[static_cast<std::size_t>(j)], l.p[static_cast<std::size_t>(j)]});
+      families.push_back(f);
+    }
+  }
+  const int start_solves = main_misfit.point_solves();
+  for (std::size_t c = 0; c < reps.size(); ++c) {
+    // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
+    FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
+                             local[static_cast<std::size_t>(reps.front())].cost, c == 0, !stop);
+    for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
+    for (int j = 0; j < k; ++j) s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = families[c][static_cast<std::size_t>(j)];
+    result.solutions.push_back(std::move(s));
+  }
+  std::stable_sort(result.solutions.begin(), result.solutions.end(),
+                   [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
+  // The 95 % set {cost ≤ best + 1.92} may hold several minima: the best's intervals are the
+  // union of their profile intervals, and it says so.
+  if (result.solutions.size() > 1 && result.solutions.front().interval_method == "profile") {
+    FitSolution& b = result.solutions.front();
+    int others = 0;
+    std::string which;
+    for (std::size_t i = 1; i < result.solutions.size(); ++i) {
+      const FitSolution& o = result.solutions[i];
+      if (o.interval_method != "profile" || o.cost > b.cost + kProfileThreshold95) continue;
+      ++others;
+      which += (which.empty() ? "" : "; ") + std::string("#") + std::to_string(i + 1) + " (cost " + format_value(o.cost) +
+               ", " + to_string(o.pattern) + ")";
+      for (int m : free) {
+        auto& iv = b.intervals[static_cast<std::size_t>(m)];
+        iv.lower = std::min(iv.lower, o.intervals[static_cast<std::size_t>(m)].lower);
+        iv.upper = std::max(iv.upper, o.intervals[static_cast<std::size_t>(m)].upper);
+      }
+    }
+    if (others > 0)
+      b.warnings.push_back(std::to_string(others) + " other minim" + (others == 1 ? "um lies" : "a lie") +
+                           " within the 95 % threshold (cost + 1.92) of this one: " + which +
+                           "; the intervals are the union of their profiles, and the identifiability is local to each");
+  }
+
+  result.evaluations = main_misfit.point_solves();
+  result.interval_evaluations = result.evaluations - start_solves;
+  result.sensitivity_evaluations = main_misfit.sensitivity_evaluations();
+  result.solve_seconds = main_misfit.solve_seconds();
+  result.sensitivity_seconds = main_misfit.sensitivity_seconds();
+  // Once stopped, the solves of the running tasks and those describing the minima found.
+  result.evaluations_after_stop = main_misfit.solves_after_stop() + (stop ? result.interval_evaluations : 0);
+  if (stop) {
+    result.status = SolverStatus::interrupted;
+    result.message = "stopped after " + std::to_string(result.starts) + " of " + std::to_string(options.starts) + " starts";
+  } else if (any_converged) {
+    result.status = SolverStatus::converged;
+    result.message = std::to_string(result.starts_converged) + " of " + std::to_string(result.starts) +
+                     " starts converged to " + std::to_string(result.solutions.size()) + " distinct minim" +
+                     (result.solutions.size() == 1 ? "um" : "a");
+  } else {
+    result.status = SolverStatus::max_iterations;
+    result.message = "no start converged (" + std::to_string(result.starts) + " starts); " +
+                     (result.solutions.empty() ? "no usable point" : "the best points reached are reported") +
+                     (order.empty() ? "" : ": " + local[static_cast<std::size_t>(order.front())].message);
+  }
+  result.seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace vfbeam

@@ -1,0 +1,135 @@
+#include "vfbeam/solvers/inverse/glottis_observation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "vfbeam/core/invalid_input.hpp"
+
+namespace vfbeam {
+
+const char* to_string(ObservationExtent e) { return e == ObservationExtent::whole ? "whole" : "partial"; }
+
+int GlottisObservation::features() const {
+  return (pattern ? 1 : 0) + (posterior_gap_m ? 1 : 0) + (max_gap_m ? 1 : 0) + (gap_area_m2 ? 1 : 0) +
+         (glottic_angle_deg ? 1 : 0) + (fold_length_m ? 1 : 0);
+}
+
+namespace {
+void check_feature(const char* name, const std::optional<MeasuredValue>& f, double lo, double hi,
+                   double sigma_hi) {
+  if (!f) return;
+  require_in_closed(std::string(name) + ".value", f->value, lo, hi);
+  if (!std::isfinite(f->sigma) || !(f->sigma > 0.0) || f->sigma > sigma_hi)
+    throw InvalidInput(std::string(name) + ".sigma", format_value(f->sigma),
+                       "(0, " + format_value(sigma_hi) + "]");
+}
+}  // namespace
+
+void GlottisObservation::validate(double L0) const {
+  if (x1_m.size() != x2_m.size())
+    throw InvalidInput("x2_m", std::to_string(x2_m.size()) + " values for " + std::to_string(x1_m.size()) +
+                                   " positions x1_m; the two must have the same length");
+  if (x1_m.empty() && features() == 0)
+    throw InvalidInput("observation", "no observed points and no features: nothing to fit");
+  if (x1_m.size() == 1)
+    throw InvalidInput("x1_m", "1 observed point; a fit needs at least 2");
+  const double x1_max = kObservedLengthFactor * L0;
+  for (std::size_t i = 0; i < x1_m.size(); ++i) {
+    std::string k = "[";
+    k += std::to_string(i);
+    k += ']';
+    if (!std::isfinite(x1_m[i]) || x1_m[i] < 0.0 || x1_m[i] > x1_max)
+      throw InvalidInput("x1_m" + k, format_value(x1_m[i]),
+                         "[0, " + format_value(x1_max) + "] m (0 to 1.5 times the fold's rest length L0)" +
+                             (x1_m[i] > kMaxObservedX1_m
+                                  ? std::string("; no vocal fold is longer than 40 mm: the value looks like millimetres "
+                                                "(x1 and x2 are in metres)")
+                                  : ""));
+    const double gap_max = std::min(L0, kMaxObservedHalfGap_m);
+    if (!std::isfinite(x2_m[i]) || std::abs(x2_m[i]) > gap_max)
+      throw InvalidInput("x2_m" + k, format_value(x2_m[i]),
+                         "[" + format_value(-gap_max) + ", " + format_value(gap_max) +
+                             "] m; no glottal half-gap is wider than 10 mm: the value looks like millimetres (x1 and x2 "
+                             "are in metres), or the columns are swapped (x1 is the position along the fold, x2 the "
+                             "half-gap)");
+  }
+  if (!std::isfinite(noise_m) || !(noise_m > 0.0) || noise_m > L0)
+    throw InvalidInput("noise_m", format_value(noise_m), "(0, " + format_value(L0) + "] m");
+  if (pattern && (!std::isfinite(pattern->sigma_m) || !(pattern->sigma_m > 0.0) || pattern->sigma_m > L0))
+    throw InvalidInput("pattern.sigma_m", format_value(pattern->sigma_m), "(0, " + format_value(L0) + "] m");
+  check_feature("posterior_gap_m", posterior_gap_m, -L0, L0, L0);
+  check_feature("max_gap_m", max_gap_m, -L0, L0, L0);
+  check_feature("gap_area_m2", gap_area_m2, 0.0, L0 * L0, L0 * L0);
+  check_feature("glottic_angle_deg", glottic_angle_deg, -180.0, 180.0, 360.0);
+  check_feature("fold_length_m", fold_length_m, 0.0, kObservedLengthFactor * L0, L0);
+  if (extent == ObservationExtent::whole && x1_m.size() < 2)
+    throw InvalidInput("extent", "whole", "partial without observed points (the whole fold's end is their last x1)");
+}
+
+Pattern pattern_from_string(const std::string& field, const std::string& name) {
+  for (Pattern p : {Pattern::complete, Pattern::hourglass, Pattern::bowed, Pattern::posterior_opening, Pattern::open})
+    if (name == to_string(p)) return p;
+  throw InvalidInput(field, "'" + name + "'", "{complete, hourglass, bowed, posterior-opening, open}");
+}
+
+namespace {
+
+double json_number(const std::string& where, const nlohmann::json& j) {
+  if (!j.is_number()) throw InvalidInput(where, "must be a number, not " + j.dump());
+  return j.get<double>();
+}
+
+MeasuredValue measured(const std::string& where, const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("value") || !j.contains("sigma") || j.size() != 2)
+    throw InvalidInput(where, "must be {\"value\": number, \"sigma\": number}, not " + j.dump());
+  return {json_number(where + ".value", j["value"]), json_number(where + ".sigma", j["sigma"])};
+}
+
+}  // namespace
+
+void read_features_json(const std::string& source, const std::string& text, GlottisObservation& o) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range
+    throw InvalidInput(source, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object() || j.empty())
+    throw InvalidInput(source, "must be a JSON object with any of pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg, fold_length");
+  for (const auto& [key, value] : j.items()) {
+    const std::string where = source + " " + key;
+    if (key == "pattern") {
+      ObservedPattern p;
+      if (value.is_string()) {
+        p.pattern = pattern_from_string(where, value.get<std::string>());
+        p.sigma_m = o.noise_m;
+      } else if (value.is_object() && value.contains("value") && value["value"].is_string() &&
+                 (value.size() == 1 || (value.size() == 2 && value.contains("sigma")))) {
+        p.pattern = pattern_from_string(where + ".value", value["value"].get<std::string>());
+        p.sigma_m = value.contains("sigma") ? json_number(where + ".sigma", value["sigma"]) : o.noise_m;
+      } else {
+        throw InvalidInput(where, "must be a pattern name or {\"value\": name, \"sigma\": metres}, not " + value.dump());
+      }
+      o.pattern = p;
+    } else if (key == "posterior_gap") {
+      o.posterior_gap_m = measured(where, value);
+    } else if (key == "max_gap") {
+      o.max_gap_m = measured(where, value);
+    } else if (key == "gap_area") {
+      o.gap_area_m2 = measured(where, value);
+    } else if (key == "glottic_angle_deg") {
+      o.glottic_angle_deg = measured(where, value);
+    } else if (key == "fold_length") {
+      o.fold_length_m = measured(where, value);
+    } else {
+      throw InvalidInput(where, "unknown feature '" + key +
+                                    "' (the features are pattern, posterior_gap, max_gap, gap_area, glottic_angle_deg, "
+                                    "fold_length)");
+    }
+  }
+}
+
+}  // namespace vfbeam

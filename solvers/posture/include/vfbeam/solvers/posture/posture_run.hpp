@@ -1,0 +1,72 @@
+#pragma once
+/// \file posture_run.hpp
+/// One posture run as the command line sees it.
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "vfbeam/core/posture_model.hpp"
+#include "vfbeam/solvers/posture/posture_relaxation.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
+
+namespace vfbeam {
+
+/// How a posture is solved.
+
+enum class PostureMethod { static_solve, dynamic, fixed_step };
+
+struct PostureRunInput {
+  Activations activations;
+  std::string set = "Alzamendi2020";   ///< posture parameter set
+  PostureOverrides overrides;          ///< values replacing the set's (posture_parameters())
+  PostureMethod method = PostureMethod::static_solve;
+  PostureModelOptions model;
+  PostureStaticOptions static_options;
+  PostureRelaxationOptions relaxation;
+  double fs_hz = 8820.0;         ///< fixed-step: sampling rate [Hz], in [2000, 1e6]
+  double duration_s = 2.0;       ///< fixed-step: simulated time [s], in [0, 100]
+  /// Throws InvalidInput naming the field (activations a_lca…, set, posture.KEY, fs_hz,
+  /// duration_s, the solver options' fields).
+  void validate() const;
+};
+
+struct PostureRunOutput {
+  SolverStatus status = SolverStatus::max_iterations;
+  std::string message;
+  int iterations = 0;           ///< Newton iterations (static) or accepted steps (dynamic)
+  double residual_norm_N = 0;   ///< scaled joint-balance residual at the result [N]
+  double t_final_s = 0;         ///< dynamic only
+  PostureOutputs outputs;
+  JointState<double> q{};
+  std::vector<PostureTrajectoryPoint> trajectory;
+  std::vector<std::string> warnings;  ///< the solver's (e.g. the slower fallback path)
+};
+
+/// The run output of a static result.
+PostureRunOutput posture_run_output(const PostureStaticResult& r);
+
+/// Static: Newton from rest, and when that fails the relaxation followed by Newton.
+/// Dynamic: odeint relaxation from the all-zero state.
+PostureRunOutput run_posture(const PostureRunInput& in);
+
+/// The rest half-angle θ_G of a parameter set (all activations 0), static solve [rad].
+/// Throws SolverFailure when the rest posture does not converge.
+double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides = {});
+
+/// The JSON summary; `warnings` lists out.warnings, then `extra_warnings` (the front end's).
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+                                    const std::vector<std::string>& extra_warnings = {});
+/// The JSON keys of the outputs, in order (CSV header of --format csv and the trajectory), and
+/// the values of o in that order.
+inline constexpr std::size_t kPostureOutputColumns = 13;
+const std::array<const char*, kPostureOutputColumns>& posture_output_keys();
+std::array<double, kPostureOutputColumns> posture_output_values(const PostureOutputs& o);
+std::string posture_outputs_csv_header();
+std::string posture_outputs_csv_row(const PostureOutputs& o);
+
+const char* to_string(PostureMethod m);
+
+}  // namespace vfbeam

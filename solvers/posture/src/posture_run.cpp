@@ -1,0 +1,127 @@
+#include "vfbeam/solvers/posture/posture_run.hpp"
+
+#include "vfbeam/io/result_table.hpp"
+#include "vfbeam/core/warnings.hpp"
+#include "vfbeam/core/errors.hpp"
+#include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/posture/posture_fixed_step.hpp"
+
+namespace vfbeam {
+
+const char* to_string(PostureMethod m) {
+  switch (m) {
+    case PostureMethod::static_solve: return "static";
+    case PostureMethod::dynamic: return "dynamic";
+    case PostureMethod::fixed_step: return "fixed-step";
+  }
+  return "?";
+}
+
+PostureRunOutput posture_run_output(const PostureStaticResult& r) {
+  PostureRunOutput out;
+  out.status = r.status;
+  out.message = r.message;
+  out.iterations = r.iterations;
+  out.residual_norm_N = r.residual_norm_N;
+  out.q = r.q;
+  out.outputs = r.outputs;
+  out.warnings = r.warnings;
+  return out;
+}
+
+void PostureRunInput::validate() const {
+  activations.validate();
+  posture_parameters(set, overrides);
+  static_options.validate();
+  relaxation.validate();
+  require_in_closed("fs_hz", fs_hz, 2000.0, 1e6);
+  require_in_closed("duration_s", duration_s, 0.0, 100.0);
+}
+
+PostureRunOutput run_posture(const PostureRunInput& in) {
+  in.validate();
+  const PostureModel model(posture_parameters(in.set, in.overrides), in.model);
+  PostureRunOutput out;
+  if (in.method == PostureMethod::static_solve) {
+    out = posture_run_output(solve_posture_equilibrium(model, in.activations, in.static_options));
+  } else {
+    PostureRelaxationResult r = in.method == PostureMethod::dynamic
+                                    ? relax_posture(model, in.activations, in.relaxation)
+                                    : simulate_fixed_step(model, in.activations, in.fs_hz, in.duration_s,
+                                                          in.relaxation.trajectory_interval_s);
+    out.status = r.status;
+    out.message = r.message;
+    out.iterations = static_cast<int>(r.steps);
+    out.t_final_s = r.t_final_s;
+    out.q = r.q;
+    out.outputs = r.outputs;
+    out.trajectory = std::move(r.trajectory);
+    out.residual_norm_N = posture_residual_norm(model, r.q, in.activations);
+  }
+  return out;
+}
+
+double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides) {
+  PostureRunInput in;
+  in.set = set;
+  in.overrides = overrides;
+  const PostureRunOutput out = run_posture(in);
+  if (!succeeded(out.status))
+    throw SolverFailure(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
+  return out.outputs.theta_g;
+}
+
+const std::array<const char*, kPostureOutputColumns>& posture_output_keys() {
+  static const std::array<const char*, kPostureOutputColumns> keys{
+      "strain", "strain_t", "strain_r", "strain_a", "theta_g", "xi02", "psi02",
+      "theta_a", "xi_a", "psi_a", "glottic_angle_deg", "pgo_area", "length"};
+  return keys;
+}
+
+std::array<double, kPostureOutputColumns> posture_output_values(const PostureOutputs& o) {
+  return {o.strain, o.strain_t, o.strain_r, o.strain_a, o.theta_g, o.xi02, o.psi02,
+          o.theta_a, o.xi_a, o.psi_a, o.glottic_angle_deg, o.pgo_area, o.length};
+}
+
+nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+                                    const std::vector<std::string>& extra_warnings) {
+  nlohmann::json j;
+  j["status"] = to_string(out.status);
+  j["message"] = out.message;
+  j["set"] = in.set;
+  j["overrides"] = nlohmann::json::object();
+  for (const auto& [key, value] : in.overrides) j["overrides"][key] = value;
+  j["method"] = to_string(in.method);
+  j["collision"] = in.model.collision ? "on" : "off";
+  j["collision_search"] = in.model.search == CollisionSearch::original ? "original" : "closed-form";
+  j["activations"] = {{"lca", in.activations.lca}, {"ia", in.activations.ia}, {"pca", in.activations.pca},
+                      {"ct", in.activations.ct}, {"ta", in.activations.ta}};
+  const auto v = posture_output_values(out.outputs);
+  for (std::size_t k = 0; k < v.size(); ++k) j[posture_output_keys()[k]] = v[k];
+  j["strain_ct"] = out.outputs.strain_ct;
+  j["iterations"] = out.iterations;
+  j["residual_norm"] = out.residual_norm_N;
+  if (in.method != PostureMethod::static_solve) j["t_final"] = out.t_final_s;
+  j["warnings"] = joined(out.warnings, extra_warnings);
+  return j;
+}
+
+std::string posture_outputs_csv_header() {
+  std::string h;
+  for (const char* k : posture_output_keys()) {
+    if (!h.empty()) h += ',';
+    h += k;
+  }
+  return h;
+}
+
+std::string posture_outputs_csv_row(const PostureOutputs& o) {
+  std::string row;
+  for (double v : posture_output_values(o)) {
+    if (!row.empty()) row += ',';
+    row += format_double(v);
+  }
+  return row;
+}
+
+}  // namespace vfbeam

@@ -1,0 +1,3 @@
+#pragma once
+// Forwarding header, kept for existing users of the old flat path vfbeam/solvers/solver_status.hpp: the header is vfbeam/solvers/base/solver_status.hpp.
+#include "vfbeam/solvers/base/solver_status.hpp"

@@ -18,7 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "vfbeam/cli/batch_output.hpp"
-#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/io/beam_summary.hpp"
 #include "vfbeam/cli/field_flags.hpp"
 #include "vfbeam/cli/input_file.hpp"
 #include "vfbeam/cli/interrupt.hpp"
@@ -26,7 +26,7 @@
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/output_folder.hpp"
 #include "vfbeam/io/parameter_file.hpp"
-#include "vfbeam/solvers/posture/posture_run.hpp"
+#include "vfbeam/io/posture_summary.hpp"
 #include "vfbeam/io/result_table.hpp"
 #include "vfbeam/io/shape_summary.hpp"
 #include "vfbeam/io/fit_summary.hpp"

@@ -26,6 +26,8 @@ add_library(vfbeam_solvers
   ../io/src/parameter_file.cpp
   ../io/src/result_table.cpp
   ../io/src/shape_summary.cpp
+  ../io/src/beam_summary.cpp
+  ../io/src/posture_summary.cpp
   # Phonation (docs/phonation.md): the sample loop, the replay driver, whole runs and measures.
   phonation/src/phonation_step.cpp
   phonation/src/phonation_signals.cpp

@@ -1,8 +1,8 @@
 #include "vfbeam/io/shape_summary.hpp"
 
 #include "vfbeam/core/warnings.hpp"
-#include "vfbeam/solvers/beam/beam_run.hpp"
-#include "vfbeam/solvers/posture/posture_run.hpp"
+#include "vfbeam/io/beam_summary.hpp"
+#include "vfbeam/io/posture_summary.hpp"
 
 namespace vfbeam {
 

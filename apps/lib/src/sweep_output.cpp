@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/io/beam_summary.hpp"
 #include "vfbeam/io/result_table.hpp"
 #include "vfbeam/cli/output_file.hpp"
 #include "vfbeam/cli/branch_figures.hpp"

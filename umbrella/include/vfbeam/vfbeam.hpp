@@ -1,7 +1,8 @@
 #pragma once
 /// \file vfbeam.hpp
 /// The whole public library in one include: the physics (vfbeam::core), the continuation
-/// engine (vfbeam::continuation) and the solvers (vfbeam::solvers). Link vfbeam::solvers.
+/// engine (vfbeam::continuation), the solvers (vfbeam/solvers/<subsystem>/) and the presentation
+/// (vfbeam::io: JSON summaries, result tables, the parameter file). Link vfbeam::solvers.
 #include "vfbeam/version.hpp"
 
 #include "vfbeam/core/beam_parameters.hpp"
@@ -31,29 +32,33 @@
 #include "vfbeam/continuation/event.hpp"
 #include "vfbeam/continuation/problem.hpp"
 
-#include "vfbeam/solvers/beam/beam_run.hpp"
-#include "vfbeam/solvers/beam/beam_solution.hpp"
-#include "vfbeam/solvers/beam/beam_solver.hpp"
-#include "vfbeam/solvers/maps/boundary_tracing.hpp"
-#include "vfbeam/solvers/coupled/coupled_batch.hpp"
-#include "vfbeam/solvers/coupled/coupled_branch.hpp"
-#include "vfbeam/solvers/coupled/coupled_model.hpp"
-#include "vfbeam/solvers/beam/cubic.hpp"
-#include "vfbeam/solvers/beam/energy_ray.hpp"
-#include "vfbeam/solvers/beam/hermite_beam.hpp"
-#include "vfbeam/io/parameter_file.hpp"
-#include "vfbeam/solvers/posture/posture_fixed_step.hpp"
-#include "vfbeam/solvers/posture/posture_relaxation.hpp"
-#include "vfbeam/io/fit_summary.hpp"
-#include "vfbeam/solvers/inverse/glottis_fit.hpp"
-#include "vfbeam/solvers/inverse/glottis_misfit.hpp"
-#include "vfbeam/solvers/inverse/glottis_observation.hpp"
-#include "vfbeam/solvers/inverse/identifiability.hpp"
-#include "vfbeam/solvers/posture/posture_run.hpp"
-#include "vfbeam/solvers/posture/posture_static_solver.hpp"
-#include "vfbeam/io/result_table.hpp"
-#include "vfbeam/io/shape_summary.hpp"
 #include "vfbeam/solvers/base/solver_status.hpp"
+
+#include "vfbeam/solvers/beam/cubic.hpp"
+#include "vfbeam/solvers/beam/sparse_ldlt.hpp"
+#include "vfbeam/solvers/beam/banded_ldlt.hpp"
+#include "vfbeam/solvers/beam/hermite_beam.hpp"
+#include "vfbeam/solvers/beam/energy_ray.hpp"
+#include "vfbeam/solvers/beam/beam_solver.hpp"
+#include "vfbeam/solvers/beam/beam_solution.hpp"
+#include "vfbeam/solvers/beam/discretisation_error.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
+
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
+#include "vfbeam/solvers/posture/posture_relaxation.hpp"
+#include "vfbeam/solvers/posture/posture_fixed_step.hpp"
+#include "vfbeam/solvers/posture/posture_run.hpp"
+
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_batch.hpp"
+
+#include "vfbeam/solvers/maps/boundary_tracing.hpp"
+
+#include "vfbeam/solvers/inverse/glottis_observation.hpp"
+#include "vfbeam/solvers/inverse/glottis_misfit.hpp"
+#include "vfbeam/solvers/inverse/identifiability.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 #include "vfbeam/solvers/phonation/phonation_batch.hpp"
 #include "vfbeam/solvers/phonation/phonation_measures.hpp"
@@ -64,3 +69,10 @@
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
 #include "vfbeam/solvers/phonation/tts_integrator.hpp"
+
+#include "vfbeam/io/result_table.hpp"
+#include "vfbeam/io/parameter_file.hpp"
+#include "vfbeam/io/beam_summary.hpp"
+#include "vfbeam/io/posture_summary.hpp"
+#include "vfbeam/io/shape_summary.hpp"
+#include "vfbeam/io/fit_summary.hpp"

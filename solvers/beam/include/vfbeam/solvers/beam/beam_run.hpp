@@ -1,10 +1,9 @@
 #pragma once
 /// \file beam_run.hpp
-/// One beam run as the command line sees it: inputs, the solve, and its JSON/CSV rendering.
+/// One beam run as the command line sees it: inputs and the solve (its JSON/CSV rendering:
+/// vfbeam/io/beam_summary.hpp).
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/glottal_pattern.hpp"
@@ -40,13 +39,5 @@ struct BeamRunOutput {
 
 /// Validate, set up, solve, post-process. Throws InvalidInput for bad input.
 BeamRunOutput run_beam(const BeamRunInput& in);
-
-/// JSON summary (keys documented in the README); `warnings` lists the solution's, then
-/// `extra_warnings` (the front end's).
-nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
-                                 const std::vector<std::string>& extra_warnings = {});
-/// CSV, one row per node: x,w,dw,d2w,Mc,q,x1,x2 (SI units).
-std::string beam_profile_csv(const BeamRunOutput& out);
-std::string beam_profile_csv(const BeamSolution& solution);
 
 }  // namespace vfbeam

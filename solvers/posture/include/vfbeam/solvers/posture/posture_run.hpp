@@ -1,12 +1,11 @@
 #pragma once
 /// \file posture_run.hpp
-/// One posture run as the command line sees it.
+/// One posture run as the command line sees it (its JSON/CSV rendering:
+/// vfbeam/io/posture_summary.hpp).
 #include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vfbeam/core/posture_model.hpp"
 #include "vfbeam/solvers/posture/posture_relaxation.hpp"
@@ -56,16 +55,11 @@ PostureRunOutput run_posture(const PostureRunInput& in);
 /// Throws SolverFailure when the rest posture does not converge.
 double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides = {});
 
-/// The JSON summary; `warnings` lists out.warnings, then `extra_warnings` (the front end's).
-nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
-                                    const std::vector<std::string>& extra_warnings = {});
 /// The JSON keys of the outputs, in order (CSV header of --format csv and the trajectory), and
 /// the values of o in that order.
 inline constexpr std::size_t kPostureOutputColumns = 13;
 const std::array<const char*, kPostureOutputColumns>& posture_output_keys();
 std::array<double, kPostureOutputColumns> posture_output_values(const PostureOutputs& o);
-std::string posture_outputs_csv_header();
-std::string posture_outputs_csv_row(const PostureOutputs& o);
 
 const char* to_string(PostureMethod m);
 

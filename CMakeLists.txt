@@ -33,8 +33,10 @@ find_package(Threads REQUIRED)
 find_package(Ceres 2.0 REQUIRED)
 
 add_subdirectory(core)
-add_subdirectory(solvers)
 add_subdirectory(continuation)
+add_subdirectory(solvers)
+add_subdirectory(io)
+add_subdirectory(umbrella)
 add_subdirectory(apps)
 
 # The Python package, for Debian's python3 (whose numpy, pytest and matplotlib the package and

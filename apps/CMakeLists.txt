@@ -21,7 +21,7 @@ add_library(vfbeam_cli
 add_library(vfbeam::cli ALIAS vfbeam_cli)
 target_include_directories(vfbeam_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
 target_link_libraries(vfbeam_cli
-  PUBLIC vfbeam::core vfbeam::solvers nlohmann_json::nlohmann_json
+  PUBLIC vfbeam::core vfbeam::io vfbeam::maps vfbeam::phonation nlohmann_json::nlohmann_json
   PRIVATE vfbeam_project_options)
 
 add_executable(vfbeam vfbeam_main.cpp commands/phonate_command.cpp commands/voice_command.cpp

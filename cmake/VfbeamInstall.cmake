@@ -1,16 +1,18 @@
-# Installation: the libraries vfbeam::core, vfbeam::continuation and vfbeam::solvers with their
-# headers, and an exported CMake package, so that another project can write
+# Installation: the libraries vfbeam::core, vfbeam::continuation, the solvers' subsystems
+# (vfbeam::solver_base, ::beam, ::posture, ::coupled, ::maps, ::inverse, ::phonation), the
+# presentation vfbeam::io and the whole-library target vfbeam::solvers, with their headers, and
+# an exported CMake package, so that another project can write
 #   find_package(vfbeam REQUIRED)
 #   target_link_libraries(app PRIVATE vfbeam::solvers)
 include(CMakePackageConfigHelpers)
 
 set_target_properties(vfbeam_core PROPERTIES EXPORT_NAME core)
 set_target_properties(vfbeam_continuation PROPERTIES EXPORT_NAME continuation)
-set_target_properties(vfbeam_solvers PROPERTIES EXPORT_NAME solvers)
 
 set(VFBEAM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/vfbeam")
 
-install(TARGETS vfbeam_core vfbeam_continuation vfbeam_solvers EXPORT vfbeamTargets
+install(TARGETS vfbeam_core vfbeam_continuation vfbeam_solver_base vfbeam_beam vfbeam_posture vfbeam_coupled
+                vfbeam_maps vfbeam_inverse vfbeam_phonation vfbeam_io vfbeam_solvers EXPORT vfbeamTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -24,6 +24,22 @@ target_link_libraries(vfbeam_cli
   PUBLIC vfbeam::core vfbeam::io vfbeam::maps vfbeam::phonation nlohmann_json::nlohmann_json
   PRIVATE vfbeam_project_options)
 
-add_executable(vfbeam vfbeam_main.cpp commands/phonate_command.cpp commands/voice_command.cpp
-  commands/phonation_figures.cpp)
+# The program: vfbeam_main.cpp is the entry point and registers the commands; each command's
+# options and run are in commands/<name>_command.cpp (command_options.hpp: the options several
+# share; command_output.hpp: exit codes, warnings and where the result goes).
+add_executable(vfbeam vfbeam_main.cpp
+  commands/beam_command.cpp
+  commands/posture_command.cpp
+  commands/shape_command.cpp
+  commands/sweep_command.cpp
+  commands/batch_command.cpp
+  commands/paper_command.cpp
+  commands/compare_command.cpp
+  commands/boundaries_command.cpp
+  commands/fit_command.cpp
+  commands/params_command.cpp
+  commands/phonate_command.cpp
+  commands/voice_command.cpp
+  commands/phonation_figures.cpp
+  commands/help_command.cpp)
 target_link_libraries(vfbeam PRIVATE vfbeam::cli CLI11::CLI11 vfbeam_project_options)

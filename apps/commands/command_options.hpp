@@ -1,9 +1,12 @@
 #pragma once
 /// \file command_options.hpp
 /// The command-line options several commands share: how a value option is declared, whether
-/// it was given, and the beam options (mesh, anterior condition, closure threshold, parameter
-/// file, refinements, θ0) of beam, shape, sweep, batch, paper, fit and phonate.
+/// it was given, --format, the activations of posture and shape, the posture model's options,
+/// the beam options (mesh, anterior condition, closure threshold, parameter file, refinements,
+/// θ0) of beam, shape, sweep, batch, paper, fit and phonate, and the coupled model's options of
+/// shape, sweep, batch, paper, compare, boundaries and fit.
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,6 +20,7 @@
 #include "vfbeam/solvers/beam/hermite_beam.hpp"
 #include "vfbeam/io/parameter_file.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"
+#include "command_output.hpp"
 
 namespace vfbeam::cli {
 
@@ -130,6 +134,86 @@ struct BeamSetupArgs {
     if (!poisson.empty()) params_out.poisson = parse_number_in("--poisson", poisson, 0.0, 0.4999);
     if (!shear_correction.empty())
       params_out.shear_correction = parse_number_in("--shear-correction", shear_correction, 1e-3, 1.0);
+  }
+};
+
+/// --format json|csv.
+inline bool is_json(const std::string& format) {
+  return parse_choice<bool>("--format", format, {{"json", true}, {"csv", false}});
+}
+
+/// The five activation options, shared by posture and shape (omitted activations are 0).
+struct ActivationArgs {
+  std::string lca = "0", ia = "0", pca = "0", ct = "0", ta = "0";
+  void add_to(CLI::App* cmd, const std::string& ta_note = "") {
+    add_value(cmd, "--lca", lca, "A", "lateral cricoarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--ia", ia, "A", "interarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--pca", pca, "A", "posterior cricoarytenoid activation [-], in [0, 1]");
+    add_value(cmd, "--ct", ct, "A", "cricothyroid activation [-], in [0, 1]");
+    add_value(cmd, "--ta", ta, "A", "thyroarytenoid activation [-], in [0, 1]" + ta_note);
+  }
+  Activations parse() const {
+    return {parse_number_in("--lca", lca, 0.0, 1.0), parse_number_in("--ia", ia, 0.0, 1.0),
+            parse_number_in("--pca", pca, 0.0, 1.0), parse_number_in("--ct", ct, 0.0, 1.0),
+            parse_number_in("--ta", ta, 0.0, 1.0)};
+  }
+};
+
+/// The posture model options shared by posture, shape, sweep, batch and paper.
+struct PostureModelArgs {
+  std::string set = CoupledSettings{}.set, collision = PostureModelOptions{}.collision ? "on" : "off",
+              search = PostureModelOptions{}.search == CollisionSearch::original ? "original" : "closed-form";
+  void add_to(CLI::App* cmd) {
+    add_value(cmd, "--set", set, "NAME", "posture parameter set: Alzamendi2020 | Titze2006 | Palaparthi2019");
+    add_value(cmd, "--collision", collision, "on|off", "arytenoid (vocal-process) collision reaction");
+    add_value(cmd, "--collision-search", search, "original|closed-form",
+              "collision angle: the original capped gradient descent, or the converged closed form");
+  }
+  /// Options given that have no effect.
+  std::vector<std::string> ineffective(const CLI::App* cmd) const {
+    if (collision == "off" && given(cmd, "--collision-search"))
+      return {"--collision-search has no effect with --collision off"};
+    return {};
+  }
+  PostureModelOptions parse() const {
+    posture_parameter_set(set);  // validates the name
+    PostureModelOptions o;
+    o.collision = parse_choice<bool>("--collision", collision, {{"on", true}, {"off", false}});
+    o.search = parse_choice<CollisionSearch>("--collision-search", search,
+                                             {{"original", CollisionSearch::original},
+                                              {"closed-form", CollisionSearch::closed_form}});
+    return o;
+  }
+};
+
+/// Options shared by shape, sweep and paper.
+struct CoupledArgs {
+  PostureModelArgs posture;
+  BeamSetupArgs beam;
+  std::string coupling = to_string(CoupledSettings{}.coupling);
+  const CLI::App* cmd = nullptr;
+  void add_to(CLI::App* c, bool for_compare = false) {
+    posture.add_to(c);
+    beam.add_to(c, for_compare);
+    if (!for_compare)
+      add_value(c, "--coupling", coupling, "one-way|two-way",
+                "one-way (the paper: posture -> beam) or two-way (the fold's posterior reaction also acts on the "
+                "arytenoid; posture and beam solved together, from the one-way solution)");
+    cmd = c;
+  }
+  /// Options given that have no effect; printed on stderr.
+  std::vector<std::string> ineffective(const char* command) const {
+    std::vector<std::string> notes = posture.ineffective(cmd);
+    print_warnings(command, notes);
+    return notes;
+  }
+  CoupledSettings settings() const {
+    CoupledSettings c;
+    c.posture = posture.parse();
+    c.set = posture.set;
+    beam.apply(c.set, given(cmd, "--set"), c.posture_overrides, c.beam, c.elements, c.anterior, c.pattern);
+    c.coupling = parse_choice<Coupling>("--coupling", coupling, {{"one-way", Coupling::one_way}, {"two-way", Coupling::two_way}});
+    return c;
   }
 };
 

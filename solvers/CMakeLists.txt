@@ -50,8 +50,10 @@ vfbeam_add_solver_library(coupled
           coupled/src/coupled_batch.cpp
   PUBLIC vfbeam::beam vfbeam::posture vfbeam::continuation Threads::Threads)
 
+# maps/src: the tracing's problem (plane_problem), its geometry (boundary_geometry) and the
+# stitching of the curves (boundary_tracing).
 vfbeam_add_solver_library(maps
-  SOURCES maps/src/boundary_tracing.cpp
+  SOURCES maps/src/plane_problem.cpp maps/src/boundary_geometry.cpp maps/src/boundary_tracing.cpp
   PUBLIC vfbeam::coupled vfbeam::continuation)
 
 vfbeam_add_solver_library(inverse

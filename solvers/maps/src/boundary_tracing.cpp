@@ -10,6 +10,9 @@
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/coupled/coupled_branch.hpp"
 
+#include "boundary_geometry.hpp"
+#include "plane_problem.hpp"
+
 namespace vfbeam {
 
 void BoundaryOptions::validate() const {
@@ -44,252 +47,17 @@ Activations plane_activations(const BoundaryOptions& o, double a_x, double a_y) 
   return a;
 }
 
+// The problem and the geometry (plane_problem.hpp, boundary_geometry.hpp); this file stitches
+// the curves.
+using maps_detail::distance_to;
+using maps_detail::PlaneProblem;
+using maps_detail::point_on_level_set;
+using maps_detail::SecondCondition;
+using maps_detail::segments_cross;
+using maps_detail::separates;
+using maps_detail::side_patterns;
+
 namespace {
-
-Activations direction_of(const std::vector<int>& muscles) {
-  Activations d;
-  for (int m : muscles) d.muscle(m) = 1.0;
-  return d;
-}
-
-/// The coupled problem in the activation plane with one pattern indicator: the parameters
-/// (μ1, μ2) are (a_x, a_y), or (a_y, a_x) when `swapped`.
-class PlaneProblem : public continuation::TwoParameterProblem {
-public:
-  PlaneProblem(CoupledProblem& p, const BoundaryOptions& o, const PatternOptions& po, PatternIndicator indicator,
-               bool swapped)
-      : p_(p), o_(o), po_(po), indicator_(indicator), swapped_(swapped),
-        d1_(direction_of(swapped ? o.y_muscles : o.x_muscles)), d2_(direction_of(swapped ? o.x_muscles : o.y_muscles)) {}
-
-  PatternIndicator traced() const { return indicator_; }
-  /// (a_x, a_y) of (μ1, μ2), and back.
-  std::pair<double, double> plane(double m1, double m2) const { return swapped_ ? std::pair{m2, m1} : std::pair{m1, m2}; }
-  std::pair<double, double> params(double ax, double ay) const { return plane(ax, ay); }
-
-  int size() const override { return p_.size(); }
-  void residual(const Eigen::VectorXd& x, double m1, double m2, Eigen::VectorXd& F) override {
-    set(m1, m2);
-    p_.residual(x, 0.0, F);
-  }
-  double residual_norm(const Eigen::VectorXd& F) const override { return p_.residual_norm(F); }
-  double indicator(const Eigen::VectorXd& x, double m1, double m2) override {
-    try {
-      return indicators(x, m1, m2)[indicator_].value_m;
-    } catch (const InvalidInput&) {
-      return NAN;  // a trial state without a beam section (a wild predictor): a failed step
-    }
-  }
-  double indicator_scale() const override { return kIndicatorScale_m; }
-  bool linearize(const Eigen::VectorXd& x, double m1, double m2) override {
-    set(m1, m2);
-    const bool ok = p_.linearize(x, 0.0);
-    p_.activation_derivative(d1_, F1_);
-    p_.activation_derivative(d2_, F2_);
-    gx_.setZero(size());
-    try {
-      gradient(indicators(x, m1, m2)[indicator_], x, gx_);
-    } catch (const InvalidInput&) {
-      gx_.setConstant(NAN);
-    }
-    return ok && gx_.allFinite();
-  }
-  void parameter_derivatives(Eigen::VectorXd& F1, Eigen::VectorXd& F2) override {
-    F1 = F1_;
-    F2 = F2_;
-  }
-  void indicator_gradient(Eigen::VectorXd& gx, double& g1, double& g2) override {
-    gx = gx_;
-    g1 = g2 = 0.0;  // the gap samples depend on the activations only through the state
-  }
-  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override { p_.solve(b, y); }
-  bool jacobian(Eigen::SparseMatrix<double>& J) override { return p_.jacobian(J); }
-  /// The state counts 100 times less than in a sweep, so that steps are measured in activation.
-  Eigen::VectorXd weights() const override { return 0.01 * p_.weights(); }
-
-  PatternIndicators indicators(const Eigen::VectorXd& x, double m1, double m2) {
-    set(m1, m2);
-    const BeamSolution shape = p_.shape(x, 0.0);
-    return pattern_indicators(shape.pattern_s, shape.pattern_gap_m, po_);
-  }
-  /// The gradient of an indicator with respect to the state, its attaining samples frozen (a
-  /// generalised derivative: semi-smooth Newton across a change of the attaining sample), at
-  /// the parameters of the last set().
-  void gradient(const IndicatorValue& v, const Eigen::VectorXd& x, Eigen::VectorXd& g) {
-    g.setZero(size());
-    Eigen::VectorXd gs;
-    for (int t = 0; t < 2; ++t)
-      if (v.sample[t] >= 0) {
-        p_.sample_gap_gradient(x, 0.0, v.sample[t], gs);
-        g += v.coefficient[t] * gs;
-      }
-  }
-  /// dx/dμ1 = −F_x⁻¹ F_μ1 and dx/dμ2 with the last linearisation (two back-solves).
-  void state_derivatives(Eigen::VectorXd& d1, Eigen::VectorXd& d2) {
-    p_.solve(-F1_, d1);
-    p_.solve(-F2_, d2);
-  }
-
-  static constexpr double kIndicatorScale_m = 1e-4;  // the closure threshold's size
-
-private:
-  CoupledProblem& p_;
-  const BoundaryOptions& o_;
-  PatternOptions po_;
-  PatternIndicator indicator_;
-  bool swapped_;
-  Activations d1_, d2_;
-  Eigen::VectorXd F1_, F2_, gx_;
-  double m1_ = NAN, m2_ = NAN;
-  void set(double m1, double m2) {
-    if (m1 == m1_ && m2 == m2_) return;
-    m1_ = m1;
-    m2_ = m2;
-    const auto [ax, ay] = plane(m1, m2);
-    const Activations a = plane_activations(o_, ax, ay);
-    p_.set_path({a, a});
-  }
-};
-
-/// The patterns on the two sides of the traced indicator's level set at a point (x; μ1, μ2)
-/// with indicators `ind`: where every other indicator is clearly away from zero, those the
-/// traced one's sign gives; where another is within kAmbiguous_m of zero (a junction nearby,
-/// or two indicators vanishing together, as the closure and anterior ones where the largest
-/// gap is anterior), the patterns of the solution a step η off the level set along its normal
-/// n ∝ ∇_μ g, g_μi = g_x · dx/dμi, the state there predicted to first order from the problem's
-/// last linearisation (the corrector's, at most one step away: two back-solves, no new
-/// factorisation). False when the offset states have no beam section.
-bool side_patterns(PlaneProblem& pp, const Eigen::VectorXd& x, double m1, double m2, const PatternIndicators& ind,
-                   Pattern& from, Pattern& to) {
-  constexpr double kAmbiguous_m = 1e-6, eta = 1e-5;
-  const PatternIndicator k = pp.traced();
-  from = pattern_with(ind, k, -1e-12);
-  to = pattern_with(ind, k, 1e-12);
-  bool ambiguous = false;
-  for (PatternIndicator j : kPatternIndicators)
-    if (j != k && std::abs(ind[j].value_m) < kAmbiguous_m) ambiguous = true;
-  if (!ambiguous) return true;
-  Eigen::VectorXd gx, d1, d2;
-  double g1 = 0, g2 = 0;
-  pp.indicator_gradient(gx, g1, g2);
-  pp.state_derivatives(d1, d2);
-  const double n1 = gx.dot(d1) + g1, n2 = gx.dot(d2) + g2, nn = std::hypot(n1, n2);
-  if (!(nn > 0) || !std::isfinite(nn)) return true;
-  for (int s = 0; s < 2; ++s) {
-    const double sg = s == 0 ? -1.0 : 1.0, e1 = sg * eta * n1 / nn, e2 = sg * eta * n2 / nn;
-    try {
-      (s == 0 ? from : to) = pattern_of(pp.indicators(x + e1 * d1 + e2 * d2, m1 + e1, m2 + e2));
-    } catch (const InvalidInput&) {
-      return false;
-    }
-  }
-  return true;
-}
-
-/// The second equation of a point solve on the traced level set: another indicator's level set
-/// (a junction of two boundaries) or a fixed μ1 or μ2 (a box edge, a grid line).
-struct SecondCondition {
-  enum class Kind { indicator, mu1, mu2 } kind = Kind::mu2;
-  PatternIndicator other = PatternIndicator::closure;
-  double value = 0;  ///< the fixed μ [-]
-};
-
-/// Newton on F(x; μ1, μ2) = 0, g(x; μ) = 0 (the traced indicator) and the second condition, for
-/// (x, μ1, μ2), from a guess: per iteration one linearisation and three back-solves,
-/// Δx = −F_x⁻¹ (F + F_μ1 Δμ1 + F_μ2 Δμ2) with (Δμ1, Δμ2) from the two scalar equations
-/// linearised (the indicators' attaining samples frozen). Converged when the residual norm is
-/// within `tol` (the continuation's test, max(‖F‖, |g|/scale, |h|/scale)).
-bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::VectorXd& x, double& m1, double& m2,
-                        double tol, int& linearizations, int& residuals) {
-  Eigen::VectorXd F, dx0, d1, d2, gx, hx;
-  double g1 = 0, g2 = 0;
-  const double scale = PlaneProblem::kIndicatorScale_m;
-  constexpr int kMaxIterations = 10;
-  double best = INFINITY;
-  int stalled = 0;  // iterations since the residual last fell to 0.9 of its best
-  for (int it = 0; it <= kMaxIterations; ++it) {
-    PatternIndicators ind;
-    pp.residual(x, m1, m2, F);
-    ++residuals;
-    try {
-      ind = pp.indicators(x, m1, m2);
-    } catch (const InvalidInput&) {
-      return false;
-    }
-    const double g = ind[pp.traced()].value_m;
-    double h = 0;
-    if (second.kind == SecondCondition::Kind::indicator) h = ind[second.other].value_m;
-    const double r = std::max({pp.residual_norm(F), std::abs(g) / scale, std::abs(h) / scale});
-    if (!std::isfinite(r)) return false;
-    if (r <= tol) return true;
-    if (it == kMaxIterations) break;
-    if (r < 0.9 * best) {
-      best = r;
-      stalled = 0;
-    } else if (++stalled >= 3) {
-      return false;  // not converging from this guess
-    }
-    ++linearizations;
-    if (!pp.linearize(x, m1, m2)) return false;
-    pp.solve(-F, dx0);
-    pp.state_derivatives(d1, d2);
-    pp.indicator_gradient(gx, g1, g2);
-    double a11 = gx.dot(d1), a12 = gx.dot(d2), b1 = -(g + gx.dot(dx0)), a21 = 0, a22 = 0, b2 = 0;
-    switch (second.kind) {
-      case SecondCondition::Kind::indicator:
-        try {
-          pp.gradient(ind[second.other], x, hx);
-        } catch (const InvalidInput&) {
-          return false;
-        }
-        a21 = hx.dot(d1);
-        a22 = hx.dot(d2);
-        b2 = -(h + hx.dot(dx0));
-        break;
-      case SecondCondition::Kind::mu1: a21 = 1; b2 = second.value - m1; break;
-      case SecondCondition::Kind::mu2: a22 = 1; b2 = second.value - m2; break;
-    }
-    const double det = a11 * a22 - a12 * a21;
-    if (!(std::abs(det) > 0) || !std::isfinite(det)) return false;
-    double dm1 = (b1 * a22 - a12 * b2) / det, dm2 = (a11 * b2 - a21 * b1) / det;
-    // A step of more than 0.05 in activation is shortened (the indicators' kinks).
-    const double big = std::max(std::abs(dm1), std::abs(dm2)), cut = big > 0.05 ? 0.05 / big : 1.0;
-    dm1 *= cut;
-    dm2 *= cut;
-    x += cut * dx0 + dm1 * d1 + dm2 * d2;
-    m1 += dm1;
-    m2 += dm2;
-    if (!x.allFinite()) return false;
-  }
-  return false;
-}
-
-/// Whether segments (p1, p2) and (q1, q2) cross (proper or touching).
-bool segments_cross(double p1x, double p1y, double p2x, double p2y, double q1x, double q1y, double q2x, double q2y) {
-  auto orient = [](double ax, double ay, double bx, double by, double cx, double cy) {
-    const double v = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    return (v > 0) - (v < 0);
-  };
-  const int o1 = orient(p1x, p1y, p2x, p2y, q1x, q1y), o2 = orient(p1x, p1y, p2x, p2y, q2x, q2y);
-  const int o3 = orient(q1x, q1y, q2x, q2y, p1x, p1y), o4 = orient(q1x, q1y, q2x, q2y, p2x, p2y);
-  return o1 != o2 && o3 != o4;
-}
-
-/// The distance from (px, py) to the curve's polyline [-] (infinite for a curve without points).
-double distance_to(const BoundaryCurve& c, double px, double py) {
-  double d = c.points.empty() ? INFINITY : std::hypot(px - c.points[0].a_x, py - c.points[0].a_y);
-  for (std::size_t k = 1; k < c.points.size(); ++k) {
-    const double x1 = c.points[k - 1].a_x, y1 = c.points[k - 1].a_y, dx = c.points[k].a_x - x1,
-                 dy = c.points[k].a_y - y1, len2 = dx * dx + dy * dy;
-    const double t = len2 > 0 ? std::clamp(((px - x1) * dx + (py - y1) * dy) / len2, 0.0, 1.0) : 0.0;
-    d = std::min(d, std::hypot(px - x1 - t * dx, py - y1 - t * dy));
-  }
-  return d;
-}
-
-/// The curve separates patterns a and b (on either side).
-bool separates(const BoundaryCurve& c, Pattern a, Pattern b) {
-  return (c.from == a && c.to == b) || (c.from == b && c.to == a);
-}
 
 struct Cell {
   bool ok = false;

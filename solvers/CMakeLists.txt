@@ -46,7 +46,7 @@ vfbeam_add_solver_library(posture
   PRIVATE Boost::headers)
 
 vfbeam_add_solver_library(coupled
-  SOURCES coupled/src/coupled_model.cpp coupled/src/coupled_branch.cpp coupled/src/observed_half_gap.cpp
+  SOURCES coupled/src/coupled_model.cpp coupled/src/coupled_branch.cpp coupled/src/observed_half_gap.cpp coupled/src/coupled_sweep.cpp
           coupled/src/coupled_batch.cpp
   PUBLIC vfbeam::beam vfbeam::posture vfbeam::continuation Threads::Threads)
 

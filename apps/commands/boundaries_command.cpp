@@ -91,7 +91,7 @@ std::function<int()> add_boundaries_command(CLI::App& app) {
             "largest step along a curve, in activation, in [1e-4, 0.5]");
   add_value(boundaries_cmd, "--coarse", boundaries->coarse, "N",
             "points per axis of the coarse grid of point solves that finds the boundaries, in [3, 201]");
-  add_value(boundaries_cmd, "-o,--output", boundaries->output, "DIR", "output folder (boundaries->csv, map.svg)");
+  add_value(boundaries_cmd, "-o,--output", boundaries->output, "DIR", "output folder (boundaries.csv, map.svg)");
   boundaries_coupled->add_to(boundaries_cmd);
   return [boundaries, boundaries_coupled] { return run_boundaries_command(*boundaries, *boundaries_coupled); };
 }

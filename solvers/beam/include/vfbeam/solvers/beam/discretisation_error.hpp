@@ -5,7 +5,7 @@
 /// by Richardson's rule with the elements' order of convergence (docs/beam.md §11):
 ///   e_N ≈ max_k |x2_N(x_k) − x2_{N/2}(x_k)| / ((N / N_c)^p − 1),
 /// p = 4 for the Euler–Bernoulli Hermite element and 2 for the Timoshenko one (the nodal
-/// orders observed, contact included, in tests/solvers/discretisation_error_test.cpp). One
+/// orders observed, contact included, in tests/solvers/beam/discretisation_error_test.cpp). One
 /// solve on the coarse mesh, from the solver's own start (a start at the solution's nodal
 /// values can meet the coarse residual tolerance at once and report 0).
 #include <limits>

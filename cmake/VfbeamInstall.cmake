@@ -17,7 +17,7 @@ install(TARGETS vfbeam_core vfbeam_continuation vfbeam_solver_base vfbeam_beam v
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir core continuation solvers/base solvers/beam solvers/posture solvers/coupled solvers/maps solvers/inverse
-            solvers/phonation io umbrella)
+            solvers/phonation io umbrella umbrella/forwarding)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/${dir}/include/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES "${VFBEAM_GENERATED_INCLUDE_DIR}/vfbeam/version.hpp" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vfbeam")

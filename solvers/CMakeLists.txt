@@ -23,8 +23,12 @@ function(vfbeam_add_solver_library name)
   add_library(vfbeam_${name} ${ARG_SOURCES})
   add_library(vfbeam::${name} ALIAS vfbeam_${name})
   set_target_properties(vfbeam_${name} PROPERTIES EXPORT_NAME ${name})
+  # The forwarding headers of the old flat paths (umbrella/forwarding/) are on every subsystem's
+  # path, so that code written against vfbeam/solvers/<name>.hpp still compiles; each forwards
+  # to the new path, which is found only where the subsystem links its target.
   target_include_directories(vfbeam_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${ARG_FOLDER}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${ARG_FOLDER}/include>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/umbrella/forwarding/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(vfbeam_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} $<BUILD_INTERFACE:vfbeam_project_options>)
   target_compile_features(vfbeam_${name} PUBLIC cxx_std_20)
 endfunction()

@@ -1,7 +1,8 @@
 # vfbeam::solvers: the whole library in one target, for existing users (the installed package's
 # consumers, the benchmarks, the library test suites, the Python module), with the umbrella
-# header vfbeam/vfbeam.hpp and the forwarding headers of the old flat paths
-# vfbeam/solvers/<name>.hpp. It compiles nothing: it links the subsystems and the presentation.
+# header vfbeam/vfbeam.hpp. It compiles nothing: it links the subsystems and the presentation.
+# The forwarding headers of the old flat paths vfbeam/solvers/<name>.hpp (forwarding/include/)
+# come with every subsystem target (solvers/CMakeLists.txt).
 add_library(vfbeam_solvers INTERFACE)
 add_library(vfbeam::solvers ALIAS vfbeam_solvers)
 set_target_properties(vfbeam_solvers PROPERTIES EXPORT_NAME solvers)

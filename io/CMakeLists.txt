@@ -8,12 +8,13 @@ add_library(vfbeam_io
   src/posture_summary.cpp
   src/shape_summary.cpp
   src/fit_summary.cpp
+  src/phonation_summary.cpp
 )
 add_library(vfbeam::io ALIAS vfbeam_io)
 set_target_properties(vfbeam_io PROPERTIES EXPORT_NAME io)
 target_include_directories(vfbeam_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vfbeam_io
-  PUBLIC vfbeam::beam vfbeam::posture vfbeam::coupled vfbeam::inverse nlohmann_json::nlohmann_json
+  PUBLIC vfbeam::beam vfbeam::posture vfbeam::coupled vfbeam::inverse vfbeam::phonation nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:vfbeam_project_options>)
 target_compile_features(vfbeam_io PUBLIC cxx_std_20)

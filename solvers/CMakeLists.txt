@@ -70,5 +70,5 @@ vfbeam_add_solver_library(inverse
 vfbeam_add_solver_library(phonation
   SOURCES phonation/src/phonation_step.cpp phonation/src/phonation_signals.cpp phonation/src/replay.cpp
           phonation/src/phonation_measures.cpp phonation/src/phonation_run.cpp phonation/src/phonation_threshold.cpp
-          phonation/src/phonation_batch.cpp phonation/src/phonation_summary.cpp
-  PUBLIC vfbeam::coupled nlohmann_json::nlohmann_json Threads::Threads)
+          phonation/src/phonation_batch.cpp
+  PUBLIC vfbeam::coupled Threads::Threads)

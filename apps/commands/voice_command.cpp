@@ -22,7 +22,7 @@
 #include "vfbeam/core/beam_parameters.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
-#include "vfbeam/solvers/phonation/phonation_summary.hpp"
+#include "vfbeam/io/phonation_summary.hpp"
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 
 namespace vfbeam::cli {

@@ -65,7 +65,6 @@
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
 #include "vfbeam/solvers/phonation/phonation_signals.hpp"
 #include "vfbeam/solvers/phonation/phonation_step.hpp"
-#include "vfbeam/solvers/phonation/phonation_summary.hpp"
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
 #include "vfbeam/solvers/phonation/tts_integrator.hpp"
@@ -76,3 +75,4 @@
 #include "vfbeam/io/posture_summary.hpp"
 #include "vfbeam/io/shape_summary.hpp"
 #include "vfbeam/io/fit_summary.hpp"
+#include "vfbeam/io/phonation_summary.hpp"

@@ -1,4 +1,4 @@
-#include "vfbeam/solvers/phonation/phonation_summary.hpp"
+#include "vfbeam/io/phonation_summary.hpp"
 
 namespace vfbeam::phonation {
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/pattern_indicators.hpp"
 
 namespace vfbeam {
 
@@ -36,29 +37,7 @@ void PatternOptions::validate() const {
 
 Pattern classify_pattern(std::span<const double> s, std::span<const double> gap,
                          const PatternOptions& o) {
-  if (s.size() != gap.size() || s.size() < 2)
-    throw std::invalid_argument("classify_pattern: need at least two (s, gap) samples");
-  const double delta = o.closure_threshold_m;
-  const std::size_t n = gap.size(), last = n - 1;
-  const bool all_closed = std::all_of(gap.begin(), gap.end(), [&](double g) { return g <= delta; });
-  if (all_closed) return Pattern::complete;
-
-  const bool posterior_open = gap[last] > delta;
-  if (posterior_open) {
-    bool seen_open = false;
-    for (std::size_t k = 0; k < last; ++k) {
-      if (gap[k] > delta) seen_open = true;
-      else if (seen_open) return Pattern::hourglass;
-    }
-  }
-  const auto imax = static_cast<std::size_t>(std::max_element(gap.begin(), gap.end()) - gap.begin());
-  if (imax < last && gap[imax] - gap[last] > delta) return Pattern::bowed;
-
-  bool anterior_closed = true;
-  for (std::size_t k = 0; k < n && s[k] <= o.anterior_closed_fraction + 1e-12; ++k)
-    anterior_closed = anterior_closed && gap[k] <= delta;
-  if (anterior_closed && posterior_open) return Pattern::posterior_opening;
-  return Pattern::open;
+  return pattern_of(pattern_indicators(s, gap, o));
 }
 
 Curvature classify_curvature(std::span<const double> d2w, const std::vector<bool>& in_contact,

@@ -1,5 +1,9 @@
 #include "vfbeam/core/pattern_indicators.hpp"
 
+#include <string>
+
+#include "vfbeam/core/invalid_input.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -19,7 +23,8 @@ const char* to_string(PatternIndicator i) {
 
 PatternIndicators pattern_indicators(std::span<const double> s, std::span<const double> g, const PatternOptions& o) {
   if (s.size() != g.size() || s.size() < 2)
-    throw std::invalid_argument("pattern_indicators: need at least two (s, gap) samples");
+    throw InvalidInput("gap", "need as many samples as s and at least two (" + std::to_string(s.size()) + " s, " +
+                                  std::to_string(g.size()) + " gap)");
   const double delta = o.closure_threshold_m;
   const int n = static_cast<int>(g.size()), last = n - 1;
   PatternIndicators r;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"
 
 namespace vfbeam {
@@ -26,7 +27,7 @@ std::size_t TableColumn::size() const {
 const TableColumn& ResultTable::column(const std::string& name) const {
   for (const TableColumn& c : columns)
     if (c.name == name) return c;
-  throw std::out_of_range("ResultTable: no column " + name);
+  throw InvalidInput("column", "the table has no column '" + name + "'");
 }
 
 std::string ResultTable::to_csv() const {
@@ -142,7 +143,7 @@ ResultTable branch_table(const SweepResult& r) {
 
 ResultTable events_table(const SweepResult& r) {
   return TableBuilder::of(r.events, [](TableBuilder& b, const BranchEvent& e, std::size_t) {
-    b.text("kind", e.kind);
+    b.text("kind", to_string(e.kind));
     b.number("lambda", e.lambda);
     activation_columns(b, e.activations);
     b.text("detail", e.detail);

@@ -378,7 +378,7 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
     d["from"] = to_string(c.from);
     d["to"] = to_string(c.to);
     d["closed"] = c.closed;
-    d["ends"] = c.end;
+    d["ends"] = ends_text(c);
     d["a_x"] = ax;
     d["a_y"] = ay;
     d["indicator_value"] = g;

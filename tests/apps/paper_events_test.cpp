@@ -15,7 +15,7 @@ bool in_contact(const BeamSolution& s) { return s.contact.contact_length_m > 0.0
 /// An event of `kind` with λ in [lo, hi] (and detail `detail` when given).
 bool has_event(const SweepResult& r, const std::string& kind, double lo, double hi, const std::string& detail = {}) {
   return std::any_of(r.events.begin(), r.events.end(), [&](const BranchEvent& e) {
-    return e.kind == kind && e.lambda >= lo && e.lambda <= hi && (detail.empty() || e.detail == detail);
+    return to_string(e.kind) == kind && e.lambda >= lo && e.lambda <= hi && (detail.empty() || e.detail == detail);
   });
 }
 
@@ -54,20 +54,20 @@ TEST_CASE("paper maneuvers: every change of pattern, contact and xi02 sign betwe
       const CoupledSolution after = model.solve(m.path.at(e.lambda + h));
       REQUIRE(succeeded(before.status));
       REQUIRE(succeeded(after.status));
-      INFO(m.id << ": " << e.kind << " at lambda = " << e.lambda << ", last old state at " << e.lambda_before
+      INFO(m.id << ": " << to_string(e.kind) << " at lambda = " << e.lambda << ", last old state at " << e.lambda_before
                 << "; statuses " << to_string(before.posture.status) << ", " << to_string(after.posture.status));
       CHECK(e.lambda_before < e.lambda);
       const auto jump = std::find_if(r.events.begin(), r.events.end(),
-                                     [&](const BranchEvent& d) { return d.kind == "discontinuity" && d.lambda >= e.lambda; });
+                                     [&](const BranchEvent& d) { return d.kind == BranchEventKind::discontinuity && d.lambda >= e.lambda; });
       REQUIRE(jump != r.events.end());
       CHECK(e.lambda_before >= jump->lambda_before);  // between the jump's ends
-      if (e.kind == "contact_onset" || e.kind == "contact_loss") {
-        CHECK(in_contact(before.shape) == (e.kind == "contact_loss"));
-        CHECK(in_contact(after.shape) == (e.kind == "contact_onset"));
-      } else if (e.kind == "vocal_process_closure" || e.kind == "vocal_process_opening") {
-        CHECK((before.posture.outputs.xi02 < 0) == (e.kind == "vocal_process_opening"));
-        CHECK((after.posture.outputs.xi02 < 0) == (e.kind == "vocal_process_closure"));
-      } else if (e.kind == "pattern_change") {
+      if (e.kind == BranchEventKind::contact_onset || e.kind == BranchEventKind::contact_loss) {
+        CHECK(in_contact(before.shape) == (e.kind == BranchEventKind::contact_loss));
+        CHECK(in_contact(after.shape) == (e.kind == BranchEventKind::contact_onset));
+      } else if (e.kind == BranchEventKind::vocal_process_closure || e.kind == BranchEventKind::vocal_process_opening) {
+        CHECK((before.posture.outputs.xi02 < 0) == (e.kind == BranchEventKind::vocal_process_opening));
+        CHECK((after.posture.outputs.xi02 < 0) == (e.kind == BranchEventKind::vocal_process_closure));
+      } else if (e.kind == BranchEventKind::pattern_change) {
         CHECK(std::string(to_string(before.shape.pattern)) + "->" + to_string(after.shape.pattern) == e.detail);
       }
     }

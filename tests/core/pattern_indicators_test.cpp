@@ -1,15 +1,47 @@
-// The pattern indicators reproduce classify_pattern's rules, and each indicator is the sum of
-// the samples it names.
+// The pattern indicators' signs reproduce the closure rules as glottal_pattern.hpp states them
+// (checked against a sample-by-sample statement of those rules written here), and each
+// indicator is the sum of the samples it names.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/pattern_indicators.hpp"
 
 using namespace vfbeam;
 
-TEST_CASE("the indicators' signs give classify_pattern's pattern on random and typical profiles", "[core]") {
+namespace {
+
+/// The rules of glottal_pattern.hpp, sample by sample, in the order they are stated.
+Pattern rules_as_written(const std::vector<double>& s, const std::vector<double>& gap, const PatternOptions& o) {
+  const double delta = o.closure_threshold_m;
+  const std::size_t n = gap.size(), last = n - 1;
+  bool all_closed = true;
+  for (double g : gap) all_closed = all_closed && g <= delta;
+  if (all_closed) return Pattern::complete;
+  const bool posterior_open = gap[last] > delta;
+  if (posterior_open) {
+    bool seen_open = false;
+    for (std::size_t k = 0; k < last; ++k) {
+      if (gap[k] > delta) seen_open = true;
+      else if (seen_open && gap[k] < delta) return Pattern::hourglass;
+    }
+  }
+  std::size_t imax = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (gap[k] > gap[imax]) imax = k;
+  if (imax < last && gap[imax] - gap[last] > delta) return Pattern::bowed;
+  bool anterior_closed = true;
+  for (std::size_t k = 0; k < n && s[k] <= o.anterior_closed_fraction + 1e-12; ++k)
+    anterior_closed = anterior_closed && gap[k] <= delta;
+  if (anterior_closed && posterior_open) return Pattern::posterior_opening;
+  return Pattern::open;
+}
+
+}  // namespace
+
+TEST_CASE("the indicators' signs give the stated rules' pattern on random and typical profiles", "[core]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const PatternOptions o;
@@ -24,10 +56,11 @@ TEST_CASE("the indicators' signs give classify_pattern's pattern on random and t
       s[k] = static_cast<double>(k) / (n - 1);
       g[k] = delta + a0 + a1 * s[k] + a2 * std::sin(3 * s[k]) + a3 * std::cos(7 * s[k]);
     }
-    const Pattern expected = classify_pattern(s, g, o);
+    const Pattern expected = rules_as_written(s, g, o);
     const PatternIndicators ind = pattern_indicators(s, g, o);
     INFO("trial " << trial << ", n " << n);
     REQUIRE(pattern_of(ind) == expected);
+    REQUIRE(classify_pattern(s, g, o) == expected);
     ++counts[static_cast<int>(expected)];
     // Each value is its samples' combination.
     for (const IndicatorValue& v : ind.values) {
@@ -40,6 +73,22 @@ TEST_CASE("the indicators' signs give classify_pattern's pattern on random and t
     }
   }
   for (int c : counts) CHECK(c > 100);  // every pattern was seen
+}
+
+TEST_CASE("a sample exactly at the threshold is decided by the stated rules", "[core]") {
+  const PatternOptions o;
+  const double d = o.closure_threshold_m;
+  const std::vector<double> s{0, 0.25, 0.5, 0.75, 1};
+  // Open, then a sample equal to δ (not below it), then open: no closed stretch, so not an hourglass.
+  const std::vector<double> at{2 * d, 3 * d, d, 2 * d, 3 * d};
+  CHECK(classify_pattern(s, at, o) == rules_as_written(s, at, o));
+  CHECK(classify_pattern(s, at, o) != Pattern::hourglass);
+  // Below δ by a hair: an hourglass.
+  const std::vector<double> below{2 * d, 3 * d, d * (1 - 1e-12), 2 * d, 3 * d};
+  CHECK(classify_pattern(s, below, o) == Pattern::hourglass);
+  // Every sample at δ: complete (closed means g ≤ δ).
+  CHECK(classify_pattern(s, std::vector<double>(5, d), o) == Pattern::complete);
+  CHECK_THROWS_AS(classify_pattern(std::vector<double>{0}, std::vector<double>{0}, o), InvalidInput);
 }
 
 TEST_CASE("pattern_with gives the patterns on the two sides of an indicator's level set", "[core]") {

@@ -107,7 +107,7 @@ nlohmann::json boundaries_summary_json(const BoundaryResult& r, const BoundaryOp
                       {"to", to_string(curve.to)},
                       {"points", curve.points.size()},
                       {"closed", curve.closed},
-                      {"ends", curve.end}});
+                      {"ends", ends_text(curve)}});
   }
   j["curves"] = r.curves.size();
   j["points"] = points;

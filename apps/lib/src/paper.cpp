@@ -137,7 +137,7 @@ PaperResult run_paper(const CoupledSettings& settings, const std::function<void(
     md += "\nEvents along the branch:\n\n";
     if (r.events.empty()) md += "- none\n";
     for (const BranchEvent& e : r.events)
-      md += "- " + e.kind + " at " + m.varying + " = " + fmt("%.5f", m.level_of(e.lambda)) +
+      md += "- " + std::string(to_string(e.kind)) + " at " + m.varying + " = " + fmt("%.5f", m.level_of(e.lambda)) +
             (e.detail.empty() ? "" : " (" + e.detail + ")") + "\n";
     md += "\n";
     out.sweeps.push_back(r);

@@ -83,7 +83,7 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
                {"seconds", r.seconds}};
   nlohmann::json events = nlohmann::json::array();
   for (const BranchEvent& e : r.events)
-    events.push_back({{"kind", e.kind}, {"lambda", e.lambda}, {"lambda_before", e.lambda_before}, {"in_jump", e.in_jump},
+    events.push_back({{"kind", to_string(e.kind)}, {"lambda", e.lambda}, {"lambda_before", e.lambda_before}, {"in_jump", e.in_jump},
                       {"activations", act(e.activations)}, {"detail", e.detail}});
   j["events"] = events;
   nlohmann::json at = nlohmann::json::array();

@@ -156,7 +156,7 @@ void HermiteBeam::build_pattern() {
     const int* inner = K_.innerIndexPtr();
     for (int p = outer[j]; p < outer[j + 1]; ++p)
       if (inner[p] == i) return p;
-    throw std::logic_error("HermiteBeam: entry not in pattern");
+    throw InternalError("HermiteBeam: entry not in pattern");
   };
   value_index_.assign(static_cast<std::size_t>(n_el_) * 16, -1);
   for (int e = 0; e < n_el_; ++e)

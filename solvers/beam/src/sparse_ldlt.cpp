@@ -82,13 +82,13 @@ Eigen::VectorXd SparseLdlt::solve(const Eigen::VectorXd& b) const {
 }
 
 void SparseLdlt::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-  if (!impl_->factored) throw std::logic_error("SparseLdlt::solve before a successful factorize");
+  if (!impl_->factored) throw InternalError("SparseLdlt::solve before a successful factorize");
   x.resize(b.size());
   if (!impl_->solver.solve_into(b.data(), b.size(), 1, x.data())) x.setConstant(NAN);
 }
 
 void SparseLdlt::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const {
-  if (!impl_->factored) throw std::logic_error("SparseLdlt::solve before a successful factorize");
+  if (!impl_->factored) throw InternalError("SparseLdlt::solve before a successful factorize");
   X.resize(B.rows(), B.cols());
   if (!impl_->solver.solve_into(B.data(), B.rows(), B.cols(), X.data())) X.setConstant(NAN);
 }

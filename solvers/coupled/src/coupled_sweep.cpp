@@ -30,6 +30,19 @@ continuation::Options default_sweep_engine_options() {
   return o;
 }
 
+const char* to_string(BranchEventKind k) {
+  switch (k) {
+    case BranchEventKind::pattern_change: return "pattern_change";
+    case BranchEventKind::contact_onset: return "contact_onset";
+    case BranchEventKind::contact_loss: return "contact_loss";
+    case BranchEventKind::vocal_process_closure: return "vocal_process_closure";
+    case BranchEventKind::vocal_process_opening: return "vocal_process_opening";
+    case BranchEventKind::discontinuity: return "discontinuity";
+    case BranchEventKind::fold: return "fold";
+  }
+  return "?";
+}
+
 void SweepOptions::validate() const {
   path.start.validate();
   path.end.validate();
@@ -127,9 +140,9 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     ev.in_jump = e.in_jump;
     ev.activations = options.path.at(e.lambda);
     switch (e.kind) {
-      case continuation::EventKind::fold: ev.kind = "fold"; break;
+      case continuation::EventKind::fold: ev.kind = BranchEventKind::fold; break;
       case continuation::EventKind::jump: {
-        ev.kind = "discontinuity";
+        ev.kind = BranchEventKind::discontinuity;
         char buf[160];
         std::snprintf(buf, sizeof buf, "jump from lambda = %.9g (the posture balance jumps at the collision switch xi02 = 0)",
                       e.jump_from_lambda);
@@ -138,14 +151,14 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
       }
       case continuation::EventKind::label_change:
         if (e.detector == pattern_label) {
-          ev.kind = "pattern_change";
+          ev.kind = BranchEventKind::pattern_change;
           ev.detail = names(e.from) + "->" + names(e.to);
         } else {
-          ev.kind = e.to == 1 ? "contact_onset" : "contact_loss";
+          ev.kind = e.to == 1 ? BranchEventKind::contact_onset : BranchEventKind::contact_loss;
         }
         break;
       case continuation::EventKind::sign_change:
-        ev.kind = e.to < 0 ? "vocal_process_closure" : "vocal_process_opening";
+        ev.kind = e.to < 0 ? BranchEventKind::vocal_process_closure : BranchEventKind::vocal_process_opening;
         break;
     }
     return ev;

@@ -57,7 +57,33 @@ using maps_detail::segments_cross;
 using maps_detail::separates;
 using maps_detail::side_patterns;
 
+const char* to_string(BoundaryEnd e) {
+  switch (e) {
+    case BoundaryEnd::box: return "box";
+    case BoundaryEnd::closed: return "closed";
+    case BoundaryEnd::another_boundary: return "another boundary";
+    case BoundaryEnd::traced_curve: return "a traced curve";
+    case BoundaryEnd::no_beam_section: return "no beam section";
+    case BoundaryEnd::stopped: return "stopped";
+  }
+  return "?";
+}
+
+std::string ends_text(const BoundaryCurve& c) {
+  if (c.closed) return "closed";
+  auto one = [&](int k) {
+    return std::string(c.ends[k] == BoundaryEnd::stopped ? continuation::to_string(c.stopped[k]) : to_string(c.ends[k]));
+  };
+  return one(0) + " / " + one(1);
+}
+
 namespace {
+
+/// Why one half of a trace ended, and the continuation's status when it stopped.
+struct End {
+  BoundaryEnd reason = BoundaryEnd::box;
+  continuation::Status status = continuation::Status::finished;
+};
 
 struct Cell {
   bool ok = false;
@@ -244,7 +270,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     const Eigen::VectorXd X0 = ls.pack(x0, m1);
 
     std::vector<Traced> halves[2];
-    std::string ends[2];
+    End ends[2];
     std::optional<Traced> beyond[2];  // the first point past each end (outside the box in μ1, or of no boundary)
     bool closed = false;
     double start_x = NAN, start_y = NAN;
@@ -268,7 +294,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       eo.max_points = 100000;
       eo.direction = half == 0 ? +1 : -1;
       continuation::Engine engine(eo);
-      std::string why;
+      End why;
+      bool ended = false;  // why was set by the callback
       const continuation::Result r = engine.run(ls, X0, m2, [&](const continuation::Point& pt) {
         const double q1 = continuation::LevelSetProblem::mu1(pt.x), q2 = pt.lambda;
         const auto [px, py] = pp.plane(q1, q2);
@@ -278,12 +305,14 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
         try {
           tr.ind = pp.indicators(tr.x, q1, q2);
         } catch (const InvalidInput&) {
-          why = "no beam section";
+          why = {BoundaryEnd::no_beam_section};
+          ended = true;
           return false;
         }
         tr.point.indicator_m = tr.ind[seed.indicator].value_m;
         if (q1 < m1_lo - tol_box || q1 > m1_hi + tol_box || q2 < m2_lo - tol_box || q2 > m2_hi + tol_box) {
-          why = "box";
+          why = {BoundaryEnd::box};
+          ended = true;
           beyond[half] = std::move(tr);
           return false;
         }
@@ -293,11 +322,13 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           tr.junction = true;
         } else {
           if (!side_patterns(pp, tr.x, q1, q2, tr.ind, tr.from, tr.to)) {
-            why = "no beam section";
+            why = {BoundaryEnd::no_beam_section};
+            ended = true;
             return false;
           }
           if (tr.from == tr.to) {
-            why = "another boundary";
+            why = {BoundaryEnd::another_boundary};
+            ended = true;
             beyond[half] = std::move(tr);
             return false;
           }
@@ -305,7 +336,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           tr.traced = on > 0;
           overlapping = on == 2 ? overlapping + 1 : 0;
           if (overlapping == 2) {
-            why = "a traced curve";
+            why = {BoundaryEnd::traced_curve};
+            ended = true;
             return false;
           }
         }
@@ -314,7 +346,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
           start_y = py;
         } else if (pt.s > 3.0 * o.resolution && std::hypot(px - start_x, py - start_y) < 0.6 * o.resolution) {
           closed = true;
-          why = "closed";
+          why = {BoundaryEnd::closed};
+          ended = true;
           return false;
         }
         halves[half].push_back(std::move(tr));
@@ -322,7 +355,8 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       });
       res.linearizations += r.work.linearizations;
       res.residual_evaluations += r.work.residual_evaluations;
-      if (why.empty()) why = r.status == continuation::Status::finished ? "box" : std::string(continuation::to_string(r.status));
+      if (!ended)
+        why = r.status == continuation::Status::finished ? End{BoundaryEnd::box} : End{BoundaryEnd::stopped, r.status};
       ends[half] = why;
     }
 
@@ -426,7 +460,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       Traced J;
       PatternIndicator other = seed.indicator;
       if (beyond[half]) {
-        const bool to_box = ends[half] == "box";
+        const bool to_box = ends[half].reason == BoundaryEnd::box;
         if (!locate_between(P, *beyond[half], to_box, J, other)) continue;
         if (to_box) {
           halves[half].push_back(J);
@@ -435,7 +469,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
         add_junction_seed(other, J);
         Traced E;
         if (short_of(J, P, E)) halves[half].push_back(E);
-      } else if (ends[half] == "step_too_small") {
+      } else if (ends[half].reason == BoundaryEnd::stopped && ends[half].status == continuation::Status::step_too_small) {
         // The level set turns sharply here, typically at a junction with another indicator
         // whose level set passes within the smallest step: locate it from the last point.
         double smallest = INFINITY;
@@ -449,7 +483,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
         if (smallest < 1e-5 && changes_sides(last, other) &&
             solve_point({SecondCondition::Kind::indicator, other, 0.0}, last.x, p1, p2, last, 0.5 * o.resolution, J)) {
           add_junction_seed(other, J);
-          ends[half] = "another boundary";
+          ends[half] = {BoundaryEnd::another_boundary};
           Traced E;
           if (short_of(J, last, E)) halves[half].push_back(E);
           continue;
@@ -476,7 +510,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       }
     }
 
-    if (closed) ends[0] = ends[1] = "closed";
+    if (closed) ends[0] = ends[1] = {BoundaryEnd::closed};
     std::vector<Traced> pts(halves[1].rbegin(), halves[1].rend());
     pts.insert(pts.end(), halves[0].begin(), halves[0].end());
     if (pts.size() < 2) continue;  // the start did not converge onto the boundary
@@ -521,8 +555,10 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
       curve.to = t.to;
     };
     auto close_curve = [&](bool at_start_end, bool at_last_end) {
-      curve.end = (at_start_end ? ends[1] : std::string("another boundary")) + " / " +
-                  (at_last_end ? ends[0] : std::string("another boundary"));
+      const End first_end = at_start_end ? ends[1] : End{BoundaryEnd::another_boundary};
+      const End last_end = at_last_end ? ends[0] : End{BoundaryEnd::another_boundary};
+      curve.ends = {first_end.reason, last_end.reason};
+      curve.stopped = {first_end.status, last_end.status};
       if (curve.points.size() >= 2 && curve.from != curve.to) res.curves.push_back(std::move(curve));
     };
     open_curve(pts[0]);
@@ -565,7 +601,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     }
     if (closed && !split) {
       curve.closed = true;
-      curve.end = "closed";
+      curve.ends = {BoundaryEnd::closed, BoundaryEnd::closed};
       if (curve.points.size() >= 2 && curve.from != curve.to) res.curves.push_back(std::move(curve));
     } else {
       close_curve(first == 0, true);

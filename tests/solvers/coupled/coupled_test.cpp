@@ -64,10 +64,10 @@ TEST_CASE("events are located to 1e-4 in lambda and the labels differ across the
     REQUIRE(r.status == continuation::Status::finished);
     const ActivationPath path{start, end};
     for (const BranchEvent& e : r.events) {
-      INFO(e.kind << " at lambda = " << e.lambda << " " << e.detail);
+      INFO(to_string(e.kind) << " at lambda = " << e.lambda << " " << e.detail);
       // Events inside a jump of the branch (the collision switch) are located between the
       // jump's ends (checked against point solves in the paper-maneuver test).
-      if (e.kind == "discontinuity") {
+      if (e.kind == BranchEventKind::discontinuity) {
         // A jump spans at most the sweep's max_jump; its detail names where it starts.
         CHECK(e.lambda_before < e.lambda);
         CHECK(e.lambda - e.lambda_before <= default_sweep_engine_options().max_jump + 1e-12);
@@ -78,7 +78,7 @@ TEST_CASE("events are located to 1e-4 in lambda and the labels differ across the
         // Located between the ends of a discontinuity reported on the same branch.
         CHECK(e.lambda_before < e.lambda);
         CHECK(std::any_of(r.events.begin(), r.events.end(), [&](const BranchEvent& d) {
-          return d.kind == "discontinuity" && d.lambda_before <= e.lambda_before + 1e-12 && e.lambda <= d.lambda + 1e-12;
+          return d.kind == BranchEventKind::discontinuity && d.lambda_before <= e.lambda_before + 1e-12 && e.lambda <= d.lambda + 1e-12;
         }));
         continue;
       }
@@ -87,19 +87,19 @@ TEST_CASE("events are located to 1e-4 in lambda and the labels differ across the
       const CoupledSolution after = model.solve(path.at(std::min(1.0, e.lambda + h)));
       REQUIRE(succeeded(before.status));
       REQUIRE(succeeded(after.status));
-      if (e.kind == "pattern_change") {
+      if (e.kind == BranchEventKind::pattern_change) {
         ++pattern_events;
         const std::string from = e.detail.substr(0, e.detail.find("->"));
         const std::string to = e.detail.substr(e.detail.find("->") + 2);
         CHECK(from != to);
         CHECK(std::string(to_string(before.shape.pattern)) == from);
         CHECK(std::string(to_string(after.shape.pattern)) == to);
-      } else if (e.kind == "contact_onset" || e.kind == "contact_loss") {
+      } else if (e.kind == BranchEventKind::contact_onset || e.kind == BranchEventKind::contact_loss) {
         ++contact_events;
-        const bool onset = e.kind == "contact_onset";
+        const bool onset = e.kind == BranchEventKind::contact_onset;
         CHECK((before.shape.contact.contact_length_m > 0) == !onset);
         CHECK((after.shape.contact.contact_length_m > 0) == onset);
-      } else if (e.kind == "vocal_process_closure") {
+      } else if (e.kind == BranchEventKind::vocal_process_closure) {
         // Near the collision switch the balance has two solutions (hysteresis), so the check is
         // on the branch itself: open just before the event, closed at it.
         const auto it = std::find_if(r.points.begin(), r.points.end(), [&](const BranchPoint& p) { return p.lambda == e.lambda; });

@@ -104,14 +104,14 @@ TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid'
   CHECK(sides_right >= 0.95 * normals);
   // A curve that ends at the box ends on its edge.
   for (const BoundaryCurve& c : r.curves) {
-    if (c.end.find("box") == std::string::npos) continue;
+    if (c.ends[0] != BoundaryEnd::box && c.ends[1] != BoundaryEnd::box) continue;
     auto on_edge = [&](const BoundaryPoint& p) {
       return std::abs(p.a_x - o.x_min) < 1e-9 || std::abs(p.a_x - o.x_max) < 1e-9 || std::abs(p.a_y - o.y_min) < 1e-9 ||
              std::abs(p.a_y - o.y_max) < 1e-9;
     };
-    INFO("curve " << to_string(c.indicator) << " " << to_string(c.from) << "|" << to_string(c.to) << " ends " << c.end);
-    if (c.end.rfind("box /", 0) == 0) CHECK(on_edge(c.points.front()));
-    if (c.end.size() >= 5 && c.end.compare(c.end.size() - 5, 5, "/ box") == 0) CHECK(on_edge(c.points.back()));
+    INFO("curve " << to_string(c.indicator) << " " << to_string(c.from) << "|" << to_string(c.to) << " ends " << ends_text(c));
+    if (c.ends[0] == BoundaryEnd::box) CHECK(on_edge(c.points.front()));
+    if (c.ends[1] == BoundaryEnd::box) CHECK(on_edge(c.points.back()));
   }
   // A 41 x 41 grid of point solves: every pair of neighbouring cells with different patterns
   // (but for one near a tie) has a traced curve between them.

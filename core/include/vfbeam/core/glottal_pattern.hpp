@@ -23,12 +23,16 @@ struct PatternOptions {
 /// Closure pattern from samples (s_k, g_k), s ascending from 0 to 1, g the half-gap [m].
 /// Rules, tested in this order:
 ///  - complete: g ≤ δ everywhere;
-///  - hourglass: the posterior end is open (g(1) > δ) and some closed sample (g ≤ δ) inside the
-///    fold has an open sample (g > δ) anterior to it;
+///  - hourglass: the posterior end is open (g(1) > δ) and some sample inside the fold below the
+///    threshold (g < δ) has an open sample (g > δ) anterior to it;
 ///  - bowed: the largest gap lies inside the fold (s < 1) and exceeds g(1) by more than δ;
 ///  - posterior-opening: g ≤ δ for all s ≤ anterior_closed_fraction and the gap then opens to
 ///    its largest value at the posterior end;
 ///  - open: anything else.
+/// It is pattern_of(pattern_indicators(s, gap, options)) (pattern_indicators.hpp): the signs of
+/// the indicators whose level sets the boundary tracing follows, so that a tie (a sample equal
+/// to δ) is decided in one place. Throws InvalidInput("gap") unless s and gap have the same
+/// size ≥ 2.
 Pattern classify_pattern(std::span<const double> s, std::span<const double> gap,
                          const PatternOptions& options);
 

@@ -11,8 +11,8 @@
 ///  - bowing    b = max_{k<last} g_k − g_last − δ           (bowed rule ⇔ b > 0),
 ///  - anterior  a = δ − max_{s_k ≤ f} g_k                   (anterior closed ⇔ a ≥ 0).
 /// Then: complete if c ≤ 0; else hourglass if p > 0 and d > 0; else bowed if b > 0; else
-/// posterior-opening if a ≥ 0 and p > 0; else open — classify_pattern's rules (they differ only
-/// where a sample equals δ exactly). Each indicator is a max/min of the samples: continuous, and
+/// posterior-opening if a ≥ 0 and p > 0; else open — classify_pattern's rules, which are these
+/// signs (pattern_of). Each indicator is a max/min of the samples: continuous, and
 /// on each side of a change of its attaining samples a sum of at most two samples, g_i − g_j
 /// or ±g_k, plus a constant (Term lists them; a kink where the attaining sample changes).
 #include <array>

@@ -177,9 +177,21 @@ struct BranchPoint {
   Eigen::VectorXd u;     ///< free beam unknowns
 };
 
+/// What happened at a branch event (the CSV's and JSON's `kind`, as to_string names it).
+enum class BranchEventKind {
+  pattern_change,         ///< the glottal pattern changes (detail "from->to")
+  contact_onset,          ///< the fold touches the midline
+  contact_loss,           ///< the fold leaves the midline
+  vocal_process_closure,  ///< the vocal processes meet (ξ02 crosses 0 downwards)
+  vocal_process_opening,  ///< the vocal processes part (ξ02 crosses 0 upwards)
+  discontinuity,          ///< the branch jumps (the posture balance at the collision switch)
+  fold,                   ///< the branch turns back in λ
+};
+/// "pattern_change", "contact_onset", …, the names of the enumerators.
+const char* to_string(BranchEventKind k);
+
 struct BranchEvent {
-  std::string kind;      ///< pattern_change, contact_onset, contact_loss, vocal_process_closure,
-                         ///< vocal_process_opening, discontinuity, fold
+  BranchEventKind kind = BranchEventKind::pattern_change;
   double lambda = 0;     ///< the first point with the new state (discontinuity: the jump's far end)
   /// The nearest λ known with the old state: |lambda − lambda_before| bounds the location
   /// error (event_tol, or inside a jump the width of a gap without a branch point);

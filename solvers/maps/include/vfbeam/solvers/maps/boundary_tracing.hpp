@@ -21,10 +21,12 @@
 /// level set's normal (predicted to first order from the corrector's factorisation); a curve
 /// is split where they change. Stretches on a curve traced before (another indicator vanishing
 /// on the same boundary) are left out.
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "vfbeam/continuation/engine.hpp"
 #include "vfbeam/core/pattern_indicators.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 
@@ -45,15 +47,33 @@ struct BoundaryPoint {
   double indicator_m = 0;   ///< the indicator at the converged point [m] (≈ 0)
 };
 
+/// Why one end of a traced boundary curve ended.
+enum class BoundaryEnd {
+  box,               ///< the edge of the plane's box
+  closed,            ///< the curve closed on itself
+  another_boundary,  ///< a junction with another boundary (the sides no longer change there)
+  traced_curve,      ///< it ran onto a curve traced before (the same boundary)
+  no_beam_section,   ///< the beam has no section there, so the tracing cannot go on
+  stopped,           ///< the continuation stopped (its status in BoundaryCurve::stopped)
+};
+/// "box", "closed", "another boundary", "a traced curve", "no beam section", "stopped".
+const char* to_string(BoundaryEnd e);
+
 struct BoundaryCurve {
   PatternIndicator indicator = PatternIndicator::closure;
   Pattern from = Pattern::open, to = Pattern::open;  ///< negative and positive side of the indicator
   std::vector<BoundaryPoint> points;
   bool closed = false;
-  /// Why each end ended, "<first> / <last>": box, closed, another boundary, a traced curve (the
-  /// same level set traced before), step_too_small (continuation failed), no beam section.
-  std::string end;
+  /// Why each end ended: [0] at the first point, [1] at the last (both closed for a closed curve).
+  std::array<BoundaryEnd, 2> ends{BoundaryEnd::box, BoundaryEnd::box};
+  /// The continuation's status at an end that is BoundaryEnd::stopped (e.g. step_too_small).
+  std::array<continuation::Status, 2> stopped{continuation::Status::finished, continuation::Status::finished};
 };
+
+/// The ends as the CSV's and JSON's `ends` name them: "closed" for a closed curve, else
+/// "<first> / <last>", each end by to_string (a stopped end by its continuation status, e.g.
+/// "step_too_small").
+std::string ends_text(const BoundaryCurve& curve);
 
 struct BoundaryResult {
   SolverStatus status = SolverStatus::converged;

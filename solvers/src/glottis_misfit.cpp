@@ -6,6 +6,9 @@
 #include <limits>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include <Eigen/Cholesky>
+
+#include "vfbeam/solvers/posture_static_solver.hpp"
 
 namespace vfbeam {
 
@@ -69,6 +72,8 @@ void GlottisMisfit::add_counters(const GlottisMisfit& other) {
   solves_ += other.solves_;
   solves_after_stop_ += other.solves_after_stop_;
   jacobians_ += other.jacobians_;
+  beam_solves_ += other.beam_solves_;
+  beam_seconds_ += other.beam_seconds_;
   solve_seconds_ += other.solve_seconds_;
   sensitivity_seconds_ += other.sensitivity_seconds_;
 }
@@ -205,6 +210,76 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
   }
   sensitivity_seconds_ += seconds_since(t0);
   return J->allFinite();
+}
+
+bool GlottisMisfit::evaluate_drive(const BeamLoad& drive, Eigen::VectorXd& r) {
+  if (!std::isfinite(drive.strain) || !std::isfinite(drive.theta_g_rad) || !std::isfinite(drive.a_ta)) return false;
+  if (stop_ && stop_()) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  ++beam_solves_;
+  // The coupled state of the last evaluate() no longer matches problem_'s path after this.
+  have_solution_ = false;
+  dx_valid_ = false;
+  const PostureModel& posture = model_.posture_model();
+  // Joints q with outputs (ε̄, θ_G) = drive: Newton with min-norm steps on the two outputs.
+  JointState<double> q = drive_q_;
+  bool found = false;
+  for (int it = 0; it < 40; ++it) {
+    const PostureOutputs o = posture.outputs(q);
+    const Eigen::Vector2d e(o.strain - drive.strain, o.theta_g - drive.theta_g_rad);
+    if (!e.allFinite()) break;
+    if (std::abs(e[0]) <= 1e-14 && std::abs(e[1]) <= 1e-14) {
+      found = true;
+      break;
+    }
+    Eigen::Matrix<double, 1, 5> ds, dt;
+    posture_drive_gradients(posture, q, ds, dt);
+    Eigen::Matrix<double, 2, 5> D;
+    D.row(0) = ds;
+    D.row(1) = dt;
+    const Eigen::Matrix<double, 5, 1> step = D.transpose() * (D * D.transpose()).ldlt().solve(e);
+    if (!step.allFinite()) break;
+    q = {q.xi_a - step[0], q.psi_a - step[1], q.theta_a - step[2], q.eps_t - step[3], q.eps_r - step[4]};
+  }
+  if (!found) {
+    drive_q_ = JointState<double>{};
+    beam_seconds_ += seconds_since(t0);
+    return false;
+  }
+  try {
+    drive.validate();
+    if (!drive_beam_) {
+      drive_beam_ = std::make_unique<HermiteBeam>(settings_.elements, settings_.anterior);
+      drive_solver_ = std::make_unique<BeamSolver>(settings_.beam_solver);
+    }
+    const SectionProperties section = compute_section(settings_.beam, drive);
+    drive_beam_->set_problem_with_section(settings_.beam, section, drive);
+    BeamSolverResult b = drive_solver_->solve(*drive_beam_, drive_u_);
+    if (!succeeded(b.status)) {
+      drive_u_.resize(0);
+      beam_seconds_ += seconds_since(t0);
+      return false;
+    }
+    drive_u_ = b.u;
+    drive_q_ = q;
+    Activations a{};
+    a.ta = drive.a_ta;
+    problem_.set_path(ActivationPath{a, a});
+    const Eigen::VectorXd x = problem_.pack(q, b.u);
+    const int m = observation_.points();
+    r.resize(data_residuals());
+    if (m > 0) {
+      Eigen::VectorXd gap;
+      problem_.half_gaps_at(x, 0.0, observation_.x1_m, gap, nullptr);
+      for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
+    }
+    if (feature_rows_ > 0) feature_values(x, r.data() + m);
+  } catch (const InvalidInput&) {  // a load outside the model's range
+    beam_seconds_ += seconds_since(t0);
+    return false;
+  }
+  beam_seconds_ += seconds_since(t0);
+  return r.allFinite();
 }
 
 double GlottisMisfit::rms_m(const Eigen::VectorXd& r) const {

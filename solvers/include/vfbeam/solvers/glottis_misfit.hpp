@@ -16,6 +16,7 @@
 /// x ± h dx/da_k with h = 1e-6, which post-processes twice per activation and solves nothing.
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -79,6 +80,18 @@ public:
   /// The glottal-frame x1 of the fold's posterior end at the last evaluate() [m].
   double fold_end_x1_m();
 
+  /// The data residuals (profile and features, no priors) of the fold under the beam load
+  /// `drive` = (ε̄, θ_G [rad], a_ta) alone, from a beam solve without the posture: the shape
+  /// depends on the activations only through that load under one-way coupling
+  /// (docs/inverse.md §10). The joint state that carries the load into the frame is any with
+  /// those posture outputs (the drive's Newton on the joints, min-norm steps; the posture's
+  /// balance is not solved). False when the beam solve fails or the load is outside the
+  /// model's range. Counted in beam_solves(), not point_solves(); the next evaluate()
+  /// solves afresh (or from the kept solutions).
+  bool evaluate_drive(const BeamLoad& drive, Eigen::VectorXd& r);
+  int beam_solves() const { return beam_solves_; }
+  double beam_seconds() const { return beam_seconds_; }  ///< in evaluate_drive's solves [s]
+
   /// Asked before every new point solve: true refuses it (evaluate() returns false). Copies
   /// keep it.
   void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
@@ -113,8 +126,13 @@ private:
   Eigen::MatrixXd dx_dp_;  // state tangent per free activation, at last_p_ (when dx_valid_)
   bool dx_valid_ = false;
   std::function<bool()> stop_;
-  int solves_ = 0, solves_after_stop_ = 0, jacobians_ = 0;
-  double solve_seconds_ = 0, sensitivity_seconds_ = 0;
+  int solves_ = 0, solves_after_stop_ = 0, jacobians_ = 0, beam_solves_ = 0;
+  double solve_seconds_ = 0, sensitivity_seconds_ = 0, beam_seconds_ = 0;
+  // evaluate_drive: its own beam and solver (set up on first use), warm starts.
+  std::unique_ptr<HermiteBeam> drive_beam_;
+  std::unique_ptr<BeamSolver> drive_solver_;
+  Eigen::VectorXd drive_u_;
+  JointState<double> drive_q_{};
 
   bool solve_at(const double* p);
   void state_tangent();

@@ -523,7 +523,8 @@ struct FitArgs {
   std::string extent = to_string(ObservationExtent::partial);
   std::string observed, features, noise = format_value(GlottisObservation{}.noise_m), free = "lca,ia,pca,ct,ta", fixed,
               bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
-              max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure, profile;
+              max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure, profile,
+              search = "reduced";
   bool allow_unconverged = false;
   const CLI::App* cmd = nullptr;
 };
@@ -569,6 +570,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   o.starts = parse_int_in("--starts", fa.starts, 1, 10000);
   o.threads = parse_int_in("--threads", fa.threads, 0, 256);
   o.max_iterations = parse_int_in("--max-iterations", fa.max_iterations, 1, 10000);
+  o.reduced_search = parse_choice<bool>("--search", fa.search, {{"reduced", true}, {"activations", false}});
   obs.validate(settings.beam.L0_m);
   o.validate();
   const std::vector<std::string> notes = joined(input_warnings, ca.ineffective("fit"));
@@ -757,6 +759,9 @@ int main(int argc, char** argv) {
             "Gaussian priors on fitted activations (MEAN in [0, 1], SIGMA in (0, 100])");
   add_value(fit_cmd, "--threads", fit.threads, "N", "threads running the starts, in [0, 256]; 0: one per hardware thread");
   add_value(fit_cmd, "--max-iterations", fit.max_iterations, "K", "Ceres iterations per start, in [1, 10000]");
+  add_value(fit_cmd, "--search", fit.search, "reduced|activations",
+            "the global search: reduced (in the drive (strain, theta_g, a_ta) on beam solves, where it applies: all "
+            "five free, no priors, one-way coupling; else the next) or activations (multi-start in the free activations)");
   add_value(fit_cmd, "-o,--output", fit.output, "FILE.json", "write the JSON result to FILE (whole or not at all) instead of stdout");
   add_value(fit_cmd, "--figure", fit.figure, "FILE.svg",
             "write the observed points, the fitted shapes of the distinct minima and the best one's one-sigma band");

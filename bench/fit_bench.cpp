@@ -8,6 +8,10 @@
 //                       processes in collision, where the posture's Newton often falls back on the
 //                       slower odeint relaxation). Counters: point solves, sensitivities, and
 //                       the time in sensitivities over the time in point solves, over the fit.
+//   BM_Fit16Activations/<case>  the same fit with the search in the activations
+//                       (FitOptions::reduced_search = false; the path before the reduced search):
+//                       the ratio to BM_Fit16 in the same run. Counters of both: solves (coupled
+//                       point solves), beam_solves, posture_solves, best_cost.
 //   BM_ColdSolve/<case>        a cold point solve (posture from rest, beam from zero), as
 //                              `vfbeam shape` makes it
 //   BM_Solve/<case>            a warm point solve (the misfit's residuals) at a new point, as a
@@ -18,6 +22,7 @@
 //                              the two parts as the misfit times them.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "vfbeam/solvers/glottis_fit.hpp"
@@ -36,18 +41,29 @@ GlottisObservation observe(const Activations& a) {
 
 const Activations kBowed{0.6, 0.6, 0, 0.3, 0}, kHourglass{0.3, 0.3, 0, 0.3, 0.1}, kLcaIaEnd{1, 1, 0, 0, 0};
 
-void BM_Fit16(benchmark::State& state, Activations truth) {
+void fit16(benchmark::State& state, Activations truth, bool reduced) {
   const GlottisObservation o = observe(truth);
+  FitOptions fo;
+  fo.reduced_search = reduced;
   FitResult r;
   for (auto _ : state) {
-    r = fit_activations(CoupledSettings{}, o, FitOptions{});
+    r = fit_activations(CoupledSettings{}, o, fo);
     benchmark::DoNotOptimize(r.solutions.data());
   }
   state.counters["solves"] = r.evaluations;
+  state.counters["beam_solves"] = r.beam_solves;
+  state.counters["posture_solves"] = r.posture_solves;
+  state.counters["best_cost"] = r.solutions.empty() ? NAN : r.solutions.front().cost;
   state.counters["sensitivities"] = r.sensitivity_evaluations;
   state.counters["converged_starts"] = r.starts_converged;
   state.counters["sens_over_solve"] = r.sensitivity_seconds / r.solve_seconds;  // over the whole fit
 }
+
+/// The default fit: the reduced search (docs/inverse.md §10).
+void BM_Fit16(benchmark::State& state, Activations truth) { fit16(state, truth, true); }
+/// The same fit with the search in the activations (FitOptions::reduced_search = false), the
+/// path before the reduced search, for the ratio in the same run.
+void BM_Fit16Activations(benchmark::State& state, Activations truth) { fit16(state, truth, false); }
 
 /// Points along a small circle around the truth: each a new point solve, warm-started.
 std::vector<double> point(const Activations& a, int i) {
@@ -84,6 +100,9 @@ void BM_SolveSensitivities(benchmark::State& state, Activations truth) { solve_l
 BENCHMARK_CAPTURE(BM_Fit16, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Fit16, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Fit16, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Activations, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Activations, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Activations, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_ColdSolve, bowed, kBowed)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Solve, bowed, kBowed)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SolveSensitivities, bowed, kBowed)->Unit(benchmark::kMicrosecond);

@@ -7,6 +7,8 @@
 // then one summary row per case), progress on stderr.
 //
 //   ./bench/fit_study [--draws N (20)] [--elements N (100)] [--threads N (0)] [--case NAME]
+//                     [--search reduced|activations (reduced: the default FitOptions; activations:
+//                     reduced_search = false, the search in the activations)]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -50,12 +52,17 @@ double truth_cost(const CoupledSettings& st, const GlottisObservation& o, const 
 
 int main(int argc, char** argv) {
   int draws = 20, elements = 100, threads = 0;
-  std::string only;
+  std::string only, search = "reduced";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--draws")) draws = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--elements")) elements = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--case")) only = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--search")) search = argv[i + 1];
+  }
+  if (search != "reduced" && search != "activations") {
+    std::fprintf(stderr, "fit_study: --search reduced|activations\n");
+    return 2;
   }
   const Case cases[] = {{"hourglass", {0.6, 0.6, 0, 0, 0.1}},    {"bowed", {0.6, 0.6, 0, 0.3, 0}},
                         {"1_lca_ia_end", {1, 1, 0, 0, 0}},       {"2_ta_end", {0, 0, 0, 0, 1}},
@@ -65,20 +72,22 @@ int main(int argc, char** argv) {
   st.elements = elements;
   FitOptions fo;
   fo.threads = threads;
-  std::printf("case,draw,status,best_cost,truth_cost,global_found,in_lca,in_ia,in_pca,in_ct,in_ta,solves,seconds\n");
+  fo.reduced_search = search == "reduced";
+  std::printf("case,draw,status,best_cost,truth_cost,global_found,in_lca,in_ia,in_pca,in_ct,in_ta,solves,seconds,search,beam_solves,posture_solves\n");
   std::vector<std::string> summaries;
   for (std::size_t c = 0; c < std::size(cases); ++c) {
     const Case& k = cases[c];
     if (!only.empty() && only != k.name) continue;
     int found = 0, usable = 0;
     std::array<int, 5> covered{};
-    double seconds = 0;
+    double seconds = 0, slowest = 0;
     for (int d = 0; d < draws; ++d) {
       const GlottisObservation o = observe(st, k.truth, 20e-6, static_cast<unsigned>(1000 * c + d + 1));
       const auto t0 = std::chrono::steady_clock::now();
       const FitResult r = fit_activations(st, o, fo);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       seconds += s;
+      slowest = std::max(slowest, s);
       const double truth = truth_cost(st, o, k.truth);
       const bool any = !r.solutions.empty();
       const double best = any ? r.solutions.front().cost : NAN;
@@ -92,16 +101,16 @@ int main(int argc, char** argv) {
         covered[static_cast<std::size_t>(m)] += in ? 1 : 0;
         std::printf(",%d", in ? 1 : 0);
       }
-      std::printf(",%d,%.3f\n", r.evaluations, s);
+      std::printf(",%d,%.3f,%s,%d,%d\n", r.evaluations, s, r.search.c_str(), r.beam_solves, r.posture_solves);
       std::fflush(stdout);
       std::fprintf(stderr, "fit_study: %s draw %d/%d: best %.4g, truth %.4g, %.2f s\n", k.name, d + 1, draws, best,
                    truth, s);
     }
-    char line[256];
+    char line[320];
     std::snprintf(line, sizeof line, "# %s: global minimum found in %d of %d draws (%d with a result); truth in the "
-                  "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; mean %.2f s per fit",
+                  "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; mean %.2f s per fit, slowest %.2f s (%s search)",
                   k.name, found, draws, usable, covered[0], covered[1], covered[2], covered[3], covered[4], draws,
-                  seconds / draws);
+                  seconds / draws, slowest, search.c_str());
     summaries.push_back(line);
   }
   for (const std::string& s : summaries) std::printf("%s\n", s.c_str());

@@ -123,6 +123,12 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
   j["interval_evaluations"] = r.interval_evaluations;
   j["sensitivity_evaluations"] = r.sensitivity_evaluations;
   j["evaluations_after_stop"] = r.evaluations_after_stop;
+  j["search"] = r.search;
+  j["search_note"] = r.search_note;
+  j["beam_solves"] = r.beam_solves;
+  j["posture_solves"] = r.posture_solves;
+  j["drive_starts"] = r.drive_starts;
+  j["drive_minima"] = r.drive_minima;
   j["solve_seconds"] = r.solve_seconds;
   j["sensitivity_seconds"] = r.sensitivity_seconds;
   j["seconds"] = r.seconds;

@@ -271,6 +271,8 @@ TEST_CASE("a fit's result does not depend on how the threads share its work", "[
   const FitResult two = fit_activations(st, o, fo);
   REQUIRE(one.solutions.size() == two.solutions.size());
   CHECK(one.evaluations == two.evaluations);
+  CHECK(one.beam_solves == two.beam_solves);
+  CHECK(one.posture_solves == two.posture_solves);
   for (std::size_t i = 0; i < one.solutions.size(); ++i)
     for (int k = 0; k < 5; ++k) {
       CHECK(one.solutions[i].activations.muscle(k) == two.solutions[i].activations.muscle(k));
@@ -423,6 +425,7 @@ TEST_CASE("a start that hits the iteration cap is reported as not converged, and
   const GlottisObservation o = observe(st, Activations{0.6, 0.6, 0.0, 0.0, 0.1}, 0.0, 1.0, 25, 20e-6, 3);
   FitOptions fo;
   fo.profile_intervals = false;
+  fo.reduced_search = false;  // the multi-start search in the activations, whose starts hit the cap
   std::vector<std::string> lines;
   const FitResult r = fit_activations(st, o, fo, [&](const std::string& line) {
     lines.push_back(line);
@@ -539,4 +542,138 @@ TEST_CASE("should_stop stops a fit at its next point solve, keeping the minima f
   CHECK(r.evaluations <= 150 + described);
   CHECK(r.evaluations_after_stop <= 1 + described);  // the solve running, and one per minimum
   for (const FitSolution& s : r.solutions) CHECK(s.interval_method == "linearised");
+}
+
+namespace {
+
+/// ½ Σ r² of the coupled model at activations a against the observation, all five free: an
+/// independent point solve (its own misfit), not a number the fit reported.
+double coupled_cost(const CoupledSettings& st, const GlottisObservation& o, const Activations& a) {
+  GlottisMisfit m(st, o, FitParameters{});
+  const std::vector<double> p{a.lca, a.ia, a.pca, a.ct, a.ta};
+  Eigen::VectorXd r;
+  REQUIRE(m.evaluate(p.data(), r, nullptr));
+  return 0.5 * r.squaredNorm();
+}
+
+constexpr Activations kReadmeHourglass{0.6, 0.6, 0.0, 0.0, 0.1};
+
+}  // namespace
+
+TEST_CASE("the drive's beam solve gives the coupled solve's residuals at the posture's drive", "[solvers][fit]") {
+  // evaluate_drive at (ε̄, θ_G, a_ta) of a coupled point solve reproduces its residuals: the
+  // shape depends on the activations only through the drive (one-way coupling).
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, {0.5, 0.4, 0.1, 0.3, 0.2}, 0.0, 1.0, 25, 20e-6, 9);
+  for (const Activations& a : {Activations{0.5, 0.4, 0.1, 0.3, 0.2}, Activations{0.9, 0.2, 0.0, 0.7, 0.6}, kReadmeHourglass}) {
+    GlottisMisfit m(st, o, FitParameters{});
+    const std::vector<double> p{a.lca, a.ia, a.pca, a.ct, a.ta};
+    Eigen::VectorXd r, rd;
+    REQUIRE(m.evaluate(p.data(), r, nullptr));
+    const CoupledSolution s = solve_shape(st, a);
+    REQUIRE(m.evaluate_drive(BeamLoad{s.posture.outputs.strain, s.posture.outputs.theta_g, a.ta}, rd));
+    REQUIRE(rd.size() == m.data_residuals());
+    CHECK((rd - r.head(m.data_residuals())).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK(m.beam_solves() == 1);
+  }
+}
+
+TEST_CASE("the reduced search finds a minimum at most the truth's cost, and its profiles hold the truth (hourglass)",
+          "[solvers][fit]") {
+  // The README's hourglass, all five free, 20 µm noise, default options at 40 elements.
+  const CoupledSettings st = settings40();
+  for (unsigned seed : {11u, 12u}) {
+    const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, seed);
+    const FitResult r = fit_activations(st, o, FitOptions{});
+    INFO("seed " << seed << ": " << r.message);
+    REQUIRE(r.status == SolverStatus::converged);
+    CHECK(r.search == "reduced");
+    CHECK(r.search_note.empty());
+    REQUIRE(!r.solutions.empty());
+    const FitSolution& best = r.solutions.front();
+    const double truth = coupled_cost(st, o, kReadmeHourglass);
+    // What is reported is a coupled point solve at the reported activations.
+    CHECK(best.cost == Approx(coupled_cost(st, o, best.activations)).epsilon(1e-9));
+    CHECK(best.cost <= truth + 1e-9);
+    CHECK(best.interval_method == "profile");
+    REQUIRE(truth <= best.cost + kProfileThreshold95);  // so each interval must hold it
+    for (int m = 0; m < 5; ++m) {
+      INFO(kMuscleNames[m] << ": [" << best.intervals[static_cast<std::size_t>(m)].lower << ", "
+                           << best.intervals[static_cast<std::size_t>(m)].upper << "], truth " << kReadmeHourglass.muscle(m));
+      CHECK(inside(best.intervals[static_cast<std::size_t>(m)], kReadmeHourglass.muscle(m)));
+      // The family (the level set of the best's drive) lies within the interval and holds the
+      // reported activations.
+      CHECK(inside(best.family[static_cast<std::size_t>(m)], best.activations.muscle(m)));
+      CHECK(best.intervals[static_cast<std::size_t>(m)].lower <= best.family[static_cast<std::size_t>(m)].lower + 1e-9);
+      CHECK(best.family[static_cast<std::size_t>(m)].upper <= best.intervals[static_cast<std::size_t>(m)].upper + 1e-9);
+    }
+  }
+}
+
+TEST_CASE("the reduced search's work is guarded by its solve counts (deterministic)", "[solvers][fit]") {
+  // A fixed fit (the README's hourglass, seed 11, 40 elements, default options): its counts
+  // do not depend on the machine or the threads, so a change that makes the fit do more work
+  // fails here. The bounds are the counts measured when the reduced search landed, plus 25 %.
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, 11);
+  FitOptions fo;
+  fo.threads = 2;
+  const FitResult r = fit_activations(st, o, fo);
+  INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
+                         << ", sensitivities " << r.sensitivity_evaluations);
+  REQUIRE(r.search == "reduced");
+  CHECK(r.evaluations <= 100000);
+  CHECK(r.beam_solves <= 100000);
+  CHECK(r.posture_solves <= 1000000);
+  fo.threads = 1;
+  const FitResult one = fit_activations(st, o, fo);
+  CHECK(one.evaluations == r.evaluations);
+  CHECK(one.beam_solves == r.beam_solves);
+  CHECK(one.posture_solves == r.posture_solves);
+}
+
+TEST_CASE("where the reduced search does not apply, the search in the activations runs and says why", "[solvers][fit]") {
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 25, 20e-6, 4);
+  {
+    const FitResult r = fit_activations(st, o, ct_ta_fit(3));  // fixed muscles
+    CHECK(r.search == "activations");
+    CHECK(r.search_note.find("fixed muscles") != std::string::npos);
+    CHECK(r.beam_solves == 0);
+    REQUIRE(r.status == SolverStatus::converged);
+    CHECK(inside(r.solutions.front().intervals[4], kHourglassTruth.ta));
+  }
+  {
+    FitOptions fo;  // all five free, a prior on one
+    fo.starts = 2;
+    fo.profile_intervals = false;
+    fo.parameters.priors[3] = ActivationPrior{0.3, 0.5};
+    const FitResult r = fit_activations(st, o, fo);
+    CHECK(r.search == "activations");
+    CHECK(r.search_note.find("priors") != std::string::npos);
+    CHECK(r.posture_solves == 0);
+  }
+  {
+    FitOptions fo;
+    fo.starts = 2;
+    fo.profile_intervals = false;
+    fo.reduced_search = false;
+    const FitResult r = fit_activations(st, o, fo);
+    CHECK(r.search == "activations");
+    CHECK(r.search_note.find("switched off") != std::string::npos);
+    CHECK(r.starts == 2);
+  }
+  {
+    CoupledSettings two = st;
+    two.coupling = Coupling::two_way;
+    FitOptions fo = ct_ta_fit(1);
+    fo.parameters.free = {true, true, true, true, true};
+    fo.starts = 1;
+    fo.screening = 1;
+    fo.profile_intervals = false;
+    fo.max_iterations = 3;
+    const FitResult r = fit_activations(two, o, fo);
+    CHECK(r.search == "activations");
+    CHECK(r.search_note.find("two-way") != std::string::npos);
+  }
 }

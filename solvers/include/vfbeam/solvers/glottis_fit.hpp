@@ -37,6 +37,13 @@ struct FitOptions {
   /// false does: status interrupted, the minima found so far described with linearised
   /// intervals (one solve each). Empty: never.
   std::function<bool()> should_stop;
+  /// The reduced search (docs/inverse.md §10) where it applies: all five activations free, no
+  /// priors, one-way coupling. The global search then runs in the beam's drive (ε̄, θ_G, a_ta)
+  /// on beam solves, its minima are mapped back to activations and polished by the coupled
+  /// fit, and the profile intervals and families follow the posture's level sets. false (or
+  /// where it does not apply) is the search in the activations (FitResult::search says
+  /// which ran, and why).
+  bool reduced_search = true;
   int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
                                    ///< then interpolated linearly in the cost)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
@@ -106,6 +113,15 @@ struct FitResult {
   double solve_seconds = 0;      ///< in point solves, summed over threads [s]
   double sensitivity_seconds = 0;///< in sensitivities, summed over threads [s]
   double seconds = 0;            ///< wall clock [s]
+  /// Which global search ran: "reduced" (in the drive (ε̄, θ_G, a_ta), docs/inverse.md §10) or
+  /// "activations" (multi-start in the free activations, §5); search_note says why the
+  /// reduced one did not apply (empty when it ran).
+  std::string search = "activations";
+  std::string search_note;
+  int beam_solves = 0;           ///< beam solves without the posture (the reduced search), not in evaluations
+  int posture_solves = 0;        ///< posture solves without the beam (the reduced search's maps), not in evaluations
+  int drive_starts = 0;          ///< local fits in the drive (the reduced search)
+  int drive_minima = 0;          ///< distinct minima in the drive, each mapped to activations and polished
 };
 
 /// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),

@@ -515,6 +515,14 @@ std::array<double, 5> drive_fit(PostureMap& pm, const DriveModel& d, const std::
     if (static_cast<int>(m) != held) inner[m] = std::clamp(a0[m], o.lower[m] + margin, o.upper[m] - margin);
   }
   std::array<double, 5> t = f.parameters(inner);
+  {  // a start the posture refuses: nothing to fit (and no message from Ceres)
+    std::array<double, 8> r0{};
+    const double* pt = t.data();
+    if (!f.Evaluate(&pt, r0.data(), nullptr)) {
+      cost = std::numeric_limits<double>::infinity();
+      return a0;
+    }
+  }
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -643,6 +651,11 @@ DriveLocal drive_local_fit(GlottisMisfit& m, const Eigen::Vector3d& z0, const Ei
                            const Eigen::Vector3d& hi, const FitOptions& o) {
   DriveMisfitCost f(m);
   std::array<double, 3> z{z0[0], z0[1], z0[2]};
+  {  // a start whose beam solve fails: nothing to fit (and no message from Ceres)
+    std::vector<double> r0(static_cast<std::size_t>(m.data_residuals()));
+    const double* pz0 = z.data();
+    if (!f.Evaluate(&pz0, r0.data(), nullptr)) return DriveLocal{};
+  }
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
@@ -840,6 +853,11 @@ DriveLocal drive_held_fit(GlottisMisfit& m, const Eigen::Vector3d& z0, int held,
                           double stop_at) {
   DriveMisfitCost f(m);
   std::array<double, 3> z{z0[0], z0[1], z0[2]};
+  {  // a start whose beam solve fails: nothing to fit (and no message from Ceres)
+    std::vector<double> r0(static_cast<std::size_t>(m.data_residuals()));
+    const double* pz0 = z.data();
+    if (!f.Evaluate(&pz0, r0.data(), nullptr)) return DriveLocal{};
+  }
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;

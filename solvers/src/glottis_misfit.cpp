@@ -214,9 +214,15 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
 
 bool GlottisMisfit::evaluate_drive(const BeamLoad& drive, Eigen::VectorXd& r) {
   if (!std::isfinite(drive.strain) || !std::isfinite(drive.theta_g_rad) || !std::isfinite(drive.a_ta)) return false;
+  if (have_drive_r_ && drive.strain == last_drive_.strain && drive.theta_g_rad == last_drive_.theta_g_rad &&
+      drive.a_ta == last_drive_.a_ta) {  // the same drive again (an optimiser's first evaluation)
+    r = drive_r_;
+    return true;
+  }
   if (stop_ && stop_()) return false;
   const auto t0 = std::chrono::steady_clock::now();
   ++beam_solves_;
+  have_drive_r_ = false;
   // The coupled state of the last evaluate() no longer matches problem_'s path after this.
   have_solution_ = false;
   dx_valid_ = false;
@@ -279,7 +285,11 @@ bool GlottisMisfit::evaluate_drive(const BeamLoad& drive, Eigen::VectorXd& r) {
     return false;
   }
   beam_seconds_ += seconds_since(t0);
-  return r.allFinite();
+  if (!r.allFinite()) return false;
+  last_drive_ = drive;
+  drive_r_ = r;
+  have_drive_r_ = true;
+  return true;
 }
 
 double GlottisMisfit::rms_m(const Eigen::VectorXd& r) const {

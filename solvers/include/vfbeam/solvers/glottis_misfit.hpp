@@ -133,6 +133,9 @@ private:
   std::unique_ptr<BeamSolver> drive_solver_;
   Eigen::VectorXd drive_u_;
   JointState<double> drive_q_{};
+  BeamLoad last_drive_{};
+  Eigen::VectorXd drive_r_;
+  bool have_drive_r_ = false;
 
   bool solve_at(const double* p);
   void state_tangent();

@@ -1124,6 +1124,22 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
   for_each_task(main, pristine, threads, ns, [&](int i, GlottisMisfit& own) {
     if (stop) return;
     DriveLocal d = drive_local_fit(own, z[static_cast<std::size_t>(start[static_cast<std::size_t>(i)])], lo, hi, o);
+    // On a bound of the drive (a_ta = 0 for a bowed glottis) Ceres' projected steps can stall:
+    // refit in the other two coordinates with that one held there.
+    for (int j = 0; j < 3 && std::isfinite(d.cost); ++j) {
+      if (d.z[j] - lo[j] > 1e-9 * span[j] && hi[j] - d.z[j] > 1e-9 * span[j]) continue;
+      const DriveLocal h = drive_held_fit(own, d.z, j, box, o, -1.0);
+      if (!(h.cost < d.cost)) continue;
+      DriveMisfitCost fc(own, true);
+      std::vector<double> rv(static_cast<std::size_t>(own.data_residuals())), jv(rv.size() * 3);
+      const double* pz = h.z.data();
+      double* pj = jv.data();
+      if (!fc.Evaluate(&pz, rv.data(), &pj)) continue;
+      d.z = h.z;
+      d.r = Eigen::Map<Eigen::VectorXd>(rv.data(), static_cast<Eigen::Index>(rv.size()));
+      d.J3 = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(jv.data(), static_cast<Eigen::Index>(rv.size()), 3);
+      d.cost = 0.5 * d.r.squaredNorm();
+    }
     std::lock_guard<std::mutex> lock(mutex);
     ++done;
     if (progress && !stop) {
@@ -1154,53 +1170,57 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
     if (first == by_cost.end()) return {};
     return {std::vector<double>(a[static_cast<std::size_t>(*first)].begin(), a[static_cast<std::size_t>(*first)].end())};
   }
-  std::vector<std::vector<double>> mapped(reps.size());
-  std::vector<Eigen::Vector3d> mapped_z(reps.size(), Eigen::Vector3d::Zero());
-  std::vector<double> mapped_cost(reps.size(), std::numeric_limits<double>::infinity());
+  // Per drive minimum up to kMapStarts mapped points (slots c · kMapStarts + k): the member of
+  // its level set reached nearest, or, for a drive outside the reachable set (none reaches it),
+  // every start's end: the reachable set's edge can hold several local minima of the cost.
+  constexpr int kMapStarts = 4;
+  const std::size_t slots = reps.size() * kMapStarts;
+  std::vector<std::vector<double>> mapped(slots);
+  std::vector<Eigen::Vector3d> mapped_z(slots, Eigen::Vector3d::Zero());
+  std::vector<double> mapped_cost(slots, std::numeric_limits<double>::infinity());
   std::array<double, 5> centre{};
   for (std::size_t m = 0; m < 5; ++m) centre[m] = 0.5 * (o.lower[m] + o.upper[m]);
-  // Mapped in two rounds: the drive minima within kPolishMargin of the lowest, then those
-  // within it of the lowest mapped cost (a drive minimum outside the reachable set costs more
-  // once mapped); the others cannot matter (a mapped cost is at least its drive's minimum).
   std::vector<int> todo;
   auto map_one = [&](int c, GlottisMisfit& own) {
     const auto cu = static_cast<std::size_t>(c);
     const DriveLocal& d = dl[static_cast<std::size_t>(reps[cu])];
     const DriveModel dm = drive_model(d.r, d.J3, d.z);
-    // From the three samples nearest in the metric of (R3), and the box's centre: keep the
-    // point that reaches nearest (a start on the box's corners can stall at the collision).
+    // From the samples nearest in the metric of (R3), and the box's centre (a start on the
+    // box's corners can stall at the collision).
     std::vector<std::pair<double, int>> near;
     for (int i = 0; i < reachable; ++i)
       if (ok[static_cast<std::size_t>(i)]) near.emplace_back(dm.cost(z[static_cast<std::size_t>(i)]), i);
-    const auto three = near.begin() + std::min<std::ptrdiff_t>(3, static_cast<std::ptrdiff_t>(near.size()));
-    std::partial_sort(near.begin(), three, near.end());
-    near.erase(three, near.end());
+    const auto nearest = near.begin() + std::min<std::ptrdiff_t>(kMapStarts - 1, static_cast<std::ptrdiff_t>(near.size()));
+    std::partial_sort(near.begin(), nearest, near.end());
+    near.erase(nearest, near.end());
     near.emplace_back(0.0, -1);  // the centre
-    double best_reached = std::numeric_limits<double>::infinity();
-    std::array<double, 5> am{};
+    std::vector<std::array<double, 5>> ends;
+    std::vector<double> reached_at;
     int posture = 0;
     for (const auto& [unused, i] : near) {
       PostureMap pm(st, i >= 0 ? &joints[static_cast<std::size_t>(i)] : nullptr, kMapRelaxations);
       double reached = std::numeric_limits<double>::infinity();
-      const std::array<double, 5> ai =
-          drive_fit(pm, dm, i >= 0 ? a[static_cast<std::size_t>(i)] : centre, o, -1, kCentreWeight, centre, -1.0, reached);
+      ends.push_back(drive_fit(pm, dm, i >= 0 ? a[static_cast<std::size_t>(i)] : centre, o, -1, kCentreWeight, centre, -1.0, reached));
+      reached_at.push_back(reached);
       posture += pm.solves;
-      if (reached < best_reached) {
-        best_reached = reached;
-        am = ai;
+      if (reached <= kFamilyCost) {  // the drive is reached: its level set, one member is enough
+        ends = {ends.back()};
+        reached_at = {reached};
+        break;
       }
-      if (best_reached <= kFamilyCost) break;
     }
-    posture_solves += posture;
-    if (!std::isfinite(best_reached)) return;
-    mapped[cu].assign(am.begin(), am.end());
     PostureMap pm(st, nullptr, kMapRelaxations);
-    // The cost at the mapped activations: exact (one beam solve at their drive).
-    Eigen::VectorXd r;
-    if (pm.map(am, mapped_z[cu], nullptr) &&
-        own.evaluate_drive(BeamLoad{mapped_z[cu][0], mapped_z[cu][1], mapped_z[cu][2]}, r))
-      mapped_cost[cu] = 0.5 * r.squaredNorm();
-    posture_solves += pm.solves;
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+      if (!std::isfinite(reached_at[k])) continue;
+      const std::size_t slot = cu * kMapStarts + k;
+      mapped[slot].assign(ends[k].begin(), ends[k].end());
+      // The cost at the mapped activations: exact (one beam solve at their drive).
+      Eigen::VectorXd r;
+      if (pm.map(ends[k], mapped_z[slot], nullptr) &&
+          own.evaluate_drive(BeamLoad{mapped_z[slot][0], mapped_z[slot][1], mapped_z[slot][2]}, r))
+        mapped_cost[slot] = 0.5 * r.squaredNorm();
+    }
+    posture_solves += posture + pm.solves;
   };
   std::vector<char> done_map(reps.size(), 0);
   for (int round = 0; round < 2 && !reps.empty(); ++round) {
@@ -1222,7 +1242,7 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
   // The polish's starts: the mapped points, lowest cost first, one per drive reached (those
   // whose drives agree to 1e-3 of the box are one), within kPolishMargin of the lowest.
   std::vector<int> by_mapped;
-  for (std::size_t c = 0; c < reps.size(); ++c)
+  for (std::size_t c = 0; c < slots; ++c)
     if (std::isfinite(mapped_cost[c])) by_mapped.push_back(static_cast<int>(c));
   std::stable_sort(by_mapped.begin(), by_mapped.end(), [&](int x, int y) {
     return mapped_cost[static_cast<std::size_t>(x)] < mapped_cost[static_cast<std::size_t>(y)];

@@ -623,8 +623,8 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
   CHECK(r.evaluations <= 70);         // measured: 52
-  CHECK(r.beam_solves <= 38500);      // 30,624
-  CHECK(r.posture_solves <= 74000);   // 59,166
+  CHECK(r.beam_solves <= 39500);      // 31,554
+  CHECK(r.posture_solves <= 74000);   // 59,169
   fo.threads = 1;
   const FitResult one = fit_activations(st, o, fo);
   CHECK(one.evaluations == r.evaluations);

@@ -1216,9 +1216,11 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
       mapped[slot].assign(ends[k].begin(), ends[k].end());
       // The cost at the mapped activations: exact (one beam solve at their drive).
       Eigen::VectorXd r;
-      if (pm.map(ends[k], mapped_z[slot], nullptr) &&
-          own.evaluate_drive(BeamLoad{mapped_z[slot][0], mapped_z[slot][1], mapped_z[slot][2]}, r))
+      if (!pm.map(ends[k], mapped_z[slot], nullptr)) continue;
+      if (own.evaluate_drive(BeamLoad{mapped_z[slot][0], mapped_z[slot][1], mapped_z[slot][2]}, r))
         mapped_cost[slot] = 0.5 * r.squaredNorm();
+      else if (stop)  // no more beam solves: ordered by the drive's cost (each is then solved once, coupled)
+        mapped_cost[slot] = d.cost + reached_at[k];
     }
     posture_solves += posture + pm.solves;
   };

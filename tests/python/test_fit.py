@@ -69,7 +69,8 @@ def test_the_result_is_the_cli_summary(round_trip):
     d = r.to_dict()
     assert d["solutions"] == r.solutions and d["status"] == r.status
     assert r.observation["points"] == 25 and r.observation["noise_m"] == NOISE
-    assert r.free == list(vfbeam.MUSCLES) and r.starts == 8
+    # starts=8 reaches the search: the reduced one (all five free) runs 4 × 8 local fits in the drive
+    assert r.free == list(vfbeam.MUSCLES) and r.search == "reduced" and r.drive_starts == 32 and r.starts >= 1
     solution_keys = {"activations", "cost", "rms_m", "pattern", "intervals", "interval_method", "linearised_intervals",
                      "family", "starts", "at_bound", "identifiability", "band", "warnings", "posture", "beam"}
     assert solution_keys <= set(r.best)

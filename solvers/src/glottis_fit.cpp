@@ -1242,7 +1242,8 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
                   [&](int t, GlottisMisfit& own) { map_one(todo[static_cast<std::size_t>(t)], own); });
   }
   // The polish's starts: the mapped points, lowest cost first, one per drive reached (those
-  // whose drives agree to 1e-3 of the box are one), within kPolishMargin of the lowest.
+  // whose drives agree to 1e-3 of the box are one), from drive minima within kPolishMargin of
+  // the lowest mapped cost.
   std::vector<int> by_mapped;
   for (std::size_t c = 0; c < slots; ++c)
     if (std::isfinite(mapped_cost[c])) by_mapped.push_back(static_cast<int>(c));
@@ -1253,7 +1254,11 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
   std::vector<int> kept;
   for (int c : by_mapped) {
     const auto cu = static_cast<std::size_t>(c);
-    if (mapped_cost[cu] > mapped_cost[static_cast<std::size_t>(by_mapped.front())] + kPolishMargin) break;
+    // The drive minimum's cost bounds what the polish can reach from its mapped points: a
+    // mapping that lands high (outside the reachable set, or short of its drive) is still
+    // polished while its drive could beat the lowest mapped cost by kPolishMargin.
+    if (dl[static_cast<std::size_t>(reps[cu / kMapStarts])].cost > mapped_cost[static_cast<std::size_t>(by_mapped.front())] + kPolishMargin)
+      continue;
     if (std::any_of(kept.begin(), kept.end(), [&](int q) { return distance(mapped_z[static_cast<std::size_t>(q)], mapped_z[cu]) <= 1e-3; }))
       continue;
     kept.push_back(c);

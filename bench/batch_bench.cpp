@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "vfbeam/solvers/coupled_batch.hpp"
+#include "vfbeam/solvers/coupled/coupled_batch.hpp"
 
 using namespace vfbeam;
 

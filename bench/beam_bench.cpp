@@ -10,10 +10,10 @@
 #include <Eigen/SparseCholesky>
 
 #include "vfbeam/core/section.hpp"
-#include "vfbeam/solvers/banded_ldlt.hpp"
-#include "vfbeam/solvers/beam_solver.hpp"
-#include "vfbeam/solvers/hermite_beam.hpp"
-#include "vfbeam/solvers/sparse_ldlt.hpp"
+#include "vfbeam/solvers/beam/banded_ldlt.hpp"
+#include "vfbeam/solvers/beam/beam_solver.hpp"
+#include "vfbeam/solvers/beam/hermite_beam.hpp"
+#include "vfbeam/solvers/beam/sparse_ldlt.hpp"
 
 namespace {
 

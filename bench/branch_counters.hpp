@@ -5,7 +5,7 @@
 /// A branch that did not reach its end is reported as an error, not timed as if it had.
 #include <benchmark/benchmark.h>
 
-#include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
 
 inline void report_branch(benchmark::State& state, const vfbeam::SweepResult& r) {
   if (r.status != vfbeam::continuation::Status::finished) state.SkipWithError(r.message.c_str());

@@ -14,7 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include "branch_counters.hpp"
-#include "vfbeam/solvers/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
 
 namespace {
 
@@ -23,7 +23,7 @@ using namespace vfbeam;
 SweepOptions options(const Activations& a, const Activations& b) {
   SweepOptions o;
   o.path = {a, b};
-  o.max_step = 0.02;  // 63 to 429 points on these paths
+  o.engine.max_step = 0.02;  // 63 to 429 points on these paths
   return o;
 }
 

@@ -25,7 +25,7 @@
 #include <cmath>
 #include <random>
 
-#include "vfbeam/solvers/glottis_fit.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace {
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "vfbeam/solvers/glottis_fit.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace {
 

@@ -13,10 +13,10 @@
 #include <cmath>
 
 #include "vfbeam/core/posture_model.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
 #include "vfbeam/solvers/phonation/phonation_step.hpp"
-#include "vfbeam/solvers/posture_static_solver.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
 
 namespace {
 

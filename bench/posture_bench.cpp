@@ -7,9 +7,9 @@
 //   BM_StaticResidual/<case>      baseline unit: one evaluation of the static residual
 #include <benchmark/benchmark.h>
 
-#include "vfbeam/solvers/posture_fixed_step.hpp"
-#include "vfbeam/solvers/posture_relaxation.hpp"
-#include "vfbeam/solvers/posture_static_solver.hpp"
+#include "vfbeam/solvers/posture/posture_fixed_step.hpp"
+#include "vfbeam/solvers/posture/posture_relaxation.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
 
 namespace {
 

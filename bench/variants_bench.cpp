@@ -16,11 +16,11 @@
 #include <benchmark/benchmark.h>
 
 #include "vfbeam/core/section.hpp"
-#include "vfbeam/solvers/beam_solver.hpp"
+#include "vfbeam/solvers/beam/beam_solver.hpp"
 #include "branch_counters.hpp"
-#include "vfbeam/solvers/coupled_branch.hpp"
-#include "vfbeam/solvers/coupled_model.hpp"
-#include "vfbeam/solvers/hermite_beam.hpp"
+#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/beam/hermite_beam.hpp"
 
 namespace {
 

@@ -24,7 +24,7 @@ namespace vfbeam::cli {
 namespace {
 
 struct SweepArgs {
-  std::string start, end, at, max_step = format_value(SweepOptions{}.max_step),
+  std::string start, end, at, max_step = format_value(SweepOptions{}.engine.max_step),
               max_points = std::to_string(SweepOptions{}.engine.max_points), output = "sweep-output";
   bool figures = false;
 };
@@ -34,7 +34,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.path.start = parse_activation_list("--start", sa.start);
   o.path.end = parse_activation_list("--end", sa.end);
   o.at = parse_lambda_list("--at", sa.at);
-  o.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
+  o.engine.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   o.engine.max_points = parse_int_in("--max-points", sa.max_points, 1, 100000000);
   const CoupledSettings settings = ca.settings();
   const std::vector<std::string> notes = ca.ineffective("sweep");

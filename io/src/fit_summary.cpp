@@ -33,7 +33,7 @@ json identifiability_json(const Identifiability& id) {
                     {"singular_value", d.singular_value},
                     {"half_width", number(d.half_width)},
                     {"combination", d.combination},
-                    {"determination", d.determination}});
+                    {"determination", to_string(d.determination)}});
   }
   return {{"singular_values", numbers(id.singular_values())}, {"directions", dirs}, {"summary", id.summary}};
 }
@@ -70,7 +70,7 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
       if (s.at_bound[kk]) at_bound.push_back(kMuscleNames[k]);
     }
     js["intervals"] = iv;
-    js["interval_method"] = s.interval_method;
+    js["interval_method"] = to_string(s.interval_method);
     js["linearised_intervals"] = lin;
     js["family"] = fam;
     js["starts"] = s.starts;

@@ -414,7 +414,8 @@ using PriorItem = std::tuple<int, double, double>;
 py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::optional<std::string>& features_json,
                  const std::vector<int>& free, const std::array<double, 5>& fixed, const std::array<double, 5>& lower,
                  const std::array<double, 5>& upper, const std::vector<PriorItem>& priors, int starts, int threads,
-                 int max_iterations, const std::string& extent, const CoupledSettings& settings) {
+                 int max_iterations, const std::string& extent, const std::string& search,
+                 const CoupledSettings& settings) {
   GlottisObservation obs;
   obs.noise_m = noise;
   if (extent == "whole") obs.extent = ObservationExtent::whole;
@@ -434,6 +435,9 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
   o.starts = starts;
   o.threads = threads;
   o.max_iterations = max_iterations;
+  if (search == "reduced") o.reduced_search = true;
+  else if (search == "activations") o.reduced_search = false;
+  else throw InvalidInput("search", "'" + search + "'", "{reduced, activations}");
   obs.validate(settings.beam.L0_m);
   o.validate();
   bool interrupted = false;
@@ -453,7 +457,7 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   SweepOptions o;
   o.path = {activations_of(start), activations_of(end)};
   o.at = at;
-  o.max_step = max_step;
+  o.engine.max_step = max_step;
   o.validate();
   const SweepResult r = run_interruptible<SweepResult>([&](const std::atomic<bool>& stop) {
     return run_sweep(settings, o, [&](double) { return !stop.load(); });
@@ -693,7 +697,7 @@ PYBIND11_MODULE(_vfbeam, m) {
         py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
   m.def("fit", &fit_call, py::arg("x1"), py::arg("x2"), py::arg("noise"), py::arg("features_json"), py::arg("free"),
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
-        py::arg("max_iterations"), py::arg("extent"), py::arg("settings"));
+        py::arg("max_iterations"), py::arg("extent"), py::arg("search"), py::arg("settings"));
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
   m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"), py::arg("settings"));
   m.def("phonate_batch", &phonate_batch_call, py::arg("activations"), py::arg("lung_pressure"), py::arg("threads"),

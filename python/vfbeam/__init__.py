@@ -85,7 +85,7 @@ _ARGUMENT_OF_FIELD = {
     "a_lca": "lca", "a_ia": "ia", "a_pca": "pca", "a_ct": "ct", "a_ta": "ta",
     "relative_residual_tol": "tolerance", "fs_hz": "fs", "duration_s": "duration",
     "trajectory_interval_s": "trajectory_interval", "theta0_rad": "theta0",
-    "theta_g": "theta_g", "max_step": "max_step",
+    "theta_g": "theta_g", "engine.max_step": "max_step",
     "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
     "theory": "beam_theory",
     "lung_pressure_Pa": "lung_pressure", "analysis_s": "analysis", "distance_m": "distance",
@@ -743,8 +743,8 @@ def _fit_priors(prior, free):
 
 
 def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=("lca", "ia", "pca", "ct", "ta"),
-        fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, extent="partial", check=False,
-        **options):
+        fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, extent="partial",
+        search="reduced", check=False, **options):
     """The inverse problem, as ``vfbeam fit``: the muscle activations that explain an observed
     glottis, with their uncertainty. ``observed_x1``, ``observed_x2``: array-likes of the same
     length (>= 2) with points of the left fold's medial edge [m] (x1 along the medial plane from
@@ -760,7 +760,9 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     ``threads``: threads running them (0: one per core); ``max_iterations``: Ceres iterations
     per start. ``extent``: 'partial' (the points cover any part of the fold) or 'whole' (from the
     anterior commissure to the vocal process: the fold's end is fitted to the largest x1).
-    Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
+    ``search``: 'reduced' (the global search in the drive (strain, theta_g, a_ta) on beam
+    solves, where it applies: all five free, no priors, one-way coupling) or 'activations'
+    (multi-start in the free activations), as ``--search``. Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
     ``.status``, the JSON summary's keys). Ctrl-C stops it (KeyboardInterrupt)."""
     settings = _settings(_options("fit", _COUPLED_OPTIONS, options))
     x1, x2 = _observed(observed_x1, observed_x2, features)
@@ -771,7 +773,8 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     priors = _fit_priors(prior, free_muscles)
     summary, interrupted = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
                     upper, priors, _integer("starts", starts), _integer("threads", threads, (0, 256)),
-                    _integer("max_iterations", max_iterations), str(extent), settings, command="fit")
+                    _integer("max_iterations", max_iterations), str(extent), _text("search", search), settings,
+                    command="fit")
     result = FitResult(summary)
     if interrupted:
         raise FitInterrupted(result)

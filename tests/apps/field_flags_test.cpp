@@ -55,13 +55,13 @@ TEST_CASE("library errors reach the user with the command's flag", "[apps]") {
                       b.validate();
                     }),
                     "--threads: "));
-  for (const auto& [field, flag] : {std::pair<const char*, const char*>{"at", "--at: "}, {"max_step", "--max-step: "},
+  for (const auto& [field, flag] : {std::pair<const char*, const char*>{"at", "--at: "}, {"engine.max_step", "--max-step: "},
                                     {"end", "--end: "}}) {
     INFO(field);
     SweepOptions o;
     o.path.end.ta = 1;
     if (std::string(field) == "at") o.at = {2.0};
-    if (std::string(field) == "max_step") o.max_step = 0;
+    if (std::string(field) == "engine.max_step") o.engine.max_step = 0;
     if (std::string(field) == "end") o.path.end.ta = 0;
     CHECK(starts_with(printed("sweep", [&] { o.validate(); }), flag));
   }

@@ -156,12 +156,25 @@ def test_points_fit_agrees_with_the_cli(observed, tmp_path):
     (lambda: vfbeam.fit([0.001, 0.002], [0.0, 0.0], threads=300, elements=10), "threads"),
     (lambda: vfbeam.fit([0.001, 0.002], [0.0, 0.0], max_iterations=0, elements=10), "max_iterations"),
     (lambda: vfbeam.fit([0.001, 0.002], [0.0, 0.0], elements=0), "elements"),
+    (lambda: vfbeam.fit([0.001, 0.002], [0.0, 0.0], search="global", elements=10), "search"),
 ])
 def test_bad_input_names_the_argument(call, argument):
     with pytest.raises(vfbeam.InvalidInputError) as e:
         call()
     assert e.value.argument == argument
     assert str(e.value).startswith(argument), str(e.value)
+
+
+def test_search_activations_agrees_with_the_cli(observed, tmp_path):
+    x1, x2 = observed
+    r = vfbeam.fit(x1, x2, noise=NOISE, starts=3, threads=1, elements=20, search="activations")
+    csv = "x1,x2\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(x1.tolist(), x2.tolist()))
+    (tmp_path / "obs.csv").write_text(csv)
+    _, out, _ = run_cli("fit", "--observed", tmp_path / "obs.csv", "--noise", repr(NOISE), "--starts", "3",
+                        "--threads", "1", "--elements", "20", "--search", "activations")
+    cli = json.loads(out)
+    assert r.search == "activations" and cli["search"] == "activations"
+    assert untimed(r.to_dict()) == untimed(cli)
 
 
 def test_unknown_keyword_is_a_type_error():

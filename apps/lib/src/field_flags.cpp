@@ -36,7 +36,7 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
       {"a_lca", "--lca"}, {"a_ia", "--ia"}, {"a_pca", "--pca"}, {"a_ct", "--ct"}, {"a_ta", "--ta"},
       {"strain", "--strain"}, {"theta_g", "--theta-g"}, {"theta0_rad", "--theta0"},
       {"set", "--set"}, {"elements", "--elements"}, {"fs_hz", "--fs"}, {"duration_s", "--duration"},
-      {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"max_step", "--max-step"},
+      {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"engine.max_step", "--max-step"},
       {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
       {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold", "--closure-threshold"},
       {"threads", "--threads"}, {"params", "--params"},

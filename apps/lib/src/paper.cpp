@@ -29,7 +29,7 @@ SweepOptions paper_sweep_options(const Maneuver& m) {
   SweepOptions o;
   o.path = m.path;
   for (double level : m.levels) o.at.push_back(m.lambda_of(level));
-  o.max_step = 0.05;
+  o.engine.max_step = 0.05;
   return o;
 }
 

@@ -51,17 +51,15 @@ void SweepOptions::validate() const {
   if (a.lca == b.lca && a.ia == b.ia && a.pca == b.pca && a.ct == b.ct && a.ta == b.ta)
     throw InvalidInput("end", "the end activations equal the start activations, so the path has no length");
   for (double l : at) require_in_closed("at", l, 0.0, 1.0);
-  require_in_closed("max_step", max_step, 1e-6, 1.0);
+  require_in_closed("engine.max_step", engine.max_step, 1e-6, 1.0);
   // The options the sweep owns.
   const continuation::Options d = default_sweep_engine_options();
   if (engine.lambda_min != d.lambda_min) throw InvalidInput("engine.lambda_min", format_value(engine.lambda_min), "{0} (the sweep runs over lambda in [0, 1])");
   if (engine.lambda_max != d.lambda_max) throw InvalidInput("engine.lambda_max", format_value(engine.lambda_max), "{1} (the sweep runs over lambda in [0, 1])");
   if (!engine.output_at.empty()) throw InvalidInput("engine.output_at", "must be empty: the sweep's requested lambda values are `at`");
-  if (engine.max_step != d.max_step && engine.max_step != max_step)
-    throw InvalidInput("engine.max_step", format_value(engine.max_step), "{" + format_value(max_step) + "} (the sweep's step is max_step)");
   if (engine.direction != 1) throw InvalidInput("engine.direction", std::to_string(engine.direction), "{1} (the sweep runs from lambda = 0 to 1)");
   // The rest.
-  require_in_closed("engine.min_step", engine.min_step, 1e-12, max_step);
+  require_in_closed("engine.min_step", engine.min_step, 1e-12, engine.max_step);
   require_in_closed("engine.initial_step", engine.initial_step, engine.min_step, 1.0);
   require_in_closed("engine.max_points", engine.max_points, 1, 100000000);
   require_greater("engine.max_arclength", engine.max_arclength, 0.0);
@@ -116,8 +114,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   const Eigen::VectorXd x0 = problem.pack(start.posture.q, start.beam.u);
 
   continuation::Options co = options.engine;
-  co.max_step = options.max_step;
-  co.initial_step = std::min(co.initial_step, options.max_step);
+  co.initial_step = std::min(co.initial_step, co.max_step);
   co.output_at = options.at;
 
   // The detectors, in the engine's order: the labels (pattern, contact), then the continuous

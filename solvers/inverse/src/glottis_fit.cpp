@@ -20,7 +20,7 @@
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
-#include "vfbeam/solvers/posture_static_solver.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
 
 namespace vfbeam {
 
@@ -40,6 +40,14 @@ void FitOptions::validate() const {
   require_in_closed("threads", threads, 0, 256);
   require_in_closed("band_points", band_points, 2, 10000);
   require_in_closed("profile_bisections", profile_bisections, 1, 50);
+}
+
+const char* to_string(IntervalMethod m) {
+  switch (m) {
+    case IntervalMethod::linearised: return "linearised";
+    case IntervalMethod::profile: return "profile";
+  }
+  return "?";
 }
 
 std::array<double, 5> halton_point(int i, int dimensions) {
@@ -788,7 +796,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     for (int j = 0; j < k; ++j)
       s.intervals[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = {ends[static_cast<std::size_t>(2 * j)],
                                                                                  ends[static_cast<std::size_t>(2 * j + 1)]};
-    s.interval_method = "profile";  // (the profiles ran on copies: misfit is still at the minimum)
+    s.interval_method = IntervalMethod::profile;  // (the profiles ran on copies: misfit is still at the minimum)
   }
   // The band along the fitted fold.
   const double end = misfit.fold_end_x1_m();
@@ -817,7 +825,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   for (int m : free)
     if (s.at_bound[static_cast<std::size_t>(m)])
       s.warnings.push_back(std::string("a_") + kMuscleNames[m] + " sits on a bound: its interval ends there (" +
-                           (s.interval_method == "profile" ? "the profile likelihood's" : "the linearised one, clipped") + ")");
+                           (s.interval_method == IntervalMethod::profile ? "the profile likelihood's" : "the linearised one, clipped") + ")");
   for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
   return s;
 }
@@ -1025,7 +1033,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     }
     s.intervals[j] = iv;
   }
-  if (profile) s.interval_method = "profile";
+  if (profile) s.interval_method = IntervalMethod::profile;
   return true;
 }
 
@@ -1495,13 +1503,13 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
                    [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
   // The 95 % set {cost ≤ best + 1.92} may hold several minima: the best's intervals are the
   // union of their profile intervals, and it says so.
-  if (result.solutions.size() > 1 && result.solutions.front().interval_method == "profile") {
+  if (result.solutions.size() > 1 && result.solutions.front().interval_method == IntervalMethod::profile) {
     FitSolution& b = result.solutions.front();
     int others = 0;
     std::string which;
     for (std::size_t i = 1; i < result.solutions.size(); ++i) {
       const FitSolution& o = result.solutions[i];
-      if (o.interval_method != "profile" || o.cost > b.cost + kProfileThreshold95) continue;
+      if (o.interval_method != IntervalMethod::profile || o.cost > b.cost + kProfileThreshold95) continue;
       ++others;
       which += (which.empty() ? "" : "; ") + std::string("#") + std::to_string(i + 1) + " (cost " + format_value(o.cost) +
                ", " + to_string(o.pattern) + ")";

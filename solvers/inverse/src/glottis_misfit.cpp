@@ -8,7 +8,7 @@
 #include "vfbeam/core/invalid_input.hpp"
 #include <Eigen/Cholesky>
 
-#include "vfbeam/solvers/posture_static_solver.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
 
 namespace vfbeam {
 

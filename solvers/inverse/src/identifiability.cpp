@@ -41,16 +41,26 @@ std::string in_words(const std::array<double, 5>& w) {
   return s;
 }
 
-std::string determination_of(double half_width) {
-  if (half_width <= 0.1) return "well determined";
-  if (half_width <= 0.5) return "determined";
-  if (half_width <= 1.0) return "poorly determined";
-  return "not determined";
-}
-
 bool is_determined(const ActivationDirection& d) { return d.half_width <= 0.5; }
 
 }  // namespace
+
+const char* to_string(Determination d) {
+  switch (d) {
+    case Determination::well_determined: return "well determined";
+    case Determination::determined: return "determined";
+    case Determination::poorly_determined: return "poorly determined";
+    case Determination::not_determined: return "not determined";
+  }
+  return "?";
+}
+
+Determination determination_of(double half_width) {
+  if (half_width <= 0.1) return Determination::well_determined;
+  if (half_width <= 0.5) return Determination::determined;
+  if (half_width <= 1.0) return Determination::poorly_determined;
+  return Determination::not_determined;
+}
 
 Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles) {
   Identifiability id;

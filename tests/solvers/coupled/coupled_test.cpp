@@ -237,7 +237,7 @@ TEST_CASE("sweep options: bad values are rejected naming the library field", "[s
   CHECK(field([](SweepOptions& o) { o.path.end = o.path.start; }) == "end");
   CHECK(field([](SweepOptions& o) { o.path = {{0.3, 0.3, 0, 0, 0.1}, {0.3, 0.3, 0, 0, 0.1}}; }) == "end");
   CHECK(field([](SweepOptions& o) { o.at = {0.5, 1.5}; }) == "at");
-  CHECK(field([](SweepOptions& o) { o.max_step = 0; }) == "max_step");
+  CHECK(field([](SweepOptions& o) { o.engine.max_step = 0; }) == "engine.max_step");
   CHECK(field([](SweepOptions& o) { o.engine.initial_step = 0; }) == "engine.initial_step");
   CHECK(field([](SweepOptions& o) { o.engine.min_step = 0.5; }) == "engine.min_step");
   CHECK(field([](SweepOptions& o) { o.engine.max_corrector_iterations = 0; }) == "engine.max_corrector_iterations");
@@ -249,8 +249,9 @@ TEST_CASE("sweep options: bad values are rejected naming the library field", "[s
   CHECK(field([](SweepOptions& o) { o.engine.output_at = {0.5}; }) == "engine.output_at");
   CHECK(field([](SweepOptions& o) { o.engine.lambda_max = 2; }) == "engine.lambda_max");
   CHECK(field([](SweepOptions& o) { o.engine.direction = -1; }) == "engine.direction");
-  CHECK(field([](SweepOptions& o) { o.engine.max_step = 0.3; }) == "engine.max_step");
-  CHECK(field([](SweepOptions& o) { o.max_step = 0.02; o.engine.max_step = 0.02; }) == "(accepted)");
+  CHECK(field([](SweepOptions& o) { o.engine.max_step = 2; }) == "engine.max_step");
+  CHECK(field([](SweepOptions& o) { o.engine.max_step = 0.02; }) == "(accepted)");
+  CHECK(field([](SweepOptions& o) { o.engine.max_step = 1e-4; o.engine.min_step = 1e-3; }) == "engine.min_step");
   // run_sweep validates before anything else.
   SweepOptions same;
   same.path = {{0.2, 0.2, 0, 0, 0}, {0.2, 0.2, 0, 0, 0}};

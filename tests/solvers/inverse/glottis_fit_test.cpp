@@ -197,7 +197,7 @@ TEST_CASE("identifiability names the determined combinations of a matrix with a 
   CHECK(id.directions[0].singular_value == Approx(std::sqrt(2.0 * 12500)));
   CHECK(id.directions[1].combination == "a_ta");
   CHECK(id.directions[2].singular_value == Approx(0.0).margin(1e-12));
-  CHECK(id.directions[2].determination == "not determined");
+  CHECK(id.directions[2].determination == Determination::not_determined);
   CHECK(id.summary.rfind("only a_lca + a_ia and a_ta are determined", 0) == 0);
   const Eigen::MatrixXd C = linearised_covariance(S);
   CHECK(std::isinf(C(0, 0)));
@@ -225,7 +225,7 @@ TEST_CASE("the shape determines at most three combinations of the five activatio
   CHECK(sv[2] > 1e-3 * sv[0]);
   CHECK(sv[3] <= 1e-9 * sv[0]);
   CHECK(sv[4] <= 1e-9 * sv[0]);
-  CHECK(id.directions[3].determination == "not determined");
+  CHECK(id.directions[3].determination == Determination::not_determined);
   CHECK(id.summary.rfind("only ", 0) == 0);
 }
 
@@ -253,7 +253,7 @@ TEST_CASE("round trips: noisy shapes of known activations are fitted at least as
     const FitSolution& best = r.solutions.front();
     const double truth_rms = rms_at(st, o, fo.parameters, a);
     CHECK(best.rms_m <= truth_rms * (1 + 1e-6));
-    CHECK(best.interval_method == "linearised");
+    CHECK(best.interval_method == IntervalMethod::linearised);
     CHECK(std::isfinite(best.cost));
     // The band is that of the shape, which the undetermined directions do not move: finite.
     for (double sd : best.band_sigma_m) CHECK(std::isfinite(sd));
@@ -541,7 +541,7 @@ TEST_CASE("should_stop stops a fit at its next point solve, keeping the minima f
   const int described = static_cast<int>(r.solutions.size());
   CHECK(r.evaluations <= 150 + described);
   CHECK(r.evaluations_after_stop <= 1 + described);  // the solve running, and one per minimum
-  for (const FitSolution& s : r.solutions) CHECK(s.interval_method == "linearised");
+  for (const FitSolution& s : r.solutions) CHECK(s.interval_method == IntervalMethod::linearised);
 }
 
 namespace {
@@ -595,7 +595,7 @@ TEST_CASE("the reduced search finds a minimum at most the truth's cost, and its 
     // What is reported is a coupled point solve at the reported activations.
     CHECK(best.cost == Approx(coupled_cost(st, o, best.activations)).epsilon(1e-9));
     CHECK(best.cost <= truth + 1e-9);
-    CHECK(best.interval_method == "profile");
+    CHECK(best.interval_method == IntervalMethod::profile);
     REQUIRE(truth <= best.cost + kProfileThreshold95);  // so each interval must hold it
     for (int m = 0; m < 5; ++m) {
       INFO(kMuscleNames[m] << ": [" << best.intervals[static_cast<std::size_t>(m)].lower << ", "

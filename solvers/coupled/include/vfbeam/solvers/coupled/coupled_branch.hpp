@@ -212,11 +212,10 @@ continuation::Options default_sweep_engine_options();
 struct SweepOptions {
   ActivationPath path;
   std::vector<double> at;      ///< λ values with an exact point (and a profile file)
-  double max_step = default_sweep_engine_options().max_step;  ///< largest arclength step (0.05)
-  /// Every other continuation option. The sweep owns four of them: λ runs over [0, 1]
-  /// (engine.lambda_min, engine.lambda_max), output_at comes from `at` and the largest step
-  /// from `max_step`; those must be left at their defaults (engine.max_step may also equal
-  /// max_step), and engine.direction must be +1.
+  /// The continuation options; engine.max_step is the largest arclength step (default 0.05, in
+  /// [1e-6, 1]). The sweep owns three: λ runs over [0, 1] (engine.lambda_min,
+  /// engine.lambda_max) and output_at comes from `at`; those must be left at their defaults,
+  /// and engine.direction must be +1.
   continuation::Options engine = default_sweep_engine_options();
   void validate() const;       ///< throws InvalidInput naming the field (e.g. "engine.min_step")
 };

@@ -57,6 +57,13 @@ struct ActivationInterval {
   double lower = 0, upper = 0;  ///< [-], clipped to the bounds
 };
 
+/// How a solution's intervals were found (the JSON's interval_method: "profile", "linearised").
+enum class IntervalMethod {
+  linearised,  ///< a ± 1.96 √C_kk from the linearised covariance
+  profile,     ///< the profile likelihood
+};
+const char* to_string(IntervalMethod m);
+
 struct FitSolution {
   Activations activations;
   double cost = 0;       ///< ½ Σ r² over every residual, priors included [-]
@@ -77,7 +84,7 @@ struct FitSolution {
   /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
   /// else the linearised ones.
   std::array<ActivationInterval, 5> intervals;
-  std::string interval_method = "linearised";   ///< "profile" or "linearised"
+  IntervalMethod interval_method = IntervalMethod::linearised;
   /// a ± 1.96 √C_kk with C = (SᵀS)⁻¹ (priors included), clipped to the bounds; the whole box
   /// for a muscle in an undetermined direction.
   std::array<ActivationInterval, 5> linearised_intervals;

@@ -16,13 +16,24 @@ namespace vfbeam {
 /// The 95 % two-sided normal quantile.
 inline constexpr double kNormalQuantile95 = 1.959963984540054;
 
+/// How well the data determine a combination of activations, by its 95 % half-width h.
+enum class Determination {
+  well_determined,    ///< h ≤ 0.1
+  determined,         ///< h ≤ 0.5
+  poorly_determined,  ///< h ≤ 1
+  not_determined,     ///< h > 1 (or σ = 0)
+};
+/// "well determined", "determined", "poorly determined", "not determined" (the JSON's words).
+const char* to_string(Determination d);
+/// The determination of a half-width [-].
+Determination determination_of(double half_width);
+
 struct ActivationDirection {
   std::array<double, 5> weights{};  ///< unit vector over (lca, ia, pca, ct, ta); 0 for muscles not fitted
   double singular_value = 0;        ///< σ [1 per unit activation]
   double half_width = 0;            ///< 95 % half-width of the combination, kNormalQuantile95/σ [-] (inf for σ = 0)
   std::string combination;          ///< in words, e.g. "a_lca + 0.98 a_ia - 0.21 a_ta"
-  std::string determination;        ///< "well determined" (half-width ≤ 0.1), "determined" (≤ 0.5),
-                                    ///< "poorly determined" (≤ 1) or "not determined"
+  Determination determination = Determination::not_determined;
 };
 
 struct Identifiability {

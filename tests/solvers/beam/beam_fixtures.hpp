@@ -64,6 +64,14 @@ inline FiniteDifferenceErrors finite_difference_errors(const HermiteBeam& beam, 
   return e;
 }
 
+/// A state 1 % away from u (each unknown scaled by 1 + 0.01 sin 5i): off the equilibrium, for
+/// derivative checks that exercise every term of the residual.
+inline Eigen::VectorXd perturbed(const Eigen::VectorXd& u) {
+  Eigen::VectorXd v = u;
+  for (int i = 0; i < v.size(); ++i) v[i] *= 1.0 + 0.01 * std::sin(5.0 * i);
+  return v;
+}
+
 // Loads of the reference file (bowed without contact, TA = 1 with contact, hourglass).
 inline constexpr BeamLoad kBowedLoad{-0.07556, 0.03964, 0.0};
 inline constexpr BeamLoad kTaLoad{-0.36849, 0.18333, 1.0};

@@ -150,8 +150,7 @@ TEST_CASE("foundation and posterior spring: residual, Jacobian and sensitivities
   HermiteBeam& beam = *sb.beam;
   REQUIRE(beam.contact_measures(sb.result.u).elements_in_contact > 0);
   const int n = beam.unknowns();
-  Eigen::VectorXd u = sb.result.u;
-  for (int i = 0; i < n; ++i) u[i] *= 1.0 + 0.01 * std::sin(5.0 * i);
+  const Eigen::VectorXd u = test::perturbed(sb.result.u);
   const test::FiniteDifferenceErrors errors = test::finite_difference_errors(beam, u);
   CHECK(errors.jacobian < 1e-6);
   CHECK(errors.gradient < 1e-4);

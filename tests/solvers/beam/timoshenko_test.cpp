@@ -204,8 +204,7 @@ TEST_CASE("Timoshenko: residual, Jacobian, every sensitivity and the posterior r
     REQUIRE(evaluate_at(beam, sb.section, sb.result.u, L - 0.25 * h).q_N_per_m > 0.0);
   }
   const int n = beam.unknowns();
-  Eigen::VectorXd u = sb.result.u;
-  for (int i = 0; i < n; ++i) u[i] *= 1.0 + 0.01 * std::sin(5.0 * i);
+  const Eigen::VectorXd u = test::perturbed(sb.result.u);
   const test::FiniteDifferenceErrors errors = test::finite_difference_errors(beam, u);
   CHECK(errors.jacobian < 1e-6);
   CHECK(errors.gradient < 1e-4);

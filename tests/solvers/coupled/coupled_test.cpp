@@ -4,6 +4,7 @@
 #include <functional>
 #include <iterator>
 
+#include "refused_field.hpp"
 #include "vfbeam/solvers/coupled/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 #include "vfbeam/core/invalid_input.hpp"
@@ -222,17 +223,9 @@ TEST_CASE("the coupled continuation problem's Jacobian matches finite difference
 }
 
 TEST_CASE("sweep options: bad values are rejected naming the library field", "[solvers][coupled]") {
-  auto field = [](const std::function<void(SweepOptions&)>& edit) {
-    SweepOptions o;
-    o.path = {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}};
-    edit(o);
-    try {
-      o.validate();
-    } catch (const InvalidInput& e) {
-      return e.parameter();
-    }
-    return std::string("(accepted)");
-  };
+  SweepOptions base;
+  base.path = {{0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}};
+  auto field = [&](const std::function<void(SweepOptions&)>& edit) { return test::refused_field(base, edit); };
   CHECK(field([](SweepOptions&) {}) == "(accepted)");
   CHECK(field([](SweepOptions& o) { o.path.end = o.path.start; }) == "end");
   CHECK(field([](SweepOptions& o) { o.path = {{0.3, 0.3, 0, 0, 0.1}, {0.3, 0.3, 0, 0, 0.1}}; }) == "end");

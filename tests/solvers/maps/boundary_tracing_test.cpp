@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "refused_field.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/maps/boundary_tracing.hpp"
 #include "vfbeam/solvers/coupled/coupled_batch.hpp"
@@ -140,16 +141,7 @@ TEST_CASE("the boundaries of the (a_pca, a_ta) plane: junctions, kinks and a sli
 }
 
 TEST_CASE("boundary options: bad values are refused naming the field", "[solvers][boundaries]") {
-  auto field = [](const std::function<void(BoundaryOptions&)>& edit) {
-    BoundaryOptions o;
-    edit(o);
-    try {
-      o.validate();
-    } catch (const InvalidInput& e) {
-      return e.parameter();
-    }
-    return std::string("(accepted)");
-  };
+  auto field = [](const std::function<void(BoundaryOptions&)>& edit) { return test::refused_field(BoundaryOptions{}, edit); };
   CHECK(field([](BoundaryOptions&) {}) == "(accepted)");
   CHECK(field([](BoundaryOptions& o) { o.x_muscles = {}; }) == "x_muscles");
   CHECK(field([](BoundaryOptions& o) { o.y_muscles = {0}; }) == "y_muscles");

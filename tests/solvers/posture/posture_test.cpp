@@ -33,6 +33,27 @@ void check_against_row(const PostureOutputs& o, const test::CsvRow& r) {
   CHECK(std::abs(o.pgo_area - r.num("pgo_area_m2")) <= 1e-12);
 }
 
+
+/// Each column of the static residual's Jacobian J at q against central differences of the
+/// residual (steps 1e-9 in ξ_a and ψ_a, 1e-7 in the others).
+void check_jacobian_by_central_differences(const PostureModel& model, const JointState<double>& q, const Activations& a,
+                                           const Eigen::Matrix<double, 5, 5>& J) {
+  const double h[5] = {1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
+  for (int j = 0; j < 5; ++j) {
+    auto qp = q, qm = q;
+    double* vp[5] = {&qp.xi_a, &qp.psi_a, &qp.theta_a, &qp.eps_t, &qp.eps_r};
+    double* vm[5] = {&qm.xi_a, &qm.psi_a, &qm.theta_a, &qm.eps_t, &qm.eps_r};
+    *vp[j] += h[j];
+    *vm[j] -= h[j];
+    const auto rp = model.static_residual(qp, a), rm = model.static_residual(qm, a);
+    for (int i = 0; i < 5; ++i) {
+      const double fd = (rp[i] - rm[i]) / (2 * h[j]);
+      INFO("row " << i << " column " << j);
+      CHECK(fd == Approx(J(i, j)).epsilon(1e-5).margin(1e-6 * J.row(i).cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
 }  // namespace
 
 /// Run `solve` on every row of the reference file and compare (the two methods share this).
@@ -164,19 +185,7 @@ TEST_CASE("the static Jacobian (automatic differentiation) matches finite differ
       Eigen::Matrix<double, 5, 1> r;
       Eigen::Matrix<double, 5, 5> J;
       posture_residual_jacobian(model, q, a, r, J);
-      const double h[5] = {1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
-      for (int j = 0; j < 5; ++j) {
-        auto qp = q, qm = q;
-        double* vp[5] = {&qp.xi_a, &qp.psi_a, &qp.theta_a, &qp.eps_t, &qp.eps_r};
-        double* vm[5] = {&qm.xi_a, &qm.psi_a, &qm.theta_a, &qm.eps_t, &qm.eps_r};
-        *vp[j] += h[j];
-        *vm[j] -= h[j];
-        const auto rp = model.static_residual(qp, a), rm = model.static_residual(qm, a);
-        for (int i = 0; i < 5; ++i) {
-          const double fd = (rp[i] - rm[i]) / (2 * h[j]);
-          CHECK(fd == Approx(J(i, j)).epsilon(1e-5).margin(1e-6 * J.row(i).cwiseAbs().maxCoeff()));
-        }
-      }
+      check_jacobian_by_central_differences(model, q, a, J);
     }
   }
 }
@@ -268,19 +277,9 @@ TEST_CASE("the static Jacobian with a vocal-process load matches finite differen
       Eigen::Matrix<double, 5, 5> J, J0;
       posture_residual_jacobian(model, q, a, r, J);
       posture_residual_jacobian(plain, q, a, r0, J0);
-      const double h[5] = {1e-9, 1e-9, 1e-7, 1e-7, 1e-7};
-      for (int j = 0; j < 5; ++j) {
-        auto qp = q, qm = q;
-        double* vp[5] = {&qp.xi_a, &qp.psi_a, &qp.theta_a, &qp.eps_t, &qp.eps_r};
-        double* vm[5] = {&qm.xi_a, &qm.psi_a, &qm.theta_a, &qm.eps_t, &qm.eps_r};
-        *vp[j] += h[j];
-        *vm[j] -= h[j];
-        const auto rp = model.static_residual(qp, a), rm = model.static_residual(qm, a);
-        for (int i = 0; i < 5; ++i) {
-          const double fd = (rp[i] - rm[i]) / (2 * h[j]);
-          INFO("collision " << collision_state << " k " << k << " row " << i << " column " << j);
-          CHECK(fd == Approx(J(i, j)).epsilon(1e-5).margin(1e-6 * J.row(i).cwiseAbs().maxCoeff()));
-        }
+      {
+        INFO("collision " << collision_state << " k " << k);
+        check_jacobian_by_central_differences(model, q, a, J);
       }
       // The load changes the Jacobian by ∂Q/∂θ_a alone, in the θ_a row: the second derivative
       // of the vocal-process position, d/dθ of the ∂(ξ02, ψ02)/∂θ_a of docs/variants.md §2.

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/beam/beam_solver.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 
@@ -13,10 +14,6 @@ namespace vfbeam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 /// The largest |v_i| over the deflection unknowns of v (nodal w; slopes left out) [m].
 double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
   double m = 0.0;

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/coupled/coupled_batch.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -79,7 +80,7 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
   if (error) std::rethrow_exception(error);
   res.succeeded = static_cast<std::size_t>(
       std::count_if(res.rows.begin(), res.rows.end(), [](const BatchRow& r) { return succeeded(r.status); }));
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   return res;
 }
 

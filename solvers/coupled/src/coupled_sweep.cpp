@@ -1,6 +1,7 @@
 // The sweep driver (coupled_branch.hpp): the engine options of a sweep, their validation, the
 // branch warnings and run_sweep, which traces CoupledProblem's branch with the continuation engine.
 #include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -219,7 +220,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
     if (p.u.size() > 0)
       p.shape.discretisation_error_m = discretisation_error_m(settings, beam_load_from_posture(p.posture, p.activations.ta), p.u);
   res.warnings = joined(branch_warnings(res), missing);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   return res;
 }
 

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -67,12 +68,32 @@ std::array<double, 5> halton_point(int i, int dimensions) {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 int thread_count(const FitOptions& o) {
   return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads; rethrows the first exception.
+template <class Work>
+void for_each_index(int threads, int tasks, Work&& work) {
+  std::atomic<int> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto run = [&] {
+    for (int i = next++; i < tasks; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        next = tasks;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, tasks); ++t) pool.emplace_back(run);
+  run();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
 }
 
 /// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
@@ -82,30 +103,13 @@ int thread_count(const FitOptions& o) {
 /// threads have joined.
 template <class Work>
 void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work) {
-  std::atomic<int> next{0};
   std::mutex mutex;
-  std::exception_ptr error;
-  auto run = [&] {
-    for (int i = next++; i < tasks; i = next++) {
-      try {
-        GlottisMisfit own(pristine);
-        work(i, own);
-        std::lock_guard<std::mutex> lock(mutex);
-        main.add_counters(own);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        next = tasks;
-      }
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min(threads, tasks); ++t) pool.emplace_back(run);
-    run();
-    for (std::thread& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+  for_each_index(threads, tasks, [&](int i) {
+    GlottisMisfit own(pristine);
+    work(i, own);
+    std::lock_guard<std::mutex> lock(mutex);
+    main.add_counters(own);
+  });
 }
 
 bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
@@ -394,29 +398,6 @@ private:
   Eigen::Matrix<double, 3, 5> Z_;
 };
 
-/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads; rethrows the first exception.
-template <class Work>
-void for_each_index(int threads, int tasks, Work&& work) {
-  std::atomic<int> next{0};
-  std::mutex mutex;
-  std::exception_ptr error;
-  auto run = [&] {
-    for (int i = next++; i < tasks; i = next++) {
-      try {
-        work(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        next = tasks;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, tasks); ++t) pool.emplace_back(run);
-  run();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 /// The drive's linearised cost about a point z_c of the drive: ½|r_c + J₃(z − z_c)|² =
 /// const + ½|b + R(z − z_c)|² with J₃ = QR (thin QR) and b = Qᵀ r_c (docs/inverse.md eq. R3).

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/inverse/glottis_misfit.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -35,9 +36,6 @@ void FitParameters::validate() const {
 
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 }  // namespace
 
 GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation observation, FitParameters parameters)

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/maps/boundary_tracing.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -106,7 +107,7 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     res.grid_y.push_back(o.y_min + (o.y_max - o.y_min) * i / (n - 1));
   }
   auto finish = [&]() {
-    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.seconds = seconds_since(t0);
     return res;
   };
   auto stopped = [&](const std::string& line) {

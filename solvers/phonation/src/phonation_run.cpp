@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -93,7 +94,7 @@ struct BeamTracker {
     } catch (const InvalidInput& e) {
       message = std::string("the posture left the beam's range: ") + e.what();
     }
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += seconds_since(t0);
     return out;
   }
 };
@@ -158,7 +159,7 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     CoupledModel cm(tracker.settings);
     const CoupledSolution sol = cm.solve(a);
     res.counters.beam_solves = 1;
-    res.counters.beam_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_beam).count();
+    res.counters.beam_seconds = seconds_since(t_beam);
     if (!succeeded(sol.status)) {
       res.status = PhonationStatus::failed;
       res.message = "the coupled beam did not converge: " + sol.message;
@@ -270,7 +271,7 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     if (!res.measures.oscillates) res.warnings.push_back("the folds do not oscillate: the measures of a cycle are null");
   }
   if (o.record_signals) res.signals = std::move(sig);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   return res;
 }
 

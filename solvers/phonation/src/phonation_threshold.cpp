@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <chrono>
 
@@ -77,7 +78,7 @@ ThresholdResult phonation_threshold(const PhonationOptions& base, const Threshol
   res.onset_f0_hz = f0_at_hi;
   res.bracket_low_Pa = lo;
   res.bracket_high_Pa = hi;
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   return res;
 }
 

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/posture/posture_fixed_step.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -64,7 +65,7 @@ PostureRelaxationResult simulate_fixed_step(const PostureModel& model, const Act
     res.status = SolverStatus::time_limit;
     res.message = "not steady at the end of the run (the last 0.1 s still moved)";
   }
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   return res;
 }
 

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/posture/posture_relaxation.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <array>
 #include <chrono>
@@ -145,7 +146,7 @@ PostureRelaxationResult relax_posture(const PostureModel& model, const Activatio
   res.state = y;
   res.q = PostureModel::joints_of(y);
   res.outputs = model.outputs(res.q);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  res.seconds = seconds_since(t_start);
   switch (res.status) {
     case SolverStatus::converged: res.message = "steady state reached"; break;
     case SolverStatus::sliding_equilibrium:

@@ -1,4 +1,5 @@
 #include "vfbeam/solvers/posture/posture_static_solver.hpp"
+#include "vfbeam/solvers/base/stopwatch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -139,7 +140,7 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
   }
   res.q = from_vec(q);
   res.outputs = model.outputs(res.q);
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.seconds = seconds_since(t0);
   switch (res.status) {
     case SolverStatus::converged: res.message = "force and moment balance satisfied"; break;
     case SolverStatus::max_iterations: res.message = "Newton iteration limit reached"; break;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference_csv.hpp"
 #include "cli_harness.hpp"
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/batch_output.hpp"
@@ -27,22 +28,6 @@ using vfbeam::cli::pattern_map_axes;
 
 namespace {
 
-std::vector<std::vector<std::string>> read_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::string cur;
-    for (char c : line) {
-      if (c == ',') { f.push_back(cur); cur.clear(); }
-      else cur += c;
-    }
-    f.push_back(cur);
-    rows.push_back(f);
-  }
-  return rows;
-}
 
 std::size_t column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i)
@@ -178,7 +163,7 @@ TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam sha
   for (const auto& [name, n] : j["patterns"].items()) patterns += n.get<int>();
   CHECK(patterns == 12);
 
-  const auto csv = read_csv(slurp(out1));
+  const auto csv = vfbeam::test::csv_fields(slurp(out1));
   REQUIRE(csv.size() == 13);
   const auto& h = csv[0];
   CHECK(h.front() == "row");
@@ -204,7 +189,7 @@ TEST_CASE("vfbeam batch: one row per combination, the same numbers as vfbeam sha
   std::ofstream(dir / "in.csv") << "ta,lca,ia\n0.3,0.6,0.6\n";
   const auto t = run_cli("batch --input '" + (dir / "in.csv").string() + "'", dir);
   REQUIRE(t.exit_code == 0);
-  const auto tcsv = read_csv(t.out);
+  const auto tcsv = vfbeam::test::csv_fields(t.out);
   REQUIRE(tcsv.size() == 2);
   CHECK(tcsv[1][column(h, "strain")] == row[column(h, "strain")]);
   CHECK(tcsv[1][column(h, "gap_area")] == row[column(h, "gap_area")]);
@@ -314,7 +299,7 @@ TEST_CASE("vfbeam batch --map writes the pattern map of a 2-D grid, other batche
   CHECK(svg.find(">a_ta<") != std::string::npos);
   CHECK(svg.find(">a_lca<") != std::string::npos);
   // Each cell's colour is its row's pattern: as many cells of a colour as rows with that pattern.
-  const auto rows = read_csv(slurp(csv));
+  const auto rows = vfbeam::test::csv_fields(slurp(csv));
   const std::size_t pc = column(rows[0], "pattern");
   const std::vector<std::pair<std::string, std::string>> colours{{"complete", "#1f77b4"}, {"hourglass", "#ff7f0e"},
                                                                  {"bowed", "#2ca02c"}, {"posterior-opening", "#d62728"},
@@ -346,7 +331,7 @@ TEST_CASE("batch CSV: a row that did not converge keeps its activations and stat
   bad.status = vfbeam::SolverStatus::max_iterations;
   bad.posture_status = vfbeam::SolverStatus::converged;
   r.rows = {ok, bad};
-  const auto csv = read_csv(vfbeam::cli::batch_csv(r));
+  const auto csv = vfbeam::test::csv_fields(vfbeam::cli::batch_csv(r));
   REQUIRE(csv.size() == 3);
   const auto& h = csv[0];
   for (std::size_t i = 1; i < 3; ++i) CHECK(csv[i].size() == h.size());

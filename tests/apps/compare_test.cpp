@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference_csv.hpp"
 #include "cli_harness.hpp"
 
 using vfbeam::test::check_rejected;
@@ -53,17 +54,10 @@ TEST_CASE("vfbeam compare: six models, the paper's column as vfbeam paper, CT al
   // Each model really is another model: at TA = 1 the shapes differ from the paper's.
   {
     std::map<std::string, std::string> max_gap;
-    std::istringstream levels(slurp(out / "levels.csv"));
-    std::string line;
-    std::getline(levels, line);
-    REQUIRE(line.rfind("maneuver,level,model,pattern,curvature,strain,theta_g,xi02,posterior_gap,max_gap,", 0) == 0);
-    while (std::getline(levels, line)) {
-      if (line.rfind("2_ta,1,", 0) != 0) continue;
-      std::vector<std::string> cells;
-      std::istringstream row(line);
-      for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-      max_gap[cells[2]] = cells[9];
-    }
+    const std::string levels = slurp(out / "levels.csv");
+    REQUIRE(levels.rfind("maneuver,level,model,pattern,curvature,strain,theta_g,xi02,posterior_gap,max_gap,", 0) == 0);
+    for (const vfbeam::test::CsvRow& row : vfbeam::test::csv_rows(levels))
+      if (row.str("maneuver") == "2_ta" && row.str("level") == "1") max_gap[row.str("model")] = row.str("max_gap");
     REQUIRE(max_gap.size() == 6);
     for (const char* m : {"timoshenko", "foundation", "posterior-spring", "two-way", "combined"}) {
       INFO(m);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference_csv.hpp"
 #include "cli_harness.hpp"
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/sweep_output.hpp"
@@ -204,16 +205,11 @@ TEST_CASE("vfbeam paper writes every figure and the summary, all claims hold", "
     CHECK(vfbeam::test::slurp(out / id / "events.csv").rfind("kind,lambda,a_lca,a_ia,a_pca,a_ct,a_ta,detail,lambda_before,in_jump\n", 0) == 0);
   }
   // The LCA = IA maneuver's contact onset lies inside its jump: marked, with its bracket.
-  std::istringstream events(vfbeam::test::slurp(out / "1_lca_ia" / "events.csv"));
-  std::string line;
   int in_jump = 0;
-  while (std::getline(events, line)) {
-    if (line.rfind("contact_onset,", 0) != 0) continue;
-    const auto last = line.rfind(','), before = line.rfind(',', last - 1);
-    const double lambda = std::stod(line.substr(line.find(',') + 1));
-    const double lambda_before = std::stod(line.substr(before + 1, last - before - 1));
-    in_jump += line.substr(last + 1) == "1" ? 1 : 0;
-    CHECK(lambda_before < lambda);
+  for (const vfbeam::test::CsvRow& e : vfbeam::test::csv_rows(vfbeam::test::slurp(out / "1_lca_ia" / "events.csv"))) {
+    if (e.str("kind") != "contact_onset") continue;
+    in_jump += e.str("in_jump") == "1" ? 1 : 0;
+    CHECK(e.num("lambda_before") < e.num("lambda"));
   }
   CHECK(in_jump == 1);
   CHECK(vfbeam::test::slurp(out / "summary.md") == r.out);

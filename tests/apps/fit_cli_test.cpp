@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reference_csv.hpp"
 #include "apps/cli_harness.hpp"
 #include "vfbeam/cli/fit_input.hpp"
 
@@ -16,14 +17,12 @@ namespace {
 std::string observation_csv(const std::string& activations, const TempDir& dir, int from = 0) {
   const CliRun r = run_cli("shape --format csv --elements 40 " + activations, dir);
   REQUIRE(r.exit_code == 0);
-  std::stringstream in(r.out), out;
-  std::string line;
-  std::getline(in, line);  // x,w,dw,d2w,Mc,q,x1,x2
+  std::stringstream out;
   out << "x1,x2\n";
-  for (int k = 0; std::getline(in, line); ++k) {
+  const std::vector<vfbeam::test::CsvRow> nodes = vfbeam::test::csv_rows(r.out);  // x,w,dw,d2w,Mc,q,x1,x2
+  for (int k = 0; k < static_cast<int>(nodes.size()); ++k) {
     if (k % 4 != 0 || k < from) continue;
-    const auto c = line.rfind(','), b = line.rfind(',', c - 1);
-    out << line.substr(b + 1, c - b - 1) << "," << line.substr(c + 1) << "\n";
+    out << nodes[static_cast<std::size_t>(k)].str("x1") << "," << nodes[static_cast<std::size_t>(k)].str("x2") << "\n";
   }
   return out.str();
 }

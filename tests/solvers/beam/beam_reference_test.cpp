@@ -7,41 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "reference_csv.hpp"
 #include "beam_fixtures.hpp"
 
 using namespace vfbeam;
 
-namespace {
-
-std::vector<std::map<std::string, double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) header.push_back(c);
-  }
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::map<std::string, double> row;
-    std::size_t k = 0;
-    for (std::string c; std::getline(ss, c, ',') && k < header.size(); ++k) row[header[k]] = std::stod(c);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
 
 TEST_CASE("beam reference cases: gap profile and deflection within 1 um", "[solvers][reference]") {
-  const auto rows = read_csv(std::string(VFBEAM_REFERENCE_DIR) + "/beam_cases.csv");
+  const std::vector<test::CsvRow> rows = test::read_reference_csv("beam_cases.csv");
   REQUIRE(rows.size() == 3);
   constexpr double kTol = 1e-6;  // m, the acceptance tolerance
-  for (const auto& row : rows) {
+  for (const test::CsvRow& r : rows) {
+    std::map<std::string, double> row;
+    for (const auto& [key, value] : r.text) row[key] = std::stod(value);
     const BeamLoad load{row.at("strain"), row.at("theta_g"), row.at("a_ta")};
     for (int n : {100, 400}) {
       const auto sb = test::solve_beam(load, n);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "reference_csv.hpp"
 #include "beam_fixtures.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 
@@ -63,31 +64,6 @@ struct FoundationClosedForm {
   double dw(double x) const { return basis(beta, x).row(1).dot(c); }
 };
 
-/// The file as delivered has Windows line ends (CRLF); they are dropped.
-std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string line;
-  auto next = [&] {
-    const bool ok = static_cast<bool>(std::getline(in, line));
-    if (ok && !line.empty() && line.back() == '\r') line.pop_back();
-    return ok;
-  };
-  next();
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (next()) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::map<std::string, std::string> row;
-    std::size_t k = 0;
-    for (std::string c; std::getline(ss, c, ',') && k < header.size(); ++k) row[header[k]] = c;
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -118,9 +94,10 @@ TEST_CASE("foundation and posterior spring, no contact: the closed form, at four
 
 TEST_CASE("both theories with foundation and posterior spring: the independent reference within 1 um", "[solvers][variants][reference]") {
   int checked = 0;
-  std::string path = VFBEAM_REFERENCE_DIR;
-  path += "/variant_cases.csv";
-  for (const auto& row : read_csv(path)) {
+  const std::vector<test::CsvRow> rows = test::read_reference_csv("variant_cases.csv");
+  REQUIRE_FALSE(rows.empty());
+  for (const test::CsvRow& r : rows) {
+    const auto& row = r.text;
     BeamParameters p = refined(std::stod(row.at("foundation")), std::stod(row.at("posterior_spring")));
     p.theory = beam_theory_from_string("theory", row.at("theory"));
     const BeamLoad load{std::stod(row.at("strain")), std::stod(row.at("theta_g")), std::stod(row.at("a_ta"))};

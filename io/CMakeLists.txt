@@ -9,6 +9,7 @@ add_library(vfbeam_io
   src/shape_summary.cpp
   src/fit_summary.cpp
   src/phonation_summary.cpp
+  src/option_names.cpp
 )
 add_library(vfbeam::io ALIAS vfbeam_io)
 set_target_properties(vfbeam_io PROPERTIES EXPORT_NAME io)

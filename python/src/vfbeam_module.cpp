@@ -23,6 +23,7 @@
 
 #include "vfbeam/io/fit_summary.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
+#include "vfbeam/io/option_names.hpp"
 #include "vfbeam/vfbeam.hpp"
 #include "vfbeam/version.hpp"
 
@@ -702,6 +703,7 @@ PYBIND11_MODULE(_vfbeam, m) {
   m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"), py::arg("settings"));
   m.def("phonate_batch", &phonate_batch_call, py::arg("activations"), py::arg("lung_pressure"), py::arg("threads"),
         py::arg("options"), py::arg("settings"));
+  m.def("option_of_field", &option_of_field, py::arg("field"));
   m.def("params", [](const std::string& set) { return to_python(to_json(BeamParameters{}, set)); }, py::arg("set"));
   m.def("time_shape", &time_shape, py::arg("activations"), py::arg("repeat"));
   m.def("time_batch", &time_batch, py::arg("activations"), py::arg("threads"));

@@ -81,18 +81,10 @@ def _warn(messages):
         _warnings.warn(m, ValidityWarning, stacklevel=3)
 
 # Library field names -> keyword arguments, where they differ.
-_ARGUMENT_OF_FIELD = {
-    "a_lca": "lca", "a_ia": "ia", "a_pca": "pca", "a_ct": "ct", "a_ta": "ta",
-    "relative_residual_tol": "tolerance", "fs_hz": "fs", "duration_s": "duration",
-    "trajectory_interval_s": "trajectory_interval", "theta0_rad": "theta0",
-    "theta_g": "theta_g", "engine.max_step": "max_step",
-    "foundation_N_per_m2": "foundation", "K_p_N_m_per_rad": "posterior_spring",
-    "theory": "beam_theory",
-    "lung_pressure_Pa": "lung_pressure", "analysis_s": "analysis", "distance_m": "distance",
-    "vocal_tract": "tract",
-    "x_muscles": "x", "y_muscles": "y", "x_min": "x_range", "x_max": "x_range", "y_min": "y_range",
-    "y_max": "y_range",
-}
+def _argument_of_field(field):
+    """The keyword argument behind a library field (the table the command line's flags share:
+    io/option_names.hpp), or the field itself."""
+    return _vfbeam.option_of_field(field) or field
 
 
 # The fit's observation features: library field -> key of the features dict.
@@ -135,7 +127,7 @@ def _call(function, *args, command=None):
         return function(*args)
     except _vfbeam.InvalidInput as e:
         field = getattr(e, "field", "")
-        argument = _ARGUMENT_OF_FIELD.get(field, field)
+        argument = _argument_of_field(field)
         shown = argument
         if command == "beam" and field == "a_ta":
             argument = shown = "a_ta"

@@ -1,6 +1,6 @@
 #include "vfbeam/cli/field_flags.hpp"
 
-#include <map>
+#include "vfbeam/io/option_names.hpp"
 
 namespace vfbeam::cli {
 
@@ -32,18 +32,8 @@ std::string flag_of_field(const std::string& command, const std::string& field) 
   }
   // `beam` takes the TA activation as --a-ta; every other command as --ta.
   if (command == "beam" && field == "a_ta") return "--a-ta";
-  static const std::map<std::string, std::string> flags{
-      {"a_lca", "--lca"}, {"a_ia", "--ia"}, {"a_pca", "--pca"}, {"a_ct", "--ct"}, {"a_ta", "--ta"},
-      {"strain", "--strain"}, {"theta_g", "--theta-g"}, {"theta0_rad", "--theta0"},
-      {"set", "--set"}, {"elements", "--elements"}, {"fs_hz", "--fs"}, {"duration_s", "--duration"},
-      {"trajectory_interval_s", "--trajectory-interval"}, {"at", "--at"}, {"engine.max_step", "--max-step"},
-      {"start", "--start"}, {"end", "--end"}, {"relative_residual_tol", "--tolerance"},
-      {"max_newton_iterations", "--max-newton-iterations"}, {"closure_threshold", "--closure-threshold"},
-      {"threads", "--threads"}, {"params", "--params"},
-      {"foundation_N_per_m2", "--foundation"}, {"K_p_N_m_per_rad", "--posterior-spring"},
-      {"theory", "--beam-theory"}, {"poisson", "--poisson"}, {"shear_correction", "--shear-correction"}};
-  const auto it = flags.find(field);
-  return it == flags.end() ? field : it->second;
+  const std::string option = option_of_field(field);
+  return option.empty() ? field : flag_of_option(option);
 }
 
 std::string message_with_flag(const std::string& command, const InvalidInput& e) {

@@ -76,3 +76,4 @@
 #include "vfbeam/io/shape_summary.hpp"
 #include "vfbeam/io/fit_summary.hpp"
 #include "vfbeam/io/phonation_summary.hpp"
+#include "vfbeam/io/option_names.hpp"

@@ -43,6 +43,12 @@ PHONATION_OPTIONS = ("posture", "duration", "analysis", "vowel", "tract", "noise
                      "reference_compatible")
 
 
+#: glibc's trim and mmap thresholds in the local cluster's workers [bytes] (see _connect);
+#: workers of an external cluster want them too:
+#: MALLOC_TRIM_THRESHOLD_=33554432 MALLOC_MMAP_THRESHOLD_=33554432 dask-worker …
+MALLOC_THRESHOLD = 33554432
+
+
 class AtlasInterrupted(KeyboardInterrupt):
     """Ctrl-C during ``run``: the chunks finished so far are in the store (``path``), marked
     done; ``run(..., resume=True)`` with the same settings completes it. ``done`` and
@@ -160,8 +166,17 @@ def _connect(scheduler, timeout, workers):
         except ValueError as e:
             raise InvalidInputError(f"scheduler: {scheduler} is not a scheduler address ({e})", "scheduler") from None
         return client, None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, silence_logs=_logging.ERROR,
-                           dashboard_address=":0")
+    import dask
+    # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536. Any explicit trim
+    # threshold also stops glibc from raising its mmap threshold, so every buffer of 128 KiB or
+    # more is then mapped and unmapped afresh: the phonation runs took 22–34 % longer in such
+    # workers (500 runs: 8.27 s with 65536, 7.7 s with 32 MiB alone, 6.16 s without). Both
+    # thresholds at 32 MiB (glibc's own ceiling for them) give the speed of a plain process back;
+    # environment variables of those names still win.
+    with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": MALLOC_THRESHOLD,
+                          "distributed.nanny.pre-spawn-environ.MALLOC_MMAP_THRESHOLD_": MALLOC_THRESHOLD}):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, silence_logs=_logging.ERROR,
+                               dashboard_address=":0")
     return Client(cluster), cluster
 
 

@@ -9,6 +9,7 @@ seconds="${1:-60}"
 runs="${2:-1000000}"
 bash "$root/scripts/install-deps.sh" clang libclang-rt-14-dev
 build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
+if [ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null; then export CMAKE_GENERATOR=Ninja; fi
 CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_FUZZ=ON \
   -DVFBEAM_BUILD_TESTS=OFF -DVFBEAM_BUILD_BENCH=OFF >&2
 cmake --build "$build" -j"$(nproc)" --target fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs >&2

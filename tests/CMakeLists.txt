@@ -8,6 +8,11 @@ target_link_libraries(vfbeam_catch_main PUBLIC Catch2::Catch2)
 # The reference CSV files, copied into the repository (see reference/README.md).
 set(VFBEAM_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/reference")
 
+# The precompiled header of every suite (see vfbeam_add_test_suite).
+set(VFBEAM_TEST_PCH_HEADERS <catch2/catch.hpp> <Eigen/Dense> <Eigen/SparseCore> <nlohmann/json.hpp>
+    <algorithm> <array> <chrono> <cmath> <cstdio> <filesystem> <fstream> <functional> <limits> <map>
+    <memory> <optional> <sstream> <string> <vector>)
+
 # vfbeam_add_test_suite(name SOURCES ... LIBS ... [COST C]): one executable per source folder.
 # COST (CTest's estimate, seconds) lets a long suite start first with -j instead of last.
 function(vfbeam_add_test_suite name)
@@ -17,9 +22,19 @@ function(vfbeam_add_test_suite name)
     set(properties PROPERTIES COST ${ARG_COST})
   endif()
   add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:vfbeam_catch_main>)
-  # Catch2 and Eigen parsed once per suite, not once per source file.
-  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS} vfbeam_project_options)
+  # The heavy headers (Catch2, Eigen, nlohmann/json, the standard library's) parsed once for all
+  # the suites: the first suite (core_tests) compiles the precompiled header, the others reuse it
+  # (the suites share their compiler flags and definitions, which REUSE_FROM needs).
+  if(NOT TARGET vfbeam_tests_pch_owner)
+    target_precompile_headers(${name} PRIVATE ${VFBEAM_TEST_PCH_HEADERS})
+    add_custom_target(vfbeam_tests_pch_owner)
+    set_property(GLOBAL PROPERTY VFBEAM_TEST_PCH_TARGET ${name})
+  else()
+    get_property(owner GLOBAL PROPERTY VFBEAM_TEST_PCH_TARGET)
+    target_precompile_headers(${name} REUSE_FROM ${owner})
+  endif()
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json ${ARG_LIBS}
+                        vfbeam_project_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VFBEAM_REFERENCE_DIR="${VFBEAM_REFERENCE_DIR}"

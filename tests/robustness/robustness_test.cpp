@@ -21,8 +21,8 @@ namespace {
 // Physical bounds of the outputs over all activations in [0, 1]⁵ (documented in the README).
 constexpr double kStrainMin = -0.6, kStrainMax = 0.6, kThetaMin = -0.3, kThetaMax = 0.8;
 
-/// The number of random vectors: 1000, or VFBEAM_ROBUSTNESS_RANDOM (the sanitizer pass of the
-/// test command uses fewer: the same code paths, at about 20 times the cost per solve).
+/// The number of random vectors: 1000 (the test command's both passes, the sanitizer one
+/// included), or VFBEAM_ROBUSTNESS_RANDOM for a quicker local run.
 int random_vectors() {
   const char* env = std::getenv("VFBEAM_ROBUSTNESS_RANDOM");
   const int n = env ? std::atoi(env) : 1000;

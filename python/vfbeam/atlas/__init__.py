@@ -259,8 +259,9 @@ def run(grid, *, tie=None, sample=None, seed=None, measures="shape,voice", glott
     _vfbeam.batch(_np.zeros((0, 5)), threads=1, **model_options)
     voice_names = ()
     if "voice" in measures:
-        _vfbeam.phonate_batch(_np.zeros((0, 5)), lung_pressure=_np.zeros(0), threads=1, **model_options, **phonation)
-        voice_names = _measures.voice_measure_names()
+        checked = _vfbeam.phonate_batch(_np.zeros((0, 5)), lung_pressure=_np.zeros(0), threads=1, **model_options,
+                                        **phonation)
+        voice_names = _measures.voice_measure_names(checked)
     if "voice" not in measures and "lung_pressure" in design.dims:
         _vfbeam._warn(["lung_pressure varies, but the shape does not depend on it (measures has no voice)"])
 

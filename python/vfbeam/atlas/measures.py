@@ -39,10 +39,12 @@ _VOICE_UNITS = {"f0_hz": "Hz", "jitter": "1", "area_max_m2": "m2", "area_min_m2"
 _PHONATE_COLUMNS_NOT_MEASURES = ("a_lca", "a_ia", "a_pca", "a_ct", "a_ta", "lung_pressure_pa", "status", "oscillates")
 
 
-def voice_measure_names():
-    """The phonation measures' JSON names, as ``vfbeam.phonate_batch`` returns them."""
-    empty = _vfbeam.phonate_batch(_np.zeros((0, 5)), lung_pressure=_np.zeros(0), threads=1)
-    return tuple(k for k in empty if k not in _PHONATE_COLUMNS_NOT_MEASURES)
+def voice_measure_names(columns=None):
+    """The phonation measures' JSON names: the measure columns of ``vfbeam.phonate_batch``'s
+    result `columns` (by default, of a call on no rows)."""
+    if columns is None:
+        columns = _vfbeam.phonate_batch(_np.zeros((0, 5)), lung_pressure=_np.zeros(0), threads=1)
+    return tuple(k for k in columns if k not in _PHONATE_COLUMNS_NOT_MEASURES)
 
 
 def variables(measures, voice_names):

@@ -11,6 +11,19 @@
 
 namespace vfbeam {
 
+const char* to_string(BranchEventKind k) {
+  switch (k) {
+    case BranchEventKind::pattern_change: return "pattern_change";
+    case BranchEventKind::contact_onset: return "contact_onset";
+    case BranchEventKind::contact_loss: return "contact_loss";
+    case BranchEventKind::vocal_process_closure: return "vocal_process_closure";
+    case BranchEventKind::vocal_process_opening: return "vocal_process_opening";
+    case BranchEventKind::discontinuity: return "discontinuity";
+    case BranchEventKind::fold: return "fold";
+  }
+  return "?";
+}
+
 Activations ActivationPath::at(double l) const {
   auto mix = [l](double a, double b) { return a + l * (b - a); };
   return {mix(start.lca, end.lca), mix(start.ia, end.ia), mix(start.pca, end.pca), mix(start.ct, end.ct),

@@ -31,19 +31,6 @@ continuation::Options default_sweep_engine_options() {
   return o;
 }
 
-const char* to_string(BranchEventKind k) {
-  switch (k) {
-    case BranchEventKind::pattern_change: return "pattern_change";
-    case BranchEventKind::contact_onset: return "contact_onset";
-    case BranchEventKind::contact_loss: return "contact_loss";
-    case BranchEventKind::vocal_process_closure: return "vocal_process_closure";
-    case BranchEventKind::vocal_process_opening: return "vocal_process_opening";
-    case BranchEventKind::discontinuity: return "discontinuity";
-    case BranchEventKind::fold: return "fold";
-  }
-  return "?";
-}
-
 void SweepOptions::validate() const {
   path.start.validate();
   path.end.validate();

@@ -635,16 +635,19 @@ struct DriveLocal {
   Eigen::MatrixXd J3;  // dr/dz at z
 };
 
+/// Whether the beam solve at the start z of a drive fit succeeds.
+bool start_solves(DriveMisfitCost& f, const GlottisMisfit& m, const std::array<double, 3>& z) {
+  std::vector<double> r0(static_cast<std::size_t>(m.data_residuals()));
+  const double* pz = z.data();
+  return f.Evaluate(&pz, r0.data(), nullptr);
+}
+
 /// A local fit in the drive from z0 within [lo, hi] (Ceres' bounds).
 DriveLocal drive_local_fit(GlottisMisfit& m, const Eigen::Vector3d& z0, const Eigen::Vector3d& lo,
                            const Eigen::Vector3d& hi, const FitOptions& o) {
   DriveMisfitCost f(m);
   std::array<double, 3> z{z0[0], z0[1], z0[2]};
-  {  // a start whose beam solve fails: nothing to fit (and no message from Ceres)
-    std::vector<double> r0(static_cast<std::size_t>(m.data_residuals()));
-    const double* pz0 = z.data();
-    if (!f.Evaluate(&pz0, r0.data(), nullptr)) return DriveLocal{};
-  }
+  if (!start_solves(f, m, z)) return DriveLocal{};  // nothing to fit (and no message from Ceres)
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
@@ -842,11 +845,7 @@ DriveLocal drive_held_fit(GlottisMisfit& m, const Eigen::Vector3d& z0, int held,
                           double stop_at) {
   DriveMisfitCost f(m);
   std::array<double, 3> z{z0[0], z0[1], z0[2]};
-  {  // a start whose beam solve fails: nothing to fit (and no message from Ceres)
-    std::vector<double> r0(static_cast<std::size_t>(m.data_residuals()));
-    const double* pz0 = z.data();
-    if (!f.Evaluate(&pz0, r0.data(), nullptr)) return DriveLocal{};
-  }
+  if (!start_solves(f, m, z)) return DriveLocal{};  // nothing to fit (and no message from Ceres)
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;

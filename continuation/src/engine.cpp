@@ -80,6 +80,7 @@ struct Engine::Workspace {
   Eigen::VectorXd a, b;  // bordered-solve workspaces (b = F_x⁻¹ r)
   Eigen::MatrixXd B, Y;
   Eigen::VectorXd c, F, dx, d, tc;  // corrector and tangent workspaces
+  const Eigen::VectorXd no_step;    // the correction of a predicted point: none
   /// The weighted product of (ax, al) and (bx, bl).
   double wdot(const Eigen::VectorXd& ax, double al, const Eigen::VectorXd& bx, double bl) const {
     return (w2.array() * ax.array() * bx.array()).sum() + al * bl;
@@ -199,9 +200,9 @@ int Engine::correct(Workspace& ws, Problem& p, Eigen::VectorXd& x, double& lambd
   for (int k = 0; k <= o_.max_corrector_iterations; ++k) {
     p.residual(x, lambda, F);
     ++ws.work.residual_evaluations;
-    rnorm = p.residual_norm(F);
+    rnorm = p.residual_norm(x, lambda, F);
     if (!std::isfinite(rnorm)) return -1;
-    if (rnorm <= o_.corrector_tol) return k;
+    if (rnorm <= o_.corrector_tol && p.accept(x, lambda, F, o_.corrector_tol, k == 0 ? ws.no_step : dx)) return k;
     if (k == o_.max_corrector_iterations) break;
     // Newton cycling (typically across a discontinuity of F): give up early.
     if (rnorm < 0.9 * best) { best = rnorm; stalled = 0; }

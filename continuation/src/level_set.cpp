@@ -24,11 +24,17 @@ void LevelSetProblem::residual(const Eigen::VectorXd& X, double lambda, Eigen::V
   R[n] = p_.indicator(x_, m1, lambda);
 }
 
-double LevelSetProblem::residual_norm(const Eigen::VectorXd& R) const {
+double LevelSetProblem::residual_norm(const Eigen::VectorXd& X, double lambda, const Eigen::VectorXd& R) {
   const int n = p_.size();
   const double g = std::abs(R[n]) / p_.indicator_scale();
-  const double f = p_.residual_norm(R.head(n));
+  const double f = p_.residual_norm(X.head(n), X[n], lambda, R.head(n));
   return std::isfinite(f) && std::isfinite(g) ? std::max(f, g) : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool LevelSetProblem::accept(const Eigen::VectorXd& X, double lambda, const Eigen::VectorXd& R, double tol,
+                             const Eigen::VectorXd& dX) {
+  const int n = p_.size();
+  return p_.accept(X.head(n), X[n], lambda, R.head(n), tol, dX.size() == 0 ? Eigen::VectorXd() : Eigen::VectorXd(dX.head(n)));
 }
 
 bool LevelSetProblem::linearize(const Eigen::VectorXd& X, double lambda) {

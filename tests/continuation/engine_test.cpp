@@ -431,3 +431,61 @@ TEST_CASE("a label that changes twice within one step, through a third value, gi
   CHECK(events[1].from == 1);
   CHECK(events[1].to == 2);
 }
+
+TEST_CASE("the corrector stops only at an iterate the problem accepts, and hands it the correction that led there", "[continuation]") {
+  // x - λ = 0 from an exact start: every predicted point is exact (residual 0), so without
+  // the problem's say the corrector stops there at once. A problem that accepts no predicted
+  // point (dx empty) gets one Newton correction, of size zero, before each point is accepted.
+  class Promise : public DenseProblem {
+  public:
+    Promise(bool strict)
+        : DenseProblem(
+              1, [](const Eigen::VectorXd& x, double l) { return v1(x[0] - l); },
+              [](const Eigen::VectorXd&, double) { return m1(1.0); }, [](const Eigen::VectorXd&, double) { return v1(-1.0); }),
+          strict_(strict) {}
+    bool accept(const Eigen::VectorXd& x, double, const Eigen::VectorXd& F, double tol, const Eigen::VectorXd& dx) override {
+      ++calls;
+      CHECK(std::abs(F[0]) <= tol);  // asked only within the tolerance
+      CHECK(x.size() == 1);
+      if (dx.size() == 0) {
+        ++without_step;
+        return !strict_;
+      }
+      CHECK(dx.size() == 1);
+      max_step = std::max(max_step, std::abs(dx[0]));
+      return true;
+    }
+    int calls = 0, without_step = 0;
+    double max_step = 0.0;
+
+  private:
+    bool strict_;
+  };
+  Options o;
+  o.lambda_min = 0.0;
+  o.lambda_max = 1.0;
+  o.max_step = 0.25;
+  o.predictor = Predictor::tangent;
+  for (bool strict : {false, true}) {
+    INFO("strict " << strict);
+    Promise p(strict);
+    const Result r = Engine(o).run(p, v1(0.0), 0.0);
+    REQUIRE(r.status == Status::finished);
+    REQUIRE(r.points.size() >= 4);
+    CHECK(p.without_step > 0);
+    REQUIRE(std::count_if(r.points.begin(), r.points.end(), [](const Point& pt) { return pt.kind == PointKind::regular; }) >= 2);
+    int min_its = 100;
+    for (const Point& pt : r.points) {
+      CHECK(std::abs(pt.x[0] - pt.lambda) < 1e-12);
+      // (the start and end points are corrected at fixed λ, their iterations not kept)
+      if (pt.kind == PointKind::regular) min_its = std::min(min_its, pt.corrector_iterations);
+    }
+    if (strict) {
+      CHECK(min_its >= 1);  // every point took a correction
+      CHECK(p.calls > p.without_step);
+      CHECK(p.max_step < 1e-12);
+    } else {
+      CHECK(min_its == 0);  // exact predictions accepted as they are
+    }
+  }
+}

@@ -113,7 +113,7 @@ TEST_CASE("a level set that leaves the parameter box ends there", "[continuation
   Eigen::VectorXd R;
   for (const Point& pt : res.points) {
     p.residual(pt.x, pt.lambda, R);
-    CHECK(p.residual_norm(R) < 1e-10);
+    CHECK(p.residual_norm(pt.x, pt.lambda, R) < 1e-10);
   }
 }
 

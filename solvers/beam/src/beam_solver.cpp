@@ -14,14 +14,6 @@ namespace vfbeam {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-/// The largest |v_i| over the deflection unknowns of v (nodal w; slopes left out) [m].
-double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
-  double m = 0.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (beam.is_deflection_unknown(static_cast<int>(i))) m = std::max(m, std::abs(v[i]));
-  return m;
-}
-
 /// The largest row sum of |K| [N/m, N, N·m]: a bound on |xᵀ K x| / ‖x‖² for any x.
 double max_abs_row_sum(const Eigen::SparseMatrix<double>& K) {
   Eigen::VectorXd s = Eigen::VectorXd::Zero(K.rows());
@@ -86,6 +78,22 @@ double BeamSolver::residual_floor(const HermiteBeam& beam, const Eigen::VectorXd
   return std::numeric_limits<double>::epsilon() * scaled_norm(beam, s);
 }
 
+double BeamSolver::residual_floor_bound(const HermiteBeam& beam, const Eigen::VectorXd& u, double residual_norm) {
+  return std::numeric_limits<double>::epsilon() *
+         (2.0 * beam.stiffness_magnitude_bound(u) + 2.0 * scaled_norm(beam, beam.load()) + residual_norm);
+}
+
+double BeamSolver::max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v) {
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (beam.is_deflection_unknown(static_cast<int>(i))) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+double BeamSolver::deflection_scale(const HermiteBeam& beam, const Eigen::VectorXd& u) {
+  return std::max(beam.length_m() * std::abs(beam.tan_theta_g()), max_abs_deflection(beam, u));
+}
+
 BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorXd& u0) {
   const auto t_start = Clock::now();
   BeamSolverResult res;
@@ -128,8 +136,7 @@ BeamSolverResult BeamSolver::solve(const HermiteBeam& beam, const Eigen::VectorX
   // precision_insufficient otherwise.
   bool correction_settled = false;
   auto at_floor = [&](const Eigen::VectorXd& x) {
-    const double scale = std::max(beam.length_m() * std::abs(beam.tan_theta_g()), max_abs_deflection(beam, x));
-    res.accuracy_bound_m = options_.precision_limited_accuracy * scale;
+    res.accuracy_bound_m = options_.precision_limited_accuracy * deflection_scale(beam, x);
     return correction_settled && res.last_correction_m <= res.accuracy_bound_m ? SolverStatus::precision_limited
                                                                                : SolverStatus::precision_insufficient;
   };

@@ -326,6 +326,28 @@ double HermiteBeam::energy(const Eigen::VectorXd& u, double* magnitude) const {
   return pi + contact;
 }
 
+double HermiteBeam::stiffness_magnitude_bound(const Eigen::VectorXd& u) const {
+  double mw = 0.0, ms = 0.0;  // the largest |deflection| [m] and |slope| [-]
+  int force_rows = 0;
+  for (int i = 0; i < unknowns(); ++i) {
+    if (is_deflection_unknown(i)) {
+      mw = std::max(mw, std::abs(u[i]));
+      ++force_rows;
+    } else {
+      ms = std::max(ms, std::abs(u[i]));
+    }
+  }
+  // Element dofs (w_e, w'_e, w_e+1, w'_e+1): even rows are forces, odd rows moments.
+  double force = 0.0, moment = 0.0;
+  for (int a = 0; a < 4; ++a) {
+    double row = 0.0;
+    for (int b = 0; b < 4; ++b) row += std::abs(ke_[a][b]) * (b % 2 == 0 ? mw : ms);
+    (a % 2 == 0 ? force : moment) = std::max(a % 2 == 0 ? force : moment, 2.0 * row);
+  }
+  const double moment_rows = unknowns() - force_rows;
+  return std::sqrt(h_ * h_ * force_rows * force * force + moment_rows * moment * moment) + (K_r_ + K_p_) * ms;
+}
+
 void HermiteBeam::contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const {
   fc.setZero(unknowns());
   contact_pass(u, &fc);

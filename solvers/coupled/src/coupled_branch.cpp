@@ -126,28 +126,70 @@ void CoupledProblem::residual(const Eigen::VectorXd& x, double lambda, Eigen::Ve
   const auto rp = posture_.static_residual(q, path_.at(lambda));
   for (int i = 0; i < 5; ++i) F[i] = rp[i];
   beam_.residual(u_, rb_);
-  beam_ref_ = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
-  // The round-off floor costs a pass over K and the contact force (about a fifth of a sweep's
-  // time if taken at every residual). Where the residual lies more than 100 times above the last
-  // floor computed, that floor stands in: subtracting it lowers residual_norm by under 1 %. The
-  // floor is recomputed where the residual comes near it, at every kFloorRefresh-th residual
-  // and after set_path, so a floor that has grown with the state (fine meshes, where it lies
-  // above the tolerance) is seen within kFloorRefresh − 1 residuals; until then the norm is
-  // overstated, never understated.
-  const double raw = BeamSolver::scaled_norm(beam_, rb_);
-  if (++floor_age_ >= kFloorRefresh || !(raw > 1e2 * beam_floor_)) {
-    beam_floor_ = BeamSolver::residual_floor(beam_, u_);
-    floor_age_ = 0;
-  }
   F.tail(beam_.unknowns()) = rb_;
 }
 
-double CoupledProblem::residual_norm(const Eigen::VectorXd& F) const {
-  const double rp = (D_.array() * F.head(5).array()).abs().maxCoeff() / 0.01;
+double CoupledProblem::NormParts::value() const {
+  return std::max(posture, std::max(0.0, beam - beam_floor) / beam_ref);
+}
+
+CoupledProblem::NormParts CoupledProblem::norm_parts(const Eigen::VectorXd& x, double lambda,
+                                                     const Eigen::VectorXd& F) {
+  NormParts n;
+  n.posture = (D_.array() * F.head(5).array()).abs().maxCoeff() / 0.01;
+  const int nb = beam_.unknowns();
+  set_beam(load_of(posture_.outputs(joints(x)), lambda));  // as residual() left it (cached)
+  n.beam = BeamSolver::scaled_norm(beam_, F.tail(nb));
+  n.beam_ref = std::max(BeamSolver::scaled_norm(beam_, beam_.load()), 1e-300);
   // The part of the beam residual above its round-off floor: on fine meshes the floor lies
   // above any relative tolerance, and a residual at the floor is as converged as it can be.
-  const double rb = std::max(0.0, BeamSolver::scaled_norm(beam_, F.tail(beam_.unknowns())) - beam_floor_) / beam_ref_;
-  return std::max(rp, rb);
+  // The floor costs a pass over K and the contact force (about a fifth of a sweep's time if
+  // taken at every residual); a residual more than 100 times above the floor's bound is left
+  // whole (at most 1 % high).
+  const Eigen::Ref<const Eigen::VectorXd> u = x.tail(nb);
+  if (!(n.beam > 1e2 * BeamSolver::residual_floor_bound(beam_, u, n.beam))) {
+    const bool same = std::isfinite(floor_) && floor_load_.strain == beam_load_.strain &&
+                      floor_load_.theta_g_rad == beam_load_.theta_g_rad && floor_load_.a_ta == beam_load_.a_ta &&
+                      floor_u_.size() == u.size() && floor_u_ == u;
+    if (!same) {
+      floor_ = BeamSolver::residual_floor(beam_, u);
+      floor_load_ = beam_load_;
+      floor_u_ = u;
+    }
+    n.beam_floor = floor_;
+  }
+  return n;
+}
+
+double CoupledProblem::residual_norm(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F) {
+  if (!x.allFinite() || !F.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  try {
+    return norm_parts(x, lambda, F).value();
+  } catch (const InvalidInput&) {
+    return std::numeric_limits<double>::quiet_NaN();  // no beam section at x (as in residual())
+  }
+}
+
+bool CoupledProblem::accept(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F, double tol,
+                            const Eigen::VectorXd& dx) {
+  if (!x.allFinite() || !F.allFinite()) return false;
+  NormParts n;
+  try {
+    n = norm_parts(x, lambda, F);
+  } catch (const InvalidInput&) {
+    return false;
+  }
+  if (n.value() > tol) return false;
+  if (std::max(n.posture, n.beam / n.beam_ref) <= tol) return true;  // converged without the floor
+  if (dx.size() != x.size()) return false;
+  const int nb = beam_.unknowns();
+  const Eigen::VectorXd u = x.tail(nb), du = dx.tail(nb);
+  const double bound_m =
+      settings_.beam_solver.precision_limited_accuracy * BeamSolver::deflection_scale(beam_, u);
+  if (BeamSolver::max_abs_deflection(beam_, du) > bound_m) return false;
+  const int now = beam_.contact_measures(u).elements_in_contact;
+  const int before = beam_.contact_measures(u - du).elements_in_contact;
+  return std::abs(now - before) <= 1;
 }
 
 bool CoupledProblem::linearize(const Eigen::VectorXd& x, double lambda) {

@@ -116,12 +116,12 @@ namespace {
 /// first step often raises the norm before Newton converges quadratically (at rest: 1.2 → 7.4
 /// → 8e-4 → 9e-7 → 2e-13), which a monotone line search would refuse.
 int plain_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iterations, double& rnorm) {
-  Eigen::VectorXd F, dx, xt = x;
+  Eigen::VectorXd F, dx, step, xt = x;  // step: the last correction (none yet)
   p.residual(xt, 0.0, F);
-  rnorm = p.residual_norm(F);
+  rnorm = p.residual_norm(xt, 0.0, F);
   const double start = rnorm;
   for (int it = 0; it < max_iterations; ++it) {
-    if (rnorm <= tol) {
+    if (rnorm <= tol && p.accept(xt, 0.0, F, tol, step)) {
       x = xt;
       return it;
     }
@@ -129,11 +129,12 @@ int plain_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iter
     p.solve(F, dx);
     if (!dx.allFinite()) return -1;
     xt -= dx;
+    step = -dx;
     p.residual(xt, 0.0, F);
-    rnorm = p.residual_norm(F);
+    rnorm = p.residual_norm(xt, 0.0, F);
     if (!std::isfinite(rnorm) || rnorm > 1e3 * start) return -1;
   }
-  if (rnorm > tol) return -1;
+  if (!(rnorm <= tol && p.accept(xt, 0.0, F, tol, step))) return -1;
   x = xt;
   return max_iterations;
 }
@@ -153,7 +154,7 @@ int condensed_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_
                      const std::function<bool(Eigen::VectorXd&)>& equilibrate) {
   Eigen::VectorXd F, dx, xt = x;
   p.residual(xt, 0.0, F);
-  rnorm = p.residual_norm(F);
+  rnorm = p.residual_norm(xt, 0.0, F);
   const double start = rnorm;
   for (int it = 0;; ++it) {
     if (rnorm <= 1e-6) {
@@ -169,7 +170,7 @@ int condensed_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_
     xt -= dx;
     if (!equilibrate(xt)) return -1;
     p.residual(xt, 0.0, F);
-    rnorm = p.residual_norm(F);
+    rnorm = p.residual_norm(xt, 0.0, F);
     if (!std::isfinite(rnorm) || rnorm > 1e3 * start) return -1;
   }
 }
@@ -178,12 +179,12 @@ int condensed_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_
 /// arclength weights and halved (at most 8 times) until the residual norm falls. Returns the
 /// iterations, or −1 (then the caller takes the homotopy: from far away Newton crawls).
 int joint_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iterations, double& rnorm) {
-  Eigen::VectorXd F, dx, xt, Ft;
+  Eigen::VectorXd F, dx, xt, Ft, step;  // step: the last correction (none yet)
   const Eigen::VectorXd w = p.weights();
   p.residual(x, 0.0, F);
-  rnorm = p.residual_norm(F);
+  rnorm = p.residual_norm(x, 0.0, F);
   for (int it = 0; it < max_iterations; ++it) {
-    if (rnorm <= tol) return it;
+    if (rnorm <= tol && p.accept(x, 0.0, F, tol, step)) return it;
     if (!p.linearize(x, 0.0)) return -1;
     p.solve(F, dx);
     if (!dx.allFinite()) return -1;
@@ -192,8 +193,9 @@ int joint_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iter
     for (int k = 0; k < 8 && !accepted; ++k, t *= 0.5) {
       xt = x - t * dx;
       p.residual(xt, 0.0, Ft);
-      const double rt = p.residual_norm(Ft);
+      const double rt = p.residual_norm(xt, 0.0, Ft);
       if (std::isfinite(rt) && rt < (1.0 - 1e-4 * t) * rnorm) {
+        step = xt - x;
         x = xt;
         F = Ft;
         rnorm = rt;
@@ -202,7 +204,7 @@ int joint_newton(CoupledProblem& p, Eigen::VectorXd& x, double tol, int max_iter
     }
     if (!accepted) return -1;
   }
-  return rnorm <= tol ? max_iterations : -1;
+  return rnorm <= tol && p.accept(x, 0.0, F, tol, step) ? max_iterations : -1;
 }
 
 /// The joint system with the coupling strength s as the continuation parameter, at the fixed
@@ -215,7 +217,15 @@ public:
     p_.set_coupling_strength(s);
     p_.residual(x, 0.0, F);
   }
-  double residual_norm(const Eigen::VectorXd& F) const override { return p_.residual_norm(F); }
+  double residual_norm(const Eigen::VectorXd& x, double s, const Eigen::VectorXd& F) override {
+    p_.set_coupling_strength(s);
+    return p_.residual_norm(x, 0.0, F);
+  }
+  bool accept(const Eigen::VectorXd& x, double s, const Eigen::VectorXd& F, double tol,
+              const Eigen::VectorXd& dx) override {
+    p_.set_coupling_strength(s);
+    return p_.accept(x, 0.0, F, tol, dx);
+  }
   bool linearize(const Eigen::VectorXd& x, double s) override {
     p_.set_coupling_strength(s);
     return p_.linearize(x, 0.0);

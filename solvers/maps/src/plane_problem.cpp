@@ -53,7 +53,7 @@ bool side_patterns(PlaneProblem& pp, const Eigen::VectorXd& x, double m1, double
 /// within `tol` (the continuation's test, max(‖F‖, |g|/scale, |h|/scale)).
 bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::VectorXd& x, double& m1, double& m2,
                         double tol, int& linearizations, int& residuals) {
-  Eigen::VectorXd F, dx0, d1, d2, gx, hx;
+  Eigen::VectorXd F, dx0, d1, d2, gx, hx, step;  // step: the last correction of x (none yet)
   double g1 = 0, g2 = 0;
   const double scale = PlaneProblem::kIndicatorScale_m;
   constexpr int kMaxIterations = 10;
@@ -71,9 +71,9 @@ bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::
     const double g = ind[pp.traced()].value_m;
     double h = 0;
     if (second.kind == SecondCondition::Kind::indicator) h = ind[second.other].value_m;
-    const double r = std::max({pp.residual_norm(F), std::abs(g) / scale, std::abs(h) / scale});
+    const double r = std::max({pp.residual_norm(x, m1, m2, F), std::abs(g) / scale, std::abs(h) / scale});
     if (!std::isfinite(r)) return false;
-    if (r <= tol) return true;
+    if (r <= tol && pp.accept(x, m1, m2, F, tol, step)) return true;
     if (it == kMaxIterations) break;
     if (r < 0.9 * best) {
       best = r;
@@ -108,7 +108,8 @@ bool point_on_level_set(PlaneProblem& pp, const SecondCondition& second, Eigen::
     const double big = std::max(std::abs(dm1), std::abs(dm2)), cut = big > 0.05 ? 0.05 / big : 1.0;
     dm1 *= cut;
     dm2 *= cut;
-    x += cut * dx0 + dm1 * d1 + dm2 * d2;
+    step = cut * dx0 + dm1 * d1 + dm2 * d2;
+    x += step;
     m1 += dm1;
     m2 += dm2;
     if (!x.allFinite()) return false;

@@ -41,7 +41,15 @@ public:
     set(m1, m2);
     p_.residual(x, 0.0, F);
   }
-  double residual_norm(const Eigen::VectorXd& F) const override { return p_.residual_norm(F); }
+  double residual_norm(const Eigen::VectorXd& x, double m1, double m2, const Eigen::VectorXd& F) override {
+    set(m1, m2);
+    return p_.residual_norm(x, 0.0, F);
+  }
+  bool accept(const Eigen::VectorXd& x, double m1, double m2, const Eigen::VectorXd& F, double tol,
+              const Eigen::VectorXd& dx) override {
+    set(m1, m2);
+    return p_.accept(x, 0.0, F, tol, dx);
+  }
   double indicator(const Eigen::VectorXd& x, double m1, double m2) override {
     try {
       return indicators(x, m1, m2)[indicator_].value_m;

@@ -254,3 +254,30 @@ TEST_CASE("one solver for many beams: the same answers as fresh solvers, and a w
   }
   CHECK_THROWS_WITH(shared.solve(a20, Eigen::VectorXd::Zero(7)), Catch::Contains("u0") && Catch::Contains("40"));
 }
+
+TEST_CASE("the beam's floor bound lies above the floor", "[solvers][beam]") {
+  for (int elements : {10, 200, 4000})
+    for (BeamTheory theory : {BeamTheory::euler_bernoulli, BeamTheory::timoshenko}) {
+      BeamParameters params;
+      params.theory = theory;
+      params.foundation_N_per_m2 = elements == 200 ? 50.0 : 0.0;
+      params.K_p_N_m_per_rad = elements == 10 ? 1e-3 : 0.0;
+      HermiteBeam beam(elements, AnteriorCondition::full);
+      beam.set_problem(params, BeamLoad{0.1, 0.2, 0.5});
+      BeamSolver solver;
+      const BeamSolverResult r = solver.solve(beam);
+      REQUIRE(r.u.size() == beam.unknowns());
+      for (int k = 0; k < 4; ++k) {
+        Eigen::VectorXd u = r.u;
+        for (int i = 0; i < u.size(); ++i) u[i] *= 1.0 + 0.3 * k * std::sin(2.1 * i + k);
+        Eigen::VectorXd rb;
+        beam.residual(u, rb);
+        const double floor = BeamSolver::residual_floor(beam, u);
+        const double bound = BeamSolver::residual_floor_bound(beam, u, BeamSolver::scaled_norm(beam, rb));
+        INFO("elements " << elements << " theory " << to_string(theory) << " k " << k);
+        CHECK(floor > 0.0);
+        CHECK(bound >= floor);
+        CHECK(bound <= 1e3 * floor);  // tight enough to spare the floor's pass far from it
+      }
+    }
+}

@@ -297,13 +297,13 @@ TEST_CASE("a sweep stops when its progress callback says so, keeping the points 
   for (std::size_t k = 0; k < r.points.size(); ++k) CHECK(r.points[k].lambda == seen[k]);
 }
 
-TEST_CASE("the coupled residual norm's round-off floor, reused from an earlier residual, stays within 1 % of a fresh one", "[solvers][coupled]") {
-  // CoupledProblem::residual recomputes the beam residual's round-off floor only near the
-  // residual (or every few residuals) and otherwise keeps the last one. A problem that has
-  // seen other states must give the norm of a fresh problem (which computes the floor) within
-  // 1 %, never below it by more, and the fresh value itself within a few evaluations where
-  // the floor decides convergence. Fine mesh: there the converged state's beam residual lies
-  // at its floor, above 1e-9 of the load.
+TEST_CASE("the coupled residual norm is a function of its arguments, and the floor is accepted only with the point solver's promise", "[solvers][coupled]") {
+  // residual_norm(x, λ, F) of a problem that has seen other states equals, to the bit, the
+  // norm a fresh problem gives: the same floor whatever was evaluated before. On the fine mesh
+  // the solution's beam residual lies at its round-off floor, above 1e-9 of the load, so the
+  // norm is within the tolerance only through the floor: accept() then asks for a correction
+  // that moved no deflection by more than 1e-4 of the deflection scale.
+  constexpr double kTol = 1e-9;  // the sweep's corrector tolerance
   for (int elements : {40, 4000}) {
     CoupledSettings settings;
     settings.elements = elements;
@@ -316,45 +316,85 @@ TEST_CASE("the coupled residual norm's round-off floor, reused from an earlier r
       CoupledProblem p(settings, path);
       Eigen::VectorXd F;
       p.residual(x, 0.0, F);
-      return p.residual_norm(F);
+      return p.residual_norm(x, 0.0, F);
     };
     CoupledProblem problem(settings, path);
     const Eigen::VectorXd x_star = problem.pack(s.posture.q, s.beam.u);
     Eigen::VectorXd x_zero = x_star;
     x_zero.tail(x_star.size() - 5).setZero();  // the beam undeflected: a much smaller floor
-    Eigen::VectorXd F;
     const double at_star = fresh(x_star);
     INFO("elements " << elements << ", fresh norm at the solution " << at_star);
-    CHECK(at_star <= 1e-9);  // converged, at the floor on the fine mesh
-    problem.residual(x_zero, 0.0, F);
-    CHECK(problem.residual_norm(F) == Approx(fresh(x_zero)).epsilon(1e-12));
-    bool exact = false;
-    for (int k = 0; k < 8; ++k) {  // the floor follows the state within 8 residuals
-      problem.residual(x_star, 0.0, F);
-      const double v = problem.residual_norm(F);
-      CHECK(v >= 0.99 * at_star);
-      exact = exact || v == Approx(at_star).epsilon(1e-12);
-    }
-    CHECK(exact);
-    // A new path starts with a fresh floor (on the fine mesh the undeflected beam's floor would
-    // otherwise stand in at the solution, as above).
+    CHECK(at_star <= kTol);
+    Eigen::VectorXd F_star, F_zero;
+    problem.residual(x_star, 0.0, F_star);
+    problem.residual(x_zero, 0.0, F_zero);  // the last residual is another state's
+    CHECK(problem.residual_norm(x_star, 0.0, F_star) == at_star);
+    CHECK(problem.residual_norm(x_zero, 0.0, F_zero) == fresh(x_zero));
+    CHECK(problem.residual_norm(x_star, 0.0, F_star) == at_star);
     {
       CoupledProblem other(settings, path);
+      Eigen::VectorXd F;
       other.residual(x_zero, 0.0, F);
       other.set_path(path);
       other.residual(x_star, 0.0, F);
-      CHECK(other.residual_norm(F) == Approx(at_star).epsilon(1e-12));
+      CHECK(other.residual_norm(x_star, 0.0, F) == at_star);
     }
-    // States between: scaled perturbations of the solution, evaluated in turn.
+    // States between: scaled perturbations of the solution, evaluated in turn, against fresh
+    // problems; and the norm never more than 1 % above the one with the floor always taken.
     const Eigen::VectorXd w = problem.weights();
     for (int k = 0; k < 40; ++k) {
       const double size = std::pow(10.0, -2.0 - 0.25 * k);
-      Eigen::VectorXd x = x_star;
+      Eigen::VectorXd x = x_star, F;
       for (int i = 0; i < x.size(); ++i) x[i] += size * std::sin(1.0 + 3.7 * i + k) / w[i];
       problem.residual(x, 0.0, F);
-      const double v = problem.residual_norm(F), f = fresh(x);
+      const double v = problem.residual_norm(x, 0.0, F);
       INFO("perturbation " << size);
-      CHECK(std::abs(v - f) <= 0.01 * f + 1e-300);
+      CHECK(v == fresh(x));
     }
+    // The promise at the floor.
+    const int nb = static_cast<int>(x_star.size()) - 5;
+    HermiteBeam beam(elements, settings.anterior);
+    beam.set_problem(settings.beam, beam_load_from_posture(s.posture.outputs, a.ta));
+    const Eigen::VectorXd u = x_star.tail(nb);
+    Eigen::VectorXd rb;
+    beam.residual(u, rb);
+    const double raw = BeamSolver::scaled_norm(beam, rb) / BeamSolver::scaled_norm(beam, beam.load());
+    const double scale_m = BeamSolver::deflection_scale(beam, u);
+    Eigen::VectorXd dx = Eigen::VectorXd::Zero(x_star.size());
+    if (elements == 40) {
+      CHECK(raw <= kTol);  // converged without the floor: accepted as it is
+      CHECK(problem.accept(x_star, 0.0, F_star, kTol, Eigen::VectorXd()));
+      continue;
+    }
+    INFO("beam residual without the floor " << raw);
+    REQUIRE(raw > kTol);  // only the floor makes the solution converged
+    CHECK_FALSE(problem.accept(x_star, 0.0, F_star, kTol, Eigen::VectorXd()));  // no correction seen
+    CHECK(problem.accept(x_star, 0.0, F_star, kTol, dx));                       // a vanishing one
+    // Corrections of the deflections alone, on the anterior or the posterior half of the fold.
+    auto contact_change = [&](const Eigen::VectorXd& d) {
+      return std::abs(beam.contact_measures(u).elements_in_contact -
+                      beam.contact_measures(u - d.tail(nb)).elements_in_contact);
+    };
+    auto correction = [&](double size_m, int half) {
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(x_star.size());
+      for (int i = 0; i < nb; ++i)
+        if (beam.is_deflection_unknown(i) && (half < 0 || (2 * i < nb) == (half == 0)))
+          d[5 + i] = size_m * std::sin(0.3 * i);
+      return d;
+    };
+    // Within the accuracy bound but moving the contact set by more than one element (the
+    // contact boundary of the fine mesh moves with tens of nanometres): refused.
+    dx = correction(0.5e-4 * scale_m, -1);
+    REQUIRE(contact_change(dx) >= 2);
+    CHECK_FALSE(problem.accept(x_star, 0.0, F_star, kTol, dx));
+    // Within the bound on a half whose contact set it leaves: accepted; four times larger: not.
+    int settled_half = -1;
+    for (int half : {0, 1})
+      if (contact_change(correction(2e-4 * scale_m, half)) <= 1) settled_half = half;
+    REQUIRE(settled_half >= 0);
+    dx = correction(0.5e-4 * scale_m, settled_half);
+    CHECK(problem.accept(x_star, 0.0, F_star, kTol, dx));
+    CHECK_FALSE(problem.accept(x_star, 0.0, F_star, kTol, 4.0 * dx));
   }
 }
+

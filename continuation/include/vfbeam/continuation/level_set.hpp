@@ -23,8 +23,24 @@ public:
   virtual int size() const = 0;
   /// F(x; μ1, μ2).
   virtual void residual(const Eigen::VectorXd& x, double mu1, double mu2, Eigen::VectorXd& F) = 0;
-  /// Dimensionless size of F for the convergence test.
-  virtual double residual_norm(const Eigen::VectorXd& F) const { return F.norm(); }
+  /// Dimensionless size of F = F(x; μ1, μ2) for the convergence test (Problem::residual_norm).
+  virtual double residual_norm(const Eigen::VectorXd& x, double mu1, double mu2, const Eigen::VectorXd& F) {
+    (void)x;
+    (void)mu1;
+    (void)mu2;
+    return F.norm();
+  }
+  /// Whether an iterate with its norm within tol may be accepted (Problem::accept).
+  virtual bool accept(const Eigen::VectorXd& x, double mu1, double mu2, const Eigen::VectorXd& F, double tol,
+                      const Eigen::VectorXd& dx) {
+    (void)x;
+    (void)mu1;
+    (void)mu2;
+    (void)F;
+    (void)tol;
+    (void)dx;
+    return true;
+  }
   /// g(x; μ1, μ2).
   virtual double indicator(const Eigen::VectorXd& x, double mu1, double mu2) = 0;
   /// The size of g that counts as 1 in the convergence test (its unit).
@@ -50,7 +66,10 @@ public:
   int size() const override { return p_.size() + 1; }
   void residual(const Eigen::VectorXd& X, double lambda, Eigen::VectorXd& R) override;
   /// max(the problem's norm of F, |g| / indicator_scale).
-  double residual_norm(const Eigen::VectorXd& R) const override;
+  double residual_norm(const Eigen::VectorXd& X, double lambda, const Eigen::VectorXd& R) override;
+  /// The problem's accept on the x part (the indicator has no floor).
+  bool accept(const Eigen::VectorXd& X, double lambda, const Eigen::VectorXd& R, double tol,
+              const Eigen::VectorXd& dX) override;
   bool linearize(const Eigen::VectorXd& X, double lambda) override;
   void parameter_derivative(Eigen::VectorXd& R_lambda) override;
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override;

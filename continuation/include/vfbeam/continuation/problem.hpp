@@ -15,8 +15,27 @@ public:
   virtual int size() const = 0;
   /// F(x, λ).
   virtual void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) = 0;
-  /// Dimensionless size of a residual for the convergence test (e.g. a scaled, relative norm).
-  virtual double residual_norm(const Eigen::VectorXd& F) const { return F.norm(); }
+  /// Dimensionless size of the residual F = F(x, λ) for the convergence test (e.g. a scaled,
+  /// relative norm): a function of its arguments alone, whatever was evaluated before.
+  virtual double residual_norm(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F) {
+    (void)x;
+    (void)lambda;
+    return F.norm();
+  }
+  /// Whether the corrector may stop at the iterate x, whose residual F = F(x, λ) has a norm
+  /// within tol; dx is the correction that led to x (empty at a predicted point). True by
+  /// default. A problem whose residual_norm discounts round-off it cannot resolve (a floor
+  /// above tol) accepts such an iterate only when the correction shows convergence, as a
+  /// Newton solver's precision-limited stop does.
+  virtual bool accept(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F, double tol,
+                      const Eigen::VectorXd& dx) {
+    (void)x;
+    (void)lambda;
+    (void)F;
+    (void)tol;
+    (void)dx;
+    return true;
+  }
   /// Assemble and factorise F_x at (x, λ); false when F_x is singular or cannot be factorised
   /// (jacobian() and parameter_derivative() must still work after a false return).
   virtual bool linearize(const Eigen::VectorXd& x, double lambda) = 0;

@@ -86,6 +86,14 @@ public:
   /// the terms that cancel in R (|K||u| + |F| + |f_c|); below it the residual carries no
   /// information.
   static double residual_floor(const HermiteBeam& beam, const Eigen::VectorXd& u);
+  /// An upper bound of residual_floor(beam, u) from the scaled norm of the residual R(u)
+  /// [N·m], without a pass over K: with f_c = R − K u + F, |f_c| ≤ |R| + |K||u| + |F|, so the
+  /// floor is at most eps (2 ‖|K||u|‖_h + 2 ‖F‖_h + ‖R‖_h) (HermiteBeam::stiffness_magnitude_bound).
+  static double residual_floor_bound(const HermiteBeam& beam, const Eigen::VectorXd& u, double residual_norm);
+  /// The largest |v_i| over the deflection unknowns of v (nodal w; slopes left out) [m].
+  static double max_abs_deflection(const HermiteBeam& beam, const Eigen::VectorXd& v);
+  /// The deflection scale of the accuracy promised at the floor, max(max_k |w_k|, L |tan θ_G|) [m].
+  static double deflection_scale(const HermiteBeam& beam, const Eigen::VectorXd& u);
 
 private:
   BeamSolverOptions options_;

@@ -116,6 +116,10 @@ public:
   /// Π(u), R(u) and J(u) in one pass (J as in jacobian()); in_contact counts elements in contact.
   double energy_residual_jacobian(const Eigen::VectorXd& u, Eigen::VectorXd& r, Eigen::SparseMatrix<double>& J,
                                   int& in_contact) const;
+  /// An upper bound of ‖|K||u|‖_h (the scaled norm of BeamSolver::scaled_norm) [N·m], in one
+  /// pass over u without K's values: every row of |K||u| takes at most two elements' rows of
+  /// |k_e| times the largest |u| of each kind (deflection, slope), plus the end springs.
+  double stiffness_magnitude_bound(const Eigen::VectorXd& u) const;
   /// Contact force vector f_c(u) alone.
   void contact_force(const Eigen::VectorXd& u, Eigen::VectorXd& fc) const;
   /// Jacobian J(u) = K + K_c(u) written into J (given the pattern of stiffness() when it has

@@ -42,8 +42,7 @@ public:
   /// Follow another straight activation path (the beam's set-up is kept).
   void set_path(const ActivationPath& path) {
     path_ = path;
-    shape_lambda_ = NAN;          // the cached shape belongs to the old path
-    floor_age_ = kFloorRefresh;   // and so does the round-off floor
+    shape_lambda_ = NAN;  // the cached shape belongs to the old path
   }
   /// The load the fold puts on the vocal process at state x and λ, at strength 1 [N, N·m]
   /// (zero in the one-way model's sense only if R_L = 0 and φ(L) = 0).
@@ -79,10 +78,18 @@ public:
 
   int size() const override { return 5 + beam_.unknowns(); }
   void residual(const Eigen::VectorXd& x, double lambda, Eigen::VectorXd& F) override;
-  /// max(posture ‖D r‖∞ / 0.01 N, beam scaled ‖R‖ above its round-off floor / ‖F_beam‖):
-  /// dimensionless. The floor is the last one residual() computed: at F's state, or at an
-  /// earlier one where F's residual lies more than 100 times above it (see residual()).
-  double residual_norm(const Eigen::VectorXd& F) const override;
+  /// max(posture ‖D r‖∞ / 0.01 N, beam scaled ‖R‖ above its round-off floor / ‖F_beam‖) of
+  /// F = F(x, λ): dimensionless, a function of its arguments (docs/coupling.md §6). The floor
+  /// at x is subtracted where the beam residual lies within 100 times a bound of it
+  /// (BeamSolver::residual_floor_bound); above, the norm is at most 1 % high.
+  double residual_norm(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F) override;
+  /// The point solver's promise at the floor (docs/coupling.md §6, docs/beam.md §8): an
+  /// iterate whose norm is within tol only because the floor was subtracted is accepted when
+  /// the correction dx that led to it moved no deflection by more than
+  /// BeamSolverOptions::precision_limited_accuracy of the deflection scale and changed the
+  /// elements in contact by at most one; never at a predicted point (dx empty).
+  bool accept(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F, double tol,
+              const Eigen::VectorXd& dx) override;
   bool linearize(const Eigen::VectorXd& x, double lambda) override;
   void parameter_derivative(Eigen::VectorXd& F_lambda) override;
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& y) override;
@@ -111,10 +118,17 @@ private:
   PostureModel posture_;
   HermiteBeam beam_;
   Eigen::Matrix<double, 5, 1> D_;
-  double beam_ref_ = 1.0;    // scaled norm of the beam load at the last residual [N·m]
-  double beam_floor_ = 0.0;  // round-off floor of the beam residual there, or an earlier one [N·m]
-  static constexpr int kFloorRefresh = 8;
-  int floor_age_ = kFloorRefresh;  // residuals since beam_floor_ was computed (kFloorRefresh: recompute)
+  /// The parts of residual_norm at a state: the posture's, the beam's scaled norm, its load's
+  /// and the floor subtracted from it (0 where the residual lies far above the floor) [-, N·m].
+  struct NormParts {
+    double posture = 0, beam = 0, beam_ref = 1, beam_floor = 0;
+    double value() const;
+  };
+  NormParts norm_parts(const Eigen::VectorXd& x, double lambda, const Eigen::VectorXd& F);
+  // The round-off floor last computed, with the load and beam unknowns it is of.
+  double floor_ = NAN;
+  BeamLoad floor_load_;
+  Eigen::VectorXd floor_u_;
   // Linearisation.
   Eigen::Matrix<double, 5, 5> Jpp_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 5, 5>> lu_;

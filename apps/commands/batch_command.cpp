@@ -27,7 +27,7 @@ namespace vfbeam::cli {
 namespace {
 
 struct BatchArgs {
-  std::string input, grid, output = "-", threads = std::to_string(BatchOptions{}.threads), map;
+  std::string input, grid, output = "-", threads = std::to_string(BatchOptions{}.threads), map, accuracy;
 };
 
 
@@ -42,6 +42,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
   print_warnings("batch", input_warnings);
   BatchOptions o;
   o.threads = parse_int_in("--threads", ba.threads, 0, 1024);
+  o.accuracy_m = parse_accuracy(ca.cmd, ba.accuracy);
   const CoupledSettings settings = ca.settings();
   ca.ineffective("batch");
   std::optional<MapAxes> axes;
@@ -98,6 +99,8 @@ std::function<int()> add_batch_command(CLI::App& app) {
   add_value(batch_cmd, "-i,--input", batch->input, "FILE.csv", "CSV file (- for standard input) with a header row naming columns among lca, ia, pca, ct, ta (or a_lca, ...)");
   add_value(batch_cmd, "--grid", batch->grid, "SPEC", "full-factorial grid, e.g. lca=0:1:11,ia=0:1:11,ta=0.3 (start:end:count or a value in [0, 1]; omitted muscles are 0)");
   add_value(batch_cmd, "--threads", batch->threads, "N", "worker threads, in [0, 1024]; 0: one per hardware thread");
+  add_value(batch_cmd, "--accuracy", batch->accuracy, "M",
+            std::string(kAccuracyHelp) + "; each row on its own mesh, the CSV's elements column");
   add_value(batch_cmd, "-o,--output", batch->output, "FILE.csv", "write the CSV to FILE (whole or not at all) and a JSON summary to stdout");
   add_value(batch_cmd, "--map", batch->map, "FILE.svg", "with a 2-D grid: write an SVG map of the glottal pattern over its two activations to FILE");
   batch_coupled->add_to(batch_cmd);

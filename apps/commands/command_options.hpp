@@ -17,6 +17,7 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
 #include "vfbeam/solvers/beam/hermite_beam.hpp"
 #include "vfbeam/io/parameter_file.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"
@@ -187,6 +188,18 @@ struct PostureModelArgs {
 };
 
 /// Options shared by shape, sweep and paper.
+/// The --accuracy option of the commands that choose their mesh: its help text, and its value
+/// [m] (0 when not given), refused together with --elements.
+inline constexpr const char* kAccuracyHelp =
+    "choose the mesh from --elements' default up so that the discretisation error's estimate is at most M [m], "
+    "in [1e-9, 1e-4] (not with --elements)";
+inline double parse_accuracy(const CLI::App* cmd, const std::string& accuracy) {
+  if (accuracy.empty()) return 0.0;
+  if (given(cmd, "--elements"))
+    throw InvalidInput("--accuracy", "cannot be given with --elements: it chooses the mesh itself");
+  return parse_length_in("--accuracy", accuracy, kMinAccuracy_m, kMaxAccuracy_m);
+}
+
 struct CoupledArgs {
   PostureModelArgs posture;
   BeamSetupArgs beam;

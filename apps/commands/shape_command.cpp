@@ -32,12 +32,7 @@ int run_shape_command(const ActivationArgs& aa, const CoupledArgs& ca, const std
   const Activations a = aa.parse();
   CoupledSettings settings = ca.settings();
   const bool json = is_json(format);
-  double accuracy_m = 0;
-  if (!accuracy.empty()) {
-    if (given(ca.cmd, "--elements"))
-      throw InvalidInput("--accuracy", "cannot be given with --elements: it chooses the mesh itself");
-    accuracy_m = parse_length_in("--accuracy", accuracy, kMinAccuracy_m, kMaxAccuracy_m);
-  }
+  const double accuracy_m = parse_accuracy(ca.cmd, accuracy);
   check_output_file("-o", output);
   const std::vector<std::string> notes = ca.ineffective("shape");
   CoupledSolution s = solve_with_accuracy(settings, a, accuracy_m, settings.elements);
@@ -58,9 +53,7 @@ std::function<int()> add_shape_command(CLI::App& app) {
   shape->coupled.add_to(shape_cmd);
   add_value(shape_cmd, "--format", shape->format, "json|csv", "a JSON summary, or the beam's CSV profile");
   add_value(shape_cmd, "-o,--output", shape->output, "FILE", "write the result to FILE (whole or not at all) instead of stdout");
-  add_value(shape_cmd, "--accuracy", shape->accuracy, "M",
-            "choose the mesh from --elements' default up so that the discretisation error's estimate is at most M [m], "
-            "in [1e-9, 1e-4] (not with --elements)");
+  add_value(shape_cmd, "--accuracy", shape->accuracy, "M", kAccuracyHelp);
   shape_cmd->add_flag("--allow-unconverged", shape->allow_unconverged, "print the best iterate when a solve does not converge (exit code stays 1)");
   return [shape] {
     return run_shape_command(shape->activations, shape->coupled, shape->format, shape->output, shape->allow_unconverged,

@@ -24,6 +24,7 @@ namespace vfbeam::cli {
 namespace {
 
 struct SweepArgs {
+  std::string accuracy;
   std::string start, end, at, max_step = format_value(SweepOptions{}.engine.max_step),
               max_points = std::to_string(SweepOptions{}.engine.max_points), output = "sweep-output";
   bool figures = false;
@@ -36,6 +37,7 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   o.at = parse_lambda_list("--at", sa.at);
   o.engine.max_step = parse_number_in("--max-step", sa.max_step, 1e-6, 1.0);
   o.engine.max_points = parse_int_in("--max-points", sa.max_points, 1, 100000000);
+  o.accuracy_m = parse_accuracy(ca.cmd, sa.accuracy);
   const CoupledSettings settings = ca.settings();
   const std::vector<std::string> notes = ca.ineffective("sweep");
   check_output_folder("-o", sa.output);  // before the branch is traced, not after
@@ -87,6 +89,8 @@ std::function<int()> add_sweep_command(CLI::App& app) {
   add_value(sweep_cmd, "--max-points", sweep->max_points, "N",
             "largest number of branch points, in [1, 100000000]; reaching it writes the branch traced so far with "
             "status max_points (exit code 1)");
+  add_value(sweep_cmd, "--accuracy", sweep->accuracy, "M",
+            std::string(kAccuracyHelp) + " at every point of the branch (traced again on a finer mesh where needed)");
   add_value(sweep_cmd, "-o,--output", sweep->output, "DIR", "output folder");
   sweep_cmd->add_flag("--figures", sweep->figures, "also write shapes.svg (glottal shapes at the --at values, or at lambda = 0 and 1) and moments.svg (induced moments along lambda)");
   sweep_coupled->add_to(sweep_cmd);

@@ -162,6 +162,7 @@ ResultTable batch_table(const BatchResult& r) {
     b.text("status", to_string(row.status));
     b.text("posture_status", to_string(row.posture_status));
     b.number("discretisation_error_m", usable ? row.shape.discretisation_error_m : NAN);
+    b.integer("elements", row.elements);
   });
 }
 

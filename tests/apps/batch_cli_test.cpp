@@ -1,5 +1,6 @@
 // The batch command and its input parsers.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -222,6 +223,9 @@ TEST_CASE("vfbeam batch: bad input is exit 2 with nothing written, an unwritable
       {"batch --input '" + (dir / "missing.csv").string() + "'", "--input"},
       {"batch --grid lca=0.5 --threads -1", "--threads"},
       {"batch --grid lca=0.5 --elements 0", "--elements"},
+      {"batch --grid lca=0.5 --accuracy 1e-7 --elements 40", "--accuracy"},
+      {"batch --grid lca=0.5 --accuracy 1e-3", "--accuracy"},
+      {"batch --grid lca=0.5 --accuracy 0", "--accuracy"},
   };
   check_rejected(cases, out, dir);
   std::ofstream(dir / "file") << "x";
@@ -344,4 +348,42 @@ TEST_CASE("batch CSV: a row that did not converge keeps its activations and stat
   }
   CHECK(csv[2][column(h, "status")] == "max_iterations");
   CHECK(csv[2][column(h, "posture_status")] == "converged");
+}
+
+TEST_CASE("vfbeam batch --accuracy: every row on a mesh whose estimate meets it, the elements column, the rows of shape on that mesh", "[apps][batch]") {
+  TempDir dir;
+  // Timoshenko converges at order 2: at 1e-9 m the contact rows need finer meshes than the
+  // open ones, so the rows differ in their mesh.
+  const auto r = run_cli("batch --grid lca=0:1:2,ta=0:1:2 --beam-theory timoshenko --accuracy 1e-9", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto csv = vfbeam::test::csv_fields(r.out);
+  REQUIRE(csv.size() == 5);
+  const auto& h = csv[0];
+  CHECK(h.back() == "elements");  // added at the end
+  std::vector<int> meshes;
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    const int elements = std::stoi(csv[i][column(h, "elements")]);
+    const double error_m = std::stod(csv[i][column(h, "discretisation_error_m")]);
+    INFO("row " << i << " elements " << elements << " error " << error_m);
+    CHECK(elements >= 100);
+    CHECK(error_m <= 1e-9);
+    meshes.push_back(elements);
+  }
+  CHECK(*std::max_element(meshes.begin(), meshes.end()) > 100);
+  CHECK(std::find(meshes.begin(), meshes.end(), 100) != meshes.end());  // an open row needs no refinement
+  // The finest row is the shape that vfbeam shape gives on its mesh.
+  const std::size_t k = 1 + static_cast<std::size_t>(std::max_element(meshes.begin(), meshes.end()) - meshes.begin());
+  const auto s = run_cli("shape --lca " + csv[k][column(h, "a_lca")] + " --ta " + csv[k][column(h, "a_ta")] +
+                             " --beam-theory timoshenko --elements " + csv[k][column(h, "elements")],
+                         dir);
+  REQUIRE(s.exit_code == 0);
+  const auto sj = nlohmann::json::parse(s.out);
+  CHECK(std::stod(csv[k][column(h, "gap_area")]) == Approx(sj["beam"]["gap_area"].get<double>()).epsilon(1e-12));
+  CHECK(std::stod(csv[k][column(h, "discretisation_error_m")]) ==
+        Approx(sj["beam"]["discretisation_error_m"].get<double>()).epsilon(1e-9));
+  // Without --accuracy every row is on the default mesh.
+  const auto d = run_cli("batch --grid lca=0:1:2,ta=0:1:2", dir);
+  REQUIRE(d.exit_code == 0);
+  const auto dcsv = vfbeam::test::csv_fields(d.out);
+  for (std::size_t i = 1; i < dcsv.size(); ++i) CHECK(dcsv[i][column(dcsv[0], "elements")] == "100");
 }

@@ -152,6 +152,35 @@ TEST_CASE("vfbeam sweep --figures adds the shapes at the requested lambda and th
   for (const char* s : {">M_ta<", ">M_muc<", ">M_r<", ">lambda<"}) CHECK(moments.find(s) != std::string::npos);
 }
 
+TEST_CASE("vfbeam sweep --accuracy: the branch traced again on a finer mesh until every point's estimate meets it", "[apps]") {
+  TempDir dir;
+  // Timoshenko (order 2) along TA: the default 100 elements give about 2e-7 m at TA = 1.
+  const auto coarse = run_cli("sweep --start ta=0 --end ta=1 --beam-theory timoshenko -o '" + (dir / "c").string() + "'", dir);
+  REQUIRE(coarse.exit_code == 0);
+  const auto cj = nlohmann::json::parse(coarse.out);
+  CHECK(cj["elements"] == 100);
+  CHECK(cj["traces"] == 1);
+  const double coarse_error = cj["discretisation_error_m"].get<double>();
+  CHECK(coarse_error > 2e-8);
+  const auto r = run_cli("sweep --start ta=0 --end ta=1 --beam-theory timoshenko --accuracy 2e-8 -o '" + (dir / "f").string() + "'", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["elements"].get<int>() > 100);
+  CHECK(j["traces"].get<int>() >= 2);
+  CHECK(j["discretisation_error_m"].get<double>() <= 2e-8);
+  // Every point of the branch file meets it, and the branch is the one traced on that mesh.
+  const auto csv = vfbeam::test::csv_fields(vfbeam::test::slurp(dir / "f" / "branch.csv"));
+  std::size_t col = 0;
+  while (col < csv[0].size() && csv[0][col] != "discretisation_error_m") ++col;
+  REQUIRE(col < csv[0].size());
+  for (std::size_t i = 1; i < csv.size(); ++i) CHECK(std::stod(csv[i][col]) <= 2e-8);
+  const auto direct = run_cli("sweep --start ta=0 --end ta=1 --beam-theory timoshenko --elements " +
+                                  std::to_string(j["elements"].get<int>()) + " -o '" + (dir / "d").string() + "'",
+                              dir);
+  REQUIRE(direct.exit_code == 0);
+  CHECK(vfbeam::test::slurp(dir / "d" / "branch.csv") == vfbeam::test::slurp(dir / "f" / "branch.csv"));
+}
+
 TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", "[apps]") {
   TempDir dir;
   const auto out = dir / "never";
@@ -165,6 +194,8 @@ TEST_CASE("bad sweep input: message names the option, exit 2, nothing written", 
       {"sweep --start lca=0 --end lca=1 --at -0.1", "--at"},
       {"sweep --start lca=0 --end lca=1 --max-step 0", "--max-step"},
       {"sweep --start '' --end lca=1", "--start"},
+      {"sweep --start lca=0 --end lca=1 --accuracy 1e-8 --elements 40", "--accuracy"},
+      {"sweep --start lca=0 --end lca=1 --accuracy 2e-4", "--accuracy"},
   };
   check_rejected(cases, out, dir);
   // An unwritable output folder (a regular file stands in its way).

@@ -75,6 +75,10 @@ nlohmann::json sweep_summary_json(const SweepOptions& o, const SweepResult& r,
   j["end"] = act(o.path.end);
   j["points"] = r.points.size();
   j["corrector_failures"] = r.corrector_failures;
+  j["elements"] = r.elements;
+  j["traces"] = r.traces;
+  j["discretisation_error_m"] =
+      std::isfinite(r.discretisation_error_m) ? nlohmann::json(r.discretisation_error_m) : nlohmann::json(nullptr);
   j["work"] = {{"residual_evaluations", r.work.residual_evaluations},
                {"linearizations", r.work.linearizations},
                {"linear_solves", r.work.linear_solves},

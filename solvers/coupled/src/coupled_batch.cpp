@@ -9,21 +9,23 @@
 #include <thread>
 
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
 
 namespace vfbeam {
 
 void BatchOptions::validate() const {
   if (threads < 0 || threads > 1024) throw InvalidInput("threads", std::to_string(threads), "0 (one per hardware thread) … 1024");
+  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
 }
 
 namespace {
 
-BatchRow row_of(const Activations& a, CoupledSolution s) {
+BatchRow row_of(const Activations& a, CoupledSolution s, int elements) {
   // The nodal fields are most of a solution's memory; a study keeps the scalars.
   s.shape.nodes.clear();
   s.shape.profile_s = {};
   s.shape.profile_gap_m = {};
-  return {a, s.status, s.posture.status, s.posture.outputs, s.section, std::move(s.shape)};
+  return {a, s.status, s.posture.status, s.posture.outputs, s.section, std::move(s.shape), elements};
 }
 
 }  // namespace
@@ -51,11 +53,11 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
   std::exception_ptr error;
   auto work = [&] {
     try {
-      CoupledModel model(settings);
+      AccurateSolver solver(settings, options.accuracy_m);
       for (std::size_t i = next++; i < total; i = next++) {
-        CoupledSolution s = model.solve(activations[i]);
-        model.estimate_discretisation_error(s);
-        res.rows[i] = row_of(activations[i], s);
+        int elements = 0;
+        CoupledSolution s = solver.solve(activations[i], elements);
+        res.rows[i] = row_of(activations[i], std::move(s), elements);
         std::lock_guard<std::mutex> lock(progress_mutex);
         ++done;
         if (options.progress && !options.progress(done, total) && !res.interrupted) {

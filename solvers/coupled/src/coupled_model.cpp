@@ -5,6 +5,7 @@
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
 #include "vfbeam/solvers/beam/discretisation_error.hpp"
 
 namespace vfbeam {
@@ -30,25 +31,40 @@ void CoupledSettings::validate() const {
 }
 
 CoupledSolution solve_with_accuracy(CoupledSettings settings, const Activations& a, double accuracy_m, int& elements) {
-  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, 1e-9, 1e-4);
+  return AccurateSolver(std::move(settings), accuracy_m).solve(a, elements);
+}
+
+AccurateSolver::AccurateSolver(CoupledSettings settings, double accuracy_m)
+    : settings_(std::move(settings)), accuracy_m_(accuracy_m) {
+  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
+}
+AccurateSolver::~AccurateSolver() = default;
+AccurateSolver::AccurateSolver(AccurateSolver&&) noexcept = default;
+
+CoupledSolution AccurateSolver::solve(const Activations& a, int& elements) {
+  elements = settings_.elements;
   for (;;) {
-    CoupledModel model(settings);
-    CoupledSolution s = model.solve(a);
-    model.estimate_discretisation_error(s);
-    elements = settings.elements;
-    if (accuracy_m == 0 || !succeeded(s.status)) return s;
+    std::unique_ptr<CoupledModel>& model = models_[elements];
+    if (!model) {
+      CoupledSettings s = settings_;
+      s.elements = elements;
+      model = std::make_unique<CoupledModel>(std::move(s));
+    }
+    CoupledSolution s = model->solve(a);
+    model->estimate_discretisation_error(s);
+    if (accuracy_m_ == 0 || !succeeded(s.status)) return s;
     DiscretisationEstimate e;
     e.error_m = s.shape.discretisation_error_m;
-    e.order = discretisation_order(settings.beam.theory);
-    const int next = elements_for_accuracy(accuracy_m, settings.elements, e);
-    if (next == settings.elements) {
-      if (!(e.error_m <= accuracy_m))
+    e.order = discretisation_order(settings_.beam.theory);
+    const int next = elements_for_accuracy(accuracy_m_, elements, e);
+    if (next == elements) {
+      if (!(e.error_m <= accuracy_m_))
         s.shape.warnings.push_back("the discretisation error's estimate " + format_value(e.error_m) +
-                                   " m is above the accuracy asked for, " + format_value(accuracy_m) + " m, on " +
-                                   std::to_string(settings.elements) + " elements");
+                                   " m is above the accuracy asked for, " + format_value(accuracy_m_) + " m, on " +
+                                   std::to_string(elements) + " elements");
       return s;
     }
-    settings.elements = next;
+    elements = next;
   }
 }
 

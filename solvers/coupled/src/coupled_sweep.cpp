@@ -11,6 +11,8 @@
 
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/warnings.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/solvers/beam/discretisation_error.hpp"
 
 namespace vfbeam {
 
@@ -39,6 +41,7 @@ void SweepOptions::validate() const {
   if (a.lca == b.lca && a.ia == b.ia && a.pca == b.pca && a.ct == b.ct && a.ta == b.ta)
     throw InvalidInput("end", "the end activations equal the start activations, so the path has no length");
   for (double l : at) require_in_closed("at", l, 0.0, 1.0);
+  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
   require_in_closed("engine.max_step", engine.max_step, 1e-6, 1.0);
   // The options the sweep owns.
   const continuation::Options d = default_sweep_engine_options();
@@ -85,12 +88,14 @@ std::vector<std::string> branch_warnings(const SweepResult& r) {
   return w;
 }
 
-SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
-                      const std::function<bool(double)>& progress) {
-  options.validate();
-  settings.validate();
+namespace {
+
+/// The branch on the mesh of settings.elements, with every point's discretisation error.
+SweepResult trace_branch(const CoupledSettings& settings, const SweepOptions& options,
+                         const std::function<bool(double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   SweepResult res;
+  res.elements = settings.elements;
   CoupledModel model(settings);
   const CoupledSolution start = model.solve(options.path.at(0.0));
   if (!succeeded(start.status)) {
@@ -209,6 +214,40 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
   res.warnings = joined(branch_warnings(res), missing);
   res.seconds = seconds_since(t0);
   return res;
+}
+
+}  // namespace
+
+SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
+                      const std::function<bool(double)>& progress) {
+  options.validate();
+  settings.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  CoupledSettings s = settings;
+  for (int traces = 1;; ++traces) {
+    SweepResult res = trace_branch(s, options, progress);
+    res.traces = traces;
+    double worst_m = 0.0;  // NaN when a point has no estimate
+    for (const BranchPoint& p : res.points)
+      if (p.u.size() > 0) worst_m = std::isnan(p.shape.discretisation_error_m) ? NAN : std::max(worst_m, p.shape.discretisation_error_m);
+    res.discretisation_error_m = res.points.empty() ? NAN : worst_m;
+    if (options.accuracy_m == 0 || res.status != continuation::Status::finished || !(worst_m > options.accuracy_m)) {
+      res.seconds = seconds_since(t0);
+      return res;
+    }
+    DiscretisationEstimate e;
+    e.error_m = worst_m;
+    e.order = discretisation_order(s.beam.theory);
+    const int next = elements_for_accuracy(options.accuracy_m, s.elements, e);
+    if (next == s.elements) {
+      res.warnings.push_back("the discretisation error's estimate " + format_value(worst_m) +
+                             " m is above the accuracy asked for, " + format_value(options.accuracy_m) + " m, on " +
+                             std::to_string(s.elements) + " elements");
+      res.seconds = seconds_since(t0);
+      return res;
+    }
+    s.elements = next;
+  }
 }
 
 }  // namespace vfbeam

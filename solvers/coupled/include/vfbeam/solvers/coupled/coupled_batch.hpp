@@ -20,6 +20,10 @@ struct BatchOptions {
   /// one call at a time. Returning false stops the batch: the rows being solved finish, the
   /// rows not started keep the status interrupted, and BatchResult::interrupted is set.
   std::function<bool(std::size_t done, std::size_t total)> progress;
+  /// 0: every row on the mesh of CoupledSettings::elements; else in [1e-9, 1e-4] m: each row on
+  /// the first mesh from there up whose discretisation error's estimate is at most this
+  /// (AccurateSolver), BatchRow::elements the mesh solved.
+  double accuracy_m = 0.0;
   void validate() const;  ///< throws InvalidInput naming the field
 };
 
@@ -32,6 +36,7 @@ struct BatchRow {
   SectionProperties section;     ///< μ_c [N·m²], the induced moments [N·m], …
   BeamSolution shape;            ///< labels, gaps, contact measures; without its nodal fields
                                  ///< and profile (nodes, profile_s, profile_gap_m are empty)
+  int elements = 0;              ///< the mesh the row was solved on (0: not solved)
 };
 
 struct BatchResult {

@@ -231,6 +231,10 @@ struct SweepOptions {
   /// engine.lambda_max) and output_at comes from `at`; those must be left at their defaults,
   /// and engine.direction must be +1.
   continuation::Options engine = default_sweep_engine_options();
+  /// 0: the branch on the mesh of CoupledSettings::elements; else in [1e-9, 1e-4] m: traced
+  /// again on finer meshes (elements_for_accuracy from the worst point's estimate) until every
+  /// point's discretisation error's estimate is at most this (SweepResult::elements, traces).
+  double accuracy_m = 0.0;
   void validate() const;       ///< throws InvalidInput naming the field (e.g. "engine.min_step")
 };
 
@@ -243,6 +247,10 @@ struct SweepResult {
   continuation::WorkCounters work;  ///< the continuation engine's
   double seconds = 0;
   std::vector<std::string> warnings;  ///< branch_warnings of this result, then a sentence per requested λ inside a jump whose point solve failed
+  int elements = 0;  ///< the mesh of the branch
+  int traces = 1;    ///< branches traced (more than one under SweepOptions::accuracy_m)
+  /// The largest discretisation error's estimate over the points [m] (NaN when one has none).
+  double discretisation_error_m = 0.0;
 };
 
 /// Sentences on what limits a traced branch's validity: branch points whose slope exceeds

@@ -2,6 +2,7 @@
 /// \file coupled_model.hpp
 /// The coupled model of the paper's Section 4 (one way, assumption 7): activations → posture
 /// static equilibrium → (ε̄, θ_G) → beam, with the TA activation shared.
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -104,6 +105,27 @@ double discretisation_error_m(const CoupledSettings& settings, const BeamLoad& l
 /// elements_for_accuracy; a warning when kMaxBeamElements does not reach it). `elements`
 /// receives the mesh solved. Throws InvalidInput ("accuracy_m").
 CoupledSolution solve_with_accuracy(CoupledSettings settings, const Activations& a, double accuracy_m, int& elements);
+
+class CoupledModel;
+
+/// Point solves as solve_with_accuracy, many in turn: the model of every mesh used is kept for
+/// the solves that follow (the beam's set-up and symbolic analysis are per mesh), so a study
+/// pays the refinement only where a case needs it. Not shared between threads.
+class AccurateSolver {
+public:
+  /// accuracy_m: 0 (the mesh of settings.elements) or in [1e-9, 1e-4] m; throws
+  /// InvalidInput("accuracy_m").
+  AccurateSolver(CoupledSettings settings, double accuracy_m);
+  ~AccurateSolver();
+  AccurateSolver(AccurateSolver&&) noexcept;
+  /// The solution with its discretisation error estimated; `elements` receives the mesh solved.
+  CoupledSolution solve(const Activations& a, int& elements);
+
+private:
+  CoupledSettings settings_;
+  double accuracy_m_;
+  std::map<int, std::unique_ptr<CoupledModel>> models_;
+};
 
 class CoupledModel {
 public:

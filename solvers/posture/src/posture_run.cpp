@@ -18,13 +18,7 @@ const char* to_string(PostureMethod m) {
 
 PostureRunOutput posture_run_output(const PostureStaticResult& r) {
   PostureRunOutput out;
-  out.status = r.status;
-  out.message = r.message;
-  out.iterations = r.iterations;
-  out.residual_norm_N = r.residual_norm_N;
-  out.q = r.q;
-  out.outputs = r.outputs;
-  out.warnings = r.warnings;
+  static_cast<PostureStaticResult&>(out) = r;
   return out;
 }
 

@@ -32,19 +32,18 @@ struct PostureRunInput {
   void validate() const;
 };
 
-struct PostureRunOutput {
-  SolverStatus status = SolverStatus::max_iterations;
-  std::string message;
-  int iterations = 0;           ///< Newton iterations (static) or accepted steps (dynamic)
-  double residual_norm_N = 0;   ///< scaled joint-balance residual at the result [N]
-  double t_final_s = 0;         ///< dynamic only
-  PostureOutputs outputs;
-  JointState<double> q{};
-  std::vector<PostureTrajectoryPoint> trajectory;
-  std::vector<std::string> warnings;  ///< the solver's (e.g. the slower fallback path)
+/// A posture run's result: the static solver's result (status, message, iterations,
+/// residual_norm_N [N], q, outputs, warnings; the same fields by the same names, so a static
+/// run's is its solver's result as it is), with what only the dynamic methods report. For the
+/// dynamic and fixed-step methods, iterations counts the accepted steps and residual_norm_N is
+/// the scaled joint-balance residual at the end state; residual_evaluations and seconds are the
+/// static solve's (0 for the other methods).
+struct PostureRunOutput : PostureStaticResult {
+  double t_final_s = 0;         ///< dynamic only: the simulated time at the end [s]
+  std::vector<PostureTrajectoryPoint> trajectory;  ///< dynamic only, when asked for
 };
 
-/// The run output of a static result.
+/// The run output of a static result (the result itself, no trajectory).
 PostureRunOutput posture_run_output(const PostureStaticResult& r);
 
 /// Static: Newton from rest, and when that fails the relaxation followed by Newton.

@@ -8,6 +8,9 @@ add_library(vfbeam_io
   src/posture_summary.cpp
   src/shape_summary.cpp
   src/fit_summary.cpp
+  src/beam_json.cpp
+  src/posture_json.cpp
+  src/coupled_json.cpp
   src/phonation_summary.cpp
   src/option_names.cpp
 )

@@ -1,28 +1,15 @@
 #include "vfbeam/io/posture_summary.hpp"
 
 #include "vfbeam/core/warnings.hpp"
+#include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/io/result_table.hpp"
 
 namespace vfbeam {
 
 nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
                                     const std::vector<std::string>& extra_warnings) {
-  nlohmann::json j;
-  j["status"] = to_string(out.status);
-  j["message"] = out.message;
-  j["set"] = in.set;
-  j["overrides"] = nlohmann::json::object();
-  for (const auto& [key, value] : in.overrides) j["overrides"][key] = value;
-  j["method"] = to_string(in.method);
-  j["collision"] = in.model.collision ? "on" : "off";
-  j["collision_search"] = in.model.search == CollisionSearch::original ? "original" : "closed-form";
-  j["activations"] = {{"lca", in.activations.lca}, {"ia", in.activations.ia}, {"pca", in.activations.pca},
-                      {"ct", in.activations.ct}, {"ta", in.activations.ta}};
-  const auto v = posture_output_values(out.outputs);
-  for (std::size_t k = 0; k < v.size(); ++k) j[posture_output_keys()[k]] = v[k];
-  j["strain_ct"] = out.outputs.strain_ct;
-  j["iterations"] = out.iterations;
-  j["residual_norm"] = out.residual_norm_N;
+  nlohmann::json j = in;
+  j.update(nlohmann::json(static_cast<const PostureStaticResult&>(out)));
   if (in.method != PostureMethod::static_solve) j["t_final"] = out.t_final_s;
   j["warnings"] = joined(out.warnings, extra_warnings);
   return j;

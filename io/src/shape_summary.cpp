@@ -1,10 +1,25 @@
 #include "vfbeam/io/shape_summary.hpp"
 
+#include <initializer_list>
+
 #include "vfbeam/core/warnings.hpp"
+#include "vfbeam/io/beam_json.hpp"
 #include "vfbeam/io/beam_summary.hpp"
+#include "vfbeam/io/coupled_json.hpp"
+#include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/io/posture_summary.hpp"
 
 namespace vfbeam {
+namespace {
+
+/// The members `keys` of the JSON object of v.
+nlohmann::json picked(const nlohmann::json& v, std::initializer_list<const char*> keys) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const char* k : keys) j[k] = v.at(k);
+  return j;
+}
+
+}  // namespace
 
 BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& load) {
   BeamRunInput in;
@@ -43,28 +58,14 @@ nlohmann::json shape_summary_json(const CoupledSettings& settings, const Activat
   j["coupling"] = to_string(settings.coupling);
   if (s.two_way) {
     const TwoWayReport& t = *s.two_way;
-    const BeamSolution& o = t.one_way_shape;
-    j["two_way"] = {{"status", to_string(s.status)},
-                    {"message", s.message},
-                    {"newton_iterations", t.newton_iterations},
-                    {"method", to_string(t.method)},
-                    {"condensed_beam_solves", t.condensed_beam_solves},
-                    {"homotopy", t.homotopy()},
-                    {"homotopy_points", t.homotopy_points},
-                    {"residual_norm", t.residual_norm},
-                    {"force_x", t.load.fx_N},
-                    {"force_y", t.load.fy_N},
-                    {"moment", t.load.moment_N_m}};
-    // The paper's one-way solution at the same activations, to compare with.
-    j["one_way"] = {{"pattern", to_string(o.pattern)},
-                    {"posterior_gap", o.posterior_gap_m},
-                    {"max_gap", o.max_gap_m},
-                    {"gap_area", o.gap_area_m2},
-                    {"contact_length", o.contact.contact_length_m},
-                    {"posterior_reaction", o.posterior_reaction_N},
-                    {"strain", t.one_way_posture.strain},
-                    {"theta_g", t.one_way_posture.theta_g},
-                    {"xi02", t.one_way_posture.xi02}};
+    j["two_way"] = t;
+    j["two_way"]["status"] = to_string(s.status);
+    j["two_way"]["message"] = s.message;
+    // The paper's one-way solution at the same activations, to compare with: a few of its
+    // beam summary's and posture outputs' keys.
+    j["one_way"] = picked(t.one_way_shape, {"pattern", "posterior_gap", "max_gap", "gap_area", "contact_length",
+                                            "posterior_reaction"});
+    j["one_way"].update(picked(t.one_way_posture, {"strain", "theta_g", "xi02"}));
   }
   j["warnings"] = joined(s.warnings(), extra_warnings);
   return j;

@@ -24,6 +24,7 @@
 #include "vfbeam/io/fit_summary.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 #include "vfbeam/io/option_names.hpp"
+#include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/vfbeam.hpp"
 #include "vfbeam/version.hpp"
 
@@ -339,8 +340,7 @@ json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
   out.result.message = "a point of the traced branch";
   json j = beam_summary_json(in, out);
   j["lambda"] = p.lambda;
-  j["activations"] = {{"lca", p.activations.lca}, {"ia", p.activations.ia}, {"pca", p.activations.pca},
-                      {"ct", p.activations.ct}, {"ta", p.activations.ta}};
+  j["activations"] = p.activations;
   for (const char* k : {"newton_iterations", "residual_norm", "residual_reference", "last_correction", "accuracy_bound"})
     j.erase(k);
   return j;

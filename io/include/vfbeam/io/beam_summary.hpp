@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/io/beam_json.hpp"
 #include "vfbeam/solvers/beam/beam_run.hpp"
 
 namespace vfbeam {

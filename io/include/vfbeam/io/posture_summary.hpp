@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"
 
 namespace vfbeam {

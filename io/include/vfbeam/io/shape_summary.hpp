@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/io/coupled_json.hpp"
 #include "vfbeam/solvers/beam/beam_run.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"

@@ -11,6 +11,7 @@ add_library(vfbeam_io
   src/beam_json.cpp
   src/posture_json.cpp
   src/coupled_json.cpp
+  src/fit_json.cpp
   src/phonation_summary.cpp
   src/option_names.cpp
 )

@@ -3,6 +3,7 @@
 /// The JSON summary of a fit (`vfbeam fit`, vfbeam.fit in Python).
 #include <nlohmann/json.hpp>
 
+#include "vfbeam/io/fit_json.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam {

@@ -12,7 +12,7 @@ add_library(vfbeam_io
   src/posture_json.cpp
   src/coupled_json.cpp
   src/fit_json.cpp
-  src/phonation_summary.cpp
+  src/phonation_json.cpp
   src/option_names.cpp
 )
 add_library(vfbeam::io ALIAS vfbeam_io)

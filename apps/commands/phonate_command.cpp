@@ -23,6 +23,7 @@
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/solvers/phonation/phonation_run.hpp"
 #include "vfbeam/io/phonation_summary.hpp"
+#include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/solvers/phonation/phonation_threshold.hpp"
 #include "vfbeam/solvers/phonation/replay.hpp"
 #include "vfbeam/solvers/posture/posture_run.hpp"
@@ -261,21 +262,8 @@ int run(const PhonateArgs& a) {
     r = run_phonation(o);
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   }
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  j["oscillates"] = r.measures.oscillates;
-  j["measures"] = phonation_measures_json(r.measures);
-  j["rest_glottis"] = rest_glottis_json(r.rest_glottis);
-  if (a.replay.empty()) {
-    json p;
-    const auto v = posture_output_values(r.posture);
-    for (std::size_t k = 0; k < v.size(); ++k) p[posture_output_keys()[k]] = v[k];
-    j["posture"] = p;
-  } else {
-    j["posture"] = nullptr;
-  }
-  j["body_cover"] = body_cover_json(r.parameters);
-  j["counters"] = phonation_counters_json(r.counters);
+  j = r;  // the run's summary (phonation_json.hpp); the command's warnings and wall clock below
+  j["posture"] = a.replay.empty() ? json(r.posture) : json(nullptr);
   j["settings"] = settings;
   j["warnings"] = warnings;
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -24,6 +24,7 @@
 #include "vfbeam/io/fit_summary.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 #include "vfbeam/io/option_names.hpp"
+#include "vfbeam/io/phonation_json.hpp"
 #include "vfbeam/io/posture_json.hpp"
 #include "vfbeam/vfbeam.hpp"
 #include "vfbeam/version.hpp"
@@ -555,17 +556,7 @@ py::tuple phonate_call(const std::array<double, 5>& a, const py::dict& d, bool s
   PhonationOptions p = phonation_options(a, d, coupled);
   p.record_signals = signals;
   const PhonationResult r = run_interruptible<PhonationResult>([&](const std::atomic<bool>&) { return run_phonation(p); });
-  json j;
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  j["oscillates"] = r.measures.oscillates;
-  j["measures"] = phonation_measures_json(r.measures);
-  j["rest_glottis"] = rest_glottis_json(r.rest_glottis);
-  j["body_cover"] = body_cover_json(r.parameters);
-  j["counters"] = phonation_counters_json(r.counters);
-  j["warnings"] = r.warnings;
-  j["seconds"] = r.seconds;
-  return py::make_tuple(py::cast(Summary{j}), signal_rows(r.signals));
+  return py::make_tuple(py::cast(Summary{json(r)}), signal_rows(r.signals));
 }
 
 py::dict phonate_batch_call(const Rows& rows, const py::array_t<double, py::array::c_style | py::array::forcecast>& pressures,

@@ -1,5 +1,6 @@
 #include "vfbeam/io/parameter_file.hpp"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -14,6 +15,35 @@ namespace vfbeam {
 namespace {
 
 using nlohmann::json;
+
+/// The beam object's numbers under their keys, and those of a layer's law: the one list that
+/// the writer (to_json) and the reader (parameter_file_from_json) share.
+struct BeamNumber {
+  const char* key;
+  double BeamParameters::*value;
+};
+constexpr std::array<BeamNumber, 9> kBeamNumbers{{{"L0_m", &BeamParameters::L0_m},
+                                                  {"b_m", &BeamParameters::b_m},
+                                                  {"theta0_rad", &BeamParameters::theta0_rad},
+                                                  {"K_col_N_per_m2", &BeamParameters::K_col_N_per_m2},
+                                                  {"K_r_N_m_per_rad", &BeamParameters::K_r_N_m_per_rad},
+                                                  {"foundation_N_per_m2", &BeamParameters::foundation_N_per_m2},
+                                                  {"K_p_N_m_per_rad", &BeamParameters::K_p_N_m_per_rad},
+                                                  {"poisson", &BeamParameters::poisson},
+                                                  {"shear_correction", &BeamParameters::shear_correction}}};
+struct LawNumber {
+  const char* key;
+  double LayerLaw::*value;
+};
+constexpr std::array<LawNumber, 3> kLawNumbers{
+    {{"m_Pa", &LayerLaw::m_Pa}, {"n", &LayerLaw::n}, {"sigma_a_max_Pa", &LayerLaw::sigma_a_max_Pa}}};
+
+/// The keys of a JSON object.
+std::set<std::string> keys_of(const json& obj) {
+  std::set<std::string> keys;
+  for (auto it = obj.begin(); it != obj.end(); ++it) keys.insert(it.key());
+  return keys;
+}
 
 void reject_unknown(const json& obj, const std::string& path, const std::set<std::string>& known) {
   for (auto it = obj.begin(); it != obj.end(); ++it)
@@ -113,15 +143,20 @@ void require_physical_ranges(const BeamParameters& b) {
 
 }  // namespace
 
+void to_json(json& j, const LayerParameters& p) {
+  j = {{"area_m2", p.area_m2}};
+  for (const LawNumber& n : kLawNumbers) j[n.key] = p.law.*n.value;
+}
+
+void to_json(json& j, const BeamParameters& b) {
+  j = {{"theory", to_string(b.theory)}, {"layers", json::object()}};
+  for (const BeamNumber& n : kBeamNumbers) j[n.key] = b.*n.value;
+  for (Layer l : kLayers) j["layers"][layer_name(l)] = b.layer(l);
+}
+
+void from_json(const json& j, ParameterFile& f) { f = parameter_file_from_json(j); }
+
 json to_json(const BeamParameters& b, const std::string& posture_set) {
-  json layers = json::object();
-  for (Layer l : kLayers) {
-    const LayerParameters& p = b.layer(l);
-    layers[layer_name(l)] = {{"area_m2", p.area_m2},
-                             {"m_Pa", p.law.m_Pa},
-                             {"n", p.law.n},
-                             {"sigma_a_max_Pa", p.law.sigma_a_max_Pa}};
-  }
   json posture = json::object();
   posture["set"] = posture_set;
   for (const auto& [key, value] : posture_parameter_values(posture_parameter_set(posture_set))) {
@@ -129,19 +164,7 @@ json to_json(const BeamParameters& b, const std::string& posture_set) {
     if (dot == std::string::npos) posture[key] = value;
     else posture[key.substr(0, dot)][key.substr(dot + 1)] = value;
   }
-  return json{{"beam",
-               {{"L0_m", b.L0_m},
-                {"b_m", b.b_m},
-                {"theta0_rad", b.theta0_rad},
-                {"K_col_N_per_m2", b.K_col_N_per_m2},
-                {"K_r_N_m_per_rad", b.K_r_N_m_per_rad},
-                {"foundation_N_per_m2", b.foundation_N_per_m2},
-                {"K_p_N_m_per_rad", b.K_p_N_m_per_rad},
-                {"theory", to_string(b.theory)},
-                {"poisson", b.poisson},
-                {"shear_correction", b.shear_correction},
-                {"layers", layers}}},
-              {"posture", posture}};
+  return json{{"beam", b}, {"posture", posture}};
 }
 
 namespace {
@@ -215,17 +238,8 @@ ParameterFile parameter_file_from_json(const json& root) {
   if (auto it = root.find("beam"); it != root.end()) {
     const std::string p = "beam.";
     const json& b = require_object(*it, "beam");
-    reject_unknown(b, p, {"L0_m", "b_m", "theta0_rad", "K_col_N_per_m2", "K_r_N_m_per_rad", "foundation_N_per_m2",
-                          "K_p_N_m_per_rad", "theory", "poisson", "shear_correction", "layers"});
-    read_number(b, p, "L0_m", f.beam.L0_m);
-    read_number(b, p, "b_m", f.beam.b_m);
-    read_number(b, p, "theta0_rad", f.beam.theta0_rad);
-    read_number(b, p, "K_col_N_per_m2", f.beam.K_col_N_per_m2);
-    read_number(b, p, "K_r_N_m_per_rad", f.beam.K_r_N_m_per_rad);
-    read_number(b, p, "foundation_N_per_m2", f.beam.foundation_N_per_m2);
-    read_number(b, p, "K_p_N_m_per_rad", f.beam.K_p_N_m_per_rad);
-    read_number(b, p, "poisson", f.beam.poisson);
-    read_number(b, p, "shear_correction", f.beam.shear_correction);
+    reject_unknown(b, p, keys_of(json(BeamParameters{})));
+    for (const BeamNumber& n : kBeamNumbers) read_number(b, p, n.key, f.beam.*n.value);
     if (auto th = b.find("theory"); th != b.end()) {
       if (!th->is_string())
         throw InvalidInput(p + "theory", "must be a string (euler-bernoulli | timoshenko), got " +
@@ -234,18 +248,16 @@ ParameterFile parameter_file_from_json(const json& root) {
     }
     if (auto lt = b.find("layers"); lt != b.end()) {
       const json& layers = require_object(*lt, p + "layers");
-      reject_unknown(layers, p + "layers.", {"muc", "lig", "ta"});
+      reject_unknown(layers, p + "layers.", keys_of(json(BeamParameters{})["layers"]));
       for (Layer l : kLayers) {
         auto li = layers.find(layer_name(l));
         if (li == layers.end()) continue;
         const std::string lp = p + "layers." + layer_name(l) + ".";
         const json& lo = require_object(*li, lp.substr(0, lp.size() - 1));
-        reject_unknown(lo, lp, {"area_m2", "m_Pa", "n", "sigma_a_max_Pa"});
+        reject_unknown(lo, lp, keys_of(json(LayerParameters{})));
         LayerParameters& dst = f.beam.layer(l);
         read_number(lo, lp, "area_m2", dst.area_m2);
-        read_number(lo, lp, "m_Pa", dst.law.m_Pa);
-        read_number(lo, lp, "n", dst.law.n);
-        read_number(lo, lp, "sigma_a_max_Pa", dst.law.sigma_a_max_Pa);
+        for (const LawNumber& n : kLawNumbers) read_number(lo, lp, n.key, dst.law.*n.value);
       }
     }
   }

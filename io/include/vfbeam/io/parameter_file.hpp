@@ -25,6 +25,16 @@ struct ParameterFile {
   PostureOverrides posture;    ///< the posture values the file gives
 };
 
+/// The parameter file's beam object (nlohmann to_json, found by argument-dependent lookup):
+/// {"L0_m" [m], "b_m" [m], "theta0_rad", "K_col_N_per_m2", "K_r_N_m_per_rad",
+/// "foundation_N_per_m2", "K_p_N_m_per_rad", "theory", "poisson", "shear_correction",
+/// "layers": {"muc", "lig", "ta"}}, and a layer's {"area_m2", "m_Pa", "n", "sigma_a_max_Pa"}.
+/// These keys are the ones the reader accepts.
+void to_json(nlohmann::json& j, const LayerParameters& p);
+void to_json(nlohmann::json& j, const BeamParameters& b);
+/// `json.get<ParameterFile>()`: parameter_file_from_json (the same errors).
+void from_json(const nlohmann::json& j, ParameterFile& f);
+
 /// The full parameter file with every key: the beam's parameters, and the posture set
 /// `posture_set` with every value (`vfbeam params`).
 nlohmann::json to_json(const BeamParameters& beam, const std::string& posture_set = "Alzamendi2020");

@@ -317,15 +317,14 @@ private:
   std::mutex mutex_;
 };
 
-py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& settings) {
+py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& given, double accuracy_m) {
   const Activations act = activations_of(a);
   act.validate();
   CoupledSolution s;
+  CoupledSettings settings = given;  // elements: the mesh solved
   {
     py::gil_scoped_release release;
-    CoupledModel model(settings);
-    s = model.solve(act);
-    model.estimate_discretisation_error(s);
+    s = solve_with_accuracy(settings, act, accuracy_m, settings.elements);
   }
   py::object fields = succeeded(s.posture.status) ? py::object(nodal_columns(s.shape.nodes)) : py::object(py::none());
   return py::make_tuple(Summary{shape_summary_json(settings, act, s)}, fields);
@@ -455,14 +454,15 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
 }
 
 py::dict sweep_call(const std::array<double, 5>& start, const std::array<double, 5>& end, const std::vector<double>& at,
-                    double max_step, const CoupledSettings& settings) {
+                    double max_step, const CoupledSettings& given, double accuracy_m) {
   SweepOptions o;
   o.path = {activations_of(start), activations_of(end)};
   o.at = at;
   o.engine.max_step = max_step;
+  o.accuracy_m = accuracy_m;
   o.validate();
   const SweepResult r = run_interruptible<SweepResult>([&](const std::atomic<bool>& stop) {
-    return run_sweep(settings, o, [&](double) { return !stop.load(); });
+    return run_sweep(given, o, [&](double) { return !stop.load(); });
   });
   py::dict out;
   out["status"] = continuation::to_string(r.status);
@@ -472,6 +472,11 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   out["warnings"] = r.warnings;
   out["seconds"] = r.seconds;
   out["corrector_failures"] = r.corrector_failures;
+  out["elements"] = r.elements;
+  out["traces"] = r.traces;
+  out["discretisation_error_m"] = r.discretisation_error_m;
+  CoupledSettings settings = given;
+  settings.elements = r.elements;  // the profiles' mesh
   py::list profiles;
   for (const BranchPoint& p : r.points)
     if (p.requested) profiles.append(py::make_tuple(p.lambda, Summary{branch_point_json(settings, p)}, nodal_columns(p.shape.nodes)));
@@ -487,11 +492,11 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   return out;
 }
 
-py::dict batch_call(const Rows& rows, int threads,
-                    const CoupledSettings& settings) {
+py::dict batch_call(const Rows& rows, int threads, const CoupledSettings& settings, double accuracy_m) {
   const std::vector<Activations> acts = activation_rows(rows);
   BatchOptions o;
   o.threads = threads;
+  o.accuracy_m = accuracy_m;
   o.validate();
   const BatchResult res = run_interruptible<BatchResult>([&](const std::atomic<bool>& stop) {
     BatchOptions oo = o;
@@ -683,14 +688,16 @@ PYBIND11_MODULE(_vfbeam, m) {
       .def("shape", &ModelHandle::shape, py::arg("activations"));
   m.def("beam", &beam_call, py::arg("strain"), py::arg("theta_g"), py::arg("a_ta"), py::arg("options"));
   m.def("posture", &posture_call, py::arg("activations"), py::arg("options"));
-  m.def("shape", &shape_call, py::arg("activations"), py::arg("settings"));
-  m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"));
+  m.def("shape", &shape_call, py::arg("activations"), py::arg("settings"), py::arg("accuracy_m") = 0.0);
+  m.def("sweep", &sweep_call, py::arg("start"), py::arg("end"), py::arg("at"), py::arg("max_step"), py::arg("settings"),
+        py::arg("accuracy_m") = 0.0);
   m.def("boundaries", &boundaries_call, py::arg("x_muscles"), py::arg("y_muscles"), py::arg("x_range"),
         py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
   m.def("fit", &fit_call, py::arg("x1"), py::arg("x2"), py::arg("noise"), py::arg("features_json"), py::arg("free"),
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
         py::arg("max_iterations"), py::arg("extent"), py::arg("search"), py::arg("settings"));
-  m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"));
+  m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"),
+        py::arg("accuracy_m") = 0.0);
   m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"), py::arg("settings"));
   m.def("phonate_batch", &phonate_batch_call, py::arg("activations"), py::arg("lung_pressure"), py::arg("threads"),
         py::arg("options"), py::arg("settings"));

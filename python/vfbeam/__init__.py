@@ -387,7 +387,9 @@ class Branch:
     kind), ``events`` (list of dicts, the rows of events.csv: kind, lambda, a_lca … a_ta,
     detail, lambda_before, in_jump), ``profiles`` ({λ: BeamResult} at the requested λ; see
     profile() for a tolerant lookup), ``status`` ('finished' when traced to λ = 1),
-    ``message``, ``warnings``, ``seconds``, ``work`` (the engine's counters)."""
+    ``message``, ``warnings``, ``seconds``, ``work`` (the engine's counters, of the last
+    trace), ``elements`` (the mesh), ``traces`` (branches traced: more than one under
+    ``accuracy``) and ``discretisation_error_m`` (the worst point's estimate, m)."""
 
     def __init__(self, raw, start, end):
         self.status = raw["status"]
@@ -395,6 +397,8 @@ class Branch:
         self.warnings = list(raw["warnings"])
         self.seconds = raw["seconds"]
         self.corrector_failures = raw["corrector_failures"]
+        self.elements, self.traces = raw["elements"], raw["traces"]
+        self.discretisation_error_m = raw["discretisation_error_m"]
         self.work = raw["work"]
         self.start, self.end = start, end
         self.points = raw["points"]
@@ -517,17 +521,30 @@ def posture(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, set=None, method="stati
     return _checked(PostureResult(summary, trajectory), check, "the posture solve")
 
 
-def shape(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False, **options):
+def _accuracy(accuracy, options):
+    """The accuracy [m] a call chooses its mesh for (0: the mesh of ``elements``)."""
+    if accuracy is None:
+        return 0.0
+    if "elements" in options:
+        raise InvalidInputError("accuracy: cannot be given with elements: it chooses the mesh itself", "accuracy")
+    return _number("accuracy", accuracy)
+
+
+def shape(lca=0.0, ia=0.0, pca=0.0, ct=0.0, ta=0.0, *, check=False, accuracy=None, **options):
     """The coupled model: activations -> posture -> glottal shape, as ``vfbeam shape``.
     Options: those of posture (set, collision, collision_search) and of beam (elements,
     anterior, closure_threshold, params, theta0, beam_theory, poisson, shear_correction,
     foundation, posterior_spring, and the solver's max_newton_iterations and tolerance), and
     coupling ('one-way'|'two-way'). Under two-way coupling
     the summary's ``two_way`` and ``one_way`` entries report how the joint solution was
-    reached and the paper's one-way solution at the same activations."""
+    reached and the paper's one-way solution at the same activations. ``accuracy`` (m, in
+    [1e-9, 1e-4]; not with ``elements``) chooses the mesh from the default up so that the
+    discretisation error's estimate is at most it, as ``--accuracy``; ``beam.elements`` is the
+    mesh solved."""
+    acc = _accuracy(accuracy, options)
     settings = _settings(_options("shape", _COUPLED_OPTIONS, options) if options else {})
     a = _activations(dict(lca=lca, ia=ia, pca=pca, ct=ct, ta=ta), "shape")
-    summary, fields = _call(_vfbeam.shape, a, settings)
+    summary, fields = _call(_vfbeam.shape, a, settings, acc)
     if summary["warnings"]:
         _warn(summary["warnings"])
     return _checked(Shape(summary, fields), check, "the shape solve")
@@ -567,15 +584,19 @@ def _activation_dict(name, value):
     return tuple(a)
 
 
-def sweep(start=None, end=None, at=None, max_step=0.05, *, check=False, **options):
+def sweep(start=None, end=None, at=None, max_step=0.05, *, check=False, accuracy=None, **options):
     """Trace glottal shapes by continuation along the straight path from activations ``start``
     to ``end`` (dicts, omitted muscles 0), as ``vfbeam sweep``; ``at``: λ values in [0, 1] with
-    an exact point and a profile. Ctrl-C stops it (KeyboardInterrupt). Options as for shape."""
+    an exact point and a profile. Ctrl-C stops it (KeyboardInterrupt). Options as for shape;
+    ``accuracy`` (m) traces the branch again on finer meshes until every point's
+    discretisation error's estimate is at most it (``elements``, ``traces`` and
+    ``discretisation_error_m``, the worst point's, on the result)."""
+    acc = _accuracy(accuracy, options)
     settings = _settings(_options("sweep", _COUPLED_OPTIONS, options))
     s = _activation_dict("start", {} if start is None else start)
     e = _activation_dict("end", {"ta": 1.0} if end is None else end)
     lambdas = [] if at is None else [_number("at", v) for v in _np.atleast_1d(at).tolist()]
-    raw = _call(_vfbeam.sweep, s, e, lambdas, _number("max_step", max_step), settings)
+    raw = _call(_vfbeam.sweep, s, e, lambdas, _number("max_step", max_step), settings, acc)
     branch = Branch(raw, dict(zip(MUSCLES, s)), dict(zip(MUSCLES, e)))
     _warn(branch.warnings)
     if check and not branch.succeeded:
@@ -839,16 +860,18 @@ class BatchResult(dict):
         self.seconds, self.threads, self.succeeded = seconds, threads, succeeded
 
 
-def batch(activations, threads=0, *, check=False, **options):
+def batch(activations, threads=0, *, check=False, accuracy=None, **options):
     """Coupled point solves for many activation vectors, as ``vfbeam batch``: an (N, 5) array in
     the order lca, ia, pca, ct, ta, or a dict/DataFrame of columns (lca… or a_lca…, omitted
     muscles 0). Returns a dict of numpy columns, those of the batch CSV (row, a_lca, …,
     pattern, …, status, posture_status; NaN where a row has no solution), so that
     ``pandas.DataFrame(result)`` works. Uses ``threads`` C++ threads (0: one per core); Ctrl-C
-    stops it. Options as for shape."""
+    stops it. Options as for shape; ``accuracy`` (m) solves each row on the first mesh whose
+    discretisation error's estimate is at most it (column ``elements``)."""
+    acc = _accuracy(accuracy, options)
     settings = _settings(_options("batch", _COUPLED_OPTIONS, options))
     rows = _activation_rows(activations)
-    raw = _call(_vfbeam.batch, rows, _integer("threads", threads), settings)
+    raw = _call(_vfbeam.batch, rows, _integer("threads", threads), settings, acc)
     columns = BatchResult(raw["columns"], raw["seconds"], raw["threads"], raw["succeeded"])
     if check:
         failed = [i for i, s in enumerate(columns["status"]) if s not in _SUCCEEDED]

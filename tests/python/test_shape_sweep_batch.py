@@ -193,3 +193,25 @@ def test_boundaries_agree_with_the_cli(tmp_path):
     with pytest.raises(vfbeam.InvalidInputError) as e:
         vfbeam.boundaries(x="lca", y="lca")
     assert e.value.argument == "y"
+
+
+@pytest.mark.filterwarnings("ignore:the largest slope")
+def test_accuracy_chooses_the_mesh_as_the_cli_does(tmp_path):
+    # Timoshenko (order 2) at full TA contact: the default mesh's estimate is above 1e-8 m.
+    options = dict(beam_theory="timoshenko")
+    coarse = vfbeam.shape(ta=1.0, **options)
+    assert coarse.beam.discretisation_error_m > 1e-8
+    s = vfbeam.shape(ta=1.0, accuracy=1e-8, **options)
+    assert s.to_dict() == cli_json("shape", "--ta", "1.0", "--beam-theory", "timoshenko", "--accuracy", "1e-8")
+    assert s.to_dict()["beam"]["elements"] > 100
+    assert s.beam.discretisation_error_m <= 1e-8
+    rows = vfbeam.batch({"ta": [0.0, 1.0]}, accuracy=1e-8, **options)
+    assert rows["elements"][0] == 100 and rows["elements"][1] == s.to_dict()["beam"]["elements"]
+    assert all(e <= 1e-8 for e in rows["discretisation_error_m"])
+    b = vfbeam.sweep({"ta": 0.0}, {"ta": 1.0}, accuracy=1e-8, **options)
+    assert b.elements > 100 and b.traces >= 2 and b.discretisation_error_m <= 1e-8
+    assert max(b.points["discretisation_error_m"]) <= 1e-8
+    with pytest.raises(vfbeam.InvalidInputError, match="accuracy"):
+        vfbeam.shape(ta=1.0, accuracy=1e-8, elements=40)
+    with pytest.raises(vfbeam.InvalidInputError, match="accuracy_m"):
+        vfbeam.batch({"ta": [0.5]}, accuracy=1e-2)

@@ -1,5 +1,6 @@
 add_library(vfbeam_core
   src/invalid_input.cpp
+  src/muscle.cpp
   src/layer_law.cpp
   src/beam_parameters.cpp
   src/section.cpp

@@ -56,7 +56,8 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
     axes = pattern_map_axes("--map", rows);
   }
   int last_tenth = 0;
-  o.progress = [&](std::size_t done, std::size_t total) {
+  o.progress = [&](const Progress& at) {
+    const std::size_t done = at.done, total = at.total;
     const int tenth = static_cast<int>(10 * done / total);
     if (total >= 100 && tenth > last_tenth) {
       std::fprintf(stderr, "vfbeam batch: %zu of %zu rows\n", done, total);

@@ -35,16 +35,16 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   BoundaryOptions o;
   o.x_muscles = parse_muscle_list("--x", ba.x);
   o.y_muscles = parse_muscle_list("--y", ba.y);
-  for (int a : o.x_muscles)
-    for (int b : o.y_muscles)
-      if (a == b) throw InvalidInput("--y", "names " + std::string(muscle_key(b)) + ", which --x names too");
+  for (Muscle a : o.x_muscles)
+    for (Muscle b : o.y_muscles)
+      if (a == b) throw InvalidInput("--y", "names " + std::string(to_string(b)) + ", which --x names too");
   std::tie(o.x_min, o.x_max) = parse_range("--x-range", ba.x_range);
   std::tie(o.y_min, o.y_max) = parse_range("--y-range", ba.y_range);
   if (!ba.fixed.empty()) {
     o.fixed = parse_activation_list("--fixed", ba.fixed);
-    for (const int k : named_muscles(ba.fixed)) {
-      for (int a : o.x_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --x");
-      for (int a : o.y_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which is on --y");
+    for (const Muscle k : named_muscles(ba.fixed)) {
+      for (Muscle a : o.x_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(to_string(k)) + ", which is on --x");
+      for (Muscle a : o.y_muscles) if (a == k) throw InvalidInput("--fixed", "sets " + std::string(to_string(k)) + ", which is on --y");
     }
   }
   o.resolution = parse_number_in("--resolution", ba.resolution, 1e-4, 0.5);
@@ -53,8 +53,8 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   ca.ineffective("boundaries");
   check_output_folder("-o", ba.output);
   catch_interrupts();
-  const BoundaryResult r = trace_boundaries(settings, o, [](const std::string& line) {
-    std::fprintf(stderr, "vfbeam boundaries: %s\n", line.c_str());
+  const BoundaryResult r = trace_boundaries(settings, o, [](const Progress& at) {
+    std::fprintf(stderr, "vfbeam boundaries: %s\n", at.message.c_str());
     return !interrupt_requested();
   });
   std::map<std::string, std::string> files;

@@ -59,14 +59,14 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   if (given(fa.cmd, "--features"))
     read_features_json("--features " + fa.features, read_input_file("--features", fa.features), obs);
   FitOptions o;
-  const std::vector<int> free = parse_muscle_list("--free", fa.free);
+  const std::vector<Muscle> free = parse_muscle_list("--free", fa.free);
   o.parameters.free = {false, false, false, false, false};
-  for (int k : free) o.parameters.free[static_cast<std::size_t>(k)] = true;
+  for (Muscle k : free) o.parameters.free[index_of(k)] = true;
   if (given(fa.cmd, "--fixed")) {
     o.parameters.fixed = parse_activation_list("--fixed", fa.fixed);
-    for (const int k : named_muscles(fa.fixed)) {
-      if (o.parameters.free[static_cast<std::size_t>(k)])
-        throw InvalidInput("--fixed", "sets " + std::string(muscle_key(k)) + ", which --free fits (a muscle is either free or fixed)");
+    for (const Muscle k : named_muscles(fa.fixed)) {
+      if (o.parameters.free[index_of(k)])
+        throw InvalidInput("--fixed", "sets " + std::string(to_string(k)) + ", which --free fits (a muscle is either free or fixed)");
     }
   }
   if (given(fa.cmd, "--bounds")) {

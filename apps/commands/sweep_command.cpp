@@ -43,7 +43,8 @@ int run_sweep_command(const SweepArgs& sa, const CoupledArgs& ca) {
   check_output_folder("-o", sa.output);  // before the branch is traced, not after
   catch_interrupts();
   int last_pct = -1;
-  const SweepResult r = run_sweep(settings, o, [&](double l) {
+  const SweepResult r = run_sweep(settings, o, [&](const Progress& at) {
+    const double l = at.lambda;
     const int pct = static_cast<int>(100 * l);
     if (pct / 10 != last_pct / 10) {
       std::fprintf(stderr, "vfbeam sweep: lambda = %.3f\n", l);

@@ -741,7 +741,7 @@ Result Engine::run(Problem& p, const Eigen::VectorXd& x0, double lambda0, const 
     if (beyond) {
       Eigen::VectorXd xo;
       double ro = 0.0;
-      const bool already = !st.res.points.empty() && std::abs(st.res.points.back().lambda - bound) <= 1e-14;
+      const bool already = !st.res.points.empty() && same_parameter(st.res.points.back().lambda, bound);
       if (!already) {
         if (!point_at_lambda(st, st.x, st.lambda, xn, ln, bound, xo, ro))
           return finish(st, Status::step_too_small, "the end point did not converge");

@@ -350,8 +350,14 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
                          const std::array<double, 2>& x_range, const std::array<double, 2>& y_range,
                          const std::array<double, 5>& fixed, double resolution, int coarse, const CoupledSettings& settings) {
   BoundaryOptions o;
-  o.x_muscles = x_muscles;
-  o.y_muscles = y_muscles;
+  // The package passes each muscle's place in model order (index_of).
+  auto muscles = [](const std::vector<int>& places) {
+    std::vector<Muscle> out;
+    for (int k : places) out.push_back(kMuscles.at(static_cast<std::size_t>(k)));
+    return out;
+  };
+  o.x_muscles = muscles(x_muscles);
+  o.y_muscles = muscles(y_muscles);
   o.x_min = x_range[0];
   o.x_max = x_range[1];
   o.y_min = y_range[0];
@@ -361,7 +367,7 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
   o.coarse = coarse;
   o.validate();
   const BoundaryResult r = run_interruptible<BoundaryResult>([&](const std::atomic<bool>& stop) {
-    return trace_boundaries(settings, o, [&](const std::string&) { return !stop.load(); });
+    return trace_boundaries(settings, o, [&](const Progress&) { return !stop.load(); });
   });
   py::dict out;
   out["status"] = to_string(r.status);
@@ -462,7 +468,7 @@ py::dict sweep_call(const std::array<double, 5>& start, const std::array<double,
   o.accuracy_m = accuracy_m;
   o.validate();
   const SweepResult r = run_interruptible<SweepResult>([&](const std::atomic<bool>& stop) {
-    return run_sweep(given, o, [&](double) { return !stop.load(); });
+    return run_sweep(given, o, [&](const Progress&) { return !stop.load(); });
   });
   py::dict out;
   out["status"] = continuation::to_string(r.status);
@@ -500,7 +506,7 @@ py::dict batch_call(const Rows& rows, int threads, const CoupledSettings& settin
   o.validate();
   const BatchResult res = run_interruptible<BatchResult>([&](const std::atomic<bool>& stop) {
     BatchOptions oo = o;
-    oo.progress = [&](std::size_t, std::size_t) { return !stop.load(); };
+    oo.progress = [&](const Progress&) { return !stop.load(); };
     return solve_batch(settings, acts, oo);
   });
   py::dict out;

@@ -276,16 +276,16 @@ TEST_CASE("category maps: one cell per grid point, a legend of the categories us
 
 TEST_CASE("pattern map axes: two varying activations on a full grid, co-varying muscles share an axis", "[apps][batch]") {
   const auto axes = pattern_map_axes("--map", parse_activation_grid("--grid", "lca=0:1:3,ct=0.2,ta=0:0.5:2"));
-  CHECK(axes.y_muscles == std::vector<int>{0});  // lca
-  CHECK(axes.x_muscles == std::vector<int>{4});  // ta
+  CHECK(axes.y_muscles == std::vector<vfbeam::Muscle>{vfbeam::Muscle::lca});
+  CHECK(axes.x_muscles == std::vector<vfbeam::Muscle>{vfbeam::Muscle::ta});
   CHECK(axes.y == std::vector<double>{0, 0.5, 1});
   CHECK(axes.x == std::vector<double>{0, 0.5});
-  CHECK(axes.fixed_muscles == std::vector<int>{1, 2, 3});
+  CHECK(axes.fixed_muscles == std::vector<vfbeam::Muscle>{vfbeam::Muscle::ia, vfbeam::Muscle::pca, vfbeam::Muscle::ct});
   // a_lca = a_ia in a table: one axis.
   const auto t = parse_activation_table("t.csv", "lca,ia,ta\n0,0,0\n0,0,1\n0.5,0.5,0\n0.5,0.5,1\n");
   const auto ta = pattern_map_axes("--map", t);
-  CHECK(ta.y_muscles == std::vector<int>{0, 1});
-  CHECK(ta.x_muscles == std::vector<int>{4});
+  CHECK(ta.y_muscles == std::vector<vfbeam::Muscle>{vfbeam::Muscle::lca, vfbeam::Muscle::ia});
+  CHECK(ta.x_muscles == std::vector<vfbeam::Muscle>{vfbeam::Muscle::ta});
   for (const char* bad : {"lca,ta\n0,0\n0,1\n0.5,0\n", "lca,ta\n0,0\n0,1\n0.5,0\n0.5,1\n0.5,1\n", "lca\n0\n1\n",
                           "lca,ia,ta\n0,0,0\n1,0.5,1\n0,1,0.5\n"}) {
     INFO(bad);

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
+#include <array>
+#include <cctype>
 #include <cmath>
+#include <string>
 
 #include "vfbeam/core/posture_model.hpp"
 
@@ -70,4 +73,30 @@ TEST_CASE("collision search: the original loop stops on its cap, the closed form
   const double th0 = posture::collision_angle(p, 0.0, 0.2, CollisionSearch::closed_form);
   CHECK(posture::xi02_at(p, 0.0, th0) == Approx(1e-6).epsilon(1e-9));
   CHECK(th0 == Approx(0.484).margin(1e-3));
+}
+
+TEST_CASE("muscles by name: model order, names in any case with or without a_, activations indexed by muscle", "[core]") {
+  using vfbeam::Muscle;
+  CHECK(vfbeam::kMuscles.size() == 5);
+  for (std::size_t k = 0; k < vfbeam::kMuscles.size(); ++k) {
+    const Muscle m = vfbeam::kMuscles[k];
+    CHECK(vfbeam::index_of(m) == k);
+    CHECK(std::string(vfbeam::to_string(m)) == vfbeam::kMuscleNames[k]);
+    CHECK(vfbeam::muscle_named(vfbeam::to_string(m)) == m);
+    std::string upper = std::string("A_") + vfbeam::to_string(m);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    CHECK(vfbeam::muscle_named(upper) == m);
+  }
+  CHECK_FALSE(vfbeam::muscle_named("tongue"));
+  CHECK_FALSE(vfbeam::muscle_named("a_"));
+  CHECK_FALSE(vfbeam::muscle_named(""));
+  vfbeam::Activations a{0.1, 0.2, 0.3, 0.4, 0.5};
+  CHECK(a[Muscle::lca] == 0.1);
+  CHECK(a[Muscle::ct] == 0.4);
+  a[Muscle::ta] = 0.9;
+  CHECK(a.ta == 0.9);
+  CHECK(a.muscle(static_cast<int>(vfbeam::index_of(Muscle::ia))) == a[Muscle::ia]);
+  vfbeam::PerMuscle<bool> seen;
+  seen[Muscle::pca] = true;
+  CHECK(seen.values == std::array<bool, 5>{false, false, true, false, false});
 }

@@ -10,18 +10,8 @@
 namespace vfbeam::cli {
 namespace {
 
-std::string lower_case(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return s;
-}
 
-/// The muscle a table's header names: lca … ta or a_lca … a_ta, in any letter case; or −1.
-int column_muscle(const std::string& name) {
-  const std::string key = lower_case(name);
-  const int k = muscle_index(key);
-  return k < 0 && key.rfind("a_", 0) == 0 ? muscle_index(key.substr(2)) : k;
-}
+
 
 
 
@@ -35,27 +25,27 @@ int muscle_index(const std::string& key) {
   return -1;
 }
 
-std::vector<int> named_muscles(const std::string& text) {
-  std::vector<int> out;
+std::vector<Muscle> named_muscles(const std::string& text) {
+  std::vector<Muscle> out;
   for (const std::string& item : split_fields(text, ','))
-    if (const int k = column_muscle(trimmed_field(item.substr(0, item.find('=')))); k >= 0) out.push_back(k);
+    if (const auto m = muscle_named(trimmed_field(item.substr(0, item.find('='))))) out.push_back(*m);
   return out;
 }
 
 Activations parse_activation_list(const std::string& option, const std::string& text) {
   if (text.empty()) throw InvalidInput(option, "empty activation list (expected e.g. lca=0.5,ia=0.5,ta=0.2)");
   Activations a;
-  bool seen[5] = {false, false, false, false, false};
+  PerMuscle<bool> seen;
   for (const std::string& item : split_fields(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=value (keys: lca, ia, pca, ct, ta)");
     const std::string key = trimmed_field(item.substr(0, eq)), value = trimmed_field(item.substr(eq + 1));
-    const int k = column_muscle(key);
-    if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
-    if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
-    seen[k] = true;
-    a.muscle(k) = parse_number_in(option + " " + muscle_key(k), value, 0.0, 1.0);
+    const std::optional<Muscle> k = muscle_named(key);
+    if (!k) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
+    if (seen[*k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
+    seen[*k] = true;
+    a[*k] = parse_number_in(option + " " + to_string(*k), value, 0.0, 1.0);
   }
   return a;
 }
@@ -73,25 +63,25 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
                                                std::size_t max_rows) {
   if (text.empty()) throw InvalidInput(option, "empty grid (expected e.g. lca=0:1:11,ia=0:1:11,ta=0.3)");
   struct Axis {
-    int muscle;
+    Muscle muscle;
     std::vector<double> values;
   };
   std::vector<Axis> axes;
-  bool seen[5] = {false, false, false, false, false};
+  PerMuscle<bool> seen;
   std::size_t rows = 1;
   for (const std::string& item : split_fields(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw InvalidInput(option, "'" + item + "' is not of the form key=start:end:count or key=value (keys: lca, ia, pca, ct, ta)");
     const std::string key = trimmed_field(item.substr(0, eq));
-    const int k = column_muscle(key);
-    if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
-    if (seen[k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
-    seen[k] = true;
-    const std::string name = option + " " + muscle_key(k);
+    const std::optional<Muscle> k = muscle_named(key);
+    if (!k) throw InvalidInput(option, "unknown muscle '" + key + "' (keys: lca, ia, pca, ct, ta)");
+    if (seen[*k]) throw InvalidInput(option, "muscle '" + key + "' is given twice");
+    seen[*k] = true;
+    const std::string name = option + " " + to_string(*k);
     std::vector<std::string> range = split_fields(item.substr(eq + 1), ':');
     for (std::string& part : range) part = trimmed_field(part);
-    Axis axis{k, {}};
+    Axis axis{*k, {}};
     if (range.size() == 1) {
       axis.values.push_back(parse_number_in(name, range[0], 0.0, 1.0));
     } else if (range.size() == 3) {
@@ -119,7 +109,7 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
   std::vector<std::size_t> index(axes.size(), 0);
   for (std::size_t r = 0; r < rows; ++r) {
     Activations a;
-    for (std::size_t d = 0; d < axes.size(); ++d) a.muscle(axes[d].muscle) = axes[d].values[index[d]];
+    for (std::size_t d = 0; d < axes.size(); ++d) a[axes[d].muscle] = axes[d].values[index[d]];
     out.push_back(a);
     // The last axis varies fastest.
     for (std::size_t d = axes.size(); d-- > 0;) {
@@ -133,25 +123,25 @@ std::vector<Activations> parse_activation_grid(const std::string& option, const 
 std::vector<Activations> parse_activation_table(const std::string& source, const std::string& csv,
                                                 std::vector<std::string>* warnings) {
   const CsvTable t = read_csv_table(source, csv, "e.g. lca,ia,pca,ct,ta");
-  std::vector<int> columns;         // muscle index per column (−1: ignored)
+  std::vector<std::optional<Muscle>> columns;  // the muscle of each column (none: ignored)
   std::vector<double> scale;        // activation per unit of the column's values
   std::vector<std::string> ignored;
   const std::string header_where = source + " line " + std::to_string(t.header_line);
-  bool seen[5] = {false, false, false, false, false};
+  PerMuscle<bool> seen;
   for (const std::string& field : t.header) {
     const ColumnHeader h = parse_column_header(field, {});
-    const int k = column_muscle(h.name);
-    if (k < 0) {
+    const std::optional<Muscle> k = muscle_named(h.name);
+    if (!k) {
       ignored.push_back(field);
-      columns.push_back(-1);
+      columns.push_back(std::nullopt);
       scale.push_back(0.0);
       continue;
     }
     if (!h.unit.empty() && h.unit != "-" && h.unit != "%")
       throw InvalidInput(header_where, "column '" + field + "' has the unit '" + h.unit +
                                            "'; an activation is a fraction in [0, 1] ('-', or '%' for percent)");
-    if (seen[k]) throw InvalidInput(header_where, "column '" + field + "' is given twice");
-    seen[k] = true;
+    if (seen[*k]) throw InvalidInput(header_where, "column '" + field + "' is given twice");
+    seen[*k] = true;
     columns.push_back(k);
     scale.push_back(h.unit == "%" ? 0.01 : 1.0);
   }
@@ -170,10 +160,11 @@ std::vector<Activations> parse_activation_table(const std::string& source, const
     const std::string where = source + " line " + std::to_string(t.lines[r]);
     Activations a;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (columns[c] < 0) continue;
-      const double v = parse_number(where + " column " + muscle_key(columns[c]), t.rows[r][c]) * scale[c];
-      require_in_closed(where + " column " + muscle_key(columns[c]), v, 0.0, 1.0);
-      a.muscle(columns[c]) = v;
+      if (!columns[c]) continue;
+      const std::string column = where + " column " + to_string(*columns[c]);
+      const double v = parse_number(column, t.rows[r][c]) * scale[c];
+      require_in_closed(column, v, 0.0, 1.0);
+      a[*columns[c]] = v;
     }
     out.push_back(a);
   }

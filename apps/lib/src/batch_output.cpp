@@ -49,11 +49,11 @@ std::vector<double> distinct_sorted(std::vector<double> v) {
 
 MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows) {
   // Group the varying muscles by their column of values.
-  std::vector<std::vector<int>> groups;
+  std::vector<std::vector<Muscle>> groups;
   MapAxes axes;
-  for (int k = 0; k < 5; ++k) {
+  for (Muscle k : kMuscles) {
     bool varies = false;
-    for (const Activations& a : rows) varies = varies || a.muscle(k) != rows.front().muscle(k);
+    for (const Activations& a : rows) varies = varies || a[k] != rows.front()[k];
     if (!varies) {
       axes.fixed_muscles.push_back(k);
       continue;
@@ -61,7 +61,7 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
     bool placed = false;
     for (auto& g : groups) {
       bool same = true;
-      for (const Activations& a : rows) same = same && a.muscle(k) == a.muscle(g.front());
+      for (const Activations& a : rows) same = same && a[k] == a[g.front()];
       if (same) {
         g.push_back(k);
         placed = true;
@@ -78,8 +78,8 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   axes.x_muscles = groups[1];
   std::vector<double> xs, ys;
   for (const Activations& a : rows) {
-    xs.push_back(a.muscle(axes.x_muscles.front()));
-    ys.push_back(a.muscle(axes.y_muscles.front()));
+    xs.push_back(a[axes.x_muscles.front()]);
+    ys.push_back(a[axes.y_muscles.front()]);
   }
   axes.x = distinct_sorted(xs);
   axes.y = distinct_sorted(ys);
@@ -94,14 +94,14 @@ MapAxes pattern_map_axes(const std::string& option, const std::vector<Activation
   return axes;
 }
 
-std::string axis_label(const std::vector<int>& muscles) {
+std::string axis_label(const std::vector<Muscle>& muscles) {
   std::string s;
-  for (int k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(muscle_key(k));
+  for (Muscle k : muscles) s += (s.empty() ? "a_" : " = a_") + std::string(to_string(k));
   return s;
 }
 
 CategoryMap pattern_category_map(const std::vector<double>& x, const std::vector<double>& y,
-                                 const std::vector<int>& x_muscles, const std::vector<int>& y_muscles) {
+                                 const std::vector<Muscle>& x_muscles, const std::vector<Muscle>& y_muscles) {
   CategoryMap m;
   m.x = x;
   m.y = y;
@@ -113,12 +113,12 @@ CategoryMap pattern_category_map(const std::vector<double>& x, const std::vector
   return m;
 }
 
-std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a) {
+std::string fixed_activations_text(const std::vector<Muscle>& muscles, const Activations& a) {
   std::string text;
-  for (int k : muscles) {
+  for (Muscle k : muscles) {
     char value[32];
-    std::snprintf(value, sizeof value, "%.4g", a.muscle(k));
-    text += ", a_" + std::string(muscle_key(k)) + " = " + value;
+    std::snprintf(value, sizeof value, "%.4g", a[k]);
+    text += ", a_" + std::string(to_string(k)) + " = " + value;
   }
   return text;
 }
@@ -126,8 +126,8 @@ std::string fixed_activations_text(const std::vector<int>& muscles, const Activa
 std::string pattern_map_svg(const BatchResult& r, const MapAxes& axes, const std::string& set) {
   CategoryMap m = pattern_category_map(axes.x, axes.y, axes.x_muscles, axes.y_muscles);
   for (const BatchRow& row : r.rows) {
-    const double xv = row.activations.muscle(axes.x_muscles.front());
-    const double yv = row.activations.muscle(axes.y_muscles.front());
+    const double xv = row.activations[axes.x_muscles.front()];
+    const double yv = row.activations[axes.y_muscles.front()];
     const auto i = static_cast<std::size_t>(std::lower_bound(m.x.begin(), m.x.end(), xv) - m.x.begin());
     const auto j = static_cast<std::size_t>(std::lower_bound(m.y.begin(), m.y.end(), yv) - m.y.begin());
     if (succeeded(row.status)) m.cell[j * m.x.size() + i] = static_cast<int>(row.shape.pattern);

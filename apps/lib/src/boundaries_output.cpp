@@ -8,6 +8,7 @@
 
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/batch_output.hpp"
+#include "vfbeam/cli/csv_table.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/cli/svg_plot.hpp"
 #include "vfbeam/core/invalid_input.hpp"
@@ -15,15 +16,15 @@
 
 namespace vfbeam::cli {
 
-std::vector<int> parse_muscle_list(const std::string& option, const std::string& text) {
-  std::vector<int> out;
+std::vector<Muscle> parse_muscle_list(const std::string& option, const std::string& text) {
+  std::vector<Muscle> out;
   std::stringstream ss(text);
   for (std::string key; std::getline(ss, key, ',');) {
-    const int k = muscle_index(key);
-    if (k < 0) throw InvalidInput(option, "'" + key + "' is not a muscle (lca, ia, pca, ct, ta)");
-    for (int m : out)
-      if (m == k) throw InvalidInput(option, "names '" + key + "' twice");
-    out.push_back(k);
+    const std::optional<Muscle> k = muscle_named(trimmed_field(key));
+    if (!k) throw InvalidInput(option, "'" + key + "' is not a muscle (lca, ia, pca, ct, ta)");
+    for (Muscle m : out)
+      if (m == *k) throw InvalidInput(option, "names '" + key + "' twice");
+    out.push_back(*k);
   }
   if (out.empty()) throw InvalidInput(option, "must name at least one muscle (lca, ia, pca, ct, ta)");
   return out;
@@ -55,8 +56,8 @@ std::string boundaries_map_svg(const BoundaryResult& r, const BoundaryOptions& o
   CategoryMap m = pattern_category_map(r.grid_x, r.grid_y, o.x_muscles, o.y_muscles);
   m.cell = r.grid_pattern;
   m.cell.resize(r.grid_x.size() * r.grid_y.size(), -1);  // an interrupted grid: the cells not solved are blank
-  std::vector<int> fixed;
-  for (int k = 0; k < 5; ++k)
+  std::vector<Muscle> fixed;
+  for (Muscle k : kMuscles)
     if (std::find(o.x_muscles.begin(), o.x_muscles.end(), k) == o.x_muscles.end() &&
         std::find(o.y_muscles.begin(), o.y_muscles.end(), k) == o.y_muscles.end())
       fixed.push_back(k);

@@ -69,7 +69,7 @@ CompareResult run_compare(const CoupledSettings& base, double k_f, double K_p,
         r.message = "interrupted before it started";
       } else {
         if (progress) progress(model.id + ": maneuver " + m.id);
-        r = run_sweep(model.settings, o, [&](double) { return !(stop && stop()); });
+        r = run_sweep(model.settings, o, [&](const Progress&) { return !(stop && stop()); });
         if (r.status == continuation::Status::stopped_by_callback) out.interrupted = true;
       }
       if (r.status != continuation::Status::finished)

@@ -60,7 +60,10 @@ BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activ
         res.rows[i] = row_of(activations[i], std::move(s), elements);
         std::lock_guard<std::mutex> lock(progress_mutex);
         ++done;
-        if (options.progress && !options.progress(done, total) && !res.interrupted) {
+        Progress at;
+        at.done = done;
+        at.total = total;
+        if (options.progress && !options.progress(at) && !res.interrupted) {
           res.interrupted = true;
           next = total;  // every worker stops at its next row
         }

@@ -326,7 +326,7 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
       r = engine.run(h, x_one, 0.0);
       report.homotopy_points += static_cast<int>(r.points.size());
       for (const continuation::Point& pt : r.points)
-        if (std::abs(pt.lambda - 1.0) <= 1e-12) { full = &pt; break; }
+        if (continuation::same_parameter(pt.lambda, 1.0)) { full = &pt; break; }
     }
     p.set_coupling_strength(1.0);
     if (full) {

@@ -92,7 +92,7 @@ namespace {
 
 /// The branch on the mesh of settings.elements, with every point's discretisation error.
 SweepResult trace_branch(const CoupledSettings& settings, const SweepOptions& options,
-                         const std::function<bool(double)>& progress) {
+                         const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   SweepResult res;
   res.elements = settings.elements;
@@ -156,7 +156,12 @@ SweepResult trace_branch(const CoupledSettings& settings, const SweepOptions& op
   // Each accepted point is post-processed once, in the callback (the label events have just
   // evaluated the same state, so the shape comes from the problem's cache).
   const continuation::Result cr = engine.run(problem, x0, 0.0, [&](const continuation::Point& p) {
-    if (progress && !progress(p.lambda)) return false;
+    if (progress) {
+      Progress at;
+      at.done = res.points.size() + 1;
+      at.lambda = p.lambda;
+      if (!progress(at)) return false;
+    }
     BranchPoint bp;
     bp.lambda = p.lambda;
     bp.activations = options.path.at(p.lambda);
@@ -220,6 +225,13 @@ SweepResult trace_branch(const CoupledSettings& settings, const SweepOptions& op
 
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
                       const std::function<bool(double)>& progress) {
+  ProgressCallback p;
+  if (progress) p = [&progress](const Progress& at) { return progress(at.lambda); };
+  return run_sweep(settings, options, p);
+}
+
+SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
+                      const ProgressCallback& progress) {
   options.validate();
   settings.validate();
   const auto t0 = std::chrono::steady_clock::now();

@@ -17,18 +17,18 @@
 namespace vfbeam {
 
 void BoundaryOptions::validate() const {
-  auto check_muscles = [](const char* field, const std::vector<int>& m) {
+  auto check_muscles = [](const char* field, const std::vector<Muscle>& m) {
     if (m.empty()) throw InvalidInput(field, "must name at least one muscle (lca, ia, pca, ct, ta)");
     for (std::size_t i = 0; i < m.size(); ++i) {
-      require_in_closed(field, m[i], 0, 4);
+      require_in_closed(field, static_cast<int>(index_of(m[i])), 0, 4);  // a value cast into the enum
       for (std::size_t j = 0; j < i; ++j)
         if (m[i] == m[j]) throw InvalidInput(field, "names a muscle twice");
     }
   };
   check_muscles("x_muscles", x_muscles);
   check_muscles("y_muscles", y_muscles);
-  for (int a : x_muscles)
-    for (int b : y_muscles)
+  for (Muscle a : x_muscles)
+    for (Muscle b : y_muscles)
       if (a == b) throw InvalidInput("y_muscles", "shares a muscle with x_muscles; a muscle can be on one axis only");
   require_in_closed("x_min", x_min, 0.0, 1.0);
   require_in_closed("x_max", x_max, 0.0, 1.0);
@@ -43,8 +43,8 @@ void BoundaryOptions::validate() const {
 
 Activations plane_activations(const BoundaryOptions& o, double a_x, double a_y) {
   Activations a = o.fixed;
-  for (int m : o.x_muscles) a.muscle(m) = a_x;
-  for (int m : o.y_muscles) a.muscle(m) = a_y;
+  for (Muscle m : o.x_muscles) a[m] = a_x;
+  for (Muscle m : o.y_muscles) a[m] = a_y;
   return a;
 }
 
@@ -97,6 +97,13 @@ struct Cell {
 
 BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& o,
                                 const std::function<bool(const std::string&)>& progress) {
+  ProgressCallback p;
+  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
+  return trace_boundaries(settings, o, p);
+}
+
+BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& o,
+                                const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   o.validate();
   settings.validate();
@@ -110,8 +117,12 @@ BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryO
     res.seconds = seconds_since(t0);
     return res;
   };
+  std::size_t calls = 0;
   auto stopped = [&](const std::string& line) {
-    if (progress && !progress(line)) {
+    Progress at;
+    at.done = ++calls;
+    at.message = line;
+    if (progress && !progress(at)) {
       res.status = SolverStatus::interrupted;
       res.message = "stopped by the progress callback";
       return true;

@@ -5,9 +5,9 @@
 
 namespace vfbeam::maps_detail {
 
-Activations direction_of(const std::vector<int>& muscles) {
+Activations direction_of(const std::vector<Muscle>& muscles) {
   Activations d;
-  for (int m : muscles) d.muscle(m) = 1.0;
+  for (Muscle m : muscles) d[m] = 1.0;
   return d;
 }
 

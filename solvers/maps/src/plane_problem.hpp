@@ -20,7 +20,7 @@
 namespace vfbeam::maps_detail {
 
 /// The activation direction that moves every muscle of `muscles` by one.
-Activations direction_of(const std::vector<int>& muscles);
+Activations direction_of(const std::vector<Muscle>& muscles);
 
 /// The coupled problem in the activation plane with one pattern indicator: the parameters
 /// (μ1, μ2) are (a_x, a_y), or (a_y, a_x) when `swapped`.

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <algorithm>
 #include <vector>
 
@@ -24,10 +25,10 @@ TEST_CASE("a batch gives, row by row and in order, what independent point solves
   o.threads = GENERATE(1, 2, 3);
   std::size_t calls = 0, last = 0;
   bool increasing = true;
-  o.progress = [&](std::size_t done, std::size_t total) {
+  o.progress = [&](const Progress& at) {
     ++calls;
-    increasing = increasing && done == last + 1 && total == rows.size();
-    last = done;
+    increasing = increasing && at.done == last + 1 && at.total == rows.size() && std::isnan(at.lambda);
+    last = at.done;
     return true;
   };
   const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
@@ -66,7 +67,7 @@ TEST_CASE("a batch rejects bad input before solving anything", "[solvers][batch]
   rows[7].ct = 1.5;
   std::size_t calls = 0;
   BatchOptions o;
-  o.progress = [&](std::size_t, std::size_t) { ++calls; return true; };
+  o.progress = [&](const Progress&) { ++calls; return true; };
   CHECK_THROWS_AS(solve_batch(CoupledSettings{}, rows, o), InvalidInput);
   CHECK(calls == 0);
   o.threads = -1;
@@ -84,9 +85,9 @@ TEST_CASE("a batch stops when its progress callback says so", "[solvers][batch]"
   BatchOptions o;
   o.threads = GENERATE(1, 2);
   std::size_t calls = 0;
-  o.progress = [&](std::size_t done, std::size_t) {
+  o.progress = [&](const Progress& at) {
     ++calls;
-    return done < 3;
+    return at.done < 3;
   };
   const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
   CHECK(r.interrupted);

@@ -284,10 +284,15 @@ TEST_CASE("a sweep stops when its progress callback says so, keeping the points 
   SweepOptions o;
   o.path = {Activations{}, Activations{0, 0, 0, 0, 1}};
   std::vector<double> seen;
-  const SweepResult r = run_sweep(CoupledSettings{}, o, [&](double lambda) {
-    seen.push_back(lambda);
-    return lambda < 0.3;
+  std::size_t last_done = 0;
+  bool counted = true;
+  const SweepResult r = run_sweep(CoupledSettings{}, o, [&](const Progress& at) {
+    counted = counted && at.done == last_done + 1 && at.total == 0;
+    last_done = at.done;
+    seen.push_back(at.lambda);
+    return at.lambda < 0.3;
   });
+  CHECK(counted);  // done counts the points, the branch's length unknown ahead
   CHECK(r.status == continuation::Status::stopped_by_callback);
   REQUIRE(!seen.empty());
   CHECK(seen.back() >= 0.3);

@@ -127,8 +127,8 @@ TEST_CASE("the boundaries of the (a_pca, a_ta) plane: junctions, kinks and a sli
   CoupledSettings st;
   st.elements = 40;
   BoundaryOptions o;
-  o.x_muscles = {2};
-  o.y_muscles = {4};
+  o.x_muscles = {Muscle::pca};
+  o.y_muscles = {Muscle::ta};
   o.fixed.lca = o.fixed.ia = 0.45;
   const BoundaryResult r = trace_boundaries(st, o);
   REQUIRE(r.status == SolverStatus::converged);
@@ -144,8 +144,9 @@ TEST_CASE("boundary options: bad values are refused naming the field", "[solvers
   auto field = [](const std::function<void(BoundaryOptions&)>& edit) { return test::refused_field(BoundaryOptions{}, edit); };
   CHECK(field([](BoundaryOptions&) {}) == "(accepted)");
   CHECK(field([](BoundaryOptions& o) { o.x_muscles = {}; }) == "x_muscles");
-  CHECK(field([](BoundaryOptions& o) { o.y_muscles = {0}; }) == "y_muscles");
-  CHECK(field([](BoundaryOptions& o) { o.x_muscles = {1, 1}; }) == "x_muscles");
+  CHECK(field([](BoundaryOptions& o) { o.y_muscles = {Muscle::lca}; }) == "y_muscles");
+  CHECK(field([](BoundaryOptions& o) { o.x_muscles = {Muscle::ia, Muscle::ia}; }) == "x_muscles");
+  CHECK(field([](BoundaryOptions& o) { o.x_muscles = {static_cast<Muscle>(7)}; }) == "x_muscles");
   CHECK(field([](BoundaryOptions& o) { o.x_max = o.x_min; }) == "x_max");
   CHECK(field([](BoundaryOptions& o) { o.y_min = -0.1; }) == "y_min");
   CHECK(field([](BoundaryOptions& o) { o.coarse = 2; }) == "coarse");

@@ -8,11 +8,12 @@
 #include <array>
 #include <cmath>
 
+#include "vfbeam/core/muscle.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
 
 namespace vfbeam {
 
-/// The five muscles' short names in model order (Activations::muscle(k)).
+/// The five muscles' short names in model order (to_string(Muscle), Activations::muscle(k)).
 inline constexpr std::array<const char*, 5> kMuscleNames{"lca", "ia", "pca", "ct", "ta"};
 
 /// The five muscle activations, each in [0, 1].
@@ -20,7 +21,11 @@ struct Activations {
   double lca = 0, ia = 0, pca = 0, ct = 0, ta = 0;
   /// Per tissue in model order; the ligament and the mucosa get 0.
   std::array<double, kTissues> per_tissue() const { return {lca, ia, pca, ct, ta, 0.0, 0.0}; }
-  /// Muscle k ∈ [0, 5) in model order (lca, ia, pca, ct, ta; the Tissue enum's first five).
+  /// The activation of muscle m.
+  double& operator[](Muscle m) { return muscle(static_cast<int>(index_of(m))); }
+  double operator[](Muscle m) const { return muscle(static_cast<int>(index_of(m))); }
+  /// Muscle k ∈ [0, 5) in model order (index_of(Muscle): lca, ia, pca, ct, ta; the Tissue
+  /// enum's first five), for loops over the muscles by position.
   double& muscle(int k) { return *std::array<double*, 5>{&lca, &ia, &pca, &ct, &ta}[static_cast<std::size_t>(k)]; }
   double muscle(int k) const { return per_tissue()[static_cast<std::size_t>(k)]; }
   /// Throws InvalidInput("a_lca", …) etc. for values outside [0, 1] or NaN.

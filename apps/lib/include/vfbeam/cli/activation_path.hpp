@@ -19,8 +19,8 @@ int muscle_index(const std::string& key);
 
 /// Throws InvalidInput(option, …) for anything malformed.
 Activations parse_activation_list(const std::string& option, const std::string& text);
-/// The muscles (indices) an activation list that parse_activation_list accepted names.
-std::vector<int> named_muscles(const std::string& text);
+/// The muscles an activation list that parse_activation_list accepted names.
+std::vector<Muscle> named_muscles(const std::string& text);
 std::vector<double> parse_lambda_list(const std::string& option, const std::string& text);
 
 /// A full-factorial grid of activation vectors, "lca=0:1:11,ia=0:1:11,ta=0.3": per muscle

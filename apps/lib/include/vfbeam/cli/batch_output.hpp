@@ -27,22 +27,22 @@ nlohmann::json batch_summary_json(const BatchResult& r, const std::string& file)
 /// y value exactly once, every other activation fixed. Muscles whose values are equal in every
 /// row share an axis (e.g. a_lca = a_ia).
 struct MapAxes {
-  std::vector<int> x_muscles, y_muscles;  ///< indices into (lca, ia, pca, ct, ta)
-  std::vector<double> x, y;               ///< the distinct values, increasing
-  std::vector<int> fixed_muscles;         ///< the others, constant over the batch
+  std::vector<Muscle> x_muscles, y_muscles;
+  std::vector<double> x, y;            ///< the distinct values, increasing
+  std::vector<Muscle> fixed_muscles;   ///< the others, constant over the batch
 };
 /// Throws InvalidInput(option, …) when the rows are not such a grid (y: the axis of the
 /// earlier muscle in the order lca, ia, pca, ct, ta).
 MapAxes pattern_map_axes(const std::string& option, const std::vector<Activations>& rows);
 
 /// "a_lca = a_ia" for the muscles tied to a map axis.
-std::string axis_label(const std::vector<int>& muscles);
+std::string axis_label(const std::vector<Muscle>& muscles);
 /// A pattern map over cell centres x, y with the axes' labels and the five patterns as its
 /// categories; every cell −1 (not converged) until set.
 CategoryMap pattern_category_map(const std::vector<double>& x, const std::vector<double>& y,
-                                 const std::vector<int>& x_muscles, const std::vector<int>& y_muscles);
+                                 const std::vector<Muscle>& x_muscles, const std::vector<Muscle>& y_muscles);
 /// ", a_pca = 0.45, a_ct = 0" for `muscles` at activations a (a map title's fixed muscles).
-std::string fixed_activations_text(const std::vector<int>& muscles, const Activations& a);
+std::string fixed_activations_text(const std::vector<Muscle>& muscles, const Activations& a);
 
 /// SVG map of the glottal pattern of every row over the two axes (rows that did not converge
 /// are blank cells).

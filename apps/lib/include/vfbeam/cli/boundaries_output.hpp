@@ -13,7 +13,7 @@
 namespace vfbeam::cli {
 
 /// "lca,ia" → muscle indices; throws InvalidInput(option, …) for an unknown or repeated muscle.
-std::vector<int> parse_muscle_list(const std::string& option, const std::string& text);
+std::vector<Muscle> parse_muscle_list(const std::string& option, const std::string& text);
 /// "A:B" with 0 ≤ A < B ≤ 1.
 std::pair<double, double> parse_range(const std::string& option, const std::string& text);
 

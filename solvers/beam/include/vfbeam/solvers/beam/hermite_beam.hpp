@@ -100,9 +100,9 @@ public:
   double element_shear_parameter() const { return phi_e_; }
   AnteriorCondition anterior() const { return anterior_; }
 
-  /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F. K's values
-  /// are written on the first call after set_problem (the residual does not need them), so a
-  /// HermiteBeam is not safe to share between threads.
+  /// Linear stiffness K (full symmetric storage, fixed pattern) and load vector F, both written
+  /// by set_problem: the const members write nothing, so a HermiteBeam set up once may be read
+  /// from several threads.
   const Eigen::SparseMatrix<double>& stiffness() const;
   const Eigen::VectorXd& load() const { return F_; }
 

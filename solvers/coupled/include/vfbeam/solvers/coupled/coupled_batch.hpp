@@ -10,16 +10,18 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/posture_model.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/base/progress.hpp"
 #include "vfbeam/solvers/base/solver_status.hpp"
 
 namespace vfbeam {
 
 struct BatchOptions {
   int threads = 0;  ///< worker threads; 0: one per hardware thread
-  /// Called with (rows done, rows in all) after each row, from the worker that finished it,
-  /// one call at a time. Returning false stops the batch: the rows being solved finish, the
-  /// rows not started keep the status interrupted, and BatchResult::interrupted is set.
-  std::function<bool(std::size_t done, std::size_t total)> progress;
+  /// Called after each row (Progress::done rows of Progress::total), from the worker that
+  /// finished it, one call at a time. Returning false stops the batch: the rows being solved
+  /// finish, the rows not started keep the status interrupted, and BatchResult::interrupted is
+  /// set.
+  ProgressCallback progress;
   /// 0: every row on the mesh of CoupledSettings::elements; else in [1e-9, 1e-4] m: each row on
   /// the first mesh from there up whose discretisation error's estimate is at most this
   /// (AccurateSolver), BatchRow::elements the mesh solved.

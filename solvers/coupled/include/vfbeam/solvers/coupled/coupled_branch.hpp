@@ -14,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "vfbeam/continuation/engine.hpp"
+#include "vfbeam/solvers/base/progress.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 #include "vfbeam/solvers/beam/sparse_ldlt.hpp"
 
@@ -257,9 +258,14 @@ struct SweepResult {
 /// kSmallDeflectionSlopeBound, bordered solves that took the slower sparse-LU path.
 std::vector<std::string> branch_warnings(const SweepResult& r);
 
-/// Trace the branch from λ = 0 to λ = 1. `progress` sees λ of every accepted point; returning
-/// false stops the sweep there (status stopped_by_callback, the points so far kept).
+/// Trace the branch from λ = 0 to λ = 1. `progress` sees every accepted point (Progress::lambda,
+/// done: the points so far); returning false stops the sweep there (status
+/// stopped_by_callback, the points so far kept).
 SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
-                      const std::function<bool(double)>& progress = {});
+                      const ProgressCallback& progress = {});
+/// Deprecated: the callback of λ alone; use the ProgressCallback overload (Progress::lambda).
+[[deprecated("use run_sweep with a ProgressCallback (Progress::lambda)")]]
+SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& options,
+                      const std::function<bool(double)>& progress);
 
 }  // namespace vfbeam

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "vfbeam/solvers/base/progress.hpp"
 #include "vfbeam/continuation/engine.hpp"
 #include "vfbeam/core/pattern_indicators.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
@@ -33,8 +34,8 @@
 namespace vfbeam {
 
 struct BoundaryOptions {
-  std::vector<int> x_muscles{0, 1};  ///< muscles (0 lca … 4 ta) tied to the x axis (a_lca = a_ia by default)
-  std::vector<int> y_muscles{4};     ///< muscles tied to the y axis
+  std::vector<Muscle> x_muscles{Muscle::lca, Muscle::ia};  ///< muscles tied to the x axis (a_lca = a_ia by default)
+  std::vector<Muscle> y_muscles{Muscle::ta};              ///< muscles tied to the y axis
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< the box [-], within [0, 1]
   Activations fixed;                 ///< the muscles on neither axis (others are ignored)
   int coarse = 11;                   ///< coarse grid points per axis, ≥ 3
@@ -91,8 +92,14 @@ struct BoundaryResult {
 Activations plane_activations(const BoundaryOptions& o, double a_x, double a_y);
 
 /// Trace every boundary between patterns that the coarse grid shows. `progress` receives a
-/// line per stage; returning false stops (status interrupted, the curves so far kept).
+/// line per stage (Progress::message; done counts the calls); returning false stops (status
+/// interrupted, the curves so far kept).
 BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
-                                const std::function<bool(const std::string&)>& progress = {});
+                                const ProgressCallback& progress = {});
+/// Deprecated: the callback of the line alone; use the ProgressCallback overload
+/// (Progress::message).
+[[deprecated("use trace_boundaries with a ProgressCallback (Progress::message)")]]
+BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
+                                const std::function<bool(const std::string&)>& progress);
 
 }  // namespace vfbeam

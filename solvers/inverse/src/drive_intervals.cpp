@@ -1,0 +1,160 @@
+#include "drive_intervals.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "drive_level_set.hpp"
+#include "fit_tasks.hpp"
+#include "posture_map.hpp"
+
+namespace vfbeam::fit_detail {
+
+namespace {
+
+/// Points of the drive's 95 % region {z : ½|ρ(z)|² ≤ threshold} along its extent in drive
+/// coordinate j toward `side`: the exact profile in z_j (drive_held_fit at each value) bisected
+/// as profile_end, returning the farthest profile point inside and the one nearest half way.
+std::vector<Eigen::Vector3d> drive_region_nodes(GlottisMisfit& m, const Eigen::Vector3d& zc, int j, int side,
+                                                double threshold, const DriveBox& box, const FitOptions& o) {
+  const double bound = side > 0 ? box.hi[j] : box.lo[j];
+  double in = zc[j], out = bound;
+  if (std::abs(bound - in) < 1e-12) return {};
+  Eigen::Vector3d inside = zc;
+  std::vector<Eigen::Vector3d> accepted;
+  auto profile = [&](double w) {
+    Eigen::Vector3d start = inside;
+    start[j] = w;
+    return drive_held_fit(m, start, j, box, o, threshold);
+  };
+  const DriveLocal at_bound = profile(bound);
+  if (at_bound.cost <= threshold) {
+    accepted.push_back(at_bound.z);
+  } else {
+    for (int it = 0; it < o.profile_bisections; ++it) {
+      const double mid = 0.5 * (in + out);
+      const DriveLocal l = profile(mid);
+      if (l.cost <= threshold) {
+        in = mid;
+        inside = l.z;
+        accepted.push_back(l.z);
+      } else {
+        out = mid;
+      }
+    }
+  }
+  if (accepted.empty()) return {};
+  std::vector<Eigen::Vector3d> nodes{accepted.back()};
+  const double half = 0.5 * (zc[j] + accepted.back()[j]);
+  const auto mid = std::min_element(accepted.begin(), accepted.end(), [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    return std::abs(x[j] - half) < std::abs(y[j] - half);
+  });
+  if (mid != accepted.end() - 1) nodes.push_back(*mid);
+  return nodes;
+}
+
+}  // namespace
+
+/// The reduced search's intervals and family of a described minimum at activations s.activations
+/// (docs/inverse.md §10, eqs. R3–R6): J₃ = J_d Z⁺ from the coupled sensitivities J_d and the
+/// posture's dz/da = Z; the family and a profile by drive_profile_end on the linearisation
+/// there; with profiles, the same about nodes along the drive's 95 % region (its exact profiles
+/// in each drive coordinate, beam solves), each linearised there, the intervals being the union.
+/// False when the posture map fails at the minimum.
+bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
+                     const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
+                     double threshold, bool profile, std::atomic<int>& posture_solves) {
+  const int data_rows = main.data_residuals();
+  const JointState<double>* seed = s.solution.posture.status == SolverStatus::converged ? &s.solution.posture.q : nullptr;
+  PostureMap pm(st, seed);
+  const std::array<double, 5> ac = as_array(s.activations);
+  Eigen::Vector3d zc;
+  Eigen::Matrix<double, 3, 5> Z;
+  const bool mapped = pm.map(ac, zc, &Z);
+  posture_solves += pm.solves;
+  if (!mapped) return false;
+  const Eigen::MatrixXd Jd = J.topRows(data_rows);
+  const Eigen::Matrix3d ZZ = Z * Z.transpose();
+  const Eigen::MatrixXd J3 = (ZZ.ldlt().solve(Z * Jd.transpose())).transpose();  // J_d Zᵀ (Z Zᵀ)⁻¹
+  if (!J3.allFinite()) return false;
+  const int threads = thread_count(o);
+  // The nodes: the minimum itself, and with profiles points along the drive's 95 % region.
+  std::vector<DriveModel> models{drive_model(r.head(data_rows), J3, zc)};
+  std::vector<std::array<double, 5>> starts{ac};
+  std::vector<double> targets{0.5 * models[0].b.squaredNorm() + std::max(0.0, threshold - s.cost)};
+  if (profile) {
+    std::vector<std::vector<Eigen::Vector3d>> found(6);
+    for_each_task(main, pristine, threads, 6, [&](int e, GlottisMisfit& own) {
+      found[static_cast<std::size_t>(e)] = drive_region_nodes(own, zc, e / 2, e % 2 == 0 ? -1 : +1, threshold, box, o);
+    });
+    std::vector<Eigen::Vector3d> nodes;
+    for (const auto& f : found) nodes.insert(nodes.end(), f.begin(), f.end());
+    const int n = static_cast<int>(nodes.size());
+    std::vector<DriveModel> nm(static_cast<std::size_t>(n));
+    std::vector<std::array<double, 5>> na(static_cast<std::size_t>(n));
+    std::vector<char> usable(static_cast<std::size_t>(n), 0);
+    std::array<double, 5> centre{};
+    for (std::size_t m = 0; m < 5; ++m) centre[m] = 0.5 * (o.lower[m] + o.upper[m]);
+    for_each_task(main, pristine, threads, n, [&](int i, GlottisMisfit& own) {
+      const auto iu = static_cast<std::size_t>(i);
+      DriveMisfitCost f(own, true);
+      std::vector<double> rv(static_cast<std::size_t>(data_rows)), jv(rv.size() * 3);
+      const double* pz = nodes[iu].data();
+      double* pj = jv.data();
+      if (!f.Evaluate(&pz, rv.data(), &pj)) return;
+      const Eigen::VectorXd rn = Eigen::Map<Eigen::VectorXd>(rv.data(), data_rows);
+      const Eigen::MatrixXd Jn = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(jv.data(), data_rows, 3);
+      nm[iu] = drive_model(rn, Jn, nodes[iu]);
+      PostureMap own_pm(st, seed, kMapRelaxations);
+      double reached = 0;
+      na[iu] = drive_fit(own_pm, nm[iu], ac, o, -1, kCentreWeight, centre, -1.0, reached);
+      posture_solves += own_pm.solves;
+      usable[iu] = 1;
+    });
+    for (int i = 0; i < n; ++i) {
+      const auto iu = static_cast<std::size_t>(i);
+      if (!usable[iu]) continue;
+      models.push_back(nm[iu]);
+      starts.push_back(na[iu]);
+      targets.push_back(threshold - nm[iu].c_floor);  // ½|b + R(z − z_n)|² ≤ threshold − c₀
+    }
+  }
+  const int nodes = static_cast<int>(models.size());
+  const double family_target = 0.5 * models[0].b.squaredNorm() + kFamilyCost;
+  // Tasks: the family's 10 ends at the minimum, then 10 profile ends per node.
+  const int tasks = 10 + (profile ? 10 * nodes : 0);
+  std::vector<double> ends(static_cast<std::size_t>(tasks), std::numeric_limits<double>::quiet_NaN());
+  for_each_index(threads, tasks, [&](int e) {
+    const int node = e < 10 ? 0 : (e - 10) / 10;
+    const auto nu = static_cast<std::size_t>(node);
+    const int j = (e % 10) / 2, side = e % 2 == 0 ? -1 : +1;
+    const double target = e < 10 ? family_target : targets[nu];
+    PostureMap own(st, seed);
+    Eigen::Vector3d z0;
+    // A node whose mapped activations do not reach its region (outside the reachable drive)
+    // adds nothing.
+    if (own.map(starts[nu], z0, nullptr) && 0.5 * (models[nu].b + models[nu].R * (z0 - models[nu].zc)).squaredNorm() <= target)
+      ends[static_cast<std::size_t>(e)] = drive_profile_end(own, models[nu], starts[nu], j, side, target, o);
+    posture_solves += own.solves;
+  });
+  for (std::size_t j = 0; j < 5; ++j) {
+    s.family[j] = {ends[2 * j], ends[2 * j + 1]};
+    if (!profile) continue;
+    ActivationInterval iv{s.activations.muscle(static_cast<int>(j)), s.activations.muscle(static_cast<int>(j))};
+    for (int node = 0; node < nodes; ++node) {
+      const double lo = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j))];
+      const double hi = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j) + 1)];
+      if (std::isfinite(lo)) iv.lower = std::min(iv.lower, lo);
+      if (std::isfinite(hi)) iv.upper = std::max(iv.upper, hi);
+    }
+    s.intervals[j] = iv;
+  }
+  if (profile) s.interval_method = IntervalMethod::profile;
+  return true;
+}
+
+}  // namespace vfbeam::fit_detail

@@ -1,0 +1,56 @@
+#pragma once
+/// \file posture_map.hpp
+/// (private to solvers/inverse) The posture's map from the activations to the beam's drive,
+/// z(a) = (ε̄, θ_G, a_ta), with its exact derivative (docs/inverse.md §10).
+#include <array>
+
+#include <Eigen/Core>
+
+#include "vfbeam/core/posture_parameters.hpp"
+#include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/posture/posture_static_solver.hpp"
+
+namespace vfbeam::fit_detail {
+
+/// Relaxations allowed to the posture map of one representative's search (R4), near the vocal
+/// processes' collision; the profiles' maps refuse such points instead.
+constexpr int kMapRelaxations = 5;
+
+inline std::array<double, 5> as_array(const Activations& a) { return {a.lca, a.ia, a.pca, a.ct, a.ta}; }
+
+/// The posture's map a ↦ z(a) = (ε̄, θ_G, a_ta) and its derivative dz/da (3 × 5): the static
+/// posture solve (Newton from the last joints, the safeguarded path from rest when it fails),
+/// and dq/da = −(∂R/∂q)⁻¹ ∂R/∂a by the implicit-function theorem on the balance R(q, a) = 0.
+class PostureMap {
+public:
+  /// `seed`: joints to try Newton from (after the last solve's), before the safeguarded path
+  /// from rest (whose relaxation fallback near the vocal processes' collision is slow).
+  /// `relaxations`: how many times a failed Newton may still fall back on the safeguarded path
+  /// (the relaxation, ~20 ms) rather than refuse the point.
+  explicit PostureMap(const CoupledSettings& s, const JointState<double>* seed = nullptr, int relaxations = 0)
+      : model_(posture_parameters(s.set, s.posture_overrides), s.posture), options_(s.posture_solver),
+        relaxations_(relaxations) {
+    if (seed) {
+      seed_ = *seed;
+      have_seed_ = true;
+    }
+  }
+  const JointState<double>& joints() const { return q_; }
+  /// z(p) = (ε̄, θ_G, a_ta) at activations p and, with Z, dz/da (3 × 5); false when the
+  /// posture solve fails (or is refused: a failed Newton without relaxations left) or Z is not
+  /// finite. A repeated p is not solved again.
+  bool map(const std::array<double, 5>& p, Eigen::Vector3d& z, Eigen::Matrix<double, 3, 5>* Z);
+  int solves = 0;
+
+private:
+  PostureModel model_;
+  PostureStaticOptions options_;
+  int relaxations_ = 0;
+  JointState<double> q_{}, seed_{};
+  bool have_q_ = false, have_seed_ = false, have_last_ = false, z_dirty_ = true;
+  std::array<double, 5> last_p_{};
+  Eigen::Vector3d z_;
+  Eigen::Matrix<double, 3, 5> Z_;
+};
+
+}  // namespace vfbeam::fit_detail

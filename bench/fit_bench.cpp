@@ -12,6 +12,10 @@
 //                       (FitOptions::reduced_search = false; the path before the reduced search):
 //                       the ratio to BM_Fit16 in the same run. Counters of both: solves (coupled
 //                       point solves), beam_solves, posture_solves, best_cost.
+//   BM_Fit16Unchecked/<case>  the default fit without the coupled checks of the reduced
+//                       search's interval ends (FitOptions::check_interval_ends = false; the fit
+//                       before them): their cost in the same run. Counters of all three also:
+//                       ends_checked, ends_moved, check_fits.
 //   BM_ColdSolve/<case>        a cold point solve (posture from rest, beam from zero), as
 //                              `vfbeam shape` makes it
 //   BM_Solve/<case>            a warm point solve (the misfit's residuals) at a new point, as a
@@ -41,10 +45,11 @@ GlottisObservation observe(const Activations& a) {
 
 const Activations kBowed{0.6, 0.6, 0, 0.3, 0}, kHourglass{0.3, 0.3, 0, 0.3, 0.1}, kLcaIaEnd{1, 1, 0, 0, 0};
 
-void fit16(benchmark::State& state, Activations truth, bool reduced) {
+void fit16(benchmark::State& state, Activations truth, bool reduced, bool checked = true) {
   const GlottisObservation o = observe(truth);
   FitOptions fo;
   fo.reduced_search = reduced;
+  fo.check_interval_ends = checked;
   FitResult r;
   for (auto _ : state) {
     r = fit_activations(CoupledSettings{}, o, fo);
@@ -56,6 +61,9 @@ void fit16(benchmark::State& state, Activations truth, bool reduced) {
   state.counters["best_cost"] = r.solutions.empty() ? NAN : r.solutions.front().cost;
   state.counters["sensitivities"] = r.sensitivity_evaluations;
   state.counters["converged_starts"] = r.starts_converged;
+  state.counters["ends_checked"] = r.interval_ends_checked;
+  state.counters["ends_moved"] = r.interval_ends_moved;
+  state.counters["check_fits"] = r.interval_check_fits;
   state.counters["sens_over_solve"] = r.sensitivity_seconds / r.solve_seconds;  // over the whole fit
 }
 
@@ -64,6 +72,8 @@ void BM_Fit16(benchmark::State& state, Activations truth) { fit16(state, truth, 
 /// The same fit with the search in the activations (FitOptions::reduced_search = false), the
 /// path before the reduced search, for the ratio in the same run.
 void BM_Fit16Activations(benchmark::State& state, Activations truth) { fit16(state, truth, false); }
+/// The default fit without the coupled checks of its interval ends (the fit before them).
+void BM_Fit16Unchecked(benchmark::State& state, Activations truth) { fit16(state, truth, true, false); }
 
 /// Points along a small circle around the truth: each a new point solve, warm-started.
 std::vector<double> point(const Activations& a, int i) {
@@ -100,6 +110,9 @@ void BM_SolveSensitivities(benchmark::State& state, Activations truth) { solve_l
 BENCHMARK_CAPTURE(BM_Fit16, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Fit16, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Fit16, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Unchecked, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Unchecked, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Fit16Unchecked, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Fit16Activations, bowed, kBowed)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Fit16Activations, hourglass, kHourglass)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Fit16Activations, lca_ia_end, kLcaIaEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

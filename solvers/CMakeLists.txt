@@ -64,7 +64,7 @@ vfbeam_add_solver_library(inverse
   SOURCES inverse/src/glottis_observation.cpp inverse/src/glottis_misfit.cpp inverse/src/glottis_fit.cpp
           inverse/src/identifiability.cpp inverse/src/coupled_local_fit.cpp inverse/src/posture_map.cpp
           inverse/src/drive_level_set.cpp inverse/src/drive_local_fit.cpp inverse/src/drive_search.cpp
-          inverse/src/drive_intervals.cpp
+          inverse/src/drive_intervals.cpp inverse/src/interval_end_check.cpp
   PUBLIC vfbeam::coupled
   PRIVATE Ceres::ceres Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 

@@ -6,6 +6,8 @@
 
 #include <ceres/ceres.h>
 
+#include "cost_below.hpp"
+
 namespace vfbeam::fit_detail {
 
 namespace {
@@ -74,7 +76,7 @@ private:
 /// One Ceres run from p: in t with the bounds built in (`transformed`), or in a with Ceres'
 /// own bounds; with `held` ≥ 0 that column stays at its value in p.
 LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, const FitOptions& o, int held,
-                        bool transformed) {
+                        bool transformed, double stop_at) {
   const std::vector<int>& free = misfit.free_muscles();
   std::vector<double> lo, hi;
   for (int m : free) {
@@ -113,6 +115,8 @@ LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, con
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;
+  CostBelow below(stop_at);
+  if (std::isfinite(stop_at)) so.callbacks.push_back(&below);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   LocalSolution s;
@@ -129,7 +133,7 @@ LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, con
 /// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile). First in
 /// t (bounds built in), which moves freely along active bounds but approaches a minimum on a
 /// bound only linearly (da/dt vanishes there); then polished with Ceres' own bounds from there.
-LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held) {
+LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held, double stop_at) {
   const std::vector<int>& free = misfit.free_muscles();
   if (held >= 0 && free.size() == 1) {  // nothing left to fit
     LocalSolution s;
@@ -139,10 +143,10 @@ LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitO
     s.cost = s.converged ? 0.5 * r.squaredNorm() : std::numeric_limits<double>::infinity();
     return s;
   }
-  LocalSolution first = run_ceres(misfit, p, o, held, true);
+  LocalSolution first = run_ceres(misfit, p, o, held, true, stop_at);
   LocalSolution s = first;
-  if (std::isfinite(first.cost)) {
-    LocalSolution polished = run_ceres(misfit, first.p, o, held, false);
+  if (std::isfinite(first.cost) && !(first.cost <= stop_at)) {
+    LocalSolution polished = run_ceres(misfit, first.p, o, held, false, stop_at);
     // The polished point is the answer when it is better and as certain: a polishing run that
     // hit its iteration cap does not replace a first run that converged. What is reported
     // (the flag, the message) is the kept run's own.

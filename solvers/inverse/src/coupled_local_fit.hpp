@@ -25,7 +25,10 @@ struct LocalSolution {
 /// A local fit from p; with `held` ≥ 0 that column stays at its value in p (a profile). First in
 /// t (bounds built in), which moves freely along active bounds but approaches a minimum on a
 /// bound only linearly (da/dt vanishes there); then polished with Ceres' own bounds from there.
-LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held = -1);
+/// With `stop_at` finite, each run stops once the cost is at most stop_at (and the polish is
+/// skipped when the first run got there): a check against a threshold needs no more.
+LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held = -1,
+                        double stop_at = -std::numeric_limits<double>::infinity());
 
 /// The 95 % profile-likelihood interval's end of column j on one side (+1 upper, −1 lower):
 /// the farthest value of p_j toward its bound at which the least cost over the other

@@ -141,7 +141,8 @@ std::array<double, 5> drive_fit(PostureMap& pm, const DriveModel& d, const std::
 /// by bisection as profile_end, each point a drive_fit with a_j held (warm-started from the
 /// nearest point inside).
 double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<double, 5>& ac, int j, int side,
-                         double target, const FitOptions& o) {
+                         double target, const FitOptions& o, bool* refused) {
+  if (refused) *refused = false;
   const auto ju = static_cast<std::size_t>(j);
   const double bound = side > 0 ? o.upper[ju] : o.lower[ju];
   double in = ac[ju], out = bound;
@@ -161,6 +162,7 @@ double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<d
   profile(bound, c);
   if (c <= target) return bound;
   c_out = c;
+  bool any_refused = !std::isfinite(c);
   for (int it = 0; it < o.profile_bisections; ++it) {
     const double mid = 0.5 * (in + out);
     const std::array<double, 5> a = profile(mid, c);
@@ -171,12 +173,14 @@ double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<d
     } else {
       out = mid;
       c_out = c;
+      any_refused = any_refused || !std::isfinite(c);
     }
   }
   if (inside != ac) {
     profile(bound, c);
     if (c <= target) return bound;
   }
+  if (refused) *refused = any_refused;
   if (!std::isfinite(c_out) || !(c_out > c_in)) return in;
   return in + (out - in) * std::clamp((target - c_in) / (c_out - c_in), 0.0, 1.0);
 }

@@ -39,8 +39,10 @@ std::array<double, 5> drive_fit(PostureMap& pm, const DriveModel& d, const std::
 
 /// The end of {a_j : min over the others of ½|ρ(a)|² ≤ target} toward the bound on `side`,
 /// by bisection as profile_end, each point a drive_fit with a_j held (warm-started from the
-/// nearest point inside).
+/// nearest point inside). With `refused`: set when a point beyond the end returned could not be
+/// evaluated (the posture map refused it, e.g. near the vocal processes' collision), so that
+/// the end may lie short of the true one.
 double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<double, 5>& ac, int j, int side,
-                         double target, const FitOptions& o);
+                         double target, const FitOptions& o, bool* refused = nullptr);
 
 }  // namespace vfbeam::fit_detail

@@ -402,6 +402,11 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     }
   }
   const int start_solves = main_misfit.point_solves();
+  EndCheckCounts end_checks;
+  // The union of the profile intervals described so far (the reduced search): a later minimum's
+  // ends within it are not checked (they cannot widen the best's union).
+  std::array<ActivationInterval, 5> reach{};
+  bool have_reach = false;
   for (std::size_t c = 0; c < reps.size(); ++c) {
     // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
     bool drive_family = false;
@@ -409,7 +414,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     if (reduced)
       profiler = [&](FitSolution& sol, const Eigen::MatrixXd& J, const Eigen::VectorXd& r, double threshold, bool profile) {
         return drive_family = drive_intervals(main_misfit, pristine, settings, options, drive_box, sol, J, r, threshold,
-                                              profile, posture_solves);
+                                              profile, posture_solves, end_checks, have_reach ? &reach : nullptr);
       };
     FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
                              local[static_cast<std::size_t>(reps.front())].cost, c == 0, !stop, profiler);
@@ -420,8 +425,20 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       f.lower = std::min(f.lower, families[c][static_cast<std::size_t>(j)].lower);
       f.upper = std::max(f.upper, families[c][static_cast<std::size_t>(j)].upper);
     }
+    if (reduced && s.interval_method == IntervalMethod::profile) {
+      for (std::size_t m = 0; m < 5; ++m) {
+        reach[m].lower = have_reach ? std::min(reach[m].lower, s.intervals[m].lower) : s.intervals[m].lower;
+        reach[m].upper = have_reach ? std::max(reach[m].upper, s.intervals[m].upper) : s.intervals[m].upper;
+      }
+      have_reach = true;
+    }
     result.solutions.push_back(std::move(s));
   }
+  if (progress && !stop && end_checks.checked > 0 &&
+      !progress("interval ends checked by coupled constrained fits: " + std::to_string(end_checks.checked) + ", " +
+                std::to_string(end_checks.moved) + " moved back toward their minimum (" + std::to_string(end_checks.fits) +
+                " fits)"))
+    stop = true;
   std::stable_sort(result.solutions.begin(), result.solutions.end(),
                    [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });
   // The 95 % set {cost ≤ best + 1.92} may hold several minima: the best's intervals are the
@@ -451,6 +468,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   result.evaluations = main_misfit.point_solves();
   result.beam_solves = main_misfit.beam_solves();
   result.posture_solves = posture_solves;
+  result.interval_ends_checked = end_checks.checked;
+  result.interval_ends_moved = end_checks.moved;
+  result.interval_check_fits = end_checks.fits;
   result.interval_evaluations = result.evaluations - start_solves;
   result.sensitivity_evaluations = main_misfit.sensitivity_evaluations();
   result.solve_seconds = main_misfit.solve_seconds();

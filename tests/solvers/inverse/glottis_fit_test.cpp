@@ -613,7 +613,8 @@ TEST_CASE("the reduced search finds a minimum at most the truth's cost, and its 
 TEST_CASE("the reduced search's work is guarded by its solve counts (deterministic)", "[solvers][fit]") {
   // A fixed fit (the README's hourglass, seed 11, 40 elements, default options): its counts
   // do not depend on the machine or the threads, so a change that makes the fit do more work
-  // fails here. The bounds are the counts measured when the reduced search landed, plus 25 %.
+  // fails here. The bounds are the counts measured with the coupled checks of the interval
+  // ends (FitOptions::check_interval_ends: most of the coupled solves), plus 10 %.
   const CoupledSettings st = settings40();
   const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, 11);
   FitOptions fo;
@@ -622,9 +623,9 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 700);        // measured: 558
-  CHECK(r.beam_solves <= 39500);      // 31,554
-  CHECK(r.posture_solves <= 74000);   // 59,169
+  CHECK(r.evaluations <= 2820);       // measured: 2,560 (558 before the checks)
+  CHECK(r.beam_solves <= 34750);      // 31,586
+  CHECK(r.posture_solves <= 67700);   // 61,555
   fo.threads = 1;
   const FitResult one = fit_activations(st, o, fo);
   CHECK(one.evaluations == r.evaluations);
@@ -676,4 +677,66 @@ TEST_CASE("where the reduced search does not apply, the search in the activation
     CHECK(r.search == "activations");
     CHECK(r.search_note.find("two-way") != std::string::npos);
   }
+}
+
+namespace {
+
+/// The least cost over the other four activations with muscle k held at v, by the search in the
+/// activations (multi-start, screened; fixed muscles fall back on it): independent of the
+/// reduced search and its checks.
+double held_cost(const CoupledSettings& st, const GlottisObservation& o, int k, double v) {
+  FitOptions fo;
+  fo.parameters.free = {true, true, true, true, true};
+  fo.parameters.free[static_cast<std::size_t>(k)] = false;
+  fo.parameters.fixed.muscle(k) = v;
+  fo.profile_intervals = false;
+  const FitResult r = fit_activations(st, o, fo);
+  REQUIRE(r.search == "activations");
+  REQUIRE(!r.solutions.empty());
+  return r.solutions.front().cost;
+}
+
+}  // namespace
+
+TEST_CASE("the reduced search's interval ends are checked by coupled fits: an end moved inward cuts off only costs above the threshold",
+          "[solvers][fit]") {
+  // The README's bowed glottis (all five free, 20 µm noise, 40 elements): the ends of the
+  // drive's linearised cost (check_interval_ends = false) against the checked ones.
+  const CoupledSettings st = settings40();
+  const Activations truth{0.6, 0.6, 0.0, 0.3, 0.0};
+  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 5);
+  FitOptions unchecked_options;
+  unchecked_options.check_interval_ends = false;
+  const FitResult unchecked = fit_activations(st, o, unchecked_options);
+  const FitResult r = fit_activations(st, o, FitOptions{});
+  REQUIRE(r.status == SolverStatus::converged);
+  REQUIRE(r.search == "reduced");
+  CHECK(unchecked.interval_ends_checked == 0);
+  CHECK(r.interval_ends_checked >= 10);  // every end of the best (and of minima within its threshold)
+  CHECK(r.interval_check_fits >= r.interval_ends_checked);
+  const FitSolution& best = r.solutions.front();
+  const FitSolution& before = unchecked.solutions.front();
+  REQUIRE(best.cost == Approx(before.cost).epsilon(1e-12));  // the checks change intervals only
+  const double threshold = best.cost + kProfileThreshold95;
+  int moved_in = 0;
+  for (int k = 0; k < 5; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    const ActivationInterval iv = best.intervals[ku], old = before.intervals[ku];
+    INFO(kMuscleNames[k] << ": checked [" << iv.lower << ", " << iv.upper << "], unchecked [" << old.lower << ", "
+                         << old.upper << "], family [" << best.family[ku].lower << ", " << best.family[ku].upper << "]");
+    CHECK(inside(iv, best.activations.muscle(k)));
+    CHECK(iv.lower <= best.family[ku].lower + 1e-9);
+    CHECK(best.family[ku].upper <= iv.upper + 1e-9);
+    // An end moved inward: half way between its old and new place the least cost (the
+    // independent search in the other four) is above the threshold.
+    for (const auto& [now, was] : {std::pair{iv.lower, old.lower}, std::pair{iv.upper, old.upper}}) {
+      if (std::abs(now - was) < 1e-3 || !inside(old, now)) continue;
+      ++moved_in;
+      const double mid = 0.5 * (now + was), c = held_cost(st, o, k, mid);
+      INFO("held at " << mid << ": least cost " << c << ", threshold " << threshold);
+      CHECK(c > threshold);
+    }
+  }
+  CHECK(moved_in >= 1);  // on this draw the linearised ends reach too far (a_ct's upper, as in the README)
+  CHECK(r.interval_ends_moved >= moved_in);
 }

@@ -44,6 +44,12 @@ struct FitOptions {
   /// where it does not apply) is the search in the activations (FitResult::search says
   /// which ran, and why).
   bool reduced_search = true;
+  /// The reduced search's profile interval ends checked by coupled solves (docs/inverse.md §10,
+  /// "Checked ends"): at each end a coupled fit with that activation held there and the other
+  /// four fitted; where its cost stays above the threshold the end moves back toward the
+  /// minimum, only as far as such fits show the cost above it. false: the ends of the drive's
+  /// linearised cost, unchecked (conservative, possibly too wide).
+  bool check_interval_ends = true;
   int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
                                    ///< then interpolated linearly in the cost)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
@@ -129,6 +135,9 @@ struct FitResult {
   int posture_solves = 0;        ///< posture solves without the beam (the reduced search's maps), not in evaluations
   int drive_starts = 0;          ///< local fits in the drive (the reduced search)
   int drive_minima = 0;          ///< distinct minima in the drive, each mapped to activations and polished
+  int interval_ends_checked = 0; ///< reduced-search interval ends checked by coupled constrained fits
+  int interval_ends_moved = 0;   ///< of which moved back toward their minimum (the check's cost above the threshold)
+  int interval_check_fits = 0;   ///< constrained coupled fits run for those checks (their solves are in interval_evaluations)
 };
 
 /// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),

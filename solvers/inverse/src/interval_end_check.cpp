@@ -1,0 +1,132 @@
+#include "interval_end_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "coupled_local_fit.hpp"
+#include "posture_map.hpp"
+
+namespace vfbeam::fit_detail {
+
+namespace {
+
+/// The activations with a_j = v whose drive fits best among kEndSamples Halton points of the
+/// other four activations' box and its 16 corners: each a posture solve (the relaxation allowed
+/// kMapRelaxations times) and a beam solve at its drive. Empty when none could be evaluated.
+std::vector<double> screened_start(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
+                                   const FitOptions& o, int j, double v, std::atomic<int>& posture_solves) {
+  const auto ju = static_cast<std::size_t>(j);
+  PostureMap pm(st, seed, kMapRelaxations);
+  std::vector<double> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kEndSamples + 16; ++i) {
+    const std::array<double, 5> h = halton_point(i, 4);
+    std::array<double, 5> a{};
+    for (std::size_t k = 0, d = 0; k < 5; ++k) {
+      if (k == ju) {
+        a[k] = v;
+        continue;
+      }
+      const double f = i < kEndSamples ? h[d] : (((i - kEndSamples) >> d) & 1 ? 1.0 : 0.0);
+      a[k] = o.lower[k] + f * (o.upper[k] - o.lower[k]);
+      ++d;
+    }
+    Eigen::Vector3d z;
+    Eigen::VectorXd r;
+    if (!pm.map(a, z, nullptr) || !m.evaluate_drive(BeamLoad{z[0], z[1], z[2]}, r)) continue;
+    if (0.5 * r.squaredNorm() < best_cost) {
+      best_cost = 0.5 * r.squaredNorm();
+      best.assign(a.begin(), a.end());
+    }
+  }
+  posture_solves += pm.solves;
+  return best;
+}
+
+}  // namespace
+
+EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
+                            const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
+                            bool uncertain, const DriveModel& model, const std::array<double, 5>& representative, double threshold,
+                            const ActivationInterval& keep, std::atomic<int>& posture_solves) {
+  const auto ju = static_cast<std::size_t>(j);
+  EndCheck out;
+  out.end = end;
+  PostureMap pm(st, seed, kMapRelaxations);
+  const double bound = side > 0 ? o.upper[ju] : o.lower[ju];
+  std::vector<double> inside(ac.begin(), ac.end());  // the nearest point found within the threshold
+  // Whether the least coupled cost with a_j held at v is at most the threshold (the point
+  // reached then becomes `inside`).
+  auto within = [&](double v) {
+    // First the point the linearised cost puts lowest (most often inside already: one solve).
+    std::vector<std::vector<double>> starts;
+    std::array<double, 5> a0 = representative;
+    a0[ju] = v;
+    double reached = 0;
+    const std::array<double, 5> a = drive_fit(pm, model, a0, o, j, 0.0, {}, -1.0, reached);
+    if (std::isfinite(reached)) starts.emplace_back(a.begin(), a.end());
+    starts.push_back(inside);
+    starts.back()[ju] = v;
+    for (std::size_t k = 0; k < starts.size() + 1; ++k) {
+      // Both failed at the bound: a third start, the best of the others' box screened on the
+      // drive (at the vocal processes' collision the local fits from the first two stall).
+      if (k == starts.size()) {
+        if (k == 0 || starts.size() > 2 || std::abs(v - bound) > 1e-12) break;
+        starts.push_back(screened_start(m, st, seed, o, j, v, posture_solves));
+        if (starts.back().empty()) break;
+      }
+      const std::vector<double>& p = starts[k];
+      ++out.fits;
+      const LocalSolution l = local_fit(m, p, o, j, threshold);
+      if (l.cost <= threshold) {
+        inside = l.p;
+        return true;
+      }
+    }
+    return false;
+  };
+  const double centre = ac[ju];
+  if (std::abs(end - centre) < 1e-9 || within(end)) {
+    out.verified = true;
+    // Further out: the bound (the linearised profile may stop short where the drive's cost
+    // is far from linear, as at the vocal processes' collision), and where that profile could
+    // not look (`uncertain`) bisections toward it.
+    if (std::abs(bound - end) > 1e-9) {
+      if (within(bound)) {
+        out.end = bound;
+      } else if (uncertain) {
+        double in = end, outside = bound;
+        for (int it = 0; it < kEndBisections; ++it) {
+          const double mid = 0.5 * (in + outside);
+          if (within(mid)) in = mid;
+          else outside = mid;
+        }
+        if (in != end) out.end = outside;
+      }
+    }
+    posture_solves += pm.solves;
+    return out;
+  }
+  double in = centre, outside = end;
+  for (int i = 1; i <= kEndWalk; ++i) {
+    const double v = end + (centre - end) * i / (kEndWalk + 1);
+    if (within(v)) {
+      in = v;
+      break;
+    }
+    outside = v;
+  }
+  for (int it = 0; it < kEndBisections; ++it) {
+    const double mid = 0.5 * (in + outside);
+    if (within(mid)) in = mid;
+    else outside = mid;
+  }
+  // The family's members share the minimum's drive (to kFamilyCost): the end never moves inside it.
+  out.end = side > 0 ? std::max(outside, keep.upper) : std::min(outside, keep.lower);
+  posture_solves += pm.solves;
+  return out;
+}
+
+}  // namespace vfbeam::fit_detail

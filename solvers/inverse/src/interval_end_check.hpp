@@ -1,0 +1,51 @@
+#pragma once
+/// \file interval_end_check.hpp
+/// (private to solvers/inverse) The coupled check of a reduced-search profile interval's end
+/// (docs/inverse.md §10, "Checked ends"): the end found on the drive's linearised cost (R5, R6)
+/// is tried by coupled constrained fits (that activation held there, the other four fitted),
+/// and moved back toward the minimum only as far as such fits show the cost above the
+/// threshold.
+#include <array>
+#include <atomic>
+
+#include "drive_level_set.hpp"
+#include "vfbeam/solvers/inverse/glottis_fit.hpp"
+
+namespace vfbeam::fit_detail {
+
+/// Bisections between the last point found inside and the first found outside when an end moves.
+constexpr int kEndBisections = 4;
+/// Points tried from the old end toward the minimum, at 1/4, 2/4, 3/4 of the way, before the
+/// bisections: the end moves to the outermost crossing found on that grid.
+constexpr int kEndWalk = 3;
+/// Halton points of the other four activations screened for a third start where the first two fail.
+constexpr int kEndSamples = 16;
+
+struct EndCheck {
+  double end = 0;         ///< the end after the check [-]
+  bool verified = false;  ///< a constrained coupled fit at the old end reached the threshold
+  int fits = 0;           ///< constrained coupled fits run
+};
+
+/// The check of the end `end` of activation j on `side` (−1 lower, +1 upper) of a minimum at
+/// activations `ac` (all five free): the least coupled cost with a_j held at v, the others
+/// fitted (local_fit, stopped once at most `threshold`), from two starts: the minimiser of the
+/// linearised drive cost `model` (R5 about the node that gave the end) with a_j held at v
+/// reached from `representative` (that node's representative), and the nearest point found
+/// inside with a_j set to v (first the minimum itself); where both stay above the
+/// threshold at a bound, a third from the best drive among kEndSamples Halton points and the 16
+/// corners of the other four activations' box (posture and beam solves). At the old end within
+/// the threshold: verified. Else the points 1/4, 2/4, 3/4 of the way back to ac_j are
+/// tried until one is inside, then kEndBisections bisections; the end becomes the innermost
+/// point whose constrained fits all stayed above the threshold (never inside `keep`, the
+/// extent the end must hold: the family). An end within the threshold short of its bound is
+/// tried at the bound (the end moving there when it is inside), and when `uncertain` (the
+/// linearised profile could not evaluate beyond it: the posture map refused, near the vocal
+/// processes' collision) by kEndBisections bisections toward it, the end becoming the
+/// innermost point beyond the last one found inside whose fits stayed above the threshold.
+EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
+                            const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
+                            bool uncertain, const DriveModel& model, const std::array<double, 5>& representative, double threshold,
+                            const ActivationInterval& keep, std::atomic<int>& posture_solves);
+
+}  // namespace vfbeam::fit_detail

@@ -3,7 +3,8 @@
 // noise draws each (25 points evenly over the fold, 20 µm Gaussian noise, all five activations
 // free, default FitOptions, 100 elements unless --elements): is the reported best minimum's
 // cost at most the truth's (the global minimum is found), and does every activation's 95 %
-// interval hold the truth? Not a timed benchmark: a table on stdout (CSV, one row per draw,
+// interval hold the truth, and does it wherever the truth's cost is within the interval's threshold
+// (best + 1.92: then every interval must hold it)? Not a timed benchmark: a table on stdout (CSV, one row per draw,
 // then one summary row per case), progress on stderr.
 //
 //   ./bench/fit_study [--draws N (20)] [--elements N (100)] [--threads N (0)] [--case NAME]
@@ -73,12 +74,12 @@ int main(int argc, char** argv) {
   FitOptions fo;
   fo.threads = threads;
   fo.reduced_search = search == "reduced";
-  std::printf("case,draw,status,best_cost,truth_cost,global_found,in_lca,in_ia,in_pca,in_ct,in_ta,solves,seconds,search,beam_solves,posture_solves\n");
+  std::printf("case,draw,status,best_cost,truth_cost,global_found,in_lca,in_ia,in_pca,in_ct,in_ta,solves,seconds,search,beam_solves,posture_solves,truth_within\n");
   std::vector<std::string> summaries;
   for (std::size_t c = 0; c < std::size(cases); ++c) {
     const Case& k = cases[c];
     if (!only.empty() && only != k.name) continue;
-    int found = 0, usable = 0;
+    int found = 0, usable = 0, within = 0, within_missed = 0;
     std::array<int, 5> covered{};
     double seconds = 0, slowest = 0;
     for (int d = 0; d < draws; ++d) {
@@ -92,6 +93,10 @@ int main(int argc, char** argv) {
       const bool any = !r.solutions.empty();
       const double best = any ? r.solutions.front().cost : NAN;
       const bool global = any && best <= truth + 1e-9 * std::max(1.0, truth);
+      // The truth within the threshold of the best: every profile interval must hold it.
+      const bool truth_within = any && truth <= best + kProfileThreshold95;
+      within += truth_within ? 1 : 0;
+      bool all_in = true;
       usable += any ? 1 : 0;
       found += global ? 1 : 0;
       std::printf("%s,%d,%s,%.9g,%.9g,%d", k.name, d + 1, to_string(r.status), best, truth, global ? 1 : 0);
@@ -99,18 +104,22 @@ int main(int argc, char** argv) {
         const ActivationInterval iv = any ? r.solutions.front().intervals[static_cast<std::size_t>(m)] : ActivationInterval{};
         const bool in = any && iv.lower - 1e-9 <= k.truth.muscle(m) && k.truth.muscle(m) <= iv.upper + 1e-9;
         covered[static_cast<std::size_t>(m)] += in ? 1 : 0;
+        all_in = all_in && in;
         std::printf(",%d", in ? 1 : 0);
       }
-      std::printf(",%d,%.3f,%s,%d,%d\n", r.evaluations, s, r.search.c_str(), r.beam_solves, r.posture_solves);
+      within_missed += truth_within && !all_in ? 1 : 0;
+      std::printf(",%d,%.3f,%s,%d,%d,%d\n", r.evaluations, s, r.search.c_str(), r.beam_solves, r.posture_solves,
+                  truth_within ? 1 : 0);
       std::fflush(stdout);
       std::fprintf(stderr, "fit_study: %s draw %d/%d: best %.4g, truth %.4g, %.2f s\n", k.name, d + 1, draws, best,
                    truth, s);
     }
-    char line[320];
+    char line[400];
     std::snprintf(line, sizeof line, "# %s: global minimum found in %d of %d draws (%d with a result); truth in the "
-                  "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; mean %.2f s per fit, slowest %.2f s (%s search)",
-                  k.name, found, draws, usable, covered[0], covered[1], covered[2], covered[3], covered[4], draws,
-                  seconds / draws, slowest, search.c_str());
+                  "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; truth within the threshold in %d draws, of which "
+                  "an interval missed it in %d; mean %.2f s per fit, slowest %.2f s (%s search)",
+                  k.name, found, draws, usable, covered[0], covered[1], covered[2], covered[3], covered[4], draws, within,
+                  within_missed, seconds / draws, slowest, search.c_str());
     summaries.push_back(line);
   }
   for (const std::string& s : summaries) std::printf("%s\n", s.c_str());

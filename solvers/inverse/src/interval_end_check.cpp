@@ -109,6 +109,13 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
     posture_solves += pm.solves;
     return out;
   }
+  // The bound first: the profile need not rise monotonically toward it (a second valley of
+  // the cost at a corner of the box), and an end that reaches it holds everything.
+  if (std::abs(bound - end) > 1e-9 && within(bound)) {
+    out.end = bound;
+    posture_solves += pm.solves;
+    return out;
+  }
   double in = centre, outside = end;
   for (int i = 1; i <= kEndWalk; ++i) {
     const double v = end + (centre - end) * i / (kEndWalk + 1);

@@ -23,7 +23,8 @@ struct EndCheckCounts {
 /// there; with profiles, the same about nodes along the drive's 95 % region (its exact profiles
 /// in each drive coordinate, beam solves), each linearised there, the intervals being the union.
 /// With profiles and FitOptions::check_interval_ends, each end is then checked by coupled
-/// constrained fits and moved back where they show the cost above the threshold
+/// constrained fits and moved back where they show the cost above the threshold (or out to
+/// its bound where that is inside)
 /// (check_interval_end; counted in `checks`), except those within `reach` (the union of the
 /// intervals of the minima described before: such an end cannot widen the best's union, and
 /// stays as the linearised profile gave it).

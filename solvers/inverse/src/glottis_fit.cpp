@@ -436,7 +436,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   }
   if (progress && !stop && end_checks.checked > 0 &&
       !progress("interval ends checked by coupled constrained fits: " + std::to_string(end_checks.checked) + ", " +
-                std::to_string(end_checks.moved) + " moved back toward their minimum (" + std::to_string(end_checks.fits) +
+                std::to_string(end_checks.moved) + " moved (" + std::to_string(end_checks.fits) +
                 " fits)"))
     stop = true;
   std::stable_sort(result.solutions.begin(), result.solutions.end(),

@@ -59,9 +59,18 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
   std::vector<double> inside(ac.begin(), ac.end());  // the nearest point found within the threshold
   // Whether the least coupled cost with a_j held at v is at most the threshold (the point
   // reached then becomes `inside`).
-  auto within = [&](double v) {
-    // First the point the linearised cost puts lowest (most often inside already: one solve).
+  // `screened_only`: from the screened start alone (a second valley, away from the region's).
+  auto within = [&](double v, bool screened_only = false) {
     std::vector<std::vector<double>> starts;
+    if (screened_only) {
+      starts.push_back(screened_start(m, st, seed, o, j, v, posture_solves));
+      if (starts.back().empty()) return false;
+      ++out.fits;
+      const LocalSolution l = local_fit(m, starts.back(), o, j, threshold);
+      if (l.cost <= threshold) inside = l.p;
+      return l.cost <= threshold;
+    }
+    // First the point the linearised cost puts lowest (most often inside already: one solve).
     std::array<double, 5> a0 = representative;
     a0[ju] = v;
     double reached = 0;
@@ -109,9 +118,10 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
     posture_solves += pm.solves;
     return out;
   }
-  // The bound first: the profile need not rise monotonically toward it (a second valley of
+  // The bound first, from the screened start (the others' fits stayed above the threshold at
+  // the end already): the profile need not rise monotonically toward it (a second valley of
   // the cost at a corner of the box), and an end that reaches it holds everything.
-  if (std::abs(bound - end) > 1e-9 && within(bound)) {
+  if (std::abs(bound - end) > 1e-9 && within(bound, true)) {
     out.end = bound;
     posture_solves += pm.solves;
     return out;

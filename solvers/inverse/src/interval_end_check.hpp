@@ -35,8 +35,8 @@ struct EndCheck {
 /// inside with a_j set to v (first the minimum itself); where both stay above the
 /// threshold at a bound, a third from the best drive among kEndSamples Halton points and the 16
 /// corners of the other four activations' box (posture and beam solves). At the old end within
-/// the threshold: verified. Else the bound is tried (the end moving there when it is inside:
-/// the profile need not rise monotonically toward it), then the points 1/4, 2/4, 3/4 of the way
+/// the threshold: verified. Else the bound is tried from the screened start alone (the end
+/// moving there when it is inside: the profile need not rise monotonically toward it), then the points 1/4, 2/4, 3/4 of the way
 /// back to ac_j until one is inside, then kEndBisections bisections; the end becomes the innermost
 /// point whose constrained fits all stayed above the threshold (never inside `keep`, the
 /// extent the end must hold: the family). An end within the threshold short of its bound is

@@ -136,7 +136,7 @@ struct FitResult {
   int drive_starts = 0;          ///< local fits in the drive (the reduced search)
   int drive_minima = 0;          ///< distinct minima in the drive, each mapped to activations and polished
   int interval_ends_checked = 0; ///< reduced-search interval ends checked by coupled constrained fits
-  int interval_ends_moved = 0;   ///< of which moved back toward their minimum (the check's cost above the threshold)
+  int interval_ends_moved = 0;   ///< of which moved: inward (the checks' costs above the threshold) or out to the bound
   int interval_check_fits = 0;   ///< constrained coupled fits run for those checks (their solves are in interval_evaluations)
 };
 

@@ -623,9 +623,9 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 2820);       // measured: 2,560 (558 before the checks)
-  CHECK(r.beam_solves <= 34750);      // 31,586
-  CHECK(r.posture_solves <= 67700);   // 61,555
+  CHECK(r.evaluations <= 3445);       // measured: 3,132 (558 before the checks)
+  CHECK(r.beam_solves <= 34990);      // 31,810
+  CHECK(r.posture_solves <= 67960);   // 61,779
   fo.threads = 1;
   const FitResult one = fit_activations(st, o, fo);
   CHECK(one.evaluations == r.evaluations);

@@ -96,8 +96,8 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
     if (path == "-" && fa.output == "-")
       throw InvalidInput(flag, std::string("- would mix it with the JSON on standard output; give -o FILE.json for the JSON"));
   catch_interrupts();
-  const FitResult r = fit_activations(settings, obs, o, [](const std::string& line) {
-    std::fprintf(stderr, "vfbeam fit: %s\n", line.c_str());
+  const FitResult r = fit_activations(settings, obs, o, [](const Progress& p) {
+    std::fprintf(stderr, "vfbeam fit: %s\n", p.message.c_str());
     return !interrupt_requested();
   });
   nlohmann::json j = fit_summary_json(settings, obs, o, r);

@@ -451,7 +451,7 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
   const FitResult r = run_keeping_on_interrupt<FitResult>(
       [&](const std::atomic<bool>& stop) {
         o.should_stop = [&stop] { return stop.load(); };  // at the next point solve
-        return fit_activations(settings, obs, o, [&](const std::string&) { return !stop.load(); });
+        return fit_activations(settings, obs, o, [&](const Progress&) { return !stop.load(); });
       },
       interrupted);
   json j = fit_summary_json(settings, obs, o, r);

@@ -39,7 +39,7 @@ constexpr double kPolishMargin = 5 * kProfileThreshold95;
 std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st,
                                               const FitOptions& o, FitResult& result, std::atomic<bool>& stop,
                                               std::atomic<int>& posture_solves, DriveBox& box,
-                                              const std::function<bool(const std::string&)>& progress) {
+                                              const ProgressCallback& progress) {
   const int threads = thread_count(o);
   std::vector<std::array<double, 5>> a;
   for (int i = 0; i < o.starts * o.screening; ++i) {
@@ -102,7 +102,10 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
       if (own.evaluate_drive(BeamLoad{zi[0], zi[1], zi[2]}, r)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
     }
   });
-  if (progress && !stop && !progress("reduced search: " + std::to_string(n) + " drives screened")) stop = true;
+  if (progress && !stop &&
+      !progress(Progress{static_cast<std::size_t>(n), static_cast<std::size_t>(n), std::nan(""),
+                         "reduced search: " + std::to_string(n) + " drives screened"}))
+    stop = true;
   std::vector<int> by_cost;
   for (int i = 0; i < n; ++i)
     if (std::isfinite(cost[static_cast<std::size_t>(i)])) by_cost.push_back(i);
@@ -146,7 +149,7 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
     if (progress && !stop) {
       const std::string line = "drive start " + std::to_string(done) + "/" + std::to_string(ns) + ": " +
                                (d.converged ? "converged" : "not converged") + ", cost " + format_value(d.cost);
-      if (!progress(line)) stop = true;
+      if (!progress(Progress{static_cast<std::size_t>(done), static_cast<std::size_t>(ns), std::nan(""), line})) stop = true;
     }
     dl[static_cast<std::size_t>(i)] = std::move(d);
   });

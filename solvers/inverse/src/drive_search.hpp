@@ -21,6 +21,6 @@ namespace vfbeam::fit_detail {
 std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st,
                                               const FitOptions& o, FitResult& result, std::atomic<bool>& stop,
                                               std::atomic<int>& posture_solves, DriveBox& box,
-                                              const std::function<bool(const std::string&)>& progress);
+                                              const ProgressCallback& progress);
 
 }  // namespace vfbeam::fit_detail

@@ -203,6 +203,12 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
 
 FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
                           const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
+  if (!progress) return fit_activations(settings, observation, options, ProgressCallback{});
+  return fit_activations(settings, observation, options, [&progress](const Progress& p) { return progress(p.message); });
+}
+
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
   GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
@@ -290,7 +296,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       if (stop) return;
       if (progress && i % 256 == 0) {  // a line now and then, and the chance to stop
         std::lock_guard<std::mutex> lock(screen_mutex);
-        if (!progress("screening candidate starts: " + std::to_string(i) + "/" + std::to_string(candidates))) stop = true;
+        if (!progress(Progress{static_cast<std::size_t>(i), static_cast<std::size_t>(candidates), std::nan(""),
+                               "screening candidate starts: " + std::to_string(i) + "/" + std::to_string(candidates)}))
+          stop = true;
       }
       Eigen::VectorXd r;
       if (own.evaluate(points[static_cast<std::size_t>(i)].data(), r, nullptr)) cost[static_cast<std::size_t>(i)] = 0.5 * r.squaredNorm();
@@ -336,7 +344,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       const std::string line = "start " + std::to_string(done) + "/" + std::to_string(n_starts) +
                                (reduced ? " (a drive minimum, polished)" : "") + ": " +
                                (l.converged ? "converged" : "not converged") + ", cost " + format_value(l.cost) + " (" + l.message + ")";
-      if (!progress(line)) stop = true;
+      if (!progress(Progress{static_cast<std::size_t>(done), static_cast<std::size_t>(n_starts), std::nan(""), line})) stop = true;
     }
   });
 
@@ -435,9 +443,9 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     result.solutions.push_back(std::move(s));
   }
   if (progress && !stop && end_checks.checked > 0 &&
-      !progress("interval ends checked by coupled constrained fits: " + std::to_string(end_checks.checked) + ", " +
-                std::to_string(end_checks.moved) + " moved (" + std::to_string(end_checks.fits) +
-                " fits)"))
+      !progress(Progress{static_cast<std::size_t>(end_checks.checked), static_cast<std::size_t>(end_checks.checked), std::nan(""),
+                         "interval ends checked by coupled constrained fits: " + std::to_string(end_checks.checked) + ", " +
+                             std::to_string(end_checks.moved) + " moved (" + std::to_string(end_checks.fits) + " fits)"}))
     stop = true;
   std::stable_sort(result.solutions.begin(), result.solutions.end(),
                    [](const FitSolution& a, const FitSolution& b) { return a.cost < b.cost; });

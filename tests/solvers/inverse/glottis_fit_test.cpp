@@ -426,15 +426,23 @@ TEST_CASE("a start that hits the iteration cap is reported as not converged, and
   FitOptions fo;
   fo.profile_intervals = false;
   fo.reduced_search = false;  // the multi-start search in the activations, whose starts hit the cap
-  std::vector<std::string> lines;
-  const FitResult r = fit_activations(st, o, fo, [&](const std::string& line) {
-    lines.push_back(line);
+  std::vector<Progress> calls;
+  const FitResult r = fit_activations(st, o, fo, [&](const Progress& p) {
+    calls.push_back(p);
     return true;
   });
   int said_converged = 0, capped = 0;
-  for (const std::string& l : lines) {
+  std::size_t last_done = 0;
+  for (const Progress& p : calls) {
+    const std::string& l = p.message;
     if (l.rfind("start ", 0) != 0) continue;
     INFO(l);
+    // The counts are the line's: start done/total, one more each call.
+    CHECK(l.rfind("start " + std::to_string(p.done) + "/" + std::to_string(p.total) + ":", 0) == 0);
+    CHECK(p.total == static_cast<std::size_t>(fo.starts));
+    CHECK(p.done == last_done + 1);
+    CHECK(std::isnan(p.lambda));
+    last_done = p.done;
     const bool says_converged = l.find(": converged") != std::string::npos;
     const bool hit_cap = l.find("Maximum number of iterations") != std::string::npos;
     CHECK_FALSE((says_converged && hit_cap));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vfbeam/solvers/base/progress.hpp"
 #include "vfbeam/solvers/inverse/glottis_misfit.hpp"
 #include "vfbeam/solvers/inverse/identifiability.hpp"
 
@@ -153,13 +154,20 @@ inline constexpr double kFitProbabilityWarning = 1e-3;
 /// ½ χ²₁(0.95): the cost above the best's that bounds the 95 % profile-likelihood intervals.
 inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 
-/// Fit. `progress` receives a line per finished start (and one per 256 screened candidates);
+/// Fit. `progress` is called per finished start (`done` of `total` starts, the line in
+/// `message`: "start 3/16: converged, cost …"), per finished drive start of the reduced search,
+/// once per 256 screened candidates and once after the interval checks (`lambda` NaN);
 /// returning false stops (status
 /// interrupted, the minima so far kept, with linearised intervals). An observed x1 beyond the
 /// fold's posterior end at its longest within the bounds (point solves at the box's corners,
 /// 2 % margin) is InvalidInput("x1_m[i]", …), as are bad settings, observation or options. Throws InvalidInput for bad settings, observation or
 /// options.
 FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const std::function<bool(const std::string&)>& progress = {});
+                          const FitOptions& options, const ProgressCallback& progress = {});
+
+/// Deprecated: the progress line alone (Progress::message); use the ProgressCallback overload.
+[[deprecated("use fit_activations(settings, observation, options, const ProgressCallback&)")]]
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const std::function<bool(const std::string&)>& progress);
 
 }  // namespace vfbeam

@@ -87,6 +87,9 @@ void to_json(json& j, const FitResult& r) {
        {"posture_solves", r.posture_solves},
        {"drive_starts", r.drive_starts},
        {"drive_minima", r.drive_minima},
+       {"interval_ends_checked", r.interval_ends_checked},
+       {"interval_ends_moved", r.interval_ends_moved},
+       {"interval_check_fits", r.interval_check_fits},
        {"solve_seconds", r.solve_seconds},
        {"sensitivity_seconds", r.sensitivity_seconds},
        {"seconds", r.seconds}};

@@ -178,6 +178,14 @@ TEST_CASE("to_json of the two-way report and of a fit's pieces: nulls for what i
   CHECK(json(fr).at("identifiability").is_null());  // no solution, no best
   fr.solutions.push_back(s);
   CHECK(json(fr).at("solutions").size() == 1);
+  fr.interval_ends_checked = 10;
+  fr.interval_ends_moved = 1;
+  fr.interval_check_fits = 40;
+  const json jr = fr;  // the interval checks' counters, as integers under their own names
+  CHECK(jr.at("interval_ends_checked") == json(10));
+  CHECK(jr.at("interval_ends_moved") == json(1));
+  CHECK(jr.at("interval_check_fits") == json(40));
+  CHECK(jr.at("interval_check_fits").is_number_integer());
 }
 
 TEST_CASE("to_json of a phonation run's pieces: an empty measure is null", "[io]") {

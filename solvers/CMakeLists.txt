@@ -50,7 +50,7 @@ vfbeam_add_solver_library(posture
   PRIVATE Boost::headers)
 
 vfbeam_add_solver_library(coupled
-  SOURCES coupled/src/coupled_model.cpp coupled/src/coupled_branch.cpp coupled/src/observed_half_gap.cpp coupled/src/coupled_sweep.cpp
+  SOURCES coupled/src/coupled_model.cpp coupled/src/coupled_problem.cpp coupled/src/glottal_frame.cpp coupled/src/coupled_sweep.cpp
           coupled/src/coupled_batch.cpp
   PUBLIC vfbeam::beam vfbeam::posture vfbeam::continuation Threads::Threads)
 

@@ -16,6 +16,19 @@
 
 namespace vfbeam {
 
+const char* to_string(BranchEventKind k) {
+  switch (k) {
+    case BranchEventKind::pattern_change: return "pattern_change";
+    case BranchEventKind::contact_onset: return "contact_onset";
+    case BranchEventKind::contact_loss: return "contact_loss";
+    case BranchEventKind::vocal_process_closure: return "vocal_process_closure";
+    case BranchEventKind::vocal_process_opening: return "vocal_process_opening";
+    case BranchEventKind::discontinuity: return "discontinuity";
+    case BranchEventKind::fold: return "fold";
+  }
+  return "?";
+}
+
 continuation::Options default_sweep_engine_options() {
   continuation::Options o;
   o.lambda_min = 0.0;

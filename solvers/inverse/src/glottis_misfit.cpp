@@ -152,8 +152,8 @@ void GlottisMisfit::feature_values(const Eigen::VectorXd& x, double* out) {
   if (o.fold_length_m)
     out[i++] = ((1.0 + problem_.posture_outputs(x).strain) * settings_.beam.L0_m - o.fold_length_m->value) / o.fold_length_m->sigma;
   if (o.extent == ObservationExtent::whole) {  // the last observed point is the vocal process
-    CoupledProblem::FramePoint end;
-    problem_.frame_point(x, 0.0, settings_.elements - 1, 1.0, end, false);
+    GlottalFramePoint end;
+    GlottalFrame(problem_).point(x, 0.0, settings_.elements - 1, 1.0, end, false);
     out[i++] = (end.x1_m - observed_end_x1_m_) / o.noise_m;
   }
   if (o.pattern) {
@@ -172,7 +172,7 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
   Eigen::MatrixXd G;  // state gradient of the profile's half-gaps
   Eigen::VectorXd gap;
   if (m > 0) {
-    problem_.half_gaps_at(x_, 0.0, observation_.x1_m, gap, J ? &G : nullptr);
+    GlottalFrame(problem_).half_gaps_at(x_, 0.0, observation_.x1_m, gap, J ? &G : nullptr);
     for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
   }
   if (feature_rows_ > 0) feature_values(x_, r.data() + m);
@@ -274,7 +274,7 @@ bool GlottisMisfit::evaluate_drive(const BeamLoad& drive, Eigen::VectorXd& r) {
     r.resize(data_residuals());
     if (m > 0) {
       Eigen::VectorXd gap;
-      problem_.half_gaps_at(x, 0.0, observation_.x1_m, gap, nullptr);
+      GlottalFrame(problem_).half_gaps_at(x, 0.0, observation_.x1_m, gap, nullptr);
       for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
     }
     if (feature_rows_ > 0) feature_values(x, r.data() + m);
@@ -298,7 +298,7 @@ double GlottisMisfit::rms_m(const Eigen::VectorXd& r) const {
 
 void GlottisMisfit::half_gaps(const std::vector<double>& x1_m, Eigen::VectorXd& gap_m, Eigen::MatrixXd& d_gap_dp) {
   Eigen::MatrixXd G;
-  problem_.half_gaps_at(x_, 0.0, x1_m, gap_m, &G);
+  GlottalFrame(problem_).half_gaps_at(x_, 0.0, x1_m, gap_m, &G);
   state_tangent();
   d_gap_dp = G * dx_dp_;
 }
@@ -329,8 +329,8 @@ GlottisObservation observe_model(const CoupledSettings& settings, const Activati
 }
 
 double GlottisMisfit::fold_end_x1_m() {
-  CoupledProblem::FramePoint p;
-  problem_.frame_point(x_, 0.0, settings_.elements - 1, 1.0, p, false);
+  GlottalFramePoint p;
+  GlottalFrame(problem_).point(x_, 0.0, settings_.elements - 1, 1.0, p, false);
   return p.x1_m;
 }
 

@@ -14,7 +14,8 @@
 #include "vfbeam/core/glottal_pattern.hpp"
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/pattern_indicators.hpp"
-#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_problem.hpp"
+#include "vfbeam/solvers/coupled/glottal_frame.hpp"
 #include "vfbeam/solvers/maps/boundary_tracing.hpp"
 
 namespace vfbeam::maps_detail {
@@ -97,7 +98,7 @@ public:
     Eigen::VectorXd gs;
     for (int t = 0; t < 2; ++t)
       if (v.sample[t] >= 0) {
-        p_.sample_gap_gradient(x, 0.0, v.sample[t], gs);
+        GlottalFrame(p_).sample_gap_gradient(x, 0.0, v.sample[t], gs);
         g += v.coefficient[t] * gs;
       }
   }

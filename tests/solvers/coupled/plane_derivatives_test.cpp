@@ -4,8 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "vfbeam/solvers/coupled/coupled_branch.hpp"
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
+#include "vfbeam/solvers/coupled/coupled_problem.hpp"
+#include "vfbeam/solvers/coupled/glottal_frame.hpp"
 
 using namespace vfbeam;
 
@@ -23,7 +24,7 @@ TEST_CASE("the gradient of a pattern sample's half-gap matches finite difference
     const int samples = 2 * st.elements + 1;
     for (int k : {0, 1, 7, 12, 13, samples - 2, samples - 1}) {
       Eigen::VectorXd g;
-      p.sample_gap_gradient(x, 0.0, k, g);
+      GlottalFrame(p).sample_gap_gradient(x, 0.0, k, g);
       double worst = 0, scale = 0;
       for (int j = 0; j < p.size(); ++j) {
         const double h = 1e-7 / w[j];
@@ -64,4 +65,40 @@ TEST_CASE("the residual's derivative along the activations matches finite differ
     const Eigen::VectorXd fd = (Fp - Fm) / 2e-6;
     CHECK((fd - Fa).cwiseAbs().maxCoeff() <= 1e-7 * Fa.cwiseAbs().maxCoeff());
   }
+}
+
+TEST_CASE("CoupledProblem's deprecated glottal-frame members give what GlottalFrame gives", "[solvers]") {
+  CoupledSettings st;
+  st.elements = 12;
+  const Activations a{0.6, 0.6, 0, 0.3, 0};  // bowed
+  const CoupledSolution s = solve_shape(st, a);
+  REQUIRE(succeeded(s.status));
+  CoupledProblem p(st, {a, a});
+  const Eigen::VectorXd x = p.pack(s.posture.q, s.beam.u);
+  const std::vector<double> x1{0.0, 2e-3, 7e-3, 0.02};  // the last posterior to the fold's end
+  Eigen::VectorXd g_new, g_old, s_new, s_old;
+  Eigen::MatrixXd G_new, G_old;
+  int beyond_new = 0, beyond_old = 0;
+  GlottalFramePoint p_new, p_old;
+  GlottalFrame(p).half_gaps_at(x, 0.0, x1, g_new, &G_new, &beyond_new);
+  GlottalFrame(p).sample_gap_gradient(x, 0.0, 5, s_new);
+  GlottalFrame(p).point(x, 0.0, 4, 0.25, p_new, true);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  p.half_gaps_at(x, 0.0, x1, g_old, &G_old, &beyond_old);
+  p.sample_gap_gradient(x, 0.0, 5, s_old);
+  p.frame_point(x, 0.0, 4, 0.25, p_old, true);
+#pragma GCC diagnostic pop
+  CHECK(beyond_new == 1);
+  CHECK(beyond_old == beyond_new);
+  CHECK(g_old == g_new);
+  CHECK(G_old == G_new);
+  CHECK(s_old == s_new);
+  CHECK(p_old.x1_m == p_new.x1_m);
+  CHECK(p_old.x2_m == p_new.x2_m);
+  CHECK(p_old.grad_x2 == p_new.grad_x2);
+  // The point is the half-gap's: x2 at the point's own x1.
+  Eigen::VectorXd at;
+  GlottalFrame(p).half_gaps_at(x, 0.0, {p_new.x1_m}, at);
+  CHECK(at[0] == Approx(p_new.x2_m).margin(1e-12));
 }

@@ -101,7 +101,7 @@ TEST_CASE("the half-gap at given x1 interpolates the profile, and its state grad
   Eigen::VectorXd g;
   Eigen::MatrixXd G;
   int beyond = 0;
-  p.half_gaps_at(x, 0.0, x1, g, &G, &beyond);
+  GlottalFrame(p).half_gaps_at(x, 0.0, x1, g, &G, &beyond);
   CHECK(beyond == 1);
   for (std::size_t i = 0; i + 1 < x1.size(); ++i)
     CHECK(g[static_cast<Eigen::Index>(i)] == Approx(s.shape.nodes.x2_m[static_cast<Eigen::Index>(5 * i)]).margin(1e-12));
@@ -112,15 +112,15 @@ TEST_CASE("the half-gap at given x1 interpolates the profile, and its state grad
   // Mid-element positions too, for the gradient.
   std::vector<double> mid;
   for (int i = 0; i < 18; ++i) mid.push_back(s.shape.nodes.x1_m[s.shape.nodes.size() - 1] * (0.013 + 0.06 * i));  // the last beyond the end
-  p.half_gaps_at(x, 0.0, mid, g, &G);
+  GlottalFrame(p).half_gaps_at(x, 0.0, mid, g, &G);
   std::mt19937 rng(3);
   std::normal_distribution<double> n01;
   Eigen::VectorXd d(x.size());
   for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = n01(rng) * (i < 5 ? 1e-3 : std::abs(x[i]) + 1e-6);
   const double h = 1e-4;
   Eigen::VectorXd gp, gm;
-  p.half_gaps_at(x + h * d, 0.0, mid, gp);
-  p.half_gaps_at(x - h * d, 0.0, mid, gm);
+  GlottalFrame(p).half_gaps_at(x + h * d, 0.0, mid, gp);
+  GlottalFrame(p).half_gaps_at(x - h * d, 0.0, mid, gm);
   const Eigen::VectorXd fd = (gp - gm) / (2 * h), an = G * d;
   INFO("|G d| = " << an.norm() << ", |fd - G d| = " << (fd - an).norm());
   CHECK((fd - an).norm() <= 1e-6 * an.norm());

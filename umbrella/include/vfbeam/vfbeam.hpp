@@ -51,6 +51,8 @@
 
 #include "vfbeam/solvers/coupled/coupled_model.hpp"
 #include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_problem.hpp"
+#include "vfbeam/solvers/coupled/glottal_frame.hpp"
 #include "vfbeam/solvers/coupled/coupled_batch.hpp"
 
 #include "vfbeam/solvers/maps/boundary_tracing.hpp"

@@ -2,7 +2,7 @@
 /// \file glottis_misfit.hpp
 /// The inverse problem's residuals and their exact sensitivities. For the free activations p
 /// (the others fixed), the weighted residuals are
-///   profile   r_i = (x2_model(x1_i) − x2_i) / noise      (CoupledProblem::half_gaps_at),
+///   profile   r_i = (x2_model(x1_i) − x2_i) / noise      (GlottalFrame::half_gaps_at),
 ///   features  r   = (model − observed) / sigma           (posterior_gap, max_gap, gap_area,
 ///                                                         glottic_angle_deg, fold_length),
 ///   whole     r   = (x1 of the fold's end − largest observed x1) / noise (ObservationExtent::whole),
@@ -23,7 +23,8 @@
 #include <Eigen/Core>
 
 #include "vfbeam/core/pattern_indicators.hpp"
-#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+#include "vfbeam/solvers/coupled/coupled_problem.hpp"
+#include "vfbeam/solvers/coupled/glottal_frame.hpp"
 #include "vfbeam/solvers/inverse/glottis_observation.hpp"
 
 namespace vfbeam {

@@ -1,4 +1,5 @@
-#include "vfbeam/solvers/coupled/coupled_branch.hpp"
+// CoupledProblem (coupled_problem.hpp): the coupled model as a continuation problem.
+#include "vfbeam/solvers/coupled/coupled_problem.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,19 +11,6 @@
 #include "vfbeam/core/warnings.hpp"
 
 namespace vfbeam {
-
-const char* to_string(BranchEventKind k) {
-  switch (k) {
-    case BranchEventKind::pattern_change: return "pattern_change";
-    case BranchEventKind::contact_onset: return "contact_onset";
-    case BranchEventKind::contact_loss: return "contact_loss";
-    case BranchEventKind::vocal_process_closure: return "vocal_process_closure";
-    case BranchEventKind::vocal_process_opening: return "vocal_process_opening";
-    case BranchEventKind::discontinuity: return "discontinuity";
-    case BranchEventKind::fold: return "fold";
-  }
-  return "?";
-}
 
 Activations ActivationPath::at(double l) const {
   auto mix = [l](double a, double b) { return a + l * (b - a); };
@@ -57,13 +45,6 @@ void CoupledProblem::activation_derivative(const Activations& d, Eigen::VectorXd
   const auto p0 = posture_.static_residual(lin_q_, Activations{});
   for (int i = 0; i < 5; ++i) F_a[i] = p1[i] - p0[i];  // the posture residual is affine in a
   F_a.tail(beam_.unknowns()) = sens_.d_Mc0 * (dMc0_da_ta_ * d.ta);
-}
-
-void CoupledProblem::sample_gap_gradient(const Eigen::VectorXd& x, double lambda, int k, Eigen::VectorXd& grad) {
-  const int N = settings_.elements;
-  FramePoint p;
-  frame_point(x, lambda, std::min(k / 2, N - 1), k >= 2 * N ? 1.0 : 0.5 * (k % 2), p, true);
-  grad = std::move(p.grad_x2);
 }
 
 void CoupledProblem::coupling_derivative(Eigen::VectorXd& F_s) const {

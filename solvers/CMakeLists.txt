@@ -54,10 +54,13 @@ vfbeam_add_solver_library(coupled
           coupled/src/coupled_batch.cpp
   PUBLIC vfbeam::beam vfbeam::posture vfbeam::continuation Threads::Threads)
 
-# maps/src: the tracing's problem (plane_problem), its geometry (boundary_geometry) and the
-# stitching of the curves (boundary_tracing).
+# maps/src (docs/boundaries.md §6): the tracing's problem (plane_problem), its geometry
+# (boundary_geometry), the coarse grid and its seeds (boundary_grid), the trace of one seed
+# (boundary_seed_trace), the stitching of the curves (boundary_stitching), and the stages put
+# together (boundary_tracing).
 vfbeam_add_solver_library(maps
-  SOURCES maps/src/plane_problem.cpp maps/src/boundary_geometry.cpp maps/src/boundary_tracing.cpp
+  SOURCES maps/src/plane_problem.cpp maps/src/boundary_geometry.cpp maps/src/boundary_grid.cpp
+          maps/src/boundary_seed_trace.cpp maps/src/boundary_stitching.cpp maps/src/boundary_tracing.cpp
   PUBLIC vfbeam::coupled vfbeam::continuation)
 
 vfbeam_add_solver_library(inverse

@@ -10,6 +10,9 @@
 //   ./bench/fit_study [--draws N (20)] [--elements N (100)] [--threads N (0)] [--case NAME]
 //                     [--search reduced|activations (reduced: the default FitOptions; activations:
 //                     reduced_search = false, the search in the activations)]
+//                     [--draw K (only draw K of each case, 1-based)]
+//                     [--observations DIR (each draw's observation as DIR/CASE_DRAW.csv, columns
+//                     x1_m,x2_m, for `vfbeam fit --observed`)]
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -53,13 +56,16 @@ double truth_cost(const CoupledSettings& st, const GlottisObservation& o, const 
 
 int main(int argc, char** argv) {
   int draws = 20, elements = 100, threads = 0;
-  std::string only, search = "reduced";
+  int only_draw = 0;
+  std::string only, search = "reduced", observations;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--draws")) draws = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--elements")) elements = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--case")) only = argv[i + 1];
     else if (!std::strcmp(argv[i], "--search")) search = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--draw")) only_draw = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--observations")) observations = argv[i + 1];
   }
   if (search != "reduced" && search != "activations") {
     std::fprintf(stderr, "fit_study: --search reduced|activations\n");
@@ -79,11 +85,21 @@ int main(int argc, char** argv) {
   for (std::size_t c = 0; c < std::size(cases); ++c) {
     const Case& k = cases[c];
     if (!only.empty() && only != k.name) continue;
-    int found = 0, usable = 0, within = 0, within_missed = 0;
+    int found = 0, usable = 0, within = 0, within_missed = 0, ran = 0;
     std::array<int, 5> covered{};
     double seconds = 0, slowest = 0;
     for (int d = 0; d < draws; ++d) {
+      if (only_draw > 0 && d + 1 != only_draw) continue;
+      ++ran;
       const GlottisObservation o = observe(st, k.truth, 20e-6, static_cast<unsigned>(1000 * c + d + 1));
+      if (!observations.empty()) {
+        const std::string path = observations + "/" + k.name + "_" + std::to_string(d + 1) + ".csv";
+        if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+          std::fprintf(f, "x1_m,x2_m\n");
+          for (std::size_t i = 0; i < o.x1_m.size(); ++i) std::fprintf(f, "%.17g,%.17g\n", o.x1_m[i], o.x2_m[i]);
+          std::fclose(f);
+        }
+      }
       const auto t0 = std::chrono::steady_clock::now();
       const FitResult r = fit_activations(st, o, fo);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -118,8 +134,8 @@ int main(int argc, char** argv) {
     std::snprintf(line, sizeof line, "# %s: global minimum found in %d of %d draws (%d with a result); truth in the "
                   "interval lca %d, ia %d, pca %d, ct %d, ta %d of %d; truth within the threshold in %d draws, of which "
                   "an interval missed it in %d; mean %.2f s per fit, slowest %.2f s (%s search)",
-                  k.name, found, draws, usable, covered[0], covered[1], covered[2], covered[3], covered[4], draws, within,
-                  within_missed, seconds / draws, slowest, search.c_str());
+                  k.name, found, ran, usable, covered[0], covered[1], covered[2], covered[3], covered[4], ran, within,
+                  within_missed, seconds / std::max(ran, 1), slowest, search.c_str());
     summaries.push_back(line);
   }
   for (const std::string& s : summaries) std::printf("%s\n", s.c_str());

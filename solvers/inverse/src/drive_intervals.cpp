@@ -69,7 +69,7 @@ std::vector<Eigen::Vector3d> drive_region_nodes(GlottisMisfit& m, const Eigen::V
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
-                     const std::array<ActivationInterval, 5>* reach) {
+                     const std::array<ActivationInterval, 5>* reach, const std::array<ActivationInterval, 5>* merged) {
   const int data_rows = main.data_residuals();
   const JointState<double>* seed = s.solution.posture.status == SolverStatus::converged ? &s.solution.posture.q : nullptr;
   PostureMap pm(st, seed);
@@ -130,7 +130,6 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   // Tasks: the family's 10 ends at the minimum, then 10 profile ends per node.
   const int tasks = 10 + (profile ? 10 * nodes : 0);
   std::vector<double> ends(static_cast<std::size_t>(tasks), std::numeric_limits<double>::quiet_NaN());
-  std::vector<char> refused(static_cast<std::size_t>(tasks), 0);  // the profile could not evaluate beyond its end
   for_each_index(threads, tasks, [&](int e) {
     const int node = e < 10 ? 0 : (e - 10) / 10;
     const auto nu = static_cast<std::size_t>(node);
@@ -141,14 +140,11 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     // A node whose mapped activations do not reach its region (outside the reachable drive)
     // adds nothing.
     if (own.map(starts[nu], z0, nullptr) && 0.5 * (models[nu].b + models[nu].R * (z0 - models[nu].zc)).squaredNorm() <= target) {
-      bool r = false;
-      ends[static_cast<std::size_t>(e)] = drive_profile_end(own, models[nu], starts[nu], j, side, target, o, &r);
-      refused[static_cast<std::size_t>(e)] = r ? 1 : 0;
+      ends[static_cast<std::size_t>(e)] = drive_profile_end(own, models[nu], starts[nu], j, side, target, o);
     }
     posture_solves += own.solves;
   });
   std::array<int, 10> from{};  // the node whose profile gave each end (−1: the minimum's own value)
-  std::array<bool, 10> uncertain{};  // that profile could not evaluate beyond the end
   for (std::size_t j = 0; j < 5; ++j) {
     s.family[j] = {ends[2 * j], ends[2 * j + 1]};
     if (!profile) continue;
@@ -157,16 +153,13 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     for (int node = 0; node < nodes; ++node) {
       const double lo = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j))];
       const double hi = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j) + 1)];
-      const std::size_t e = 10 + 10 * static_cast<std::size_t>(node) + 2 * j;
       if (std::isfinite(lo) && lo < iv.lower) {
         iv.lower = lo;
         from[2 * j] = node;
-        uncertain[2 * j] = refused[e];
       }
       if (std::isfinite(hi) && hi > iv.upper) {
         iv.upper = hi;
         from[2 * j + 1] = node;
-        uncertain[2 * j + 1] = refused[e + 1];
       }
     }
     s.intervals[j] = iv;
@@ -187,9 +180,10 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       const int e = todo[static_cast<std::size_t>(t)], j = e / 2, side = e % 2 == 0 ? -1 : +1;
       const auto ju = static_cast<std::size_t>(j), nu = static_cast<std::size_t>(from[static_cast<std::size_t>(e)]);
       const double end = side < 0 ? s.intervals[ju].lower : s.intervals[ju].upper;
+      ActivationInterval keep = s.family[ju];  // what the end must hold: the family, the merged fits
+      if (merged) keep = {std::min(keep.lower, (*merged)[ju].lower), std::max(keep.upper, (*merged)[ju].upper)};
       checked[static_cast<std::size_t>(t)] =
-          check_interval_end(own, st, seed, o, ac, j, side, end, uncertain[static_cast<std::size_t>(e)], models[nu],
-                             starts[nu], threshold, s.family[ju], posture_solves);
+          check_interval_end(own, st, seed, o, ac, j, side, end, models[nu], starts[nu], threshold, keep, posture_solves);
     });
     for (std::size_t t = 0; t < todo.size(); ++t) {
       const int e = todo[t];

@@ -27,11 +27,13 @@ struct EndCheckCounts {
 /// its bound where that is inside)
 /// (check_interval_end; counted in `checks`), except those within `reach` (the union of the
 /// intervals of the minima described before: such an end cannot widen the best's union, and
-/// stays as the linearised profile gave it).
+/// stays as the linearised profile gave it). `merged` (optional): the extent per muscle of the
+/// local fits merged into this minimum, which the checked ends hold as they hold the family.
 /// False when the posture map fails at the minimum.
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
-                     const std::array<ActivationInterval, 5>* reach = nullptr);
+                     const std::array<ActivationInterval, 5>* reach = nullptr,
+                     const std::array<ActivationInterval, 5>* merged = nullptr);
 
 }  // namespace vfbeam::fit_detail

@@ -419,10 +419,15 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
     // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
     bool drive_family = false;
     DriveProfiler profiler;
+    // The extent of the local fits merged into this minimum (the reduced search frees all five).
+    std::array<ActivationInterval, 5> merged{};
+    if (reduced && k == 5)
+      for (std::size_t j = 0; j < 5; ++j) merged[j] = families[c][j];
     if (reduced)
       profiler = [&](FitSolution& sol, const Eigen::MatrixXd& J, const Eigen::VectorXd& r, double threshold, bool profile) {
         return drive_family = drive_intervals(main_misfit, pristine, settings, options, drive_box, sol, J, r, threshold,
-                                              profile, posture_solves, end_checks, have_reach ? &reach : nullptr);
+                                              profile, posture_solves, end_checks, have_reach ? &reach : nullptr,
+                                              k == 5 ? &merged : nullptr);
       };
     FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
                              local[static_cast<std::size_t>(reps.front())].cost, c == 0, !stop, profiler);
@@ -433,6 +438,13 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       f.lower = std::min(f.lower, families[c][static_cast<std::size_t>(j)].lower);
       f.upper = std::max(f.upper, families[c][static_cast<std::size_t>(j)].upper);
     }
+    // Every member of the family (the minimum's cost to kFamilyCost) lies within the threshold:
+    // the profile intervals hold it.
+    if (s.interval_method == IntervalMethod::profile)
+      for (std::size_t m = 0; m < 5; ++m) {
+        s.intervals[m].lower = std::min(s.intervals[m].lower, s.family[m].lower);
+        s.intervals[m].upper = std::max(s.intervals[m].upper, s.family[m].upper);
+      }
     if (reduced && s.interval_method == IntervalMethod::profile) {
       for (std::size_t m = 0; m < 5; ++m) {
         reach[m].lower = have_reach ? std::min(reach[m].lower, s.intervals[m].lower) : s.intervals[m].lower;

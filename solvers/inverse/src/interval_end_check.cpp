@@ -49,15 +49,17 @@ std::vector<double> screened_start(GlottisMisfit& m, const CoupledSettings& st, 
 
 EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
                             const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
-                            bool uncertain, const DriveModel& model, const std::array<double, 5>& representative, double threshold,
+                            const DriveModel& model, const std::array<double, 5>& representative, double threshold,
                             const ActivationInterval& keep, std::atomic<int>& posture_solves) {
   const auto ju = static_cast<std::size_t>(j);
   EndCheck out;
   out.end = end;
   PostureMap pm(st, seed, kMapRelaxations);
   const double bound = side > 0 ? o.upper[ju] : o.lower[ju];
-  std::vector<double> inside(ac.begin(), ac.end());  // the nearest point found within the threshold
-  // Whether the least coupled cost with a_j held at v is at most the threshold (the point
+  // Inside: a constrained fit within the threshold plus the margin (not shown outside).
+  const double inside_cost = threshold + kOutsideMargin;
+  std::vector<double> inside(ac.begin(), ac.end());  // the nearest point found inside
+  // Whether the least coupled cost with a_j held at v is inside (the point
   // reached then becomes `inside`).
   // `screened_only`: from the screened start alone (a second valley, away from the region's).
   auto within = [&](double v, bool screened_only = false) {
@@ -66,9 +68,9 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
       starts.push_back(screened_start(m, st, seed, o, j, v, posture_solves));
       if (starts.back().empty()) return false;
       ++out.fits;
-      const LocalSolution l = local_fit(m, starts.back(), o, j, threshold);
-      if (l.cost <= threshold) inside = l.p;
-      return l.cost <= threshold;
+      const LocalSolution l = local_fit(m, starts.back(), o, j, inside_cost);
+      if (l.cost <= inside_cost) inside = l.p;
+      return l.cost <= inside_cost;
     }
     // First the point the linearised cost puts lowest (most often inside already: one solve).
     std::array<double, 5> a0 = representative;
@@ -88,8 +90,8 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
       }
       const std::vector<double>& p = starts[k];
       ++out.fits;
-      const LocalSolution l = local_fit(m, p, o, j, threshold);
-      if (l.cost <= threshold) {
+      const LocalSolution l = local_fit(m, p, o, j, inside_cost);
+      if (l.cost <= inside_cost) {
         inside = l.p;
         return true;
       }
@@ -97,22 +99,33 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
     return false;
   };
   const double centre = ac[ju];
-  if (std::abs(end - centre) < 1e-9 || within(end)) {
+  // An end short of `keep` (the family, the merged fits: all within the threshold) starts from
+  // keep's end, inside by construction.
+  const bool short_of_keep = side > 0 ? end < keep.upper : end > keep.lower;
+  if (short_of_keep) end = side > 0 ? keep.upper : keep.lower;
+  out.end = end;
+  if (short_of_keep || std::abs(end - centre) < 1e-9 || within(end)) {
     out.verified = true;
     // Further out: the bound (the linearised profile may stop short where the drive's cost
-    // is far from linear, as at the vocal processes' collision), and where that profile could
-    // not look (`uncertain`) bisections toward it.
+    // is far from linear, as at the vocal processes' collision); else the end, inside, is not
+    // where the interval ends: it becomes the first point shown outside at steps of ½, 1, 2, 4,
+    // … times its distance from the minimum beyond it (the bound, shown outside, when all
+    // kEndOutwardSteps are inside or the steps reach it).
     if (std::abs(bound - end) > 1e-9) {
       if (within(bound)) {
         out.end = bound;
-      } else if (uncertain) {
-        double in = end, outside = bound;
-        for (int it = 0; it < kEndBisections; ++it) {
-          const double mid = 0.5 * (in + outside);
-          if (within(mid)) in = mid;
-          else outside = mid;
+      } else {
+        out.end = bound;
+        const double unit = std::max(std::abs(end - centre), 1e-3 * std::abs(o.upper[ju] - o.lower[ju]));
+        double step = 0.5 * unit;
+        for (int k = 0; k < kEndOutwardSteps; ++k, step *= 2.0) {
+          const double v = end + (side > 0 ? step : -step);
+          if (side > 0 ? v >= bound : v <= bound) break;
+          if (!within(v)) {
+            out.end = v;
+            break;
+          }
         }
-        if (in != end) out.end = outside;
       }
     }
     posture_solves += pm.solves;

@@ -18,8 +18,17 @@ constexpr int kEndBisections = 4;
 /// Points tried from the old end toward the minimum, at 1/4, 2/4, 3/4 of the way, before the
 /// bisections: the end moves to the outermost crossing found on that grid.
 constexpr int kEndWalk = 3;
+/// Steps a verified end (inside) short of its bound takes outward to the first point shown
+/// outside: ½, 1, 2, 4, 8, 16 times its distance from the minimum.
+constexpr int kEndOutwardSteps = 6;
 /// Halton points of the other four activations screened for a third start where the first two fail.
 constexpr int kEndSamples = 16;
+/// A point counts as outside an interval only where every constrained fit there stays above
+/// the threshold by more than this (½ χ²₁(0.95) again): a local fit's cost is an upper bound of
+/// the constrained minimum and can stop well above it (on a draw of the adductors' end point,
+/// 0.4 above it, crawling along a curved valley), and an end moved inward past a point within
+/// the threshold would exclude it.
+constexpr double kOutsideMargin = kProfileThreshold95;
 
 struct EndCheck {
   double end = 0;         ///< the end after the check [-]
@@ -28,25 +37,25 @@ struct EndCheck {
 };
 
 /// The check of the end `end` of activation j on `side` (−1 lower, +1 upper) of a minimum at
-/// activations `ac` (all five free): the least coupled cost with a_j held at v, the others
-/// fitted (local_fit, stopped once at most `threshold`), from two starts: the minimiser of the
+/// activations `ac` (all five free): whether the least coupled cost with a_j held at v, the
+/// others fitted, is within `threshold` + kOutsideMargin ("inside" below; local_fit, stopped
+/// once there), from two starts: the minimiser of the
 /// linearised drive cost `model` (R5 about the node that gave the end) with a_j held at v
 /// reached from `representative` (that node's representative), and the nearest point found
 /// inside with a_j set to v (first the minimum itself); where both stay above the
-/// threshold at a bound, a third from the best drive among kEndSamples Halton points and the 16
-/// corners of the other four activations' box (posture and beam solves). At the old end within
-/// the threshold: verified. Else the bound is tried from the screened start alone (the end
+/// margin, a third from the best drive among kEndSamples Halton points and the 16
+/// corners of the other four activations' box (posture and beam solves). At the old end inside:
+/// verified. Else the bound is tried from the screened start alone (the end
 /// moving there when it is inside: the profile need not rise monotonically toward it), then the points 1/4, 2/4, 3/4 of the way
 /// back to ac_j until one is inside, then kEndBisections bisections; the end becomes the innermost
-/// point whose constrained fits all stayed above the threshold (never inside `keep`, the
-/// extent the end must hold: the family). An end within the threshold short of its bound is
-/// tried at the bound (the end moving there when it is inside), and when `uncertain` (the
-/// linearised profile could not evaluate beyond it: the posture map refused, near the vocal
-/// processes' collision) by kEndBisections bisections toward it, the end becoming the
-/// innermost point beyond the last one found inside whose fits stayed above the threshold.
+/// point shown outside (never inside `keep`, the extent the end must hold: the family). A
+/// verified end short of its bound is tried at the bound (the end moving there when it is
+/// inside), else the end becomes the first point shown outside at kEndOutwardSteps steps of
+/// ½, 1, 2, … times its distance from the minimum beyond it (the linearised profile can stop short where the drive's cost is far
+/// from linear, as at the vocal processes' collision, and an end inside is not the end).
 EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
                             const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
-                            bool uncertain, const DriveModel& model, const std::array<double, 5>& representative, double threshold,
+                            const DriveModel& model, const std::array<double, 5>& representative, double threshold,
                             const ActivationInterval& keep, std::atomic<int>& posture_solves);
 
 }  // namespace vfbeam::fit_detail

@@ -631,9 +631,9 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 3445);       // measured: 3,132 (558 before the checks)
-  CHECK(r.beam_solves <= 34990);      // 31,810
-  CHECK(r.posture_solves <= 67960);   // 61,779
+  CHECK(r.evaluations <= 2875);       // measured: 2,613 (558 before the checks)
+  CHECK(r.beam_solves <= 34890);      // 31,714
+  CHECK(r.posture_solves <= 66210);   // 60,187
   fo.threads = 1;
   const FitResult one = fit_activations(st, o, fo);
   CHECK(one.evaluations == r.evaluations);
@@ -712,7 +712,7 @@ TEST_CASE("the reduced search's interval ends are checked by coupled fits: an en
   // drive's linearised cost (check_interval_ends = false) against the checked ones.
   const CoupledSettings st = settings40();
   const Activations truth{0.6, 0.6, 0.0, 0.3, 0.0};
-  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 5);
+  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 8);
   FitOptions unchecked_options;
   unchecked_options.check_interval_ends = false;
   const FitResult unchecked = fit_activations(st, o, unchecked_options);
@@ -745,6 +745,6 @@ TEST_CASE("the reduced search's interval ends are checked by coupled fits: an en
       CHECK(c > threshold);
     }
   }
-  CHECK(moved_in >= 1);  // on this draw the linearised ends reach too far (a_ct's upper, as in the README)
+  CHECK(moved_in >= 1);  // on this draw the linearised ends reach too far (a_ia's and a_ct's upper)
   CHECK(r.interval_ends_moved >= moved_in);
 }

@@ -38,7 +38,7 @@ struct FitArgs {
   std::string observed, features, noise = format_value(GlottisObservation{}.noise_m), free = "lca,ia,pca,ct,ta", fixed,
               bounds, starts = std::to_string(FitOptions{}.starts), prior, threads = "0",
               max_iterations = std::to_string(FitOptions{}.max_iterations), output = "-", figure, profile,
-              search = "reduced";
+              search = "reduced", accuracy;
   bool allow_unconverged = false;
   const CLI::App* cmd = nullptr;
 };
@@ -85,6 +85,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   o.threads = parse_int_in("--threads", fa.threads, 0, 256);
   o.max_iterations = parse_int_in("--max-iterations", fa.max_iterations, 1, 10000);
   o.reduced_search = parse_choice<bool>("--search", fa.search, {{"reduced", true}, {"activations", false}});
+  o.accuracy_m = parse_accuracy(fa.cmd, fa.accuracy);
   obs.validate(settings.beam.L0_m);
   o.validate();
   const std::vector<std::string> notes = joined(input_warnings, ca.ineffective("fit"));
@@ -163,6 +164,9 @@ std::function<int()> add_fit_command(CLI::App& app) {
   add_value(fit_cmd, "--profile", fit->profile, "FILE.csv",
             "write the fitted half-gap of every minimum with its one-sigma band: columns "
             "solution,x1_m,x2_m,band_lo_m,band_hi_m");
+  add_value(fit_cmd, "--accuracy", fit->accuracy, "M",
+            std::string(kAccuracyHelp) + " for every reported solution (fitted again on a finer mesh where needed; "
+                                         "the JSON's elements, fit_runs, discretisation_error_m)");
   fit_cmd->add_flag("--allow-unconverged", fit->allow_unconverged,
                     "write the best points reached when no start converges (exit code stays 1)");
   fit_coupled->add_to(fit_cmd);

@@ -90,6 +90,9 @@ void to_json(json& j, const FitResult& r) {
        {"interval_ends_checked", r.interval_ends_checked},
        {"interval_ends_moved", r.interval_ends_moved},
        {"interval_check_fits", r.interval_check_fits},
+       {"elements", r.elements},
+       {"fit_runs", r.fit_runs},
+       {"discretisation_error_m", finite_or_null(r.discretisation_error_m)},
        {"solve_seconds", r.solve_seconds},
        {"sensitivity_seconds", r.sensitivity_seconds},
        {"seconds", r.seconds}};

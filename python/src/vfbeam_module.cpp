@@ -422,7 +422,7 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
                  const std::vector<int>& free, const std::array<double, 5>& fixed, const std::array<double, 5>& lower,
                  const std::array<double, 5>& upper, const std::vector<PriorItem>& priors, int starts, int threads,
                  int max_iterations, const std::string& extent, const std::string& search,
-                 const CoupledSettings& settings) {
+                 const CoupledSettings& settings, double accuracy_m) {
   GlottisObservation obs;
   obs.noise_m = noise;
   if (extent == "whole") obs.extent = ObservationExtent::whole;
@@ -442,6 +442,7 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
   o.starts = starts;
   o.threads = threads;
   o.max_iterations = max_iterations;
+  o.accuracy_m = accuracy_m;
   if (search == "reduced") o.reduced_search = true;
   else if (search == "activations") o.reduced_search = false;
   else throw InvalidInput("search", "'" + search + "'", "{reduced, activations}");
@@ -701,7 +702,8 @@ PYBIND11_MODULE(_vfbeam, m) {
         py::arg("y_range"), py::arg("fixed"), py::arg("resolution"), py::arg("coarse"), py::arg("settings"));
   m.def("fit", &fit_call, py::arg("x1"), py::arg("x2"), py::arg("noise"), py::arg("features_json"), py::arg("free"),
         py::arg("fixed"), py::arg("lower"), py::arg("upper"), py::arg("priors"), py::arg("starts"), py::arg("threads"),
-        py::arg("max_iterations"), py::arg("extent"), py::arg("search"), py::arg("settings"));
+        py::arg("max_iterations"), py::arg("extent"), py::arg("search"), py::arg("settings"),
+        py::arg("accuracy_m") = 0.0);
   m.def("batch", &batch_call, py::arg("activations"), py::arg("threads"), py::arg("settings"),
         py::arg("accuracy_m") = 0.0);
   m.def("phonate", &phonate_call, py::arg("activations"), py::arg("options"), py::arg("signals"), py::arg("settings"));

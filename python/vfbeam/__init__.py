@@ -757,7 +757,7 @@ def _fit_priors(prior, free):
 
 def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=("lca", "ia", "pca", "ct", "ta"),
         fixed=None, bounds=None, starts=16, prior=None, threads=0, max_iterations=100, extent="partial",
-        search="reduced", check=False, **options):
+        search="reduced", check=False, accuracy=None, **options):
     """The inverse problem, as ``vfbeam fit``: the muscle activations that explain an observed
     glottis, with their uncertainty. ``observed_x1``, ``observed_x2``: array-likes of the same
     length (>= 2) with points of the left fold's medial edge [m] (x1 along the medial plane from
@@ -775,8 +775,12 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     anterior commissure to the vocal process: the fold's end is fitted to the largest x1).
     ``search``: 'reduced' (the global search in the drive (strain, theta_g, a_ta) on beam
     solves, where it applies: all five free, no priors, one-way coupling) or 'activations'
-    (multi-start in the free activations), as ``--search``. Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
+    (multi-start in the free activations), as ``--search``. ``accuracy`` (m, as ``--accuracy``;
+    not with ``elements``): fitted again on a finer mesh until every reported solution's
+    discretisation error's estimate is at most this (the result's ``elements``, ``fit_runs``,
+    ``discretisation_error_m``). Options as for shape. Returns a FitResult (``.best``, ``.solutions``,
     ``.status``, the JSON summary's keys). Ctrl-C stops it (KeyboardInterrupt)."""
+    acc = _accuracy(accuracy, options)
     settings = _settings(_options("fit", _COUPLED_OPTIONS, options))
     x1, x2 = _observed(observed_x1, observed_x2, features)
     features_json = None if features is None else _features_json(features)
@@ -787,7 +791,7 @@ def fit(observed_x1=None, observed_x2=None, *, noise=20e-6, features=None, free=
     summary, interrupted = _call(_vfbeam.fit, x1, x2, _number("noise", noise), features_json, free_muscles, fixed_values, lower,
                     upper, priors, _integer("starts", starts), _integer("threads", threads, (0, 256)),
                     _integer("max_iterations", max_iterations), str(extent), _text("search", search), settings,
-                    command="fit")
+                    acc, command="fit")
     result = FitResult(summary)
     if interrupted:
         raise FitInterrupted(result)

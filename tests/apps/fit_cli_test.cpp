@@ -1,5 +1,6 @@
 // vfbeam fit through the command line: a real run (JSON keys, the truth inside the intervals,
 // the figure), a features file, and bad input (exit 2, the option named, no output).
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -43,6 +44,11 @@ TEST_CASE("vfbeam fit recovers the activations of a computed shape and writes it
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "fit.json"));
   for (const char* k : {"status", "message", "solutions", "identifiability", "evaluations", "seconds", "free", "fixed"})
     CHECK(j.contains(k));
+  CHECK(j["elements"] == 40);  // the mesh of the solutions (no --accuracy: --elements')
+  CHECK(j["fit_runs"] == 1);
+  double worst = 0;  // the largest estimate over the reported solutions
+  for (const auto& sol : j["solutions"]) worst = std::max(worst, sol["beam"]["discretisation_error_m"].get<double>());
+  CHECK(j["discretisation_error_m"].get<double>() == worst);
   CHECK(j["status"] == "converged");
   const nlohmann::json& best = j["solutions"][0];
   for (const char* k : {"activations", "cost", "rms_m", "pattern", "intervals", "posture", "beam", "identifiability"})
@@ -111,6 +117,8 @@ TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[
                   {ok + " --bounds lca=0.8:0.2", "--bounds lca"},
                   {ok + " --prior ta=0.5:0", "--prior ta sigma"},
                   {ok + " --starts 0", "--starts"},
+                  {ok + " --accuracy 1e-8", "--accuracy"},  // with --elements
+                  {"fit --observed '" + (dir / "ok.csv").string() + "' --accuracy 2e-4", "--accuracy"},
                   {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"},
                   {ok + " --features '" + (dir / "overflow.json").string() + "'", "not valid JSON"}},
                  dir / "out.json", dir);

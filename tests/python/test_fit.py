@@ -192,3 +192,23 @@ def test_check_raises_when_no_start_converges(observed):
         vfbeam.fit(x1, x2, noise=NOISE, free=("lca",), fixed={"ia": 0.6, "ct": 0.3}, starts=1, max_iterations=1,
                    elements=20, check=True)
     assert e.value.result.status == r.status
+
+
+def test_accuracy_fits_again_on_a_finer_mesh_as_the_cli_does(observed, tmp_path):
+    x1, x2 = observed
+    args = dict(free=["ct", "ta"], fixed={"lca": 0.6, "ia": 0.6}, starts=2, threads=1, search="activations")
+    r = vfbeam.fit(x1, x2, noise=NOISE, **args)
+    assert r.elements == 100 and r.fit_runs == 1
+    assert r.discretisation_error_m == max(s["beam"]["discretisation_error_m"] for s in r.solutions)
+    # An accuracy above the default mesh's estimate: no second fit; the CLI's summary is the same.
+    fine = vfbeam.fit(x1, x2, noise=NOISE, accuracy=1e-4, **args)
+    csv = "x1,x2\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(x1.tolist(), x2.tolist()))
+    (tmp_path / "obs.csv").write_text(csv)
+    _, out, _ = run_cli("fit", "--observed", tmp_path / "obs.csv", "--noise", repr(NOISE), "--free", "ct,ta", "--fixed",
+                        "lca=0.6,ia=0.6", "--starts", "2", "--threads", "1", "--search", "activations",
+                        "--accuracy", "1e-4")
+    assert untimed(fine.to_dict()) == untimed(json.loads(out))
+    with pytest.raises(vfbeam.InvalidInputError, match="accuracy"):
+        vfbeam.fit(x1, x2, noise=NOISE, accuracy=1e-8, elements=40, **args)
+    with pytest.raises(vfbeam.InvalidInputError, match="accuracy"):
+        vfbeam.fit(x1, x2, noise=NOISE, accuracy=1e-2, **args)

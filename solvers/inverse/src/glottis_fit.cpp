@@ -16,6 +16,8 @@
 #include "drive_search.hpp"
 #include "fit_tasks.hpp"
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/solvers/beam/beam_run.hpp"
+#include "vfbeam/solvers/beam/discretisation_error.hpp"
 
 // The fit's top level (docs/inverse.md §5–§8, §10): the options, the starts (the search in the
 // activations, or the reduced search's mapped drive minima, drive_search.cpp), the coupled local
@@ -40,6 +42,7 @@ void FitOptions::validate() const {
   require_in_closed("threads", threads, 0, 256);
   require_in_closed("band_points", band_points, 2, 10000);
   require_in_closed("profile_bisections", profile_bisections, 1, 50);
+  if (accuracy_m != 0) require_in_closed("accuracy_m", accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
 }
 
 const char* to_string(IntervalMethod m) {
@@ -207,10 +210,12 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   return fit_activations(settings, observation, options, [&progress](const Progress& p) { return progress(p.message); });
 }
 
-FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const ProgressCallback& progress) {
+namespace {
+
+/// The fit on the mesh of `settings` (fit_activations without FitOptions::accuracy_m).
+FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation& observation, const FitOptions& options,
+                      const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  options.validate();
   GlottisMisfit main_misfit(settings, observation, options.parameters);  // validates the rest
   // The stop: asked for by the progress callback (its false) or by options.should_stop. The
   // copies that run the starts, the screening and the profiles refuse new solves once it is;
@@ -513,6 +518,49 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
   }
   result.seconds = seconds_since(t0);
   return result;
+}
+
+}  // namespace
+
+FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                          const FitOptions& options, const ProgressCallback& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  options.validate();
+  CoupledSettings s = settings;
+  for (int runs = 1;; ++runs) {
+    FitResult r = fit_on_mesh(s, observation, options, progress);
+    r.fit_runs = runs;
+    r.elements = s.elements;
+    double worst_m = r.solutions.empty() ? NAN : 0.0;
+    for (const FitSolution& sol : r.solutions)
+      worst_m = std::isnan(sol.solution.shape.discretisation_error_m) ? NAN
+                                                                       : std::max(worst_m, sol.solution.shape.discretisation_error_m);
+    r.discretisation_error_m = worst_m;
+    if (options.accuracy_m == 0 || r.status != SolverStatus::converged || !(worst_m > options.accuracy_m)) {
+      r.seconds = seconds_since(t0);
+      return r;
+    }
+    DiscretisationEstimate e;
+    e.error_m = worst_m;
+    e.order = discretisation_order(s.beam.theory);
+    e.elements = s.elements;
+    const int next = elements_for_accuracy(options.accuracy_m, s.elements, e);
+    if (next <= s.elements) {  // the finest mesh already: the best solution says how far it is
+      r.solutions.front().warnings.push_back("the discretisation error's estimate " + format_value(worst_m) +
+                                             " m is above the accuracy asked for, " + format_value(options.accuracy_m) +
+                                             " m, on " + std::to_string(s.elements) + " elements");
+      r.seconds = seconds_since(t0);
+      return r;
+    }
+    if (progress && !progress(Progress{static_cast<std::size_t>(runs), 0, std::nan(""),
+                                       "discretisation error " + format_value(worst_m) + " m is above the accuracy asked for, " +
+                                           format_value(options.accuracy_m) + " m, on " + std::to_string(s.elements) +
+                                           " elements: fitting again on " + std::to_string(next)})) {
+      r.seconds = seconds_since(t0);
+      return r;
+    }
+    s.elements = next;
+  }
 }
 
 }  // namespace vfbeam

@@ -748,3 +748,38 @@ TEST_CASE("the reduced search's interval ends are checked by coupled fits: an en
   CHECK(moved_in >= 1);  // on this draw the linearised ends reach too far (a_ia's and a_ct's upper)
   CHECK(r.interval_ends_moved >= moved_in);
 }
+
+TEST_CASE("accuracy_m fits again on the mesh the discretisation error's estimate asks for", "[solvers][fit]") {
+  // A Timoshenko fold in contact (LCA = IA = 1, TA = 0.5), whose 40-element estimate is far
+  // above the accuracy asked for: the fit runs again on finer meshes until every reported
+  // solution's estimate meets it.
+  CoupledSettings st = settings40();
+  st.beam.theory = BeamTheory::timoshenko;
+  const Activations truth{1.0, 1.0, 0.0, 0.0, 0.5};
+  const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 0.0, 1);
+  FitOptions fo;
+  fo.parameters.free = {false, false, false, true, true};
+  fo.parameters.fixed = truth;
+  fo.starts = 2;
+  fo.profile_intervals = false;
+  const FitResult coarse = fit_activations(st, o, fo);
+  REQUIRE(coarse.status == SolverStatus::converged);
+  CHECK(coarse.elements == 40);
+  CHECK(coarse.fit_runs == 1);
+  const double e40 = coarse.discretisation_error_m;
+  REQUIRE(e40 > 1e-7);
+  fo.accuracy_m = e40 / 20;
+  const FitResult r = fit_activations(st, o, fo);
+  REQUIRE(r.status == SolverStatus::converged);
+  INFO("40 elements: " << e40 << " m; chosen " << r.elements << " elements: " << r.discretisation_error_m << " m");
+  CHECK(r.elements > 40);
+  CHECK(r.fit_runs >= 2);
+  CHECK(r.discretisation_error_m <= fo.accuracy_m);
+  for (const FitSolution& s : r.solutions) CHECK(s.solution.shape.discretisation_error_m <= fo.accuracy_m);
+  // On the fine mesh the fit finds the truth the observation was made from (on 40 elements:
+  // the two meshes' shapes differ by that mesh's error at the truth, a few µm).
+  CHECK(r.solutions.front().activations.ta == Approx(truth.ta).margin(0.01));
+  fo.accuracy_m = 1e-3;
+  CHECK_THROWS_MATCHES(fit_activations(st, o, fo), InvalidInput, Catch::Matchers::Predicate<InvalidInput>(
+                                                                     [](const InvalidInput& e) { return e.parameter() == "accuracy_m"; }));
+}

@@ -8,6 +8,7 @@
 /// intervals per activation and the one-sigma band of the fitted half-gap.
 #include <array>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,17 +47,23 @@ struct FitOptions {
   /// which ran, and why).
   bool reduced_search = true;
   /// The reduced search's profile interval ends checked by coupled solves (docs/inverse.md §10,
-  /// "Checked ends"): at each end a coupled fit with that activation held there and the other
-  /// four fitted; where its cost stays above the threshold the end moves back toward the
-  /// minimum, only as far as such fits show the cost above it. false: the ends of the drive's
-  /// linearised cost, unchecked (conservative, possibly too wide).
+  /// "Checked ends"): at each end coupled fits with that activation held there and the other
+  /// four fitted; an end where they stay above the threshold plus a margin of 1.92 moves back
+  /// toward the minimum, only as far as such fits show it outside, and an end where one
+  /// reaches it steps outward to the first point shown outside (or its bound). false: the ends
+  /// of the drive's linearised cost, unchecked (too wide or too narrow).
   bool check_interval_ends = true;
+  /// 0: the fit on the mesh of CoupledSettings::elements; else in [1e-9, 1e-4] m: fitted again
+  /// on the mesh elements_for_accuracy predicts from the largest discretisation error's
+  /// estimate of the reported solutions, until it is at most this (FitResult::elements,
+  /// fit_runs, discretisation_error_m).
+  double accuracy_m = 0.0;
   int profile_bisections = 8;      ///< bisections per interval end, in [1, 50] (the end to ~range/2⁶,
                                    ///< then interpolated linearly in the cost)
   /// Throws InvalidInput: "bounds.<muscle>" unless 0 ≤ lower < upper ≤ 1 for free muscles,
   /// "starts" outside [1, 10000], "screening" outside [1, 100], "max_iterations" outside [1, 10000], "cluster_tolerance"
-  /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], and those of
-  /// parameters.validate().
+  /// outside (0, 1], "threads" outside [0, 256], "band_points" outside [2, 10000], "accuracy_m"
+  /// neither 0 nor in [1e-9, 1e-4], and those of parameters.validate().
   void validate() const;
 };
 
@@ -139,6 +146,11 @@ struct FitResult {
   int interval_ends_checked = 0; ///< reduced-search interval ends checked by coupled constrained fits
   int interval_ends_moved = 0;   ///< of which moved: inward (the checks' costs above the threshold) or out to the bound
   int interval_check_fits = 0;   ///< constrained coupled fits run for those checks (their solves are in interval_evaluations)
+  int elements = 0;              ///< the mesh of the reported solutions
+  int fit_runs = 1;              ///< fits run (more than one under FitOptions::accuracy_m; the counters are the last run's)
+  /// The largest discretisation error's estimate over the reported solutions [m] (NaN when one
+  /// has none or there is no solution).
+  double discretisation_error_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The i-th point (i ≥ 0) of the Halton sequence in `dimensions` ≤ 5 (bases 2, 3, 5, 7, 11),

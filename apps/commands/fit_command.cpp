@@ -71,15 +71,15 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
   }
   if (given(fa.cmd, "--bounds")) {
     parse_bounds("--bounds", fa.bounds, o.lower, o.upper);
-    for (int k = 0; k < 5; ++k)
-      if (!o.parameters.free[static_cast<std::size_t>(k)] && (o.lower[static_cast<std::size_t>(k)] != 0.0 || o.upper[static_cast<std::size_t>(k)] != 1.0))
-        throw InvalidInput("--bounds", "bounds " + std::string(muscle_key(k)) + ", which --free does not fit");
+    for (const Muscle k : kMuscles)
+      if (!o.parameters.free[index_of(k)] && (o.lower[index_of(k)] != 0.0 || o.upper[index_of(k)] != 1.0))
+        throw InvalidInput("--bounds", "bounds " + std::string(to_string(k)) + ", which --free does not fit");
   }
   if (given(fa.cmd, "--prior")) {
     parse_priors("--prior", fa.prior, o.parameters.priors);
-    for (int k = 0; k < 5; ++k)
-      if (o.parameters.priors[static_cast<std::size_t>(k)] && !o.parameters.free[static_cast<std::size_t>(k)])
-        throw InvalidInput("--prior", "gives a prior for " + std::string(muscle_key(k)) + ", which --free does not fit");
+    for (const Muscle k : kMuscles)
+      if (o.parameters.priors[index_of(k)] && !o.parameters.free[index_of(k)])
+        throw InvalidInput("--prior", "gives a prior for " + std::string(to_string(k)) + ", which --free does not fit");
   }
   o.starts = parse_int_in("--starts", fa.starts, 1, 10000);
   o.threads = parse_int_in("--threads", fa.threads, 0, 256);

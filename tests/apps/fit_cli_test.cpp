@@ -1,6 +1,8 @@
 // vfbeam fit through the command line: a real run (JSON keys, the truth inside the intervals,
 // the figure), a features file, and bad input (exit 2, the option named, no output).
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -117,6 +119,7 @@ TEST_CASE("vfbeam fit refuses bad input with exit code 2 and writes nothing", "[
                   {ok + " --bounds lca=0.8:0.2", "--bounds lca"},
                   {ok + " --prior ta=0.5:0", "--prior ta sigma"},
                   {ok + " --starts 0", "--starts"},
+                  {ok + " --bounds ct=0.1:0.9,CT=0:0.5", "names ct twice"},
                   {ok + " --accuracy 1e-8", "--accuracy"},  // with --elements
                   {"fit --observed '" + (dir / "ok.csv").string() + "' --accuracy 2e-4", "--accuracy"},
                   {ok + " --features '" + (dir / "typo.json").string() + "'", "unknown feature 'posterior_gapp'"},
@@ -194,4 +197,17 @@ TEST_CASE("vfbeam fit --profile writes every minimum's half-gap with its one-sig
   const CliRun mixed = run_cli("fit --observed '" + (dir / "obs.csv").string() + "' --profile -", dir);
   CHECK(mixed.exit_code == 2);
   CHECK(mixed.err.find("--profile") != std::string::npos);
+}
+
+TEST_CASE("--bounds and --prior name muscles in any letter case, with or without a_, spaces around", "[apps]") {
+  std::array<double, 5> lower{0, 0, 0, 0, 0}, upper{1, 1, 1, 1, 1};
+  vfbeam::cli::parse_bounds("--bounds", "CT=0.1:0.9, a_ta=0:0.5", lower, upper);
+  CHECK(lower == std::array<double, 5>{0, 0, 0, 0.1, 0});
+  CHECK(upper == std::array<double, 5>{1, 1, 1, 0.9, 0.5});
+  std::array<std::optional<vfbeam::ActivationPrior>, 5> priors{};
+  vfbeam::cli::parse_priors("--prior", " A_LCA=0.5:0.1", priors);
+  REQUIRE(priors[0]);
+  CHECK(priors[0]->mean == 0.5);
+  CHECK(!priors[1]);
+  CHECK_THROWS_WITH(vfbeam::cli::parse_bounds("--bounds", "jaw=0:1", lower, upper), Catch::Contains("unknown muscle 'jaw'"));
 }

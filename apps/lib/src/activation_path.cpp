@@ -21,7 +21,7 @@ const char* muscle_key(int k) { return kMuscleNames[static_cast<std::size_t>(k)]
 
 int muscle_index(const std::string& key) {
   for (int i = 0; i < 5; ++i)
-    if (key == muscle_key(i)) return i;
+    if (key == kMuscleNames[static_cast<std::size_t>(i)]) return i;
   return -1;
 }
 

@@ -1,12 +1,14 @@
 #include "vfbeam/cli/fit_input.hpp"
 
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "vfbeam/cli/activation_path.hpp"
 #include "vfbeam/cli/csv_table.hpp"
 #include "vfbeam/cli/number_parse.hpp"
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/core/muscle.hpp"
 
 namespace vfbeam::cli {
 
@@ -62,17 +64,20 @@ namespace {
 template <class F>
 void for_each_pair(const std::string& option, const std::string& text, const char* what, F&& f) {
   std::stringstream ss(text);
-  bool seen[5] = {false, false, false, false, false};
+  PerMuscle<bool> seen;
   int items = 0;
   for (std::string item; std::getline(ss, item, ',');) {
     ++items;
     const auto eq = item.find('='), colon = item.find(':');
     if (eq == std::string::npos || colon == std::string::npos || colon < eq)
       throw InvalidInput(option, "item '" + item + "' must be muscle=" + what);
-    const std::string key = item.substr(0, eq);
-    const int k = muscle_index(key);
-    if (k < 0) throw InvalidInput(option, "unknown muscle '" + key + "' (the muscles are lca, ia, pca, ct, ta)");
-    if (seen[k]) throw InvalidInput(option, "names " + key + " twice");
+    std::string key = item.substr(0, eq);
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    const std::optional<Muscle> named = muscle_named(key);
+    if (!named) throw InvalidInput(option, "unknown muscle '" + key + "' (the muscles are lca, ia, pca, ct, ta)");
+    const Muscle k = *named;
+    if (seen[k]) throw InvalidInput(option, "names " + std::string(to_string(k)) + " twice");
     seen[k] = true;
     f(k, item.substr(eq + 1, colon - eq - 1), item.substr(colon + 1));
   }
@@ -83,24 +88,24 @@ void for_each_pair(const std::string& option, const std::string& text, const cha
 
 void parse_bounds(const std::string& option, const std::string& text, std::array<double, 5>& lower,
                   std::array<double, 5>& upper) {
-  for_each_pair(option, text, "lower:upper", [&](int k, const std::string& a, const std::string& b) {
-    const std::string where = option + " " + muscle_key(k);
+  for_each_pair(option, text, "lower:upper", [&](Muscle k, const std::string& a, const std::string& b) {
+    const std::string where = option + " " + to_string(k);
     const double lo = parse_number_in(where, a, 0.0, 1.0), hi = parse_number_in(where, b, 0.0, 1.0);
     if (!(lo < hi)) throw InvalidInput(where, a + ":" + b, "lower:upper with 0 <= lower < upper <= 1");
-    lower[static_cast<std::size_t>(k)] = lo;
-    upper[static_cast<std::size_t>(k)] = hi;
+    lower[index_of(k)] = lo;
+    upper[index_of(k)] = hi;
   });
 }
 
 void parse_priors(const std::string& option, const std::string& text,
                   std::array<std::optional<ActivationPrior>, 5>& priors) {
-  for_each_pair(option, text, "mean:sigma", [&](int k, const std::string& a, const std::string& b) {
-    const std::string where = option + " " + muscle_key(k);
+  for_each_pair(option, text, "mean:sigma", [&](Muscle k, const std::string& a, const std::string& b) {
+    const std::string where = option + " " + to_string(k);
     ActivationPrior p;
     p.mean = parse_number_in(where + " mean", a, 0.0, 1.0);
     p.sigma = parse_number(where + " sigma", b);
     if (!(p.sigma > 0.0) || p.sigma > 100.0) throw InvalidInput(where + " sigma", b, "(0, 100]");
-    priors[static_cast<std::size_t>(k)] = p;
+    priors[index_of(k)] = p;
   });
 }
 

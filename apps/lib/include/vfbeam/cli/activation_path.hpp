@@ -12,10 +12,11 @@
 
 namespace vfbeam::cli {
 
-/// The command-line and CSV key of muscle k in Activations::muscle order ("lca", … "ta").
-const char* muscle_key(int k);
-/// The muscle index of a key, or −1.
-int muscle_index(const std::string& key);
+/// Deprecated: the key of muscle k in model order; use to_string(Muscle) (core/muscle.hpp).
+[[deprecated("use to_string(Muscle)")]] const char* muscle_key(int k);
+/// Deprecated: the index of an exact lower-case key, or −1; use muscle_named (core/muscle.hpp),
+/// which also takes any letter case and the a_ of the CSV columns.
+[[deprecated("use muscle_named")]] int muscle_index(const std::string& key);
 
 /// Throws InvalidInput(option, …) for anything malformed.
 Activations parse_activation_list(const std::string& option, const std::string& text);

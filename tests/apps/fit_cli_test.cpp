@@ -199,7 +199,7 @@ TEST_CASE("vfbeam fit --profile writes every minimum's half-gap with its one-sig
   CHECK(mixed.err.find("--profile") != std::string::npos);
 }
 
-TEST_CASE("--bounds and --prior name muscles in any letter case, with or without a_, spaces around", "[apps]") {
+TEST_CASE("the fit's --bounds and --prior name muscles in any letter case, with or without a_, spaces around", "[apps]") {
   std::array<double, 5> lower{0, 0, 0, 0, 0}, upper{1, 1, 1, 1, 1};
   vfbeam::cli::parse_bounds("--bounds", "CT=0.1:0.9, a_ta=0:0.5", lower, upper);
   CHECK(lower == std::array<double, 5>{0, 0, 0, 0.1, 0});

@@ -7,6 +7,7 @@
 /// Joint unknowns q = (ξ_a [m], ψ_a [m], θ_a [rad], ε_t [-], ε_r [-]).
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "vfbeam/core/muscle.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
@@ -175,6 +176,25 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
     using std::asin;
     return asin(arg) - phi0;
   }
+  // The search is a pure function of (x_caj, x02_rest, y_caj, ξ_a, θ_a) and, near the
+  // collision, 101 steps long; a posture solve evaluates the same state several times (the
+  // residual, its norm, the outputs), so each thread keeps its last value evaluation. The
+  // result is the loop's, bit for bit.
+  struct Last {
+    double x_caj = NAN, x02 = NAN, y_caj = NAN, xi = NAN, th = NAN, result = NAN;
+  };
+  [[maybe_unused]] Last* last = nullptr;
+  if constexpr (std::is_same_v<S, double>) {
+    thread_local Last memo;
+    last = &memo;
+    if (memo.xi == xi_a && memo.th == theta_a && memo.x_caj == p.x_caj_m && memo.x02 == p.x02_rest_m &&
+        memo.y_caj == p.y_caj_m)
+      return memo.result;
+  }
+  auto done = [&](const S& theta) {
+    if constexpr (std::is_same_v<S, double>) *last = Last{p.x_caj_m, p.x02_rest_m, p.y_caj_m, xi_a, theta_a, theta};
+    return theta;
+  };
   S theta = theta_a;
   const double c = p.x_caj_m - p.x02_rest_m;
   // sin θ and cos θ are carried along the iteration by exact rotations: the updates are
@@ -183,7 +203,7 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
   S st = sin(theta), ct = cos(theta);
   for (int n = 0;; ++n) {
     const S X = p.x_caj_m - c * ct + p.y_caj_m * st + xi_a;  // ξ02(θ), as xi02_at
-    if ((X > 0.0 && X < target) || n > 100) return theta;
+    if ((X > 0.0 && X < target) || n > 100) return done(theta);
     const S G = 2.0 * (X - target) * (c * st + p.y_caj_m * ct);
     const S d = -100.0 * G;
     theta = theta + d;

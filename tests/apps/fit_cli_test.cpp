@@ -200,14 +200,14 @@ TEST_CASE("vfbeam fit --profile writes every minimum's half-gap with its one-sig
 }
 
 TEST_CASE("the fit's --bounds and --prior name muscles in any letter case, with or without a_, spaces around", "[apps]") {
-  std::array<double, 5> lower{0, 0, 0, 0, 0}, upper{1, 1, 1, 1, 1};
+  vfbeam::PerMuscle<double> lower{0, 0, 0, 0, 0}, upper{1, 1, 1, 1, 1};
   vfbeam::cli::parse_bounds("--bounds", "CT=0.1:0.9, a_ta=0:0.5", lower, upper);
   CHECK(lower == std::array<double, 5>{0, 0, 0, 0.1, 0});
   CHECK(upper == std::array<double, 5>{1, 1, 1, 0.9, 0.5});
-  std::array<std::optional<vfbeam::ActivationPrior>, 5> priors{};
+  vfbeam::PerMuscle<std::optional<vfbeam::ActivationPrior>> priors;
   vfbeam::cli::parse_priors("--prior", " A_LCA=0.5:0.1", priors);
-  REQUIRE(priors[0]);
-  CHECK(priors[0]->mean == 0.5);
-  CHECK(!priors[1]);
+  REQUIRE(priors[vfbeam::Muscle::lca]);
+  CHECK(priors[vfbeam::Muscle::lca]->mean == 0.5);
+  CHECK(!priors[vfbeam::Muscle::ia]);
   CHECK_THROWS_WITH(vfbeam::cli::parse_bounds("--bounds", "jaw=0:1", lower, upper), Catch::Contains("unknown muscle 'jaw'"));
 }

@@ -27,12 +27,33 @@ constexpr const char* to_string(Muscle m) {
 /// ("lca", "LCA", "a_lca"); nullopt for anything else.
 std::optional<Muscle> muscle_named(std::string_view name);
 
-/// A value per muscle, indexed by Muscle.
+/// A value per muscle, indexed by Muscle (or by position in model order, for loops and for
+/// code written against the std::array<T, 5> it replaces: it converts from one, and offers
+/// size, begin, end and data).
 template <class T>
 struct PerMuscle {
   std::array<T, 5> values{};
+  constexpr PerMuscle() = default;
+  constexpr PerMuscle(const std::array<T, 5>& v) : values(v) {}  // NOLINT: implicit by design
+  /// The five values in model order: PerMuscle<double>{0, 0, 0, 0, 0}.
+  template <class... U>
+    requires(sizeof...(U) == 5)
+  constexpr PerMuscle(U... v) : values{static_cast<T>(v)...} {}
   constexpr T& operator[](Muscle m) { return values[index_of(m)]; }
   constexpr const T& operator[](Muscle m) const { return values[index_of(m)]; }
+  /// Position k ∈ [0, 5) in model order (index_of).
+  constexpr T& operator[](std::size_t k) { return values[k]; }
+  constexpr const T& operator[](std::size_t k) const { return values[k]; }
+  /// The values as the std::array<T, 5> of model order (for code that takes one).
+  constexpr operator const std::array<T, 5>&() const { return values; }  // NOLINT: implicit by design
+  constexpr operator std::array<T, 5>&() { return values; }              // NOLINT: implicit by design
+  static constexpr std::size_t size() { return 5; }
+  constexpr T* begin() { return values.data(); }
+  constexpr T* end() { return values.data() + 5; }
+  constexpr const T* begin() const { return values.data(); }
+  constexpr const T* end() const { return values.data() + 5; }
+  constexpr T* data() { return values.data(); }
+  constexpr const T* data() const { return values.data(); }
   friend constexpr bool operator==(const PerMuscle&, const PerMuscle&) = default;
 };
 

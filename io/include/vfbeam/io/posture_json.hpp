@@ -21,6 +21,11 @@ nlohmann::json muscle_object(const std::array<T, 5>& v) {
   for (std::size_t k = 0; k < v.size(); ++k) j[kMuscleNames[k]] = v[k];
   return j;
 }
+/// The same for a value per muscle.
+template <class T>
+nlohmann::json muscle_object(const PerMuscle<T>& v) {
+  return muscle_object(v.values);
+}
 
 /// {"lca", "ia", "pca", "ct", "ta"} [-].
 void to_json(nlohmann::json& j, const Activations& a);

@@ -20,8 +20,8 @@ namespace vfbeam {
 
 struct FitOptions {
   FitParameters parameters;                      ///< free muscles, fixed values, priors
-  std::array<double, 5> lower{0, 0, 0, 0, 0};    ///< bounds per muscle [-], within [0, 1]
-  std::array<double, 5> upper{1, 1, 1, 1, 1};
+  PerMuscle<double> lower{0, 0, 0, 0, 0};    ///< bounds per muscle [-], within [0, 1]
+  PerMuscle<double> upper{1, 1, 1, 1, 1};
   int starts = 16;                 ///< starting points (Halton points in the box), ≥ 1
   /// Candidates per start screened by one point solve each (a coarse batch): the starts are
   /// the lowest-cost candidates that lie apart; 1 takes the first `starts` Halton points.
@@ -97,19 +97,19 @@ struct FitSolution {
   /// over them), {a_k : min over the other activations of the cost ≤
   /// best cost + ½ χ²₁(0.95)} within the bounds (through the undetermined directions too);
   /// else the linearised ones.
-  std::array<ActivationInterval, 5> intervals;
+  PerMuscle<ActivationInterval> intervals;
   IntervalMethod interval_method = IntervalMethod::linearised;
   /// a ± 1.96 √C_kk with C = (SᵀS)⁻¹ (priors included), clipped to the bounds; the whole box
   /// for a muscle in an undetermined direction.
-  std::array<ActivationInterval, 5> linearised_intervals;
-  std::array<bool, 5> at_bound{};               ///< the activation sits on a bound (within 1e-6)
+  PerMuscle<ActivationInterval> linearised_intervals;
+  PerMuscle<bool> at_bound{};               ///< the activation sits on a bound (within 1e-6)
   Identifiability identifiability;              ///< of the data rows (priors excluded)
   int starts = 0;                               ///< starting points that ended in this minimum
   /// The range of each activation over the starts merged into this minimum [-]: those within
   /// cluster_tolerance of it and those whose fitted residuals agree with its own (RMS
   /// difference ≤ 0.01): other activations that explain the observation as well, along the
   /// undetermined directions. A fixed muscle's is its value.
-  std::array<ActivationInterval, 5> family;
+  PerMuscle<ActivationInterval> family;
   CoupledSolution solution;                     ///< the point solve at the activations
   /// The fitted half-gap along the fold with its one-sigma band from the activations'
   /// linearised covariance: x1 [m], x2 [m], σ [m] (NaN where a direction is undetermined).

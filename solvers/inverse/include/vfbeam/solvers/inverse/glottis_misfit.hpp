@@ -37,9 +37,9 @@ struct ActivationPrior {
 
 /// Which activations are fitted, where the others are held, and the priors.
 struct FitParameters {
-  std::array<bool, 5> free{true, true, true, true, true};  ///< per muscle (lca, ia, pca, ct, ta)
+  PerMuscle<bool> free{true, true, true, true, true};  ///< per muscle (lca, ia, pca, ct, ta)
   Activations fixed;  ///< the values of the muscles that are not free [-]
-  std::array<std::optional<ActivationPrior>, 5> priors;  ///< used for free muscles only
+  PerMuscle<std::optional<ActivationPrior>> priors;  ///< used for free muscles only
   std::vector<int> free_muscles() const;
   /// Throws InvalidInput: "free" when no muscle is free, "fixed.a_*" outside [0, 1],
   /// "priors.<muscle>.mean" outside [0, 1] or ".sigma" not > 0.

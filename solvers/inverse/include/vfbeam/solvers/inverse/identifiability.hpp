@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "vfbeam/core/muscle.hpp"
+
 namespace vfbeam {
 
 /// The 95 % two-sided normal quantile.
@@ -29,7 +31,7 @@ const char* to_string(Determination d);
 Determination determination_of(double half_width);
 
 struct ActivationDirection {
-  std::array<double, 5> weights{};  ///< unit vector over (lca, ia, pca, ct, ta); 0 for muscles not fitted
+  PerMuscle<double> weights{};  ///< unit vector over (lca, ia, pca, ct, ta); 0 for muscles not fitted
   double singular_value = 0;        ///< σ [1 per unit activation]
   double half_width = 0;            ///< 95 % half-width of the combination, kNormalQuantile95/σ [-] (inf for σ = 0)
   std::string combination;          ///< in words, e.g. "a_lca + 0.98 a_ia - 0.21 a_ta"

@@ -100,3 +100,22 @@ TEST_CASE("muscles by name: model order, names in any case with or without a_, a
   seen[Muscle::pca] = true;
   CHECK(seen.values == std::array<bool, 5>{false, false, true, false, false});
 }
+
+TEST_CASE("a value per muscle: by Muscle or by position, to and from the std::array of model order", "[core]") {
+  using vfbeam::Muscle;
+  using vfbeam::PerMuscle;
+  PerMuscle<double> v{0.1, 0.2, 0.3, 0.4, 0.5};
+  CHECK(v[Muscle::pca] == 0.3);
+  CHECK(v[std::size_t{3}] == 0.4);
+  const std::array<double, 5>& a = v;  // the model-order view
+  CHECK(a[4] == 0.5);
+  CHECK(a.data() == v.data());
+  PerMuscle<double> w = std::array<double, 5>{0.1, 0.2, 0.3, 0.4, 0.5};
+  CHECK(w == v);
+  w[Muscle::lca] = 1.0;
+  CHECK(w != v);
+  double sum = 0;
+  for (double x : w) sum += x;
+  CHECK(sum == Approx(2.4));
+  CHECK(PerMuscle<bool>{}.size() == 5);
+}

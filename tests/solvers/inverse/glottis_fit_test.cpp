@@ -253,6 +253,13 @@ TEST_CASE("round trips: noisy shapes of known activations are fitted at least as
     const FitSolution& best = r.solutions.front();
     const double truth_rms = rms_at(st, o, fo.parameters, a);
     CHECK(best.rms_m <= truth_rms * (1 + 1e-6));
+    // What the data determine is recovered: the fitted shape is the true one to within the
+    // noise. At the observed positions its half-gap differs from the noiseless truth's by an RMS
+    // of about σ √(ν/m) (ν ≈ 3 determined combinations, m = 25 points: ≈ 7 µm), below σ.
+    const GlottisObservation clean = observe(st, a, 0.0, 1.0, 25, 0.0, 0);
+    const double shape_error_m = rms_at(st, clean, fo.parameters, best.activations);
+    INFO("the fitted shape's RMS distance from the true one: " << shape_error_m << " m");
+    CHECK(shape_error_m < 20e-6);
     CHECK(best.interval_method == IntervalMethod::linearised);
     CHECK(std::isfinite(best.cost));
     // The band is that of the shape, which the undetermined directions do not move: finite.

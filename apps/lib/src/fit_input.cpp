@@ -86,8 +86,8 @@ void for_each_pair(const std::string& option, const std::string& text, const cha
 
 }  // namespace
 
-void parse_bounds(const std::string& option, const std::string& text, PerMuscle<double>& lower,
-                  PerMuscle<double>& upper) {
+void parse_bounds(const std::string& option, const std::string& text, std::array<double, 5>& lower,
+                  std::array<double, 5>& upper) {
   for_each_pair(option, text, "lower:upper", [&](Muscle k, const std::string& a, const std::string& b) {
     const std::string where = option + " " + to_string(k);
     const double lo = parse_number_in(where, a, 0.0, 1.0), hi = parse_number_in(where, b, 0.0, 1.0);
@@ -98,7 +98,7 @@ void parse_bounds(const std::string& option, const std::string& text, PerMuscle<
 }
 
 void parse_priors(const std::string& option, const std::string& text,
-                  PerMuscle<std::optional<ActivationPrior>>& priors) {
+                  std::array<std::optional<ActivationPrior>, 5>& priors) {
   for_each_pair(option, text, "mean:sigma", [&](Muscle k, const std::string& a, const std::string& b) {
     const std::string where = option + " " + to_string(k);
     ActivationPrior p;

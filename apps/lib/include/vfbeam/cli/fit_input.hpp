@@ -22,11 +22,11 @@ void parse_observed_csv(const std::string& source, const std::string& csv, Glott
                         std::vector<std::string>* warnings = nullptr);
 
 /// "lca=0:1,ta=0.2:0.8" into the bounds of the muscles named (the others keep theirs).
-void parse_bounds(const std::string& option, const std::string& text, PerMuscle<double>& lower,
-                  PerMuscle<double>& upper);
+void parse_bounds(const std::string& option, const std::string& text, std::array<double, 5>& lower,
+                  std::array<double, 5>& upper);
 
 /// "lca=0.5:0.2,…" (mean:sigma) into the priors of the muscles named.
 void parse_priors(const std::string& option, const std::string& text,
-                  PerMuscle<std::optional<ActivationPrior>>& priors);
+                  std::array<std::optional<ActivationPrior>, 5>& priors);
 
 }  // namespace vfbeam::cli

@@ -59,44 +59,33 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
   // Inside: a constrained fit within the threshold plus the margin (not shown outside).
   const double inside_cost = threshold + kOutsideMargin;
   std::vector<double> inside(ac.begin(), ac.end());  // the nearest point found inside
-  // Whether the least coupled cost with a_j held at v is inside (the point
-  // reached then becomes `inside`).
-  // `screened_only`: from the screened start alone (a second valley, away from the region's).
+  // One constrained fit from start p (empty: no start): inside when it reaches inside_cost.
+  auto fit_from = [&](const std::vector<double>& p) {
+    if (p.empty()) return false;
+    ++out.fits;
+    const LocalSolution l = local_fit(m, p, o, j, inside_cost);
+    if (!(l.cost <= inside_cost)) return false;
+    inside = l.p;
+    return true;
+  };
+  auto screened = [&](double v) { return screened_start(m, st, seed, o, j, v, posture_solves); };
+  // Whether the least coupled cost with a_j held at v is inside (the point reached then becomes
+  // `inside`); `screened_only`: from the screened start alone (a second valley, away from the
+  // region's).
   auto within = [&](double v, bool screened_only = false) {
-    std::vector<std::vector<double>> starts;
-    if (screened_only) {
-      starts.push_back(screened_start(m, st, seed, o, j, v, posture_solves));
-      if (starts.back().empty()) return false;
-      ++out.fits;
-      const LocalSolution l = local_fit(m, starts.back(), o, j, inside_cost);
-      if (l.cost <= inside_cost) inside = l.p;
-      return l.cost <= inside_cost;
-    }
+    if (screened_only) return fit_from(screened(v));
     // First the point the linearised cost puts lowest (most often inside already: one solve).
     std::array<double, 5> a0 = representative;
     a0[ju] = v;
     double reached = 0;
     const std::array<double, 5> a = drive_fit(pm, model, a0, o, j, 0.0, {}, -1.0, reached);
-    if (std::isfinite(reached)) starts.emplace_back(a.begin(), a.end());
-    starts.push_back(inside);
-    starts.back()[ju] = v;
-    for (std::size_t k = 0; k < starts.size() + 1; ++k) {
-      // Both failed at the bound: a third start, the best of the others' box screened on the
-      // drive (at the vocal processes' collision the local fits from the first two stall).
-      if (k == starts.size()) {
-        if (k == 0 || starts.size() > 2 || std::abs(v - bound) > 1e-12) break;
-        starts.push_back(screened_start(m, st, seed, o, j, v, posture_solves));
-        if (starts.back().empty()) break;
-      }
-      const std::vector<double>& p = starts[k];
-      ++out.fits;
-      const LocalSolution l = local_fit(m, p, o, j, inside_cost);
-      if (l.cost <= inside_cost) {
-        inside = l.p;
-        return true;
-      }
-    }
-    return false;
+    if (std::isfinite(reached) && fit_from(std::vector<double>(a.begin(), a.end()))) return true;
+    std::vector<double> near = inside;
+    near[ju] = v;
+    if (fit_from(near)) return true;
+    // Both failed at the bound: a third start, the best of the others' box screened on the
+    // drive (at the vocal processes' collision the local fits from the first two stall).
+    return std::abs(v - bound) <= 1e-12 && fit_from(screened(v));
   };
   const double centre = ac[ju];
   // An end short of `keep` (the family, the merged fits: all within the threshold) starts from

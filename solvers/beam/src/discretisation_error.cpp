@@ -47,4 +47,12 @@ int elements_for_accuracy(double accuracy_m, int elements, const DiscretisationE
   return static_cast<int>(std::min<double>(n, kMaxBeamElements));
 }
 
+int elements_for_accuracy(double accuracy_m, int elements, double error_m, BeamTheory theory) {
+  DiscretisationEstimate e;
+  e.error_m = error_m;
+  e.order = discretisation_order(theory);
+  e.elements = elements;
+  return elements_for_accuracy(accuracy_m, elements, e);
+}
+
 }  // namespace vfbeam

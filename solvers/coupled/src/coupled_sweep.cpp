@@ -260,10 +260,7 @@ SweepResult run_sweep(const CoupledSettings& settings, const SweepOptions& optio
       res.seconds = seconds_since(t0);
       return res;
     }
-    DiscretisationEstimate e;
-    e.error_m = worst_m;
-    e.order = discretisation_order(s.beam.theory);
-    const int next = elements_for_accuracy(options.accuracy_m, s.elements, e);
+    const int next = elements_for_accuracy(options.accuracy_m, s.elements, worst_m, s.beam.theory);
     if (next == s.elements) {
       res.warnings.push_back("the discretisation error's estimate " + format_value(worst_m) +
                              " m is above the accuracy asked for, " + format_value(options.accuracy_m) + " m, on " +

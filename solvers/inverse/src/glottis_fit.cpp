@@ -540,11 +540,7 @@ FitResult fit_activations(const CoupledSettings& settings, const GlottisObservat
       r.seconds = seconds_since(t0);
       return r;
     }
-    DiscretisationEstimate e;
-    e.error_m = worst_m;
-    e.order = discretisation_order(s.beam.theory);
-    e.elements = s.elements;
-    const int next = elements_for_accuracy(options.accuracy_m, s.elements, e);
+    const int next = elements_for_accuracy(options.accuracy_m, s.elements, worst_m, s.beam.theory);
     if (next <= s.elements) {  // the finest mesh already: the best solution says how far it is
       r.solutions.front().warnings.push_back("the discretisation error's estimate " + format_value(worst_m) +
                                              " m is above the accuracy asked for, " + format_value(options.accuracy_m) +

@@ -43,5 +43,8 @@ DiscretisationEstimate estimate_discretisation_error(const BeamParameters& param
 /// margin), so that a smooth case needs one or two refinements. Returns the chosen N, at most
 /// kMaxBeamElements.
 int elements_for_accuracy(double accuracy_m, int elements, const DiscretisationEstimate& estimate);
+/// The same for a result whose largest estimate over its points is `error_m` [m], of the order
+/// of `theory` (a sweep's branch, a fit's solutions).
+int elements_for_accuracy(double accuracy_m, int elements, double error_m, BeamTheory theory);
 
 }  // namespace vfbeam

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <unsupported/Eigen/AutoDiff>
+
 #include "vfbeam/core/posture_model.hpp"
 
 using namespace vfbeam;
@@ -73,6 +75,37 @@ TEST_CASE("collision search: the original loop stops on its cap, the closed form
   const double th0 = posture::collision_angle(p, 0.0, 0.2, CollisionSearch::closed_form);
   CHECK(posture::xi02_at(p, 0.0, th0) == Approx(1e-6).epsilon(1e-9));
   CHECK(th0 == Approx(0.484).margin(1e-3));
+}
+
+TEST_CASE("collision search under automatic differentiation: two partials, the chain rule, the loop's own derivative",
+          "[core]") {
+  using AD5 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
+  const PostureParameters p = posture_parameter_set("Alzamendi2020");
+  for (const auto& [xi, th] : {std::pair{-3.33e-3, 0.08}, std::pair{-1e-4, 0.3}, std::pair{-2e-3, -0.05}}) {
+    // Unit seeds as in the posture Jacobian (ξ_a is component 0, θ_a component 2): the result is
+    // the loop's, run on the five-partial scalar itself, to the bit.
+    const AD5 xa(xi, 5, 0), ta(th, 5, 2);
+    const AD5 fast = posture::collision_angle(p, xa, ta, CollisionSearch::original);
+    const AD5 loop = posture::detail::original_collision_search(p, xa, ta);
+    CHECK(fast.value() == loop.value());
+    CHECK(fast.value() == posture::collision_angle(p, xi, th, CollisionSearch::original));
+    for (int k = 0; k < 5; ++k) CHECK(fast.derivatives()[k] == loop.derivatives()[k]);
+    // The derivative is the search's: central differences of the double search.
+    const double h = 1e-9;
+    auto f = [&](double x, double t) { return posture::collision_angle(p, x, t, CollisionSearch::original); };
+    CHECK(fast.derivatives()[0] == Approx((f(xi + h, th) - f(xi - h, th)) / (2 * h)).epsilon(1e-5));
+    CHECK(fast.derivatives()[2] == Approx((f(xi, th + h) - f(xi, th - h)) / (2 * h)).epsilon(1e-5));
+    CHECK(fast.derivatives()[1] == 0.0);
+    // General seeds: the chain rule on the two partials.
+    AD5 xg(xi, Eigen::Matrix<double, 5, 1>(0.3, -1.0, 2.0, 0.0, 0.5));
+    AD5 tg(th, Eigen::Matrix<double, 5, 1>(1.5, 0.25, -0.7, 3.0, 0.0));
+    const AD5 g = posture::collision_angle(p, xg, tg, CollisionSearch::original);
+    const AD5 gl = posture::detail::original_collision_search(p, xg, tg);
+    for (int k = 0; k < 5; ++k) {
+      CHECK(g.derivatives()[k] == Approx(fast.derivatives()[0] * xg.derivatives()[k] + fast.derivatives()[2] * tg.derivatives()[k]));
+      CHECK(g.derivatives()[k] == Approx(gl.derivatives()[k]).epsilon(1e-12).margin(1e-14));
+    }
+  }
 }
 
 TEST_CASE("muscles by name: model order, names in any case with or without a_, activations indexed by muscle", "[core]") {

@@ -16,6 +16,13 @@ namespace vfbeam::fit_detail {
 /// processes' collision; the profiles' maps refuse such points instead.
 constexpr int kMapRelaxations = 5;
 
+/// Stalled steps after which the map's posture Newton gives up and the point is refused
+/// (PostureStaticOptions::max_stalled_steps). On fit_bench's three fits every solve that
+/// converges does so within 16 stalls (a budget of 12 already refuses a few), and the result is
+/// the same as without a budget at half the posture residual evaluations: the solves that fail
+/// at the collision switch stop after about 500 evaluations instead of 800.
+constexpr int kMapStalledSteps = 16;
+
 inline std::array<double, 5> as_array(const Activations& a) { return {a.lca, a.ia, a.pca, a.ct, a.ta}; }
 
 /// The posture's map a ↦ z(a) = (ε̄, θ_G, a_ta) and its derivative dz/da (3 × 5): the static
@@ -26,10 +33,11 @@ public:
   /// `seed`: joints to try Newton from (after the last solve's), before the safeguarded path
   /// from rest (whose relaxation fallback near the vocal processes' collision is slow).
   /// `relaxations`: how many times a failed Newton may still fall back on the safeguarded path
-  /// (the relaxation, ~20 ms) rather than refuse the point.
+  /// (the relaxation: 20 ms, and about 150 ms on the collision switch) rather than refuse the point.
   explicit PostureMap(const CoupledSettings& s, const JointState<double>* seed = nullptr, int relaxations = 0)
       : model_(posture_parameters(s.set, s.posture_overrides), s.posture), options_(s.posture_solver),
         relaxations_(relaxations) {
+    options_.max_stalled_steps = kMapStalledSteps;
     if (seed) {
       seed_ = *seed;
       have_seed_ = true;

@@ -90,6 +90,9 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
   auto merit = [&](const Vec5& rr) { return 0.5 * D.cwiseProduct(rr).squaredNorm(); };
   double phi = merit(r);
   double lm = 0.0;  // Levenberg–Marquardt damping, used only when Newton fails to descend
+  int stalled = 0;
+  bool stall_budget_spent = false;
+  auto budget_left = [&] { return o.max_stalled_steps < 0 || stalled < o.max_stalled_steps; };
   res.status = SolverStatus::max_iterations;
   for (int it = 0;; ++it) {
     const double rn = D.cwiseProduct(r).cwiseAbs().maxCoeff();
@@ -97,6 +100,11 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
     if (!std::isfinite(rn) || !q.allFinite()) { res.status = SolverStatus::non_finite; break; }
     if (rn <= o.force_tol_N) { res.status = SolverStatus::converged; break; }
     if (it >= o.max_iterations) break;
+    if (!budget_left()) {
+      res.status = SolverStatus::line_search_failed;
+      stall_budget_spent = true;
+      break;
+    }
     // Scaled Newton (or LM) step: (DJ)ᵀ(DJ) + λ diag for LM, plain LU otherwise.
     const Mat5 DJ = D.asDiagonal() * J;
     Vec5 dq;
@@ -122,10 +130,15 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
       qt = q + alpha * dq;
       rt = residual(model, qt, a);
       ++res.residual_evaluations;
-      if (merit(rt) <= (1.0 - 1e-4 * alpha) * phi) { accepted = true; break; }
+      if (merit(rt) <= (1.0 - 1e-4 * alpha) * phi) {
+        accepted = true;
+        if (ls >= kStallHalvings) ++stalled;
+        break;
+      }
       alpha *= 0.5;
     }
     if (!accepted) {
+      ++stalled;
       if (lm < 1e6) { lm = lm == 0.0 ? 1e-6 : lm * 10.0; continue; }  // safeguard: damp more
       res.status = SolverStatus::line_search_failed;
       break;
@@ -144,7 +157,10 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
   switch (res.status) {
     case SolverStatus::converged: res.message = "force and moment balance satisfied"; break;
     case SolverStatus::max_iterations: res.message = "Newton iteration limit reached"; break;
-    case SolverStatus::line_search_failed: res.message = "no step reduced the residual"; break;
+    case SolverStatus::line_search_failed:
+      res.message = stall_budget_spent ? "the line search stalled " + std::to_string(stalled) + " times (max_stalled_steps)"
+                                       : "no step reduced the residual";
+      break;
     case SolverStatus::non_finite: res.message = "non-finite iterate"; break;
     default: res.message = to_string(res.status); break;
   }

@@ -241,6 +241,32 @@ TEST_CASE("a steady state on the collision switch whose residual is small but no
   CHECK(posture_residual_norm(model, s.q, a) == s.residual_norm_N);
 }
 
+TEST_CASE("a budget of stalled steps ends a Newton on the collision switch early and leaves converging solves alone",
+          "[solvers][posture]") {
+  const PostureModel model(posture_parameter_set("Alzamendi2020"));
+  // On the switch (the sliding equilibrium above): Newton from rest has no root to find.
+  const Activations on_switch{10.0 / 11.0, 10.0 / 11.0, 0.0, 0.0, 1.0 / 33.0};
+  const PostureStaticResult unlimited = solve_posture_static(model, on_switch);
+  REQUIRE_FALSE(succeeded(unlimited.status));
+  PostureStaticOptions o;
+  o.max_stalled_steps = 4;
+  const PostureStaticResult limited = solve_posture_static(model, on_switch, o);
+  CHECK(limited.status == SolverStatus::line_search_failed);
+  CHECK(limited.message.find("stalled 4 times (max_stalled_steps)") != std::string::npos);
+  CHECK(limited.residual_evaluations < unlimited.residual_evaluations / 2);
+  // Elsewhere the budget changes nothing: the same iterates, to the bit.
+  o.max_stalled_steps = 1;
+  for (const Activations& a : {Activations{0.5, 0.5, 0.0, 0.3, 0.2}, Activations{0.0, 0.0, 1.0, 0.0, 0.0},
+                               Activations{1.0, 1.0, 0.0, 1.0, 1.0}}) {
+    const PostureStaticResult free = solve_posture_static(model, a), budget = solve_posture_static(model, a, o);
+    REQUIRE(free.status == SolverStatus::converged);
+    CHECK(budget.status == SolverStatus::converged);
+    CHECK(budget.residual_evaluations == free.residual_evaluations);
+    CHECK(budget.q.theta_a == free.q.theta_a);
+    CHECK(budget.q.xi_a == free.q.xi_a);
+  }
+}
+
 // ---- The vocal-process load of two-way coupling (docs/variants.md §2) ----
 
 namespace {

@@ -9,8 +9,15 @@
 #include <cmath>
 #include <type_traits>
 
+#include <Eigen/Core>
+
 #include "vfbeam/core/muscle.hpp"
 #include "vfbeam/core/posture_parameters.hpp"
+
+namespace Eigen {
+template <typename DerivativeType>
+class AutoDiffScalar;
+}
 
 namespace vfbeam {
 
@@ -163,38 +170,13 @@ S k_r(const PostureParameters& p, const S& eps_t, const S& eps_r) {
   return 0.05 * (1.0 + 1500.0 * abs(dt)) * k2;
 }
 
-/// Collision angle θ_col (docs/posture.md §7.4).
+namespace detail {
+
+/// The original code's search for θ_col: capped gradient descent on (ξ02(θ) − 1 µm)² from θ_a,
+/// step −100 ∂/∂θ, at most 101 steps (docs/posture.md §7.4).
 template <class S>
-S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, CollisionSearch search) {
+S original_collision_search(const PostureParameters& p, const S& xi_a, const S& theta_a) {
   constexpr double target = 1e-6;
-  if (search == CollisionSearch::closed_form) {
-    const double R = p.R_caj_m();
-    const double phi0 = std::atan2(p.x_caj_m - p.x02_rest_m, -p.y_caj_m);
-    S arg = (p.x_caj_m + xi_a - target) / R;
-    if (arg > 1.0) arg = S(1.0);
-    if (arg < -1.0) arg = S(-1.0);
-    using std::asin;
-    return asin(arg) - phi0;
-  }
-  // The search is a pure function of (x_caj, x02_rest, y_caj, ξ_a, θ_a) and, near the
-  // collision, 101 steps long; a posture solve evaluates the same state several times (the
-  // residual, its norm, the outputs), so each thread keeps its last value evaluation. The
-  // result is the loop's, bit for bit.
-  struct Last {
-    double x_caj = NAN, x02 = NAN, y_caj = NAN, xi = NAN, th = NAN, result = NAN;
-  };
-  [[maybe_unused]] Last* last = nullptr;
-  if constexpr (std::is_same_v<S, double>) {
-    thread_local Last memo;
-    last = &memo;
-    if (memo.xi == xi_a && memo.th == theta_a && memo.x_caj == p.x_caj_m && memo.x02 == p.x02_rest_m &&
-        memo.y_caj == p.y_caj_m)
-      return memo.result;
-  }
-  auto done = [&](const S& theta) {
-    if constexpr (std::is_same_v<S, double>) *last = Last{p.x_caj_m, p.x02_rest_m, p.y_caj_m, xi_a, theta_a, theta};
-    return theta;
-  };
   S theta = theta_a;
   const double c = p.x_caj_m - p.x02_rest_m;
   // sin θ and cos θ are carried along the iteration by exact rotations: the updates are
@@ -203,7 +185,7 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
   S st = sin(theta), ct = cos(theta);
   for (int n = 0;; ++n) {
     const S X = p.x_caj_m - c * ct + p.y_caj_m * st + xi_a;  // ξ02(θ), as xi02_at
-    if ((X > 0.0 && X < target) || n > 100) return done(theta);
+    if ((X > 0.0 && X < target) || n > 100) return theta;
     const S G = 2.0 * (X - target) * (c * st + p.y_caj_m * ct);
     const S d = -100.0 * G;
     theta = theta + d;
@@ -218,6 +200,47 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
       st = sin(theta);
       ct = cos(theta);
     }
+  }
+}
+
+}  // namespace detail
+
+/// Collision angle θ_col (docs/posture.md §7.4), for S = double or an Eigen::AutoDiffScalar.
+template <class S>
+S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, CollisionSearch search) {
+  if (search == CollisionSearch::closed_form) {
+    constexpr double target = 1e-6;
+    const double R = p.R_caj_m();
+    const double phi0 = std::atan2(p.x_caj_m - p.x02_rest_m, -p.y_caj_m);
+    S arg = (p.x_caj_m + xi_a - target) / R;
+    if (arg > 1.0) arg = S(1.0);
+    if (arg < -1.0) arg = S(-1.0);
+    using std::asin;
+    return asin(arg) - phi0;
+  }
+  if constexpr (std::is_same_v<S, double>) {
+    // The search is a pure function of (x_caj, x02_rest, y_caj, ξ_a, θ_a), 101 steps long near
+    // the collision, and a quarter of a fit's calls repeat the last one (the residuals at one
+    // state for several activations, its norm, the outputs): each thread keeps its last value.
+    struct Last {
+      double x_caj = NAN, x02 = NAN, y_caj = NAN, xi = NAN, th = NAN, result = NAN;
+    };
+    thread_local Last last;
+    if (last.xi == xi_a && last.th == theta_a && last.x_caj == p.x_caj_m && last.x02 == p.x02_rest_m &&
+        last.y_caj == p.y_caj_m)
+      return last.result;
+    const double theta = detail::original_collision_search(p, xi_a, theta_a);
+    last = Last{p.x_caj_m, p.x02_rest_m, p.y_caj_m, xi_a, theta_a, theta};
+    return theta;
+  } else {
+    // θ_col depends on the state only through (ξ_a, θ_a): the search carries those two partial
+    // derivatives, and the chain rule gives the caller's. Per component these are the
+    // operations of the search on S itself, so for the unit seeds of a Jacobian the result is
+    // the same to the bit, at 2/N of the cost.
+    using Der = std::decay_t<decltype(xi_a.derivatives())>;
+    using Two = Eigen::AutoDiffScalar<Eigen::Matrix<typename Der::Scalar, 2, 1>>;
+    const Two th = detail::original_collision_search(p, Two(xi_a.value(), 2, 0), Two(theta_a.value(), 2, 1));
+    return S(th.value(), Der(th.derivatives()[0] * xi_a.derivatives() + th.derivatives()[1] * theta_a.derivatives()));
   }
 }
 

@@ -14,10 +14,21 @@
 
 namespace vfbeam {
 
+/// Halvings of the line search from which an accepted step counts as stalled
+/// (PostureStaticOptions::max_stalled_steps).
+constexpr int kStallHalvings = 12;
+
 struct PostureStaticOptions {
   double force_tol_N = 1e-11;     ///< stop when the scaled residual (all rows as forces) ≤ this [N]
   int max_iterations = 100;
   int max_line_search_steps = 30;
+  /// Stalled steps after which the solve stops with line_search_failed; negative: no limit
+  /// but the damping's own (10⁶). A step stalls when its line search fails (the
+  /// Levenberg–Marquardt damping then rises tenfold) or accepts less than 2⁻¹² of the step
+  /// (kStallHalvings halvings). A caller that can refuse a point (an optimiser's trial step) sets
+  /// a small budget: near the vocal processes' collision switch, where the balance has no exact
+  /// root, a solve otherwise spends about 800 residual evaluations on such steps before it gives up.
+  int max_stalled_steps = -1;
   double max_step_rad = 0.2;      ///< largest change of θ_a in one step [rad]
   double max_step_m = 2e-3;       ///< largest change of ξ_a, ψ_a in one step [m]
   double max_step_strain = 0.1;   ///< largest change of ε_t, ε_r in one step [-]

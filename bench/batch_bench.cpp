@@ -24,7 +24,7 @@ void BM_Batch(benchmark::State& state) {
   o.threads = static_cast<int>(state.range(0));
   std::size_t ok = 0;
   for (auto _ : state) {
-    const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
+    const BatchResult r = run_batch(CoupledSettings{}, rows, o);
     ok = r.succeeded;
     benchmark::DoNotOptimize(r.rows.data());
   }

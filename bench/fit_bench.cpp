@@ -52,7 +52,7 @@ void fit16(benchmark::State& state, Activations truth, bool reduced, bool checke
   fo.check_interval_ends = checked;
   FitResult r;
   for (auto _ : state) {
-    r = fit_activations(CoupledSettings{}, o, fo);
+    r = run_fit(CoupledSettings{}, o, fo);
     benchmark::DoNotOptimize(r.solutions.data());
   }
   state.counters["solves"] = r.evaluations;

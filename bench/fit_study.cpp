@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
         }
       }
       const auto t0 = std::chrono::steady_clock::now();
-      const FitResult r = fit_activations(st, o, fo);
+      const FitResult r = run_fit(st, o, fo);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       seconds += s;
       slowest = std::max(slowest, s);

@@ -66,7 +66,7 @@ int run_batch_command(const BatchArgs& ba, const CoupledArgs& ca) {
     return !interrupt_requested();
   };
   catch_interrupts();
-  const BatchResult r = solve_batch(settings, rows, o);
+  const BatchResult r = run_batch(settings, rows, o);
   if (axes) write_output("--map", ba.map, pattern_map_svg(r, *axes, settings.set));
   emit(ba.output, batch_csv(r));
   const std::size_t failed = r.rows.size() - r.succeeded;

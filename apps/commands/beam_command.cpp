@@ -28,7 +28,7 @@ struct BeamArgs {
 };
 
 int run_beam_command(const BeamArgs& a) {
-  BeamRunInput in;
+  BeamOptions in;
   posture_parameter_set(a.set);  // validates the name, used or not
   std::string set = a.set;
   PostureOverrides overrides;
@@ -50,7 +50,7 @@ int run_beam_command(const BeamArgs& a) {
   std::vector<std::string> notes;
   if (given(a.cmd, "--set") && a.setup.theta0 != "posture")
     notes.push_back("--set has no effect without --theta0 posture (the beam alone has no posture)");
-  const BeamRunOutput out = run_beam(in);
+  const BeamResult out = run_beam(in);
   print_warnings("beam", joined(out.solution.warnings, notes));
   return report("beam", out.result.status, out.result.message, a.allow_unconverged, a.output, [&] {
     return json ? beam_summary_json(in, out, notes).dump(2) + "\n" : beam_profile_csv(out);

@@ -53,7 +53,7 @@ int run_boundaries_command(const BoundariesArgs& ba, const CoupledArgs& ca) {
   ca.ineffective("boundaries");
   check_output_folder("-o", ba.output);
   catch_interrupts();
-  const BoundaryResult r = trace_boundaries(settings, o, [](const Progress& at) {
+  const BoundaryResult r = run_boundaries(settings, o, [](const Progress& at) {
     std::fprintf(stderr, "vfbeam boundaries: %s\n", at.message.c_str());
     return !interrupt_requested();
   });

@@ -97,7 +97,7 @@ int run_fit_command(const FitArgs& fa, const CoupledArgs& ca) {
     if (path == "-" && fa.output == "-")
       throw InvalidInput(flag, std::string("- would mix it with the JSON on standard output; give -o FILE.json for the JSON"));
   catch_interrupts();
-  const FitResult r = fit_activations(settings, obs, o, [](const Progress& p) {
+  const FitResult r = run_fit(settings, obs, o, [](const Progress& p) {
     std::fprintf(stderr, "vfbeam fit: %s\n", p.message.c_str());
     return !interrupt_requested();
   });

@@ -22,14 +22,14 @@ namespace {
 struct PostureArgs {
   ActivationArgs activations;
   PostureModelArgs model;
-  std::string method = to_string(PostureRunInput{}.method), format = "json", trajectory,
+  std::string method = to_string(PostureOptions{}.method), format = "json", trajectory,
               trajectory_interval = format_value(kDefaultTrajectoryInterval_s), output = "-",
-              fs = format_value(PostureRunInput{}.fs_hz), duration = format_value(PostureRunInput{}.duration_s), params;
+              fs = format_value(PostureOptions{}.fs_hz), duration = format_value(PostureOptions{}.duration_s), params;
   const CLI::App* cmd = nullptr;
 };
 
 int run_posture_command(const PostureArgs& a) {
-  PostureRunInput in;
+  PostureOptions in;
   in.activations = a.activations.parse();
   in.model = a.model.parse();
   in.set = a.model.set;
@@ -61,7 +61,7 @@ int run_posture_command(const PostureArgs& a) {
       if (given(a.cmd, flag)) notes.push_back(std::string(flag) + " has no effect without --method fixed-step");
   if (a.trajectory.empty() && given(a.cmd, "--trajectory-interval"))
     notes.push_back("--trajectory-interval has no effect without --trajectory");
-  const PostureRunOutput out = run_posture(in);
+  const PostureResult out = run_posture(in);
   print_warnings("posture", joined(out.warnings, notes));
   const bool ok = succeeded(out.status);
   if (!ok)

@@ -48,7 +48,7 @@ void to_json(json& j, const BeamSolution& s) {
             {"warnings", s.warnings}});
 }
 
-void to_json(json& j, const BeamRunInput& in) {
+void to_json(json& j, const BeamOptions& in) {
   j = in.load;
   j.update({{"elements", in.elements},
             {"anterior", to_string(in.anterior)},
@@ -59,7 +59,7 @@ void to_json(json& j, const BeamRunInput& in) {
             {"closure_threshold", in.pattern.closure_threshold_m}});
 }
 
-void to_json(json& j, const BeamRunOutput& out) {
+void to_json(json& j, const BeamResult& out) {
   j = out.section;
   j.update(json(out.result));
   j.update(json(out.solution));

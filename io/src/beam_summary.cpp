@@ -6,7 +6,7 @@
 
 namespace vfbeam {
 
-nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
+nlohmann::json beam_summary_json(const BeamOptions& in, const BeamResult& out,
                                  const std::vector<std::string>& extra_warnings) {
   nlohmann::json j = in;
   j.update(nlohmann::json(out));
@@ -15,7 +15,7 @@ nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& ou
   return j;
 }
 
-std::string beam_profile_csv(const BeamRunOutput& out) { return beam_profile_csv(out.solution); }
+std::string beam_profile_csv(const BeamResult& out) { return beam_profile_csv(out.solution); }
 
 std::string beam_profile_csv(const BeamSolution& solution) {
   std::string csv = "x,w,dw,d2w,Mc,q,x1,x2\n";

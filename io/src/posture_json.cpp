@@ -27,7 +27,7 @@ void to_json(json& j, const PostureStaticResult& r) {
             {"warnings", r.warnings}});
 }
 
-void to_json(json& j, const PostureRunInput& in) {
+void to_json(json& j, const PostureOptions& in) {
   j = in.model;
   j.update({{"set", in.set},
             {"overrides", in.overrides},

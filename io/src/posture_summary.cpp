@@ -6,7 +6,7 @@
 
 namespace vfbeam {
 
-nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+nlohmann::json posture_summary_json(const PostureOptions& in, const PostureResult& out,
                                     const std::vector<std::string>& extra_warnings) {
   nlohmann::json j = in;
   j.update(nlohmann::json(static_cast<const PostureStaticResult&>(out)));

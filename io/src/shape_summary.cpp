@@ -21,8 +21,8 @@ nlohmann::json picked(const nlohmann::json& v, std::initializer_list<const char*
 
 }  // namespace
 
-BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& load) {
-  BeamRunInput in;
+BeamOptions beam_options(const CoupledSettings& settings, const BeamLoad& load) {
+  BeamOptions in;
   in.params = settings.beam;
   in.load = load;
   in.elements = settings.elements;
@@ -32,8 +32,8 @@ BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& loa
   return in;
 }
 
-PostureRunInput posture_run_input(const CoupledSettings& settings, const Activations& a) {
-  PostureRunInput in;
+PostureOptions posture_options(const CoupledSettings& settings, const Activations& a) {
+  PostureOptions in;
   in.activations = a;
   in.set = settings.set;
   in.overrides = settings.posture_overrides;
@@ -44,10 +44,10 @@ PostureRunInput posture_run_input(const CoupledSettings& settings, const Activat
 
 nlohmann::json shape_summary_json(const CoupledSettings& settings, const Activations& a, const CoupledSolution& s,
                                   const std::vector<std::string>& extra_warnings) {
-  const PostureRunInput pin = posture_run_input(settings, a);
-  const PostureRunOutput pout = posture_run_output(s.posture);
-  const BeamRunInput bin = beam_run_input(settings, s.load);
-  BeamRunOutput bout;
+  const PostureOptions pin = posture_options(settings, a);
+  const PostureResult pout = posture_result(s.posture);
+  const BeamOptions bin = beam_options(settings, s.load);
+  BeamResult bout;
   bout.section = s.section;
   bout.result = s.beam;
   bout.solution = s.shape;

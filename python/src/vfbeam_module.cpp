@@ -248,7 +248,7 @@ R run_interruptible(const std::function<R(const std::atomic<bool>& stop)>& job) 
 
 py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& d) {
   const CallOptions o{d};
-  BeamRunInput in;
+  BeamOptions in;
   in.load = {strain, theta_g, a_ta};
   std::string set = CoupledSettings{}.set;
   PostureOverrides overrides;
@@ -256,7 +256,7 @@ py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& 
   const std::optional<ParameterFile> file = parameter_file_of(o);
   apply_posture_options(o, file, set, overrides, unused);
   apply_beam_options(o, file, set, overrides, in.params, in.elements, in.anterior, in.pattern, in.solver);
-  BeamRunOutput out;
+  BeamResult out;
   {
     py::gil_scoped_release release;
     out = run_beam(in);
@@ -266,7 +266,7 @@ py::tuple beam_call(double strain, double theta_g, double a_ta, const py::dict& 
 
 py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
   const CallOptions o{d};
-  PostureRunInput in;
+  PostureOptions in;
   in.activations = activations_of(a);
   apply_posture_options(o, parameter_file_of(o), in.set, in.overrides, in.model);
   if (o.has("method"))
@@ -281,7 +281,7 @@ py::tuple posture_call(const std::array<double, 5>& a, const py::dict& d) {
       throw InvalidInput("trajectory_interval", "needs method 'dynamic' or 'fixed-step' (the static solve has no time history)");
     in.relaxation.trajectory_interval_s = o.number("trajectory_interval");
   }
-  PostureRunOutput out;
+  PostureResult out;
   {
     py::gil_scoped_release release;
     out = run_posture(in);
@@ -332,8 +332,8 @@ py::tuple shape_call(const std::array<double, 5>& a, const CoupledSettings& give
 
 /// The beam summary of a branch point (its shape; the solver keys are the sweep's).
 json branch_point_json(const CoupledSettings& settings, const BranchPoint& p) {
-  const BeamRunInput in = beam_run_input(settings, beam_load_from_posture(p.posture, p.activations.ta));
-  BeamRunOutput out;
+  const BeamOptions in = beam_options(settings, beam_load_from_posture(p.posture, p.activations.ta));
+  BeamResult out;
   out.section = p.section;
   out.solution = p.shape;
   out.result.status = SolverStatus::converged;
@@ -367,7 +367,7 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
   o.coarse = coarse;
   o.validate();
   const BoundaryResult r = run_interruptible<BoundaryResult>([&](const std::atomic<bool>& stop) {
-    return trace_boundaries(settings, o, [&](const Progress&) { return !stop.load(); });
+    return run_boundaries(settings, o, [&](const Progress&) { return !stop.load(); });
   });
   py::dict out;
   out["status"] = to_string(r.status);
@@ -452,7 +452,7 @@ py::tuple fit_call(const Column& x1, const Column& x2, double noise, const std::
   const FitResult r = run_keeping_on_interrupt<FitResult>(
       [&](const std::atomic<bool>& stop) {
         o.should_stop = [&stop] { return stop.load(); };  // at the next point solve
-        return fit_activations(settings, obs, o, [&](const Progress&) { return !stop.load(); });
+        return run_fit(settings, obs, o, [&](const Progress&) { return !stop.load(); });
       },
       interrupted);
   json j = fit_summary_json(settings, obs, o, r);
@@ -508,7 +508,7 @@ py::dict batch_call(const Rows& rows, int threads, const CoupledSettings& settin
   const BatchResult res = run_interruptible<BatchResult>([&](const std::atomic<bool>& stop) {
     BatchOptions oo = o;
     oo.progress = [&](const Progress&) { return !stop.load(); };
-    return solve_batch(settings, acts, oo);
+    return run_batch(settings, acts, oo);
   });
   py::dict out;
   out["columns"] = table_columns(batch_table(res));
@@ -649,7 +649,7 @@ double time_batch(const Rows& rows, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   BatchOptions o;
   o.threads = threads;
-  const BatchResult res = solve_batch(CoupledSettings{}, acts, o);
+  const BatchResult res = run_batch(CoupledSettings{}, acts, o);
   const std::size_t n = batch_table(res).rows();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return n == acts.size() ? seconds : -1.0;

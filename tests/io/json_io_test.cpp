@@ -62,10 +62,10 @@ TEST_CASE("to_json of the beam run's pieces: keys and values as the beam summary
   sol.discretisation_error_m = 5e-7;
   CHECK(json(sol).at("discretisation_error_m") == 5e-7);
 
-  BeamRunInput in;
+  BeamOptions in;
   in.load = {0.1, 0.05, 0.3};
   in.elements = 40;
-  BeamRunOutput out;
+  BeamResult out;
   out.solution = sol;
   // Without a mesh of its own (out.elements 0) the summary reports the input's.
   json summary = beam_summary_json(in, out, {"extra"});
@@ -106,7 +106,7 @@ TEST_CASE("to_json of the posture's inputs and outputs, and the run output that 
   CHECK(json(r.outputs).size() == kPostureOutputColumns);  // the CSV row's columns
 
   // The run output of a static result is that result, field for field.
-  const PostureRunOutput out = posture_run_output(r);
+  const PostureResult out = posture_result(r);
   CHECK(out.status == r.status);
   CHECK(out.message == r.message);
   CHECK(out.iterations == r.iterations);
@@ -118,7 +118,7 @@ TEST_CASE("to_json of the posture's inputs and outputs, and the run output that 
   CHECK(out.seconds == r.seconds);
   CHECK(out.trajectory.empty());
 
-  PostureRunInput in;
+  PostureOptions in;
   in.overrides = {{"M_a_kg", 1e-3}};
   json summary = posture_summary_json(in, out);
   CHECK(!summary.contains("t_final"));  // a static solve has no final time

@@ -7,14 +7,14 @@
 
 namespace vfbeam {
 
-BeamRunOutput run_beam(const BeamRunInput& in) {
+BeamResult run_beam(const BeamOptions& in) {
   in.params.validate();
   in.load.validate();
   in.pattern.validate();
   in.solver.validate();
   require_in_closed("elements", in.elements, 1, kMaxBeamElements);
   if (in.accuracy_m != 0) require_in_closed("accuracy_m", in.accuracy_m, kMinAccuracy_m, kMaxAccuracy_m);
-  BeamRunOutput out;
+  BeamResult out;
   int elements = in.elements;
   for (;;) {
     HermiteBeam beam(elements, in.anterior);

@@ -30,8 +30,8 @@ BatchRow row_of(const Activations& a, CoupledSolution s, int elements) {
 
 }  // namespace
 
-BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activations>& activations,
-                        const BatchOptions& options) {
+BatchResult run_batch(const CoupledSettings& settings, const std::vector<Activations>& activations,
+                      const BatchOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
   settings.validate();

@@ -412,7 +412,7 @@ CoupledSolution CoupledModel::solve_two_way(const Activations& a, CoupledSolutio
   return s;
 }
 
-CoupledSolution solve_shape(const CoupledSettings& settings, const Activations& a) {
+CoupledSolution run_shape(const CoupledSettings& settings, const Activations& a) {
   CoupledModel model(settings);
   return model.solve(a);
 }

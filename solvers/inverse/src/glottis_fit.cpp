@@ -202,17 +202,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   return s;
 }
 
-}  // namespace
-
-FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
-  if (!progress) return fit_activations(settings, observation, options, ProgressCallback{});
-  return fit_activations(settings, observation, options, [&progress](const Progress& p) { return progress(p.message); });
-}
-
-namespace {
-
-/// The fit on the mesh of `settings` (fit_activations without FitOptions::accuracy_m).
+/// The fit on the mesh of `settings` (run_fit without FitOptions::accuracy_m).
 FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation& observation, const FitOptions& options,
                       const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -522,8 +512,8 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
 
 }  // namespace
 
-FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const ProgressCallback& progress) {
+FitResult run_fit(const CoupledSettings& settings, const GlottisObservation& observation, const FitOptions& options,
+                  const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   options.validate();
   CoupledSettings s = settings;

@@ -77,15 +77,8 @@ std::string ends_text(const BoundaryCurve& c) {
   return one(0) + " / " + one(1);
 }
 
-BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& o,
-                                const std::function<bool(const std::string&)>& progress) {
-  ProgressCallback p;
-  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
-  return trace_boundaries(settings, o, p);
-}
-
-BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& o,
-                                const ProgressCallback& progress) {
+BoundaryResult run_boundaries(const CoupledSettings& settings, const BoundaryOptions& o,
+                              const ProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   o.validate();
   settings.validate();

@@ -171,13 +171,13 @@ PhonationResult run_phonation(const PhonationOptions& o) {
     beam_rest = beam_rest_glottis(sol.shape, p0);
     for (const auto& w : sol.warnings()) res.warnings.push_back("beam: " + w);
   } else if (o.posture == PostureMode::static_equilibrium) {
-    PostureRunInput in;
+    PostureOptions in;
     in.activations = a;
     in.set = o.coupled.set;
     in.overrides = o.coupled.posture_overrides;
     in.method = PostureMethod::static_solve;
     in.model = o.coupled.posture;
-    const PostureRunOutput po = run_posture(in);
+    const PostureResult po = run_posture(in);
     if (!succeeded(po.status)) {
       res.status = PhonationStatus::failed;
       res.message = "the static posture did not converge: " + po.message;

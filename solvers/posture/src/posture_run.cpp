@@ -16,13 +16,13 @@ const char* to_string(PostureMethod m) {
   return "?";
 }
 
-PostureRunOutput posture_run_output(const PostureStaticResult& r) {
-  PostureRunOutput out;
+PostureResult posture_result(const PostureStaticResult& r) {
+  PostureResult out;
   static_cast<PostureStaticResult&>(out) = r;
   return out;
 }
 
-void PostureRunInput::validate() const {
+void PostureOptions::validate() const {
   activations.validate();
   posture_parameters(set, overrides);
   static_options.validate();
@@ -31,12 +31,12 @@ void PostureRunInput::validate() const {
   require_in_closed("duration_s", duration_s, 0.0, 100.0);
 }
 
-PostureRunOutput run_posture(const PostureRunInput& in) {
+PostureResult run_posture(const PostureOptions& in) {
   in.validate();
   const PostureModel model(posture_parameters(in.set, in.overrides), in.model);
-  PostureRunOutput out;
+  PostureResult out;
   if (in.method == PostureMethod::static_solve) {
-    out = posture_run_output(solve_posture_equilibrium(model, in.activations, in.static_options));
+    out = posture_result(solve_posture_equilibrium(model, in.activations, in.static_options));
   } else {
     PostureRelaxationResult r = in.method == PostureMethod::dynamic
                                     ? relax_posture(model, in.activations, in.relaxation)
@@ -55,10 +55,10 @@ PostureRunOutput run_posture(const PostureRunInput& in) {
 }
 
 double posture_rest_theta_g(const std::string& set, const PostureOverrides& overrides) {
-  PostureRunInput in;
+  PostureOptions in;
   in.set = set;
   in.overrides = overrides;
-  const PostureRunOutput out = run_posture(in);
+  const PostureResult out = run_posture(in);
   if (!succeeded(out.status))
     throw SolverFailure(std::string("the rest posture of set ").append(set).append(" did not converge: ").append(out.message));
   return out.outputs.theta_g;

@@ -11,7 +11,7 @@
 int main() {
   using namespace vfbeam;
   const CoupledSettings settings;
-  const CoupledSolution s = solve_shape(settings, Activations{0.45, 0.45, 0.0, 0.0, 0.7});
+  const CoupledSolution s = run_shape(settings, Activations{0.45, 0.45, 0.0, 0.0, 0.7});
   std::printf("vfbeam %s: %s, %s, strain %.5f\n", version_string, to_string(s.status), to_string(s.shape.pattern),
               s.load.strain);
   bool ok = succeeded(s.status) && s.shape.pattern == Pattern::complete &&
@@ -20,15 +20,15 @@ int main() {
   const nlohmann::json summary = shape_summary_json(settings, Activations{0.45, 0.45, 0.0, 0.0, 0.7}, s);
   ok = ok && summary["beam"]["pattern"] == "complete" && s.shape.nodes.size() == settings.elements + 1;
 
-  BeamRunInput beam;
+  BeamOptions beam;
   beam.load = s.load;
-  const BeamRunOutput b = run_beam(beam);
+  const BeamResult b = run_beam(beam);
   ok = ok && b.solution.nodes.x2_m.isApprox(s.shape.nodes.x2_m, 1e-9);
 
   const ParameterFile file = parse_parameter_file(to_json(BeamParameters{}, "Titze2006").dump());
   ok = ok && file.posture_set == "Titze2006";
   try {
-    solve_shape(settings, Activations{2.0, 0, 0, 0, 0});
+    run_shape(settings, Activations{2.0, 0, 0, 0, 0});
     ok = false;
   } catch (const Error& e) {
     const auto* bad = dynamic_cast<const InvalidInput*>(&e);

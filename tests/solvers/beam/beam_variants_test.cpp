@@ -214,7 +214,7 @@ TEST_CASE("the posterior reaction has the magnitudes of the specification's refe
   };
   for (const Case& c : {Case{{0, 0, 0, 0, 1}, 5.4, 2.6, 0.05}, Case{{0.45, 0.45, 0, 0, 0.7}, 13.9, 13.8, 0.1},
                         Case{{0.6, 0.6, 0, 0, 0.1}, 0.0, 0.23, 0.005}}) {
-    const CoupledSolution s = solve_shape(CoupledSettings{}, c.a);
+    const CoupledSolution s = run_shape(CoupledSettings{}, c.a);
     REQUIRE(succeeded(s.status));
     CHECK(s.shape.contact.contact_force_N == Approx(c.contact_N).margin(0.05));
     CHECK(std::abs(s.shape.posterior_reaction_N) == Approx(c.reaction_N).margin(c.tol_N));

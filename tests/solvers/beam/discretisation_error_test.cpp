@@ -10,8 +10,8 @@ using namespace vfbeam;
 
 namespace {
 
-BeamRunInput case_input(BeamTheory theory, const BeamLoad& load, int elements) {
-  BeamRunInput in;
+BeamOptions case_input(BeamTheory theory, const BeamLoad& load, int elements) {
+  BeamOptions in;
   in.params.theory = theory;
   in.load = load;
   in.elements = elements;
@@ -19,7 +19,7 @@ BeamRunInput case_input(BeamTheory theory, const BeamLoad& load, int elements) {
 }
 
 /// The largest |x2 − x2_ref| at the nodes of `out`, x2_ref from the reference solution.
-double true_error(const BeamRunInput& ref_in, const BeamRunOutput& ref, const BeamRunOutput& out) {
+double true_error(const BeamOptions& ref_in, const BeamResult& ref, const BeamResult& out) {
   HermiteBeam fine(ref.elements, ref_in.anterior);
   fine.set_problem(ref_in.params, ref_in.load);
   double e = 0;
@@ -43,14 +43,14 @@ TEST_CASE("the discretisation error's estimate follows the measured error with t
                         {"Timoshenko, long contact", BeamTheory::timoshenko, {-0.2, 0.02, 0.3}}};
   for (const Case& c : cases) {
     INFO(c.name);
-    const BeamRunInput ref_in = case_input(c.theory, c.load, 3200);
-    const BeamRunOutput ref = run_beam(ref_in);
+    const BeamOptions ref_in = case_input(c.theory, c.load, 3200);
+    const BeamResult ref = run_beam(ref_in);
     REQUIRE(succeeded(ref.result.status));
     CHECK(ref.solution.contact.contact_length_m > 0);
     double previous = 0;
     for (int n : {50, 100, 200}) {
       INFO(n << " elements");
-      const BeamRunOutput out = run_beam(case_input(c.theory, c.load, n));
+      const BeamResult out = run_beam(case_input(c.theory, c.load, n));
       REQUIRE(succeeded(out.result.status));
       const double estimate = out.solution.discretisation_error_m, measured = true_error(ref_in, ref, out);
       CHECK(out.discretisation.order == discretisation_order(c.theory));
@@ -67,17 +67,17 @@ TEST_CASE("the discretisation error's estimate follows the measured error with t
 
 TEST_CASE("an accuracy chooses the mesh whose estimate meets it, and the error does", "[solvers]") {
   const BeamLoad load{-0.2, 0.02, 0.3};
-  BeamRunInput in = case_input(BeamTheory::timoshenko, load, 100);
+  BeamOptions in = case_input(BeamTheory::timoshenko, load, 100);
   in.accuracy_m = 1e-8;
-  const BeamRunOutput out = run_beam(in);
+  const BeamResult out = run_beam(in);
   REQUIRE(succeeded(out.result.status));
   CHECK(out.elements > 100);
   CHECK(out.solution.discretisation_error_m <= 1e-8);
-  const BeamRunInput ref_in = case_input(BeamTheory::timoshenko, load, 3200);
-  const BeamRunOutput ref = run_beam(ref_in);
+  const BeamOptions ref_in = case_input(BeamTheory::timoshenko, load, 3200);
+  const BeamResult ref = run_beam(ref_in);
   CHECK(true_error(ref_in, ref, out) <= 2e-8);
   // Met already: the mesh stays.
-  BeamRunInput easy = case_input(BeamTheory::euler_bernoulli, load, 100);
+  BeamOptions easy = case_input(BeamTheory::euler_bernoulli, load, 100);
   easy.accuracy_m = 1e-4;
   CHECK(run_beam(easy).elements == 100);
   // Out of range.

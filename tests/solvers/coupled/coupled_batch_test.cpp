@@ -31,7 +31,7 @@ TEST_CASE("a batch gives, row by row and in order, what independent point solves
     last = at.done;
     return true;
   };
-  const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
+  const BatchResult r = run_batch(CoupledSettings{}, rows, o);
   CHECK(r.threads == o.threads);
   CHECK(calls == rows.size());
   CHECK(increasing);
@@ -68,13 +68,13 @@ TEST_CASE("a batch rejects bad input before solving anything", "[solvers][batch]
   std::size_t calls = 0;
   BatchOptions o;
   o.progress = [&](const Progress&) { ++calls; return true; };
-  CHECK_THROWS_AS(solve_batch(CoupledSettings{}, rows, o), InvalidInput);
+  CHECK_THROWS_AS(run_batch(CoupledSettings{}, rows, o), InvalidInput);
   CHECK(calls == 0);
   o.threads = -1;
-  CHECK_THROWS_AS(solve_batch(CoupledSettings{}, study(), o), InvalidInput);
+  CHECK_THROWS_AS(run_batch(CoupledSettings{}, study(), o), InvalidInput);
   // An empty batch is an empty result.
   o.threads = 2;
-  const BatchResult r = solve_batch(CoupledSettings{}, {}, o);
+  const BatchResult r = run_batch(CoupledSettings{}, {}, o);
   CHECK(r.rows.empty());
   CHECK(r.succeeded == 0);
 }
@@ -89,7 +89,7 @@ TEST_CASE("a batch stops when its progress callback says so", "[solvers][batch]"
     ++calls;
     return at.done < 3;
   };
-  const BatchResult r = solve_batch(CoupledSettings{}, rows, o);
+  const BatchResult r = run_batch(CoupledSettings{}, rows, o);
   CHECK(r.interrupted);
   REQUIRE(r.rows.size() == rows.size());
   // The rows being solved when the stop came finish (at most one per other worker); the

@@ -16,7 +16,7 @@ TEST_CASE("the gradient of a pattern sample's half-gap matches finite difference
     st.elements = 12;
     st.beam.theory = theory;
     const Activations a{0.6, 0.6, 0, 0, 0.1};  // the hourglass: contact inside the fold
-    const CoupledSolution s = solve_shape(st, a);
+    const CoupledSolution s = run_shape(st, a);
     REQUIRE(succeeded(s.status));
     CoupledProblem p(st, {a, a});
     const Eigen::VectorXd x = p.pack(s.posture.q, s.beam.u);
@@ -45,7 +45,7 @@ TEST_CASE("the residual's derivative along the activations matches finite differ
   CoupledSettings st;
   st.elements = 12;
   const Activations a{0.4, 0.4, 0.1, 0.2, 0.5};
-  const CoupledSolution s = solve_shape(st, a);
+  const CoupledSolution s = run_shape(st, a);
   REQUIRE(succeeded(s.status));
   CoupledProblem p(st, {a, a});
   const Eigen::VectorXd x = p.pack(s.posture.q, s.beam.u);
@@ -71,7 +71,7 @@ TEST_CASE("CoupledProblem's deprecated glottal-frame members give what GlottalFr
   CoupledSettings st;
   st.elements = 12;
   const Activations a{0.6, 0.6, 0, 0.3, 0};  // bowed
-  const CoupledSolution s = solve_shape(st, a);
+  const CoupledSolution s = run_shape(st, a);
   REQUIRE(succeeded(s.status));
   CoupledProblem p(st, {a, a});
   const Eigen::VectorXd x = p.pack(s.posture.q, s.beam.u);

@@ -81,7 +81,7 @@ TEST_CASE("two-way solutions satisfy the joint balance with the fold's load, and
     CHECK(std::abs(d.q.theta_a - s.posture.q.theta_a) < 1e-7);
     CHECK(std::abs(d.outputs.xi02 - s.posture.outputs.xi02) < 1e-9);
     // Both solutions are reported: the one-way one is the paper's.
-    const CoupledSolution one = solve_shape([&] { CoupledSettings o = st; o.coupling = Coupling::one_way; return o; }(), c.a);
+    const CoupledSolution one = run_shape([&] { CoupledSettings o = st; o.coupling = Coupling::one_way; return o; }(), c.a);
     CHECK(s.two_way->one_way_posture.xi02 == one.posture.outputs.xi02);
     CHECK(s.two_way->one_way_shape.posterior_gap_m == one.shape.posterior_gap_m);
   }
@@ -127,7 +127,7 @@ TEST_CASE("a two-way solve that reaches no solution says so and reports the one-
   const CoupledSolution s = CoupledModel(st).solve(a);
   CoupledSettings one_way_settings = st;
   one_way_settings.coupling = Coupling::one_way;
-  const CoupledSolution one = solve_shape(one_way_settings, a);
+  const CoupledSolution one = run_shape(one_way_settings, a);
   REQUIRE(one.posture.status == SolverStatus::sliding_equilibrium);
   CHECK(s.status == SolverStatus::homotopy_failed);
   CHECK_FALSE(succeeded(s.status));
@@ -149,7 +149,7 @@ TEST_CASE("the two-way Jacobian and the homotopy derivative match finite differe
     const ActivationPath path{{0.45, 0.45, 0, 0, 0.7}, {0.45, 0.45, 0, 0, 0.7}};
     CoupledSettings one = st;
     one.coupling = Coupling::one_way;
-    const CoupledSolution s = solve_shape(one, path.start);
+    const CoupledSolution s = run_shape(one, path.start);
     REQUIRE(succeeded(s.status));
     REQUIRE(s.shape.nodes.q_N_per_m[s.shape.nodes.q_N_per_m.size() - 1] > 0.0);  // at x = L
     CoupledProblem problem(st, path);
@@ -236,7 +236,7 @@ TEST_CASE("the posterior moment's sign: +w is the fold's tangent turned clockwis
   const ActivationPath here{{0.2, 0.2, 0, 0, 0.1}, {0.2, 0.2, 0, 0, 0.1}};
   CoupledSettings one = st;
   one.coupling = Coupling::one_way;
-  const CoupledSolution s = solve_shape(one, here.start);
+  const CoupledSolution s = run_shape(one, here.start);
   CoupledProblem problem(st, here);
   const Eigen::VectorXd x = problem.pack(s.posture.q, s.beam.u);
   const VocalProcessLoad F = problem.fold_load(x, 0.0);
@@ -270,7 +270,7 @@ TEST_CASE("a very soft fold recovers the one-way model: the change falls with th
     }
     st.beam.K_r_N_m_per_rad *= f;
     st.beam.K_col_N_per_m2 *= f;
-    const CoupledSolution s = solve_shape(st, a);
+    const CoupledSolution s = run_shape(st, a);
     REQUIRE(s.status == SolverStatus::converged);
     change.push_back(std::abs(s.posture.outputs.xi02 - s.two_way->one_way_posture.xi02));
     INFO("f " << f << ": |xi02 two-way - one-way| " << change.back() << " m, R_L " << s.shape.posterior_reaction_N << " N");

@@ -246,7 +246,7 @@ TEST_CASE("round trips: noisy shapes of known activations are fitted at least as
   for (std::size_t t = 0; t < truths.size(); ++t) {
     const Activations& a = truths[t];
     const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(100 + t));
-    const FitResult r = fit_activations(st, o, fo);
+    const FitResult r = run_fit(st, o, fo);
     INFO("truth " << t << ": (" << a.lca << ", " << a.ia << ", " << a.pca << ", " << a.ct << ", " << a.ta << "): " << r.message);
     REQUIRE(r.status == SolverStatus::converged);
     REQUIRE(!r.solutions.empty());
@@ -273,9 +273,9 @@ TEST_CASE("a fit's result does not depend on how the threads share its work", "[
   FitOptions fo;
   fo.starts = 6;
   fo.threads = 1;
-  const FitResult one = fit_activations(st, o, fo);
+  const FitResult one = run_fit(st, o, fo);
   fo.threads = 2;
-  const FitResult two = fit_activations(st, o, fo);
+  const FitResult two = run_fit(st, o, fo);
   REQUIRE(one.solutions.size() == two.solutions.size());
   CHECK(one.evaluations == two.evaluations);
   CHECK(one.beam_solves == two.beam_solves);
@@ -300,7 +300,7 @@ TEST_CASE("the 95 % intervals cover the truth at about the nominal rate where th
   double ct_width = 0, ta_width = 0;  // summed over the draws
   for (int d = 0; d < kDraws; ++d) {
     const GlottisObservation o = observe(st, a, 0.0, 1.0, 25, 20e-6, static_cast<unsigned>(1000 + d));
-    const FitResult r = fit_activations(st, o, fo);
+    const FitResult r = run_fit(st, o, fo);
     REQUIRE(r.status == SolverStatus::converged);
     const FitSolution& best = r.solutions.front();
     REQUIRE(best.identifiability.directions.back().half_width < 0.1);
@@ -329,7 +329,7 @@ TEST_CASE("partial observations and features fit with wider intervals", "[solver
     return (s.intervals[3].upper - s.intervals[3].lower) + (s.intervals[4].upper - s.intervals[4].lower);
   };
   const GlottisObservation all = observe(st, a, 0.0, 1.0, 25, 20e-6, 7);
-  const FitResult full = fit_activations(st, all, fo);
+  const FitResult full = run_fit(st, all, fo);
   REQUIRE(full.status == SolverStatus::converged);
   const double end = all.x1_m.back();
   for (auto [from, to] : {std::pair{0.0, 0.5}, std::pair{2.0 / 3.0, 1.0}}) {
@@ -342,7 +342,7 @@ TEST_CASE("partial observations and features fit with wider intervals", "[solver
         o.x1_m.push_back(all.x1_m[i]);
         o.x2_m.push_back(all.x2_m[i]);
       }
-    const FitResult part = fit_activations(st, o, fo);
+    const FitResult part = run_fit(st, o, fo);
     INFO("x1 over [" << from << ", " << to << "] of the fold");
     REQUIRE(part.status == SolverStatus::converged);
     CHECK(inside(part.solutions.front().intervals[3], a.ct));
@@ -357,7 +357,7 @@ TEST_CASE("partial observations and features fit with wider intervals", "[solver
   feat.max_gap_m = MeasuredValue{s.shape.max_gap_m, 40e-6};
   feat.glottic_angle_deg = MeasuredValue{s.posture.outputs.glottic_angle_deg, 0.5};
   feat.pattern = ObservedPattern{s.shape.pattern, 20e-6};
-  const FitResult fr = fit_activations(st, feat, fo);
+  const FitResult fr = run_fit(st, feat, fo);
   REQUIRE(fr.status == SolverStatus::converged);
   const FitSolution& best = fr.solutions.front();
   CHECK(best.pattern == s.shape.pattern);
@@ -371,7 +371,7 @@ TEST_CASE("bad observations and fit options are refused, naming the field", "[so
   const CoupledSettings st = settings40();
   auto field_of = [&](const GlottisObservation& o, const FitOptions& fo) -> std::string {
     try {
-      fit_activations(st, o, fo);
+      run_fit(st, o, fo);
     } catch (const InvalidInput& e) {
       return e.parameter();
     }
@@ -434,7 +434,7 @@ TEST_CASE("a start that hits the iteration cap is reported as not converged, and
   fo.profile_intervals = false;
   fo.reduced_search = false;  // the multi-start search in the activations, whose starts hit the cap
   std::vector<Progress> calls;
-  const FitResult r = fit_activations(st, o, fo, [&](const Progress& p) {
+  const FitResult r = run_fit(st, o, fo, [&](const Progress& p) {
     calls.push_back(p);
     return true;
   });
@@ -473,7 +473,7 @@ TEST_CASE("the goodness of fit: chi2 per degree of freedom near 1 for the stated
   constexpr int kDraws = 10;
   for (int d = 0; d < kDraws; ++d) {
     const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 25, sigma, 100u + static_cast<unsigned>(d));
-    const FitResult r = fit_activations(st, o, fo);
+    const FitResult r = run_fit(st, o, fo);
     REQUIRE_FALSE(r.solutions.empty());
     const FitSolution& b = r.solutions.front();
     CHECK(b.degrees_of_freedom == 23);
@@ -486,7 +486,7 @@ TEST_CASE("the goodness of fit: chi2 per degree of freedom near 1 for the stated
   // The full width between the folds given for the half-gap: twice the observed x2.
   GlottisObservation wide = observe(st, kHourglassTruth, 0.0, 1.0, 25, sigma, 7);
   for (double& x2 : wide.x2_m) x2 *= 2.0;
-  const FitResult w = fit_activations(st, wide, fo);
+  const FitResult w = run_fit(st, wide, fo);
   REQUIRE_FALSE(w.solutions.empty());
   CHECK(w.solutions.front().fit_probability < kFitProbabilityWarning);
   int warned = 0;
@@ -516,7 +516,7 @@ TEST_CASE("the whole fold observed: its end and length are fitted where a partia
   o.extent = ObservationExtent::whole;
   FitOptions fo;
   fo.profile_intervals = false;
-  const FitResult w = fit_activations(st, o, fo);
+  const FitResult w = run_fit(st, o, fo);
   REQUIRE_FALSE(w.solutions.empty());
   const FitSolution& b = w.solutions.front();
   // The end is matched to the last point within a few noise widths, and so is the length.
@@ -530,7 +530,7 @@ TEST_CASE("the whole fold observed: its end and length are fitted where a partia
   // The fold's length as a feature alone (a partial observation of the anterior half).
   GlottisObservation half = observe(st, truth, 0.0, 0.5, 13, 20e-6, 6);
   half.fold_length_m = MeasuredValue{true_length, 1e-4};
-  const FitResult h = fit_activations(st, half, fo);
+  const FitResult h = run_fit(st, half, fo);
   REQUIRE_FALSE(h.solutions.empty());
   CHECK(std::abs(h.solutions.front().solution.section.length_m - true_length) < 3e-4);
   // Whole without points is refused.
@@ -549,7 +549,7 @@ TEST_CASE("should_stop stops a fit at its next point solve, keeping the minima f
   // on it says stop, so at most 150 solves are made before it.
   int calls = 0;
   fo.should_stop = [&] { return ++calls > 300; };
-  const FitResult r = fit_activations(st, o, fo);
+  const FitResult r = run_fit(st, o, fo);
   CHECK(r.status == SolverStatus::interrupted);
   REQUIRE_FALSE(r.solutions.empty());  // the starts that finished
   CHECK(r.starts < fo.starts);
@@ -585,7 +585,7 @@ TEST_CASE("the drive's beam solve gives the coupled solve's residuals at the pos
     const std::vector<double> p{a.lca, a.ia, a.pca, a.ct, a.ta};
     Eigen::VectorXd r, rd;
     REQUIRE(m.evaluate(p.data(), r, nullptr));
-    const CoupledSolution s = solve_shape(st, a);
+    const CoupledSolution s = run_shape(st, a);
     REQUIRE(m.evaluate_drive(BeamLoad{s.posture.outputs.strain, s.posture.outputs.theta_g, a.ta}, rd));
     REQUIRE(rd.size() == m.data_residuals());
     CHECK((rd - r.head(m.data_residuals())).cwiseAbs().maxCoeff() < 1e-6);
@@ -599,7 +599,7 @@ TEST_CASE("the reduced search finds a minimum at most the truth's cost, and its 
   const CoupledSettings st = settings40();
   for (unsigned seed : {2u, 4u}) {  // draws whose truth lies within the 95 % threshold of the best (checked below)
     const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, seed);
-    const FitResult r = fit_activations(st, o, FitOptions{});
+    const FitResult r = run_fit(st, o, FitOptions{});
     INFO("seed " << seed << ": " << r.message);
     REQUIRE(r.status == SolverStatus::converged);
     CHECK(r.search == "reduced");
@@ -634,7 +634,7 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, 11);
   FitOptions fo;
   fo.threads = 2;
-  const FitResult r = fit_activations(st, o, fo);
+  const FitResult r = run_fit(st, o, fo);
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
@@ -642,7 +642,7 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   CHECK(r.beam_solves <= 34890);      // 31,714
   CHECK(r.posture_solves <= 66210);   // 60,187
   fo.threads = 1;
-  const FitResult one = fit_activations(st, o, fo);
+  const FitResult one = run_fit(st, o, fo);
   CHECK(one.evaluations == r.evaluations);
   CHECK(one.beam_solves == r.beam_solves);
   CHECK(one.posture_solves == r.posture_solves);
@@ -652,7 +652,7 @@ TEST_CASE("where the reduced search does not apply, the search in the activation
   const CoupledSettings st = settings40();
   const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 25, 20e-6, 4);
   {
-    const FitResult r = fit_activations(st, o, ct_ta_fit(3));  // fixed muscles
+    const FitResult r = run_fit(st, o, ct_ta_fit(3));  // fixed muscles
     CHECK(r.search == "activations");
     CHECK(r.search_note.find("fixed muscles") != std::string::npos);
     CHECK(r.beam_solves == 0);
@@ -664,7 +664,7 @@ TEST_CASE("where the reduced search does not apply, the search in the activation
     fo.starts = 2;
     fo.profile_intervals = false;
     fo.parameters.priors[3] = ActivationPrior{0.3, 0.5};
-    const FitResult r = fit_activations(st, o, fo);
+    const FitResult r = run_fit(st, o, fo);
     CHECK(r.search == "activations");
     CHECK(r.search_note.find("priors") != std::string::npos);
     CHECK(r.posture_solves == 0);
@@ -674,7 +674,7 @@ TEST_CASE("where the reduced search does not apply, the search in the activation
     fo.starts = 2;
     fo.profile_intervals = false;
     fo.reduced_search = false;
-    const FitResult r = fit_activations(st, o, fo);
+    const FitResult r = run_fit(st, o, fo);
     CHECK(r.search == "activations");
     CHECK(r.search_note.find("switched off") != std::string::npos);
     CHECK(r.starts == 2);
@@ -688,7 +688,7 @@ TEST_CASE("where the reduced search does not apply, the search in the activation
     fo.screening = 1;
     fo.profile_intervals = false;
     fo.max_iterations = 3;
-    const FitResult r = fit_activations(two, o, fo);
+    const FitResult r = run_fit(two, o, fo);
     CHECK(r.search == "activations");
     CHECK(r.search_note.find("two-way") != std::string::npos);
   }
@@ -705,7 +705,7 @@ double held_cost(const CoupledSettings& st, const GlottisObservation& o, int k, 
   fo.parameters.free[static_cast<std::size_t>(k)] = false;
   fo.parameters.fixed.muscle(k) = v;
   fo.profile_intervals = false;
-  const FitResult r = fit_activations(st, o, fo);
+  const FitResult r = run_fit(st, o, fo);
   REQUIRE(r.search == "activations");
   REQUIRE(!r.solutions.empty());
   return r.solutions.front().cost;
@@ -722,8 +722,8 @@ TEST_CASE("the reduced search's interval ends are checked by coupled fits: an en
   const GlottisObservation o = observe(st, truth, 0.0, 1.0, 25, 20e-6, 8);
   FitOptions unchecked_options;
   unchecked_options.check_interval_ends = false;
-  const FitResult unchecked = fit_activations(st, o, unchecked_options);
-  const FitResult r = fit_activations(st, o, FitOptions{});
+  const FitResult unchecked = run_fit(st, o, unchecked_options);
+  const FitResult r = run_fit(st, o, FitOptions{});
   REQUIRE(r.status == SolverStatus::converged);
   REQUIRE(r.search == "reduced");
   CHECK(unchecked.interval_ends_checked == 0);
@@ -769,14 +769,14 @@ TEST_CASE("accuracy_m fits again on the mesh the discretisation error's estimate
   fo.parameters.fixed = truth;
   fo.starts = 2;
   fo.profile_intervals = false;
-  const FitResult coarse = fit_activations(st, o, fo);
+  const FitResult coarse = run_fit(st, o, fo);
   REQUIRE(coarse.status == SolverStatus::converged);
   CHECK(coarse.elements == 40);
   CHECK(coarse.fit_runs == 1);
   const double e40 = coarse.discretisation_error_m;
   REQUIRE(e40 > 1e-7);
   fo.accuracy_m = e40 / 20;
-  const FitResult r = fit_activations(st, o, fo);
+  const FitResult r = run_fit(st, o, fo);
   REQUIRE(r.status == SolverStatus::converged);
   INFO("40 elements: " << e40 << " m; chosen " << r.elements << " elements: " << r.discretisation_error_m << " m");
   CHECK(r.elements > 40);
@@ -787,6 +787,6 @@ TEST_CASE("accuracy_m fits again on the mesh the discretisation error's estimate
   // the two meshes' shapes differ by that mesh's error at the truth, a few µm).
   CHECK(r.solutions.front().activations.ta == Approx(truth.ta).margin(0.01));
   fo.accuracy_m = 1e-3;
-  CHECK_THROWS_MATCHES(fit_activations(st, o, fo), InvalidInput, Catch::Matchers::Predicate<InvalidInput>(
-                                                                     [](const InvalidInput& e) { return e.parameter() == "accuracy_m"; }));
+  CHECK_THROWS_MATCHES(run_fit(st, o, fo), InvalidInput, Catch::Matchers::Predicate<InvalidInput>(
+                                                             [](const InvalidInput& e) { return e.parameter() == "accuracy_m"; }));
 }

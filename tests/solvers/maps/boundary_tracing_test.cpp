@@ -1,4 +1,4 @@
-// trace_boundaries: the traced curves lie on pattern changes found independently by point
+// run_boundaries: the traced curves lie on pattern changes found independently by point
 // solves, and cover the changes a finer grid of point solves shows.
 #include <catch2/catch.hpp>
 #include <algorithm>
@@ -27,7 +27,7 @@ std::pair<int, int> grid_coverage(const CoupledSettings& st, const BoundaryOptio
   for (int j = 0; j < G; ++j)
     for (int i = 0; i < G; ++i)
       acts.push_back(plane_activations(o, o.x_min + (o.x_max - o.x_min) * i / (G - 1), o.y_min + (o.y_max - o.y_min) * j / (G - 1)));
-  const BatchResult b = solve_batch(st, acts);
+  const BatchResult b = run_batch(st, acts);
   auto pattern = [&](int i, int j) {
     const BatchRow& row = b.rows[static_cast<std::size_t>(j * G + i)];
     return succeeded(row.status) ? static_cast<int>(row.shape.pattern) : -1;
@@ -57,7 +57,7 @@ TEST_CASE("traced boundaries lie on the indicator's zero and cover a finer grid'
   CoupledSettings st;
   st.elements = 40;
   BoundaryOptions o;  // (a_lca = a_ia, a_ta) over [0, 1]²
-  const BoundaryResult r = trace_boundaries(st, o);
+  const BoundaryResult r = run_boundaries(st, o);
   REQUIRE(r.status == SolverStatus::converged);
   REQUIRE(r.curves.size() >= 5);
   CHECK(r.point_solves == 121);
@@ -130,7 +130,7 @@ TEST_CASE("the boundaries of the (a_pca, a_ta) plane: junctions, kinks and a sli
   o.x_muscles = {Muscle::pca};
   o.y_muscles = {Muscle::ta};
   o.fixed.lca = o.fixed.ia = 0.45;
-  const BoundaryResult r = trace_boundaries(st, o);
+  const BoundaryResult r = run_boundaries(st, o);
   REQUIRE(r.status == SolverStatus::converged);
   // The coarse grid is 121 solves; the tracing costs less than a 41 x 41 grid's 1681.
   CHECK(r.point_solves + r.linearizations < 1681);

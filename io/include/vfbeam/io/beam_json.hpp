@@ -28,9 +28,9 @@ void to_json(nlohmann::json& j, const BeamSolverResult& r);
 void to_json(nlohmann::json& j, const BeamSolution& s);
 /// The load's keys and {"elements", "anterior", "theta0" [rad], "theory", "foundation" [N/m²],
 /// "posterior_spring" [N·m/rad], "closure_threshold" [m]}.
-void to_json(nlohmann::json& j, const BeamRunInput& in);
+void to_json(nlohmann::json& j, const BeamOptions& in);
 /// The section's, the solver result's and the solution's keys (not "elements": the summary
 /// takes the input's when the output has no mesh of its own).
-void to_json(nlohmann::json& j, const BeamRunOutput& out);
+void to_json(nlohmann::json& j, const BeamResult& out);
 
 }  // namespace vfbeam

@@ -13,10 +13,10 @@ namespace vfbeam {
 
 /// JSON summary (keys documented in the README); `warnings` lists the solution's, then
 /// `extra_warnings` (the front end's).
-nlohmann::json beam_summary_json(const BeamRunInput& in, const BeamRunOutput& out,
+nlohmann::json beam_summary_json(const BeamOptions& in, const BeamResult& out,
                                  const std::vector<std::string>& extra_warnings = {});
 /// CSV, one row per node: x,w,dw,d2w,Mc,q,x1,x2 (SI units).
-std::string beam_profile_csv(const BeamRunOutput& out);
+std::string beam_profile_csv(const BeamResult& out);
 std::string beam_profile_csv(const BeamSolution& solution);
 
 }  // namespace vfbeam

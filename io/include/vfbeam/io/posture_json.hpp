@@ -35,10 +35,10 @@ void to_json(nlohmann::json& j, const PostureOutputs& o);
 /// {"collision": "on"|"off", "collision_search": "original"|"closed-form"}.
 void to_json(nlohmann::json& j, const PostureModelOptions& m);
 /// The outputs' keys and {"status", "message", "strain_ct", "iterations", "residual_norm" [N],
-/// "warnings"}. A PostureRunOutput is one (t_final, which only the dynamic methods report, is
+/// "warnings"}. A PostureResult is one (t_final, which only the dynamic methods report, is
 /// the summary's: posture_summary_json).
 void to_json(nlohmann::json& j, const PostureStaticResult& r);
 /// The model options' keys and {"set", "overrides": {key: value}, "method", "activations"}.
-void to_json(nlohmann::json& j, const PostureRunInput& in);
+void to_json(nlohmann::json& j, const PostureOptions& in);
 
 }  // namespace vfbeam

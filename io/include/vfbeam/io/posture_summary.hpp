@@ -13,7 +13,7 @@
 namespace vfbeam {
 
 /// The JSON summary; `warnings` lists out.warnings, then `extra_warnings` (the front end's).
-nlohmann::json posture_summary_json(const PostureRunInput& in, const PostureRunOutput& out,
+nlohmann::json posture_summary_json(const PostureOptions& in, const PostureResult& out,
                                     const std::vector<std::string>& extra_warnings = {});
 std::string posture_outputs_csv_header();
 std::string posture_outputs_csv_row(const PostureOutputs& o);

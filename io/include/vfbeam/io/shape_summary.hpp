@@ -13,10 +13,19 @@
 
 namespace vfbeam {
 
-/// The beam run and the (static) posture run that the coupled settings make for load and
-/// activations, as their summaries report them.
-BeamRunInput beam_run_input(const CoupledSettings& settings, const BeamLoad& load);
-PostureRunInput posture_run_input(const CoupledSettings& settings, const Activations& a);
+/// The options of the beam run and of the (static) posture run that the coupled settings make
+/// for load and activations, as their summaries report them.
+BeamOptions beam_options(const CoupledSettings& settings, const BeamLoad& load);
+PostureOptions posture_options(const CoupledSettings& settings, const Activations& a);
+/// Deprecated: the names before the entry points' one convention (docs/layout.md, "Entry points").
+[[deprecated("use beam_options")]] inline BeamOptions beam_run_input(const CoupledSettings& settings,
+                                                                     const BeamLoad& load) {
+  return beam_options(settings, load);
+}
+[[deprecated("use posture_options")]] inline PostureOptions posture_run_input(const CoupledSettings& settings,
+                                                                              const Activations& a) {
+  return posture_options(settings, a);
+}
 
 /// {"status": …, "warnings": […], "posture": {…posture_summary_json…}, "beam":
 /// {…beam_summary_json…, or null when the posture failed}}; the top-level warnings are the

@@ -1,7 +1,7 @@
 #pragma once
 /// \file beam_run.hpp
-/// One beam run as the command line sees it: inputs and the solve (its JSON/CSV rendering:
-/// vfbeam/io/beam_summary.hpp).
+/// One beam run as the command line sees it (`vfbeam beam`): its options, its result and
+/// run_beam (their JSON/CSV rendering: vfbeam/io/beam_summary.hpp).
 #include <string>
 #include <vector>
 
@@ -14,7 +14,7 @@
 
 namespace vfbeam {
 
-struct BeamRunInput {
+struct BeamOptions {
   BeamParameters params;
   BeamLoad load;
   int elements = 100;
@@ -29,7 +29,7 @@ struct BeamRunInput {
 inline constexpr double kMinAccuracy_m = 1e-9;  ///< the smallest accuracy a mesh is chosen for [m]
 inline constexpr double kMaxAccuracy_m = 1e-4;  ///< the largest [m]
 
-struct BeamRunOutput {
+struct BeamResult {
   SectionProperties section;
   BeamSolverResult result;
   BeamSolution solution;
@@ -38,6 +38,10 @@ struct BeamRunOutput {
 };
 
 /// Validate, set up, solve, post-process. Throws InvalidInput for bad input.
-BeamRunOutput run_beam(const BeamRunInput& in);
+BeamResult run_beam(const BeamOptions& in);
+
+/// Deprecated: the names before the entry points' one convention (docs/layout.md, "Entry points").
+using BeamRunInput [[deprecated("use BeamOptions")]] = BeamOptions;
+using BeamRunOutput [[deprecated("use BeamResult")]] = BeamResult;
 
 }  // namespace vfbeam

@@ -51,7 +51,14 @@ struct BatchResult {
 
 /// Solves every activation vector (each is validated; an invalid one throws InvalidInput
 /// before any solve starts).
-BatchResult solve_batch(const CoupledSettings& settings, const std::vector<Activations>& activations,
-                        const BatchOptions& options = {});
+BatchResult run_batch(const CoupledSettings& settings, const std::vector<Activations>& activations,
+                      const BatchOptions& options = {});
+
+/// Deprecated: the name before the entry points' one convention (docs/layout.md, "Entry points").
+[[deprecated("use run_batch")]] inline BatchResult solve_batch(const CoupledSettings& settings,
+                                                               const std::vector<Activations>& activations,
+                                                               const BatchOptions& options = {}) {
+  return run_batch(settings, activations, options);
+}
 
 }  // namespace vfbeam

@@ -165,8 +165,16 @@ private:
                               SectionProperties& section);
 };
 
-/// One coupled point solve, in one call: CoupledModel(settings).solve(a). For many solves
-/// with the same settings keep a CoupledModel (its set-up is reused) or use solve_batch.
-CoupledSolution solve_shape(const CoupledSettings& settings, const Activations& a);
+/// One coupled point solve (`vfbeam shape`), in one call: CoupledModel(settings).solve(a). For
+/// many solves with the same settings keep a CoupledModel (its set-up is reused) or use
+/// run_batch. Its result keeps the name CoupledSolution: it is the coupled model's solution,
+/// which CoupledModel::solve, AccurateSolver::solve and FitSolution::solution hold too.
+CoupledSolution run_shape(const CoupledSettings& settings, const Activations& a);
+
+/// Deprecated: the name before the entry points' one convention (docs/layout.md, "Entry points").
+[[deprecated("use run_shape")]] inline CoupledSolution solve_shape(const CoupledSettings& settings,
+                                                                   const Activations& a) {
+  return run_shape(settings, a);
+}
 
 }  // namespace vfbeam

@@ -174,12 +174,24 @@ inline constexpr double kProfileThreshold95 = 1.9207294103470313;
 /// fold's posterior end at its longest within the bounds (point solves at the box's corners,
 /// 2 % margin) is InvalidInput("x1_m[i]", …), as are bad settings, observation or options. Throws InvalidInput for bad settings, observation or
 /// options.
-FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const ProgressCallback& progress = {});
+FitResult run_fit(const CoupledSettings& settings, const GlottisObservation& observation, const FitOptions& options,
+                  const ProgressCallback& progress = {});
 
-/// Deprecated: the progress line alone (Progress::message); use the ProgressCallback overload.
-[[deprecated("use fit_activations(settings, observation, options, const ProgressCallback&)")]]
-FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
-                          const FitOptions& options, const std::function<bool(const std::string&)>& progress);
+/// Deprecated: the name before the entry points' one convention (docs/layout.md, "Entry points").
+[[deprecated("use run_fit")]] inline FitResult fit_activations(const CoupledSettings& settings,
+                                                               const GlottisObservation& observation,
+                                                               const FitOptions& options,
+                                                               const ProgressCallback& progress = {}) {
+  return run_fit(settings, observation, options, progress);
+}
+/// Deprecated: the old name and the progress line alone (Progress::message); use run_fit with a
+/// ProgressCallback.
+[[deprecated("use run_fit(settings, observation, options, const ProgressCallback&)")]]
+inline FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
+                                 const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
+  ProgressCallback p;
+  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
+  return run_fit(settings, observation, options, p);
+}
 
 }  // namespace vfbeam

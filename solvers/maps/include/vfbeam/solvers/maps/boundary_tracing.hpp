@@ -94,12 +94,23 @@ Activations plane_activations(const BoundaryOptions& o, double a_x, double a_y);
 /// Trace every boundary between patterns that the coarse grid shows. `progress` receives a
 /// line per stage (Progress::message; done counts the calls); returning false stops (status
 /// interrupted, the curves so far kept).
-BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
-                                const ProgressCallback& progress = {});
-/// Deprecated: the callback of the line alone; use the ProgressCallback overload
-/// (Progress::message).
-[[deprecated("use trace_boundaries with a ProgressCallback (Progress::message)")]]
-BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
-                                const std::function<bool(const std::string&)>& progress);
+BoundaryResult run_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
+                              const ProgressCallback& progress = {});
+
+/// Deprecated: the name before the entry points' one convention (docs/layout.md, "Entry points").
+[[deprecated("use run_boundaries")]] inline BoundaryResult trace_boundaries(const CoupledSettings& settings,
+                                                                            const BoundaryOptions& options,
+                                                                            const ProgressCallback& progress = {}) {
+  return run_boundaries(settings, options, progress);
+}
+/// Deprecated: the old name and the callback of the line alone; use run_boundaries with a
+/// ProgressCallback (Progress::message).
+[[deprecated("use run_boundaries with a ProgressCallback (Progress::message)")]]
+inline BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
+                                       const std::function<bool(const std::string&)>& progress) {
+  ProgressCallback p;
+  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
+  return run_boundaries(settings, options, p);
+}
 
 }  // namespace vfbeam

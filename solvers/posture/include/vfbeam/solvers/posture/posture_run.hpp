@@ -1,7 +1,7 @@
 #pragma once
 /// \file posture_run.hpp
-/// One posture run as the command line sees it (its JSON/CSV rendering:
-/// vfbeam/io/posture_summary.hpp).
+/// One posture run as the command line sees it (`vfbeam posture`): its options, its result and
+/// run_posture (their JSON/CSV rendering: vfbeam/io/posture_summary.hpp).
 #include <array>
 #include <cstddef>
 #include <string>
@@ -17,7 +17,7 @@ namespace vfbeam {
 
 enum class PostureMethod { static_solve, dynamic, fixed_step };
 
-struct PostureRunInput {
+struct PostureOptions {
   Activations activations;
   std::string set = "Alzamendi2020";   ///< posture parameter set
   PostureOverrides overrides;          ///< values replacing the set's (posture_parameters())
@@ -38,17 +38,24 @@ struct PostureRunInput {
 /// dynamic and fixed-step methods, iterations counts the accepted steps and residual_norm_N is
 /// the scaled joint-balance residual at the end state; residual_evaluations and seconds are the
 /// static solve's (0 for the other methods).
-struct PostureRunOutput : PostureStaticResult {
+struct PostureResult : PostureStaticResult {
   double t_final_s = 0;         ///< dynamic only: the simulated time at the end [s]
   std::vector<PostureTrajectoryPoint> trajectory;  ///< dynamic only, when asked for
 };
 
-/// The run output of a static result (the result itself, no trajectory).
-PostureRunOutput posture_run_output(const PostureStaticResult& r);
+/// The run's result of a static result (the result itself, no trajectory).
+PostureResult posture_result(const PostureStaticResult& r);
 
 /// Static: Newton from rest, and when that fails the relaxation followed by Newton.
 /// Dynamic: odeint relaxation from the all-zero state.
-PostureRunOutput run_posture(const PostureRunInput& in);
+PostureResult run_posture(const PostureOptions& in);
+
+/// Deprecated: the names before the entry points' one convention (docs/layout.md, "Entry points").
+using PostureRunInput [[deprecated("use PostureOptions")]] = PostureOptions;
+using PostureRunOutput [[deprecated("use PostureResult")]] = PostureResult;
+[[deprecated("use posture_result")]] inline PostureResult posture_run_output(const PostureStaticResult& r) {
+  return posture_result(r);
+}
 
 /// The rest half-angle θ_G of a parameter set (all activations 0), static solve [rad].
 /// Throws SolverFailure when the rest posture does not converge.

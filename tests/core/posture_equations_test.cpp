@@ -81,7 +81,7 @@ TEST_CASE("muscles by name: model order, names in any case with or without a_, a
   for (std::size_t k = 0; k < vfbeam::kMuscles.size(); ++k) {
     const Muscle m = vfbeam::kMuscles[k];
     CHECK(vfbeam::index_of(m) == k);
-    CHECK(std::string(vfbeam::to_string(m)) == vfbeam::kMuscleNames[k]);
+    CHECK(std::string(vfbeam::to_string(m)) == vfbeam::kMuscleNames[k]);  // one table (muscle.hpp)
     CHECK(vfbeam::muscle_named(vfbeam::to_string(m)) == m);
     std::string upper = std::string("A_") + vfbeam::to_string(m);
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));

@@ -17,11 +17,13 @@ inline constexpr std::array<Muscle, 5> kMuscles{Muscle::lca, Muscle::ia, Muscle:
 /// The muscle's place in model order, 0 (lca) … 4 (ta).
 constexpr std::size_t index_of(Muscle m) { return static_cast<std::size_t>(m); }
 
-/// "lca", "ia", "pca", "ct", "ta": the names of the JSON keys and CSV columns (a_lca …).
-constexpr const char* to_string(Muscle m) {
-  constexpr std::array<const char*, 5> names{"lca", "ia", "pca", "ct", "ta"};
-  return names[index_of(m)];
-}
+/// The muscles' names in model order: "lca", "ia", "pca", "ct", "ta", the names of the JSON keys
+/// and CSV columns (a_lca …). The one table of them: to_string(Muscle) reads it, and loops over
+/// the muscles by position (Activations::muscle(k)) may index it.
+inline constexpr std::array<const char*, 5> kMuscleNames{"lca", "ia", "pca", "ct", "ta"};
+
+/// The muscle's name, kMuscleNames[index_of(m)].
+constexpr const char* to_string(Muscle m) { return kMuscleNames[index_of(m)]; }
 
 /// The muscle a name denotes, in any letter case, with or without the `a_` of the CSV columns
 /// ("lca", "LCA", "a_lca"); nullopt for anything else.

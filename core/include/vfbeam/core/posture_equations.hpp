@@ -14,9 +14,6 @@
 
 namespace vfbeam {
 
-/// The five muscles' short names in model order (to_string(Muscle), Activations::muscle(k)).
-inline constexpr std::array<const char*, 5> kMuscleNames{"lca", "ia", "pca", "ct", "ta"};
-
 /// The five muscle activations, each in [0, 1].
 struct Activations {
   double lca = 0, ia = 0, pca = 0, ct = 0, ta = 0;

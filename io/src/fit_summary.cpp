@@ -19,14 +19,14 @@ json fit_summary_json(const CoupledSettings& settings, const GlottisObservation&
   }
   // The fitted muscles with their bounds and priors, and the fixed ones' values.
   json free = json::array(), fixed = json::object(), bounds = json::object(), priors = json::object();
-  for (int k = 0; k < 5; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    if (options.parameters.free[kk]) {
-      free.push_back(kMuscleNames[kk]);
-      bounds[kMuscleNames[kk]] = ActivationInterval{options.lower[kk], options.upper[kk]};
-      if (options.parameters.priors[kk]) priors[kMuscleNames[kk]] = *options.parameters.priors[kk];
+  for (Muscle m : kMuscles) {
+    const char* name = to_string(m);
+    if (options.parameters.free[m]) {
+      free.push_back(name);
+      bounds[name] = ActivationInterval{options.lower[m], options.upper[m]};
+      if (options.parameters.priors[m]) priors[name] = *options.parameters.priors[m];
     } else {
-      fixed[kMuscleNames[kk]] = options.parameters.fixed.muscle(k);
+      fixed[name] = options.parameters.fixed[m];
     }
   }
   j["free"] = free;

@@ -77,11 +77,11 @@ private:
 /// own bounds; with `held` ≥ 0 that column stays at its value in p.
 LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, const FitOptions& o, int held,
                         bool transformed, double stop_at) {
-  const std::vector<int>& free = misfit.free_muscles();
+  const std::vector<Muscle>& free = misfit.free_muscles();
   std::vector<double> lo, hi;
-  for (int m : free) {
-    lo.push_back(o.lower[static_cast<std::size_t>(m)]);
-    hi.push_back(o.upper[static_cast<std::size_t>(m)]);
+  for (Muscle m : free) {
+    lo.push_back(o.lower[m]);
+    hi.push_back(o.upper[m]);
   }
   MisfitCost cost(misfit, lo, hi, transformed, held, held >= 0 ? p[static_cast<std::size_t>(held)] : 0.0);
   std::vector<double> t = cost.to_parameters(p);
@@ -134,8 +134,7 @@ LocalSolution run_ceres(GlottisMisfit& misfit, const std::vector<double>& p, con
 /// t (bounds built in), which moves freely along active bounds but approaches a minimum on a
 /// bound only linearly (da/dt vanishes there); then polished with Ceres' own bounds from there.
 LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitOptions& o, int held, double stop_at) {
-  const std::vector<int>& free = misfit.free_muscles();
-  if (held >= 0 && free.size() == 1) {  // nothing left to fit
+  if (held >= 0 && misfit.free_muscles().size() == 1) {  // nothing left to fit
     LocalSolution s;
     s.p = p;
     Eigen::VectorXd r;
@@ -170,7 +169,7 @@ LocalSolution local_fit(GlottisMisfit& misfit, std::vector<double> p, const FitO
 /// (each point a local fit with p_j held, warm-started from the nearest point inside).
 double profile_end(GlottisMisfit& misfit, const LocalSolution& best, int j, int side, double threshold,
                    const FitOptions& o, int bisections) {
-  const auto m = static_cast<std::size_t>(misfit.free_muscles()[static_cast<std::size_t>(j)]);
+  const Muscle m = misfit.free_muscles()[static_cast<std::size_t>(j)];
   const double bound = side > 0 ? o.upper[m] : o.lower[m];
   const auto ju = static_cast<std::size_t>(j);
   double in = best.p[ju], out = bound, c_in = best.cost, c_out = 0;

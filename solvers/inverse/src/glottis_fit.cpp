@@ -28,10 +28,10 @@ namespace vfbeam {
 
 void FitOptions::validate() const {
   parameters.validate();
-  for (int k : parameters.free_muscles()) {
-    const double lo = lower[static_cast<std::size_t>(k)], hi = upper[static_cast<std::size_t>(k)];
+  for (Muscle m : parameters.free_muscles()) {
+    const double lo = lower[m], hi = upper[m];
     if (!std::isfinite(lo) || !std::isfinite(hi) || lo < 0.0 || hi > 1.0 || !(lo < hi))
-      throw InvalidInput(std::string("bounds.") + kMuscleNames[k], format_value(lo) + ":" + format_value(hi),
+      throw InvalidInput(std::string("bounds.") + to_string(m), format_value(lo) + ":" + format_value(hi),
                          "lower:upper with 0 <= lower < upper <= 1");
   }
   require_in_closed("starts", starts, 1, 10000);
@@ -72,7 +72,7 @@ namespace {
 
 using namespace fit_detail;
 
-bool misfit_is_free(const std::vector<int>& free, int m) { return std::find(free.begin(), free.end(), m) != free.end(); }
+bool misfit_is_free(const std::vector<Muscle>& free, Muscle m) { return std::find(free.begin(), free.end(), m) != free.end(); }
 
 /// χ², its degrees of freedom and probability from the data residuals `rd` and the singular
 /// values of their sensitivities (s.identifiability); a warning when the misfit is too large
@@ -109,7 +109,7 @@ using DriveProfiler = std::function<bool(FitSolution&, const Eigen::MatrixXd&, c
 FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
                      const FitOptions& o, double best_cost, bool best, bool profiles, const DriveProfiler& drive = {}) {
   FitSolution s;
-  const std::vector<int>& free = misfit.free_muscles();
+  const std::vector<Muscle>& free = misfit.free_muscles();
   const int k = misfit.parameters();
   Eigen::VectorXd r;
   Eigen::MatrixXd J;
@@ -119,11 +119,10 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     // No sensitivities: the intervals are the bounds, the rest from the point solve if any.
     s.cost = ls.cost;
     s.rms_m = std::numeric_limits<double>::quiet_NaN();
-    for (int m = 0; m < 5; ++m) {
-      const auto mu = static_cast<std::size_t>(m);
-      const double v = s.activations.muscle(m);
-      s.intervals[mu] = s.linearised_intervals[mu] =
-          misfit_is_free(free, m) ? ActivationInterval{o.lower[mu], o.upper[mu]} : ActivationInterval{v, v};
+    for (Muscle m : kMuscles) {
+      const double v = s.activations[m];
+      s.intervals[m] = s.linearised_intervals[m] =
+          misfit_is_free(free, m) ? ActivationInterval{o.lower[m], o.upper[m]} : ActivationInterval{v, v};
     }
     if (misfit.evaluate(ls.p.data(), r, nullptr)) {
       s.solution = misfit.solution();
@@ -147,7 +146,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     s.linearised_intervals[static_cast<std::size_t>(m)] = {v, v};
   }
   for (int j = 0; j < k; ++j) {
-    const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+    const Muscle m = free[static_cast<std::size_t>(j)];
     const double v = ls.p[static_cast<std::size_t>(j)], hw = kNormalQuantile95 * std::sqrt(C(j, j));
     s.linearised_intervals[m] = std::isfinite(hw) ? ActivationInterval{std::max(o.lower[m], v - hw), std::min(o.upper[m], v + hw)}
                                                   : ActivationInterval{o.lower[m], o.upper[m]};
@@ -166,8 +165,8 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
       ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
     });
     for (int j = 0; j < k; ++j)
-      s.intervals[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])] = {ends[static_cast<std::size_t>(2 * j)],
-                                                                                 ends[static_cast<std::size_t>(2 * j + 1)]};
+      s.intervals[free[static_cast<std::size_t>(j)]] = {ends[static_cast<std::size_t>(2 * j)],
+                                                        ends[static_cast<std::size_t>(2 * j + 1)]};
     s.interval_method = IntervalMethod::profile;  // (the profiles ran on copies: misfit is still at the minimum)
   }
   // The band along the fitted fold.
@@ -194,9 +193,9 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     s.warnings.push_back(std::to_string(beyond) + " observed points lie more than 2 % of the fold's length posterior to "
                          "the fitted fold's vocal process (x1 = " + format_value(end) +
                          " m); they are compared with the fold's end tangent, extended");
-  for (int m : free)
-    if (s.at_bound[static_cast<std::size_t>(m)])
-      s.warnings.push_back(std::string("a_") + kMuscleNames[m] + " sits on a bound: its interval ends there (" +
+  for (Muscle m : free)
+    if (s.at_bound[m])
+      s.warnings.push_back(std::string("a_") + to_string(m) + " sits on a bound: its interval ends there (" +
                            (s.interval_method == IntervalMethod::profile ? "the profile likelihood's" : "the linearised one, clipped") + ")");
   for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
   return s;
@@ -224,11 +223,11 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
   if (!observation.x1_m.empty()) {
     const int corners = 1 << static_cast<int>(options.parameters.free_muscles().size());
     std::vector<double> end(static_cast<std::size_t>(corners), 0.0);
-    const std::vector<int> fm = options.parameters.free_muscles();
+    const std::vector<Muscle> fm = options.parameters.free_muscles();
     for_each_task(main_misfit, pristine, thread_count(options), corners, [&](int c, GlottisMisfit& own) {
       std::vector<double> p;
       for (std::size_t j = 0; j < fm.size(); ++j) {
-        const auto m = static_cast<std::size_t>(fm[j]);
+        const Muscle m = fm[j];
         p.push_back((c >> j) & 1 ? options.upper[m] : options.lower[m]);
       }
       Eigen::VectorXd r;
@@ -247,7 +246,7 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
   }
   FitResult result;
   result.free_muscles = main_misfit.free_muscles();
-  const std::vector<int>& free = result.free_muscles;
+  const std::vector<Muscle>& free = result.free_muscles;
   const int k = static_cast<int>(free.size());
 
   std::atomic<bool>& stop = *stopped;  // progress returned false, or should_stop true
@@ -276,7 +275,7 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
   for (int i = 0; i < candidates; ++i) {
     const std::array<double, 5> h = halton_point(i, k);
     for (int j = 0; j < k; ++j) {
-      const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+      const Muscle m = free[static_cast<std::size_t>(j)];
       points[static_cast<std::size_t>(i)].push_back(options.lower[m] + h[static_cast<std::size_t>(j)] * (options.upper[m] - options.lower[m]));
     }
   }
@@ -308,7 +307,7 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
       auto distance = [&](const std::vector<double>& q) {  // ∞-norm in units of the box
         double d = 0;
         for (int j = 0; j < k; ++j) {
-          const auto m = static_cast<std::size_t>(free[static_cast<std::size_t>(j)]);
+          const Muscle m = free[static_cast<std::size_t>(j)];
           d = std::max(d, std::abs(q[static_cast<std::size_t>(j)] - c[static_cast<std::size_t>(j)]) / (options.upper[m] - options.lower[m]));
         }
         return d;
@@ -429,7 +428,7 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
     if (!drive_family)
       for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
     for (int j = 0; j < k; ++j) {  // with the level set's extent (reduced search), the union
-      auto& f = s.family[static_cast<std::size_t>(free[static_cast<std::size_t>(j)])];
+      auto& f = s.family[free[static_cast<std::size_t>(j)]];
       f.lower = std::min(f.lower, families[c][static_cast<std::size_t>(j)].lower);
       f.upper = std::max(f.upper, families[c][static_cast<std::size_t>(j)].upper);
     }
@@ -468,10 +467,10 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
       ++others;
       which += (which.empty() ? "" : "; ") + std::string("#") + std::to_string(i + 1) + " (cost " + format_value(o.cost) +
                ", " + to_string(o.pattern) + ")";
-      for (int m : free) {
-        auto& iv = b.intervals[static_cast<std::size_t>(m)];
-        iv.lower = std::min(iv.lower, o.intervals[static_cast<std::size_t>(m)].lower);
-        iv.upper = std::max(iv.upper, o.intervals[static_cast<std::size_t>(m)].upper);
+      for (Muscle m : free) {
+        auto& iv = b.intervals[m];
+        iv.lower = std::min(iv.lower, o.intervals[m].lower);
+        iv.upper = std::max(iv.upper, o.intervals[m].upper);
       }
     }
     if (others > 0)

@@ -13,10 +13,10 @@
 
 namespace vfbeam {
 
-std::vector<int> FitParameters::free_muscles() const {
-  std::vector<int> f;
-  for (int k = 0; k < 5; ++k)
-    if (free[static_cast<std::size_t>(k)]) f.push_back(k);
+std::vector<Muscle> FitParameters::free_muscles() const {
+  std::vector<Muscle> f;
+  for (Muscle m : kMuscles)
+    if (free[m]) f.push_back(m);
   return f;
 }
 
@@ -45,8 +45,8 @@ GlottisMisfit::GlottisMisfit(const CoupledSettings& settings, GlottisObservation
       free_(parameters_.free_muscles()),
       model_(settings_),
       problem_(settings_, ActivationPath{parameters_.fixed, parameters_.fixed}) {
-  for (int k : free_)
-    if (parameters_.priors[static_cast<std::size_t>(k)]) prior_rows_.push_back(k);
+  for (Muscle m : free_)
+    if (parameters_.priors[m]) prior_rows_.push_back(m);
   const GlottisObservation& o = observation_;
   feature_rows_ = (o.posterior_gap_m ? 1 : 0) + (o.max_gap_m ? 1 : 0) + (o.gap_area_m2 ? 1 : 0) +
                   (o.glottic_angle_deg ? 1 : 0) + (o.fold_length_m ? 1 : 0) +
@@ -78,7 +78,7 @@ void GlottisMisfit::add_counters(const GlottisMisfit& other) {
 
 Activations GlottisMisfit::activations(const double* p) const {
   Activations a = parameters_.fixed;
-  for (std::size_t j = 0; j < free_.size(); ++j) a.muscle(free_[j]) = p[j];
+  for (std::size_t j = 0; j < free_.size(); ++j) a[free_[j]] = p[j];
   return a;
 }
 
@@ -128,7 +128,7 @@ void GlottisMisfit::state_tangent() {
     Eigen::VectorXd Fa;
     for (int j = 0; j < k; ++j) {
       Activations e{};
-      e.muscle(free_[static_cast<std::size_t>(j)]) = 1.0;
+      e[free_[static_cast<std::size_t>(j)]] = 1.0;
       problem_.activation_derivative(e, Fa);
       B.col(j) = Fa;
     }
@@ -177,9 +177,9 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
   }
   if (feature_rows_ > 0) feature_values(x_, r.data() + m);
   for (std::size_t i = 0; i < prior_rows_.size(); ++i) {
-    const int mus = prior_rows_[i];
-    const ActivationPrior& pr = *parameters_.priors[static_cast<std::size_t>(mus)];
-    r[data_residuals() + static_cast<int>(i)] = (activations(p).muscle(mus) - pr.mean) / pr.sigma;
+    const Muscle mus = prior_rows_[i];
+    const ActivationPrior& pr = *parameters_.priors[mus];
+    r[data_residuals() + static_cast<int>(i)] = (activations(p)[mus] - pr.mean) / pr.sigma;
   }
   if (!J) return true;
   state_tangent();
@@ -202,9 +202,9 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
     }
   }
   for (std::size_t i = 0; i < prior_rows_.size(); ++i) {
-    const int mus = prior_rows_[i];
+    const Muscle mus = prior_rows_[i];
     const auto col = std::find(free_.begin(), free_.end(), mus) - free_.begin();
-    (*J)(data_residuals() + static_cast<int>(i), col) = 1.0 / parameters_.priors[static_cast<std::size_t>(mus)]->sigma;
+    (*J)(data_residuals() + static_cast<int>(i), col) = 1.0 / parameters_.priors[mus]->sigma;
   }
   sensitivity_seconds_ += seconds_since(t0);
   return J->allFinite();

@@ -62,7 +62,7 @@ Determination determination_of(double half_width) {
   return Determination::not_determined;
 }
 
-Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles) {
+Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<Muscle>& muscles) {
   Identifiability id;
   const int k = static_cast<int>(muscles.size());
   if (k == 0) return id;
@@ -71,7 +71,7 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vec
   for (int i = 0; i < k; ++i) {
     ActivationDirection d;
     d.singular_value = i < sv.size() ? sv[i] : 0.0;
-    for (int j = 0; j < k; ++j) d.weights[static_cast<std::size_t>(muscles[static_cast<std::size_t>(j)])] = svd.matrixV()(j, i);
+    for (int j = 0; j < k; ++j) d.weights[muscles[static_cast<std::size_t>(j)]] = svd.matrixV()(j, i);
     d.half_width = d.singular_value > 0 ? kNormalQuantile95 / d.singular_value : std::numeric_limits<double>::infinity();
     d.combination = in_words(d.weights);
     d.determination = determination_of(d.half_width);

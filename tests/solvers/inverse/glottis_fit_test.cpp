@@ -46,7 +46,7 @@ GlottisObservation observe(const CoupledSettings& st, const Activations& a, doub
 
 std::vector<double> free_values(const FitParameters& fp, const Activations& a) {
   std::vector<double> p;
-  for (int k : fp.free_muscles()) p.push_back(a.muscle(k));
+  for (Muscle m : fp.free_muscles()) p.push_back(a[m]);
   return p;
 }
 
@@ -77,7 +77,7 @@ void check_sensitivities(const CoupledSettings& st, const GlottisObservation& o,
     q[static_cast<std::size_t>(j)] -= 2 * h;
     REQUIRE(m.evaluate(q.data(), rm, nullptr));
     const Eigen::VectorXd fd = (rp - rm) / (2 * h);
-    INFO("column " << j << " (" << kMuscleNames[fp.free_muscles()[static_cast<std::size_t>(j)]] << "): |J| = "
+    INFO("column " << j << " (" << to_string(fp.free_muscles()[static_cast<std::size_t>(j)]) << "): |J| = "
                    << J.col(j).norm() << ", |fd - J| = " << (fd - J.col(j)).norm());
     CHECK((fd - J.col(j)).norm() <= rel_tol * J.col(j).norm() + 1e-6);
   }
@@ -191,7 +191,7 @@ TEST_CASE("identifiability names the determined combinations of a matrix with a 
   // Columns (lca, ia, ta): the data see a_lca + a_ia and a_ta, not a_lca − a_ia.
   Eigen::MatrixXd S(3, 3);
   S << 100, 100, 0, 50, 50, 0, 0, 0, 40;
-  const Identifiability id = analyse_identifiability(S, {0, 1, 4});
+  const Identifiability id = analyse_identifiability(S, {Muscle::lca, Muscle::ia, Muscle::ta});
   REQUIRE(id.directions.size() == 3);
   CHECK(id.directions[0].combination == "a_lca + a_ia");
   CHECK(id.directions[0].singular_value == Approx(std::sqrt(2.0 * 12500)));

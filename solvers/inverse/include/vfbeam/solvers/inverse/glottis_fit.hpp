@@ -121,7 +121,7 @@ struct FitResult {
   SolverStatus status = SolverStatus::max_iterations;  ///< converged when at least one start converged
   std::string message;
   std::vector<FitSolution> solutions;  ///< distinct minima, lowest cost first
-  std::vector<int> free_muscles;
+  std::vector<Muscle> free_muscles;    ///< the fitted muscles, in model order
   int starts = 0;                ///< starting points run
   int starts_converged = 0;      ///< of which Ceres reported convergence
   int evaluations = 0;           ///< point solves (residual evaluations at new activations)

@@ -40,7 +40,8 @@ struct FitParameters {
   PerMuscle<bool> free{true, true, true, true, true};  ///< per muscle (lca, ia, pca, ct, ta)
   Activations fixed;  ///< the values of the muscles that are not free [-]
   PerMuscle<std::optional<ActivationPrior>> priors;  ///< used for free muscles only
-  std::vector<int> free_muscles() const;
+  /// The free muscles in model order: the order of the fitted parameters p.
+  std::vector<Muscle> free_muscles() const;
   /// Throws InvalidInput: "free" when no muscle is free, "fixed.a_*" outside [0, 1],
   /// "priors.<muscle>.mean" outside [0, 1] or ".sigma" not > 0.
   void validate() const;
@@ -62,7 +63,7 @@ public:
   int residuals() const { return data_residuals() + static_cast<int>(prior_rows_.size()); }
   /// Rows of the profile and the features (not the priors), first in r.
   int data_residuals() const { return observation_.points() + feature_rows_; }
-  const std::vector<int>& free_muscles() const { return free_; }
+  const std::vector<Muscle>& free_muscles() const { return free_; }  ///< the muscle of each parameter p[j]
   const GlottisObservation& observation() const { return observation_; }
   const CoupledSettings& settings() const { return settings_; }
   Activations activations(const double* p) const;
@@ -110,8 +111,8 @@ private:
   CoupledSettings settings_;
   GlottisObservation observation_;
   FitParameters parameters_;
-  std::vector<int> free_;
-  std::vector<int> prior_rows_;  // muscles with a prior, in row order
+  std::vector<Muscle> free_;
+  std::vector<Muscle> prior_rows_;  // muscles with a prior, in row order
   int feature_rows_ = 0;
   double observed_end_x1_m_ = 0;  // the largest observed x1, with ObservationExtent::whole [m]
   CoupledModel model_;

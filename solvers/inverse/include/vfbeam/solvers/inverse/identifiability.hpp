@@ -45,9 +45,16 @@ struct Identifiability {
   std::vector<double> singular_values() const;
 };
 
-/// Decompose S (rows: weighted residuals; columns: the muscles listed in `muscles`, indices
-/// 0 lca … 4 ta).
-Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles);
+/// Decompose S (rows: weighted residuals; columns: the muscles listed in `muscles`, in that
+/// order: GlottisMisfit::free_muscles()).
+Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<Muscle>& muscles);
+/// Deprecated: the muscles by index (0 lca … 4 ta); use the overload of Muscle.
+[[deprecated("use analyse_identifiability(S, const std::vector<Muscle>&)")]]
+inline Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles) {
+  std::vector<Muscle> m;
+  for (int k : muscles) m.push_back(kMuscles.at(static_cast<std::size_t>(k)));
+  return analyse_identifiability(S, m);
+}
 
 /// The linearised covariance (SᵀS)⁻¹ of the activations in `muscles`' order, with +inf on the
 /// diagonal (and NaN off it) for a muscle that enters a direction with σ ≤ 1e-12 σ_max.

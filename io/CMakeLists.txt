@@ -12,6 +12,7 @@ add_library(vfbeam_io
   src/posture_json.cpp
   src/coupled_json.cpp
   src/fit_json.cpp
+  src/observation_json.cpp
   src/phonation_json.cpp
   src/option_names.cpp
 )

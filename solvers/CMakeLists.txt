@@ -69,7 +69,7 @@ vfbeam_add_solver_library(inverse
           inverse/src/drive_level_set.cpp inverse/src/drive_local_fit.cpp inverse/src/drive_search.cpp
           inverse/src/drive_intervals.cpp inverse/src/interval_end_check.cpp
   PUBLIC vfbeam::coupled
-  PRIVATE Ceres::ceres Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE Ceres::ceres Boost::headers Threads::Threads)
 
 # Phonation (docs/phonation.md): the sample loop, the replay driver, whole runs and measures.
 vfbeam_add_solver_library(phonation

@@ -24,6 +24,7 @@
 #include "vfbeam/core/invalid_input.hpp"
 #include "vfbeam/core/warnings.hpp"
 #include "vfbeam/io/fit_summary.hpp"
+#include "vfbeam/io/observation_json.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::cli {

@@ -22,6 +22,7 @@
 #include <pybind11/stl.h>
 
 #include "vfbeam/io/fit_summary.hpp"
+#include "vfbeam/io/observation_json.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 #include "vfbeam/io/option_names.hpp"
 #include "vfbeam/io/phonation_json.hpp"

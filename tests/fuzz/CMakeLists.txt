@@ -7,7 +7,8 @@ add_library(vfbeam_fuzz_parsers STATIC
   ${CMAKE_SOURCE_DIR}/apps/lib/src/activation_path.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/csv_table.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/fit_input.cpp
-  ${CMAKE_SOURCE_DIR}/solvers/inverse/src/glottis_observation.cpp)
+  ${CMAKE_SOURCE_DIR}/solvers/inverse/src/glottis_observation.cpp
+  ${CMAKE_SOURCE_DIR}/io/src/observation_json.cpp)
 target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/io/include
   ${CMAKE_SOURCE_DIR}/solvers/base/include ${CMAKE_SOURCE_DIR}/solvers/beam/include ${CMAKE_SOURCE_DIR}/solvers/posture/include
   ${CMAKE_SOURCE_DIR}/solvers/coupled/include ${CMAKE_SOURCE_DIR}/solvers/inverse/include ${CMAKE_SOURCE_DIR}/continuation/include)

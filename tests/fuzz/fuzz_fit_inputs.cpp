@@ -11,6 +11,7 @@
 
 #include "vfbeam/cli/fit_input.hpp"
 #include "vfbeam/core/invalid_input.hpp"
+#include "vfbeam/io/observation_json.hpp"
 #include "vfbeam/solvers/inverse/glottis_observation.hpp"
 
 namespace {

@@ -77,5 +77,6 @@
 #include "vfbeam/io/posture_summary.hpp"
 #include "vfbeam/io/shape_summary.hpp"
 #include "vfbeam/io/fit_summary.hpp"
+#include "vfbeam/io/observation_json.hpp"
 #include "vfbeam/io/phonation_summary.hpp"
 #include "vfbeam/io/option_names.hpp"

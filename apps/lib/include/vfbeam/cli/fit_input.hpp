@@ -1,7 +1,7 @@
 #pragma once
 /// \file fit_input.hpp
 /// The inputs of `vfbeam fit`: the observed points (CSV) and the --bounds and --prior lists
-/// (the features file is read_features_json's, glottis_observation.hpp).
+/// (the features file is read_features_json's, vfbeam/io/observation_json.hpp).
 #include <array>
 #include <optional>
 #include <string>

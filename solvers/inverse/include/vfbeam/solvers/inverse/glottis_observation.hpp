@@ -72,11 +72,7 @@ struct GlottisObservation {
 /// Throws InvalidInput(field, …) for another name.
 Pattern pattern_from_string(const std::string& field, const std::string& name);
 
-/// The features of a JSON object into o: any of "pattern" (a name, or {"value": name,
-/// "sigma": m}; without a sigma, o.noise_m), "posterior_gap", "max_gap" [m], "gap_area" [m²],
-/// "glottic_angle_deg" [deg], each {"value": v, "sigma": s}. Other keys are refused (a
-/// misspelt feature must not be ignored). `source` names the input in messages (a file, or
-/// "features"); throws InvalidInput. Values are checked by GlottisObservation::validate.
-void read_features_json(const std::string& source, const std::string& text, GlottisObservation& o);
+/// (The features file's reader, read_features_json, is the io layer's:
+/// vfbeam/io/observation_json.hpp.)
 
 }  // namespace vfbeam

@@ -1,5 +1,14 @@
-# libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON, or run
-# scripts/run-fuzz.sh, which does that in build-fuzz/.
+# libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON (with
+# -DVFBEAM_SANITIZE=ON, as scripts/run-fuzz.sh and scripts/run-tests.sh do in build-asan/, the
+# same tree then builds the Catch2 suites under ASan/UBSan too).
+#
+# Only the parsers under test (vfbeam_fuzz_parsers) carry libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link); the libraries they call (vfbeam::core) and the Catch2 suites of the
+# same tree are built without it, so the suites run at ASan/UBSan speed. Only the fuzz
+# executables link -fsanitize=fuzzer (libFuzzer's main); the suites keep Catch's main.
+# vfbeam_project_options brings the warnings and, with VFBEAM_SANITIZE, the project's
+# sanitizer flags, among them -fno-sanitize-recover=undefined: a UBSan report aborts the input,
+# which libFuzzer reports as a crash.
 add_library(vfbeam_fuzz_parsers STATIC
   ${CMAKE_SOURCE_DIR}/io/src/parameter_file.cpp
   ${CMAKE_SOURCE_DIR}/apps/lib/src/input_file.cpp
@@ -11,12 +20,13 @@ add_library(vfbeam_fuzz_parsers STATIC
 target_include_directories(vfbeam_fuzz_parsers PUBLIC ${CMAKE_SOURCE_DIR}/apps/lib/include ${CMAKE_SOURCE_DIR}/io/include
   ${CMAKE_SOURCE_DIR}/solvers/base/include ${CMAKE_SOURCE_DIR}/solvers/beam/include ${CMAKE_SOURCE_DIR}/solvers/posture/include
   ${CMAKE_SOURCE_DIR}/solvers/coupled/include ${CMAKE_SOURCE_DIR}/solvers/inverse/include ${CMAKE_SOURCE_DIR}/continuation/include)
-target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json)
+target_link_libraries(vfbeam_fuzz_parsers PUBLIC vfbeam::core nlohmann_json::nlohmann_json
+  PRIVATE vfbeam_project_options)
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 target_compile_options(vfbeam_fuzz_parsers PRIVATE ${fuzz_flags})
 foreach(name fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE vfbeam_fuzz_parsers)
+  target_link_libraries(${name} PRIVATE vfbeam_fuzz_parsers vfbeam_project_options)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()

@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each one until
-# it has executed RUNS inputs (default 1,000,000) or SECONDS have passed (default 60).
+# Builds the libFuzzer targets in the sanitizer tree (scripts/sanitize-build.sh: one clang build
+# with ASan + UBSan in SANITIZE_BUILD_DIR, default build-sanitize/, the same tree whose Catch2
+# suites scripts/run-tests.sh runs; an up-to-date tree builds nothing again) and runs each one
+# until it has executed RUNS inputs (default 1,000,000) or SECONDS have passed (default 60).
 # Any crash, hang (-timeout=5 s per input), leak or sanitizer report fails the script.
 # Usage: scripts/run-fuzz.sh [SECONDS] [RUNS]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 runs="${2:-1000000}"
-bash "$root/scripts/install-deps.sh" clang libclang-rt-14-dev
-build="${FUZZ_BUILD_DIR:-$root/build-fuzz}"
-if [ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null; then export CMAKE_GENERATOR=Ninja; fi
-CXX=clang++ CC=clang cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVFBEAM_FUZZ=ON \
-  -DVFBEAM_BUILD_TESTS=OFF -DVFBEAM_BUILD_BENCH=OFF >&2
-cmake --build "$build" -j"$(nproc)" --target fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs >&2
+export SANITIZE_BUILD_DIR="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+build="$SANITIZE_BUILD_DIR"
+bash "$root/scripts/sanitize-build.sh" fuzz_parameter_file fuzz_activation_path fuzz_fit_inputs
+# The targets are built with -fno-sanitize-recover=undefined; halt_on_error makes a UBSan report
+# fatal even so.
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for target in parameter_file activation_path fit_inputs; do

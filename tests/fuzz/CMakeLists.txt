@@ -1,6 +1,7 @@
-# libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON (with
-# -DVFBEAM_SANITIZE=ON, as scripts/run-fuzz.sh and scripts/run-tests.sh do in build-asan/, the
-# same tree then builds the Catch2 suites under ASan/UBSan too).
+# libFuzzer targets (clang only): configure with CXX=clang++ -DVFBEAM_FUZZ=ON. With
+# -DVFBEAM_SANITIZE=ON too, as scripts/sanitize-build.sh does in build-sanitize/ (for
+# scripts/run-tests.sh and scripts/run-fuzz.sh), the same tree builds the Catch2 suites under
+# ASan/UBSan.
 #
 # Only the parsers under test (vfbeam_fuzz_parsers) carry libFuzzer's coverage instrumentation
 # (-fsanitize=fuzzer-no-link); the libraries they call (vfbeam::core) and the Catch2 suites of the

@@ -140,13 +140,39 @@ TEST_CASE("an interrupted run leaves every file complete: the previous version o
       const std::string rel = fs::relative(e.path(), out).string();
       INFO(rel);
       const auto it = complete.find(rel);
-      REQUIRE(it != complete.end());  // e.g. a temporary file left behind
+      if (it == complete.end()) {
+        // Only a finished temporary file, named ".<file>.tmp-<pid>-<n>" with the killed pid,
+        // may be left: SIGKILL between its naming and its rename (the next write removes it).
+        const std::string name = e.path().filename().string();
+        const std::string tail = ".tmp-" + std::to_string(pid) + "-";
+        REQUIRE(name.size() > 1);
+        REQUIRE(name[0] == '.');
+        const auto at = name.find(tail);
+        REQUIRE(at != std::string::npos);
+        const fs::path target = e.path().parent_path() / name.substr(1, at - 1);
+        REQUIRE(complete.count(fs::relative(target, out).string()) == 1);
+        CHECK(slurp(e.path()) == complete[fs::relative(target, out).string()]);
+        continue;
+      }
       CHECK(slurp(e.path()) == it->second);
       ++found;
     }
     CHECK(found == complete.size());
   }
+  // A complete run afterwards: every file as before, and no temporary file left.
+  REQUIRE(run_cli("paper -o '" + out.string() + "'", dir).exit_code == 0);
+  std::size_t files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), out).string();
+    INFO(rel);
+    REQUIRE(complete.count(rel) == 1);
+    CHECK(slurp(e.path()) == complete[rel]);
+    ++files;
+  }
+  CHECK(files == complete.size());
 }
+
 
 namespace {
 
@@ -352,4 +378,26 @@ TEST_CASE("a standard output closed by its reader ends the program quietly with 
   CHECK(err.find("error") == std::string::npos);
   CHECK(err.find("Broken pipe") == std::string::npos);
   CHECK(vfbeam::test::slurp(dir / "head").rfind("x,w,dw,d2w,Mc,q,x1,x2\n", 0) == 0);
+}
+
+TEST_CASE("a write removes the temporary files of its target left by a killed vfbeam process, and no others",
+          "[apps]") {
+  TempDir dir;
+  const fs::path target = dir / "beam.csv";
+  const std::string expected = stdout_of(kBeam, dir);
+  // A pid that no process has: a child that has exited and been reaped.
+  const pid_t gone = ::fork();
+  REQUIRE(gone >= 0);
+  if (gone == 0) ::_exit(0);
+  int st = 0;
+  ::waitpid(gone, &st, 0);
+  const std::string stale = ".beam.csv.tmp-" + std::to_string(gone) + "-0";
+  const std::string alive = ".beam.csv.tmp-" + std::to_string(::getpid()) + "-0";  // this test's own: running
+  const std::string other = ".other.csv.tmp-" + std::to_string(gone) + "-0";         // another file's
+  for (const std::string& n : {stale, alive, other}) std::ofstream(dir / n) << "partial";
+  REQUIRE(run_cli(std::string(kBeam) + " -o '" + target.string() + "'", dir).exit_code == 0);
+  CHECK(slurp(target) == expected);
+  CHECK_FALSE(fs::exists(dir / stale));
+  CHECK(fs::exists(dir / alive));
+  CHECK(fs::exists(dir / other));
 }

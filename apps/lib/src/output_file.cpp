@@ -8,6 +8,7 @@
 #include <string>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -127,6 +128,28 @@ mode_t replacement_mode(const fs::path& path) {
   return 0666 & ~mask;
 }
 
+/// Removes the temporary names ".<file>.tmp-<pid>-<n>" of `path` left by a vfbeam process that
+/// no longer runs. Between naming its finished temporary file and renaming it over the target a
+/// process can only be stopped by SIGKILL; no scheme that replaces an existing file closes that
+/// window, so the next write of the same file clears what such a kill left.
+void remove_stale_temporaries(const fs::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (n.size() <= prefix.size() || n.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = n.substr(prefix.size());  // "<pid>-<n>"
+    const auto dash = rest.find('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 == rest.size()) continue;
+    if (rest.find_first_not_of("0123456789-") != std::string::npos) continue;
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (pid <= 0 || pid == static_cast<long>(::getpid())) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
+
 /// A regular (or new) file `path` replaced atomically, through a temporary file in its folder.
 void write_atomically(const fs::path& path, const std::string& shown, const std::string& content) {
   const mode_t mode = replacement_mode(path);
@@ -167,6 +190,7 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
         ::unlink(tmp.c_str());
         throw write_error(shown, err);
       }
+      remove_stale_temporaries(dir, name.substr(0, name.size() - 6));
       return;
     }
     if (link_err != ENOENT && link_err != EXDEV && link_err != EPERM && link_err != EOPNOTSUPP)

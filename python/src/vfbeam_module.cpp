@@ -352,13 +352,8 @@ py::dict boundaries_call(const std::vector<int>& x_muscles, const std::vector<in
                          const std::array<double, 5>& fixed, double resolution, int coarse, const CoupledSettings& settings) {
   BoundaryOptions o;
   // The package passes each muscle's place in model order (index_of).
-  auto muscles = [](const std::vector<int>& places) {
-    std::vector<Muscle> out;
-    for (int k : places) out.push_back(kMuscles.at(static_cast<std::size_t>(k)));
-    return out;
-  };
-  o.x_muscles = muscles(x_muscles);
-  o.y_muscles = muscles(y_muscles);
+  o.x_muscles = muscles_at(x_muscles);
+  o.y_muscles = muscles_at(y_muscles);
   o.x_min = x_range[0];
   o.x_max = x_range[1];
   o.y_min = y_range[0];

@@ -2,7 +2,9 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unsupported/Eigen/AutoDiff>
 
@@ -111,6 +113,9 @@ TEST_CASE("collision search under automatic differentiation: two partials, the c
 TEST_CASE("muscles by name: model order, names in any case with or without a_, activations indexed by muscle", "[core]") {
   using vfbeam::Muscle;
   CHECK(vfbeam::kMuscles.size() == 5);
+  CHECK(vfbeam::muscles_at({4, 0, 2}) == std::vector<Muscle>{Muscle::ta, Muscle::lca, Muscle::pca});
+  CHECK_THROWS_AS(vfbeam::muscles_at({5}), std::out_of_range);
+  CHECK_THROWS_AS(vfbeam::muscles_at({-1}), std::out_of_range);
   for (std::size_t k = 0; k < vfbeam::kMuscles.size(); ++k) {
     const Muscle m = vfbeam::kMuscles[k];
     CHECK(vfbeam::index_of(m) == k);

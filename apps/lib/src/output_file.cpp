@@ -157,7 +157,9 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
   if (dir.empty()) dir = ".";
   std::string name = ".";  // (not "." + …, which GCC 12 misreports under -Wrestrict)
   name += path.filename().string();
-  name += ".tmp-XXXXXX";
+  name += ".tmp-";  // the temporary files' prefix: then "<pid>-<n>" (O_TMPFILE named) or mkstemp's six
+  const std::string prefix = name;
+  name += "XXXXXX";
   std::string tmp = (dir / name).string();
 
   // Preferred: an unnamed file (O_TMPFILE) that vanishes if the process dies before it is
@@ -173,8 +175,7 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
     const std::string proc = "/proc/self/fd/" + std::to_string(fd);
     bool linked = false;
     for (int attempt = 0; attempt < 100 && !linked; ++attempt) {
-      std::string candidate = tmp;
-      candidate.replace(candidate.size() - 6, 6, std::to_string(::getpid()) + "-" + std::to_string(attempt));
+      const std::string candidate = (dir / (prefix + std::to_string(::getpid()) + "-" + std::to_string(attempt))).string();
       if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, candidate.c_str(), AT_SYMLINK_FOLLOW) == 0) {
         tmp = candidate;
         linked = true;
@@ -190,7 +191,7 @@ void write_atomically(const fs::path& path, const std::string& shown, const std:
         ::unlink(tmp.c_str());
         throw write_error(shown, err);
       }
-      remove_stale_temporaries(dir, name.substr(0, name.size() - 6));
+      remove_stale_temporaries(dir, prefix);
       return;
     }
     if (link_err != ENOENT && link_err != EXDEV && link_err != EPERM && link_err != EOPNOTSUPP)

@@ -72,8 +72,6 @@ namespace {
 
 using namespace fit_detail;
 
-bool misfit_is_free(const std::vector<Muscle>& free, Muscle m) { return std::find(free.begin(), free.end(), m) != free.end(); }
-
 /// χ², its degrees of freedom and probability from the data residuals `rd` and the singular
 /// values of their sensitivities (s.identifiability); a warning when the misfit is too large
 /// for the stated noise.
@@ -122,7 +120,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     for (Muscle m : kMuscles) {
       const double v = s.activations[m];
       s.intervals[m] = s.linearised_intervals[m] =
-          misfit_is_free(free, m) ? ActivationInterval{o.lower[m], o.upper[m]} : ActivationInterval{v, v};
+          o.parameters.free[m] ? ActivationInterval{o.lower[m], o.upper[m]} : ActivationInterval{v, v};
     }
     if (misfit.evaluate(ls.p.data(), r, nullptr)) {
       s.solution = misfit.solution();

@@ -176,10 +176,11 @@ bool GlottisMisfit::evaluate(const double* p, Eigen::VectorXd& r, Eigen::MatrixX
     for (int i = 0; i < m; ++i) r[i] = (gap[i] - observation_.x2_m[static_cast<std::size_t>(i)]) / observation_.noise_m;
   }
   if (feature_rows_ > 0) feature_values(x_, r.data() + m);
+  const Activations a = activations(p);
   for (std::size_t i = 0; i < prior_rows_.size(); ++i) {
     const Muscle mus = prior_rows_[i];
     const ActivationPrior& pr = *parameters_.priors[mus];
-    r[data_residuals() + static_cast<int>(i)] = (activations(p)[mus] - pr.mean) / pr.sigma;
+    r[data_residuals() + static_cast<int>(i)] = (a[mus] - pr.mean) / pr.sigma;
   }
   if (!J) return true;
   state_tangent();

@@ -91,7 +91,6 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
   double phi = merit(r);
   double lm = 0.0;  // Levenberg–Marquardt damping, used only when Newton fails to descend
   int stalled = 0;
-  bool stall_budget_spent = false;
   auto budget_left = [&] { return o.max_stalled_steps < 0 || stalled < o.max_stalled_steps; };
   res.status = SolverStatus::max_iterations;
   for (int it = 0;; ++it) {
@@ -102,7 +101,6 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
     if (it >= o.max_iterations) break;
     if (!budget_left()) {
       res.status = SolverStatus::line_search_failed;
-      stall_budget_spent = true;
       break;
     }
     // Scaled Newton (or LM) step: (DJ)ᵀ(DJ) + λ diag for LM, plain LU otherwise.
@@ -158,7 +156,7 @@ PostureStaticResult solve_posture_static(const PostureModel& model, const Activa
     case SolverStatus::converged: res.message = "force and moment balance satisfied"; break;
     case SolverStatus::max_iterations: res.message = "Newton iteration limit reached"; break;
     case SolverStatus::line_search_failed:
-      res.message = stall_budget_spent ? "the line search stalled " + std::to_string(stalled) + " times (max_stalled_steps)"
+      res.message = !budget_left() ? "the line search stalled " + std::to_string(stalled) + " times (max_stalled_steps)"
                                        : "no step reduced the residual";
       break;
     case SolverStatus::non_finite: res.message = "non-finite iterate"; break;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace vfbeam {
 
@@ -21,6 +22,14 @@ constexpr std::size_t index_of(Muscle m) { return static_cast<std::size_t>(m); }
 /// and CSV columns (a_lca …). The one table of them: to_string(Muscle) reads it, and loops over
 /// the muscles by position (Activations::muscle(k)) may index it.
 inline constexpr std::array<const char*, 5> kMuscleNames{"lca", "ia", "pca", "ct", "ta"};
+
+/// The muscles at positions `places` in model order (0 lca … 4 ta); throws std::out_of_range
+/// for a position outside [0, 5).
+inline std::vector<Muscle> muscles_at(const std::vector<int>& places) {
+  std::vector<Muscle> m;
+  for (int k : places) m.push_back(kMuscles.at(static_cast<std::size_t>(k)));
+  return m;
+}
 
 /// The muscle's name, kMuscleNames[index_of(m)].
 constexpr const char* to_string(Muscle m) { return kMuscleNames[index_of(m)]; }

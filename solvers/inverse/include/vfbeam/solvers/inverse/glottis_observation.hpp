@@ -72,7 +72,4 @@ struct GlottisObservation {
 /// Throws InvalidInput(field, …) for another name.
 Pattern pattern_from_string(const std::string& field, const std::string& name);
 
-/// (The features file's reader, read_features_json, is the io layer's:
-/// vfbeam/io/observation_json.hpp.)
-
 }  // namespace vfbeam

@@ -51,9 +51,7 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vec
 /// Deprecated: the muscles by index (0 lca … 4 ta); use the overload of Muscle.
 [[deprecated("use analyse_identifiability(S, const std::vector<Muscle>&)")]]
 inline Identifiability analyse_identifiability(const Eigen::MatrixXd& S, const std::vector<int>& muscles) {
-  std::vector<Muscle> m;
-  for (int k : muscles) m.push_back(kMuscles.at(static_cast<std::size_t>(k)));
-  return analyse_identifiability(S, m);
+  return analyse_identifiability(S, muscles_at(muscles));
 }
 
 /// The linearised covariance (SᵀS)⁻¹ of the activations in `muscles`' order, with +inf on the

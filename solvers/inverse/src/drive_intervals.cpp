@@ -69,14 +69,16 @@ std::vector<Eigen::Vector3d> drive_region_nodes(GlottisMisfit& m, const Eigen::V
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
-                     const std::array<ActivationInterval, 5>* reach, const std::array<ActivationInterval, 5>* merged) {
+                     const ReachWhenReady& reach_when_ready, const std::array<ActivationInterval, 5>* merged,
+                     const GateLane* gate) {
   const int data_rows = main.data_residuals();
   const JointState<double>* seed = s.solution.posture.status == SolverStatus::converged ? &s.solution.posture.q : nullptr;
   PostureMap pm(st, seed);
   const std::array<double, 5> ac = as_array(s.activations);
   Eigen::Vector3d zc;
   Eigen::Matrix<double, 3, 5> Z;
-  const bool mapped = pm.map(ac, zc, &Z);
+  bool mapped = false;
+  for_each_index(1, 1, [&](int) { mapped = pm.map(ac, zc, &Z); }, gate);  // in a slot of the gate
   posture_solves += pm.solves;
   if (!mapped) return false;
   const Eigen::MatrixXd Jd = J.topRows(data_rows);
@@ -92,7 +94,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     std::vector<std::vector<Eigen::Vector3d>> found(6);
     for_each_task(main, pristine, threads, 6, [&](int e, GlottisMisfit& own) {
       found[static_cast<std::size_t>(e)] = drive_region_nodes(own, zc, e / 2, e % 2 == 0 ? -1 : +1, threshold, box, o);
-    });
+    }, gate);
     std::vector<Eigen::Vector3d> nodes;
     for (const auto& f : found) nodes.insert(nodes.end(), f.begin(), f.end());
     const int n = static_cast<int>(nodes.size());
@@ -116,7 +118,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       na[iu] = drive_fit(own_pm, nm[iu], ac, o, -1, kCentreWeight, centre, -1.0, reached);
       posture_solves += own_pm.solves;
       usable[iu] = 1;
-    });
+    }, gate);
     for (int i = 0; i < n; ++i) {
       const auto iu = static_cast<std::size_t>(i);
       if (!usable[iu]) continue;
@@ -143,7 +145,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       ends[static_cast<std::size_t>(e)] = drive_profile_end(own, models[nu], starts[nu], j, side, target, o);
     }
     posture_solves += own.solves;
-  });
+  }, gate);
   std::array<int, 10> from{};  // the node whose profile gave each end (−1: the minimum's own value)
   for (std::size_t j = 0; j < 5; ++j) {
     s.family[j] = {ends[2 * j], ends[2 * j + 1]};
@@ -168,6 +170,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   if (profile && o.check_interval_ends) {
     // Each end by coupled constrained fits (docs/inverse.md §10, "Checked ends"), one task per
     // end on its own copy of the misfit.
+    const std::array<ActivationInterval, 5>* reach = reach_when_ready ? reach_when_ready() : nullptr;
     std::vector<int> todo;
     for (int e = 0; e < 10; ++e) {
       const ActivationInterval& iv = s.intervals[static_cast<std::size_t>(e / 2)];
@@ -184,7 +187,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       if (merged) keep = {std::min(keep.lower, (*merged)[ju].lower), std::max(keep.upper, (*merged)[ju].upper)};
       checked[static_cast<std::size_t>(t)] =
           check_interval_end(own, st, seed, o, ac, j, side, end, models[nu], starts[nu], threshold, keep, posture_solves);
-    });
+    }, gate);
     for (std::size_t t = 0; t < todo.size(); ++t) {
       const int e = todo[t];
       auto& iv = s.intervals[static_cast<std::size_t>(e / 2)];

@@ -4,10 +4,12 @@
 /// minimum, on the level sets of the drive (docs/inverse.md §10, eqs. R3–R6).
 #include <array>
 #include <atomic>
+#include <functional>
 
 #include <Eigen/Core>
 
 #include "drive_local_fit.hpp"
+#include "fit_tasks.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::fit_detail {
@@ -25,15 +27,19 @@ struct EndCheckCounts {
 /// With profiles and FitOptions::check_interval_ends, each end is then checked by coupled
 /// constrained fits and moved back where they show the cost above the threshold (or out to
 /// its bound where that is inside)
-/// (check_interval_end; counted in `checks`), except those within `reach` (the union of the
+/// (check_interval_end; counted in `checks`), except those within the reach (the union of the
 /// intervals of the minima described before: such an end cannot widen the best's union, and
-/// stays as the linearised profile gave it). `merged` (optional): the extent per muscle of the
-/// local fits merged into this minimum, which the checked ends hold as they hold the family.
+/// stays as the linearised profile gave it). `reach_when_ready` (optional) is called before the
+/// checks and returns the reach (nullptr: none) once it is known: the minima can then be
+/// described concurrently, each waiting there for those before it. `merged` (optional): the
+/// extent per muscle of the local fits merged into this minimum, which the checked ends hold as
+/// they hold the family. `gate` (optional): every task runs in one of its slots.
 /// False when the posture map fails at the minimum.
+using ReachWhenReady = std::function<const std::array<ActivationInterval, 5>*()>;
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
-                     const std::array<ActivationInterval, 5>* reach = nullptr,
-                     const std::array<ActivationInterval, 5>* merged = nullptr);
+                     const ReachWhenReady& reach_when_ready = {},
+                     const std::array<ActivationInterval, 5>* merged = nullptr, const GateLane* gate = nullptr);
 
 }  // namespace vfbeam::fit_detail

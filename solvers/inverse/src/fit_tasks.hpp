@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <condition_variable>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -17,15 +19,91 @@ inline int thread_count(const FitOptions& o) {
   return o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads; rethrows the first exception.
+/// At most `slots` tasks at a time across every for_each_index given one of its lanes: several
+/// callers (the descriptions of the minima, each on its own thread) then share the fit's
+/// threads. A free slot goes to the waiting task of the lowest lane, so that the minima are
+/// described in order as far as they can be.
+class TaskGate {
+public:
+  explicit TaskGate(int slots) : free_(std::max(1, slots)) {}
+  void acquire(int lane) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    waiting_.insert(lane);
+    cv_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == lane; });
+    waiting_.erase(waiting_.find(lane));
+    --free_;
+    if (free_ > 0 && !waiting_.empty()) cv_.notify_all();
+  }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++free_;
+    }
+    cv_.notify_all();
+  }
+
+private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int free_;
+  std::multiset<int> waiting_;
+};
+
+/// One caller's way through a gate: its tasks wait with priority `lane` (lower first).
+struct GateLane {
+  TaskGate* gate = nullptr;
+  int lane = 0;
+};
+
+/// Holds a slot of a gate (none without one) from construction to destruction.
+class GateSlot {
+public:
+  explicit GateSlot(const GateLane* lane) : gate_(lane ? lane->gate : nullptr) {
+    if (gate_) gate_->acquire(lane->lane);
+  }
+  ~GateSlot() {
+    if (gate_) gate_->release();
+  }
+  GateSlot(const GateSlot&) = delete;
+  GateSlot& operator=(const GateSlot&) = delete;
+
+private:
+  TaskGate* gate_;
+};
+
+/// Turns taken in order: turn c begins once turns 0 … c − 1 have ended (the minima's checks,
+/// which read the intervals of the minima described before them).
+class Turns {
+public:
+  void wait_for(int turn) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [&] { return ended_ >= turn; });
+  }
+  void end(int turn) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ended_ = std::max(ended_, turn + 1);
+    }
+    cv_.notify_all();
+  }
+
+private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int ended_ = 0;
+};
+
+/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads (each task in a slot of `gate`'s
+/// gate, if given); rethrows the first exception.
 template <class Work>
-void for_each_index(int threads, int tasks, Work&& work) {
+void for_each_index(int threads, int tasks, Work&& work, const GateLane* gate = nullptr) {
   std::atomic<int> next{0};
   std::mutex mutex;
   std::exception_ptr error;
   auto run = [&] {
     for (int i = next++; i < tasks; i = next++) {
       try {
+        GateSlot slot(gate);
         work(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -44,17 +122,22 @@ void for_each_index(int threads, int tasks, Work&& work) {
 /// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
 /// fresh copy of `pristine` (a misfit that has solved nothing: no warm start, no cache), so that
 /// a task's result depends on its inputs only, not on which thread ran which tasks before.
-/// The copies' counters are added to `main`'s. An exception in any task is rethrown once all
-/// threads have joined.
+/// The copies' counters are added to `main`'s (under one lock shared by every call, so that
+/// concurrent calls may share `main`). An exception in any task is rethrown once all threads
+/// have joined.
 template <class Work>
-void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work) {
-  std::mutex mutex;
-  for_each_index(threads, tasks, [&](int i) {
-    GlottisMisfit own(pristine);
-    work(i, own);
-    std::lock_guard<std::mutex> lock(mutex);
-    main.add_counters(own);
-  });
+void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work,
+                   const GateLane* gate = nullptr) {
+  static std::mutex counters;
+  for_each_index(
+      threads, tasks,
+      [&](int i) {
+        GlottisMisfit own(pristine);
+        work(i, own);
+        std::lock_guard<std::mutex> lock(counters);
+        main.add_counters(own);
+      },
+      gate);
 }
 
 }  // namespace vfbeam::fit_detail

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include <boost/math/special_functions/gamma.hpp>
 
@@ -98,14 +99,51 @@ void set_goodness_of_fit(FitSolution& s, const Eigen::VectorXd& rd, double noise
                          "half-gap, or a noise larger than stated");
 }
 
-/// The reduced search's intervals and family for a described minimum: (solution, its
-/// residuals' sensitivities J and residuals r at the minimum, the profile threshold, whether
-/// to profile); true when it set them.
-using DriveProfiler = std::function<bool(FitSolution&, const Eigen::MatrixXd&, const Eigen::VectorXd&, double, bool)>;
+/// What the reduced search's intervals of a described minimum start from: the sensitivities J
+/// and residuals r at the minimum, the profile threshold, whether to profile.
+struct DeferredIntervals {
+  bool described = false;  ///< false: no sensitivities at the minimum (its intervals are the bounds)
+  Eigen::MatrixXd J;
+  Eigen::VectorXd r;
+  double threshold = 0;
+  bool profile = false;
+};
 
-/// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band.
+/// The coupled profile intervals of §7 at the minimum ls with threshold, each end a task on its
+/// own copy of the misfit (in a slot of `gate`, if given).
+void coupled_profiles(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, FitSolution& s,
+                      double threshold, const FitOptions& o, const GateLane* gate = nullptr) {
+  const std::vector<Muscle>& free = misfit.free_muscles();
+  const int k = misfit.parameters();
+  LocalSolution at = ls;
+  at.cost = s.cost;
+  std::vector<double> ends(static_cast<std::size_t>(2 * k));
+  for_each_task(
+      misfit, pristine, thread_count(o), 2 * k,
+      [&](int e, GlottisMisfit& own) {
+        ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
+      },
+      gate);
+  for (int j = 0; j < k; ++j)
+    s.intervals[free[static_cast<std::size_t>(j)]] = {ends[static_cast<std::size_t>(2 * j)], ends[static_cast<std::size_t>(2 * j + 1)]};
+  s.interval_method = IntervalMethod::profile;
+}
+
+/// The warnings that close a description: activations on a bound (which say how their interval
+/// was found), then the solution's own.
+void add_closing_warnings(FitSolution& s, const std::vector<Muscle>& free) {
+  for (Muscle m : free)
+    if (s.at_bound[m])
+      s.warnings.push_back(std::string("a_") + to_string(m) + " sits on a bound: its interval ends there (" +
+                           (s.interval_method == IntervalMethod::profile ? "the profile likelihood's" : "the linearised one, clipped") + ")");
+  for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
+}
+
+/// The reported minimum at p: residuals, sensitivities, identifiability, intervals, band. With
+/// `later` (the reduced search) the intervals are left linearised and what their profiles start
+/// from is stored there, and the closing warnings are left to add_closing_warnings.
 FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, int starts,
-                     const FitOptions& o, double best_cost, bool best, bool profiles, const DriveProfiler& drive = {}) {
+                     const FitOptions& o, double best_cost, bool best, bool profiles, DeferredIntervals* later = nullptr) {
   FitSolution s;
   const std::vector<Muscle>& free = misfit.free_muscles();
   const int k = misfit.parameters();
@@ -152,20 +190,12 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
   }
   s.intervals = s.linearised_intervals;
   const double threshold = std::min(best_cost, s.cost) + kProfileThreshold95;
-  if (drive && drive(s, J, r, threshold, o.profile_intervals && profiles && (best || s.cost <= threshold))) {
-    // the reduced search's profiles and family (docs/inverse.md §10)
-  } else if (o.profile_intervals && profiles && (best || s.cost <= threshold)) {
-    LocalSolution at = ls;
-    at.cost = s.cost;
-    // The 2k interval ends are independent: spread over the threads, each with its own misfit.
-    std::vector<double> ends(static_cast<std::size_t>(2 * k));
-    for_each_task(misfit, pristine, thread_count(o), 2 * k, [&](int e, GlottisMisfit& own) {
-      ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
-    });
-    for (int j = 0; j < k; ++j)
-      s.intervals[free[static_cast<std::size_t>(j)]] = {ends[static_cast<std::size_t>(2 * j)],
-                                                        ends[static_cast<std::size_t>(2 * j + 1)]};
-    s.interval_method = IntervalMethod::profile;  // (the profiles ran on copies: misfit is still at the minimum)
+  const bool profile = o.profile_intervals && profiles && (best || s.cost <= threshold);
+  if (later) {
+    // the reduced search's profiles and family (docs/inverse.md §10), after every description
+    *later = DeferredIntervals{true, J, r, threshold, profile};
+  } else if (profile) {
+    coupled_profiles(misfit, pristine, ls, s, threshold, o);  // (on copies: misfit is still at the minimum)
   }
   // The band along the fitted fold.
   const double end = misfit.fold_end_x1_m();
@@ -191,11 +221,7 @@ FitSolution describe(GlottisMisfit& misfit, const GlottisMisfit& pristine, const
     s.warnings.push_back(std::to_string(beyond) + " observed points lie more than 2 % of the fold's length posterior to "
                          "the fitted fold's vocal process (x1 = " + format_value(end) +
                          " m); they are compared with the fold's end tangent, extended");
-  for (Muscle m : free)
-    if (s.at_bound[m])
-      s.warnings.push_back(std::string("a_") + to_string(m) + " sits on a bound: its interval ends there (" +
-                           (s.interval_method == IntervalMethod::profile ? "the profile likelihood's" : "the linearised one, clipped") + ")");
-  for (const std::string& w : s.solution.warnings()) s.warnings.push_back(w);
+  if (!later) add_closing_warnings(s, free);
   return s;
 }
 
@@ -407,22 +433,9 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
   // ends within it are not checked (they cannot widen the best's union).
   std::array<ActivationInterval, 5> reach{};
   bool have_reach = false;
-  for (std::size_t c = 0; c < reps.size(); ++c) {
-    // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
-    bool drive_family = false;
-    DriveProfiler profiler;
-    // The extent of the local fits merged into this minimum (the reduced search frees all five).
-    std::array<ActivationInterval, 5> merged{};
-    if (reduced && k == 5)
-      for (std::size_t j = 0; j < 5; ++j) merged[j] = families[c][j];
-    if (reduced)
-      profiler = [&](FitSolution& sol, const Eigen::MatrixXd& J, const Eigen::VectorXd& r, double threshold, bool profile) {
-        return drive_family = drive_intervals(main_misfit, pristine, settings, options, drive_box, sol, J, r, threshold,
-                                              profile, posture_solves, end_checks, have_reach ? &reach : nullptr,
-                                              k == 5 ? &merged : nullptr);
-      };
-    FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options,
-                             local[static_cast<std::size_t>(reps.front())].cost, c == 0, !stop, profiler);
+  // After its intervals, each minimum's family is united with the extent of the local fits
+  // merged into it, its profile intervals with its family, and the reach with its intervals.
+  auto finish = [&](std::size_t c, FitSolution& s, bool drive_family) {
     if (!drive_family)
       for (int m = 0; m < 5; ++m) s.family[static_cast<std::size_t>(m)] = {s.activations.muscle(m), s.activations.muscle(m)};
     for (int j = 0; j < k; ++j) {  // with the level set's extent (reduced search), the union
@@ -444,7 +457,72 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
       }
       have_reach = true;
     }
-    result.solutions.push_back(std::move(s));
+  };
+  const double best_cost = reps.empty() ? 0.0 : local[static_cast<std::size_t>(reps.front())].cost;
+  if (!reduced) {
+    for (std::size_t c = 0; c < reps.size(); ++c) {
+      FitSolution s = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options, best_cost,
+                               c == 0, !stop);
+      finish(c, s, false);
+      result.solutions.push_back(std::move(s));
+    }
+  } else {
+    // The point solves at the minima, in order on the main misfit (each warm-started from the
+    // one before); then their intervals, all minima at once on the fit's threads (tasks of
+    // fixed size on fresh copies: the result is that of one minimum after the other), each
+    // minimum's checks waiting for the minima before it (they read the reach).
+    std::vector<FitSolution> described(reps.size());
+    std::vector<DeferredIntervals> later(reps.size());
+    for (std::size_t c = 0; c < reps.size(); ++c)
+      described[c] = describe(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], counts[c], options, best_cost,
+                              c == 0, !stop, &later[c]);
+    TaskGate gate(thread_count(options));
+    Turns turns;
+    std::vector<EndCheckCounts> checks_of(reps.size());
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    std::vector<std::thread> describers;
+    for (std::size_t c = 0; c < reps.size(); ++c)
+      describers.emplace_back([&, c] {
+        const int turn = static_cast<int>(c);
+        const GateLane lane{&gate, turn};
+        try {
+          FitSolution& s = described[c];
+          const DeferredIntervals& d = later[c];
+          bool drive_family = false;
+          if (d.described) {
+            // The extent of the local fits merged into this minimum (the reduced search frees all five).
+            std::array<ActivationInterval, 5> merged{};
+            if (k == 5)
+              for (std::size_t j = 0; j < 5; ++j) merged[j] = families[c][j];
+            const ReachWhenReady reach_when_ready = [&]() -> const std::array<ActivationInterval, 5>* {
+              turns.wait_for(turn);
+              return have_reach ? &reach : nullptr;
+            };
+            drive_family = drive_intervals(main_misfit, pristine, settings, options, drive_box, s, d.J, d.r, d.threshold,
+                                           d.profile, posture_solves, checks_of[c], reach_when_ready,
+                                           k == 5 ? &merged : nullptr, &lane);
+            if (!drive_family && d.profile)
+              coupled_profiles(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], s, d.threshold, options, &lane);
+            add_closing_warnings(s, free);
+          }
+          turns.wait_for(turn);
+          finish(c, s, drive_family);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          turns.wait_for(turn);
+        }
+        turns.end(turn);
+      });
+    for (std::thread& t : describers) t.join();
+    if (error) std::rethrow_exception(error);
+    for (std::size_t c = 0; c < reps.size(); ++c) {
+      end_checks.checked += checks_of[c].checked;
+      end_checks.moved += checks_of[c].moved;
+      end_checks.fits += checks_of[c].fits;
+      result.solutions.push_back(std::move(described[c]));
+    }
   }
   if (progress && !stop && end_checks.checked > 0 &&
       !progress(Progress{static_cast<std::size_t>(end_checks.checked), static_cast<std::size_t>(end_checks.checked), std::nan(""),

@@ -79,19 +79,52 @@ TEST_CASE("collision search: the original loop stops on its cap, the closed form
   CHECK(th0 == Approx(0.484).margin(1e-3));
 }
 
+TEST_CASE("collision search: the rotating loop is the original loop to rounding, on the cap and where it stops early",
+          "[core]") {
+  const PostureParameters p = posture_parameter_set("Alzamendi2020");
+  int early = 0, capped = 0;
+  for (double xi = -5e-3; xi <= 1e-3; xi += 2.5e-4)
+    for (double th = -0.3; th <= 0.6; th += 0.05) {
+      if (!(posture::xi02_at(p, xi, th) <= 0.0)) continue;  // where the reaction asks for it
+      const double fast = posture::detail::collision_search(p, xi, th);
+      const double original = posture::detail::original_collision_search(p, xi, th);
+      CHECK(std::abs(fast - original) < 1e-12);
+      const double x = posture::xi02_at(p, xi, original);
+      (x > 0.0 && x < 1e-6 ? early : capped) += 1;
+    }
+  // Penetrations below about 6.4 µm: the update removes 2 % of the way to 1 µm per step, so the
+  // loop ends early, inside (0, 1 µm).
+  for (double th = -0.3; th <= 0.6; th += 0.1)
+    for (double depth : {0.0, 1e-8, 1e-7, 5e-7, 1e-6, 2e-6, 4e-6, 6e-6, 8e-6}) {
+      const double xi = -depth - posture::xi02_at(p, 0.0, th);
+      const double fast = posture::detail::collision_search(p, xi, th);
+      const double original = posture::detail::original_collision_search(p, xi, th);
+      CHECK(std::abs(fast - original) < 1e-12);
+      const double x = posture::xi02_at(p, xi, original);
+      (x > 0.0 && x < 1e-6 ? early : capped) += 1;
+    }
+  INFO("early " << early << ", capped " << capped);
+  CHECK(early > 30);  // both kinds of end are covered
+  CHECK(capped > 100);
+}
+
 TEST_CASE("collision search under automatic differentiation: two partials, the chain rule, the loop's own derivative",
           "[core]") {
   using AD5 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
   const PostureParameters p = posture_parameter_set("Alzamendi2020");
   for (const auto& [xi, th] : {std::pair{-3.33e-3, 0.08}, std::pair{-1e-4, 0.3}, std::pair{-2e-3, -0.05}}) {
     // Unit seeds as in the posture Jacobian (ξ_a is component 0, θ_a component 2): the result is
-    // the loop's, run on the five-partial scalar itself, to the bit.
+    // the rotating loop's, run on the five-partial scalar itself, to the bit, and the original
+    // loop's (sin and cos at every iterate) to rounding.
     const AD5 xa(xi, 5, 0), ta(th, 5, 2);
     const AD5 fast = posture::collision_angle(p, xa, ta, CollisionSearch::original);
-    const AD5 loop = posture::detail::original_collision_search(p, xa, ta);
+    const AD5 loop = posture::detail::collision_search(p, xa, ta);
+    const AD5 original = posture::detail::original_collision_search(p, xa, ta);
     CHECK(fast.value() == loop.value());
     CHECK(fast.value() == posture::collision_angle(p, xi, th, CollisionSearch::original));
     for (int k = 0; k < 5; ++k) CHECK(fast.derivatives()[k] == loop.derivatives()[k]);
+    CHECK(std::abs(fast.value() - original.value()) < 1e-12);
+    for (int k = 0; k < 5; ++k) CHECK(fast.derivatives()[k] == Approx(original.derivatives()[k]).epsilon(1e-9).margin(1e-12));
     // The derivative is the search's: central differences of the double search.
     const double h = 1e-9;
     auto f = [&](double x, double t) { return posture::collision_angle(p, x, t, CollisionSearch::original); };

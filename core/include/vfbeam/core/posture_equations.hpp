@@ -169,34 +169,52 @@ S k_r(const PostureParameters& p, const S& eps_t, const S& eps_r) {
 
 namespace detail {
 
-/// The original code's search for θ_col: capped gradient descent on (ξ02(θ) − 1 µm)² from θ_a,
-/// step −100 ∂/∂θ, at most 101 steps (docs/posture.md §7.4).
+/// The original code's search for θ_col as it is written: capped gradient descent on
+/// (ξ02(θ) − 1 µm)² from θ_a, step −100 ∂/∂θ, at most 101 steps, each evaluating sin θ and
+/// cos θ (docs/posture.md §7.4). The reference for collision_search.
 template <class S>
 S original_collision_search(const PostureParameters& p, const S& xi_a, const S& theta_a) {
   constexpr double target = 1e-6;
   S theta = theta_a;
-  const double c = p.x_caj_m - p.x02_rest_m;
-  // sin θ and cos θ are carried along the iteration by exact rotations: the updates are
-  // small (|Δθ| ≲ 1e-2), so sin Δθ and cos Δθ come from their Taylor series to 1e-17, and
-  // the 101 updates cost no trigonometric calls (larger updates use sin/cos directly).
-  S st = sin(theta), ct = cos(theta);
   for (int n = 0;; ++n) {
-    const S X = p.x_caj_m - c * ct + p.y_caj_m * st + xi_a;  // ξ02(θ), as xi02_at
+    const S X = xi02_at(p, xi_a, theta);
     if ((X > 0.0 && X < target) || n > 100) return theta;
-    const S G = 2.0 * (X - target) * (c * st + p.y_caj_m * ct);
-    const S d = -100.0 * G;
+    const S G = 2.0 * (X - target) * ((p.x_caj_m - p.x02_rest_m) * sin(theta) + p.y_caj_m * cos(theta));
+    theta = theta - 100.0 * G;
+  }
+}
+
+/// The same search with the iterates' trigonometry carried along (docs/posture.md §7.4):
+/// ξ02(θ) = K − P(θ) and ξ02'(θ) = Q(θ) with K = x_CAJ + ξ_a, P = c cos θ − y_CAJ sin θ,
+/// Q = c sin θ + y_CAJ cos θ (c = x_CAJ − x̄02), and an update θ → θ + d rotates (P, Q) by d, its
+/// sine and cosine from their Taylor series (|d| < 0.02: to 1e-18; larger d directly). The
+/// dependency chain of one update is then a handful of multiplications, no division and no
+/// trigonometric call; it agrees with original_collision_search to rounding (tested: 1e-12 rad).
+template <class S>
+S collision_search(const PostureParameters& p, const S& xi_a, const S& theta_a) {
+  constexpr double target = 1e-6;
+  const double c = p.x_caj_m - p.x02_rest_m, y = p.y_caj_m;
+  const S K = p.x_caj_m + xi_a;
+  const S st = sin(theta_a), ct = cos(theta_a);
+  S P = c * ct - y * st, Q = c * st + y * ct;
+  S theta = theta_a;
+  for (int n = 0;; ++n) {
+    const S X = K - P;  // ξ02(θ)
+    if ((X > 0.0 && X < target) || n > 100) return theta;
+    const S d = (X - target) * (-200.0 * Q);  // −100 · 2 (ξ02 − 1 µm) ξ02'
     theta = theta + d;
+    S sd, cd;
     if (abs(d) < 0.02) {
-      const S d2 = d * d;
-      const S sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-      const S cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
-      const S s_new = st * cd + ct * sd;
-      ct = ct * cd - st * sd;
-      st = s_new;
+      const S d2 = d * d, d4 = d2 * d2;
+      sd = d * ((1.0 - d2 * (1.0 / 6.0)) + d4 * (1.0 / 120.0 - d2 * (1.0 / 5040.0)));
+      cd = (1.0 - 0.5 * d2) + d4 * (1.0 / 24.0 - d2 * (1.0 / 720.0));
     } else {
-      st = sin(theta);
-      ct = cos(theta);
+      sd = sin(d);
+      cd = cos(d);
     }
+    const S P_next = P * cd - Q * sd;
+    Q = Q * cd + P * sd;
+    P = P_next;
   }
 }
 
@@ -226,7 +244,7 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
     if (last.xi == xi_a && last.th == theta_a && last.x_caj == p.x_caj_m && last.x02 == p.x02_rest_m &&
         last.y_caj == p.y_caj_m)
       return last.result;
-    const double theta = detail::original_collision_search(p, xi_a, theta_a);
+    const double theta = detail::collision_search(p, xi_a, theta_a);
     last = Last{p.x_caj_m, p.x02_rest_m, p.y_caj_m, xi_a, theta_a, theta};
     return theta;
   } else {
@@ -236,7 +254,7 @@ S collision_angle(const PostureParameters& p, const S& xi_a, const S& theta_a, C
     // the same to the bit, at 2/N of the cost.
     using Der = std::decay_t<decltype(xi_a.derivatives())>;
     using Two = Eigen::AutoDiffScalar<Eigen::Matrix<typename Der::Scalar, 2, 1>>;
-    const Two th = detail::original_collision_search(p, Two(xi_a.value(), 2, 0), Two(theta_a.value(), 2, 1));
+    const Two th = detail::collision_search(p, Two(xi_a.value(), 2, 0), Two(theta_a.value(), 2, 1));
     return S(th.value(), Der(th.derivatives()[0] * xi_a.derivatives() + th.derivatives()[1] * theta_a.derivatives()));
   }
 }

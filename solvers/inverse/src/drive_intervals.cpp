@@ -129,42 +129,54 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   }
   const int nodes = static_cast<int>(models.size());
   const double family_target = 0.5 * models[0].b.squaredNorm() + kFamilyCost;
-  // Tasks: the family's 10 ends at the minimum, then 10 profile ends per node.
-  const int tasks = 10 + (profile ? 10 * nodes : 0);
+  // Tasks: the family's 10 ends at the minimum, then with profiles one per end of the union
+  // (activation j, side): the nodes' profiles in turn, the node whose representative lies
+  // farthest toward the side first, each node's end sought only beyond the farthest end so far
+  // (where its profile is not inside there, it cannot widen the union).
+  const int tasks = 10 + (profile ? 10 : 0);
   std::vector<double> ends(static_cast<std::size_t>(tasks), std::numeric_limits<double>::quiet_NaN());
-  for_each_index(threads, tasks, [&](int e) {
-    const int node = e < 10 ? 0 : (e - 10) / 10;
-    const auto nu = static_cast<std::size_t>(node);
-    const int j = (e % 10) / 2, side = e % 2 == 0 ? -1 : +1;
-    const double target = e < 10 ? family_target : targets[nu];
-    PostureMap own(st, seed);
-    Eigen::Vector3d z0;
-    // A node whose mapped activations do not reach its region (outside the reachable drive)
-    // adds nothing.
-    if (own.map(starts[nu], z0, nullptr) && 0.5 * (models[nu].b + models[nu].R * (z0 - models[nu].zc)).squaredNorm() <= target) {
-      ends[static_cast<std::size_t>(e)] = drive_profile_end(own, models[nu], starts[nu], j, side, target, o);
-    }
-    posture_solves += own.solves;
-  }, gate);
   std::array<int, 10> from{};  // the node whose profile gave each end (−1: the minimum's own value)
+  from.fill(-1);
+  // A node whose mapped activations do not reach its region (outside the reachable drive) adds
+  // nothing.
+  auto reaches = [&](PostureMap& pm, std::size_t nu, double target) {
+    Eigen::Vector3d z0;
+    return pm.map(starts[nu], z0, nullptr) && 0.5 * (models[nu].b + models[nu].R * (z0 - models[nu].zc)).squaredNorm() <= target;
+  };
+  for_each_index(threads, tasks, [&](int e) {
+    const int j = (e % 10) / 2, side = e % 2 == 0 ? -1 : +1;
+    const auto ju = static_cast<std::size_t>(j), eu = static_cast<std::size_t>(e);
+    if (e < 10) {
+      PostureMap own(st, seed);
+      if (reaches(own, 0, family_target)) ends[eu] = drive_profile_end(own, models[0], starts[0], j, side, family_target, o);
+      posture_solves += own.solves;
+      return;
+    }
+    std::vector<int> order(static_cast<std::size_t>(nodes));
+    for (int n = 0; n < nodes; ++n) order[static_cast<std::size_t>(n)] = n;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return side * starts[static_cast<std::size_t>(a)][ju] > side * starts[static_cast<std::size_t>(b)][ju];
+    });
+    double farthest = ac[ju];
+    for (int node : order) {
+      const auto nu = static_cast<std::size_t>(node);
+      PostureMap own(st, seed);
+      if (reaches(own, nu, targets[nu])) {
+        const bool beyond = side * (farthest - starts[nu][ju]) > 0;
+        const double end = drive_profile_end(own, models[nu], starts[nu], j, side, targets[nu], o, nullptr,
+                                             beyond ? &farthest : nullptr);
+        if (std::isfinite(end) && side * (end - farthest) > 0) {
+          farthest = end;
+          from[static_cast<std::size_t>(e - 10)] = node;
+        }
+      }
+      posture_solves += own.solves;
+    }
+    ends[eu] = farthest;
+  }, gate);
   for (std::size_t j = 0; j < 5; ++j) {
     s.family[j] = {ends[2 * j], ends[2 * j + 1]};
-    if (!profile) continue;
-    ActivationInterval iv{s.activations.muscle(static_cast<int>(j)), s.activations.muscle(static_cast<int>(j))};
-    from[2 * j] = from[2 * j + 1] = -1;
-    for (int node = 0; node < nodes; ++node) {
-      const double lo = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j))];
-      const double hi = ends[static_cast<std::size_t>(10 + 10 * node + 2 * static_cast<int>(j) + 1)];
-      if (std::isfinite(lo) && lo < iv.lower) {
-        iv.lower = lo;
-        from[2 * j] = node;
-      }
-      if (std::isfinite(hi) && hi > iv.upper) {
-        iv.upper = hi;
-        from[2 * j + 1] = node;
-      }
-    }
-    s.intervals[j] = iv;
+    if (profile) s.intervals[j] = {ends[10 + 2 * j], ends[10 + 2 * j + 1]};
   }
   if (profile) s.interval_method = IntervalMethod::profile;
   if (profile && o.check_interval_ends) {

@@ -141,7 +141,7 @@ std::array<double, 5> drive_fit(PostureMap& pm, const DriveModel& d, const std::
 /// by bisection as profile_end, each point a drive_fit with a_j held (warm-started from the
 /// nearest point inside).
 double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<double, 5>& ac, int j, int side,
-                         double target, const FitOptions& o, bool* refused) {
+                         double target, const FitOptions& o, bool* refused, const double* beyond) {
   if (refused) *refused = false;
   const auto ju = static_cast<std::size_t>(j);
   const double bound = side > 0 ? o.upper[ju] : o.lower[ju];
@@ -159,6 +159,14 @@ double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<d
     return drive_fit(pm, d, start, o, j, 0.0, {}, target, cost);
   };
   double c = 0;
+  if (beyond) {  // the end is sought beyond *beyond only
+    const std::array<double, 5> a = profile(*beyond, c);
+    if (!(c <= target)) return std::numeric_limits<double>::quiet_NaN();
+    in = *beyond;
+    c_in = c;
+    inside = a;
+    if (std::abs(bound - in) < 1e-9) return bound;
+  }
   profile(bound, c);
   if (c <= target) return bound;
   c_out = c;

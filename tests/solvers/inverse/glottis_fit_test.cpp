@@ -638,9 +638,9 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 2875);       // measured: 2,613 (558 before the checks)
-  CHECK(r.beam_solves <= 34890);      // 31,714
-  CHECK(r.posture_solves <= 66210);   // 60,187
+  CHECK(r.evaluations <= 2150);       // measured: 1,954 (558 before the checks)
+  CHECK(r.beam_solves <= 34870);      // 31,696
+  CHECK(r.posture_solves <= 35070);   // 31,879 (60,187 before each node's profile end was sought beyond the union's only)
   fo.threads = 1;
   const FitResult one = run_fit(st, o, fo);
   CHECK(one.evaluations == r.evaluations);

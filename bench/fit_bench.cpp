@@ -58,6 +58,7 @@ void fit16(benchmark::State& state, Activations truth, bool reduced, bool checke
   state.counters["solves"] = r.evaluations;
   state.counters["beam_solves"] = r.beam_solves;
   state.counters["posture_solves"] = r.posture_solves;
+  state.counters["relaxations"] = r.posture_relaxations;
   state.counters["best_cost"] = r.solutions.empty() ? NAN : r.solutions.front().cost;
   state.counters["sensitivities"] = r.sensitivity_evaluations;
   state.counters["converged_starts"] = r.starts_converged;

@@ -85,6 +85,7 @@ void to_json(json& j, const FitResult& r) {
        {"search_note", r.search_note},
        {"beam_solves", r.beam_solves},
        {"posture_solves", r.posture_solves},
+       {"posture_relaxations", r.posture_relaxations},
        {"drive_starts", r.drive_starts},
        {"drive_minima", r.drive_minima},
        {"interval_ends_checked", r.interval_ends_checked},

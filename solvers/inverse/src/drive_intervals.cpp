@@ -68,7 +68,7 @@ std::vector<Eigen::Vector3d> drive_region_nodes(GlottisMisfit& m, const Eigen::V
 /// False when the posture map fails at the minimum.
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
-                     double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
+                     double threshold, bool profile, PostureCounts& posture_solves, EndCheckCounts& checks,
                      const ReachWhenReady& reach_when_ready, const std::array<ActivationInterval, 5>* merged,
                      const GateLane* gate) {
   const int data_rows = main.data_residuals();
@@ -79,7 +79,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   Eigen::Matrix<double, 3, 5> Z;
   bool mapped = false;
   for_each_index(1, 1, [&](int) { mapped = pm.map(ac, zc, &Z); }, gate);  // in a slot of the gate
-  posture_solves += pm.solves;
+  posture_solves += pm;
   if (!mapped) return false;
   const Eigen::MatrixXd Jd = J.topRows(data_rows);
   const Eigen::Matrix3d ZZ = Z * Z.transpose();
@@ -116,7 +116,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       PostureMap own_pm(st, seed, kMapRelaxations);
       double reached = 0;
       na[iu] = drive_fit(own_pm, nm[iu], ac, o, -1, kCentreWeight, centre, -1.0, reached);
-      posture_solves += own_pm.solves;
+      posture_solves += own_pm;
       usable[iu] = 1;
     }, gate);
     for (int i = 0; i < n; ++i) {
@@ -149,7 +149,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     if (e < 10) {
       PostureMap own(st, seed);
       if (reaches(own, 0, family_target)) ends[eu] = drive_profile_end(own, models[0], starts[0], j, side, family_target, o);
-      posture_solves += own.solves;
+      posture_solves += own;
       return;
     }
     std::vector<int> order(static_cast<std::size_t>(nodes));
@@ -170,7 +170,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
           from[static_cast<std::size_t>(e - 10)] = node;
         }
       }
-      posture_solves += own.solves;
+      posture_solves += own;
     }
     ends[eu] = farthest;
   }, gate);

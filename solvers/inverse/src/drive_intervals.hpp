@@ -10,6 +10,7 @@
 
 #include "drive_local_fit.hpp"
 #include "fit_tasks.hpp"
+#include "posture_map.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::fit_detail {
@@ -38,7 +39,7 @@ struct EndCheckCounts {
 using ReachWhenReady = std::function<const std::array<ActivationInterval, 5>*()>;
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
-                     double threshold, bool profile, std::atomic<int>& posture_solves, EndCheckCounts& checks,
+                     double threshold, bool profile, PostureCounts& posture_solves, EndCheckCounts& checks,
                      const ReachWhenReady& reach_when_ready = {},
                      const std::array<ActivationInterval, 5>* merged = nullptr, const GateLane* gate = nullptr);
 

@@ -38,7 +38,7 @@ constexpr double kPolishMargin = 5 * kProfileThreshold95;
 /// polish.
 std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st,
                                               const FitOptions& o, FitResult& result, std::atomic<bool>& stop,
-                                              std::atomic<int>& posture_solves, DriveBox& box,
+                                              PostureCounts& posture_solves, DriveBox& box,
                                               const ProgressCallback& progress) {
   const int threads = thread_count(o);
   std::vector<std::array<double, 5>> a;
@@ -66,7 +66,7 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
       ok[iu] = !stop && pm.map(a[iu], z[iu], nullptr);
       if (ok[iu]) joints[iu] = pm.joints();
     }
-    posture_solves += pm.solves;
+    posture_solves += pm;
   });
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (int i = 0; i < n; ++i)
@@ -200,13 +200,12 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
     near.emplace_back(0.0, -1);  // the centre
     std::vector<std::array<double, 5>> ends;
     std::vector<double> reached_at;
-    int posture = 0;
     for (const auto& [unused, i] : near) {
       PostureMap pm(st, i >= 0 ? &joints[static_cast<std::size_t>(i)] : nullptr, kMapRelaxations);
       double reached = std::numeric_limits<double>::infinity();
       ends.push_back(drive_fit(pm, dm, i >= 0 ? a[static_cast<std::size_t>(i)] : centre, o, -1, kCentreWeight, centre, -1.0, reached));
       reached_at.push_back(reached);
-      posture += pm.solves;
+      posture_solves += pm;
       if (reached <= kFamilyCost) {  // the drive is reached: its level set, one member is enough
         ends = {ends.back()};
         reached_at = {reached};
@@ -226,7 +225,7 @@ std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const Glottis
       else if (stop)  // no more beam solves: ordered by the drive's cost (each is then solved once, coupled)
         mapped_cost[slot] = d.cost + reached_at[k];
     }
-    posture_solves += posture + pm.solves;
+    posture_solves += pm;
   };
   std::vector<char> done_map(reps.size(), 0);
   for (int round = 0; round < 2 && !reps.empty(); ++round) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "drive_local_fit.hpp"
+#include "posture_map.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::fit_detail {
@@ -20,7 +21,7 @@ namespace vfbeam::fit_detail {
 /// polish.
 std::vector<std::vector<double>> drive_search(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st,
                                               const FitOptions& o, FitResult& result, std::atomic<bool>& stop,
-                                              std::atomic<int>& posture_solves, DriveBox& box,
+                                              PostureCounts& posture_solves, DriveBox& box,
                                               const ProgressCallback& progress);
 
 }  // namespace vfbeam::fit_detail

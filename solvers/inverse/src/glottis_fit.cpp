@@ -282,7 +282,7 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
   else if (k != 5) note = "fixed muscles: the reduced search needs all five activations free";
   else if (std::any_of(options.parameters.priors.begin(), options.parameters.priors.end(), [](const auto& p) { return p.has_value(); }))
     note = "priors on activations: the cost is not a function of the drive alone";
-  std::atomic<int> posture_solves{0};
+  PostureCounts posture_solves;  // the maps' (their relaxations as well)
   DriveBox drive_box;
   std::vector<std::vector<double>> starts;
   if (note.empty()) {
@@ -557,7 +557,8 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
 
   result.evaluations = main_misfit.point_solves();
   result.beam_solves = main_misfit.beam_solves();
-  result.posture_solves = posture_solves;
+  result.posture_solves = posture_solves.solves;
+  result.posture_relaxations = posture_solves.relaxations + main_misfit.posture_relaxations();
   result.interval_ends_checked = end_checks.checked;
   result.interval_ends_moved = end_checks.moved;
   result.interval_check_fits = end_checks.fits;

@@ -71,6 +71,7 @@ void GlottisMisfit::add_counters(const GlottisMisfit& other) {
   solves_after_stop_ += other.solves_after_stop_;
   jacobians_ += other.jacobians_;
   beam_solves_ += other.beam_solves_;
+  relaxations_ += other.relaxations_;
   beam_seconds_ += other.beam_seconds_;
   solve_seconds_ += other.solve_seconds_;
   sensitivity_seconds_ += other.sensitivity_seconds_;
@@ -98,6 +99,7 @@ bool GlottisMisfit::solve_at(const double* p) {
     if (stop_ && stop_()) return false;
     ++solves_;
     CoupledSolution s = model_.solve(a, warm_u_.size() > 0 ? &warm_u_ : nullptr, have_q_ ? &warm_q_ : nullptr);
+    relaxations_ += s.posture.relaxations;
     solve_seconds_ += seconds_since(t0);
     if (stop_ && stop_()) ++solves_after_stop_;
     if (!succeeded(s.status)) return false;

@@ -16,7 +16,7 @@ namespace {
 /// other four activations' box and its 16 corners: each a posture solve (the relaxation allowed
 /// kMapRelaxations times) and a beam solve at its drive. Empty when none could be evaluated.
 std::vector<double> screened_start(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
-                                   const FitOptions& o, int j, double v, std::atomic<int>& posture_solves) {
+                                   const FitOptions& o, int j, double v, PostureCounts& posture_solves) {
   const auto ju = static_cast<std::size_t>(j);
   PostureMap pm(st, seed, kMapRelaxations);
   std::vector<double> best;
@@ -41,7 +41,7 @@ std::vector<double> screened_start(GlottisMisfit& m, const CoupledSettings& st, 
       best.assign(a.begin(), a.end());
     }
   }
-  posture_solves += pm.solves;
+  posture_solves += pm;
   return best;
 }
 
@@ -50,7 +50,7 @@ std::vector<double> screened_start(GlottisMisfit& m, const CoupledSettings& st, 
 EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
                             const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
                             const DriveModel& model, const std::array<double, 5>& representative, double threshold,
-                            const ActivationInterval& keep, std::atomic<int>& posture_solves) {
+                            const ActivationInterval& keep, PostureCounts& posture_solves) {
   const auto ju = static_cast<std::size_t>(j);
   EndCheck out;
   out.end = end;
@@ -117,7 +117,7 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
         }
       }
     }
-    posture_solves += pm.solves;
+    posture_solves += pm;
     return out;
   }
   // The bound first, from the screened start (the others' fits stayed above the threshold at
@@ -125,7 +125,7 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
   // the cost at a corner of the box), and an end that reaches it holds everything.
   if (std::abs(bound - end) > 1e-9 && within(bound, true)) {
     out.end = bound;
-    posture_solves += pm.solves;
+    posture_solves += pm;
     return out;
   }
   double in = centre, outside = end;
@@ -144,7 +144,7 @@ EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const J
   }
   // The family's members share the minimum's drive (to kFamilyCost): the end never moves inside it.
   out.end = side > 0 ? std::max(outside, keep.upper) : std::min(outside, keep.lower);
-  posture_solves += pm.solves;
+  posture_solves += pm;
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <atomic>
 
 #include "drive_level_set.hpp"
+#include "posture_map.hpp"
 #include "vfbeam/solvers/inverse/glottis_fit.hpp"
 
 namespace vfbeam::fit_detail {
@@ -56,6 +57,6 @@ struct EndCheck {
 EndCheck check_interval_end(GlottisMisfit& m, const CoupledSettings& st, const JointState<double>* seed,
                             const FitOptions& o, const std::array<double, 5>& ac, int j, int side, double end,
                             const DriveModel& model, const std::array<double, 5>& representative, double threshold,
-                            const ActivationInterval& keep, std::atomic<int>& posture_solves);
+                            const ActivationInterval& keep, PostureCounts& posture_solves);
 
 }  // namespace vfbeam::fit_detail

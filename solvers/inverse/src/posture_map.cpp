@@ -19,6 +19,7 @@ bool PostureMap::map(const std::array<double, 5>& p, Eigen::Vector3d& z, Eigen::
     // With joints to start from, a failed Newton refuses the point (an optimiser's trial
     // step, which it then shortens) rather than run the slow relaxation.
     if (!tried || (!succeeded(res.status) && relaxations_-- > 0)) res = solve_posture_equilibrium(model_, a, options_);
+    relaxations += res.relaxations;
     if (!succeeded(res.status)) {
       have_last_ = false;  // (the last joints that converged stay the warm start)
       return false;

@@ -3,6 +3,7 @@
 /// (private to solvers/inverse) The posture's map from the activations to the beam's drive,
 /// z(a) = (ε̄, θ_G, a_ta), with its exact derivative (docs/inverse.md §10).
 #include <array>
+#include <atomic>
 
 #include <Eigen/Core>
 
@@ -49,6 +50,7 @@ public:
   /// finite. A repeated p is not solved again.
   bool map(const std::array<double, 5>& p, Eigen::Vector3d& z, Eigen::Matrix<double, 3, 5>* Z);
   int solves = 0;
+  int relaxations = 0;  ///< of the solves, those that ran the odeint relaxation
 
 private:
   PostureModel model_;
@@ -59,6 +61,17 @@ private:
   std::array<double, 5> last_p_{};
   Eigen::Vector3d z_;
   Eigen::Matrix<double, 3, 5> Z_;
+};
+
+/// The posture solves of a fit's maps, summed over its tasks (FitResult::posture_solves, and
+/// their relaxations in FitResult::posture_relaxations).
+struct PostureCounts {
+  std::atomic<int> solves{0}, relaxations{0};
+  PostureCounts& operator+=(const PostureMap& pm) {
+    solves += pm.solves;
+    relaxations += pm.relaxations;
+    return *this;
+  }
 };
 
 }  // namespace vfbeam::fit_detail

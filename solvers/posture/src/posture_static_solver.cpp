@@ -172,6 +172,7 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
   if (succeeded(r.status)) return r;
   const PostureRelaxationResult rel = relax_posture(model, a);
   PostureStaticResult polished = solve_posture_static(model, a, options, &rel.q);
+  polished.relaxations = 1;
   if (succeeded(polished.status)) {
     polished.message += " (Newton from rest failed: " + r.message + "; started from the relaxed state)";
     polished.seconds += r.seconds + rel.seconds;
@@ -190,12 +191,14 @@ PostureStaticResult solve_posture_equilibrium(const PostureModel& model, const A
     s.q = rel.q;
     s.outputs = rel.outputs;
     s.iterations = r.iterations;
+    s.relaxations = 1;
     s.residual_norm_N = posture_residual_norm(model, rel.q, a);
     s.seconds = r.seconds + rel.seconds + polished.seconds;
     s.warnings.push_back("the posture Newton from rest failed (" + r.message +
                          "); the steady state was found by the slower path, the odeint relaxation");
     return s;
   }
+  r.relaxations = 1;
   return r;
 }
 

@@ -648,6 +648,26 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   CHECK(one.posture_solves == r.posture_solves);
 }
 
+TEST_CASE("at the vocal processes' collision the fit's work, its relaxations included, is guarded by its counts",
+          "[solvers][fit]") {
+  // LCA = IA = 1 (fit_bench's slowest case, seed 7, 40 elements): posture solves on the
+  // collision switch fall back on the odeint relaxation (about 0.1 s each), which the solve
+  // counts alone do not see. The bounds are the measured counts plus 10 %.
+  const CoupledSettings st = settings40();
+  const GlottisObservation o = observe(st, {1.0, 1.0, 0.0, 0.0, 0.0}, 0.0, 1.0, 25, 20e-6, 7);
+  FitOptions fo;
+  fo.threads = 2;
+  const FitResult r = run_fit(st, o, fo);
+  INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
+                         << ", relaxations " << r.posture_relaxations);
+  REQUIRE(r.search == "reduced");
+  CHECK(r.evaluations <= 4675);      // measured: 4,249
+  CHECK(r.beam_solves <= 27360);     // 24,870
+  CHECK(r.posture_solves <= 45470);  // 41,340
+  CHECK(r.posture_relaxations <= 11);  // 10
+  CHECK(r.posture_relaxations > 0);  // the case does reach the switch
+}
+
 TEST_CASE("where the reduced search does not apply, the search in the activations runs and says why", "[solvers][fit]") {
   const CoupledSettings st = settings40();
   const GlottisObservation o = observe(st, kHourglassTruth, 0.0, 1.0, 25, 20e-6, 4);

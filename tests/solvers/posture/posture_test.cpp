@@ -236,6 +236,8 @@ TEST_CASE("a steady state on the collision switch whose residual is small but no
   CHECK(rel.status == SolverStatus::sliding_equilibrium);
   const PostureStaticResult s = solve_posture_equilibrium(model, a);
   REQUIRE(succeeded(s.status));
+  CHECK(s.relaxations == 1);  // counted, as the fit's posture_relaxations read it
+  CHECK(solve_posture_equilibrium(model, Activations{0.5, 0.5, 0, 0, 0.3}).relaxations == 0);  // Newton from rest
   CHECK(std::abs(s.outputs.xi02) < 1e-5);
   CHECK(s.residual_norm_N < 1e-6);
   CHECK(posture_residual_norm(model, s.q, a) == s.residual_norm_N);

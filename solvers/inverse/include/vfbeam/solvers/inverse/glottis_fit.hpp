@@ -141,6 +141,9 @@ struct FitResult {
   std::string search_note;
   int beam_solves = 0;           ///< beam solves without the posture (the reduced search), not in evaluations
   int posture_solves = 0;        ///< posture solves without the beam (the reduced search's maps), not in evaluations
+  /// Posture solves (coupled point solves and maps) that fell back on the odeint relaxation: on
+  /// the collision switch about 100 ms each, the largest cost of a fit near it.
+  int posture_relaxations = 0;
   int drive_starts = 0;          ///< local fits in the drive (the reduced search)
   int drive_minima = 0;          ///< distinct minima in the drive, each mapped to activations and polished
   int interval_ends_checked = 0; ///< reduced-search interval ends checked by coupled constrained fits

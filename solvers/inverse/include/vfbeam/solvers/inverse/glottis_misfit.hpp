@@ -101,6 +101,9 @@ public:
   /// Adds another misfit's counters (solves, sensitivities, seconds) to these.
   void add_counters(const GlottisMisfit& other);
   int point_solves() const { return solves_; }  ///< new solves (repeated points are kept)
+  /// Of the point solves, those whose posture ran the odeint relaxation (the Newton failed:
+  /// about 100 ms each on the vocal processes' collision switch).
+  int posture_relaxations() const { return relaxations_; }
   /// Of which those that ended after the stop (set_stop) was asked for: they were running then.
   int solves_after_stop() const { return solves_after_stop_; }
   int sensitivity_evaluations() const { return jacobians_; }
@@ -128,7 +131,7 @@ private:
   Eigen::MatrixXd dx_dp_;  // state tangent per free activation, at last_p_ (when dx_valid_)
   bool dx_valid_ = false;
   std::function<bool()> stop_;
-  int solves_ = 0, solves_after_stop_ = 0, jacobians_ = 0, beam_solves_ = 0;
+  int solves_ = 0, solves_after_stop_ = 0, jacobians_ = 0, beam_solves_ = 0, relaxations_ = 0;
   double solve_seconds_ = 0, sensitivity_seconds_ = 0, beam_seconds_ = 0;
   // evaluate_drive: its own beam and solver (set up on first use), warm starts.
   std::unique_ptr<HermiteBeam> drive_beam_;

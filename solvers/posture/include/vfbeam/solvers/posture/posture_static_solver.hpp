@@ -40,6 +40,7 @@ struct PostureStaticResult {
   std::string message;
   int iterations = 0;
   int residual_evaluations = 0;
+  int relaxations = 0;            ///< odeint relaxations run on the way (solve_posture_equilibrium's fallback)
   double residual_norm_N = 0.0;   ///< scaled ‖r‖∞ [N]
   JointState<double> q{};
   PostureOutputs outputs;

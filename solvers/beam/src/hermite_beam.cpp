@@ -255,7 +255,7 @@ void HermiteBeam::elastic_force(const Eigen::VectorXd& u, Eigen::VectorXd& r) co
   r[unknowns() - 1] += K_p_ * u[unknowns() - 1];
 }
 
-std::array<double, 4> HermiteBeam::element_dofs(const Eigen::VectorXd& u, int e) const {
+std::array<double, 4> HermiteBeam::element_dofs(const Eigen::Ref<const Eigen::VectorXd>& u, int e) const {
   std::array<double, 4> ue{};
   for (int a = 0; a < 4; ++a) {
     const int i = free_index(2 * e + a);

@@ -132,7 +132,8 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   // Tasks: the family's 10 ends at the minimum, then with profiles one per end of the union
   // (activation j, side): the nodes' profiles in turn, the node whose representative lies
   // farthest toward the side first, each node's end sought only beyond the farthest end so far
-  // (where its profile is not inside there, it cannot widen the union).
+  // (the bound tried first, as for a single profile; where the profile is inside neither there
+  // nor at the bound, the node cannot widen the union unless its set in a_j has a gap there).
   const int tasks = 10 + (profile ? 10 : 0);
   std::vector<double> ends(static_cast<std::size_t>(tasks), std::numeric_limits<double>::quiet_NaN());
   std::array<int, 10> from{};  // the node whose profile gave each end (−1: the minimum's own value)
@@ -152,13 +153,16 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       posture_solves += own;
       return;
     }
-    std::vector<int> order(static_cast<std::size_t>(nodes));
-    for (int n = 0; n < nodes; ++n) order[static_cast<std::size_t>(n)] = n;
+    std::vector<int> order;
+    for (int n = 0; n < nodes; ++n)
+      if (std::isfinite(starts[static_cast<std::size_t>(n)][ju])) order.push_back(n);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       return side * starts[static_cast<std::size_t>(a)][ju] > side * starts[static_cast<std::size_t>(b)][ju];
     });
     double farthest = ac[ju];
+    const double bound = side > 0 ? o.upper[ju] : o.lower[ju];
     for (int node : order) {
+      if (std::abs(bound - farthest) < 1e-9) break;  // at the bound: no node can widen it
       const auto nu = static_cast<std::size_t>(node);
       PostureMap own(st, seed);
       if (reaches(own, nu, targets[nu])) {

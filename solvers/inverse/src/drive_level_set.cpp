@@ -159,18 +159,19 @@ double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<d
     return drive_fit(pm, d, start, o, j, 0.0, {}, target, cost);
   };
   double c = 0;
-  if (beyond) {  // the end is sought beyond *beyond only
+  profile(bound, c);
+  if (c <= target) return bound;
+  c_out = c;
+  bool any_refused = !std::isfinite(c);
+  if (beyond) {  // the end is sought beyond *beyond only (the bound is outside)
+    if (std::abs(bound - *beyond) < 1e-9) return std::numeric_limits<double>::quiet_NaN();
     const std::array<double, 5> a = profile(*beyond, c);
     if (!(c <= target)) return std::numeric_limits<double>::quiet_NaN();
     in = *beyond;
     c_in = c;
     inside = a;
-    if (std::abs(bound - in) < 1e-9) return bound;
   }
-  profile(bound, c);
-  if (c <= target) return bound;
-  c_out = c;
-  bool any_refused = !std::isfinite(c);
+  bool moved = false;
   for (int it = 0; it < o.profile_bisections; ++it) {
     const double mid = 0.5 * (in + out);
     const std::array<double, 5> a = profile(mid, c);
@@ -178,13 +179,14 @@ double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<d
       in = mid;
       c_in = c;
       inside = a;
+      moved = true;
     } else {
       out = mid;
       c_out = c;
       any_refused = any_refused || !std::isfinite(c);
     }
   }
-  if (inside != ac) {
+  if (moved) {  // the bound again, from the farthest point inside
     profile(bound, c);
     if (c <= target) return bound;
   }

@@ -42,8 +42,8 @@ std::array<double, 5> drive_fit(PostureMap& pm, const DriveModel& d, const std::
 /// nearest point inside). With `refused`: set when a point beyond the end returned could not be
 /// evaluated (the posture map refused it, e.g. near the vocal processes' collision), so that
 /// the end may lie short of the true one. With `beyond` (a value between ac's a_j and the bound):
-/// only ends beyond it are sought: NaN when the profile is not inside there, else the bisection
-/// runs between it and the bound.
+/// only ends beyond it are sought: the bound first, as without it, then NaN when the profile is
+/// not inside at `beyond` either, else the bisection between it and the bound.
 double drive_profile_end(PostureMap& pm, const DriveModel& d, const std::array<double, 5>& ac, int j, int side,
                          double target, const FitOptions& o, bool* refused = nullptr, const double* beyond = nullptr);
 

@@ -125,16 +125,19 @@ void for_each_index(int threads, int tasks, Work&& work, const GateLane* gate = 
 /// The copies' counters are added to `main`'s (under one lock shared by every call, so that
 /// concurrent calls may share `main`). An exception in any task is rethrown once all threads
 /// have joined.
+/// The lock of every for_each_task's additions to its main misfit's counters (one for all
+/// calls: a function-local static would be one per instantiation).
+inline std::mutex task_counters_mutex;
+
 template <class Work>
 void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work,
                    const GateLane* gate = nullptr) {
-  static std::mutex counters;
   for_each_index(
       threads, tasks,
       [&](int i) {
         GlottisMisfit own(pristine);
         work(i, own);
-        std::lock_guard<std::mutex> lock(counters);
+        std::lock_guard<std::mutex> lock(task_counters_mutex);
         main.add_counters(own);
       },
       gate);

@@ -489,6 +489,8 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
         try {
           FitSolution& s = described[c];
           const DeferredIntervals& d = later[c];
+          // Once stopped, the intervals are the linearised ones (the profiles take most of a fit).
+          const bool profile = d.profile && !stop;
           bool drive_family = false;
           if (d.described) {
             // The extent of the local fits merged into this minimum (the reduced search frees all five).
@@ -500,18 +502,18 @@ FitResult fit_on_mesh(const CoupledSettings& settings, const GlottisObservation&
               return have_reach ? &reach : nullptr;
             };
             drive_family = drive_intervals(main_misfit, pristine, settings, options, drive_box, s, d.J, d.r, d.threshold,
-                                           d.profile, posture_solves, checks_of[c], reach_when_ready,
+                                           profile, posture_solves, checks_of[c], reach_when_ready,
                                            k == 5 ? &merged : nullptr, &lane);
-            if (!drive_family && d.profile)
+            if (!drive_family && profile)
               coupled_profiles(main_misfit, pristine, local[static_cast<std::size_t>(reps[c])], s, d.threshold, options, &lane);
             add_closing_warnings(s, free);
           }
           turns.wait_for(turn);
           finish(c, s, drive_family);
         } catch (...) {
+          turns.wait_for(turn);  // (first: the error of the lowest minimum is the one rethrown)
           std::lock_guard<std::mutex> lock(error_mutex);
           if (!error) error = std::current_exception();
-          turns.wait_for(turn);
         }
         turns.end(turn);
       });

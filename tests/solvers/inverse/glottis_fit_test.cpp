@@ -638,9 +638,9 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", sensitivities " << r.sensitivity_evaluations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 2150);       // measured: 1,954 (558 before the checks)
+  CHECK(r.evaluations <= 2405);       // measured: 2,186 (558 before the checks)
   CHECK(r.beam_solves <= 34870);      // 31,696
-  CHECK(r.posture_solves <= 35070);   // 31,879 (60,187 before each node's profile end was sought beyond the union's only)
+  CHECK(r.posture_solves <= 37370);   // 33,975 (60,187 before each node's profile end was sought beyond the union's only)
   fo.threads = 1;
   const FitResult one = run_fit(st, o, fo);
   CHECK(one.evaluations == r.evaluations);
@@ -648,7 +648,8 @@ TEST_CASE("the reduced search's work is guarded by its solve counts (determinist
   CHECK(one.posture_solves == r.posture_solves);
 }
 
-TEST_CASE("at the vocal processes' collision the fit's work, its relaxations included, is guarded by its counts",
+TEST_CASE("at the vocal processes' collision the fit's work, its relaxations included, is guarded by its counts, "
+          "and its minima described at once give the result of one thread",
           "[solvers][fit]") {
   // LCA = IA = 1 (fit_bench's slowest case, seed 7, 40 elements): posture solves on the
   // collision switch fall back on the odeint relaxation (about 0.1 s each), which the solve
@@ -661,11 +662,32 @@ TEST_CASE("at the vocal processes' collision the fit's work, its relaxations inc
   INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
                          << ", relaxations " << r.posture_relaxations);
   REQUIRE(r.search == "reduced");
-  CHECK(r.evaluations <= 4675);      // measured: 4,249
-  CHECK(r.beam_solves <= 27360);     // 24,870
-  CHECK(r.posture_solves <= 45470);  // 41,340
-  CHECK(r.posture_relaxations <= 11);  // 10
+  CHECK(r.evaluations <= 4760);      // measured: 4,328
+  CHECK(r.beam_solves <= 27320);     // 24,838
+  CHECK(r.posture_solves <= 45670);  // 41,519
+  CHECK(r.posture_relaxations <= 10);  // 9
   CHECK(r.posture_relaxations > 0);  // the case does reach the switch
+  // Several minima, described at once on two threads: the result of one thread, to the bit.
+  REQUIRE(r.solutions.size() >= 2);
+  fo.threads = 1;
+  const FitResult one = run_fit(st, o, fo);
+  CHECK(one.evaluations == r.evaluations);
+  CHECK(one.beam_solves == r.beam_solves);
+  CHECK(one.posture_solves == r.posture_solves);
+  CHECK(one.posture_relaxations == r.posture_relaxations);
+  CHECK(one.interval_check_fits == r.interval_check_fits);
+  REQUIRE(one.solutions.size() == r.solutions.size());
+  for (std::size_t i = 0; i < r.solutions.size(); ++i) {
+    const FitSolution &a = one.solutions[i], &b = r.solutions[i];
+    CHECK(a.cost == b.cost);
+    CHECK(a.warnings == b.warnings);
+    for (std::size_t m = 0; m < 5; ++m) {
+      CHECK(a.intervals[m].lower == b.intervals[m].lower);
+      CHECK(a.intervals[m].upper == b.intervals[m].upper);
+      CHECK(a.family[m].lower == b.family[m].lower);
+      CHECK(a.family[m].upper == b.family[m].upper);
+    }
+  }
 }
 
 TEST_CASE("where the reduced search does not apply, the search in the activations runs and says why", "[solvers][fit]") {

@@ -142,7 +142,8 @@ public:
   void posterior_reaction_gradient(const Eigen::VectorXd& u, Eigen::VectorXd& g) const;
 
   /// Element dof values [w_a, w'_a, w_b, w'_b] of element e (eliminated values are 0).
-  std::array<double, 4> element_dofs(const Eigen::VectorXd& u, int e) const;
+  /// (u may be a block of a larger vector, e.g. the beam part of a coupled state: no copy.)
+  std::array<double, 4> element_dofs(const Eigen::Ref<const Eigen::VectorXd>& u, int e) const;
   /// The interpolant w_h on an element as a cubic in ξ ∈ [0, 1], from its dofs
   /// [w_a, φ_a, w_b, φ_b] (Hermite for Euler–Bernoulli, φ = w' = dw/dξ / h; the IIE for
   /// Timoshenko, where w_h' − φ_h is the element's constant shear strain).

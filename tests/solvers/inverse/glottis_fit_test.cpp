@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <Eigen/Dense>
 
@@ -625,24 +626,36 @@ TEST_CASE("the reduced search finds a minimum at most the truth's cost, and its 
   }
 }
 
+namespace {
+
+/// The default fit (40 elements) of 25 points of the shape at `truth` with 20 µm noise drawn
+/// with `seed`, on `threads` threads: a guard's fixed fit, whose counts are deterministic.
+FitResult guarded_fit(const Activations& truth, unsigned seed, int threads) {
+  const CoupledSettings st = settings40();
+  FitOptions fo;
+  fo.threads = threads;
+  return run_fit(st, observe(st, truth, 0.0, 1.0, 25, 20e-6, seed), fo);
+}
+
+std::string fit_counts(const FitResult& r) {
+  return "coupled solves " + std::to_string(r.evaluations) + ", beam solves " + std::to_string(r.beam_solves) +
+         ", posture solves " + std::to_string(r.posture_solves) + ", relaxations " + std::to_string(r.posture_relaxations);
+}
+
+}  // namespace
+
 TEST_CASE("the reduced search's work is guarded by its solve counts (deterministic)", "[solvers][fit]") {
   // A fixed fit (the README's hourglass, seed 11, 40 elements, default options): its counts
   // do not depend on the machine or the threads, so a change that makes the fit do more work
   // fails here. The bounds are the counts measured with the coupled checks of the interval
   // ends (FitOptions::check_interval_ends: most of the coupled solves), plus 10 %.
-  const CoupledSettings st = settings40();
-  const GlottisObservation o = observe(st, kReadmeHourglass, 0.0, 1.0, 25, 20e-6, 11);
-  FitOptions fo;
-  fo.threads = 2;
-  const FitResult r = run_fit(st, o, fo);
-  INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
-                         << ", sensitivities " << r.sensitivity_evaluations);
+  const FitResult r = guarded_fit(kReadmeHourglass, 11, 2);
+  INFO(fit_counts(r));
   REQUIRE(r.search == "reduced");
   CHECK(r.evaluations <= 2405);       // measured: 2,186 (558 before the checks)
   CHECK(r.beam_solves <= 34870);      // 31,696
   CHECK(r.posture_solves <= 37370);   // 33,975 (60,187 before each node's profile end was sought beyond the union's only)
-  fo.threads = 1;
-  const FitResult one = run_fit(st, o, fo);
+  const FitResult one = guarded_fit(kReadmeHourglass, 11, 1);
   CHECK(one.evaluations == r.evaluations);
   CHECK(one.beam_solves == r.beam_solves);
   CHECK(one.posture_solves == r.posture_solves);
@@ -654,13 +667,9 @@ TEST_CASE("at the vocal processes' collision the fit's work, its relaxations inc
   // LCA = IA = 1 (fit_bench's slowest case, seed 7, 40 elements): posture solves on the
   // collision switch fall back on the odeint relaxation (about 0.1 s each), which the solve
   // counts alone do not see. The bounds are the measured counts plus 10 %.
-  const CoupledSettings st = settings40();
-  const GlottisObservation o = observe(st, {1.0, 1.0, 0.0, 0.0, 0.0}, 0.0, 1.0, 25, 20e-6, 7);
-  FitOptions fo;
-  fo.threads = 2;
-  const FitResult r = run_fit(st, o, fo);
-  INFO("coupled solves " << r.evaluations << ", beam solves " << r.beam_solves << ", posture solves " << r.posture_solves
-                         << ", relaxations " << r.posture_relaxations);
+  const Activations lca_ia_end{1.0, 1.0, 0.0, 0.0, 0.0};
+  const FitResult r = guarded_fit(lca_ia_end, 7, 2);
+  INFO(fit_counts(r));
   REQUIRE(r.search == "reduced");
   CHECK(r.evaluations <= 4760);      // measured: 4,328
   CHECK(r.beam_solves <= 27320);     // 24,838
@@ -669,8 +678,7 @@ TEST_CASE("at the vocal processes' collision the fit's work, its relaxations inc
   CHECK(r.posture_relaxations > 0);  // the case does reach the switch
   // Several minima, described at once on two threads: the result of one thread, to the bit.
   REQUIRE(r.solutions.size() >= 2);
-  fo.threads = 1;
-  const FitResult one = run_fit(st, o, fo);
+  const FitResult one = guarded_fit(lca_ia_end, 7, 1);
   CHECK(one.evaluations == r.evaluations);
   CHECK(one.beam_solves == r.beam_solves);
   CHECK(one.posture_solves == r.posture_solves);

@@ -70,7 +70,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, PostureCounts& posture_solves, EndCheckCounts& checks,
                      const ReachWhenReady& reach_when_ready, const std::array<ActivationInterval, 5>* merged,
-                     const GateLane* gate) {
+                     const GateLane* lane) {
   const int data_rows = main.data_residuals();
   const JointState<double>* seed = s.solution.posture.status == SolverStatus::converged ? &s.solution.posture.q : nullptr;
   PostureMap pm(st, seed);
@@ -78,7 +78,10 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
   Eigen::Vector3d zc;
   Eigen::Matrix<double, 3, 5> Z;
   bool mapped = false;
-  for_each_index(1, 1, [&](int) { mapped = pm.map(ac, zc, &Z); }, gate);  // in a slot of the gate
+  {
+    GateSlot slot(lane);
+    mapped = pm.map(ac, zc, &Z);
+  }
   posture_solves += pm;
   if (!mapped) return false;
   const Eigen::MatrixXd Jd = J.topRows(data_rows);
@@ -94,7 +97,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
     std::vector<std::vector<Eigen::Vector3d>> found(6);
     for_each_task(main, pristine, threads, 6, [&](int e, GlottisMisfit& own) {
       found[static_cast<std::size_t>(e)] = drive_region_nodes(own, zc, e / 2, e % 2 == 0 ? -1 : +1, threshold, box, o);
-    }, gate);
+    }, lane);
     std::vector<Eigen::Vector3d> nodes;
     for (const auto& f : found) nodes.insert(nodes.end(), f.begin(), f.end());
     const int n = static_cast<int>(nodes.size());
@@ -118,7 +121,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       na[iu] = drive_fit(own_pm, nm[iu], ac, o, -1, kCentreWeight, centre, -1.0, reached);
       posture_solves += own_pm;
       usable[iu] = 1;
-    }, gate);
+    }, lane);
     for (int i = 0; i < n; ++i) {
       const auto iu = static_cast<std::size_t>(i);
       if (!usable[iu]) continue;
@@ -177,7 +180,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       posture_solves += own;
     }
     ends[eu] = farthest;
-  }, gate);
+  }, lane);
   for (std::size_t j = 0; j < 5; ++j) {
     s.family[j] = {ends[2 * j], ends[2 * j + 1]};
     if (profile) s.intervals[j] = {ends[10 + 2 * j], ends[10 + 2 * j + 1]};
@@ -203,7 +206,7 @@ bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const C
       if (merged) keep = {std::min(keep.lower, (*merged)[ju].lower), std::max(keep.upper, (*merged)[ju].upper)};
       checked[static_cast<std::size_t>(t)] =
           check_interval_end(own, st, seed, o, ac, j, side, end, models[nu], starts[nu], threshold, keep, posture_solves);
-    }, gate);
+    }, lane);
     for (std::size_t t = 0; t < todo.size(); ++t) {
       const int e = todo[t];
       auto& iv = s.intervals[static_cast<std::size_t>(e / 2)];

@@ -34,13 +34,13 @@ struct EndCheckCounts {
 /// checks and returns the reach (nullptr: none) once it is known: the minima can then be
 /// described concurrently, each waiting there for those before it. `merged` (optional): the
 /// extent per muscle of the local fits merged into this minimum, which the checked ends hold as
-/// they hold the family. `gate` (optional): every task runs in one of its slots.
+/// they hold the family. `lane` (optional): every task runs in a slot of its gate.
 /// False when the posture map fails at the minimum.
 using ReachWhenReady = std::function<const std::array<ActivationInterval, 5>*()>;
 bool drive_intervals(GlottisMisfit& main, const GlottisMisfit& pristine, const CoupledSettings& st, const FitOptions& o,
                      const DriveBox& box, FitSolution& s, const Eigen::MatrixXd& J, const Eigen::VectorXd& r,
                      double threshold, bool profile, PostureCounts& posture_solves, EndCheckCounts& checks,
                      const ReachWhenReady& reach_when_ready = {},
-                     const std::array<ActivationInterval, 5>* merged = nullptr, const GateLane* gate = nullptr);
+                     const std::array<ActivationInterval, 5>* merged = nullptr, const GateLane* lane = nullptr);
 
 }  // namespace vfbeam::fit_detail

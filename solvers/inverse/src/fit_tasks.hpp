@@ -93,17 +93,17 @@ private:
   int ended_ = 0;
 };
 
-/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads (each task in a slot of `gate`'s
+/// Runs work(i) for i = 0 … tasks − 1 on `threads` threads (each task in a slot of `lane`'s
 /// gate, if given); rethrows the first exception.
 template <class Work>
-void for_each_index(int threads, int tasks, Work&& work, const GateLane* gate = nullptr) {
+void for_each_index(int threads, int tasks, Work&& work, const GateLane* lane = nullptr) {
   std::atomic<int> next{0};
   std::mutex mutex;
   std::exception_ptr error;
   auto run = [&] {
     for (int i = next++; i < tasks; i = next++) {
       try {
-        GateSlot slot(gate);
+        GateSlot slot(lane);
         work(i);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -119,19 +119,18 @@ void for_each_index(int threads, int tasks, Work&& work, const GateLane* gate = 
   if (error) std::rethrow_exception(error);
 }
 
-/// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
-/// fresh copy of `pristine` (a misfit that has solved nothing: no warm start, no cache), so that
-/// a task's result depends on its inputs only, not on which thread ran which tasks before.
-/// The copies' counters are added to `main`'s (under one lock shared by every call, so that
-/// concurrent calls may share `main`). An exception in any task is rethrown once all threads
-/// have joined.
 /// The lock of every for_each_task's additions to its main misfit's counters (one for all
 /// calls: a function-local static would be one per instantiation).
 inline std::mutex task_counters_mutex;
 
+/// Runs work(i, misfit) for tasks i = 0 … tasks − 1 on `threads` threads, each task on its own
+/// fresh copy of `pristine` (a misfit that has solved nothing: no warm start, no cache), so that
+/// a task's result depends on its inputs only, not on which thread ran which tasks before.
+/// The copies' counters are added to `main`'s (under task_counters_mutex, so that concurrent
+/// calls may share `main`). An exception in any task is rethrown once all threads have joined.
 template <class Work>
 void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threads, int tasks, Work&& work,
-                   const GateLane* gate = nullptr) {
+                   const GateLane* lane = nullptr) {
   for_each_index(
       threads, tasks,
       [&](int i) {
@@ -140,7 +139,7 @@ void for_each_task(GlottisMisfit& main, const GlottisMisfit& pristine, int threa
         std::lock_guard<std::mutex> lock(task_counters_mutex);
         main.add_counters(own);
       },
-      gate);
+      lane);
 }
 
 }  // namespace vfbeam::fit_detail

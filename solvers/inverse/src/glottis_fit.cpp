@@ -110,9 +110,9 @@ struct DeferredIntervals {
 };
 
 /// The coupled profile intervals of §7 at the minimum ls with threshold, each end a task on its
-/// own copy of the misfit (in a slot of `gate`, if given).
+/// own copy of the misfit (in a slot of `lane`'s gate, if given).
 void coupled_profiles(GlottisMisfit& misfit, const GlottisMisfit& pristine, const LocalSolution& ls, FitSolution& s,
-                      double threshold, const FitOptions& o, const GateLane* gate = nullptr) {
+                      double threshold, const FitOptions& o, const GateLane* lane = nullptr) {
   const std::vector<Muscle>& free = misfit.free_muscles();
   const int k = misfit.parameters();
   LocalSolution at = ls;
@@ -123,7 +123,7 @@ void coupled_profiles(GlottisMisfit& misfit, const GlottisMisfit& pristine, cons
       [&](int e, GlottisMisfit& own) {
         ends[static_cast<std::size_t>(e)] = profile_end(own, at, e / 2, e % 2 == 0 ? -1 : +1, threshold, o, o.profile_bisections);
       },
-      gate);
+      lane);
   for (int j = 0; j < k; ++j)
     s.intervals[free[static_cast<std::size_t>(j)]] = {ends[static_cast<std::size_t>(2 * j)], ends[static_cast<std::size_t>(2 * j + 1)]};
   s.interval_method = IntervalMethod::profile;

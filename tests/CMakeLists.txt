@@ -52,7 +52,7 @@ vfbeam_add_test_suite(solvers_tests
   SOURCES solvers/beam/cubic_test.cpp solvers/beam/linear_solvers_test.cpp solvers/beam/hermite_beam_test.cpp
           solvers/beam/beam_solver_test.cpp solvers/beam/beam_reference_test.cpp
           solvers/posture/posture_test.cpp solvers/coupled/coupled_test.cpp solvers/coupled/coupled_batch_test.cpp
-          solvers/coupled/deprecated_names_test.cpp
+          solvers/coupled/deprecated_names_test.cpp solvers/base/progress_test.cpp
           io/parameter_file_test.cpp io/json_io_test.cpp solvers/beam/beam_variants_test.cpp solvers/beam/timoshenko_test.cpp solvers/beam/energy_ray_test.cpp solvers/coupled/two_way_test.cpp solvers/coupled/plane_derivatives_test.cpp solvers/maps/boundary_tracing_test.cpp
           solvers/inverse/glottis_fit_test.cpp solvers/beam/discretisation_error_test.cpp
   LIBS vfbeam::solvers)

@@ -23,4 +23,11 @@ struct Progress {
 /// point, with what was done kept and a status that says so.
 using ProgressCallback = std::function<bool(const Progress&)>;
 
+/// A callback of the line alone (the older form of some entry points) as a ProgressCallback that
+/// passes it Progress::message; empty when `lines` is. `lines` must outlive the result.
+inline ProgressCallback progress_lines(const std::function<bool(const std::string&)>& lines) {
+  if (!lines) return {};
+  return [&lines](const Progress& at) { return lines(at.message); };
+}
+
 }  // namespace vfbeam

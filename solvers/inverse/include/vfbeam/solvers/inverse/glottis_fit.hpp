@@ -192,9 +192,7 @@ FitResult run_fit(const CoupledSettings& settings, const GlottisObservation& obs
 [[deprecated("use run_fit(settings, observation, options, const ProgressCallback&)")]]
 inline FitResult fit_activations(const CoupledSettings& settings, const GlottisObservation& observation,
                                  const FitOptions& options, const std::function<bool(const std::string&)>& progress) {
-  ProgressCallback p;
-  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
-  return run_fit(settings, observation, options, p);
+  return run_fit(settings, observation, options, progress_lines(progress));
 }
 
 }  // namespace vfbeam

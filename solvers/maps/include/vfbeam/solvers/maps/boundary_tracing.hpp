@@ -108,9 +108,7 @@ BoundaryResult run_boundaries(const CoupledSettings& settings, const BoundaryOpt
 [[deprecated("use run_boundaries with a ProgressCallback (Progress::message)")]]
 inline BoundaryResult trace_boundaries(const CoupledSettings& settings, const BoundaryOptions& options,
                                        const std::function<bool(const std::string&)>& progress) {
-  ProgressCallback p;
-  if (progress) p = [&progress](const Progress& at) { return progress(at.message); };
-  return run_boundaries(settings, options, p);
+  return run_boundaries(settings, options, progress_lines(progress));
 }
 
 }  // namespace vfbeam
